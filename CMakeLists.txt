@@ -1,0 +1,26 @@
+cmake_minimum_required(VERSION 3.22)
+project(bolt VERSION 0.1.0 LANGUAGES CXX)
+
+# Bolt: sparse roadmap spanners (Coleman & Correll, "Sparser Sparse Roadmaps").
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(BOLT_BUILD_TESTS "Build the unit and integration tests" ON)
+
+include(cmake/BoltDependencies.cmake)
+
+# Warnings are set per target (STYLE.md: no global flags that change results).
+add_library(bolt_warnings INTERFACE)
+target_compile_options(bolt_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-unused-parameter)
+
+add_subdirectory(src)
+add_subdirectory(tools)
+
+if(BOLT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,20 @@
+# All third-party packages are Debian bookworm packages (see tools/deps.txt).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(TBB REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS graph serialization filesystem system)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+find_package(nlohmann_json 3 REQUIRED)
+
+# OMPL 1.5.2 exports no target: wrap its variables in one, includes marked SYSTEM.
+find_package(ompl 1.5 REQUIRED)
+if(NOT TARGET bolt::ompl)
+  add_library(bolt::ompl INTERFACE IMPORTED)
+  set_target_properties(bolt::ompl PROPERTIES
+    INTERFACE_INCLUDE_DIRECTORIES "${OMPL_INCLUDE_DIRS}"
+    INTERFACE_SYSTEM_INCLUDE_DIRECTORIES "${OMPL_INCLUDE_DIRS}"
+    INTERFACE_LINK_LIBRARIES "${OMPL_LIBRARIES};Boost::serialization;Boost::filesystem;Boost::system")
+endif()

@@ -1,0 +1,38 @@
+#pragma once
+// Query sets and roadmap verification against the independent reference (GridReference).
+// Stretch bound checked per query: raw length <= t * optimal + 4 Delta (SPARS's asymptotic
+// near-optimality with additive cost; the additive term covers the connections of start
+// and goal to the roadmap, each within Delta of a vertex, and the interface slack).
+#include <cstdint>
+#include <vector>
+
+#include "bolt/eval/reference.hpp"
+#include "bolt/graph/nearest.hpp"
+#include "bolt/graph/roadmap.hpp"
+
+namespace bolt
+{
+struct QueryPair
+{
+    std::vector<double> start, goal;
+    double optimal = 0;
+};
+
+/// n pairs of valid states connected in the free space (pairs the reference cannot connect
+/// are redrawn, and counted in `unreachableSkipped`). Pair i comes from stream Rng(seed, i).
+std::vector<QueryPair> makeQueries(const MapSpace &space, const GridReference &ref, std::size_t n, std::uint64_t seed,
+                                   std::size_t *unreachableSkipped = nullptr);
+
+struct VerifyStats
+{
+    std::size_t queries = 0, solved = 0, withinBound = 0;
+    double meanRawRatio = 0, meanSmoothedRatio = 0, worstRawRatio = 0;
+    double meanSearchSeconds = 0;
+    double stretch = 0, additive = 0;
+    std::vector<double> rawRatios, smoothedRatios, searchSeconds;  ///< per solved query
+};
+
+NearestNeighbors buildNearest(const Roadmap &g, const CSpace &space, double cellSize);
+VerifyStats verifyRoadmap(Roadmap &g, const NearestNeighbors &nn, const CSpace &space, double delta, double stretch,
+                          const std::vector<QueryPair> &queries);
+}  // namespace bolt

@@ -1,0 +1,106 @@
+#pragma once
+// The roadmap: vertices in one contiguous array of doubles (vertex id = row), an undirected
+// weighted edge set on Boost.Graph (kept behind this header), connected components, and
+// A* shortest paths with the L1 heuristic. Vertices are never removed; edges may be.
+//
+// Not thread-safe for writing; const members may be called from many threads only while no
+// thread writes (shortestPath* keep per-call buffers).
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <utility>
+#include <vector>
+
+namespace bolt
+{
+using VertexId = std::uint32_t;
+
+/// Why a vertex was added (stored in /roadmap/vertex_types).
+enum class VertexType : std::uint8_t
+{
+    Lattice = 0,       ///< Bolt's lattice pre-sampling
+    Coverage = 1,      ///< SPARS coverage criterion (no visible vertex within Delta)
+    Connectivity = 2,  ///< joins two components
+    Interface = 3,     ///< supports an interface that no direct edge could bridge
+    Quality = 4,       ///< on a quality (spanner) path
+    Query = 5          ///< temporary start/goal vertex of a query (never stored)
+};
+const char *vertexTypeName(VertexType t);
+constexpr int kNumStoredVertexTypes = 5;
+
+struct Edge
+{
+    VertexId u, v;  ///< u < v
+    double weight;
+};
+
+struct PathResult
+{
+    bool found = false;
+    double length = std::numeric_limits<double>::infinity();
+    std::vector<VertexId> vertices;  ///< from start to goal, both included
+};
+
+class Roadmap
+{
+public:
+    explicit Roadmap(std::size_t dimension);
+    ~Roadmap();
+    Roadmap(const Roadmap &other);
+    Roadmap &operator=(const Roadmap &other);
+    Roadmap(Roadmap &&) noexcept;
+    Roadmap &operator=(Roadmap &&) noexcept;
+
+    std::size_t dimension() const { return dim_; }
+    std::size_t numVertices() const { return types_.size(); }
+    std::size_t numEdges() const;
+
+    VertexId addVertex(const double *q, VertexType type);
+    /// Removes the most recently added vertex and its edges (queries' temporary vertices).
+    void popVertex();
+    const double *state(VertexId v) const { return states_.data() + static_cast<std::size_t>(v) * dim_; }
+    VertexType type(VertexId v) const { return types_[v]; }
+    const std::vector<double> &states() const { return states_; }
+
+    /// L1 distance between two vertices' states.
+    double distance(VertexId a, VertexId b) const;
+    /// Adds u-v with the L1 length as weight; false when it exists already or u == v.
+    bool addEdge(VertexId u, VertexId v);
+    bool hasEdge(VertexId u, VertexId v) const;
+    /// Removes u-v if present; components are recomputed lazily.
+    bool removeEdge(VertexId u, VertexId v);
+    /// Neighbours of v in insertion order.
+    std::vector<VertexId> neighbors(VertexId v) const;
+    std::size_t degree(VertexId v) const;
+    /// Every edge once, u < v, sorted by (u, v).
+    std::vector<Edge> edges() const;
+
+    bool sameComponent(VertexId a, VertexId b) const;
+    std::size_t numComponents() const;
+
+    /// A* from a to b (L1 heuristic, admissible since edges are straight L1 segments).
+    /// When the shortest path is longer than `bound` the search may stop early and report
+    /// not found.
+    PathResult shortestPath(VertexId a, VertexId b, double bound = std::numeric_limits<double>::infinity()) const;
+    double shortestPathLength(VertexId a, VertexId b,
+                              double bound = std::numeric_limits<double>::infinity()) const
+    {
+        return shortestPath(a, b, bound).length;
+    }
+
+private:
+    void unite(VertexId a, VertexId b) const;
+    VertexId find(VertexId a) const;
+    void recomputeComponents() const;
+
+    struct Impl;
+    std::size_t dim_;
+    std::vector<double> states_;
+    std::vector<VertexType> types_;
+    std::unique_ptr<Impl> impl_;
+    // union-find over vertices; rebuilt from the graph after an edge removal
+    mutable std::vector<VertexId> parent_;
+    mutable bool componentsDirty_ = false;
+};
+}  // namespace bolt

@@ -1,0 +1,49 @@
+#pragma once
+// The configuration space seen by the spanner: a box in R^d with the L1 (Manhattan) metric,
+// a state validity test and a straight-line motion test. States are plain arrays of
+// `dimension()` doubles owned by the caller.
+//
+// Thread safety: every const member is safe to call from many threads at once; an
+// implementation that needs scratch space keeps it per thread.
+#include <cstddef>
+#include <vector>
+
+namespace bolt
+{
+class Rng;
+
+class CSpace
+{
+public:
+    CSpace(std::vector<double> lower, std::vector<double> upper);
+    virtual ~CSpace() = default;
+
+    std::size_t dimension() const { return lower_.size(); }
+    const std::vector<double> &lower() const { return lower_; }
+    const std::vector<double> &upper() const { return upper_; }
+
+    /// True when q is inside the bounds and collision-free (with the space's clearance).
+    virtual bool isValid(const double *q) const = 0;
+    /// True when the straight segment a->b is valid (a and b included). The resolution is the
+    /// implementation's; it must be at least as fine as documented for that space.
+    virtual bool checkMotion(const double *a, const double *b) const = 0;
+
+    /// L1 distance.
+    double distance(const double *a, const double *b) const;
+    /// L2 diagonal of the bounds (OMPL's getMaximumExtent of a real vector space).
+    double maximumExtent() const;
+    bool inBounds(const double *q) const;
+
+    /// Uniform in the bounds.
+    void sampleUniform(Rng &rng, double *out) const;
+    /// Uniform in the L1 ball of `radius` around `center`, intersected with the bounds
+    /// (drawn inside the ball directly, so the acceptance rate does not fall with d).
+    /// Returns false when `maxTries` draws all fell outside the bounds.
+    bool sampleL1Ball(Rng &rng, const double *center, double radius, double *out, int maxTries = 100) const;
+    /// out = a + s (b - a)
+    void interpolate(const double *a, const double *b, double s, double *out) const;
+
+private:
+    std::vector<double> lower_, upper_;
+};
+}  // namespace bolt

@@ -1,0 +1,46 @@
+#pragma once
+// The roadmap file (HDF5; layout in docs/FORMAT.md). The only module that includes HDF5.
+// Writes are crash-safe: a temp file in the same folder, flushed and fsynced, renamed over the
+// target, then the folder is fsynced; a failed write leaves no file behind and the previous
+// file untouched.
+#include <cstdint>
+#include <map>
+#include <string>
+
+#include "bolt/graph/roadmap.hpp"
+#include "bolt/util/status.hpp"
+
+namespace bolt
+{
+constexpr int kRoadmapFormatVersion = 1;
+
+struct RoadmapMetadata
+{
+    std::string algorithm;   ///< "bolt" or "spars2"
+    std::string spaceKind;   ///< "map"
+    double delta = 0, denseDelta = 0, stretch = 0, latticeStep = 0;
+    std::uint64_t seed = 0;
+    std::string jobHash;     ///< FNV-1a of the job file bytes
+    std::string jobText;     ///< the job file itself, for reproducibility
+    std::string mapHash;
+    std::string buildStatus;
+    std::uint64_t samples = 0;
+    double buildSeconds = 0;
+    std::map<std::string, std::string> extra;  ///< free-form string attributes (/metadata)
+};
+
+struct RoadmapFile
+{
+    Roadmap roadmap{1};
+    RoadmapMetadata meta;
+    std::string contentHash;  ///< as stored (verified on read)
+    int formatVersion = 0;
+};
+
+/// FNV-1a over dimension, vertices, types, edges and weights (little-endian as stored).
+std::string roadmapContentHash(const Roadmap &g);
+
+Status writeRoadmapFile(const std::string &path, const Roadmap &g, const RoadmapMetadata &meta);
+/// Errors name the file and the dataset or attribute that is missing or wrong.
+Result<RoadmapFile> readRoadmapFile(const std::string &path);
+}  // namespace bolt

@@ -1,0 +1,28 @@
+#pragma once
+// FNV-1a 64-bit content hashes: the roadmap content hash and job hashes. Not cryptographic;
+// it detects change and corruption, and is stable across platforms (bytes are hashed
+// little-endian as stored).
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+namespace bolt
+{
+class Fnv1a
+{
+public:
+    void update(const void *data, std::size_t bytes);
+    template <typename T>
+    void updateValue(const T &v) { update(&v, sizeof(T)); }
+    void updateString(const std::string &s) { updateValue<std::uint64_t>(s.size()); update(s.data(), s.size()); }
+    std::uint64_t digest() const { return h_; }
+    /// 16 lower-case hex digits.
+    std::string hex() const;
+
+private:
+    std::uint64_t h_ = 0xcbf29ce484222325ULL;
+};
+std::string toHex64(std::uint64_t v);
+/// Hash of a file's bytes; empty string when it cannot be read.
+std::string hashFile(const std::string &path);
+}  // namespace bolt

@@ -1,0 +1,26 @@
+# One static library per module; dependencies point one way:
+#   util <- space <- graph <- spanner <- eval <- run
+#   storage (HDF5 only here), render (cairo only here), omplbridge (OMPL only here)
+function(bolt_module name)
+  cmake_parse_arguments(M "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(bolt_${name} STATIC ${M_SOURCES})
+  add_library(bolt::${name} ALIAS bolt_${name})
+  target_include_directories(bolt_${name} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+  target_link_libraries(bolt_${name} PUBLIC ${M_PUBLIC_DEPS} PRIVATE ${M_PRIVATE_DEPS} bolt_warnings)
+  set_target_properties(bolt_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endfunction()
+
+bolt_module(util SOURCES util/status.cpp util/rng.cpp util/hash.cpp util/log.cpp)
+bolt_module(space SOURCES space/cspace.cpp space/grid_map.cpp space/map_space.cpp PUBLIC_DEPS bolt::util)
+bolt_module(graph SOURCES graph/roadmap.cpp graph/nearest.cpp PUBLIC_DEPS bolt::util PRIVATE_DEPS Boost::graph)
+bolt_module(spanner SOURCES spanner/params.cpp spanner/builder.cpp spanner/query.cpp
+  PUBLIC_DEPS bolt::graph bolt::space)
+bolt_module(eval SOURCES eval/reference.cpp eval/verify.cpp PUBLIC_DEPS bolt::spanner)
+bolt_module(storage SOURCES storage/roadmap_file.cpp PUBLIC_DEPS bolt::graph PRIVATE_DEPS hdf5::hdf5)
+bolt_module(render SOURCES render/render.cpp PUBLIC_DEPS bolt::graph bolt::space PRIVATE_DEPS PkgConfig::CAIRO)
+bolt_module(omplbridge SOURCES omplbridge/ompl_space.cpp omplbridge/spars2_ompl.cpp
+  PUBLIC_DEPS bolt::spanner PRIVATE_DEPS bolt::ompl)
+bolt_module(run SOURCES run/job.cpp run/commands.cpp run/bench.cpp
+  PUBLIC_DEPS bolt::eval bolt::storage bolt::render bolt::omplbridge
+  PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json TBB::tbb)

@@ -1,0 +1,88 @@
+#include "bolt/eval/verify.hpp"
+
+#include <cmath>
+
+#include "bolt/spanner/query.hpp"
+#include "bolt/util/rng.hpp"
+
+namespace bolt
+{
+std::vector<QueryPair> makeQueries(const MapSpace &space, const GridReference &ref, std::size_t n, std::uint64_t seed,
+                                   std::size_t *unreachableSkipped)
+{
+    std::vector<QueryPair> out;
+    std::size_t skipped = 0;
+    const std::size_t d = space.dimension();
+    for (std::size_t i = 0; out.size() < n && i < n * 100; ++i)
+    {
+        Rng rng(seed, i);
+        QueryPair p;
+        p.start.resize(d);
+        p.goal.resize(d);
+        auto draw = [&](std::vector<double> &q) {
+            for (int t = 0; t < 10000; ++t)
+            {
+                space.sampleUniform(rng, q.data());
+                if (space.isValid(q.data()))
+                    return true;
+            }
+            return false;
+        };
+        if (!draw(p.start) || !draw(p.goal))
+            continue;
+        p.optimal = ref.shortestLength(p.start.data(), p.goal.data());
+        if (!std::isfinite(p.optimal) || p.optimal <= 0)
+        {
+            ++skipped;
+            continue;
+        }
+        out.push_back(std::move(p));
+    }
+    if (unreachableSkipped)
+        *unreachableSkipped = skipped;
+    return out;
+}
+
+NearestNeighbors buildNearest(const Roadmap &g, const CSpace &space, double cellSize)
+{
+    NearestNeighbors nn(space.lower(), space.upper(), cellSize);
+    for (VertexId v = 0; v < g.numVertices(); ++v)
+        nn.add(g, v);
+    return nn;
+}
+
+VerifyStats verifyRoadmap(Roadmap &g, const NearestNeighbors &nn, const CSpace &space, double delta, double stretch,
+                          const std::vector<QueryPair> &queries)
+{
+    VerifyStats s;
+    s.stretch = stretch;
+    s.additive = 4 * delta;
+    QueryOptions opt;
+    opt.connectRadius = delta;
+    for (const auto &q : queries)
+    {
+        ++s.queries;
+        const QueryResult r = solveQuery(g, nn, space, q.start.data(), q.goal.data(), opt);
+        if (!r.solved)
+            continue;
+        ++s.solved;
+        const double raw = r.rawLength / q.optimal, sm = r.smoothedLength / q.optimal;
+        s.rawRatios.push_back(raw);
+        s.smoothedRatios.push_back(sm);
+        s.searchSeconds.push_back(r.searchSeconds);
+        s.meanRawRatio += raw;
+        s.meanSmoothedRatio += sm;
+        s.meanSearchSeconds += r.searchSeconds;
+        s.worstRawRatio = std::max(s.worstRawRatio, raw);
+        if (r.rawLength <= stretch * q.optimal + s.additive + 1e-9)
+            ++s.withinBound;
+    }
+    if (s.solved)
+    {
+        s.meanRawRatio /= s.solved;
+        s.meanSmoothedRatio /= s.solved;
+        s.meanSearchSeconds /= s.solved;
+    }
+    return s;
+}
+}  // namespace bolt

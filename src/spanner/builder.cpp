@@ -1,0 +1,564 @@
+#include "bolt/spanner/builder.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "bolt/util/rng.hpp"
+
+namespace bolt
+{
+namespace
+{
+constexpr unsigned kSampleTries = 10000;  // draws for one valid uniform sample
+
+double l1(const double *a, const double *b, std::size_t d)
+{
+    double s = 0;
+    for (std::size_t i = 0; i < d; ++i)
+        s += std::fabs(a[i] - b[i]);
+    return s;
+}
+
+std::pair<VertexId, VertexId> ordered(VertexId a, VertexId b) { return a < b ? std::make_pair(a, b) : std::make_pair(b, a); }
+}  // namespace
+
+const char *sampleOutcomeName(SampleOutcome o)
+{
+    switch (o)
+    {
+        case SampleOutcome::Nothing: return "nothing";
+        case SampleOutcome::CoverageVertex: return "coverage_vertex";
+        case SampleOutcome::ConnectivityVertex: return "connectivity_vertex";
+        case SampleOutcome::ConnectivityDirectEdge: return "connectivity_direct_edge";
+        case SampleOutcome::InterfaceEdge: return "interface_edge";
+        case SampleOutcome::InterfaceVertex: return "interface_vertex";
+        case SampleOutcome::QualityEdge: return "quality_edge";
+        case SampleOutcome::QualityPath: return "quality_path";
+        case SampleOutcome::RepresentativeCoverage: return "representative_coverage";
+        case SampleOutcome::Count: break;
+    }
+    return "unknown";
+}
+
+const char *buildStatusName(BuildStatus s)
+{
+    switch (s)
+    {
+        case BuildStatus::Complete: return "complete";
+        case BuildStatus::BudgetReached: return "budget reached";
+        case BuildStatus::Interrupted: return "interrupted";
+    }
+    return "unknown";
+}
+
+SpannerBuilder::SpannerBuilder(const CSpace &space, SpannerParams params)
+  : space_(space)
+  , params_(std::move(params))
+  , derived_(deriveParams(params_, static_cast<int>(space.dimension()), space.maximumExtent()))
+  , g_(space.dimension())
+  , nn_(space.lower(), space.upper(), derived_.delta)
+{
+    const Status st = params_.validate("");
+    if (!st)
+        throw std::invalid_argument("SpannerBuilder: " + st.toString());
+    nearSamples_ = params_.nearSamples ? params_.nearSamples : static_cast<unsigned>(2 * space.dimension());
+    qualityOn_ = !params_.switches.delayedQuality;
+}
+
+SpannerBuilder::~SpannerBuilder() = default;
+
+VertexId SpannerBuilder::addVertex(const double *q, VertexType type)
+{
+    abandonInterfaceData(q);
+    const VertexId v = g_.addVertex(q, type);
+    nn_.add(g_, v);
+    iface_.emplace_back();
+    return v;
+}
+
+const InterfaceData *SpannerBuilder::interfaceData(VertexId v, VertexId r, VertexId rp) const
+{
+    if (v >= iface_.size())
+        return nullptr;
+    auto it = iface_[v].find(ordered(r, rp));
+    return it == iface_[v].end() ? nullptr : &it->second;
+}
+
+InterfaceData &SpannerBuilder::data(VertexId v, VertexId r, VertexId rp) { return iface_[v][ordered(r, rp)]; }
+
+bool SpannerBuilder::bridged(VertexId a, VertexId b) const { return bridged_.count(ordered(a, b)) != 0; }
+
+std::vector<std::size_t> SpannerBuilder::latticeCounts() const
+{
+    std::vector<std::size_t> counts;
+    for (std::size_t i = 0; i < space_.dimension(); ++i)
+    {
+        const double range = space_.upper()[i] - space_.lower()[i];
+        counts.push_back(static_cast<std::size_t>(std::floor(range / derived_.latticeStep + 1e-9)) + 1);
+    }
+    return counts;
+}
+
+std::vector<double> SpannerBuilder::latticeOrigin() const
+{
+    const auto counts = latticeCounts();
+    std::vector<double> origin;
+    for (std::size_t i = 0; i < space_.dimension(); ++i)
+    {
+        const double range = space_.upper()[i] - space_.lower()[i];
+        origin.push_back(space_.lower()[i] + 0.5 * (range - static_cast<double>(counts[i] - 1) * derived_.latticeStep));
+    }
+    return origin;
+}
+
+void SpannerBuilder::runLattice()
+{
+    if (latticeDone_ || !params_.switches.lattice)
+    {
+        latticeDone_ = true;
+        return;
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::size_t d = space_.dimension();
+    const auto counts = latticeCounts();
+    const auto origin = latticeOrigin();
+    std::size_t total = 1;
+    std::vector<std::size_t> stride(d);
+    for (std::size_t i = 0; i < d; ++i)
+    {
+        stride[i] = total;
+        total *= counts[i];
+    }
+    const VertexId none = ~VertexId(0);
+    std::vector<VertexId> vertexAt(params_.switches.latticeEdges ? total : 0, none);
+    std::vector<std::size_t> idx(d, 0);
+    std::vector<double> q(d);
+    for (std::size_t lin = 0; lin < total; ++lin)
+    {
+        for (std::size_t i = 0; i < d; ++i)
+            q[i] = origin[i] + static_cast<double>(idx[i]) * derived_.latticeStep;
+        ++stats_.latticePoints;
+        if (space_.isValid(q.data()))
+        {
+            const VertexId v = g_.addVertex(q.data(), VertexType::Lattice);
+            nn_.add(g_, v);
+            iface_.emplace_back();
+            ++stats_.latticeVertices;
+            if (params_.switches.latticeEdges)
+            {
+                vertexAt[lin] = v;
+                for (std::size_t a = 0; a < d; ++a)
+                    if (idx[a] > 0)
+                    {
+                        const VertexId u = vertexAt[lin - stride[a]];
+                        if (u != none && space_.checkMotion(g_.state(u), q.data()))
+                            g_.addEdge(u, v);
+                    }
+            }
+        }
+        for (std::size_t i = 0; i < d; ++i)  // odometer, axis 0 fastest
+        {
+            if (++idx[i] < counts[i])
+                break;
+            idx[i] = 0;
+        }
+    }
+    latticeDone_ = true;
+    stats_.latticeSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+BuildStats SpannerBuilder::build(const std::function<bool()> &shouldStop)
+{
+    runLattice();
+    runSampling(shouldStop);
+    return stats_;
+}
+
+void SpannerBuilder::runSampling(const std::function<bool()> &shouldStop)
+{
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::size_t d = space_.dimension();
+    std::vector<double> q(d);
+    const double alreadySpent = stats_.samplingSeconds;
+    auto elapsed = [&] { return alreadySpent + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+    while (true)
+    {
+        if (!qualityOn_ && stats_.consecutiveFailures >= params_.coverageFailures)
+        {
+            qualityOn_ = true;
+            stats_.qualityEnabledAt = nextSample_;
+            stats_.consecutiveFailures = 0;
+        }
+        if (qualityOn_ && stats_.consecutiveFailures >= params_.maxFailures)
+        {
+            stats_.status = BuildStatus::Complete;
+            break;
+        }
+        if (params_.maxSamples && stats_.samples >= params_.maxSamples)
+        {
+            stats_.status = BuildStatus::BudgetReached;
+            break;
+        }
+        if ((stats_.samples & 63) == 0)
+        {
+            if (params_.maxSeconds > 0 && elapsed() >= params_.maxSeconds)
+            {
+                stats_.status = BuildStatus::BudgetReached;
+                break;
+            }
+            if (shouldStop && shouldStop())
+            {
+                stats_.status = BuildStatus::Interrupted;
+                break;
+            }
+        }
+        Rng rng(params_.seed, nextSample_++);
+        bool valid = false;
+        for (unsigned t = 0; t < kSampleTries && !valid; ++t)
+        {
+            space_.sampleUniform(rng, q.data());
+            valid = space_.isValid(q.data());
+        }
+        ++stats_.samples;
+        const SampleOutcome o = valid ? processSample(q.data(), rng) : SampleOutcome::Nothing;
+        ++stats_.outcomes[static_cast<std::size_t>(o)];
+        if (o == SampleOutcome::Nothing)
+            ++stats_.consecutiveFailures;
+        else
+            stats_.consecutiveFailures = 0;
+    }
+    stats_.samplingSeconds = elapsed();
+}
+
+SpannerBuilder::Neighborhood SpannerBuilder::findNeighborhood(const double *q) const
+{
+    Neighborhood n;
+    n.graph = nn_.withinRadius(g_, q, derived_.delta);
+    for (const Neighbor &nb : n.graph)
+        if (space_.checkMotion(q, g_.state(nb.id)))
+            n.visible.push_back(nb.id);
+    return n;
+}
+
+SampleOutcome SpannerBuilder::processSample(const double *q, Rng &rng)
+{
+    const Neighborhood n = findNeighborhood(q);
+    SampleOutcome out = SampleOutcome::Nothing;
+    if (checkCoverage(q, n))
+        return SampleOutcome::CoverageVertex;
+    if (checkConnectivity(q, n, out))
+        return out;
+    if (checkInterface(q, n, out))
+        return out;
+    if (qualityOn_ && !n.visible.empty() && checkQuality(q, n, rng, out))
+        return out;
+    return SampleOutcome::Nothing;
+}
+
+bool SpannerBuilder::checkCoverage(const double *q, const Neighborhood &n)
+{
+    if (!n.visible.empty())
+        return false;
+    if (params_.switches.clearEdges)
+        clearEdgesNear(q);
+    addVertex(q, VertexType::Coverage);
+    return true;
+}
+
+bool SpannerBuilder::checkConnectivity(const double *q, const Neighborhood &n, SampleOutcome &out)
+{
+    const auto &vis = n.visible;
+    if (vis.size() < 2)
+        return false;
+    std::vector<VertexId> links;
+    for (std::size_t i = 0; i < vis.size(); ++i)
+        for (std::size_t j = i + 1; j < vis.size(); ++j)
+            if (!g_.sameComponent(vis[i], vis[j]))
+            {
+                links.push_back(vis[i]);
+                links.push_back(vis[j]);
+            }
+    if (links.empty())
+        return false;
+    if (params_.switches.directConnectivity)
+    {
+        // Bolt: join the components by direct edges between visible neighbours (each is within
+        // Delta of q, so the edge is at most 2 Delta long), nearest pairs first.
+        for (std::size_t i = 0; i < vis.size(); ++i)
+            for (std::size_t j = i + 1; j < vis.size(); ++j)
+                if (!g_.sameComponent(vis[i], vis[j]) && space_.checkMotion(g_.state(vis[i]), g_.state(vis[j])))
+                    g_.addEdge(vis[i], vis[j]);
+        bool joined = true;
+        for (std::size_t i = 1; i < vis.size() && joined; ++i)
+            joined = g_.sameComponent(vis[0], vis[i]);
+        if (joined)
+        {
+            out = SampleOutcome::ConnectivityDirectEdge;
+            return true;
+        }
+    }
+    if (params_.switches.clearEdges)
+        clearEdgesNear(q);
+    const VertexId v = addVertex(q, VertexType::Connectivity);
+    for (VertexId link : links)
+        if (!g_.hasEdge(v, link) && !g_.sameComponent(link, v))
+            g_.addEdge(v, link);
+    out = SampleOutcome::ConnectivityVertex;
+    return true;
+}
+
+bool SpannerBuilder::checkInterface(const double *q, const Neighborhood &n, SampleOutcome &out)
+{
+    if (n.visible.size() < 2 || n.graph[0].id != n.visible[0] || n.graph[1].id != n.visible[1])
+        return false;
+    const VertexId v0 = n.visible[0], v1 = n.visible[1];
+    if (g_.hasEdge(v0, v1))
+        return false;
+    const bool relax = params_.switches.l1Relaxation;
+    if (space_.checkMotion(g_.state(v0), g_.state(v1)))
+    {
+        if (relax && graphPathNoLonger(v0, v1, g_.distance(v0, v1)))
+            return false;
+        g_.addEdge(v0, v1);
+        out = SampleOutcome::InterfaceEdge;
+        return true;
+    }
+    const std::size_t d = space_.dimension();
+    if (relax && graphPathNoLonger(v0, v1, l1(g_.state(v0), q, d) + l1(q, g_.state(v1), d)))
+        return false;
+    if (params_.switches.clearEdges)
+        clearEdgesNear(q);
+    const VertexId v = addVertex(q, VertexType::Interface);
+    g_.addEdge(v, v0);
+    g_.addEdge(v, v1);
+    out = SampleOutcome::InterfaceVertex;
+    return true;
+}
+
+bool SpannerBuilder::findRepresentative(const double *s, VertexId &rep) const
+{
+    for (const Neighbor &nb : nn_.withinRadius(g_, s, derived_.delta))
+        if (space_.checkMotion(s, g_.state(nb.id)))
+        {
+            rep = nb.id;
+            return true;
+        }
+    return false;
+}
+
+bool SpannerBuilder::checkQuality(const double *q, const Neighborhood &n, Rng &rng, SampleOutcome &out)
+{
+    const VertexId rep = n.visible[0];
+    const std::size_t d = space_.dimension();
+    std::map<VertexId, std::vector<double>> closeReps;
+    std::vector<double> s(d);
+    for (unsigned i = 0; i < nearSamples_; ++i)
+    {
+        bool found = false;
+        for (unsigned t = 0; t < params_.nearSampleTries && !found; ++t)
+            found = space_.sampleL1Ball(rng, q, derived_.denseDelta, s.data()) && space_.isValid(s.data()) &&
+                    space_.checkMotion(q, s.data());
+        if (!found)
+            continue;  // every try failed: do not use the last draw
+        VertexId r;
+        if (!findRepresentative(s.data(), r))
+        {
+            // Nobody sees s: take the chance to cover it.
+            if (params_.switches.clearEdges)
+                clearEdgesNear(s.data());
+            addVertex(s.data(), VertexType::Coverage);
+            out = SampleOutcome::RepresentativeCoverage;
+            return true;
+        }
+        if (r != rep && !closeReps.count(r))
+            closeReps.emplace(r, s);
+    }
+    for (const auto &[r, sr] : closeReps)
+    {
+        updatePairPoints(rep, q, r, sr.data());
+        updatePairPoints(r, sr.data(), rep, q);
+    }
+    bool added = checkAddPath(rep, out);
+    for (const auto &entry : closeReps)
+        added = checkAddPath(entry.first, out) || added;
+    return added;
+}
+
+void SpannerBuilder::updatePairPoints(VertexId rep, const double *q, VertexId r, const double *s)
+{
+    for (VertexId rp : computeVPP(rep, r))
+        distanceCheck(rep, q, r, s, rp);
+}
+
+void SpannerBuilder::distanceCheck(VertexId rep, const double *q, VertexId r, const double *s, VertexId rp)
+{
+    const std::size_t dim = space_.dimension();
+    InterfaceData &d = data(rep, r, rp);
+    auto set = [&](bool first) {
+        auto &point = first ? d.pointA : d.pointB;
+        auto &sigma = first ? d.sigmaA : d.sigmaB;
+        point.assign(q, q + dim);
+        sigma.assign(s, s + dim);
+        (first ? d.hasA : d.hasB) = true;
+        if (d.hasA && d.hasB)
+            d.d = l1(d.sigmaA.data(), d.sigmaB.data(), dim);
+    };
+    if (r < rp)  // the A points represent r
+    {
+        if (!d.hasA)
+            set(true);
+        else if (d.hasB && l1(q, d.pointB.data(), dim) < l1(d.pointA.data(), d.pointB.data(), dim))
+            set(true);
+    }
+    else
+    {
+        if (!d.hasB)
+            set(false);
+        else if (d.hasA && l1(q, d.pointA.data(), dim) < l1(d.pointB.data(), d.pointA.data(), dim))
+            set(false);
+    }
+}
+
+std::vector<VertexId> SpannerBuilder::computeVPP(VertexId v, VertexId vp) const
+{
+    std::vector<VertexId> out;
+    for (VertexId c : g_.neighbors(v))
+        if (c != vp && !adjacentOrBridged(c, vp))
+            out.push_back(c);
+    return out;
+}
+
+std::vector<VertexId> SpannerBuilder::computeX(VertexId v, VertexId vp, VertexId vpp) const
+{
+    std::vector<VertexId> out;
+    for (VertexId cx : g_.neighbors(vpp))
+        if (cx != v && g_.hasEdge(cx, v) && !adjacentOrBridged(cx, vp))
+        {
+            const InterfaceData *d = interfaceData(v, vpp, cx);
+            if (d && ((vpp < cx && d->hasA) || (cx < vpp && d->hasB)))
+                out.push_back(cx);
+        }
+    out.push_back(vpp);
+    return out;
+}
+
+bool SpannerBuilder::graphPathNoLonger(VertexId a, VertexId b, double length) const
+{
+    const double bound = length * (1.0 + 1e-9) + 1e-9;
+    return g_.shortestPath(a, b, bound).found;
+}
+
+bool SpannerBuilder::checkAddPath(VertexId v, SampleOutcome &out)
+{
+    bool violated = false;
+    const std::vector<VertexId> rs = g_.neighbors(v);
+    for (std::size_t i = 0; i < rs.size() && !violated; ++i)
+    {
+        const VertexId r = rs[i];
+        for (VertexId rp : computeVPP(v, r))
+        {
+            if (adjacentOrBridged(r, rp))  // an earlier pair of this loop may have joined them
+                continue;
+            const InterfaceData *pd = interfaceData(v, r, rp);
+            if (!pd || !pd->hasA || !pd->hasB)
+                continue;
+            double rm = 0.0;
+            for (VertexId rpp : computeX(v, r, rp))
+                rm = std::max(rm, 0.5 * (g_.distance(r, v) + g_.distance(v, rpp)));
+            if (!(rm > derived_.stretch * pd->d))
+                continue;
+            const InterfaceData d = *pd;  // adding vertices may abandon v's interface data
+            if (space_.checkMotion(g_.state(r), g_.state(rp)))
+            {
+                if (params_.switches.l1Relaxation && graphPathNoLonger(r, rp, g_.distance(r, rp)))
+                    continue;
+                g_.addEdge(r, rp);
+                out = SampleOutcome::QualityEdge;
+                violated = true;
+            }
+            else if (addQualityPath(v, r, rp, d))
+            {
+                out = SampleOutcome::QualityPath;
+                violated = true;
+            }
+        }
+    }
+    return violated;
+}
+
+std::vector<std::vector<double>> SpannerBuilder::shortcut(const std::vector<std::vector<double>> &chain) const
+{
+    std::vector<std::vector<double>> out{chain.front()};
+    std::size_t i = 0;
+    while (i + 1 < chain.size())
+    {
+        std::size_t j = chain.size() - 1;
+        while (j > i + 1 && !space_.checkMotion(chain[i].data(), chain[j].data()))
+            --j;
+        if (j == i + 1 && !space_.checkMotion(chain[i].data(), chain[j].data()))
+            return {};
+        out.push_back(chain[j]);
+        i = j;
+    }
+    return out;
+}
+
+bool SpannerBuilder::addQualityPath(VertexId v, VertexId r, VertexId rp, const InterfaceData &d)
+{
+    const std::size_t dim = space_.dimension();
+    auto st = [&](VertexId x) { return std::vector<double>(g_.state(x), g_.state(x) + dim); };
+    std::vector<std::vector<double>> chain;
+    if (r < rp)
+        chain = {st(r), d.sigmaA, d.pointA, st(v), d.pointB, d.sigmaB, st(rp)};
+    else
+        chain = {st(r), d.sigmaB, d.pointB, st(v), d.pointA, d.sigmaA, st(rp)};
+    const auto path = shortcut(chain);
+    if (path.size() < 2)
+        return false;
+    double length = 0.0;
+    for (std::size_t i = 0; i + 1 < path.size(); ++i)
+        length += l1(path[i].data(), path[i + 1].data(), dim);
+    if (params_.switches.smoothedPathCheck && graphPathNoLonger(r, rp, length))
+        return false;
+    const std::vector<double> vState = st(v);
+    VertexId prior = r;
+    for (std::size_t i = 1; i + 1 < path.size(); ++i)
+    {
+        const VertexId next = path[i] == vState ? v : addVertex(path[i].data(), VertexType::Quality);
+        g_.addEdge(prior, next);
+        prior = next;
+    }
+    g_.addEdge(prior, rp);
+    bridged_.insert(ordered(r, rp));
+    return true;
+}
+
+void SpannerBuilder::clearEdgesNear(const double *q)
+{
+    const auto near = nn_.withinRadius(g_, q, derived_.delta);
+    if (near.size() < 2)
+        return;
+    std::vector<VertexId> ids;
+    for (const auto &nb : near)
+        ids.push_back(nb.id);
+    std::sort(ids.begin(), ids.end());
+    auto inside = [&](VertexId x) { return std::binary_search(ids.begin(), ids.end(), x); };
+    for (VertexId u : ids)
+        for (VertexId w : g_.neighbors(u))
+            if (u < w && inside(w))
+            {
+                g_.removeEdge(u, w);
+                ++stats_.clearedEdges;
+            }
+    for (auto it = bridged_.begin(); it != bridged_.end();)
+        it = (inside(it->first) || inside(it->second)) ? bridged_.erase(it) : std::next(it);
+}
+
+void SpannerBuilder::abandonInterfaceData(const double *q)
+{
+    for (const auto &nb : nn_.withinRadius(g_, q, derived_.delta))
+        iface_[nb.id].clear();
+}
+}  // namespace bolt

@@ -1,0 +1,78 @@
+#include "bolt/spanner/params.hpp"
+
+#include <cmath>
+
+namespace bolt
+{
+const char *algorithmName(Algorithm a) { return a == Algorithm::Bolt ? "bolt" : "spars2"; }
+
+BoltSwitches BoltSwitches::allOff()
+{
+    BoltSwitches s;
+    s.lattice = s.latticeEdges = s.computedStretch = s.delayedQuality = false;
+    s.clearEdges = s.directConnectivity = s.smoothedPathCheck = s.l1Relaxation = false;
+    return s;
+}
+
+BoltSwitches BoltSwitches::allOn()
+{
+    BoltSwitches s;
+    s.latticeEdges = false;  // the paper's lattice step adds vertices only
+    return s;
+}
+
+Status SpannerParams::validate(const std::string &file) const
+{
+    auto bad = [&](const char *key, const char *msg) { return Status::error(file, key, msg); };
+    if (!(deltaFraction > 0.0 && deltaFraction <= 1.0))
+        return bad("algorithm.delta_fraction", "must be in (0, 1]");
+    if (!(denseDeltaFraction > 0.0 && denseDeltaFraction < 1.0))
+        return bad("algorithm.dense_delta_fraction", "must be in (0, 1)");
+    if (!(penetrationFraction >= 0.0 && penetrationFraction < 0.5))
+        return bad("algorithm.penetration_fraction", "must be in [0, 0.5)");
+    if (!(stretch > 1.0) || !std::isfinite(stretch))
+        return bad("algorithm.stretch", "must be a number greater than 1");
+    if (maxFailures == 0)
+        return bad("algorithm.max_failures", "must be positive");
+    if (switches.delayedQuality && coverageFailures == 0)
+        return bad("algorithm.coverage_failures", "must be positive when delayed_quality is on");
+    if (nearSampleTries == 0)
+        return bad("algorithm.near_sample_tries", "must be positive");
+    if (maxSeconds < 0.0 || !std::isfinite(maxSeconds))
+        return bad("budget.max_seconds", "must be zero (none) or positive");
+    if (switches.latticeEdges && !switches.lattice)
+        return bad("algorithm.switches.lattice_edges", "needs lattice on");
+    return Status::ok();
+}
+
+double latticeStep(double delta, int d, double penetration) { return 2.0 * delta / d - penetration; }
+
+double computedStretch(int d, double beta, double denseDelta, double *clampedDenseDelta)
+{
+    double dd = denseDelta;
+    if (beta - 4.0 * dd < beta / 5.0)
+        dd = beta / 5.0;  // then beta - 4 dd = beta / 5 and t = 5 d
+    if (clampedDenseDelta)
+        *clampedDenseDelta = dd;
+    return d * beta / (beta - 4.0 * dd);
+}
+
+DerivedParams deriveParams(const SpannerParams &p, int d, double maximumExtent)
+{
+    DerivedParams r;
+    r.delta = p.deltaFraction * maximumExtent;
+    r.denseDelta = p.denseDeltaFraction * r.delta;
+    r.penetration = p.penetrationFraction * r.delta;
+    r.latticeStep = latticeStep(r.delta, d, r.penetration);
+    if (p.switches.computedStretch)
+    {
+        double dd = r.denseDelta;
+        r.stretch = computedStretch(d, r.latticeStep, r.denseDelta, &dd);
+        r.denseDeltaClamped = dd != r.denseDelta;
+        r.denseDelta = dd;
+    }
+    else
+        r.stretch = p.stretch;
+    return r;
+}
+}  // namespace bolt
