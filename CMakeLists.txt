@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.22)
-project(bolt VERSION 0.1.0 LANGUAGES CXX)
+project(bolt VERSION 0.1.0 LANGUAGES C CXX)
 
 # Bolt: sparse roadmap spanners (Coleman & Correll, "Sparser Sparse Roadmaps").
 set(CMAKE_CXX_STANDARD 17)

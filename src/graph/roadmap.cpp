@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <unordered_set>
 
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/astar_search.hpp>
@@ -61,6 +62,14 @@ private:
 struct Roadmap::Impl
 {
     BoostGraph g;
+    std::unordered_set<std::uint64_t> edgeKeys;  ///< O(1) hasEdge; key = (min << 32) | max
+
+    static std::uint64_t key(VertexId a, VertexId b)
+    {
+        if (a > b)
+            std::swap(a, b);
+        return (static_cast<std::uint64_t>(a) << 32) | b;
+    }
 };
 
 const char *vertexTypeName(VertexType t)
@@ -122,6 +131,8 @@ void Roadmap::popVertex()
         return;
     const auto v = static_cast<VertexId>(types_.size() - 1);
     const bool hadEdges = boost::degree(v, impl_->g) > 0;
+    for (auto [it, end] = boost::adjacent_vertices(v, impl_->g); it != end; ++it)
+        impl_->edgeKeys.erase(Impl::key(v, static_cast<VertexId>(*it)));
     boost::clear_vertex(v, impl_->g);
     boost::remove_vertex(v, impl_->g);
     states_.resize(states_.size() - dim_);
@@ -145,6 +156,7 @@ bool Roadmap::addEdge(VertexId u, VertexId v)
     if (u == v || hasEdge(u, v))
         return false;
     boost::add_edge(u, v, distance(u, v), impl_->g);
+    impl_->edgeKeys.insert(Impl::key(u, v));
     if (!componentsDirty_)
         unite(u, v);
     return true;
@@ -152,13 +164,7 @@ bool Roadmap::addEdge(VertexId u, VertexId v)
 
 bool Roadmap::hasEdge(VertexId u, VertexId v) const
 {
-    // Search the smaller adjacency list.
-    if (boost::degree(u, impl_->g) > boost::degree(v, impl_->g))
-        std::swap(u, v);
-    for (auto [it, end] = boost::adjacent_vertices(u, impl_->g); it != end; ++it)
-        if (*it == v)
-            return true;
-    return false;
+    return impl_->edgeKeys.count(Impl::key(u, v)) != 0;
 }
 
 bool Roadmap::removeEdge(VertexId u, VertexId v)
@@ -166,6 +172,7 @@ bool Roadmap::removeEdge(VertexId u, VertexId v)
     if (!hasEdge(u, v))
         return false;
     boost::remove_edge(u, v, impl_->g);
+    impl_->edgeKeys.erase(Impl::key(u, v));
     componentsDirty_ = true;
     return true;
 }

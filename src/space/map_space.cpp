@@ -27,10 +27,33 @@ MapSpace::MapSpace(std::shared_ptr<const GridMap> map, int dimension, double cle
         throw std::invalid_argument("MapSpace: clearance must be positive");
     if (!(resolution_ > 0.0 && resolution_ <= 0.5))
         throw std::invalid_argument("MapSpace: motion resolution must be in (0, 0.5]");
+    const GridMap &m = *map_;
+    safe_.assign(static_cast<std::size_t>(m.width) * m.height, 1);
+    const int reach = static_cast<int>(std::ceil(clearance_)) + 1;
+    const double c2 = clearance_ * clearance_;
+    for (int y = 0; y < m.height; ++y)
+        for (int x = 0; x < m.width; ++x)
+            for (int oy = y - reach; oy <= y + reach && safe_[static_cast<std::size_t>(y) * m.width + x]; ++oy)
+                for (int ox = x - reach; ox <= x + reach; ++ox)
+                {
+                    if (!m.isObstacle(ox, oy))
+                        continue;
+                    // distance between the two unit squares
+                    const double dx = std::max(0, std::abs(ox - x) - 1), dy = std::max(0, std::abs(oy - y) - 1);
+                    if (dx * dx + dy * dy < c2)
+                    {
+                        safe_[static_cast<std::size_t>(y) * m.width + x] = 0;
+                        break;
+                    }
+                }
 }
 
 bool MapSpace::isValidXY(double x, double y) const
 {
+    const long cx0 = std::lround(x), cy0 = std::lround(y);
+    if (cx0 >= 0 && cy0 >= 0 && cx0 < map_->width && cy0 < map_->height &&
+        safe_[static_cast<std::size_t>(cy0) * map_->width + cx0])
+        return true;
     const double reach = clearance_ + 0.5;
     const int x0 = static_cast<int>(std::floor(x - reach)), x1 = static_cast<int>(std::ceil(x + reach));
     const int y0 = static_cast<int>(std::floor(y - reach)), y1 = static_cast<int>(std::ceil(y + reach));

@@ -21,7 +21,14 @@ double l1(const double *a, const double *b, std::size_t d)
     return s;
 }
 
-std::pair<VertexId, VertexId> ordered(VertexId a, VertexId b) { return a < b ? std::make_pair(a, b) : std::make_pair(b, a); }
+std::uint64_t pairKey(VertexId a, VertexId b)
+{
+    if (a > b)
+        std::swap(a, b);
+    return (static_cast<std::uint64_t>(a) << 32) | b;
+}
+VertexId keyFirst(std::uint64_t k) { return static_cast<VertexId>(k >> 32); }
+VertexId keySecond(std::uint64_t k) { return static_cast<VertexId>(k & 0xffffffffu); }
 }  // namespace
 
 const char *sampleOutcomeName(SampleOutcome o)
@@ -82,13 +89,13 @@ const InterfaceData *SpannerBuilder::interfaceData(VertexId v, VertexId r, Verte
 {
     if (v >= iface_.size())
         return nullptr;
-    auto it = iface_[v].find(ordered(r, rp));
+    auto it = iface_[v].find(pairKey(r, rp));
     return it == iface_[v].end() ? nullptr : &it->second;
 }
 
-InterfaceData &SpannerBuilder::data(VertexId v, VertexId r, VertexId rp) { return iface_[v][ordered(r, rp)]; }
+InterfaceData &SpannerBuilder::data(VertexId v, VertexId r, VertexId rp) { return iface_[v][pairKey(r, rp)]; }
 
-bool SpannerBuilder::bridged(VertexId a, VertexId b) const { return bridged_.count(ordered(a, b)) != 0; }
+bool SpannerBuilder::bridged(VertexId a, VertexId b) const { return !bridged_.empty() && bridged_.count(pairKey(a, b)) != 0; }
 
 std::vector<std::size_t> SpannerBuilder::latticeCounts() const
 {
@@ -261,9 +268,7 @@ bool SpannerBuilder::checkCoverage(const double *q, const Neighborhood &n)
 {
     if (!n.visible.empty())
         return false;
-    if (params_.switches.clearEdges)
-        clearEdgesNear(q);
-    addVertex(q, VertexType::Coverage);
+    addVertex(q, VertexType::Coverage);  // no edges: nothing near it can become redundant
     return true;
 }
 
@@ -299,12 +304,12 @@ bool SpannerBuilder::checkConnectivity(const double *q, const Neighborhood &n, S
             return true;
         }
     }
-    if (params_.switches.clearEdges)
-        clearEdgesNear(q);
     const VertexId v = addVertex(q, VertexType::Connectivity);
     for (VertexId link : links)
         if (!g_.hasEdge(v, link) && !g_.sameComponent(link, v))
             g_.addEdge(v, link);
+    if (params_.switches.clearEdges)
+        clearEdgesNear(v);
     out = SampleOutcome::ConnectivityVertex;
     return true;
 }
@@ -328,11 +333,11 @@ bool SpannerBuilder::checkInterface(const double *q, const Neighborhood &n, Samp
     const std::size_t d = space_.dimension();
     if (relax && graphPathNoLonger(v0, v1, l1(g_.state(v0), q, d) + l1(q, g_.state(v1), d)))
         return false;
-    if (params_.switches.clearEdges)
-        clearEdgesNear(q);
     const VertexId v = addVertex(q, VertexType::Interface);
     g_.addEdge(v, v0);
     g_.addEdge(v, v1);
+    if (params_.switches.clearEdges)
+        clearEdgesNear(v);
     out = SampleOutcome::InterfaceVertex;
     return true;
 }
@@ -366,8 +371,6 @@ bool SpannerBuilder::checkQuality(const double *q, const Neighborhood &n, Rng &r
         if (!findRepresentative(s.data(), r))
         {
             // Nobody sees s: take the chance to cover it.
-            if (params_.switches.clearEdges)
-                clearEdgesNear(s.data());
             addVertex(s.data(), VertexType::Coverage);
             out = SampleOutcome::RepresentativeCoverage;
             return true;
@@ -531,29 +534,48 @@ bool SpannerBuilder::addQualityPath(VertexId v, VertexId r, VertexId rp, const I
         prior = next;
     }
     g_.addEdge(prior, rp);
-    bridged_.insert(ordered(r, rp));
+    bridged_.insert(pairKey(r, rp));
     return true;
 }
 
-void SpannerBuilder::clearEdgesNear(const double *q)
+void SpannerBuilder::clearEdgesNear(VertexId q)
 {
-    const auto near = nn_.withinRadius(g_, q, derived_.delta);
-    if (near.size() < 2)
-        return;
+    // Bolt clears the edges within Delta of a new vertex so that they are re-created taking the
+    // vertex into account. Removing them outright disconnects the roadmap (the connectivity
+    // criterion then adds a vertex, which clears again: without direct connectivity the graph
+    // grows without bound). So an edge u-w inside the Delta ball of q is cleared only while
+    // the rest of the graph, q's new edges included, still joins u and w within t |uw|: the
+    // spanner property holds for every pair it held for, and components never split.
+    const auto near = nn_.withinRadius(g_, g_.state(q), derived_.delta);
     std::vector<VertexId> ids;
     for (const auto &nb : near)
-        ids.push_back(nb.id);
+        if (nb.id != q)
+            ids.push_back(nb.id);
+    if (ids.size() < 2)
+        return;
     std::sort(ids.begin(), ids.end());
     auto inside = [&](VertexId x) { return std::binary_search(ids.begin(), ids.end(), x); };
+    std::vector<std::pair<VertexId, VertexId>> candidates;
     for (VertexId u : ids)
         for (VertexId w : g_.neighbors(u))
             if (u < w && inside(w))
-            {
-                g_.removeEdge(u, w);
-                ++stats_.clearedEdges;
-            }
-    for (auto it = bridged_.begin(); it != bridged_.end();)
-        it = (inside(it->first) || inside(it->second)) ? bridged_.erase(it) : std::next(it);
+                candidates.emplace_back(u, w);
+    // Longest first: long edges are the ones a new vertex in between makes redundant.
+    std::stable_sort(candidates.begin(), candidates.end(), [&](const auto &a, const auto &b) {
+        return g_.distance(a.first, a.second) > g_.distance(b.first, b.second);
+    });
+    for (const auto &[u, w] : candidates)
+    {
+        const double len = g_.distance(u, w);
+        g_.removeEdge(u, w);
+        if (g_.shortestPath(u, w, derived_.stretch * len * (1.0 + 1e-9)).found)
+        {
+            ++stats_.clearedEdges;
+            bridged_.erase(pairKey(u, w));
+        }
+        else
+            g_.addEdge(u, w);
+    }
 }
 
 void SpannerBuilder::abandonInterfaceData(const double *q)

@@ -33,5 +33,8 @@ private:
     std::shared_ptr<const GridMap> map_;
     double clearance_;
     double resolution_;
+    /// safe_[cell]: every point of the unit square of that cell is valid (no obstacle square
+    /// within `clearance` of it), so isValidXY needs no search there. Exact, not approximate.
+    std::vector<char> safe_;
 };
 }  // namespace bolt

@@ -8,7 +8,8 @@
 //    smoothing"): once a quality path bridges the pair (r, r') it counts as their edge, and the
 //    path reuses the vertex v instead of adding a copy of it.
 //  - A representative sample is only used when one of the tries found a valid, visible state.
-//  - Clearing edges (Bolt) recomputes the connected components.
+//  - Clearing edges (Bolt) only clears an edge while the rest of the graph still joins its
+//    ends within t times its length (see clearEdgesNear); components are never split.
 //  - The L1 relaxation applies to interface edges as well as quality edges (the paper's
 //    modified Connected Interfaces theorem).
 // Samples come from per-sample streams Rng(seed, k), so sample k is the same whatever else
@@ -19,7 +20,8 @@
 #include <functional>
 #include <map>
 #include <memory>
-#include <set>
+#include <unordered_map>
+#include <unordered_set>
 #include <string>
 #include <vector>
 
@@ -137,8 +139,8 @@ private:
     /// Greedy deterministic shortcut of a chain of states; keeps the first and last.
     std::vector<std::vector<double>> shortcut(const std::vector<std::vector<double>> &chain) const;
 
-    /// Bolt: remove edges whose both endpoints lie within Delta of q.
-    void clearEdgesNear(const double *q);
+    /// Bolt: clear the redundant edges among the vertices within Delta of the new vertex q.
+    void clearEdgesNear(VertexId q);
     /// SPARS2 abandonLists: a new vertex invalidates interface data of vertices near it.
     void abandonInterfaceData(const double *q);
     bool bridged(VertexId a, VertexId b) const;
@@ -150,8 +152,9 @@ private:
     DerivedParams derived_;
     Roadmap g_;
     NearestNeighbors nn_;
-    std::vector<std::map<std::pair<VertexId, VertexId>, InterfaceData>> iface_;
-    std::set<std::pair<VertexId, VertexId>> bridged_;
+    /// Per vertex: its interface data keyed by pairKey(r, r').
+    std::vector<std::unordered_map<std::uint64_t, InterfaceData>> iface_;
+    std::unordered_set<std::uint64_t> bridged_;
     BuildStats stats_;
     bool qualityOn_ = true;
     bool latticeDone_ = false;

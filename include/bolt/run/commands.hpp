@@ -1,0 +1,52 @@
+#pragma once
+// The bolt command-line subcommands as library functions. Each returns the process exit
+// code: 0 success, 1 a run-time failure (e.g. cannot write), 2 bad input (one line on stderr
+// naming the file and the field). Output goes to `out`, errors to `err`.
+#include <cstdint>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace bolt
+{
+constexpr int kExitOk = 0;
+constexpr int kExitFailure = 1;
+constexpr int kExitBadInput = 2;
+
+struct BuildCommand
+{
+    std::string job, out;
+    std::optional<std::uint64_t> seed;
+    bool json = false;
+};
+int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err);
+
+int runInfo(const std::string &file, bool json, std::ostream &out, std::ostream &err);
+
+struct VerifyCommand
+{
+    std::string file, job;
+    std::optional<std::size_t> queries;
+    std::optional<std::uint64_t> seed;
+    bool json = false;
+};
+int runVerify(const VerifyCommand &c, std::ostream &out, std::ostream &err);
+
+struct RenderCommand
+{
+    std::vector<std::string> files;  ///< one panel per roadmap, side by side
+    std::string job, out;
+};
+int runRender(const RenderCommand &c, std::ostream &out, std::ostream &err);
+
+struct QueryCommand
+{
+    std::string file, job, from, to;  ///< from/to: comma-separated coordinates
+    bool json = false;
+};
+int runQuery(const QueryCommand &c, std::ostream &out, std::ostream &err);
+
+/// The default job: build, verify, render and print a summary into `outDir`.
+int runJob(const std::string &job, const std::string &outDir, std::ostream &out, std::ostream &err);
+}  // namespace bolt

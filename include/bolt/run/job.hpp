@@ -1,0 +1,46 @@
+#pragma once
+// Job files (YAML). Reference: README.md "Job file reference". Every key is checked: unknown
+// keys and bad values are errors naming the key ("space.clearance"). Relative paths are
+// resolved against the job file's folder.
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "bolt/space/map_space.hpp"
+#include "bolt/spanner/params.hpp"
+#include "bolt/util/status.hpp"
+
+namespace bolt
+{
+struct SpaceSpec
+{
+    std::string map;           ///< resolved path of the PGM/PPM map
+    int dimension = 2;         ///< 2 or 3
+    double clearance = 1.0;    ///< cells
+    double motionResolution = 0.25;
+};
+
+struct VerifySpec
+{
+    std::size_t queries = 1000;
+    std::uint64_t seed = 7;
+};
+
+struct Job
+{
+    std::string path;      ///< the job file
+    std::string text;      ///< its bytes
+    std::string hash;      ///< FNV-1a of its bytes
+    std::string name;      ///< optional `name:`; defaults to the file stem
+    SpaceSpec space;
+    SpannerParams params;
+    VerifySpec verify;
+};
+
+Result<Job> loadJob(const std::string &path);
+/// Parses job text; `path` names the file in errors and anchors relative paths.
+Result<Job> parseJob(const std::string &text, const std::string &path);
+
+/// Loads the job's map and makes its space; errors name the map file or the job key.
+Result<std::shared_ptr<MapSpace>> makeSpace(const Job &job);
+}  // namespace bolt

@@ -1,0 +1,17 @@
+# The paper's level2 map in 3-D (spars2), parameters of the paper's Table I.
+name: level2-3d-spars2
+space:
+  map: ../../robots/maps/paper/level2.ppm
+  dimension: 3
+  clearance: 1.0
+algorithm:
+  name: spars2
+  delta_fraction: 0.1
+  dense_delta_fraction: 0.1
+  stretch: auto
+  max_failures: 15000
+  coverage_failures: 5000
+seed: 1
+verify:
+  queries: 1000
+  seed: 7

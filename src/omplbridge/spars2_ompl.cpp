@@ -1,0 +1,64 @@
+#include "bolt/omplbridge/spars2_ompl.hpp"
+
+#include <chrono>
+#include <map>
+#include <set>
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/geometric/planners/prm/SPARStwo.h>
+#include <ompl/util/Console.h>
+
+#include "bolt/omplbridge/ompl_space.hpp"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace bolt
+{
+namespace
+{
+/// Exposes whether the failure limit was reached (protected in OMPL).
+class ProbedSPARStwo : public og::SPARStwo
+{
+public:
+    using og::SPARStwo::SPARStwo;
+    using og::SPARStwo::reachedFailureLimit;
+};
+}  // namespace
+
+OmplSpars2Result runOmplSpars2(const CSpace &space, const OmplSpars2Options &o)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    auto si = makeSpaceInformation(space);
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    ProbedSPARStwo planner(si);
+    planner.setSparseDeltaFraction(o.sparseDeltaFraction);
+    planner.setDenseDeltaFraction(o.denseDeltaFraction);
+    planner.setStretchFactor(o.stretch);
+    planner.setMaxFailures(o.maxFailures);
+    planner.setProblemDefinition(pdef);
+    planner.setup();
+    const auto t0 = std::chrono::steady_clock::now();
+    planner.constructRoadmap(ob::timedPlannerTerminationCondition(o.timeCapSeconds), true);
+    OmplSpars2Result r;
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r.terminated = planner.reachedFailureLimit();
+    ob::PlannerData pd(si);
+    planner.getPlannerData(pd);
+    const std::size_t d = space.dimension();
+    r.roadmap = Roadmap(d);
+    for (unsigned i = 0; i < pd.numVertices(); ++i)
+        r.roadmap.addVertex(pd.getVertex(i).getState()->as<ob::RealVectorStateSpace::StateType>()->values,
+                            VertexType::Coverage);
+    for (unsigned i = 0; i < pd.numVertices(); ++i)
+    {
+        std::vector<unsigned> out;
+        pd.getEdges(i, out);
+        for (unsigned j : out)
+            r.roadmap.addEdge(i, j);  // duplicates (both directions) are ignored
+    }
+    return r;
+}
+}  // namespace bolt

@@ -1,0 +1,423 @@
+#include "bolt/run/commands.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <ostream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "bolt/eval/verify.hpp"
+#include "bolt/render/render.hpp"
+#include "bolt/run/job.hpp"
+#include "bolt/spanner/builder.hpp"
+#include "bolt/spanner/query.hpp"
+#include "bolt/storage/roadmap_file.hpp"
+
+namespace bolt
+{
+namespace
+{
+int bad(std::ostream &err, const Status &s)
+{
+    err << "bolt: error: " << s.toString() << "\n";
+    return kExitBadInput;
+}
+
+std::string typeCounts(const Roadmap &g)
+{
+    std::size_t counts[kNumStoredVertexTypes] = {};
+    for (VertexId v = 0; v < g.numVertices(); ++v)
+        ++counts[static_cast<int>(g.type(v))];
+    std::ostringstream s;
+    bool first = true;
+    for (int t = 0; t < kNumStoredVertexTypes; ++t)
+        if (counts[t])
+        {
+            s << (first ? "" : ", ") << vertexTypeName(static_cast<VertexType>(t)) << " " << counts[t];
+            first = false;
+        }
+    return s.str();
+}
+
+nlohmann::json typeCountsJson(const Roadmap &g)
+{
+    nlohmann::json j = nlohmann::json::object();
+    for (int t = 0; t < kNumStoredVertexTypes; ++t)
+        j[vertexTypeName(static_cast<VertexType>(t))] = 0;
+    for (VertexId v = 0; v < g.numVertices(); ++v)
+        j[vertexTypeName(g.type(v))] = j[vertexTypeName(g.type(v))].get<int>() + 1;
+    return j;
+}
+
+/// Checks that the output folder exists and is writable before a long build starts.
+Status checkOutput(const std::string &path)
+{
+    namespace fs = std::filesystem;
+    const fs::path p(path);
+    const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec))
+        return Status::error(path, "--out", "folder " + dir.string() + " does not exist");
+    if (fs::is_directory(p, ec))
+        return Status::error(path, "--out", "is a folder");
+    return Status::ok();
+}
+
+struct Built
+{
+    Job job;
+    std::shared_ptr<MapSpace> space;
+    std::unique_ptr<SpannerBuilder> builder;
+    BuildStats stats;
+};
+
+Result<Built> buildFromJob(const std::string &jobPath, std::optional<std::uint64_t> seed)
+{
+    auto job = loadJob(jobPath);
+    if (!job)
+        return job.status();
+    if (seed)
+        job->params.seed = *seed;
+    auto space = makeSpace(*job);
+    if (!space)
+        return space.status();
+    Built b;
+    b.job = std::move(*job);
+    b.space = *space;
+    b.builder = std::make_unique<SpannerBuilder>(*b.space, b.job.params);
+    b.stats = b.builder->build();
+    return b;
+}
+
+RoadmapMetadata metadataOf(const Built &b)
+{
+    RoadmapMetadata m;
+    const auto &d = b.builder->derived();
+    m.algorithm = algorithmName(b.job.params.algorithm);
+    m.spaceKind = "map" + std::to_string(b.job.space.dimension) + "d";
+    m.delta = d.delta;
+    m.denseDelta = d.denseDelta;
+    m.stretch = d.stretch;
+    m.latticeStep = d.latticeStep;
+    m.seed = b.job.params.seed;
+    m.jobHash = b.job.hash;
+    m.jobText = b.job.text;
+    m.mapHash = b.space->map().contentHash;
+    m.buildStatus = buildStatusName(b.stats.status);
+    m.samples = b.stats.samples;
+    m.buildSeconds = b.stats.latticeSeconds + b.stats.samplingSeconds;
+    return m;
+}
+
+/// Loads a roadmap and the job's space, and checks they belong together.
+struct Loaded
+{
+    RoadmapFile file;
+    Job job;
+    std::shared_ptr<MapSpace> space;
+};
+Result<Loaded> loadWithJob(const std::string &file, const std::string &jobPath)
+{
+    auto rf = readRoadmapFile(file);
+    if (!rf)
+        return rf.status();
+    auto job = loadJob(jobPath);
+    if (!job)
+        return job.status();
+    auto space = makeSpace(*job);
+    if (!space)
+        return space.status();
+    if (rf->roadmap.dimension() != (*space)->dimension())
+        return Status::error(file, "/roadmap@dimension",
+                             std::to_string(rf->roadmap.dimension()) + " does not match space.dimension " +
+                                 std::to_string((*space)->dimension()) + " of " + jobPath);
+    return Loaded{std::move(*rf), std::move(*job), *space};
+}
+
+Result<std::vector<double>> parseState(const std::string &text, std::size_t dim, const std::string &flag)
+{
+    std::vector<double> q;
+    std::stringstream ss(text);
+    std::string item;
+    while (std::getline(ss, item, ','))
+    {
+        try
+        {
+            std::size_t used = 0;
+            q.push_back(std::stod(item, &used));
+            if (used != item.size())
+                throw std::invalid_argument("");
+        }
+        catch (...)
+        {
+            return Status::error(flag, "value", "'" + item + "' is not a number");
+        }
+    }
+    if (q.size() != dim)
+        return Status::error(flag, "value",
+                             "has " + std::to_string(q.size()) + " coordinates, the space has " + std::to_string(dim));
+    return q;
+}
+
+void printVerify(const VerifyStats &s, bool json, std::ostream &out)
+{
+    if (json)
+    {
+        nlohmann::json j{{"queries", s.queries},
+                         {"solved", s.solved},
+                         {"success_rate", s.queries ? double(s.solved) / s.queries : 0.0},
+                         {"within_bound", s.withinBound},
+                         {"stretch", s.stretch},
+                         {"additive", s.additive},
+                         {"mean_raw_ratio", s.meanRawRatio},
+                         {"mean_smoothed_ratio", s.meanSmoothedRatio},
+                         {"worst_raw_ratio", s.worstRawRatio},
+                         {"mean_astar_us", s.meanSearchSeconds * 1e6}};
+        out << j.dump(2) << "\n";
+        return;
+    }
+    out << std::fixed << std::setprecision(4);
+    out << "queries " << s.queries << ", solved " << s.solved << " (" << 100.0 * s.solved / std::max<std::size_t>(1, s.queries)
+        << " %), within t*opt+4*Delta " << s.withinBound << "\n";
+    out << "path length / optimal: raw mean " << s.meanRawRatio << ", smoothed mean " << s.meanSmoothedRatio
+        << ", worst raw " << s.worstRawRatio << " (t = " << s.stretch << ")\n";
+    out << "A* mean " << std::setprecision(2) << s.meanSearchSeconds * 1e6 << " us\n";
+}
+
+void printBuild(const Built &b, const std::string &outPath, const std::string &hash, bool json, std::ostream &out)
+{
+    const Roadmap &g = b.builder->roadmap();
+    const auto &d = b.builder->derived();
+    if (json)
+    {
+        nlohmann::json outcomes = nlohmann::json::object();
+        for (std::size_t i = 1; i < b.stats.outcomes.size(); ++i)
+            outcomes[sampleOutcomeName(static_cast<SampleOutcome>(i))] = b.stats.outcomes[i];
+        nlohmann::json j{{"job", b.job.path},
+                         {"out", outPath},
+                         {"algorithm", algorithmName(b.job.params.algorithm)},
+                         {"status", buildStatusName(b.stats.status)},
+                         {"vertices", g.numVertices()},
+                         {"edges", g.numEdges()},
+                         {"components", g.numComponents()},
+                         {"vertex_types", typeCountsJson(g)},
+                         {"samples", b.stats.samples},
+                         {"outcomes", outcomes},
+                         {"cleared_edges", b.stats.clearedEdges},
+                         {"delta", d.delta},
+                         {"dense_delta", d.denseDelta},
+                         {"stretch", d.stretch},
+                         {"lattice_step", d.latticeStep},
+                         {"seconds", b.stats.latticeSeconds + b.stats.samplingSeconds},
+                         {"content_hash", hash}};
+        out << j.dump(2) << "\n";
+        return;
+    }
+    out << std::fixed << std::setprecision(3);
+    out << b.job.name << ": " << algorithmName(b.job.params.algorithm) << ", " << buildStatusName(b.stats.status) << " after "
+        << b.stats.samples << " samples in " << (b.stats.latticeSeconds + b.stats.samplingSeconds) << " s\n";
+    out << "  " << g.numVertices() << " vertices (" << typeCounts(g) << "), " << g.numEdges() << " edges, "
+        << g.numComponents() << " component(s)\n";
+    out << "  Delta " << d.delta << ", delta " << d.denseDelta << ", beta " << d.latticeStep << ", t " << d.stretch
+        << ", seed " << b.job.params.seed << "\n";
+    out << "  wrote " << outPath << " (content hash " << hash << ")\n";
+}
+}  // namespace
+
+int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
+{
+    const Status outOk = checkOutput(c.out);
+    if (!outOk)
+        return bad(err, outOk);
+    auto b = buildFromJob(c.job, c.seed);
+    if (!b)
+        return bad(err, b.status());
+    const Status w = writeRoadmapFile(c.out, b->builder->roadmap(), metadataOf(*b));
+    if (!w)
+    {
+        err << "bolt: error: " << w.toString() << "\n";
+        return kExitFailure;
+    }
+    printBuild(*b, c.out, roadmapContentHash(b->builder->roadmap()), c.json, out);
+    return kExitOk;
+}
+
+int runInfo(const std::string &file, bool json, std::ostream &out, std::ostream &err)
+{
+    auto rf = readRoadmapFile(file);
+    if (!rf)
+        return bad(err, rf.status());
+    const Roadmap &g = rf->roadmap;
+    const auto &m = rf->meta;
+    if (json)
+    {
+        nlohmann::json j{{"file", file},
+                         {"format_version", rf->formatVersion},
+                         {"dimension", g.dimension()},
+                         {"vertices", g.numVertices()},
+                         {"edges", g.numEdges()},
+                         {"components", g.numComponents()},
+                         {"vertex_types", typeCountsJson(g)},
+                         {"algorithm", m.algorithm},
+                         {"space", m.spaceKind},
+                         {"delta", m.delta},
+                         {"dense_delta", m.denseDelta},
+                         {"stretch", m.stretch},
+                         {"lattice_step", m.latticeStep},
+                         {"seed", m.seed},
+                         {"build_status", m.buildStatus},
+                         {"samples", m.samples},
+                         {"build_seconds", m.buildSeconds},
+                         {"job_hash", m.jobHash},
+                         {"content_hash", rf->contentHash}};
+        out << j.dump(2) << "\n";
+        return kExitOk;
+    }
+    out << file << ": format " << rf->formatVersion << ", " << m.algorithm << " roadmap, dimension " << g.dimension() << "\n";
+    out << "  " << g.numVertices() << " vertices (" << typeCounts(g) << "), " << g.numEdges() << " edges, "
+        << g.numComponents() << " component(s)\n";
+    out << "  Delta " << m.delta << ", delta " << m.denseDelta << ", t " << m.stretch << ", beta " << m.latticeStep
+        << ", seed " << m.seed << "\n";
+    out << "  build: " << m.buildStatus << ", " << m.samples << " samples, " << m.buildSeconds << " s\n";
+    out << "  content hash " << rf->contentHash << ", job hash " << m.jobHash << "\n";
+    return kExitOk;
+}
+
+int runVerify(const VerifyCommand &c, std::ostream &out, std::ostream &err)
+{
+    auto l = loadWithJob(c.file, c.job);
+    if (!l)
+        return bad(err, l.status());
+    GridReference ref(*l->space);
+    const std::size_t n = c.queries.value_or(l->job.verify.queries);
+    const auto queries = makeQueries(*l->space, ref, n, c.seed.value_or(l->job.verify.seed));
+    auto nn = buildNearest(l->file.roadmap, *l->space, l->file.meta.delta);
+    const auto s = verifyRoadmap(l->file.roadmap, nn, *l->space, l->file.meta.delta, l->file.meta.stretch, queries);
+    printVerify(s, c.json, out);
+    return kExitOk;
+}
+
+int runRender(const RenderCommand &c, std::ostream &out, std::ostream &err)
+{
+    if (c.files.empty())
+        return bad(err, Status::error("", "FILE", "at least one roadmap file is needed"));
+    const Status outOk = checkOutput(c.out);
+    if (!outOk)
+        return bad(err, outOk);
+    auto job = loadJob(c.job);
+    if (!job)
+        return bad(err, job.status());
+    auto space = makeSpace(*job);
+    if (!space)
+        return bad(err, space.status());
+    std::vector<RoadmapFile> files;
+    for (const auto &f : c.files)
+    {
+        auto rf = readRoadmapFile(f);
+        if (!rf)
+            return bad(err, rf.status());
+        if (rf->roadmap.dimension() < 2)
+            return bad(err, Status::error(f, "/roadmap@dimension", "cannot draw a 1-D roadmap"));
+        files.push_back(std::move(*rf));
+    }
+    std::vector<RenderPanel> panels;
+    for (const auto &rf : files)
+    {
+        std::ostringstream t;
+        t << (rf.meta.algorithm == "bolt" ? "Bolt" : rf.meta.algorithm == "spars2" ? "SPARS2" : rf.meta.algorithm)
+          << ": " << rf.roadmap.numVertices() << " vertices, " << rf.roadmap.numEdges() << " edges";
+        panels.push_back({&rf.roadmap, t.str()});
+    }
+    const Status s = renderRoadmaps(c.out, (*space)->map(), panels);
+    if (!s)
+    {
+        err << "bolt: error: " << s.toString() << "\n";
+        return kExitFailure;
+    }
+    out << "wrote " << c.out << "\n";
+    return kExitOk;
+}
+
+int runQuery(const QueryCommand &c, std::ostream &out, std::ostream &err)
+{
+    auto l = loadWithJob(c.file, c.job);
+    if (!l)
+        return bad(err, l.status());
+    const std::size_t d = l->space->dimension();
+    auto from = parseState(c.from, d, "--from");
+    if (!from)
+        return bad(err, from.status());
+    auto to = parseState(c.to, d, "--to");
+    if (!to)
+        return bad(err, to.status());
+    if (!l->space->inBounds(from->data()))
+        return bad(err, Status::error("--from", "value", "outside the bounds of the space"));
+    if (!l->space->inBounds(to->data()))
+        return bad(err, Status::error("--to", "value", "outside the bounds of the space"));
+    if (!l->space->isValid(from->data()))
+        return bad(err, Status::error("--from", "value", "start state is in collision"));
+    if (!l->space->isValid(to->data()))
+        return bad(err, Status::error("--to", "value", "goal state is in collision"));
+    auto nn = buildNearest(l->file.roadmap, *l->space, l->file.meta.delta);
+    QueryOptions o;
+    o.connectRadius = l->file.meta.delta;
+    const QueryResult r = solveQuery(l->file.roadmap, nn, *l->space, from->data(), to->data(), o);
+    if (c.json)
+    {
+        nlohmann::json j{{"solved", r.solved},
+                         {"length", r.rawLength},
+                         {"smoothed_length", r.smoothedLength},
+                         {"astar_us", r.searchSeconds * 1e6},
+                         {"path", r.path},
+                         {"smoothed_path", r.smoothed}};
+        if (!r.solved)
+            j["failure"] = r.failure;
+        out << j.dump() << "\n";
+    }
+    else if (r.solved)
+        out << "solved: length " << r.rawLength << " (smoothed " << r.smoothedLength << "), " << r.path.size()
+            << " states\n";
+    else
+        out << "not solved: " << r.failure << "\n";
+    return r.solved ? kExitOk : kExitFailure;
+}
+
+int runJob(const std::string &jobPath, const std::string &outDir, std::ostream &out, std::ostream &err)
+{
+    std::error_code ec;
+    std::filesystem::create_directories(outDir, ec);
+    if (ec)
+        return bad(err, Status::error(outDir, "--out-dir", "cannot create folder: " + ec.message()));
+    auto b = buildFromJob(jobPath, std::nullopt);
+    if (!b)
+        return bad(err, b.status());
+    const std::string h5 = (std::filesystem::path(outDir) / (b->job.name + ".h5")).string();
+    const std::string png = (std::filesystem::path(outDir) / (b->job.name + ".png")).string();
+    const Status w = writeRoadmapFile(h5, b->builder->roadmap(), metadataOf(*b));
+    if (!w)
+    {
+        err << "bolt: error: " << w.toString() << "\n";
+        return kExitFailure;
+    }
+    printBuild(*b, h5, roadmapContentHash(b->builder->roadmap()), false, out);
+    Roadmap g = b->builder->roadmap();
+    GridReference ref(*b->space);
+    const auto queries = makeQueries(*b->space, ref, b->job.verify.queries, b->job.verify.seed);
+    auto nn = buildNearest(g, *b->space, b->builder->derived().delta);
+    const auto s = verifyRoadmap(g, nn, *b->space, b->builder->derived().delta, b->builder->derived().stretch, queries);
+    printVerify(s, false, out);
+    std::ostringstream title;
+    title << (b->job.params.algorithm == Algorithm::Bolt ? "Bolt" : "SPARS2") << ": " << g.numVertices() << " vertices, "
+          << g.numEdges() << " edges";
+    const Status r = renderRoadmaps(png, b->space->map(), {{&g, title.str()}});
+    if (!r)
+    {
+        err << "bolt: error: " << r.toString() << "\n";
+        return kExitFailure;
+    }
+    out << "  picture " << png << "\n";
+    return kExitOk;
+}
+}  // namespace bolt

@@ -1,0 +1,231 @@
+#include "bolt/run/job.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <set>
+
+#include <yaml-cpp/yaml.h>
+
+#include "bolt/util/hash.hpp"
+
+namespace bolt
+{
+namespace
+{
+struct JobError
+{
+    std::string field, message;
+};
+
+class Reader
+{
+public:
+    Reader(const YAML::Node &node, std::string prefix) : node_(node), prefix_(std::move(prefix)) {}
+
+    /// Fails on any key not in `allowed`.
+    void allow(const std::set<std::string> &allowed) const
+    {
+        if (!node_.IsMap())
+            throw JobError{prefix_.empty() ? "(top level)" : prefix_, "must be a mapping"};
+        for (const auto &kv : node_)
+        {
+            const auto key = kv.first.as<std::string>();
+            if (!allowed.count(key))
+                throw JobError{key_(key), "unknown key"};
+        }
+    }
+    bool has(const std::string &k) const { return node_[k].IsDefined() && !node_[k].IsNull(); }
+    Reader sub(const std::string &k) const { return Reader(node_[k], key_(k)); }
+
+    template <typename T>
+    T get(const std::string &k, T fallback, const char *what) const
+    {
+        if (!has(k))
+            return fallback;
+        try
+        {
+            return node_[k].as<T>();
+        }
+        catch (const YAML::Exception &)
+        {
+            throw JobError{key_(k), std::string("must be ") + what};
+        }
+    }
+    std::uint64_t getCount(const std::string &k, std::uint64_t fallback) const
+    {
+        if (!has(k))
+            return fallback;
+        const auto s = node_[k].Scalar();
+        if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos)
+            throw JobError{key_(k), "must be a non-negative integer"};
+        try
+        {
+            return std::stoull(s);
+        }
+        catch (...)
+        {
+            throw JobError{key_(k), "out of range"};
+        }
+    }
+    std::string key_(const std::string &k) const { return prefix_.empty() ? k : prefix_ + "." + k; }
+    const YAML::Node &node() const { return node_; }
+
+private:
+    YAML::Node node_;
+    std::string prefix_;
+};
+}  // namespace
+
+Result<Job> loadJob(const std::string &path)
+{
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        return Status::error(path, "file", "cannot open job file");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    return parseJob(text, path);
+}
+
+Result<Job> parseJob(const std::string &text, const std::string &path)
+{
+    Job job;
+    job.path = path;
+    job.text = text;
+    Fnv1a h;
+    h.update(text.data(), text.size());
+    job.hash = h.hex();
+    job.name = std::filesystem::path(path).stem().string();
+    YAML::Node root;
+    try
+    {
+        root = YAML::Load(text);
+    }
+    catch (const YAML::Exception &e)
+    {
+        return Status::error(path, "line " + std::to_string(e.mark.line + 1), "YAML syntax error: " + e.msg);
+    }
+    try
+    {
+        if (!root.IsMap())
+            throw JobError{"(top level)", "must be a mapping with space: and algorithm:"};
+        Reader top(root, "");
+        top.allow({"name", "space", "algorithm", "budget", "seed", "verify"});
+        job.name = top.get<std::string>("name", job.name, "a string");
+        if (!top.has("space"))
+            throw JobError{"space", "missing"};
+        const Reader sp = top.sub("space");
+        sp.allow({"map", "dimension", "clearance", "motion_resolution"});
+        if (!sp.has("map"))
+            throw JobError{"space.map", "missing"};
+        const auto mapRel = sp.get<std::string>("map", "", "a path");
+        const auto base = std::filesystem::path(path).parent_path();
+        job.space.map = std::filesystem::path(mapRel).is_absolute() ? mapRel : (base / mapRel).lexically_normal().string();
+        job.space.dimension = sp.get<int>("dimension", 2, "2 or 3");
+        if (job.space.dimension != 2 && job.space.dimension != 3)
+            throw JobError{"space.dimension", "must be 2 or 3 for a map space"};
+        job.space.clearance = sp.get<double>("clearance", 1.0, "a number");
+        if (!(job.space.clearance > 0))
+            throw JobError{"space.clearance", "must be positive"};
+        job.space.motionResolution = sp.get<double>("motion_resolution", 0.25, "a number");
+        if (!(job.space.motionResolution > 0 && job.space.motionResolution <= 0.5))
+            throw JobError{"space.motion_resolution", "must be in (0, 0.5] cells"};
+
+        SpannerParams &p = job.params;
+        if (top.has("algorithm"))
+        {
+            const Reader al = top.sub("algorithm");
+            al.allow({"name", "delta_fraction", "dense_delta_fraction", "penetration_fraction", "stretch",
+                      "max_failures", "coverage_failures", "near_samples", "near_sample_tries", "switches"});
+            const auto name = al.get<std::string>("name", "bolt", "bolt or spars2");
+            if (name == "bolt")
+            {
+                p.algorithm = Algorithm::Bolt;
+                p.switches = BoltSwitches::allOn();
+            }
+            else if (name == "spars2")
+            {
+                p.algorithm = Algorithm::Spars2;
+                p.switches = BoltSwitches::allOff();
+            }
+            else
+                throw JobError{"algorithm.name", "must be bolt or spars2"};
+            p.deltaFraction = al.get<double>("delta_fraction", p.deltaFraction, "a number");
+            p.denseDeltaFraction = al.get<double>("dense_delta_fraction", p.denseDeltaFraction, "a number");
+            p.penetrationFraction = al.get<double>("penetration_fraction", p.penetrationFraction, "a number");
+            if (al.has("stretch"))
+            {
+                const auto s = al.node()["stretch"].Scalar();
+                if (s == "auto")
+                    p.switches.computedStretch = true;
+                else
+                {
+                    p.stretch = al.get<double>("stretch", p.stretch, "a number or auto");
+                    p.switches.computedStretch = false;
+                }
+            }
+            p.maxFailures = al.getCount("max_failures", p.maxFailures);
+            p.coverageFailures = al.getCount("coverage_failures", p.coverageFailures);
+            p.nearSamples = static_cast<unsigned>(al.getCount("near_samples", p.nearSamples));
+            p.nearSampleTries = static_cast<unsigned>(al.getCount("near_sample_tries", p.nearSampleTries));
+            if (al.has("switches"))
+            {
+                const Reader sw = al.sub("switches");
+                sw.allow({"lattice", "lattice_edges", "computed_stretch", "delayed_quality", "clear_edges",
+                          "direct_connectivity", "smoothed_path_check", "l1_relaxation"});
+                auto &s = p.switches;
+                s.lattice = sw.get<bool>("lattice", s.lattice, "true or false");
+                s.latticeEdges = sw.get<bool>("lattice_edges", s.latticeEdges, "true or false");
+                s.computedStretch = sw.get<bool>("computed_stretch", s.computedStretch, "true or false");
+                s.delayedQuality = sw.get<bool>("delayed_quality", s.delayedQuality, "true or false");
+                s.clearEdges = sw.get<bool>("clear_edges", s.clearEdges, "true or false");
+                s.directConnectivity = sw.get<bool>("direct_connectivity", s.directConnectivity, "true or false");
+                s.smoothedPathCheck = sw.get<bool>("smoothed_path_check", s.smoothedPathCheck, "true or false");
+                s.l1Relaxation = sw.get<bool>("l1_relaxation", s.l1Relaxation, "true or false");
+            }
+        }
+        if (top.has("budget"))
+        {
+            const Reader b = top.sub("budget");
+            b.allow({"max_samples", "max_seconds"});
+            p.maxSamples = b.getCount("max_samples", 0);
+            p.maxSeconds = b.get<double>("max_seconds", 0.0, "a number of seconds");
+        }
+        p.seed = top.getCount("seed", 1);
+        if (top.has("verify"))
+        {
+            const Reader v = top.sub("verify");
+            v.allow({"queries", "seed"});
+            job.verify.queries = v.getCount("queries", job.verify.queries);
+            job.verify.seed = v.getCount("seed", job.verify.seed);
+        }
+    }
+    catch (const JobError &e)
+    {
+        return Status::error(path, e.field, e.message);
+    }
+    catch (const YAML::Exception &e)
+    {
+        return Status::error(path, "line " + std::to_string(e.mark.line + 1), e.msg);
+    }
+    const Status st = job.params.validate(path);
+    if (!st)
+        return st;
+    return job;
+}
+
+Result<std::shared_ptr<MapSpace>> makeSpace(const Job &job)
+{
+    auto map = loadGridMap(job.space.map);
+    if (!map)
+        return map.status();
+    auto shared = std::make_shared<const GridMap>(std::move(*map));
+    try
+    {
+        return std::make_shared<MapSpace>(shared, job.space.dimension, job.space.clearance, job.space.motionResolution);
+    }
+    catch (const std::invalid_argument &e)
+    {
+        return Status::error(job.path, "space", e.what());
+    }
+}
+}  // namespace bolt

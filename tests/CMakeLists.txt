@@ -1,0 +1,24 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+set(BOLT_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The team's shared folder (optional test data)")
+
+add_executable(bolt_unit_tests
+  unit/util/test_util.cpp
+  unit/space/test_space.cpp
+  unit/graph/test_graph.cpp
+  unit/spanner/test_formulas.cpp
+  unit/spanner/test_criteria.cpp
+  unit/spanner/test_build.cpp
+  unit/storage/test_roadmap_file.cpp
+  unit/run/test_job.cpp
+  unit/eval/test_reference.cpp)
+target_link_libraries(bolt_unit_tests PRIVATE bolt::run GTest::gtest_main bolt_warnings)
+target_compile_definitions(bolt_unit_tests PRIVATE
+  BOLT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BOLT_SHARED_DIR="${BOLT_SHARED_DIR}")
+gtest_discover_tests(bolt_unit_tests DISCOVERY_TIMEOUT 60)
+
+# End-to-end tests through the CLI.
+add_test(NAME cli_end_to_end
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/cli_test.sh $<TARGET_FILE:bolt> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli_h5py_reads_roadmap
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/h5py_test.sh $<TARGET_FILE:bolt> ${PROJECT_SOURCE_DIR})

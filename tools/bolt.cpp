@@ -1,0 +1,110 @@
+// bolt: command-line front end. Parses arguments and calls the library (src/run).
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "bolt/run/bench.hpp"
+#include "bolt/run/commands.hpp"
+
+int main(int argc, char **argv)
+{
+    CLI::App app{"Bolt: sparse roadmap spanners (Coleman & Correll, \"Sparser Sparse Roadmaps\")", "bolt"};
+    app.require_subcommand(1);
+    int code = bolt::kExitOk;
+
+    bolt::BuildCommand build;
+    std::uint64_t buildSeed = 0;
+    auto *b = app.add_subcommand("build", "Build a roadmap from a job file");
+    b->add_option("job", build.job, "Job file (YAML)")->required();
+    b->add_option("--out", build.out, "Roadmap file to write (HDF5)")->required();
+    auto *seedOpt = b->add_option("--seed", buildSeed, "Override the job's seed");
+    b->add_flag("--json", build.json, "Print the summary as JSON");
+    b->callback([&] {
+        if (*seedOpt)
+            build.seed = buildSeed;
+        code = bolt::runBuild(build, std::cout, std::cerr);
+    });
+
+    std::string infoFile;
+    bool infoJson = false;
+    auto *i = app.add_subcommand("info", "Describe a roadmap file");
+    i->add_option("file", infoFile, "Roadmap file")->required();
+    i->add_flag("--json", infoJson, "JSON output");
+    i->callback([&] { code = bolt::runInfo(infoFile, infoJson, std::cout, std::cerr); });
+
+    bolt::VerifyCommand verify;
+    std::size_t nq = 0;
+    std::uint64_t vseed = 0;
+    auto *v = app.add_subcommand("verify", "Random queries against the optimal reference");
+    v->add_option("file", verify.file, "Roadmap file")->required();
+    v->add_option("job", verify.job, "Job file the roadmap was built for")->required();
+    auto *nqOpt = v->add_option("--queries", nq, "Number of queries (default: the job's verify.queries)");
+    auto *vsOpt = v->add_option("--seed", vseed, "Query seed (default: the job's verify.seed)");
+    v->add_flag("--json", verify.json, "JSON output");
+    v->callback([&] {
+        if (*nqOpt)
+            verify.queries = nq;
+        if (*vsOpt)
+            verify.seed = vseed;
+        code = bolt::runVerify(verify, std::cout, std::cerr);
+    });
+
+    bolt::RenderCommand render;
+    auto *r = app.add_subcommand("render", "Draw roadmaps over their map (several files: side by side)");
+    r->add_option("file", render.files, "Roadmap file(s)")->required();
+    r->add_option("--job", render.job, "Job file (for the map)")->required();
+    r->add_option("--out", render.out, "PNG to write")->required();
+    r->callback([&] { code = bolt::runRender(render, std::cout, std::cerr); });
+
+    bolt::QueryCommand query;
+    auto *q = app.add_subcommand("query", "Solve one query on a stored roadmap");
+    q->add_option("file", query.file, "Roadmap file")->required();
+    q->add_option("job", query.job, "Job file")->required();
+    q->add_option("--from", query.from, "Start, comma-separated")->required();
+    q->add_option("--to", query.to, "Goal, comma-separated")->required();
+    q->add_flag("--json", query.json, "JSON output");
+    q->callback([&] { code = bolt::runQuery(query, std::cout, std::cerr); });
+
+    std::string runJobPath, runOut = "out";
+    auto *rj = app.add_subcommand("run", "Build, verify and draw a job (the README's default job)");
+    rj->add_option("job", runJobPath, "Job file")->required();
+    rj->add_option("--out-dir", runOut, "Folder for the roadmap and the picture (default: out)");
+    rj->callback([&] { code = bolt::runJob(runJobPath, runOut, std::cout, std::cerr); });
+
+    bolt::BenchOptions bench;
+    bench.mapsDir = "robots/maps/paper";
+    bool noOmpl = false, noAblation = false;
+    auto *bb = app.add_subcommand("bench", "The paper's Results section: SPARS2 (ours), Bolt and OMPL SPARStwo");
+    bb->add_option("--maps", bench.mapsDir, "Folder with level1..5.ppm (default robots/maps/paper)");
+    bb->add_option("--levels", bench.levels, "Map levels (default 1 2 3 4 5)");
+    bb->add_option("--dims", bench.dims, "Dimensions (default 2 3)");
+    bb->add_option("--seeds", bench.seeds, "Seeds per map and algorithm (default 10)");
+    bb->add_option("--queries", bench.queries, "Queries per map (default 1000)");
+    bb->add_option("--max-failures", bench.maxFailures, "M (default 15000)");
+    bb->add_option("--coverage-failures", bench.coverageFailures, "M_coverage (default 5000)");
+    bb->add_option("--ompl-cap", bench.omplCapSeconds, "Wall-time cap of each OMPL SPARStwo run, s (default 60)");
+    bb->add_flag("--no-ompl", noOmpl, "Skip OMPL SPARStwo");
+    bb->add_flag("--no-ablation", noAblation, "Skip the level3 2-D ablation");
+    bb->add_option("--threads", bench.threads, "Runs in parallel (default 2)");
+    bb->add_option("--json", bench.outJson, "Results file (default bench/results.json)");
+    bb->add_option("--markdown", bench.outMarkdown, "Report (default bench/BENCHMARKS.md)");
+    bb->add_option("--plots", bench.plotsDir, "Folder for the PNG plots (default bench)");
+    bb->callback([&] {
+        bench.ompl = !noOmpl;
+        bench.ablation = !noAblation;
+        for (int k = 0; k < argc; ++k)
+            bench.command += (k ? " " : "") + std::string(k ? argv[k] : "bolt");
+        code = bolt::runBench(bench, std::cout, std::cerr);
+    });
+
+    try
+    {
+        app.parse(argc, argv);
+    }
+    catch (const CLI::ParseError &e)
+    {
+        const int rc = app.exit(e);
+        return rc == 0 ? 0 : bolt::kExitBadInput;
+    }
+    return code;
+}
