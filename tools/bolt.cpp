@@ -1,4 +1,5 @@
 // bolt: command-line front end. Parses arguments and calls the library (src/run).
+#include <algorithm>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
@@ -103,8 +104,12 @@ int main(int argc, char **argv)
     }
     catch (const CLI::ParseError &e)
     {
-        const int rc = app.exit(e);
-        return rc == 0 ? 0 : bolt::kExitBadInput;
+        if (e.get_exit_code() == 0)  // --help
+            return app.exit(e);
+        std::string what = e.what();
+        std::replace(what.begin(), what.end(), '\n', ' ');
+        std::cerr << "bolt: error: " << what << " (see bolt --help)\n";
+        return bolt::kExitBadInput;
     }
     return code;
 }

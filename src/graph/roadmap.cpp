@@ -43,12 +43,12 @@ public:
     }
     void examine_vertex(BVertex u, const BoostGraph &) const
     {
-        if (u == goal_)
-            throw FoundGoal();
         // The heap pops vertices in order of f = g + h; once f exceeds the bound, so does
-        // every path to the goal.
+        // every path to the goal (the goal included: its f is its path length).
         if ((*dist_)[u] + g_->distance(static_cast<VertexId>(u), goal_) > bound_)
             throw OverBound();
+        if (u == goal_)
+            throw FoundGoal();
     }
 
 private:
@@ -258,14 +258,14 @@ std::size_t Roadmap::numComponents() const
 PathResult Roadmap::shortestPath(VertexId a, VertexId b, double bound) const
 {
     PathResult result;
-    if (a == b)
+    if (a == b && bound >= 0)
     {
         result.found = true;
         result.length = 0.0;
         result.vertices = {a};
         return result;
     }
-    if (!sameComponent(a, b) || distance(a, b) > bound)
+    if (a == b || !sameComponent(a, b) || distance(a, b) > bound)
         return result;
     const std::size_t n = numVertices();
     std::vector<BVertex> pred(n);

@@ -455,37 +455,67 @@ bool SpannerBuilder::graphPathNoLonger(VertexId a, VertexId b, double length) co
 
 bool SpannerBuilder::checkAddPath(VertexId v, SampleOutcome &out)
 {
-    bool violated = false;
+    // SPARS2 walks every neighbour pair (r, r') of v, r' in computeVPP(v, r), in adjacency order,
+    // and stops after the first r whose pairs violated the spanner property. A pair without
+    // both interface points can never violate it (its d is infinite), so we only visit the
+    // pairs v has interface data for, in that same order: the same decisions, far fewer
+    // look-ups on dense graphs.
     const std::vector<VertexId> rs = g_.neighbors(v);
-    for (std::size_t i = 0; i < rs.size() && !violated; ++i)
+    auto position = [&](VertexId x) -> long {
+        for (std::size_t i = 0; i < rs.size(); ++i)
+            if (rs[i] == x)
+                return static_cast<long>(i);
+        return -1;
+    };
+    std::vector<std::pair<long, long>> pairs;  // (index of r, index of r') in rs
+    for (const auto &[key, d] : iface_[v])
     {
-        const VertexId r = rs[i];
-        for (VertexId rp : computeVPP(v, r))
+        if (!d.hasA || !d.hasB)
+            continue;
+        const long ia = position(keyFirst(key)), ib = position(keySecond(key));
+        if (ia < 0 || ib < 0)
+            continue;
+        pairs.emplace_back(ia, ib);
+        pairs.emplace_back(ib, ia);
+    }
+    std::sort(pairs.begin(), pairs.end());
+    // Every r'' of computeX is a neighbour of v, so rm <= (|r v| + farthest neighbour) / 2:
+    // pairs whose t * d exceeds that bound cannot violate, and skip computeX.
+    double farthest = 0.0;
+    for (VertexId x : rs)
+        farthest = std::max(farthest, g_.distance(v, x));
+    bool violated = false;
+    for (std::size_t k = 0; k < pairs.size(); ++k)
+    {
+        if (violated && pairs[k].first != pairs[k - 1].first)
+            break;  // finish the r that violated, as SPARS2 does, then stop
+        const VertexId r = rs[static_cast<std::size_t>(pairs[k].first)];
+        const VertexId rp = rs[static_cast<std::size_t>(pairs[k].second)];
+        if (adjacentOrBridged(r, rp))  // not in computeVPP(v, r), or joined earlier in this loop
+            continue;
+        const InterfaceData *pd = interfaceData(v, r, rp);
+        if (!pd || !pd->hasA || !pd->hasB)
+            continue;
+        if (!(0.5 * (g_.distance(r, v) + farthest) > derived_.stretch * pd->d))
+            continue;
+        double rm = 0.0;
+        for (VertexId rpp : computeX(v, r, rp))
+            rm = std::max(rm, 0.5 * (g_.distance(r, v) + g_.distance(v, rpp)));
+        if (!(rm > derived_.stretch * pd->d))
+            continue;
+        const InterfaceData d = *pd;  // adding vertices may abandon v's interface data
+        if (space_.checkMotion(g_.state(r), g_.state(rp)))
         {
-            if (adjacentOrBridged(r, rp))  // an earlier pair of this loop may have joined them
+            if (params_.switches.l1Relaxation && graphPathNoLonger(r, rp, g_.distance(r, rp)))
                 continue;
-            const InterfaceData *pd = interfaceData(v, r, rp);
-            if (!pd || !pd->hasA || !pd->hasB)
-                continue;
-            double rm = 0.0;
-            for (VertexId rpp : computeX(v, r, rp))
-                rm = std::max(rm, 0.5 * (g_.distance(r, v) + g_.distance(v, rpp)));
-            if (!(rm > derived_.stretch * pd->d))
-                continue;
-            const InterfaceData d = *pd;  // adding vertices may abandon v's interface data
-            if (space_.checkMotion(g_.state(r), g_.state(rp)))
-            {
-                if (params_.switches.l1Relaxation && graphPathNoLonger(r, rp, g_.distance(r, rp)))
-                    continue;
-                g_.addEdge(r, rp);
-                out = SampleOutcome::QualityEdge;
-                violated = true;
-            }
-            else if (addQualityPath(v, r, rp, d))
-            {
-                out = SampleOutcome::QualityPath;
-                violated = true;
-            }
+            g_.addEdge(r, rp);
+            out = SampleOutcome::QualityEdge;
+            violated = true;
+        }
+        else if (addQualityPath(v, r, rp, d))
+        {
+            out = SampleOutcome::QualityPath;
+            violated = true;
         }
     }
     return violated;

@@ -73,13 +73,12 @@ bool writeAttrI(hid_t loc, const char *name, int v) { return writeAttr(loc, name
 bool writeAttr(hid_t loc, const char *name, const std::string &s)
 {
     Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
-    H5Tset_size(type.get(), s.empty() ? 1 : s.size());
+    H5Tset_size(type.get(), s.size() + 1);  // room for the terminating NUL
     H5Tset_strpad(type.get(), H5T_STR_NULLTERM);
     H5Tset_cset(type.get(), H5T_CSET_UTF8);
     Handle space(H5Screate(H5S_SCALAR), H5Sclose);
     Handle a(H5Acreate2(loc, name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
-    std::string buf = s.empty() ? std::string(1, '\0') : s;
-    return a.ok() && H5Awrite(a.get(), type.get(), buf.data()) >= 0;
+    return a.ok() && H5Awrite(a.get(), type.get(), s.c_str()) >= 0;
 }
 
 bool readAttr(hid_t loc, const char *name, hid_t type, void *out)
@@ -103,6 +102,7 @@ bool readAttr(hid_t loc, const char *name, std::string &out)
     {
         Handle mtype(H5Tcopy(H5T_C_S1), H5Tclose);
         H5Tset_size(mtype.get(), H5T_VARIABLE);
+        H5Tset_cset(mtype.get(), H5Tget_cset(ftype.get()));  // HDF5 converts no ASCII <-> UTF-8
         char *p = nullptr;
         if (H5Aread(a.get(), mtype.get(), &p) < 0)
             return false;
@@ -115,6 +115,7 @@ bool readAttr(hid_t loc, const char *name, std::string &out)
     std::vector<char> buf(size + 1, '\0');
     Handle mtype(H5Tcopy(H5T_C_S1), H5Tclose);
     H5Tset_size(mtype.get(), size);
+    H5Tset_cset(mtype.get(), H5Tget_cset(ftype.get()));
     if (H5Aread(a.get(), mtype.get(), buf.data()) < 0)
         return false;
     out.assign(buf.data());

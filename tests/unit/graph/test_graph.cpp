@@ -1,0 +1,160 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+
+#include "bolt/graph/nearest.hpp"
+#include "bolt/graph/roadmap.hpp"
+#include "bolt/util/rng.hpp"
+
+using namespace bolt;
+
+namespace
+{
+/// Plain Dijkstra over the edge list, as an independent reference for A*.
+double dijkstra(const Roadmap &g, VertexId a, VertexId b)
+{
+    std::vector<double> dist(g.numVertices(), 1e300);
+    using Item = std::pair<double, VertexId>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> pq;
+    dist[a] = 0;
+    pq.push({0, a});
+    while (!pq.empty())
+    {
+        auto [d, u] = pq.top();
+        pq.pop();
+        if (d > dist[u])
+            continue;
+        for (VertexId w : g.neighbors(u))
+            if (d + g.distance(u, w) < dist[w])
+            {
+                dist[w] = d + g.distance(u, w);
+                pq.push({dist[w], w});
+            }
+    }
+    return dist[b] >= 1e299 ? std::numeric_limits<double>::infinity() : dist[b];
+}
+}  // namespace
+
+TEST(Roadmap, EdgesAreUndirectedUniqueAndWeightedByL1)
+{
+    Roadmap g(2);
+    const double a[2] = {0, 0}, b[2] = {3, 4}, c[2] = {3, 0};
+    g.addVertex(a, VertexType::Coverage);
+    g.addVertex(b, VertexType::Coverage);
+    g.addVertex(c, VertexType::Lattice);
+    EXPECT_TRUE(g.addEdge(0, 1));
+    EXPECT_FALSE(g.addEdge(1, 0));
+    EXPECT_FALSE(g.addEdge(2, 2));
+    EXPECT_TRUE(g.hasEdge(1, 0));
+    ASSERT_EQ(g.numEdges(), 1u);
+    EXPECT_DOUBLE_EQ(g.edges()[0].weight, 7.0);
+    EXPECT_EQ(g.type(2), VertexType::Lattice);
+}
+
+TEST(Roadmap, ComponentsFollowEdgeRemoval)
+{
+    Roadmap g(1);
+    for (int i = 0; i < 6; ++i)
+    {
+        const double x = i;
+        g.addVertex(&x, VertexType::Coverage);
+    }
+    for (VertexId i = 0; i + 1 < 6; ++i)
+        g.addEdge(i, i + 1);
+    EXPECT_EQ(g.numComponents(), 1u);
+    EXPECT_TRUE(g.sameComponent(0, 5));
+    g.removeEdge(2, 3);
+    EXPECT_FALSE(g.sameComponent(0, 5));  // the defect of the original: stale components
+    EXPECT_TRUE(g.sameComponent(0, 2));
+    EXPECT_EQ(g.numComponents(), 2u);
+    g.addEdge(0, 5);
+    EXPECT_TRUE(g.sameComponent(2, 3));
+    // temporary query vertices leave components as they were
+    const double x = 10;
+    const VertexId q = g.addVertex(&x, VertexType::Query);
+    g.addEdge(q, 1);
+    g.popVertex();
+    EXPECT_EQ(g.numVertices(), 6u);
+    EXPECT_EQ(g.numComponents(), 1u);
+}
+
+TEST(Roadmap, AStarMatchesDijkstraOnRandomGraphs)
+{
+    Rng rng(5, 0);
+    for (int trial = 0; trial < 20; ++trial)
+    {
+        Roadmap g(3);
+        for (int i = 0; i < 60; ++i)
+        {
+            double q[3] = {rng.uniform(0, 10), rng.uniform(0, 10), rng.uniform(0, 10)};
+            g.addVertex(q, VertexType::Coverage);
+        }
+        for (int e = 0; e < 150; ++e)
+            g.addEdge(static_cast<VertexId>(rng.below(60)), static_cast<VertexId>(rng.below(60)));
+        for (int k = 0; k < 10; ++k)
+        {
+            const auto a = static_cast<VertexId>(rng.below(60)), b = static_cast<VertexId>(rng.below(60));
+            const double ref = dijkstra(g, a, b);
+            const PathResult p = g.shortestPath(a, b);
+            if (std::isinf(ref))
+            {
+                EXPECT_FALSE(p.found);
+                continue;
+            }
+            ASSERT_TRUE(p.found);
+            EXPECT_NEAR(p.length, ref, 1e-9);
+            double sum = 0;
+            for (std::size_t i = 0; i + 1 < p.vertices.size(); ++i)
+            {
+                ASSERT_TRUE(g.hasEdge(p.vertices[i], p.vertices[i + 1]));
+                sum += g.distance(p.vertices[i], p.vertices[i + 1]);
+            }
+            EXPECT_NEAR(sum, ref, 1e-9);
+            // a bound below the length stops the search; one above finds it
+            EXPECT_FALSE(g.shortestPath(a, b, ref * 0.999 - 1e-6).found);
+            EXPECT_TRUE(g.shortestPath(a, b, ref * 1.001 + 1e-9).found);
+        }
+    }
+}
+
+TEST(NearestNeighbors, RadiusQueriesMatchBruteForceAndAreSorted)
+{
+    Rng rng(9, 0);
+    for (std::size_t d : {2u, 3u, 6u})
+    {
+        Roadmap g(d);
+        NearestNeighbors nn(std::vector<double>(d, 0.0), std::vector<double>(d, 50.0), 7.0);
+        std::vector<double> q(d);
+        for (int i = 0; i < 500; ++i)
+        {
+            for (auto &x : q)
+                x = rng.uniform(0, 50);
+            nn.add(g, g.addVertex(q.data(), VertexType::Coverage));
+        }
+        for (int k = 0; k < 50; ++k)
+        {
+            for (auto &x : q)
+                x = rng.uniform(0, 50);
+            const double r = rng.uniform(1, 20);
+            const auto got = nn.withinRadius(g, q.data(), r);
+            std::vector<Neighbor> want;
+            for (VertexId v = 0; v < g.numVertices(); ++v)
+            {
+                double s = 0;
+                for (std::size_t i = 0; i < d; ++i)
+                    s += std::fabs(g.state(v)[i] - q[i]);
+                if (s <= r)
+                    want.push_back({s, v});
+            }
+            std::sort(want.begin(), want.end());
+            ASSERT_EQ(got.size(), want.size());
+            for (std::size_t i = 0; i < got.size(); ++i)
+                EXPECT_EQ(got[i].id, want[i].id);
+            const auto k3 = nn.nearestK(g, q.data(), 3);
+            ASSERT_EQ(k3.size(), 3u);
+            EXPECT_LE(k3[0].distance, k3[1].distance);
+        }
+    }
+}

@@ -1,0 +1,101 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "../test_support.hpp"
+#include "bolt/eval/verify.hpp"
+#include "bolt/spanner/builder.hpp"
+#include "bolt/storage/roadmap_file.hpp"
+
+using namespace bolt;
+
+namespace
+{
+std::shared_ptr<MapSpace> paperSpace(int level, int dim)
+{
+    auto map = loadGridMap(bolt::test::paperMap(level));
+    EXPECT_TRUE(map.isOk());
+    return std::make_shared<MapSpace>(std::make_shared<const GridMap>(*map), dim, 1.0);
+}
+}  // namespace
+
+TEST(Build, SameSeedGivesABitIdenticalRoadmap)
+{
+    auto space = paperSpace(3, 2);
+    for (Algorithm a : {Algorithm::Bolt, Algorithm::Spars2})
+    {
+        SpannerParams p;
+        p.algorithm = a;
+        p.switches = a == Algorithm::Bolt ? BoltSwitches::allOn() : BoltSwitches::allOff();
+        p.maxFailures = 2000;
+        p.coverageFailures = 1000;
+        SpannerBuilder b1(*space, p), b2(*space, p);
+        b1.build();
+        b2.build();
+        EXPECT_EQ(roadmapContentHash(b1.roadmap()), roadmapContentHash(b2.roadmap()));
+        p.seed = 2;
+        SpannerBuilder b3(*space, p);
+        b3.build();
+        EXPECT_NE(roadmapContentHash(b1.roadmap()), roadmapContentHash(b3.roadmap()));
+    }
+}
+
+TEST(Build, BudgetStopsTheBuildAndSaysSo)
+{
+    auto space = paperSpace(3, 2);
+    SpannerParams p;
+    p.maxSamples = 100;
+    SpannerBuilder b(*space, p);
+    const auto st = b.build();
+    EXPECT_EQ(st.status, BuildStatus::BudgetReached);
+    EXPECT_EQ(st.samples, 100u);
+    SpannerParams q;
+    q.maxFailures = 500;
+    q.coverageFailures = 200;
+    SpannerBuilder c(*space, q);
+    EXPECT_EQ(c.build().status, BuildStatus::Complete);
+    EXPECT_GE(c.stats().consecutiveFailures, 500u);
+}
+
+TEST(Build, LatticeCoversAnObstacleFreeSpaceAlone)
+{
+    // The paper: without obstacles the random phase adds no vertex beyond the lattice.
+    auto space = paperSpace(1, 2);
+    SpannerParams p;
+    p.maxFailures = 3000;
+    p.coverageFailures = 1000;
+    SpannerBuilder b(*space, p);
+    b.build();
+    const auto counts = b.latticeCounts();
+    EXPECT_EQ(counts[0], 8u);  // floor(49 / 6.86) + 1
+    std::size_t lattice = 0;
+    for (VertexId v = 0; v < b.roadmap().numVertices(); ++v)
+        lattice += b.roadmap().type(v) == VertexType::Lattice;
+    EXPECT_EQ(lattice, 63u);  // 64 points, the one on the obstacle cell (0,0) is invalid
+    EXPECT_EQ(b.roadmap().numVertices(), lattice);
+}
+
+// The spanner property: every query within t * optimal + 4 Delta, on level1 - level3 at the
+// paper's M = 15000, against the independent grid reference.
+class SpannerProperty : public ::testing::TestWithParam<int>
+{
+};
+
+TEST_P(SpannerProperty, EveryQueryWithinTheStretchBound)
+{
+    auto space = paperSpace(GetParam(), 2);
+    SpannerParams p;  // Bolt, the paper's parameters
+    SpannerBuilder b(*space, p);
+    ASSERT_EQ(b.build().status, BuildStatus::Complete);
+    GridReference ref(*space);
+    const auto queries = makeQueries(*space, ref, 300, 11);
+    ASSERT_EQ(queries.size(), 300u);
+    Roadmap g = b.roadmap();
+    auto nn = buildNearest(g, *space, b.derived().delta);
+    const auto s = verifyRoadmap(g, nn, *space, b.derived().delta, b.derived().stretch, queries);
+    EXPECT_EQ(s.solved, s.queries);
+    EXPECT_EQ(s.withinBound, s.solved);
+    EXPECT_LT(s.meanRawRatio, 1.2);
+    EXPECT_GE(s.meanRawRatio, 0.99);  // never (much) shorter than the optimum
+}
+INSTANTIATE_TEST_SUITE_P(PaperMaps, SpannerProperty, ::testing::Values(1, 2, 3));

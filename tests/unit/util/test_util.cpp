@@ -1,0 +1,67 @@
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "bolt/util/hash.hpp"
+#include "bolt/util/rng.hpp"
+#include "bolt/util/status.hpp"
+
+using namespace bolt;
+
+TEST(Rng, SameSeedAndStreamGiveTheSameSequence)
+{
+    Rng a(42, 7), b(42, 7), c(42, 8), d(43, 7);
+    bool differsC = false, differsD = false;
+    for (int i = 0; i < 100; ++i)
+    {
+        const auto x = a.next();
+        EXPECT_EQ(x, b.next());
+        differsC |= x != c.next();
+        differsD |= x != d.next();
+    }
+    EXPECT_TRUE(differsC);
+    EXPECT_TRUE(differsD);
+}
+
+TEST(Rng, UniformIsInRangeAndCoversIt)
+{
+    Rng r(1, 0);
+    double lo = 1, hi = 0, sum = 0;
+    for (int i = 0; i < 100000; ++i)
+    {
+        const double u = r.uniform01();
+        ASSERT_GE(u, 0.0);
+        ASSERT_LT(u, 1.0);
+        lo = std::min(lo, u);
+        hi = std::max(hi, u);
+        sum += u;
+    }
+    EXPECT_LT(lo, 1e-3);
+    EXPECT_GT(hi, 1 - 1e-3);
+    EXPECT_NEAR(sum / 100000, 0.5, 0.01);
+    std::set<std::uint64_t> seen;
+    for (int i = 0; i < 1000; ++i)
+    {
+        const auto k = r.below(10);
+        ASSERT_LT(k, 10u);
+        seen.insert(k);
+    }
+    EXPECT_EQ(seen.size(), 10u);
+}
+
+TEST(Hash, Fnv1aKnownValues)
+{
+    Fnv1a empty;
+    EXPECT_EQ(empty.hex(), "cbf29ce484222325");
+    Fnv1a a;
+    a.update("a", 1);
+    EXPECT_EQ(a.hex(), "af63dc4c8601ec8c");  // FNV-1a 64 of "a"
+}
+
+TEST(Status, OneLineNamesFileAndField)
+{
+    const auto s = Status::error("job.yaml", "space.clearance", "must be positive");
+    EXPECT_FALSE(s.isOk());
+    EXPECT_EQ(s.toString(), "job.yaml: space.clearance: must be positive");
+    EXPECT_TRUE(Status::ok().isOk());
+}
