@@ -362,7 +362,12 @@ int runBench(const BenchOptions &o, std::ostream &out, std::ostream &err)
         }
         md << "\n\"edges vs Bolt\" > 0: switching that change off costs that many more edges (the paper's per-change contribution).\n\n";
     }
-    md << "Plots: `" << o.plotsDir << "/reduction_2d.png`, `" << o.plotsDir << "/reduction_3d.png`.\n";
+    md << "Plots:";
+    if (!cats2.empty())
+        md << " `" << (fs::path(o.plotsDir) / "reduction_2d.png").string() << "`";
+    if (!cats3.empty())
+        md << " `" << (fs::path(o.plotsDir) / "reduction_3d.png").string() << "`";
+    md << "\n";
     {
         std::ofstream f(o.outMarkdown);
         f << md.str();

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# One-command set-up on a fresh Debian bookworm machine (see README):
+#   tools/bootstrap.sh run    install what is missing, build, run the default job
+#   tools/bootstrap.sh test   install what is missing, build, run every test
+# Idempotent: installs only missing packages, reuses the build folder.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+mode="${1:-run}"
+BUILD="${BOLT_BUILD_DIR:-build}"
+JOBS="${BOLT_JOBS:-$(nproc)}"
+
+missing=()
+while read -r pkg; do
+    case "$pkg" in ''|'#'*) continue ;; esac
+    dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || missing+=("$pkg")
+done < tools/deps.txt
+if [ ${#missing[@]} -gt 0 ]; then
+    echo "bootstrap: installing ${missing[*]}"
+    SUDO=""
+    [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+    $SUDO apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo
+cmake --build "$BUILD" -j "$JOBS"
+
+case "$mode" in
+    run)
+        "$BUILD/tools/bolt" run jobs/default.yaml --out-dir out
+        ;;
+    test)
+        ctest --test-dir "$BUILD" -j "$JOBS" --output-on-failure --timeout 1200
+        ;;
+    *)
+        echo "usage: tools/bootstrap.sh run|test" >&2
+        exit 2
+        ;;
+esac
