@@ -18,3 +18,13 @@ if(NOT TARGET bolt::ompl)
     INTERFACE_SYSTEM_INCLUDE_DIRECTORIES "${OMPL_INCLUDE_DIRS}"
     INTERFACE_LINK_LIBRARIES "${OMPL_LIBRARIES};Boost::serialization;Boost::filesystem;Boost::system")
 endif()
+
+# Robot models and collision checking (modules robot and collision; see src/CMakeLists.txt).
+# fcl gives target `fcl`; urdfdom gives urdfdom::urdfdom_model; assimp gives assimp::assimp;
+# tinyxml2 (SRDF parsing and URDF pre-validation) gives tinyxml2::tinyxml2.
+find_package(fcl 0.7 REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(assimp REQUIRED)
+find_package(tinyxml2 REQUIRED)
+# Qhull (Debian libqhull-dev): convex hulls of collision meshes; target Qhull::qhull_r.
+find_package(Qhull REQUIRED)

@@ -1,0 +1,354 @@
+#include <algorithm>
+#include <numeric>
+
+#include "bolt/collision/world.hpp"
+#include "bolt/robot/kinematics.hpp"
+#include "bolt/util/rng.hpp"
+#include "internal/fcl_geometry.hpp"
+
+namespace bolt
+{
+namespace collision
+{
+namespace
+{
+struct GeomEntry
+{
+    int link = -1;  ///< -1 for obstacles
+    Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  ///< in link frame (world pose for obstacles)
+    Eigen::Vector3d sphereCenter = Eigen::Vector3d::Zero();     ///< in link frame (world for obstacles)
+    double radius = 0.0;
+    std::shared_ptr<fcl::CollisionGeometryd> geometry;
+};
+
+struct PairEntry
+{
+    int a = 0, b = 0;
+    double radiusSum2 = 0.0;  ///< (r_a + r_b)^2
+};
+}  // namespace
+
+struct CollisionWorld::Impl
+{
+    std::shared_ptr<const robot::RobotModel> model;
+    WorldOptions options;
+    std::vector<GeomEntry> geoms;  ///< robot geometries, then obstacles
+    std::size_t numRobotGeoms = 0;
+    std::vector<PairEntry> pairs;       ///< checked pairs, likely collisions first
+    std::vector<PairEntry> naivePairs;  ///< the same pairs in model order
+    std::vector<std::vector<int>> linkGeoms;
+    std::vector<int> geometryLinks;
+    std::vector<char> allowed;  ///< links x links
+    std::size_t numAllowed = 0, triangles = 0;
+
+    bool isAllowed(int a, int b) const
+    {
+        const std::size_t n = linkGeoms.size();
+        return allowed[static_cast<std::size_t>(a) * n + static_cast<std::size_t>(b)] != 0;
+    }
+};
+
+struct CollisionContext::Impl
+{
+    explicit Impl(const CollisionWorld::Impl &w) : world(w), kin(*w.model)
+    {
+        objects.reserve(w.geoms.size());
+        for (const GeomEntry &g : w.geoms)
+        {
+            objects.push_back(std::make_unique<fcl::CollisionObjectd>(g.geometry));
+            if (g.link < 0)
+                objects.back()->setTransform(g.origin);
+        }
+        centers.resize(w.geoms.size());
+        for (std::size_t i = w.numRobotGeoms; i < w.geoms.size(); ++i)
+            centers[i] = w.geoms[i].sphereCenter;
+        stamp.assign(w.geoms.size(), 0);
+    }
+    const CollisionWorld::Impl &world;
+    robot::KinematicsData kin;
+    std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
+    std::vector<Eigen::Vector3d> centers;
+    std::vector<std::uint32_t> stamp;  ///< == current when the object's transform is up to date
+    std::uint32_t current = 1;
+
+    void update(const double *q)
+    {
+        robot::forwardKinematics(*world.model, q, kin);
+        for (std::size_t i = 0; i < world.numRobotGeoms; ++i)
+        {
+            const GeomEntry &g = world.geoms[i];
+            centers[i] = kin.linkPose[static_cast<std::size_t>(g.link)] * g.sphereCenter;
+        }
+        if (++current == 0)  // wrapped: invalidate everything
+        {
+            std::fill(stamp.begin(), stamp.end(), 0);
+            current = 1;
+        }
+    }
+    fcl::CollisionObjectd *object(int i)
+    {
+        const std::size_t k = static_cast<std::size_t>(i);
+        if (k < world.numRobotGeoms && stamp[k] != current)
+        {
+            const GeomEntry &g = world.geoms[k];
+            objects[k]->setTransform(kin.linkPose[static_cast<std::size_t>(g.link)] * g.origin);
+            stamp[k] = current;
+        }
+        return objects[k].get();
+    }
+    bool narrowphase(int a, int b)
+    {
+        fcl::CollisionRequestd request;  // one contact, no contact details
+        fcl::CollisionResultd result;
+        fcl::collide(object(a), object(b), request, result);
+        return result.isCollision();
+    }
+    bool spheresOverlap(const PairEntry &p) const
+    {
+        return (centers[static_cast<std::size_t>(p.a)] - centers[static_cast<std::size_t>(p.b)]).squaredNorm() <=
+               p.radiusSum2;
+    }
+};
+
+CollisionContext::CollisionContext(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+CollisionContext::~CollisionContext() = default;
+
+CollisionWorld::CollisionWorld(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+CollisionWorld::~CollisionWorld() = default;
+
+Result<std::shared_ptr<const CollisionWorld>> CollisionWorld::create(std::shared_ptr<const robot::RobotModel> model,
+                                                                     const std::vector<robot::DisabledPair> &allowed,
+                                                                     const Scene &scene, const WorldOptions &options)
+{
+    auto impl = std::make_unique<Impl>();
+    impl->model = model;
+    impl->options = options;
+    const robot::RobotModel &m = *model;
+    const std::size_t nl = m.links().size();
+    internal::GeometryFactory factory(options.convexHulls);
+    impl->linkGeoms.assign(nl, {});
+    for (std::size_t l = 0; l < nl; ++l)
+    {
+        const robot::Link &lk = m.links()[l];
+        for (const robot::Geometry &g : lk.collision)
+        {
+            Result<internal::FclGeometry> fg = factory.make(g, m.sourceFile(), "link '" + lk.name + "'");
+            if (!fg)
+                return fg.status();
+            GeomEntry e;
+            e.link = static_cast<int>(l);
+            e.origin = g.origin;
+            e.sphereCenter = g.origin * fg->sphereCenter;
+            e.radius = fg->sphereRadius;
+            e.geometry = fg->geometry;
+            impl->triangles += fg->triangles;
+            impl->linkGeoms[l].push_back(static_cast<int>(impl->geoms.size()));
+            impl->geoms.push_back(std::move(e));
+        }
+        if (!lk.collision.empty())
+            impl->geometryLinks.push_back(static_cast<int>(l));
+    }
+    impl->numRobotGeoms = impl->geoms.size();
+    for (const Obstacle &o : scene.obstacles)
+    {
+        Result<internal::FclGeometry> fg = factory.make(o.geometry, o.geometry.meshPath, "obstacle '" + o.name + "'");
+        if (!fg)
+            return fg.status();
+        GeomEntry e;
+        e.origin = o.geometry.origin;
+        e.sphereCenter = o.geometry.origin * fg->sphereCenter;
+        e.radius = fg->sphereRadius;
+        e.geometry = fg->geometry;
+        impl->geoms.push_back(std::move(e));
+    }
+
+    impl->allowed.assign(nl * nl, 0);
+    for (const robot::DisabledPair &p : allowed)
+    {
+        int a = m.findLink(p.link1), b = m.findLink(p.link2);
+        if (a < 0 || b < 0)
+            return Status::error(m.sourceFile(), "disable_collisions '" + p.link1 + "' '" + p.link2 + "'",
+                                 "unknown link");
+        if (a == b)
+            continue;
+        char &ab = impl->allowed[static_cast<std::size_t>(a) * nl + static_cast<std::size_t>(b)];
+        if (!ab)
+            ++impl->numAllowed;
+        ab = 1;
+        impl->allowed[static_cast<std::size_t>(b) * nl + static_cast<std::size_t>(a)] = 1;
+    }
+
+    auto makePair = [&](int a, int b) {
+        const double r = impl->geoms[static_cast<std::size_t>(a)].radius + impl->geoms[static_cast<std::size_t>(b)].radius;
+        return PairEntry{a, b, r * r};
+    };
+    const int nr = static_cast<int>(impl->numRobotGeoms), ng = static_cast<int>(impl->geoms.size());
+    if (options.selfCollision)
+        for (int a = 0; a < nr; ++a)
+            for (int b = a + 1; b < nr; ++b)
+            {
+                int la = impl->geoms[static_cast<std::size_t>(a)].link, lb = impl->geoms[static_cast<std::size_t>(b)].link;
+                if (la != lb && !impl->isAllowed(la, lb))
+                    impl->naivePairs.push_back(makePair(a, b));
+            }
+    for (int a = 0; a < nr; ++a)
+        for (int b = nr; b < ng; ++b)
+            impl->naivePairs.push_back(makePair(a, b));
+
+    std::shared_ptr<CollisionWorld> world(new CollisionWorld(std::move(impl)));
+    Impl &w = *world->impl_;
+
+    // Warm FCL up on this thread: one narrowphase call per pair of geometry kinds builds
+    // FCL's lazily initialised dispatch tables before any other thread can race on them.
+    {
+        CollisionContext::Impl ctx(w);
+        std::vector<double> q0 = m.defaultConfiguration();
+        ctx.update(q0.data());
+        std::vector<std::pair<int, int>> kinds;
+        for (const PairEntry &p : w.naivePairs)
+        {
+            auto k = std::make_pair(static_cast<int>(w.geoms[static_cast<std::size_t>(p.a)].geometry->getNodeType()),
+                                    static_cast<int>(w.geoms[static_cast<std::size_t>(p.b)].geometry->getNodeType()));
+            if (std::find(kinds.begin(), kinds.end(), k) == kinds.end())
+            {
+                kinds.push_back(k);
+                ctx.narrowphase(p.a, p.b);
+            }
+        }
+    }
+
+    // Order pairs: most often colliding first, then most often overlapping bounding spheres,
+    // then model order. Counted on seeded random configurations (deterministic).
+    const std::size_t np = w.naivePairs.size();
+    std::vector<std::uint32_t> hits(np, 0), overlaps(np, 0);
+    if (options.orderingSamples > 0 && m.numVariables() > 0)
+    {
+        CollisionContext::Impl ctx(w);
+        Rng rng(options.seed, 0);
+        const std::vector<double> lo = m.lowerBounds(), hi = m.upperBounds();
+        std::vector<double> q(lo.size());
+        for (int s = 0; s < options.orderingSamples; ++s)
+        {
+            for (std::size_t i = 0; i < q.size(); ++i)
+                q[i] = rng.uniform(lo[i], hi[i]);
+            ctx.update(q.data());
+            for (std::size_t k = 0; k < np; ++k)
+                if (ctx.spheresOverlap(w.naivePairs[k]))
+                {
+                    ++overlaps[k];
+                    if (ctx.narrowphase(w.naivePairs[k].a, w.naivePairs[k].b))
+                        ++hits[k];
+                }
+        }
+    }
+    std::vector<std::size_t> order(np);
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+        if (hits[x] != hits[y])
+            return hits[x] > hits[y];
+        return overlaps[x] > overlaps[y];
+    });
+    for (std::size_t k : order)
+        w.pairs.push_back(w.naivePairs[k]);
+    return std::shared_ptr<const CollisionWorld>(std::move(world));
+}
+
+const robot::RobotModel &CollisionWorld::model() const { return *impl_->model; }
+const std::shared_ptr<const robot::RobotModel> &CollisionWorld::modelPtr() const { return impl_->model; }
+const WorldOptions &CollisionWorld::options() const { return impl_->options; }
+
+std::unique_ptr<CollisionContext> CollisionWorld::makeContext() const
+{
+    return std::unique_ptr<CollisionContext>(new CollisionContext(std::make_unique<CollisionContext::Impl>(*impl_)));
+}
+
+bool CollisionWorld::inCollision(const double *q, CollisionContext &context, CheckStats *stats) const
+{
+    CollisionContext::Impl &ctx = context.impl();
+    ctx.update(q);
+    std::uint64_t tested = 0, narrow = 0;
+    bool hit = false;
+    for (const PairEntry &p : impl_->pairs)
+    {
+        ++tested;
+        if (!ctx.spheresOverlap(p))
+            continue;
+        ++narrow;
+        if (ctx.narrowphase(p.a, p.b))
+        {
+            hit = true;
+            break;
+        }
+    }
+    if (stats)
+    {
+        stats->pairsTested += tested;
+        stats->narrowphaseCalls += narrow;
+    }
+    return hit;
+}
+
+bool CollisionWorld::inCollisionNaive(const double *q, CollisionContext &context) const
+{
+    CollisionContext::Impl &ctx = context.impl();
+    ctx.update(q);
+    for (const PairEntry &p : impl_->naivePairs)
+        if (ctx.narrowphase(p.a, p.b))
+            return true;
+    return false;
+}
+
+void CollisionWorld::setConfiguration(const double *q, CollisionContext &ctx) const { ctx.impl().update(q); }
+
+bool CollisionWorld::linksCollide(int a, int b, CollisionContext &context) const
+{
+    CollisionContext::Impl &ctx = context.impl();
+    for (int ga : impl_->linkGeoms[static_cast<std::size_t>(a)])
+        for (int gb : impl_->linkGeoms[static_cast<std::size_t>(b)])
+        {
+            const double r = impl_->geoms[static_cast<std::size_t>(ga)].radius + impl_->geoms[static_cast<std::size_t>(gb)].radius;
+            if (ctx.spheresOverlap(PairEntry{ga, gb, r * r}) && ctx.narrowphase(ga, gb))
+                return true;
+        }
+    return false;
+}
+
+bool CollisionWorld::linkHitsScene(int a, CollisionContext &context) const
+{
+    CollisionContext::Impl &ctx = context.impl();
+    for (int ga : impl_->linkGeoms[static_cast<std::size_t>(a)])
+        for (std::size_t gb = impl_->numRobotGeoms; gb < impl_->geoms.size(); ++gb)
+        {
+            const double r = impl_->geoms[static_cast<std::size_t>(ga)].radius + impl_->geoms[gb].radius;
+            if (ctx.spheresOverlap(PairEntry{ga, static_cast<int>(gb), r * r}) && ctx.narrowphase(ga, static_cast<int>(gb)))
+                return true;
+        }
+    return false;
+}
+
+std::vector<std::pair<int, int>> CollisionWorld::collidingPairs(const double *q, CollisionContext &context) const
+{
+    CollisionContext::Impl &ctx = context.impl();
+    ctx.update(q);
+    std::vector<std::pair<int, int>> out;
+    for (const PairEntry &p : impl_->naivePairs)
+    {
+        int la = impl_->geoms[static_cast<std::size_t>(p.a)].link, lb = impl_->geoms[static_cast<std::size_t>(p.b)].link;
+        std::pair<int, int> key = lb < 0 ? std::make_pair(la, -1) : std::make_pair(std::min(la, lb), std::max(la, lb));
+        if (std::find(out.begin(), out.end(), key) != out.end())
+            continue;
+        if (ctx.spheresOverlap(p) && ctx.narrowphase(p.a, p.b))
+            out.push_back(key);
+    }
+    return out;
+}
+
+std::size_t CollisionWorld::numGeometries() const { return impl_->numRobotGeoms; }
+std::size_t CollisionWorld::numObstacles() const { return impl_->geoms.size() - impl_->numRobotGeoms; }
+std::size_t CollisionWorld::numCheckedPairs() const { return impl_->pairs.size(); }
+std::size_t CollisionWorld::numAllowedLinkPairs() const { return impl_->numAllowed; }
+std::size_t CollisionWorld::numMeshTriangles() const { return impl_->triangles; }
+bool CollisionWorld::isAllowed(int a, int b) const { return impl_->isAllowed(a, b); }
+const std::vector<int> &CollisionWorld::geometryLinks() const { return impl_->geometryLinks; }
+}  // namespace collision
+}  // namespace bolt

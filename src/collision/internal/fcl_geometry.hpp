@@ -1,0 +1,55 @@
+#pragma once
+// Private: robot::Geometry -> FCL collision geometry (assimp for meshes).
+#include <fcl/fcl.h>
+
+#include <map>
+#include <memory>
+#include <string>
+#include <tuple>
+
+#include "bolt/robot/model.hpp"
+#include "bolt/util/status.hpp"
+
+namespace bolt
+{
+namespace collision
+{
+namespace internal
+{
+struct FclGeometry
+{
+    std::shared_ptr<fcl::CollisionGeometryd> geometry;
+    /// Bounding sphere in the geometry's own frame.
+    Eigen::Vector3d sphereCenter = Eigen::Vector3d::Zero();
+    double sphereRadius = 0.0;
+    std::size_t triangles = 0;
+};
+
+/// Triangle soup of a mesh file, scaled; node transforms of the file applied.
+struct MeshData
+{
+    std::vector<Eigen::Vector3d> vertices;
+    std::vector<std::array<int, 3>> triangles;
+};
+
+/// Loads a mesh with assimp (STL ASCII/binary, DAE with URDF axes, OBJ, ...).
+Result<MeshData> loadMesh(const std::string &path, const Eigen::Vector3d &scale);
+
+/// Convex hull of a point set (quickhull); triangles oriented outwards.
+MeshData convexHull(const std::vector<Eigen::Vector3d> &points);
+
+/// Caches meshes by (path, scale, hull) while a world is built.
+class GeometryFactory
+{
+public:
+    explicit GeometryFactory(bool convexHulls) : hulls_(convexHulls) {}
+    /// `context` names the element in errors (e.g. "link 'wrist_1_link'").
+    Result<FclGeometry> make(const robot::Geometry &g, const std::string &file, const std::string &context);
+
+private:
+    bool hulls_;
+    std::map<std::tuple<std::string, double, double, double>, FclGeometry> cache_;
+};
+}  // namespace internal
+}  // namespace collision
+}  // namespace bolt
