@@ -18,3 +18,11 @@ target_compile_definitions(bolt_robot_tests PRIVATE
   BOLT_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
   BOLT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(bolt_robot_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS robot)
+
+# End to end: robot-info and acm on every model, bad input exits 2 with one line.
+if(TARGET bolt_robot_cli)
+  add_test(NAME robot_cli
+    COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/integration/robot_cli.sh $<TARGET_FILE:bolt_robot_cli>
+            ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/../shared)
+  set_tests_properties(robot_cli PROPERTIES LABELS robot TIMEOUT 300)
+endif()

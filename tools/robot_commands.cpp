@@ -21,7 +21,8 @@ namespace
 
 struct InfoArgs
 {
-    std::string urdf, srdf;
+    std::string urdf, srdf, chain;
+    std::vector<std::string> joints;
     bool json = false, hulls = false;
     int samples = 1000;
 };
@@ -32,6 +33,15 @@ void runInfo(const InfoArgs &a)
     o.srdfPath = a.srdf;
     o.timingSamples = a.samples;
     o.convexHulls = a.hulls;
+    if (!a.chain.empty())
+    {
+        auto colon = a.chain.find(':');
+        if (colon == std::string::npos)
+            fail("robot-info", Status::error("", "--chain", "expected BASE_LINK:TIP_LINK"));
+        o.planning.chainBase = a.chain.substr(0, colon);
+        o.planning.chainTip = a.chain.substr(colon + 1);
+    }
+    o.planning.joints = a.joints;
     Result<collision::RobotInfo> r = collision::describeRobot(a.urdf, o);
     if (!r)
         fail("robot-info", r.status());
@@ -89,7 +99,8 @@ void runInfo(const InfoArgs &a)
                 info.cylinders, info.meshes, info.meshTriangles);
     std::printf("allowed link pairs: %zu; geometry pairs checked: %zu\n", info.allowedPairs, info.checkedPairs);
     for (const auto &s : info.namedStates)
-        std::printf("named state %s: %s\n", s.first.c_str(), s.second ? "free" : "colliding");
+        std::printf("named state %s: %s (joints it does not name at their defaults)\n", s.first.c_str(),
+                    s.second ? "free" : "colliding");
     std::printf("check time: %.2f us per configuration (%d random configurations, %.1f%% colliding)\n",
                 info.checkMicroseconds, info.timingSamples, 100.0 * info.collidingFraction);
 }
@@ -142,6 +153,8 @@ void registerRobotCommands(CLI::App &app)
     ri->add_flag("--json", info->json, "print JSON");
     ri->add_option("--samples", info->samples, "random configurations to time (default 1000)");
     ri->add_flag("--convex-hulls", info->hulls, "check meshes as their convex hulls");
+    ri->add_option("--chain", info->chain, "planning joints: the chain BASE_LINK:TIP_LINK");
+    ri->add_option("--joints", info->joints, "planning joints: this list")->delimiter(',');
     ri->callback([info] { runInfo(*info); });
 
     auto acm = std::make_shared<AcmArgs>();

@@ -10,7 +10,9 @@ namespace collision
 {
 Result<RobotInfo> describeRobot(const std::string &urdfPath, const RobotInfoOptions &options)
 {
-    Result<robot::RobotModel> loaded = robot::loadRobotModel(urdfPath);
+    robot::LoadOptions loadOptions;
+    loadOptions.planning = options.planning;
+    Result<robot::RobotModel> loaded = robot::loadRobotModel(urdfPath, loadOptions);
     if (!loaded)
         return loaded.status();
     auto model = std::make_shared<const robot::RobotModel>(std::move(*loaded));

@@ -40,6 +40,7 @@ Result<AcmResult> generateAcm(std::shared_ptr<const robot::RobotModel> model, co
 struct RobotInfoOptions
 {
     std::string srdfPath;       ///< optional; its disabled pairs and named states are used
+    robot::PlanningJoints planning;  ///< default: every movable non-mimic joint
     int timingSamples = 1000;   ///< random configurations timed (default 1000)
     std::uint64_t seed = 1;     ///< stream 2 of this seed draws them
     bool convexHulls = false;
@@ -60,7 +61,8 @@ struct RobotInfo
     std::size_t boxes = 0, spheres = 0, cylinders = 0, meshes = 0, meshTriangles = 0;
     std::size_t allowedPairs = 0, checkedPairs = 0;
     std::size_t variables = 0;
-    /// Named states of the SRDF and whether each is collision-free.
+    /// Named states of the SRDF and whether each is collision-free (joints a state does not
+    /// name stay at their defaults).
     std::vector<std::pair<std::string, bool>> namedStates;
     int timingSamples = 0;
     double checkMicroseconds = 0;  ///< mean wall time of one self-collision check (incl. FK)
