@@ -7,3 +7,10 @@ target_link_libraries(bolt_robot_commands PUBLIC CLI11::CLI11 PRIVATE bolt::coll
 # Stand-alone driver of these commands, used by the robot integration tests.
 add_executable(bolt_robot_cli ${CMAKE_CURRENT_LIST_DIR}/bolt_robot_cli.cpp)
 target_link_libraries(bolt_robot_cli PRIVATE bolt_robot_commands bolt_warnings)
+
+# Collision-checking benchmark (docs/BENCHMARKS.md, "Collision checking").
+add_executable(bolt_bench_collision ${CMAKE_CURRENT_LIST_DIR}/bench_collision.cpp)
+target_link_libraries(bolt_bench_collision PRIVATE bolt::collision CLI11::CLI11 nlohmann_json::nlohmann_json
+  bolt_warnings)
+target_compile_definitions(bolt_bench_collision PRIVATE
+  BOLT_DEFAULT_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared" BOLT_DEFAULT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,3 +1,5 @@
+#include <fcl/narrowphase/detail/traversal/collision/intersect.h>
+
 #include <algorithm>
 #include <numeric>
 
@@ -19,13 +21,24 @@ struct GeomEntry
     Eigen::Vector3d sphereCenter = Eigen::Vector3d::Zero();     ///< in link frame (world for obstacles)
     double radius = 0.0;
     std::shared_ptr<fcl::CollisionGeometryd> geometry;
+    std::shared_ptr<fcl::CollisionGeometryd> hull;  ///< meshes in exact mode with the prefilter on
 };
 
 struct PairEntry
 {
     int a = 0, b = 0;
     double radiusSum2 = 0.0;  ///< (r_a + r_b)^2
+    /// Mesh-mesh pairs: triangle pairs (ids in a's and b's meshes) seen intersecting in the
+    /// ordering samples. One that intersects again proves a collision without a BVH traversal.
+    std::vector<std::pair<int, int>> witnesses;
 };
+
+constexpr std::size_t kMaxWitnesses = 8;
+
+const fcl::BVHModel<fcl::OBBRSSd> *asMesh(const fcl::CollisionGeometryd *g)
+{
+    return g->getNodeType() == fcl::BV_OBBRSS ? static_cast<const fcl::BVHModel<fcl::OBBRSSd> *>(g) : nullptr;
+}
 }  // namespace
 
 struct CollisionWorld::Impl
@@ -56,8 +69,14 @@ struct CollisionContext::Impl
         for (const GeomEntry &g : w.geoms)
         {
             objects.push_back(std::make_unique<fcl::CollisionObjectd>(g.geometry));
+            // Primitives stand in for themselves in the hull test.
+            hulls.push_back(g.hull ? std::make_unique<fcl::CollisionObjectd>(g.hull) : nullptr);
             if (g.link < 0)
+            {
                 objects.back()->setTransform(g.origin);
+                if (hulls.back())
+                    hulls.back()->setTransform(g.origin);
+            }
         }
         centers.resize(w.geoms.size());
         for (std::size_t i = w.numRobotGeoms; i < w.geoms.size(); ++i)
@@ -66,7 +85,7 @@ struct CollisionContext::Impl
     }
     const CollisionWorld::Impl &world;
     robot::KinematicsData kin;
-    std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
+    std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects, hulls;
     std::vector<Eigen::Vector3d> centers;
     std::vector<std::uint32_t> stamp;  ///< == current when the object's transform is up to date
     std::uint32_t current = 1;
@@ -91,16 +110,56 @@ struct CollisionContext::Impl
         if (k < world.numRobotGeoms && stamp[k] != current)
         {
             const GeomEntry &g = world.geoms[k];
-            objects[k]->setTransform(kin.linkPose[static_cast<std::size_t>(g.link)] * g.origin);
+            const Eigen::Isometry3d pose = kin.linkPose[static_cast<std::size_t>(g.link)] * g.origin;
+            objects[k]->setTransform(pose);
+            if (hulls[k])
+                hulls[k]->setTransform(pose);
             stamp[k] = current;
         }
         return objects[k].get();
     }
-    bool narrowphase(int a, int b)
+    bool narrowphase(int a, int b, std::pair<int, int> *witness = nullptr)
     {
         fcl::CollisionRequestd request;  // one contact, no contact details
         fcl::CollisionResultd result;
         fcl::collide(object(a), object(b), request, result);
+        if (witness && result.isCollision())
+            *witness = {static_cast<int>(result.getContact(0).b1), static_cast<int>(result.getContact(0).b2)};
+        return result.isCollision();
+    }
+    /// Does one of the pair's witness triangle pairs intersect? Uses FCL's own triangle test
+    /// in the same relative frame as FCL's mesh traversal, so a witness never disagrees with it.
+    bool witnessHit(const PairEntry &p)
+    {
+        if (p.witnesses.empty())
+            return false;
+        const auto *ma = asMesh(world.geoms[static_cast<std::size_t>(p.a)].geometry.get());
+        const auto *mb = asMesh(world.geoms[static_cast<std::size_t>(p.b)].geometry.get());
+        const fcl::Transform3d &ta = object(p.a)->getTransform(), &tb = object(p.b)->getTransform();
+        fcl::Matrix3d R;
+        fcl::Vector3d T;
+        fcl::relativeTransform(ta.linear(), ta.translation(), tb.linear(), tb.translation(), R, T);
+        for (const auto &w : p.witnesses)
+        {
+            const fcl::Triangle &t1 = ma->tri_indices[w.first], &t2 = mb->tri_indices[w.second];
+            if (fcl::detail::Intersect<double>::intersect_Triangle(ma->vertices[t1[0]], ma->vertices[t1[1]],
+                                                                   ma->vertices[t1[2]], mb->vertices[t2[0]],
+                                                                   mb->vertices[t2[1]], mb->vertices[t2[2]], R, T))
+                return true;
+        }
+        return false;
+    }
+    /// False when the convex hulls (or primitives) of a and b are separate: then the exact
+    /// geometries are too. True when neither is a mesh with a hull (nothing to gain).
+    bool hullsTouch(int a, int b)
+    {
+        fcl::CollisionObjectd *oa = object(a), *ob = object(b);
+        fcl::CollisionObjectd *ha = hulls[static_cast<std::size_t>(a)].get(), *hb = hulls[static_cast<std::size_t>(b)].get();
+        if (!ha && !hb)
+            return true;
+        fcl::CollisionRequestd request;
+        fcl::CollisionResultd result;
+        fcl::collide(ha ? ha : oa, hb ? hb : ob, request, result);
         return result.isCollision();
     }
     bool spheresOverlap(const PairEntry &p) const
@@ -125,7 +184,7 @@ Result<std::shared_ptr<const CollisionWorld>> CollisionWorld::create(std::shared
     impl->options = options;
     const robot::RobotModel &m = *model;
     const std::size_t nl = m.links().size();
-    internal::GeometryFactory factory(options.convexHulls);
+    internal::GeometryFactory factory(options.convexHulls, options.hullPrefilter && !options.convexHulls);
     impl->linkGeoms.assign(nl, {});
     for (std::size_t l = 0; l < nl; ++l)
     {
@@ -141,6 +200,7 @@ Result<std::shared_ptr<const CollisionWorld>> CollisionWorld::create(std::shared
             e.sphereCenter = g.origin * fg->sphereCenter;
             e.radius = fg->sphereRadius;
             e.geometry = fg->geometry;
+            e.hull = fg->hull;
             impl->triangles += fg->triangles;
             impl->linkGeoms[l].push_back(static_cast<int>(impl->geoms.size()));
             impl->geoms.push_back(std::move(e));
@@ -159,6 +219,7 @@ Result<std::shared_ptr<const CollisionWorld>> CollisionWorld::create(std::shared
         e.sphereCenter = o.geometry.origin * fg->sphereCenter;
         e.radius = fg->sphereRadius;
         e.geometry = fg->geometry;
+        e.hull = fg->hull;
         impl->geoms.push_back(std::move(e));
     }
 
@@ -180,7 +241,7 @@ Result<std::shared_ptr<const CollisionWorld>> CollisionWorld::create(std::shared
 
     auto makePair = [&](int a, int b) {
         const double r = impl->geoms[static_cast<std::size_t>(a)].radius + impl->geoms[static_cast<std::size_t>(b)].radius;
-        return PairEntry{a, b, r * r};
+        return PairEntry{a, b, r * r, {}};
     };
     const int nr = static_cast<int>(impl->numRobotGeoms), ng = static_cast<int>(impl->geoms.size());
     if (options.selfCollision)
@@ -214,6 +275,7 @@ Result<std::shared_ptr<const CollisionWorld>> CollisionWorld::create(std::shared
                 kinds.push_back(k);
                 ctx.narrowphase(p.a, p.b);
             }
+            ctx.hullsTouch(p.a, p.b);  // Convex kinds (cheap; every pair, to cover all combinations)
         }
     }
 
@@ -233,12 +295,22 @@ Result<std::shared_ptr<const CollisionWorld>> CollisionWorld::create(std::shared
                 q[i] = rng.uniform(lo[i], hi[i]);
             ctx.update(q.data());
             for (std::size_t k = 0; k < np; ++k)
-                if (ctx.spheresOverlap(w.naivePairs[k]))
+            {
+                PairEntry &p = w.naivePairs[k];
+                if (!ctx.spheresOverlap(p))
+                    continue;
+                ++overlaps[k];
+                std::pair<int, int> witness;
+                if (ctx.narrowphase(p.a, p.b, &witness))
                 {
-                    ++overlaps[k];
-                    if (ctx.narrowphase(w.naivePairs[k].a, w.naivePairs[k].b))
-                        ++hits[k];
+                    ++hits[k];
+                    const bool meshes = asMesh(w.geoms[static_cast<std::size_t>(p.a)].geometry.get()) &&
+                                        asMesh(w.geoms[static_cast<std::size_t>(p.b)].geometry.get());
+                    if (meshes && p.witnesses.size() < kMaxWitnesses &&
+                        std::find(p.witnesses.begin(), p.witnesses.end(), witness) == p.witnesses.end())
+                        p.witnesses.push_back(witness);
                 }
+            }
         }
     }
     std::vector<std::size_t> order(np);
@@ -266,7 +338,7 @@ bool CollisionWorld::inCollision(const double *q, CollisionContext &context, Che
 {
     CollisionContext::Impl &ctx = context.impl();
     ctx.update(q);
-    std::uint64_t tested = 0, narrow = 0;
+    std::uint64_t tested = 0, narrow = 0, mesh = 0;
     bool hit = false;
     for (const PairEntry &p : impl_->pairs)
     {
@@ -274,6 +346,14 @@ bool CollisionWorld::inCollision(const double *q, CollisionContext &context, Che
         if (!ctx.spheresOverlap(p))
             continue;
         ++narrow;
+        if (!ctx.hullsTouch(p.a, p.b))
+            continue;
+        if (ctx.witnessHit(p))
+        {
+            hit = true;
+            break;
+        }
+        ++mesh;
         if (ctx.narrowphase(p.a, p.b))
         {
             hit = true;
@@ -284,6 +364,7 @@ bool CollisionWorld::inCollision(const double *q, CollisionContext &context, Che
     {
         stats->pairsTested += tested;
         stats->narrowphaseCalls += narrow;
+        stats->meshCalls += mesh;
     }
     return hit;
 }
@@ -307,7 +388,7 @@ bool CollisionWorld::linksCollide(int a, int b, CollisionContext &context) const
         for (int gb : impl_->linkGeoms[static_cast<std::size_t>(b)])
         {
             const double r = impl_->geoms[static_cast<std::size_t>(ga)].radius + impl_->geoms[static_cast<std::size_t>(gb)].radius;
-            if (ctx.spheresOverlap(PairEntry{ga, gb, r * r}) && ctx.narrowphase(ga, gb))
+            if (ctx.spheresOverlap(PairEntry{ga, gb, r * r, {}}) && ctx.narrowphase(ga, gb))
                 return true;
         }
     return false;
@@ -320,7 +401,7 @@ bool CollisionWorld::linkHitsScene(int a, CollisionContext &context) const
         for (std::size_t gb = impl_->numRobotGeoms; gb < impl_->geoms.size(); ++gb)
         {
             const double r = impl_->geoms[static_cast<std::size_t>(ga)].radius + impl_->geoms[gb].radius;
-            if (ctx.spheresOverlap(PairEntry{ga, static_cast<int>(gb), r * r}) && ctx.narrowphase(ga, static_cast<int>(gb)))
+            if (ctx.spheresOverlap(PairEntry{ga, static_cast<int>(gb), r * r, {}}) && ctx.narrowphase(ga, static_cast<int>(gb)))
                 return true;
         }
     return false;

@@ -99,23 +99,31 @@ Result<FclGeometry> GeometryFactory::make(const robot::Geometry &g, const std::s
             Result<MeshData> mesh = loadMesh(g.meshPath, g.meshScale);
             if (!mesh)
                 return Status::error(file, context + " mesh '" + g.meshPath + "'", mesh.status().message());
-            if (hulls_)
+            std::shared_ptr<fcl::Convexd> convex;
+            if (hulls_ || prefilter_)
             {
                 MeshData hull = convexHull(mesh->vertices);
-                if (hull.triangles.empty())
-                    return Status::error(file, context + " mesh '" + g.meshPath + "'", "degenerate convex hull");
-                auto verts = std::make_shared<std::vector<Eigen::Vector3d>>(hull.vertices);
-                auto faces = std::make_shared<std::vector<int>>();
-                for (const auto &t : hull.triangles)
-                    faces->insert(faces->end(), {3, t[0], t[1], t[2]});
-                auto convex = std::make_shared<fcl::Convexd>(verts, static_cast<int>(hull.triangles.size()), faces);
-                convex->computeLocalAABB();
-                out.geometry = convex;
-                out.triangles = hull.triangles.size();
-                boundingSphere(hull.vertices, out.sphereCenter, out.sphereRadius);
-                cache_[key] = out;
-                return out;
+                if (!hull.triangles.empty())
+                {
+                    auto verts = std::make_shared<std::vector<Eigen::Vector3d>>(hull.vertices);
+                    auto faces = std::make_shared<std::vector<int>>();
+                    for (const auto &t : hull.triangles)
+                        faces->insert(faces->end(), {3, t[0], t[1], t[2]});
+                    convex = std::make_shared<fcl::Convexd>(verts, static_cast<int>(hull.triangles.size()), faces);
+                    convex->computeLocalAABB();
+                }
+                if (hulls_)
+                {
+                    if (!convex)
+                        return Status::error(file, context + " mesh '" + g.meshPath + "'", "degenerate convex hull");
+                    out.geometry = convex;
+                    out.triangles = hull.triangles.size();
+                    boundingSphere(hull.vertices, out.sphereCenter, out.sphereRadius);
+                    cache_[key] = out;
+                    return out;
+                }
             }
+            out.hull = convex;  // null when the mesh is flat (no volume): no prefilter then
             MeshData data = std::move(*mesh);
             auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
             std::vector<fcl::Triangle> tris;

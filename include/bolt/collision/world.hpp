@@ -4,8 +4,10 @@
 //
 // A check runs forward kinematics into the context, then walks the pairs that are not allowed
 // (self pairs from the SRDF allowed-collision list, robot-vs-obstacle pairs), ordered so that
-// pairs likely to collide come first. Each pair is first rejected cheaply with bounding spheres;
-// only overlapping pairs go to FCL's narrowphase. The first collision stops the check.
+// pairs likely to collide come first. Each pair is first rejected cheaply with bounding spheres,
+// then (meshes) with their convex hulls; then triangle pairs that intersected in sampled
+// configurations are tried; only then does the exact FCL narrowphase run. The first collision
+// stops the check.
 //
 // Units: metres, radians. Ownership: share the world as std::shared_ptr<const CollisionWorld>;
 // a context references its world and must not outlive it.
@@ -53,8 +55,14 @@ struct WorldOptions
     /// may report collisions that the exact meshes do not have (false positives), never misses one.
     bool convexHulls = false;
     /// Random configurations used once, at creation, to order the pairs by how often they
-    /// collide (default 100; 0 keeps the model order). Deterministic for a given seed.
-    int orderingSamples = 100;
+    /// collide, and to record for mesh pairs a few intersecting triangle pairs ("witnesses")
+    /// that later prove a collision without a full BVH traversal (default 1000; 0 keeps the
+    /// model order and records none). Deterministic for a given seed; answers do not depend on it.
+    int orderingSamples = 1000;
+    /// Exact mode only (default true): before the exact mesh test, test the meshes' convex hulls
+    /// (solids containing the meshes); hulls that do not touch prove that the meshes do not.
+    /// Answers are unchanged; only speed differs.
+    bool hullPrefilter = true;
     std::uint64_t seed = 1;  ///< seed of the ordering samples (stream 0)
 };
 
@@ -65,6 +73,7 @@ struct CheckStats
 {
     std::uint64_t pairsTested = 0;     ///< pairs looked at
     std::uint64_t narrowphaseCalls = 0;  ///< pairs that passed the bounding-sphere test
+    std::uint64_t meshCalls = 0;         ///< pairs that also passed the hull test (exact test run)
 };
 
 class CollisionWorld

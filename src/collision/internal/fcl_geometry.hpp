@@ -23,6 +23,9 @@ struct FclGeometry
     Eigen::Vector3d sphereCenter = Eigen::Vector3d::Zero();
     double sphereRadius = 0.0;
     std::size_t triangles = 0;
+    /// Meshes checked exactly: their convex hull (a solid that contains the mesh), used to
+    /// prove separation cheaply. Null for primitives and in convex-hull mode.
+    std::shared_ptr<fcl::CollisionGeometryd> hull;
 };
 
 /// Triangle soup of a mesh file, scaled; node transforms of the file applied.
@@ -42,12 +45,14 @@ MeshData convexHull(const std::vector<Eigen::Vector3d> &points);
 class GeometryFactory
 {
 public:
-    explicit GeometryFactory(bool convexHulls) : hulls_(convexHulls) {}
+    /// convexHulls: meshes become their hulls. hullPrefilter (exact mode only): also build each
+    /// mesh's hull for the separation test.
+    GeometryFactory(bool convexHulls, bool hullPrefilter) : hulls_(convexHulls), prefilter_(hullPrefilter) {}
     /// `context` names the element in errors (e.g. "link 'wrist_1_link'").
     Result<FclGeometry> make(const robot::Geometry &g, const std::string &file, const std::string &context);
 
 private:
-    bool hulls_;
+    bool hulls_, prefilter_;
     std::map<std::tuple<std::string, double, double, double>, FclGeometry> cache_;
 };
 }  // namespace internal

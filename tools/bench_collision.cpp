@@ -1,0 +1,254 @@
+// Collision-checking benchmark (issue 3). One run prints, per configuration: FK time; self-
+// collision time of our checker and of a naive baseline (fcl::collide on every non-allowed pair in
+// a fixed order, no bounding-volume test) for arm6 (primitives), ur5, dual_ur5 and yumi (meshes;
+// yumi also as convex hulls); the mismatches between each exact variant and the baseline on the
+// same random configurations; the hull mode's false positives; a motion check per edge; and the
+// throughput of 1 and 2 threads. Machine-readable results go to --json FILE.
+//
+//   bolt_bench_collision [--configs N] [--yumi-configs N] [--edges N] [--shared DIR] [--json FILE]
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <thread>
+
+#include "bolt/collision/arm_space.hpp"
+#include "bolt/collision/world.hpp"
+#include "bolt/robot/kinematics.hpp"
+#include "bolt/robot/srdf.hpp"
+#include "bolt/util/rng.hpp"
+
+using namespace bolt;
+using Clock = std::chrono::steady_clock;
+
+namespace
+{
+double microsSince(Clock::time_point t0, std::size_t n)
+{
+    return std::chrono::duration<double, std::micro>(Clock::now() - t0).count() / static_cast<double>(n);
+}
+
+struct Model
+{
+    std::string label;
+    std::shared_ptr<const robot::RobotModel> model;
+    robot::Srdf srdf;
+};
+
+bool load(const std::string &label, const std::string &urdf, const std::string &srdf, Model &out)
+{
+    auto m = robot::loadRobotModel(urdf);
+    if (!m)
+    {
+        std::fprintf(stderr, "%s\n", m.status().toString().c_str());
+        return false;
+    }
+    out.label = label;
+    out.model = std::make_shared<const robot::RobotModel>(std::move(*m));
+    auto s = robot::loadSrdf(srdf, *out.model);
+    if (!s)
+    {
+        std::fprintf(stderr, "%s\n", s.status().toString().c_str());
+        return false;
+    }
+    out.srdf = std::move(*s);
+    return true;
+}
+
+std::vector<double> randomConfigs(const robot::RobotModel &m, std::size_t n, std::uint64_t seed)
+{
+    const auto lo = m.lowerBounds(), hi = m.upperBounds();
+    std::vector<double> qs(n * lo.size());
+    Rng rng(seed, 0);
+    for (std::size_t s = 0; s < n; ++s)
+        for (std::size_t i = 0; i < lo.size(); ++i)
+            qs[s * lo.size() + i] = rng.uniform(lo[i], hi[i]);
+    return qs;
+}
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    CLI::App app{"Bolt collision-checking benchmark"};
+    std::size_t configs = 20000, yumiConfigs = 20000, edges = 2000;
+    std::string shared = BOLT_DEFAULT_SHARED_DIR, source = BOLT_DEFAULT_SOURCE_DIR, jsonPath;
+    std::uint64_t seed = 1;
+    app.add_option("--configs", configs, "random configurations per model (default 20000)");
+    app.add_option("--yumi-configs", yumiConfigs, "random configurations for yumi (default 20000)");
+    app.add_option("--edges", edges, "random edges for the motion check (default 2000)");
+    app.add_option("--shared", shared, "folder holding robots/ (third-party models)");
+    app.add_option("--source", source, "Bolt source folder (our robots/)");
+    app.add_option("--seed", seed, "seed (default 1)");
+    app.add_option("--json", jsonPath, "write machine-readable results here");
+    CLI11_PARSE(app, argc, argv);
+
+    const std::string sr = shared + "/robots/";
+    std::vector<Model> models(4);
+    if (!load("arm6 (primitives)", source + "/robots/arm6/arm6.urdf", source + "/robots/arm6/arm6.srdf", models[0]) ||
+        !load("ur5 (meshes)", sr + "ur5/ur5_robot.urdf", sr + "ur5/ur5_joint_limited_robot.srdf", models[1]) ||
+        !load("dual_ur5 (meshes)", sr + "dual_ur5/dual_ur5.urdf", sr + "dual_ur5/dual_ur5.srdf", models[2]) ||
+        !load("yumi (meshes)", sr + "yumi/yumi.urdf", sr + "yumi/yumi.srdf", models[3]))
+        return 2;
+
+    nlohmann::json results;
+    results["configs"] = configs;
+    results["yumi_configs"] = yumiConfigs;
+    results["seed"] = seed;
+    results["hardware_threads"] = std::thread::hardware_concurrency();
+    std::printf("%-22s %8s %9s %11s %11s %7s %10s %9s\n", "model", "configs", "FK us", "exact us", "naive us",
+                "speedup", "mismatch", "colliding");
+    struct Row
+    {
+        std::shared_ptr<const collision::CollisionWorld> exact;
+        std::vector<double> qs;
+        std::vector<char> naiveAnswer;
+    };
+    std::vector<Row> rows(models.size());
+    for (std::size_t k = 0; k < models.size(); ++k)
+    {
+        const Model &m = models[k];
+        const std::size_t n = k == 3 ? yumiConfigs : configs, d = m.model->numVariables();
+        Row &row = rows[k];
+        row.qs = randomConfigs(*m.model, n, seed);
+        auto w = collision::CollisionWorld::create(m.model, m.srdf.disabled);
+        if (!w)
+        {
+            std::fprintf(stderr, "%s\n", w.status().toString().c_str());
+            return 2;
+        }
+        row.exact = *w;
+        auto ctx = row.exact->makeContext();
+        // FK alone.
+        robot::KinematicsData data(*m.model);
+        auto t0 = Clock::now();
+        for (std::size_t s = 0; s < n; ++s)
+            robot::forwardKinematics(*m.model, &row.qs[s * d], data);
+        const double fk = microsSince(t0, n);
+        std::vector<char> exact(n);
+        row.naiveAnswer.resize(n);
+        t0 = Clock::now();
+        for (std::size_t s = 0; s < n; ++s)
+            exact[s] = row.exact->inCollision(&row.qs[s * d], *ctx);
+        const double tExact = microsSince(t0, n);
+        t0 = Clock::now();
+        for (std::size_t s = 0; s < n; ++s)
+            row.naiveAnswer[s] = row.exact->inCollisionNaive(&row.qs[s * d], *ctx);
+        const double tNaive = microsSince(t0, n);
+        std::size_t mismatches = 0, colliding = 0;
+        for (std::size_t s = 0; s < n; ++s)
+        {
+            mismatches += exact[s] != row.naiveAnswer[s];
+            colliding += row.naiveAnswer[s];
+        }
+        std::printf("%-22s %8zu %9.2f %11.2f %11.2f %6.2fx %10zu %8.1f%%\n", m.label.c_str(), n, fk, tExact, tNaive,
+                    tNaive / tExact, mismatches, 100.0 * colliding / n);
+        results["self_collision"].push_back({{"model", m.label},
+                                             {"configs", n},
+                                             {"fk_us", fk},
+                                             {"exact_us", tExact},
+                                             {"naive_us", tNaive},
+                                             {"speedup", tNaive / tExact},
+                                             {"mismatches", mismatches},
+                                             {"colliding_fraction", static_cast<double>(colliding) / n},
+                                             {"checked_pairs", row.exact->numCheckedPairs()},
+                                             {"mesh_triangles", row.exact->numMeshTriangles()}});
+    }
+
+    // Convex hulls (yumi): speed and false positives against the exact meshes.
+    {
+        const Model &m = models[3];
+        Row &row = rows[3];
+        const std::size_t n = yumiConfigs, d = m.model->numVariables();
+        collision::WorldOptions wo;
+        wo.convexHulls = true;
+        auto w = collision::CollisionWorld::create(m.model, m.srdf.disabled, {}, wo);
+        if (!w)
+        {
+            std::fprintf(stderr, "%s\n", w.status().toString().c_str());
+            return 2;
+        }
+        auto ctx = (*w)->makeContext();
+        std::vector<char> hull(n);
+        auto t0 = Clock::now();
+        for (std::size_t s = 0; s < n; ++s)
+            hull[s] = (*w)->inCollision(&row.qs[s * d], *ctx);
+        const double tHull = microsSince(t0, n);
+        std::size_t fp = 0, fn = 0, freeCount = 0;
+        for (std::size_t s = 0; s < n; ++s)
+        {
+            freeCount += !row.naiveAnswer[s];
+            fp += hull[s] && !row.naiveAnswer[s];
+            fn += !hull[s] && row.naiveAnswer[s];
+        }
+        std::printf("%-22s %8zu %9s %11.2f %11s %7s %10s  false positives %zu (%.1f%% of free), false negatives %zu\n",
+                    "yumi (convex hulls)", n, "", tHull, "", "", "", fp, freeCount ? 100.0 * fp / freeCount : 0.0, fn);
+        results["yumi_hulls"] = {{"configs", n},         {"hull_us", tHull},         {"false_positives", fp},
+                                 {"false_negatives", fn}, {"free_configs", freeCount}, {"hull_triangles", (*w)->numMeshTriangles()}};
+    }
+
+    // Motion check per edge: ArmSpace on ur5, edges from a random configuration to one within 0.5 rad
+    // per joint, at the default resolution.
+    {
+        const Model &m = models[1];
+        collision::ArmSpace space(rows[1].exact);
+        const std::size_t d = m.model->numVariables();
+        Rng rng(seed, 1);
+        std::vector<double> a(d * edges), b(d * edges);
+        const auto lo = m.model->lowerBounds(), hi = m.model->upperBounds();
+        for (std::size_t e = 0; e < edges; ++e)
+            for (std::size_t i = 0; i < d; ++i)
+            {
+                a[e * d + i] = rng.uniform(lo[i], hi[i]);
+                b[e * d + i] = std::clamp(a[e * d + i] + rng.uniform(-0.5, 0.5), lo[i], hi[i]);
+            }
+        std::size_t valid = 0, states = 0;
+        auto t0 = Clock::now();
+        for (std::size_t e = 0; e < edges; ++e)
+            valid += space.checkMotion(&a[e * d], &b[e * d]);
+        const double tEdge = microsSince(t0, edges);
+        for (std::size_t e = 0; e < edges; ++e)
+            states += space.motionSteps(&a[e * d], &b[e * d]);
+        std::printf("\nmotion check, ur5 meshes, resolution %.3f rad: %.1f us per edge (%zu edges, %.1f states per "
+                    "edge at most, %.1f%% valid)\n",
+                    space.options().resolution, tEdge, edges, static_cast<double>(states) / edges, 100.0 * valid / edges);
+        results["motion"] = {{"model", m.label},     {"edges", edges},
+                             {"us_per_edge", tEdge}, {"max_states_per_edge", static_cast<double>(states) / edges},
+                             {"valid_fraction", static_cast<double>(valid) / edges}, {"resolution", space.options().resolution}};
+    }
+
+    // Threads: throughput of 1 and 2 threads on the same configurations (exact checker).
+    std::printf("\n%-22s %14s %14s %8s\n", "threads", "1 thread /s", "2 threads /s", "ratio");
+    for (std::size_t k : {std::size_t(1), std::size_t(2)})
+    {
+        const Model &m = models[k];
+        const Row &row = rows[k];
+        const std::size_t n = configs, d = m.model->numVariables();
+        auto run = [&](int threads) {
+            std::vector<std::thread> pool;
+            std::vector<std::size_t> counts(static_cast<std::size_t>(threads), 0);
+            auto t0 = Clock::now();
+            for (int t = 0; t < threads; ++t)
+                pool.emplace_back([&, t] {
+                    auto ctx = row.exact->makeContext();
+                    std::size_t local = 0;  // no shared cache line in the loop
+                    for (std::size_t s = static_cast<std::size_t>(t); s < n; s += static_cast<std::size_t>(threads))
+                        local += row.exact->inCollision(&row.qs[s * d], *ctx);
+                    counts[static_cast<std::size_t>(t)] = local;
+                });
+            for (auto &p : pool)
+                p.join();
+            return static_cast<double>(n) / std::chrono::duration<double>(Clock::now() - t0).count();
+        };
+        const double one = run(1), two = run(2);
+        std::printf("%-22s %14.0f %14.0f %7.2fx\n", m.label.c_str(), one, two, two / one);
+        results["threads"].push_back({{"model", m.label}, {"one_per_s", one}, {"two_per_s", two}, {"ratio", two / one}});
+    }
+    if (!jsonPath.empty())
+    {
+        std::ofstream out(jsonPath);
+        out << results.dump(2) << "\n";
+    }
+    return 0;
+}
