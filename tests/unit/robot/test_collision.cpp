@@ -183,3 +183,24 @@ TEST(Collision, PairOrderingIsDeterministic)
         EXPECT_EQ(sa.pairsTested, sb.pairsTested);
     }
 }
+
+TEST(Collision, SelfCollisionCanBeSwitchedOff)
+{
+    auto m = bolt_test::loadOrDie(kArm6 + ".urdf");
+    ASSERT_TRUE(m);
+    Scene scene;
+    Obstacle o;
+    o.geometry.type = robot::Geometry::Type::Sphere;
+    o.geometry.size = Eigen::Vector3d(0.05, 0, 0);
+    o.geometry.origin.translation() = Eigen::Vector3d(-0.81725, -0.19145, -0.005491);  // at the zero-pose tool
+    scene.obstacles.push_back(o);
+    WorldOptions wo;
+    wo.selfCollision = false;
+    auto w = CollisionWorld::create(m, {}, scene, wo);
+    ASSERT_TRUE(w.isOk());
+    auto ctx = (*w)->makeContext();
+    const double folded[6] = {0, 0, 3.1, 0, 0, 0}, zero[6] = {0, 0, 0, 0, 0, 0};
+    EXPECT_FALSE((*w)->inCollision(folded, *ctx)) << "self-collision is off";
+    EXPECT_TRUE((*w)->inCollision(zero, *ctx)) << "the scene is still checked";
+    EXPECT_EQ((*w)->numCheckedPairs(), 7u);  // 7 link geometries x 1 obstacle
+}

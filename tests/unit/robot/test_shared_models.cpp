@@ -139,7 +139,13 @@ TEST(SharedModels, Ur5MeshesExactMatchesNaiveAndHullsNeverMiss)
     ASSERT_TRUE(s.isOk());
     auto exact = world(m, *s, false, 100), hull = world(m, *s, true, 100);
     ASSERT_TRUE(exact && hull);
-    auto ce = exact->makeContext(), ch = hull->makeContext();
+    WorldOptions plainOptions;  // no hull prefilter, no ordering, no witnesses
+    plainOptions.hullPrefilter = false;
+    plainOptions.orderingSamples = 0;
+    auto plainWorld = CollisionWorld::create(m, s->disabled, {}, plainOptions);
+    ASSERT_TRUE(plainWorld.isOk());
+    auto plain = *plainWorld;
+    auto ce = exact->makeContext(), ch = hull->makeContext(), cp = plain->makeContext();
     Rng rng(31, 0);
     const auto lo = m->lowerBounds(), hi = m->upperBounds();
     std::size_t mismatches = 0, missed = 0, colliding = 0, falsePositives = 0;
@@ -151,6 +157,7 @@ TEST(SharedModels, Ur5MeshesExactMatchesNaiveAndHullsNeverMiss)
             q[k] = rng.uniform(lo[static_cast<std::size_t>(k)], hi[static_cast<std::size_t>(k)]);
         const bool e = exact->inCollision(q, *ce), n = exact->inCollisionNaive(q, *ce), h = hull->inCollision(q, *ch);
         mismatches += e != n;
+        mismatches += plain->inCollision(q, *cp) != n;
         missed += n && !h;
         falsePositives += h && !n;
         colliding += n;
