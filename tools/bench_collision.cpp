@@ -1,6 +1,7 @@
 // Collision-checking benchmark (issue 3). One run prints, per configuration: FK time; self-
 // collision time of our checker and of a naive baseline (fcl::collide on every non-allowed pair in
-// a fixed order, no bounding-volume test) for arm6 (primitives), ur5, dual_ur5 and yumi (meshes;
+// a fixed order, no bounding-volume test; once stopping at the first collision, once testing all
+// pairs) for arm6 (primitives), ur5, dual_ur5 and yumi (meshes;
 // yumi also as convex hulls); the mismatches between each exact variant and the baseline on the
 // same random configurations; the hull mode's false positives; a motion check per edge; and the
 // throughput of 1 and 2 threads. Machine-readable results go to --json FILE.
@@ -97,8 +98,10 @@ int main(int argc, char **argv)
     results["yumi_configs"] = yumiConfigs;
     results["seed"] = seed;
     results["hardware_threads"] = std::thread::hardware_concurrency();
-    std::printf("%-22s %8s %9s %11s %11s %7s %10s %9s\n", "model", "configs", "FK us", "exact us", "naive us",
-                "speedup", "mismatch", "colliding");
+    std::printf("%-22s %8s %9s %11s %11s %7s %11s %7s %10s %9s\n", "model", "configs", "FK us", "exact us",
+                "naive us", "speedup", "all-pairs", "speedup", "mismatch", "colliding");
+    std::printf("%-22s %8s %9s %11s %11s %7s %11s %7s\n", "", "", "", "", "(stop at", "", "naive us", "");
+    std::printf("%-22s %8s %9s %11s %11s %7s %11s %7s\n", "", "", "", "", "first hit)", "", "", "");
     struct Row
     {
         std::shared_ptr<const collision::CollisionWorld> exact;
@@ -136,20 +139,28 @@ int main(int argc, char **argv)
         for (std::size_t s = 0; s < n; ++s)
             row.naiveAnswer[s] = row.exact->inCollisionNaive(&row.qs[s * d], *ctx);
         const double tNaive = microsSince(t0, n);
+        std::vector<char> all(n);
+        t0 = Clock::now();
+        for (std::size_t s = 0; s < n; ++s)
+            all[s] = row.exact->inCollisionNaive(&row.qs[s * d], *ctx, false);
+        const double tAll = microsSince(t0, n);
         std::size_t mismatches = 0, colliding = 0;
         for (std::size_t s = 0; s < n; ++s)
         {
             mismatches += exact[s] != row.naiveAnswer[s];
+            mismatches += all[s] != row.naiveAnswer[s];
             colliding += row.naiveAnswer[s];
         }
-        std::printf("%-22s %8zu %9.2f %11.2f %11.2f %6.2fx %10zu %8.1f%%\n", m.label.c_str(), n, fk, tExact, tNaive,
-                    tNaive / tExact, mismatches, 100.0 * colliding / n);
+        std::printf("%-22s %8zu %9.2f %11.2f %11.2f %6.2fx %11.2f %6.2fx %10zu %8.1f%%\n", m.label.c_str(), n, fk,
+                    tExact, tNaive, tNaive / tExact, tAll, tAll / tExact, mismatches, 100.0 * colliding / n);
         results["self_collision"].push_back({{"model", m.label},
                                              {"configs", n},
                                              {"fk_us", fk},
                                              {"exact_us", tExact},
                                              {"naive_us", tNaive},
                                              {"speedup", tNaive / tExact},
+                                             {"naive_all_pairs_us", tAll},
+                                             {"speedup_all_pairs", tAll / tExact},
                                              {"mismatches", mismatches},
                                              {"colliding_fraction", static_cast<double>(colliding) / n},
                                              {"checked_pairs", row.exact->numCheckedPairs()},

@@ -369,14 +369,19 @@ bool CollisionWorld::inCollision(const double *q, CollisionContext &context, Che
     return hit;
 }
 
-bool CollisionWorld::inCollisionNaive(const double *q, CollisionContext &context) const
+bool CollisionWorld::inCollisionNaive(const double *q, CollisionContext &context, bool stopAtFirst) const
 {
     CollisionContext::Impl &ctx = context.impl();
     ctx.update(q);
+    bool hit = false;
     for (const PairEntry &p : impl_->naivePairs)
         if (ctx.narrowphase(p.a, p.b))
-            return true;
-    return false;
+        {
+            hit = true;
+            if (stopAtFirst)
+                break;
+        }
+    return hit;
 }
 
 void CollisionWorld::setConfiguration(const double *q, CollisionContext &ctx) const { ctx.impl().update(q); }

@@ -98,8 +98,9 @@ public:
     /// True when configuration q (model().numVariables() values) collides.
     bool inCollision(const double *q, CollisionContext &ctx, CheckStats *stats = nullptr) const;
     /// Baseline for benchmarks and tests: FK, then fcl::collide on every pair in the fixed
-    /// model order, no bounding-volume test; stops at the first collision.
-    bool inCollisionNaive(const double *q, CollisionContext &ctx) const;
+    /// model order, no bounding-volume test; stops at the first collision unless
+    /// stopAtFirst is false (then every pair is tested).
+    bool inCollisionNaive(const double *q, CollisionContext &ctx, bool stopAtFirst = true) const;
 
     /// Two-step use (ACM generation, diagnostics): setConfiguration, then query link pairs.
     void setConfiguration(const double *q, CollisionContext &ctx) const;

@@ -144,6 +144,8 @@ private:
 };
 
 /// Loads a URDF. Errors name the file and the element (e.g. `joint 'elbow': no <limit>`).
+/// Not for concurrent use with other urdfdom users: urdfdom's console log (a process-wide
+/// setting) is switched off while it parses, because its messages become the Status instead.
 Result<RobotModel> loadRobotModel(const std::string &urdfPath, const LoadOptions &options = {});
 
 /// Resolves package://NAME/rest (and file://) against the URDF's folder, its parent folders and
