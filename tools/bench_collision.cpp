@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <fstream>
 #include <thread>
@@ -230,31 +231,52 @@ int main(int argc, char **argv)
     }
 
     // Threads: throughput of 1 and 2 threads on the same configurations (exact checker).
-    std::printf("\n%-22s %14s %14s %8s\n", "threads", "1 thread /s", "2 threads /s", "ratio");
+    std::printf("\n%-22s %14s %14s %8s %12s %12s\n", "threads", "1 thread /s", "2 threads /s", "ratio", "CPU us (1)",
+                "CPU us (2)");
     for (std::size_t k : {std::size_t(1), std::size_t(2)})
     {
         const Model &m = models[k];
         const Row &row = rows[k];
         const std::size_t n = configs, d = m.model->numVariables();
+        // Wall-clock throughput, and the CPU time each thread spent per check: on a loaded
+        // machine the first shows the cores we got, the second whether threads slow each other.
+        double cpuPerCheck = 0.0;
         auto run = [&](int threads) {
             std::vector<std::thread> pool;
             std::vector<std::size_t> counts(static_cast<std::size_t>(threads), 0);
+            std::vector<double> cpu(static_cast<std::size_t>(threads), 0.0);
             auto t0 = Clock::now();
             for (int t = 0; t < threads; ++t)
                 pool.emplace_back([&, t] {
                     auto ctx = row.exact->makeContext();
+                    timespec c0{}, c1{};
+                    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c0);
                     std::size_t local = 0;  // no shared cache line in the loop
                     for (std::size_t s = static_cast<std::size_t>(t); s < n; s += static_cast<std::size_t>(threads))
                         local += row.exact->inCollision(&row.qs[s * d], *ctx);
+                    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c1);
                     counts[static_cast<std::size_t>(t)] = local;
+                    cpu[static_cast<std::size_t>(t)] = (c1.tv_sec - c0.tv_sec) * 1e6 + (c1.tv_nsec - c0.tv_nsec) * 1e-3;
                 });
             for (auto &p : pool)
                 p.join();
+            double total = 0.0;
+            for (double c : cpu)
+                total += c;
+            cpuPerCheck = total / static_cast<double>(n);
             return static_cast<double>(n) / std::chrono::duration<double>(Clock::now() - t0).count();
         };
-        const double one = run(1), two = run(2);
-        std::printf("%-22s %14.0f %14.0f %7.2fx\n", m.label.c_str(), one, two, two / one);
-        results["threads"].push_back({{"model", m.label}, {"one_per_s", one}, {"two_per_s", two}, {"ratio", two / one}});
+        const double one = run(1);
+        const double cpuOne = cpuPerCheck;
+        const double two = run(2);
+        const double cpuTwo = cpuPerCheck;
+        std::printf("%-22s %14.0f %14.0f %7.2fx %12.2f %12.2f\n", m.label.c_str(), one, two, two / one, cpuOne, cpuTwo);
+        results["threads"].push_back({{"model", m.label},
+                                      {"one_per_s", one},
+                                      {"two_per_s", two},
+                                      {"ratio", two / one},
+                                      {"cpu_us_per_check_1", cpuOne},
+                                      {"cpu_us_per_check_2", cpuTwo}});
     }
     if (!jsonPath.empty())
     {
