@@ -301,7 +301,7 @@ Result<std::shared_ptr<const CollisionWorld>> CollisionWorld::create(std::shared
                     continue;
                 ++overlaps[k];
                 std::pair<int, int> witness;
-                if (ctx.narrowphase(p.a, p.b, &witness))
+                if (ctx.hullsTouch(p.a, p.b) && ctx.narrowphase(p.a, p.b, &witness))
                 {
                     ++hits[k];
                     const bool meshes = asMesh(w.geoms[static_cast<std::size_t>(p.a)].geometry.get()) &&
