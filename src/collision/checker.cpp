@@ -22,6 +22,10 @@ struct GeomEntry
     double radius = 0.0;
     std::shared_ptr<fcl::CollisionGeometryd> geometry;
     std::shared_ptr<fcl::CollisionGeometryd> hull;  ///< meshes in exact mode with the prefilter on
+    /// Oriented bounding box in the link frame (world frame for obstacles).
+    Eigen::Vector3d obbCenter = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d obbAxes = Eigen::Matrix3d::Identity();
+    Eigen::Vector3d obbHalf = Eigen::Vector3d::Zero();
 };
 
 struct PairEntry
@@ -79,14 +83,21 @@ struct CollisionContext::Impl
             }
         }
         centers.resize(w.geoms.size());
+        obbCenters.resize(w.geoms.size());
+        obbAxes.resize(w.geoms.size());
         for (std::size_t i = w.numRobotGeoms; i < w.geoms.size(); ++i)
+        {
             centers[i] = w.geoms[i].sphereCenter;
+            obbCenters[i] = w.geoms[i].obbCenter;
+            obbAxes[i] = w.geoms[i].obbAxes;
+        }
         stamp.assign(w.geoms.size(), 0);
     }
     const CollisionWorld::Impl &world;
     robot::KinematicsData kin;
     std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects, hulls;
-    std::vector<Eigen::Vector3d> centers;
+    std::vector<Eigen::Vector3d> centers, obbCenters;  ///< world frame
+    std::vector<Eigen::Matrix3d> obbAxes;              ///< world frame
     std::vector<std::uint32_t> stamp;  ///< == current when the object's transform is up to date
     std::uint32_t current = 1;
 
@@ -96,7 +107,10 @@ struct CollisionContext::Impl
         for (std::size_t i = 0; i < world.numRobotGeoms; ++i)
         {
             const GeomEntry &g = world.geoms[i];
-            centers[i] = kin.linkPose[static_cast<std::size_t>(g.link)] * g.sphereCenter;
+            const Eigen::Isometry3d &pose = kin.linkPose[static_cast<std::size_t>(g.link)];
+            centers[i] = pose * g.sphereCenter;
+            obbCenters[i] = pose * g.obbCenter;
+            obbAxes[i].noalias() = pose.linear() * g.obbAxes;
         }
         if (++current == 0)  // wrapped: invalidate everything
         {
@@ -162,6 +176,14 @@ struct CollisionContext::Impl
         fcl::collide(ha ? ha : oa, hb ? hb : ob, request, result);
         return result.isCollision();
     }
+    /// False when the oriented bounding boxes of a and b are separate (then so are they).
+    bool boxesOverlap(int a, int b) const
+    {
+        const std::size_t i = static_cast<std::size_t>(a), k = static_cast<std::size_t>(b);
+        const Eigen::Matrix3d B = obbAxes[i].transpose() * obbAxes[k];
+        const Eigen::Vector3d T = obbAxes[i].transpose() * (obbCenters[k] - obbCenters[i]);
+        return !fcl::obbDisjoint(B, T, world.geoms[i].obbHalf, world.geoms[k].obbHalf);
+    }
     bool spheresOverlap(const PairEntry &p) const
     {
         return (centers[static_cast<std::size_t>(p.a)] - centers[static_cast<std::size_t>(p.b)]).squaredNorm() <=
@@ -201,6 +223,9 @@ Result<std::shared_ptr<const CollisionWorld>> CollisionWorld::create(std::shared
             e.radius = fg->sphereRadius;
             e.geometry = fg->geometry;
             e.hull = fg->hull;
+            e.obbCenter = g.origin * fg->obbCenter;
+            e.obbAxes = g.origin.linear() * fg->obbAxes;
+            e.obbHalf = fg->obbHalf;
             impl->triangles += fg->triangles;
             impl->linkGeoms[l].push_back(static_cast<int>(impl->geoms.size()));
             impl->geoms.push_back(std::move(e));
@@ -220,6 +245,9 @@ Result<std::shared_ptr<const CollisionWorld>> CollisionWorld::create(std::shared
         e.radius = fg->sphereRadius;
         e.geometry = fg->geometry;
         e.hull = fg->hull;
+        e.obbCenter = o.geometry.origin * fg->obbCenter;
+        e.obbAxes = o.geometry.origin.linear() * fg->obbAxes;
+        e.obbHalf = fg->obbHalf;
         impl->geoms.push_back(std::move(e));
     }
 
@@ -346,7 +374,7 @@ bool CollisionWorld::inCollision(const double *q, CollisionContext &context, Che
         if (!ctx.spheresOverlap(p))
             continue;
         ++narrow;
-        if (!ctx.hullsTouch(p.a, p.b))
+        if (!ctx.boxesOverlap(p.a, p.b) || !ctx.hullsTouch(p.a, p.b))
             continue;
         if (ctx.witnessHit(p))
         {

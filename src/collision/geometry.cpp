@@ -53,6 +53,19 @@ void boundingSphere(const std::vector<Eigen::Vector3d> &pts, Eigen::Vector3d &ce
     for (const auto &p : pts)
         radius = std::max(radius, (p - center).norm());
 }
+/// Axis-aligned box of the points, as an OBB with identity axes.
+void boundingBox(const std::vector<Eigen::Vector3d> &pts, FclGeometry &out)
+{
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(HUGE_VAL), hi = -lo;
+    for (const auto &p : pts)
+    {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+    }
+    out.obbCenter = 0.5 * (lo + hi);
+    out.obbAxes.setIdentity();
+    out.obbHalf = 0.5 * (hi - lo);
+}
 }  // namespace
 
 Result<MeshData> loadMesh(const std::string &path, const Eigen::Vector3d &scale)
@@ -81,14 +94,17 @@ Result<FclGeometry> GeometryFactory::make(const robot::Geometry &g, const std::s
         case T::Box:
             out.geometry = std::make_shared<fcl::Boxd>(g.size.x(), g.size.y(), g.size.z());
             out.sphereRadius = 0.5 * g.size.norm();
+            out.obbHalf = 0.5 * g.size;
             break;
         case T::Sphere:
             out.geometry = std::make_shared<fcl::Sphered>(g.size.x());
             out.sphereRadius = g.size.x();
+            out.obbHalf = Eigen::Vector3d::Constant(g.size.x());
             break;
         case T::Cylinder:
             out.geometry = std::make_shared<fcl::Cylinderd>(g.size.x(), g.size.y());
             out.sphereRadius = std::hypot(g.size.x(), 0.5 * g.size.y());
+            out.obbHalf = Eigen::Vector3d(g.size.x(), g.size.x(), 0.5 * g.size.y());
             break;
         case T::Mesh:
         {
@@ -119,6 +135,7 @@ Result<FclGeometry> GeometryFactory::make(const robot::Geometry &g, const std::s
                     out.geometry = convex;
                     out.triangles = hull.triangles.size();
                     boundingSphere(hull.vertices, out.sphereCenter, out.sphereRadius);
+                    boundingBox(hull.vertices, out);
                     cache_[key] = out;
                     return out;
                 }
@@ -138,6 +155,13 @@ Result<FclGeometry> GeometryFactory::make(const robot::Geometry &g, const std::s
             out.geometry = bvh;
             out.triangles = data.triangles.size();
             boundingSphere(data.vertices, out.sphereCenter, out.sphereRadius);
+            {
+                // The BVH root's OBB (fitted by FCL to the mesh).
+                const fcl::OBBd &obb = bvh->getBV(0).bv.obb;
+                out.obbCenter = obb.To;
+                out.obbAxes = obb.axis;
+                out.obbHalf = obb.extent;
+            }
             cache_[key] = out;
             return out;
         }

@@ -22,6 +22,10 @@ struct FclGeometry
     /// Bounding sphere in the geometry's own frame.
     Eigen::Vector3d sphereCenter = Eigen::Vector3d::Zero();
     double sphereRadius = 0.0;
+    /// Oriented bounding box in the geometry's own frame: centre, axes (columns), half extents.
+    Eigen::Vector3d obbCenter = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d obbAxes = Eigen::Matrix3d::Identity();
+    Eigen::Vector3d obbHalf = Eigen::Vector3d::Zero();
     std::size_t triangles = 0;
     /// Meshes checked exactly: their convex hull (a solid that contains the mesh), used to
     /// prove separation cheaply. Null for primitives and in convex-hull mode.
