@@ -151,7 +151,8 @@ void registerRobotCommands(CLI::App &app)
     ri->add_option("ROBOT", info->urdf, "URDF file")->required();
     ri->add_option("--srdf", info->srdf, "SRDF file (disabled collision pairs, named states)");
     ri->add_flag("--json", info->json, "print JSON");
-    ri->add_option("--samples", info->samples, "random configurations to time (default 1000)");
+    ri->add_option("--samples", info->samples, "random configurations to time (default 1000)")
+        ->check(CLI::NonNegativeNumber);
     ri->add_flag("--convex-hulls", info->hulls, "check meshes as their convex hulls");
     ri->add_option("--chain", info->chain, "planning joints: the chain BASE_LINK:TIP_LINK");
     ri->add_option("--joints", info->joints, "planning joints: this list")->delimiter(',');
@@ -162,7 +163,7 @@ void registerRobotCommands(CLI::App &app)
                                              "always and never colliding pairs), as MoveIt's setup assistant does");
     ac->add_option("ROBOT", acm->urdf, "URDF file")->required();
     ac->add_option("--out", acm->out, "SRDF file to write")->required();
-    ac->add_option("--samples", acm->samples, "random configurations (default 10000)");
+    ac->add_option("--samples", acm->samples, "random configurations (default 10000)")->check(CLI::NonNegativeNumber);
     ac->add_option("--seed", acm->seed, "seed of the random configurations (default 1)");
     ac->add_option("--srdf", acm->base, "SRDF whose groups and named states are kept in the output");
     ac->callback([acm] { runAcm(*acm); });

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <set>
+#include <stdexcept>
 
 #include "bolt/collision/world.hpp"
 #include "bolt/util/rng.hpp"
@@ -10,8 +11,17 @@ namespace bolt
 {
 namespace collision
 {
+void AcmOptions::validate() const
+{
+    if (samples < 0)
+        throw std::invalid_argument("AcmOptions::samples must not be negative");
+}
+
 Result<AcmResult> generateAcm(std::shared_ptr<const robot::RobotModel> modelPtr, const AcmOptions &options)
 {
+    if (!modelPtr)
+        throw std::invalid_argument("generateAcm: null model");
+    options.validate();
     const robot::RobotModel &model = *modelPtr;
     WorldOptions wo;
     wo.orderingSamples = 0;

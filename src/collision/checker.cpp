@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <stdexcept>
 
 #include "bolt/collision/world.hpp"
 #include "bolt/robot/kinematics.hpp"
@@ -194,6 +195,12 @@ struct CollisionContext::Impl
 CollisionContext::CollisionContext(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 CollisionContext::~CollisionContext() = default;
 
+void WorldOptions::validate() const
+{
+    if (orderingSamples < 0)
+        throw std::invalid_argument("WorldOptions::orderingSamples must not be negative");
+}
+
 CollisionWorld::CollisionWorld(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 CollisionWorld::~CollisionWorld() = default;
 
@@ -201,6 +208,9 @@ Result<std::shared_ptr<const CollisionWorld>> CollisionWorld::create(std::shared
                                                                      const std::vector<robot::DisabledPair> &allowed,
                                                                      const Scene &scene, const WorldOptions &options)
 {
+    if (!model)
+        throw std::invalid_argument("CollisionWorld::create: null model");
+    options.validate();
     auto impl = std::make_unique<Impl>();
     impl->model = model;
     impl->options = options;

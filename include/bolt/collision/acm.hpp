@@ -20,6 +20,8 @@ struct AcmOptions
     /// Random configurations for the "Always" and "Never" tests (default 10000, MoveIt's).
     int samples = 10000;
     std::uint64_t seed = 1;  ///< stream 1 of this seed draws the samples
+    /// Throws std::invalid_argument when samples < 0.
+    void validate() const;
 };
 
 struct AcmResult
@@ -41,7 +43,7 @@ struct RobotInfoOptions
 {
     std::string srdfPath;       ///< optional; its disabled pairs and named states are used
     robot::PlanningJoints planning;  ///< default: every movable non-mimic joint
-    int timingSamples = 1000;   ///< random configurations timed (default 1000)
+    int timingSamples = 1000;   ///< random configurations timed (default 1000; negative counts as 0)
     std::uint64_t seed = 1;     ///< stream 2 of this seed draws them
     bool convexHulls = false;
 };

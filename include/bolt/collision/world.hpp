@@ -64,6 +64,8 @@ struct WorldOptions
     /// Answers are unchanged; only speed differs.
     bool hullPrefilter = true;
     std::uint64_t seed = 1;  ///< seed of the ordering samples (stream 0)
+    /// Throws std::invalid_argument when orderingSamples < 0.
+    void validate() const;
 };
 
 class CollisionContext;
@@ -81,6 +83,7 @@ class CollisionWorld
 public:
     /// Builds the world. `allowed` are link pairs never checked (SRDF disable_collisions; names
     /// must exist in the model). Fails with a Status naming the mesh file that cannot be loaded.
+    /// Throws std::invalid_argument when model is null or options.validate() throws.
     static Result<std::shared_ptr<const CollisionWorld>> create(std::shared_ptr<const robot::RobotModel> model,
                                                                 const std::vector<robot::DisabledPair> &allowed,
                                                                 const Scene &scene = {}, const WorldOptions &options = {});

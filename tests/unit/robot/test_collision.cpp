@@ -204,3 +204,16 @@ TEST(Collision, SelfCollisionCanBeSwitchedOff)
     EXPECT_TRUE((*w)->inCollision(zero, *ctx)) << "the scene is still checked";
     EXPECT_EQ((*w)->numCheckedPairs(), 7u);  // 7 link geometries x 1 obstacle
 }
+
+TEST(Collision, BrokenPreconditionsThrow)
+{
+    auto m = bolt_test::loadOrDie(kArm6 + ".urdf");
+    ASSERT_TRUE(m);
+    WorldOptions wo;
+    wo.orderingSamples = -1;
+    EXPECT_THROW(CollisionWorld::create(m, {}, {}, wo), std::invalid_argument);
+    EXPECT_THROW(CollisionWorld::create(nullptr, {}), std::invalid_argument);
+    auto unknown = CollisionWorld::create(m, {{"base_link", "ghost_link", "Never"}});
+    ASSERT_FALSE(unknown.isOk());
+    EXPECT_NE(unknown.status().toString().find("ghost_link"), std::string::npos);
+}
