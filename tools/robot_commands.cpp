@@ -21,7 +21,7 @@ namespace
 
 struct InfoArgs
 {
-    std::string urdf, srdf, chain;
+    std::string urdf, srdf, chain, scene;
     std::vector<std::string> joints;
     bool json = false, hulls = false;
     int samples = 1000;
@@ -42,6 +42,7 @@ void runInfo(const InfoArgs &a)
         o.planning.chainTip = a.chain.substr(colon + 1);
     }
     o.planning.joints = a.joints;
+    o.scenePath = a.scene;
     Result<collision::RobotInfo> r = collision::describeRobot(a.urdf, o);
     if (!r)
         fail("robot-info", r.status());
@@ -74,6 +75,7 @@ void runInfo(const InfoArgs &a)
                          {"mesh", info.meshes}, {"mesh_triangles", info.meshTriangles}};
         j["allowed_pairs"] = info.allowedPairs;
         j["checked_pairs"] = info.checkedPairs;
+        j["obstacles"] = info.obstacles;
         j["named_states"] = nlohmann::json::object();
         for (const auto &s : info.namedStates)
             j["named_states"][s.first] = s.second ? "free" : "colliding";
@@ -97,7 +99,8 @@ void runInfo(const InfoArgs &a)
     std::printf("links: %zu (%zu with collision geometry)\n", info.links.size(), info.linksWithGeometry);
     std::printf("geometry: %zu box, %zu sphere, %zu cylinder, %zu mesh (%zu triangles)\n", info.boxes, info.spheres,
                 info.cylinders, info.meshes, info.meshTriangles);
-    std::printf("allowed link pairs: %zu; geometry pairs checked: %zu\n", info.allowedPairs, info.checkedPairs);
+    std::printf("allowed link pairs: %zu; geometry pairs checked: %zu; obstacles: %zu\n", info.allowedPairs,
+                info.checkedPairs, info.obstacles);
     for (const auto &s : info.namedStates)
         std::printf("named state %s: %s (joints it does not name at their defaults)\n", s.first.c_str(),
                     s.second ? "free" : "colliding");
@@ -154,6 +157,7 @@ void registerRobotCommands(CLI::App &app)
     ri->add_option("--samples", info->samples, "random configurations to time (default 1000)")
         ->check(CLI::NonNegativeNumber);
     ri->add_flag("--convex-hulls", info->hulls, "check meshes as their convex hulls");
+    ri->add_option("--scene", info->scene, "scene file with static obstacles");
     ri->add_option("--chain", info->chain, "planning joints: the chain BASE_LINK:TIP_LINK");
     ri->add_option("--joints", info->joints, "planning joints: this list")->delimiter(',');
     ri->callback([info] { runInfo(*info); });

@@ -67,10 +67,19 @@ Result<RobotInfo> describeRobot(const std::string &urdfPath, const RobotInfoOpti
             return s.status();
         srdf = std::move(*s);
     }
+    Scene scene;
+    if (!options.scenePath.empty())
+    {
+        Result<Scene> sc = loadScene(options.scenePath);
+        if (!sc)
+            return sc.status();
+        scene = std::move(*sc);
+    }
+    info.obstacles = scene.obstacles.size();
     WorldOptions wo;
     wo.convexHulls = options.convexHulls;
     wo.seed = options.seed;
-    auto world = CollisionWorld::create(model, srdf.disabled, {}, wo);
+    auto world = CollisionWorld::create(model, srdf.disabled, scene, wo);
     if (!world)
         return world.status();
     const CollisionWorld &w = **world;

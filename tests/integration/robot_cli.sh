@@ -86,6 +86,13 @@ sed 's|name="elbow_joint"|name="knee_joint"|' "$SRC/robots/arm6/arm6.srdf" >"$TM
 expect_error "unknown SRDF joint" "joint 'knee_joint'" "$BOLT" robot-info "$ARM" --srdf "$TMP/unknown_joint.srdf"
 expect_error "chain that does not connect" "chain 'left_tool0' -> 'right_tool0'" "$BOLT" robot-info "$SRC/robots/dual_arm12/dual_arm12.urdf" --chain left_tool0:right_tool0
 expect_error "missing file" "nothere.urdf" "$BOLT" robot-info "$TMP/nothere.urdf"
+cat >"$TMP/table.xml" <<'XML'
+<scene><box name="table" size="2 2 0.04"><origin xyz="0 0 -0.05"/></box></scene>
+XML
+expect_ok "robot-info --scene" "$BOLT" robot-info "$ARM" --srdf "$SRC/robots/arm6/arm6.srdf" --scene "$TMP/table.xml" --samples 50
+grep -q "obstacles: 1" "$TMP/out" && ok || bad "scene obstacle count"
+echo '<scene><box name="t" size="1 1"/></scene>' >"$TMP/bad_scene.xml"
+expect_error "bad scene" "bad_scene.xml: <box> 't'" "$BOLT" robot-info "$ARM" --scene "$TMP/bad_scene.xml"
 
 echo "$pass passed, $fail failed"
 [[ $fail -eq 0 ]]

@@ -43,6 +43,7 @@ struct RobotInfoOptions
 {
     std::string srdfPath;       ///< optional; its disabled pairs and named states are used
     robot::PlanningJoints planning;  ///< default: every movable non-mimic joint
+    std::string scenePath;           ///< optional scene file (static obstacles, docs/FORMAT.md)
     int timingSamples = 1000;   ///< random configurations timed (default 1000; negative counts as 0)
     std::uint64_t seed = 1;     ///< stream 2 of this seed draws them
     bool convexHulls = false;
@@ -62,12 +63,13 @@ struct RobotInfo
     std::size_t linksWithGeometry = 0;
     std::size_t boxes = 0, spheres = 0, cylinders = 0, meshes = 0, meshTriangles = 0;
     std::size_t allowedPairs = 0, checkedPairs = 0;
+    std::size_t obstacles = 0;
     std::size_t variables = 0;
     /// Named states of the SRDF and whether each is collision-free (joints a state does not
     /// name stay at their defaults).
     std::vector<std::pair<std::string, bool>> namedStates;
     int timingSamples = 0;
-    double checkMicroseconds = 0;  ///< mean wall time of one self-collision check (incl. FK)
+    double checkMicroseconds = 0;  ///< mean wall time of one check (FK, self and scene)
     double collidingFraction = 0;  ///< fraction of the timed random configurations in collision
 };
 
