@@ -18,12 +18,12 @@ bolt_module(spanner SOURCES spanner/params.cpp spanner/builder.cpp spanner/query
   PUBLIC_DEPS bolt::graph bolt::space)
 bolt_module(eval SOURCES eval/reference.cpp eval/verify.cpp PUBLIC_DEPS bolt::spanner)
 bolt_module(storage SOURCES storage/roadmap_file.cpp PUBLIC_DEPS bolt::graph PRIVATE_DEPS hdf5::hdf5)
-#LOCAL-ROBOT-WT# bolt_module(render SOURCES render/render.cpp PUBLIC_DEPS bolt::graph bolt::space PRIVATE_DEPS PkgConfig::CAIRO)
-#LOCAL-ROBOT-WT# bolt_module(omplbridge SOURCES omplbridge/ompl_space.cpp omplbridge/spars2_ompl.cpp
-#LOCAL-ROBOT-WT#   PUBLIC_DEPS bolt::spanner PRIVATE_DEPS bolt::ompl)
-#LOCAL-ROBOT-WT# bolt_module(run SOURCES run/job.cpp run/commands.cpp run/bench.cpp
-#LOCAL-ROBOT-WT#   PUBLIC_DEPS bolt::eval bolt::storage bolt::render bolt::omplbridge
-#LOCAL-ROBOT-WT#   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json TBB::tbb)
+bolt_module(render SOURCES render/render.cpp PUBLIC_DEPS bolt::graph bolt::space PRIVATE_DEPS PkgConfig::CAIRO)
+bolt_module(omplbridge SOURCES omplbridge/ompl_space.cpp omplbridge/spars2_ompl.cpp
+  PUBLIC_DEPS bolt::spanner PRIVATE_DEPS bolt::ompl)
+bolt_module(run SOURCES run/job.cpp run/commands.cpp run/bench.cpp
+  PUBLIC_DEPS bolt::eval bolt::storage bolt::render bolt::omplbridge
+  PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json TBB::tbb)
 
 # ---- robot and collision modules (branch robot; self-contained block) ----
 # robot: URDF/SRDF model and forward kinematics (urdfdom and tinyxml2 only here).
