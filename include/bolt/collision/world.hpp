@@ -5,9 +5,11 @@
 // A check runs forward kinematics into the context, then walks the pairs that are not allowed
 // (self pairs from the SRDF allowed-collision list, robot-vs-obstacle pairs), ordered so that
 // pairs likely to collide come first. Each pair is first rejected cheaply with bounding spheres,
-// then (meshes) with their convex hulls; then triangle pairs that intersected in sampled
-// configurations are tried; only then does the exact FCL narrowphase run. The first collision
-// stops the check.
+// then oriented boxes, then (meshes) with their convex hulls; then triangle pairs that
+// intersected in sampled configurations are tried; only then does the exact narrowphase run:
+// FCL's for pairs with a primitive, and for two meshes a search over FCL's bounding-volume trees
+// with FCL's own box and triangle tests that expands the closer child pair first (same answer
+// as fcl::collide, fewer box tests). The first collision stops the check.
 //
 // Units: metres, radians. Ownership: share the world as std::shared_ptr<const CollisionWorld>;
 // a context references its world and must not outlive it.

@@ -169,6 +169,36 @@ TEST(SharedModels, Ur5MeshesExactMatchesNaiveAndHullsNeverMiss)
     RecordProperty("hull_false_positives", static_cast<int>(falsePositives));
 }
 
+TEST(SharedModels, ExactCheckerMatchesFclOnDualUr5AndYumi)
+{
+    BOLT_REQUIRE_SHARED();
+    for (const std::string name : {"dual_ur5/dual_ur5", "yumi/yumi"})
+    {
+        auto m = bolt_test::loadOrDie(bolt_test::sharedRobots() + "/" + name + ".urdf");
+        ASSERT_TRUE(m);
+        auto s = robot::loadSrdf(bolt_test::sharedRobots() + "/" + name + ".srdf", *m);
+        ASSERT_TRUE(s.isOk());
+        auto w = world(m, *s, false, 50);
+        ASSERT_TRUE(w);
+        auto ctx = w->makeContext();
+        Rng rng(33, 0);
+        const auto lo = m->lowerBounds(), hi = m->upperBounds();
+        std::vector<double> q(lo.size());
+        std::size_t mismatches = 0, colliding = 0;
+        const int count = name == "yumi/yumi" ? 300 : 2000;
+        for (int i = 0; i < count; ++i)
+        {
+            for (std::size_t k = 0; k < q.size(); ++k)
+                q[k] = rng.uniform(lo[k], hi[k]);
+            const bool naive = w->inCollisionNaive(q.data(), *ctx);
+            mismatches += w->inCollision(q.data(), *ctx) != naive;
+            colliding += naive;
+        }
+        EXPECT_EQ(mismatches, 0u) << name;
+        EXPECT_GT(colliding, 0u) << name;
+    }
+}
+
 TEST(SharedModels, DualUr5TwoThreadsMatchOneOn10000Configurations)
 {
     BOLT_REQUIRE_SHARED();
