@@ -158,8 +158,9 @@ struct CollisionContext::Impl
     /// in the relative frame (also before a leaf pair, as FCL does) and FCL's triangle test. The
     /// search is complete (every node pair whose boxes overlap is expanded until an intersecting
     /// triangle pair is found), so it answers as fcl::collide does; it differs in the order: of
-    /// the two child pairs, the one whose box centres are closer is expanded first. On ur5 that
-    /// halves the box tests on colliding pairs (113 against FCL's 232, 5,000 configurations).
+    /// the two child pairs, the one whose box centres are closer (relative to the boxes' sizes)
+    /// is expanded first. On ur5 that cuts the box tests on colliding pairs from FCL's 232 to 90
+    /// (113 with plain centre distance; 5,000 configurations).
     struct MeshPairSearch
     {
         const fcl::BVHModel<fcl::OBBRSSd> &m1, &m2;
@@ -167,9 +168,12 @@ struct CollisionContext::Impl
         fcl::Vector3d T;
         std::pair<int, int> hit{-1, -1};
         bool overlap(int b1, int b2) const { return fcl::overlap(R, T, m1.getBV(b1).bv, m2.getBV(b2).bv); }
-        double centreDistance2(int b1, int b2) const
+        /// (distance of the box centres / sum of the half-diagonals)^2: small for deep overlaps.
+        double closeness(int b1, int b2) const
         {
-            return (R * m2.getBV(b2).bv.obb.To + T - m1.getBV(b1).bv.obb.To).squaredNorm();
+            const fcl::OBBd &o1 = m1.getBV(b1).bv.obb, &o2 = m2.getBV(b2).bv.obb;
+            const double reach = o1.extent.norm() + o2.extent.norm();
+            return (R * o2.To + T - o1.To).squaredNorm() / (reach * reach);
         }
         /// Precondition: the boxes of b1 and b2 overlap.
         bool expand(int b1, int b2)
@@ -195,7 +199,7 @@ struct CollisionContext::Impl
             const bool o0 = overlap(c[0][0], c[0][1]), o1 = overlap(c[1][0], c[1][1]);
             if (o0 && o1)
             {
-                const int first = centreDistance2(c[1][0], c[1][1]) < centreDistance2(c[0][0], c[0][1]) ? 1 : 0;
+                const int first = closeness(c[1][0], c[1][1]) < closeness(c[0][0], c[0][1]) ? 1 : 0;
                 return expand(c[first][0], c[first][1]) || expand(c[1 - first][0], c[1 - first][1]);
             }
             if (o0)

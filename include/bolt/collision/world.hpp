@@ -8,7 +8,7 @@
 // then oriented boxes, then (meshes) with their convex hulls; then triangle pairs that
 // intersected in sampled configurations are tried; only then does the exact narrowphase run:
 // FCL's for pairs with a primitive, and for two meshes a search over FCL's bounding-volume trees
-// with FCL's own box and triangle tests that expands the closer child pair first (same answer
+// with FCL's own box and triangle tests that expands the deeper-overlapping child pair first (same answer
 // as fcl::collide, fewer box tests). The first collision stops the check.
 //
 // Units: metres, radians. Ownership: share the world as std::shared_ptr<const CollisionWorld>;
