@@ -1,6 +1,8 @@
 #pragma once
 // Allowed-collision-matrix generation, as MoveIt's setup assistant does it, and a robot summary
 // for `bolt robot-info`. Library functions; the CLI in tools/robot_commands.cpp only prints.
+// Both build their own CollisionWorld and run on the calling thread; results are values.
+// Deterministic for a given seed (the timing fields of RobotInfo aside).
 #include <cstddef>
 #include <cstdint>
 #include <memory>

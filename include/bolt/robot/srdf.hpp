@@ -6,6 +6,9 @@
 //
 // Joint names with a namespace prefix ("baxter/left_s0") that are not in the model are
 // matched without the prefix (up to the last '/'), as Baxter's published SRDF needs.
+//
+// Units: joint values in radians (revolute, continuous) or metres (prismatic). Srdf is a plain
+// value; the functions are reentrant (no shared state).
 #include <map>
 #include <string>
 #include <utility>
