@@ -38,7 +38,9 @@ struct AcmResult
 };
 
 /// Planning variables are sampled uniformly in their limits; other joints stay at their
-/// default. Deterministic for a given seed. Errors: meshes that cannot be loaded.
+/// default. The default configuration is RobotModel::defaultConfiguration() (every variable at
+/// 0 clamped into its limits). Deterministic for a given seed. Errors: meshes that cannot be
+/// loaded.
 Result<AcmResult> generateAcm(std::shared_ptr<const robot::RobotModel> model, const AcmOptions &options = {});
 
 struct RobotInfoOptions
