@@ -24,3 +24,12 @@ bolt_module(omplbridge SOURCES omplbridge/ompl_space.cpp omplbridge/spars2_ompl.
 bolt_module(run SOURCES run/job.cpp run/commands.cpp run/bench.cpp
   PUBLIC_DEPS bolt::eval bolt::storage bolt::render bolt::omplbridge
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json TBB::tbb)
+
+# ---- robot and collision modules (branch robot; self-contained block) ----
+# robot: URDF/SRDF model and forward kinematics (urdfdom and tinyxml2 only here).
+bolt_module(robot SOURCES robot/model.cpp robot/urdf_loader.cpp robot/srdf.cpp robot/kinematics.cpp
+  PUBLIC_DEPS bolt::util Eigen3::Eigen PRIVATE_DEPS urdfdom::urdfdom_model tinyxml2::tinyxml2)
+# collision: FCL world, per-thread contexts, ArmSpace, ACM generation (FCL, assimp, Qhull only here).
+bolt_module(collision SOURCES collision/geometry.cpp collision/hull.cpp collision/checker.cpp collision/scene.cpp
+  collision/arm_space.cpp collision/acm.cpp collision/robot_info.cpp
+  PUBLIC_DEPS bolt::robot bolt::space PRIVATE_DEPS fcl assimp::assimp Qhull::qhull_r tinyxml2::tinyxml2)

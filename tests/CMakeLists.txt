@@ -22,3 +22,6 @@ add_test(NAME cli_end_to_end
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/cli_test.sh $<TARGET_FILE:bolt> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_h5py_reads_roadmap
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/h5py_test.sh $<TARGET_FILE:bolt> ${PROJECT_SOURCE_DIR})
+
+# Robot and collision modules (their own test binary and CLI script).
+include(${CMAKE_CURRENT_SOURCE_DIR}/robot.cmake)

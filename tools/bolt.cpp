@@ -6,6 +6,7 @@
 
 #include "bolt/run/bench.hpp"
 #include "bolt/run/commands.hpp"
+#include "robot_commands.hpp"
 
 int main(int argc, char **argv)
 {
@@ -98,9 +99,15 @@ int main(int argc, char **argv)
         code = bolt::runBench(bench, std::cout, std::cerr);
     });
 
+    bolt::registerRobotCommands(app);  // robot-info, acm
+
     try
     {
         app.parse(argc, argv);
+    }
+    catch (const CLI::RuntimeError &e)
+    {
+        return e.get_exit_code();  // a robot command already printed its one-line error
     }
     catch (const CLI::ParseError &e)
     {
