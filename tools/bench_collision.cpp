@@ -14,6 +14,7 @@
 #include <ctime>
 #include <cstdio>
 #include <fstream>
+#include <atomic>
 #include <thread>
 
 #include "bolt/collision/arm_space.hpp"
@@ -75,9 +76,12 @@ int main(int argc, char **argv)
 {
     CLI::App app{"Bolt collision-checking benchmark"};
     std::size_t configs = 20000, yumiConfigs = 20000, edges = 2000;
+    std::size_t threadRepeats = 20;
     std::string shared = BOLT_DEFAULT_SHARED_DIR, source = BOLT_DEFAULT_SOURCE_DIR, jsonPath;
     std::uint64_t seed = 1;
     app.add_option("--configs", configs, "random configurations per model (default 20000)");
+    app.add_option("--thread-repeats", threadRepeats,
+                   "passes over the configurations in the thread-scaling run (default 20)");
     app.add_option("--yumi-configs", yumiConfigs, "random configurations for yumi (default 20000)");
     app.add_option("--edges", edges, "random edges for the motion check (default 2000)");
     app.add_option("--shared", shared, "folder holding robots/ (third-party models)");
@@ -241,30 +245,53 @@ int main(int argc, char **argv)
         // Wall-clock throughput, and the CPU time each thread spent per check: on a loaded
         // machine the first shows the cores we got, the second whether threads slow each other.
         double cpuPerCheck = 0.0;
+        std::size_t expectColliding = 0;  // the naive baseline's answers on these configurations
+        for (std::size_t i = 0; i < n; ++i)
+            expectColliding += row.naiveAnswer[i] != 0;
         auto run = [&](int threads) {
+            // Steady-state throughput: every thread makes its context before the clock starts,
+            // then all start together and share `threadRepeats` passes over the n configurations.
+            const std::size_t total = n * threadRepeats;
             std::vector<std::thread> pool;
             std::vector<std::size_t> counts(static_cast<std::size_t>(threads), 0);
             std::vector<double> cpu(static_cast<std::size_t>(threads), 0.0);
-            auto t0 = Clock::now();
+            std::atomic<int> ready{0};
+            std::atomic<bool> go{false};
             for (int t = 0; t < threads; ++t)
                 pool.emplace_back([&, t] {
                     auto ctx = row.exact->makeContext();
+                    row.exact->inCollision(&row.qs[0], *ctx);  // touch the context once
+                    ++ready;
+                    while (!go.load(std::memory_order_acquire))
+                        std::this_thread::yield();
                     timespec c0{}, c1{};
                     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c0);
                     std::size_t local = 0;  // no shared cache line in the loop
-                    for (std::size_t s = static_cast<std::size_t>(t); s < n; s += static_cast<std::size_t>(threads))
-                        local += row.exact->inCollision(&row.qs[s * d], *ctx);
+                    for (std::size_t s = static_cast<std::size_t>(t); s < total; s += static_cast<std::size_t>(threads))
+                        local += row.exact->inCollision(&row.qs[(s % n) * d], *ctx);
                     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c1);
                     counts[static_cast<std::size_t>(t)] = local;
                     cpu[static_cast<std::size_t>(t)] = (c1.tv_sec - c0.tv_sec) * 1e6 + (c1.tv_nsec - c0.tv_nsec) * 1e-3;
                 });
+            while (ready.load() < threads)
+                std::this_thread::yield();
+            const auto t0 = Clock::now();
+            go.store(true, std::memory_order_release);
             for (auto &p : pool)
                 p.join();
-            double total = 0.0;
-            for (double c : cpu)
-                total += c;
-            cpuPerCheck = total / static_cast<double>(n);
-            return static_cast<double>(n) / std::chrono::duration<double>(Clock::now() - t0).count();
+            const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+            double cpuTotal = 0.0;
+            std::size_t colliding = 0;
+            for (int t = 0; t < threads; ++t)
+            {
+                cpuTotal += cpu[static_cast<std::size_t>(t)];
+                colliding += counts[static_cast<std::size_t>(t)];
+            }
+            if (colliding != expectColliding * threadRepeats)
+                std::printf("  MISMATCH: %zu colliding with %d threads, expected %zu\n", colliding, threads,
+                            expectColliding * threadRepeats);
+            cpuPerCheck = cpuTotal / static_cast<double>(total);
+            return static_cast<double>(total) / wall;
         };
         const double one = run(1);
         const double cpuOne = cpuPerCheck;
