@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "bolt/spanner/query.hpp"
 #include "bolt/util/rng.hpp"
 
 namespace bolt
@@ -521,23 +522,6 @@ bool SpannerBuilder::checkAddPath(VertexId v, SampleOutcome &out)
     return violated;
 }
 
-std::vector<std::vector<double>> SpannerBuilder::shortcut(const std::vector<std::vector<double>> &chain) const
-{
-    std::vector<std::vector<double>> out{chain.front()};
-    std::size_t i = 0;
-    while (i + 1 < chain.size())
-    {
-        std::size_t j = chain.size() - 1;
-        while (j > i + 1 && !space_.checkMotion(chain[i].data(), chain[j].data()))
-            --j;
-        if (j == i + 1 && !space_.checkMotion(chain[i].data(), chain[j].data()))
-            return {};
-        out.push_back(chain[j]);
-        i = j;
-    }
-    return out;
-}
-
 bool SpannerBuilder::addQualityPath(VertexId v, VertexId r, VertexId rp, const InterfaceData &d)
 {
     const std::size_t dim = space_.dimension();
@@ -547,7 +531,7 @@ bool SpannerBuilder::addQualityPath(VertexId v, VertexId r, VertexId rp, const I
         chain = {st(r), d.sigmaA, d.pointA, st(v), d.pointB, d.sigmaB, st(rp)};
     else
         chain = {st(r), d.sigmaB, d.pointB, st(v), d.pointA, d.sigmaA, st(rp)};
-    const auto path = shortcut(chain);
+    const auto path = shortcutPath(space_, chain);
     if (path.size() < 2)
         return false;
     double length = 0.0;

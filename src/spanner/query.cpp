@@ -23,6 +23,8 @@ std::vector<std::vector<double>> shortcutPath(const CSpace &space, const std::ve
         std::size_t j = path.size() - 1;
         while (j > i + 1 && !space.checkMotion(path[i].data(), path[j].data()))
             --j;
+        if (j == i + 1 && !space.checkMotion(path[i].data(), path[j].data()))
+            return {};  // the input itself is broken here
         out.push_back(path[j]);
         i = j;
     }

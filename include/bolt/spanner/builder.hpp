@@ -136,8 +136,6 @@ private:
     bool addQualityPath(VertexId v, VertexId r, VertexId rp, const InterfaceData &d);
     /// True when the graph already has an r-rp path no longer than `length` (L1 relaxation).
     bool graphPathNoLonger(VertexId a, VertexId b, double length) const;
-    /// Greedy deterministic shortcut of a chain of states; keeps the first and last.
-    std::vector<std::vector<double>> shortcut(const std::vector<std::vector<double>> &chain) const;
 
     /// Bolt: clear the redundant edges among the vertices within Delta of the new vertex q.
     void clearEdgesNear(VertexId q);

@@ -31,7 +31,8 @@ struct QueryResult
 };
 
 /// Greedy deterministic shortcutting: from each kept state, jump to the farthest later state
-/// it can see. Never longer than the input (triangle inequality).
+/// it can see. Never longer than the input (triangle inequality). Keeps the first and last
+/// state; returns an empty path when two consecutive input states cannot be joined.
 std::vector<std::vector<double>> shortcutPath(const CSpace &space, const std::vector<std::vector<double>> &path);
 double pathLength(const CSpace &space, const std::vector<std::vector<double>> &path);
 
