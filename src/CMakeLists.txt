@@ -1,5 +1,6 @@
 # One static library per module; dependencies point one way:
-#   util <- space <- graph <- spanner <- eval <- run
+#   util <- space <- lattice, graph <- spanner <- eval <- run
+#   parallel (TBB only here: the Executor of util/executor.hpp)
 #   storage (HDF5 only here), render (cairo only here), omplbridge (OMPL only here)
 function(bolt_module name)
   cmake_parse_arguments(M "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
@@ -14,8 +15,10 @@ endfunction()
 bolt_module(util SOURCES util/status.cpp util/rng.cpp util/hash.cpp util/log.cpp)
 bolt_module(space SOURCES space/cspace.cpp space/grid_map.cpp space/map_space.cpp PUBLIC_DEPS bolt::util)
 bolt_module(graph SOURCES graph/roadmap.cpp graph/nearest.cpp PUBLIC_DEPS bolt::util PRIVATE_DEPS Boost::graph)
+bolt_module(lattice SOURCES lattice/lattice.cpp lattice/tile.cpp PUBLIC_DEPS bolt::space)
+bolt_module(parallel SOURCES parallel/tbb_executor.cpp PUBLIC_DEPS bolt::util PRIVATE_DEPS TBB::tbb)
 bolt_module(spanner SOURCES spanner/params.cpp spanner/builder.cpp spanner/query.cpp
-  PUBLIC_DEPS bolt::graph bolt::space)
+  PUBLIC_DEPS bolt::graph bolt::space bolt::lattice)
 bolt_module(eval SOURCES eval/reference.cpp eval/verify.cpp PUBLIC_DEPS bolt::spanner)
 bolt_module(storage SOURCES storage/roadmap_file.cpp PUBLIC_DEPS bolt::graph PRIVATE_DEPS hdf5::hdf5)
 bolt_module(render SOURCES render/render.cpp PUBLIC_DEPS bolt::graph bolt::space PRIVATE_DEPS PkgConfig::CAIRO)

@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 #include <unordered_set>
 
 #include <boost/graph/adjacency_list.hpp>
-#include <boost/graph/astar_search.hpp>
 
 namespace bolt
 {
@@ -16,47 +16,6 @@ using BoostGraph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undire
                                          boost::property<boost::edge_weight_t, double>>;
 using BVertex = boost::graph_traits<BoostGraph>::vertex_descriptor;
 
-struct FoundGoal
-{
-};
-struct OverBound
-{
-};
-
-class L1Heuristic : public boost::astar_heuristic<BoostGraph, double>
-{
-public:
-    L1Heuristic(const Roadmap &g, VertexId goal) : g_(&g), goal_(goal) {}
-    double operator()(BVertex v) const { return g_->distance(static_cast<VertexId>(v), goal_); }
-
-private:
-    const Roadmap *g_;
-    VertexId goal_;
-};
-
-class GoalVisitor : public boost::default_astar_visitor
-{
-public:
-    GoalVisitor(VertexId goal, double bound, const std::vector<double> *dist, const Roadmap *g)
-      : goal_(goal), bound_(bound), dist_(dist), g_(g)
-    {
-    }
-    void examine_vertex(BVertex u, const BoostGraph &) const
-    {
-        // The heap pops vertices in order of f = g + h; once f exceeds the bound, so does
-        // every path to the goal (the goal included: its f is its path length).
-        if ((*dist_)[u] + g_->distance(static_cast<VertexId>(u), goal_) > bound_)
-            throw OverBound();
-        if (u == goal_)
-            throw FoundGoal();
-    }
-
-private:
-    VertexId goal_;
-    double bound_;
-    const std::vector<double> *dist_;
-    const Roadmap *g_;
-};
 }  // namespace
 
 struct Roadmap::Impl
@@ -244,6 +203,23 @@ bool Roadmap::sameComponent(VertexId a, VertexId b) const
     return find(a) == find(b);
 }
 
+void Roadmap::settleComponents() const
+{
+    if (componentsDirty_)
+        recomputeComponents();
+    for (std::size_t i = 0; i < parent_.size(); ++i)
+        find(static_cast<VertexId>(i));
+}
+
+bool Roadmap::sameComponentReadOnly(VertexId a, VertexId b) const
+{
+    while (parent_[a] != a)
+        a = parent_[a];
+    while (parent_[b] != b)
+        b = parent_[b];
+    return a == b;
+}
+
 std::size_t Roadmap::numComponents() const
 {
     if (componentsDirty_)
@@ -267,35 +243,87 @@ PathResult Roadmap::shortestPath(VertexId a, VertexId b, double bound) const
     }
     if (a == b || !sameComponent(a, b) || distance(a, b) > bound)
         return result;
+    // A* with the L1 heuristic (consistent: edges are straight L1 segments). Boost's
+    // astar_search initialises every vertex on each call, which dominates on roadmaps of
+    // millions of vertices (NOTES.md); this search touches only the vertices it reaches. Its
+    // per-vertex buffers are per thread and reset by a generation stamp, not cleared.
+    struct Scratch
+    {
+        std::vector<std::uint32_t> stamp;
+        std::vector<double> dist;
+        std::vector<VertexId> pred;
+        std::vector<bool> closed;
+        std::uint32_t generation = 0;
+    };
+    thread_local Scratch s;
     const std::size_t n = numVertices();
-    std::vector<BVertex> pred(n);
-    std::vector<double> dist(n), cost(n);
-    std::vector<boost::default_color_type> color(n);
-    const auto index = boost::get(boost::vertex_index, impl_->g);
-    try
+    if (s.stamp.size() < n)
     {
-        boost::astar_search(impl_->g, a, L1Heuristic(*this, b),
-                            boost::predecessor_map(boost::make_iterator_property_map(pred.begin(), index))
-                                .distance_map(boost::make_iterator_property_map(dist.begin(), index))
-                                .rank_map(boost::make_iterator_property_map(cost.begin(), index))
-                                .color_map(boost::make_iterator_property_map(color.begin(), index))
-                                .visitor(GoalVisitor(b, bound, &dist, this)));
+        s.stamp.resize(n, 0);
+        s.dist.resize(n);
+        s.pred.resize(n);
+        s.closed.resize(n);
     }
-    catch (const FoundGoal &)
+    if (++s.generation == 0)  // wrapped: forget every old stamp
     {
-        result.found = true;
-        result.length = dist[b];
-        for (BVertex v = b;; v = pred[v])
+        std::fill(s.stamp.begin(), s.stamp.end(), 0);
+        s.generation = 1;
+    }
+    const std::uint32_t gen = s.generation;
+    using Entry = std::pair<double, VertexId>;  // (f, vertex); min-heap, ties by id
+    std::vector<Entry> heap;
+    auto touch = [&](VertexId v, double d, VertexId p) {
+        s.stamp[v] = gen;
+        s.dist[v] = d;
+        s.pred[v] = p;
+        s.closed[v] = false;
+    };
+    touch(a, 0.0, a);
+    heap.emplace_back(distance(a, b), a);
+    const auto &graph = impl_->g;
+    const auto weight = boost::get(boost::edge_weight, graph);
+    while (!heap.empty())
+    {
+        std::pop_heap(heap.begin(), heap.end(), std::greater<>());
+        const auto [f, u] = heap.back();
+        heap.pop_back();
+        if (s.closed[u] || f != s.dist[u] + distance(u, b))
+            continue;  // a stale entry (its vertex was reached by a shorter path since)
+        // Every path to the goal through the frontier is at least f long (the goal's f is its
+        // path length), so once f exceeds the bound no path within it exists.
+        if (f > bound)
+            return result;
+        if (u == b)
+            break;
+        s.closed[u] = true;
+        for (auto [it, end] = boost::out_edges(u, graph); it != end; ++it)
         {
-            result.vertices.push_back(static_cast<VertexId>(v));
-            if (v == a)
-                break;
+            const auto w = static_cast<VertexId>(boost::target(*it, graph));
+            const double nd = s.dist[u] + weight[*it];
+            if (s.stamp[w] != gen)
+                touch(w, nd, u);
+            else if (s.closed[w] || nd >= s.dist[w])
+                continue;
+            else
+            {
+                s.dist[w] = nd;
+                s.pred[w] = u;
+            }
+            heap.emplace_back(nd + distance(w, b), w);
+            std::push_heap(heap.begin(), heap.end(), std::greater<>());
         }
-        std::reverse(result.vertices.begin(), result.vertices.end());
     }
-    catch (const OverBound &)
+    if (s.stamp[b] != gen || !(s.dist[b] <= bound))
+        return result;
+    result.found = true;
+    result.length = s.dist[b];
+    for (VertexId v = b;; v = s.pred[v])
     {
+        result.vertices.push_back(v);
+        if (v == a)
+            break;
     }
+    std::reverse(result.vertices.begin(), result.vertices.end());
     return result;
 }
 }  // namespace bolt

@@ -4,8 +4,10 @@
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "bolt/spanner/query.hpp"
+#include "bolt/util/executor.hpp"
 #include "bolt/util/rng.hpp"
 
 namespace bolt
@@ -30,7 +32,70 @@ std::uint64_t pairKey(VertexId a, VertexId b)
 }
 VertexId keyFirst(std::uint64_t k) { return static_cast<VertexId>(k >> 32); }
 VertexId keySecond(std::uint64_t k) { return static_cast<VertexId>(k & 0xffffffffu); }
+
+std::string stateKey(const double *a, std::size_t d)
+{
+    return std::string(reinterpret_cast<const char *>(a), d * sizeof(double));
+}
+std::string motionKey(const double *a, const double *b, std::size_t d)
+{
+    std::string k(reinterpret_cast<const char *>(a), d * sizeof(double));
+    k.append(reinterpret_cast<const char *>(b), d * sizeof(double));
+    return k;
+}
 }  // namespace
+
+/// Answers of one sample's checks, keyed by the exact bytes of the states (checks are pure
+/// functions of them), and its neighbour searches with the roadmap size they saw.
+struct SpannerBuilder::Memo
+{
+    std::unordered_map<std::string, bool> valid, motion;
+    struct Near
+    {
+        std::vector<double> p;
+        std::size_t graphSize = 0;
+        std::vector<Neighbor> list;
+    };
+    std::vector<Near> near;
+};
+
+/// The space's checks through a memo (when one is set).
+class SpannerBuilder::MemoSpace final : public CSpace
+{
+public:
+    explicit MemoSpace(const CSpace &inner) : CSpace(inner.lower(), inner.upper()), inner_(inner) {}
+    void setMemo(Memo *m) { memo_ = m; }
+    bool isValid(const double *q) const override
+    {
+        if (!memo_)
+            return inner_.isValid(q);
+        auto [it, fresh] = memo_->valid.try_emplace(stateKey(q, dimension()), false);
+        if (fresh)
+            it->second = inner_.isValid(q);
+        return it->second;
+    }
+    bool checkMotion(const double *a, const double *b) const override
+    {
+        if (!memo_)
+            return inner_.checkMotion(a, b);
+        auto [it, fresh] = memo_->motion.try_emplace(motionKey(a, b, dimension()), false);
+        if (fresh)
+            it->second = inner_.checkMotion(a, b);
+        return it->second;
+    }
+
+private:
+    const CSpace &inner_;
+    Memo *memo_ = nullptr;
+};
+
+struct SpannerBuilder::Prefetched
+{
+    std::vector<double> q;
+    bool valid = false;
+    Rng rng{0, 0};  ///< the sample's stream after its draw
+    Memo memo;
+};
 
 const char *sampleOutcomeName(SampleOutcome o)
 {
@@ -68,6 +133,7 @@ SpannerBuilder::SpannerBuilder(const CSpace &space, SpannerParams params)
   , g_(space.dimension())
   , nn_(space.lower(), space.upper(), derived_.delta)
 {
+    checks_ = std::make_unique<MemoSpace>(space);
     const Status st = params_.validate("");
     if (!st)
         throw std::invalid_argument("SpannerBuilder: " + st.toString());
@@ -98,30 +164,85 @@ InterfaceData &SpannerBuilder::data(VertexId v, VertexId r, VertexId rp) { retur
 
 bool SpannerBuilder::bridged(VertexId a, VertexId b) const { return !bridged_.empty() && bridged_.count(pairKey(a, b)) != 0; }
 
+Lattice SpannerBuilder::lattice() const
+{
+    const std::size_t d = space_.dimension();
+    std::vector<double> spacing(d, derived_.latticeStep);
+    if (!params_.latticeSpacing.empty())
+    {
+        if (params_.latticeSpacing.size() != d)
+            throw std::invalid_argument("SpannerBuilder: lattice.spacing needs one entry per joint (" +
+                                        std::to_string(d) + ")");
+        for (std::size_t i = 0; i < d; ++i)
+            if (params_.latticeSpacing[i] > 0.0)
+                spacing[i] = params_.latticeSpacing[i];
+    }
+    if (!params_.latticeOffset.empty() && params_.latticeOffset.size() != d)
+        throw std::invalid_argument("SpannerBuilder: lattice.offset needs one entry per joint (" + std::to_string(d) +
+                                    ")");
+    return Lattice(space_.lower(), space_.upper(), spacing, params_.latticeOffset);
+}
+
+TileGrid SpannerBuilder::tiles() const
+{
+    const std::size_t d = space_.dimension();
+    std::vector<std::uint64_t> size = params_.tileSize;
+    if (size.empty())
+    {
+        auto s = static_cast<std::uint64_t>(std::floor(std::pow(4096.0, 1.0 / static_cast<double>(d)) + 1e-9));
+        size.assign(1, std::max<std::uint64_t>(2, s));
+    }
+    if (size.size() != 1 && size.size() != d)
+        throw std::invalid_argument("SpannerBuilder: lattice.tile_size needs one entry or one per joint (" +
+                                    std::to_string(d) + ")");
+    return TileGrid(lattice(), size);
+}
+
 std::vector<std::size_t> SpannerBuilder::latticeCounts() const
 {
-    std::vector<std::size_t> counts;
-    for (std::size_t i = 0; i < space_.dimension(); ++i)
-    {
-        const double range = space_.upper()[i] - space_.lower()[i];
-        counts.push_back(static_cast<std::size_t>(std::floor(range / derived_.latticeStep + 1e-9)) + 1);
-    }
-    return counts;
+    const Lattice lat = lattice();
+    return std::vector<std::size_t>(lat.counts().begin(), lat.counts().end());
 }
 
-std::vector<double> SpannerBuilder::latticeOrigin() const
+std::vector<double> SpannerBuilder::latticeOrigin() const { return lattice().origin(); }
+
+void SpannerBuilder::mergeTile(const TileResult &tile)
 {
-    const auto counts = latticeCounts();
-    std::vector<double> origin;
-    for (std::size_t i = 0; i < space_.dimension(); ++i)
+    const std::size_t d = space_.dimension();
+    if (!tilesCache_)
+        tilesCache_ = std::make_unique<TileGrid>(tiles());
+    const Lattice &lat = tilesCache_->lattice();
+    std::vector<double> q(d);
+    stats_.latticePoints += tile.pointsChecked;
+    stats_.latticeMotions += tile.motionsChecked;
+    for (std::size_t k = 0; k < tile.points.size(); ++k)
     {
-        const double range = space_.upper()[i] - space_.lower()[i];
-        origin.push_back(space_.lower()[i] + 0.5 * (range - static_cast<double>(counts[i] - 1) * derived_.latticeStep));
+        const std::uint64_t lin = tile.points[k];
+        lat.pointAt(lin, q.data());
+        // Lattice vertices are added as the pre-sampling step does (no criteria, no abandoning:
+        // nobody has interface data yet).
+        const VertexId v = g_.addVertex(q.data(), VertexType::Lattice);
+        nn_.add(g_, v);
+        iface_.emplace_back();
+        ++stats_.latticeVertices;
+        if (!params_.switches.latticeEdges)
+            continue;
+        latticeIds_.emplace(lin, v);
+        const std::uint32_t mask = tile.lowerEdges[k];
+        for (std::size_t a = 0; a < d; ++a)
+            if (mask & (std::uint32_t(1) << a))
+            {
+                auto it = latticeIds_.find(lin - lat.strides()[a]);
+                if (it == latticeIds_.end())
+                    throw std::logic_error("mergeTile: an edge's lower end was not merged (tiles out of order)");
+                if (g_.addEdge(it->second, v))
+                    ++stats_.latticeEdges;
+            }
     }
-    return origin;
+    ++stats_.tilesDone;
 }
 
-void SpannerBuilder::runLattice()
+void SpannerBuilder::runLattice(const std::function<bool()> &shouldStop)
 {
     if (latticeDone_ || !params_.switches.lattice)
     {
@@ -129,59 +250,101 @@ void SpannerBuilder::runLattice()
         return;
     }
     const auto t0 = std::chrono::steady_clock::now();
-    const std::size_t d = space_.dimension();
-    const auto counts = latticeCounts();
-    const auto origin = latticeOrigin();
-    std::size_t total = 1;
-    std::vector<std::size_t> stride(d);
-    for (std::size_t i = 0; i < d; ++i)
+    const double alreadySpent = stats_.latticeSeconds;
+    auto elapsed = [&] { return alreadySpent + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+    if (!tilesCache_)
+        tilesCache_ = std::make_unique<TileGrid>(tiles());
+    const TileGrid &grid = *tilesCache_;
+    stats_.tilesTotal = grid.numTiles();
+    const SerialExecutor serial;
+    const Executor &ex = executor_ ? *executor_ : serial;
+    const std::size_t window =
+        params_.tilesInFlight ? params_.tilesInFlight : static_cast<std::size_t>(4 * std::max(1u, ex.concurrency()));
+    std::vector<TileResult> slots(window);
+    const std::uint64_t first = stats_.tilesDone;
+    std::uint64_t todo = grid.numTiles() - first;
+    if (params_.maxTiles && params_.maxTiles < grid.numTiles())
+        todo = params_.maxTiles > first ? params_.maxTiles - first : 0;
+    const bool edges = params_.switches.latticeEdges;
+    ex.orderedStream(
+        todo, window,
+        [&](std::uint64_t i, std::size_t slot) { slots[slot] = computeTile(space_, grid, first + i, edges); },
+        [&](std::uint64_t, std::size_t slot) {
+            mergeTile(slots[slot]);
+            slots[slot] = TileResult{};  // release its memory now
+            if (params_.maxSeconds > 0 && elapsed() >= params_.maxSeconds)
+                return false;
+            return !(shouldStop && shouldStop());
+        });
+    stats_.latticeSeconds = elapsed();
+    if (stats_.tilesDone < grid.numTiles())
     {
-        stride[i] = total;
-        total *= counts[i];
-    }
-    const VertexId none = ~VertexId(0);
-    std::vector<VertexId> vertexAt(params_.switches.latticeEdges ? total : 0, none);
-    std::vector<std::size_t> idx(d, 0);
-    std::vector<double> q(d);
-    for (std::size_t lin = 0; lin < total; ++lin)
-    {
-        for (std::size_t i = 0; i < d; ++i)
-            q[i] = origin[i] + static_cast<double>(idx[i]) * derived_.latticeStep;
-        ++stats_.latticePoints;
-        if (space_.isValid(q.data()))
-        {
-            const VertexId v = g_.addVertex(q.data(), VertexType::Lattice);
-            nn_.add(g_, v);
-            iface_.emplace_back();
-            ++stats_.latticeVertices;
-            if (params_.switches.latticeEdges)
-            {
-                vertexAt[lin] = v;
-                for (std::size_t a = 0; a < d; ++a)
-                    if (idx[a] > 0)
-                    {
-                        const VertexId u = vertexAt[lin - stride[a]];
-                        if (u != none && space_.checkMotion(g_.state(u), q.data()))
-                            g_.addEdge(u, v);
-                    }
-            }
-        }
-        for (std::size_t i = 0; i < d; ++i)  // odometer, axis 0 fastest
-        {
-            if (++idx[i] < counts[i])
-                break;
-            idx[i] = 0;
-        }
+        const bool budget = (params_.maxTiles && stats_.tilesDone >= params_.maxTiles) ||
+                            (params_.maxSeconds > 0 && elapsed() >= params_.maxSeconds);
+        stats_.status = budget ? BuildStatus::BudgetReached : BuildStatus::Interrupted;
+        return;
     }
     latticeDone_ = true;
-    stats_.latticeSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    latticeIds_ = {};
 }
 
 BuildStats SpannerBuilder::build(const std::function<bool()> &shouldStop)
 {
-    runLattice();
+    runLattice(shouldStop);
+    if (!latticeDone_)
+        return stats_;  // a budget or a stop request ended the tile phase
     runSampling(shouldStop);
     return stats_;
+}
+
+bool SpannerBuilder::drawSample(Rng &rng, double *q, const CSpace &checks) const
+{
+    for (unsigned t = 0; t < kSampleTries; ++t)
+    {
+        space_.sampleUniform(rng, q);
+        if (checks.isValid(q))
+            return true;
+    }
+    return false;
+}
+
+void SpannerBuilder::prefetch(std::uint64_t k, Prefetched &out) const
+{
+    const std::size_t d = space_.dimension();
+    out.q.assign(d, 0.0);
+    out.memo = Memo{};
+    out.rng = Rng(params_.seed, k);
+    MemoSpace checks(space_);
+    checks.setMemo(&out.memo);
+    out.valid = drawSample(out.rng, out.q.data(), checks);
+    if (!out.valid)
+        return;
+    const Neighborhood n = findNeighborhood(out.q.data(), checks, &out.memo, true);
+    if (n.visible.empty() || !qualityOn_)
+        return;
+    // The quality criterion's near samples and their representatives, as checkQuality asks.
+    Rng rng = out.rng;
+    std::vector<double> s(d);
+    for (unsigned i = 0; i < nearSamples_; ++i)
+    {
+        bool found = false;
+        for (unsigned t = 0; t < params_.nearSampleTries && !found; ++t)
+            found = space_.sampleL1Ball(rng, out.q.data(), derived_.denseDelta, s.data()) && checks.isValid(s.data()) &&
+                    checks.checkMotion(out.q.data(), s.data());
+        VertexId r;
+        if (found)
+            findRepresentative(s.data(), r, checks, &out.memo);
+    }
+}
+
+void SpannerBuilder::countOutcome(SampleOutcome o)
+{
+    ++stats_.samples;
+    ++stats_.outcomes[static_cast<std::size_t>(o)];
+    if (o == SampleOutcome::Nothing)
+        ++stats_.consecutiveFailures;
+    else
+        stats_.consecutiveFailures = 0;
 }
 
 void SpannerBuilder::runSampling(const std::function<bool()> &shouldStop)
@@ -191,6 +354,9 @@ void SpannerBuilder::runSampling(const std::function<bool()> &shouldStop)
     std::vector<double> q(d);
     const double alreadySpent = stats_.samplingSeconds;
     auto elapsed = [&] { return alreadySpent + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+    const bool parallel = executor_ && executor_->concurrency() > 1;
+    std::vector<Prefetched> batch;
+    std::size_t next = 0;  // next entry of batch to commit
     while (true)
     {
         if (!qualityOn_ && stats_.consecutiveFailures >= params_.coverageFailures)
@@ -222,37 +388,111 @@ void SpannerBuilder::runSampling(const std::function<bool()> &shouldStop)
                 break;
             }
         }
-        Rng rng(params_.seed, nextSample_++);
-        bool valid = false;
-        for (unsigned t = 0; t < kSampleTries && !valid; ++t)
+        SampleOutcome o = SampleOutcome::Nothing;
+        if (!parallel)
         {
-            space_.sampleUniform(rng, q.data());
-            valid = space_.isValid(q.data());
+            Rng rng(params_.seed, nextSample_++);
+            if (drawSample(rng, q.data(), *checks_))
+                o = processSample(q.data(), rng);
         }
-        ++stats_.samples;
-        const SampleOutcome o = valid ? processSample(q.data(), rng) : SampleOutcome::Nothing;
-        ++stats_.outcomes[static_cast<std::size_t>(o)];
-        if (o == SampleOutcome::Nothing)
-            ++stats_.consecutiveFailures;
         else
-            stats_.consecutiveFailures = 0;
+        {
+            if (next == batch.size())
+            {
+                // Pre-check the next batch against the roadmap as it is now; nothing writes
+                // while the batch runs.
+                g_.settleComponents();
+                batch.resize(params_.sampleBatch);
+                const std::uint64_t base = nextSample_;
+                executor_->parallelFor(batch.size(), [&](std::size_t i) { prefetch(base + i, batch[i]); });
+                next = 0;
+            }
+            Prefetched &p = batch[next++];
+            ++nextSample_;
+            if (p.valid)
+            {
+                memo_ = &p.memo;
+                checks_->setMemo(memo_);
+                o = processSample(p.q.data(), p.rng);
+                checks_->setMemo(nullptr);
+                memo_ = nullptr;
+            }
+        }
+        countOutcome(o);
     }
     stats_.samplingSeconds = elapsed();
 }
 
-SpannerBuilder::Neighborhood SpannerBuilder::findNeighborhood(const double *q) const
+std::vector<Neighbor> SpannerBuilder::within(const double *p, Memo *memo) const
+{
+    if (!memo)
+        return nn_.withinRadius(g_, p, derived_.delta);
+    const std::size_t d = space_.dimension();
+    for (Memo::Near &e : memo->near)
+    {
+        if (!std::equal(e.p.begin(), e.p.end(), p))
+            continue;
+        // Vertices are never removed: the answer now is the old one plus the new vertices within
+        // Delta (same distance arithmetic as NearestNeighbors), in (distance, id) order.
+        const std::size_t n = g_.numVertices();
+        if (e.graphSize < n)
+        {
+            for (std::size_t v = e.graphSize; v < n; ++v)
+            {
+                const double *x = g_.state(static_cast<VertexId>(v));
+                double dist = 0.0;
+                for (std::size_t i = 0; i < d; ++i)
+                    dist += std::fabs(x[i] - p[i]);
+                if (dist <= derived_.delta)
+                    e.list.push_back({dist, static_cast<VertexId>(v)});
+            }
+            std::sort(e.list.begin(), e.list.end());
+            e.graphSize = n;
+        }
+        return e.list;
+    }
+    Memo::Near e;
+    e.p.assign(p, p + d);
+    e.graphSize = g_.numVertices();
+    e.list = nn_.withinRadius(g_, p, derived_.delta);
+    memo->near.push_back(e);
+    return e.list;
+}
+
+SpannerBuilder::Neighborhood SpannerBuilder::findNeighborhood(const double *q, const CSpace &checks, Memo *memo,
+                                                              bool concurrent) const
 {
     Neighborhood n;
-    n.graph = nn_.withinRadius(g_, q, derived_.delta);
-    for (const Neighbor &nb : n.graph)
-        if (space_.checkMotion(q, g_.state(nb.id)))
-            n.visible.push_back(nb.id);
+    n.graph = within(q, memo);
+    auto same = [&](VertexId a, VertexId b) {
+        return concurrent ? g_.sameComponentReadOnly(a, b) : g_.sameComponent(a, b);
+    };
+    bool oneComponent = true;
+    for (std::size_t i = 1; i < n.graph.size() && oneComponent; ++i)
+        oneComponent = same(n.graph[0].id, n.graph[i].id);
+    if (!oneComponent)
+    {
+        for (const Neighbor &nb : n.graph)
+            if (checks.checkMotion(q, g_.state(nb.id)))
+                n.visible.push_back(nb.id);
+        return n;
+    }
+    // One component: connectivity cannot apply; coverage and quality need the nearest visible
+    // neighbour, the interface criterion whether the two nearest are visible.
+    for (std::size_t i = 0; i < n.graph.size(); ++i)
+        if (checks.checkMotion(q, g_.state(n.graph[i].id)))
+        {
+            n.visible.push_back(n.graph[i].id);
+            if (i == 0 && n.graph.size() > 1 && checks.checkMotion(q, g_.state(n.graph[1].id)))
+                n.visible.push_back(n.graph[1].id);
+            break;
+        }
     return n;
 }
 
 SampleOutcome SpannerBuilder::processSample(const double *q, Rng &rng)
 {
-    const Neighborhood n = findNeighborhood(q);
+    const Neighborhood n = findNeighborhood(q, *checks_, memo_, false);
     SampleOutcome out = SampleOutcome::Nothing;
     if (checkCoverage(q, n))
         return SampleOutcome::CoverageVertex;
@@ -294,7 +534,7 @@ bool SpannerBuilder::checkConnectivity(const double *q, const Neighborhood &n, S
         // Delta of q, so the edge is at most 2 Delta long), nearest pairs first.
         for (std::size_t i = 0; i < vis.size(); ++i)
             for (std::size_t j = i + 1; j < vis.size(); ++j)
-                if (!g_.sameComponent(vis[i], vis[j]) && space_.checkMotion(g_.state(vis[i]), g_.state(vis[j])))
+                if (!g_.sameComponent(vis[i], vis[j]) && checks_->checkMotion(g_.state(vis[i]), g_.state(vis[j])))
                     g_.addEdge(vis[i], vis[j]);
         bool joined = true;
         for (std::size_t i = 1; i < vis.size() && joined; ++i)
@@ -323,7 +563,7 @@ bool SpannerBuilder::checkInterface(const double *q, const Neighborhood &n, Samp
     if (g_.hasEdge(v0, v1))
         return false;
     const bool relax = params_.switches.l1Relaxation;
-    if (space_.checkMotion(g_.state(v0), g_.state(v1)))
+    if (checks_->checkMotion(g_.state(v0), g_.state(v1)))
     {
         if (relax && graphPathNoLonger(v0, v1, g_.distance(v0, v1)))
             return false;
@@ -343,10 +583,10 @@ bool SpannerBuilder::checkInterface(const double *q, const Neighborhood &n, Samp
     return true;
 }
 
-bool SpannerBuilder::findRepresentative(const double *s, VertexId &rep) const
+bool SpannerBuilder::findRepresentative(const double *s, VertexId &rep, const CSpace &checks, Memo *memo) const
 {
-    for (const Neighbor &nb : nn_.withinRadius(g_, s, derived_.delta))
-        if (space_.checkMotion(s, g_.state(nb.id)))
+    for (const Neighbor &nb : within(s, memo))
+        if (checks.checkMotion(s, g_.state(nb.id)))
         {
             rep = nb.id;
             return true;
@@ -364,12 +604,12 @@ bool SpannerBuilder::checkQuality(const double *q, const Neighborhood &n, Rng &r
     {
         bool found = false;
         for (unsigned t = 0; t < params_.nearSampleTries && !found; ++t)
-            found = space_.sampleL1Ball(rng, q, derived_.denseDelta, s.data()) && space_.isValid(s.data()) &&
-                    space_.checkMotion(q, s.data());
+            found = space_.sampleL1Ball(rng, q, derived_.denseDelta, s.data()) && checks_->isValid(s.data()) &&
+                    checks_->checkMotion(q, s.data());
         if (!found)
             continue;  // every try failed: do not use the last draw
         VertexId r;
-        if (!findRepresentative(s.data(), r))
+        if (!findRepresentative(s.data(), r, *checks_, memo_))
         {
             // Nobody sees s: take the chance to cover it.
             addVertex(s.data(), VertexType::Coverage);
@@ -505,7 +745,7 @@ bool SpannerBuilder::checkAddPath(VertexId v, SampleOutcome &out)
         if (!(rm > derived_.stretch * pd->d))
             continue;
         const InterfaceData d = *pd;  // adding vertices may abandon v's interface data
-        if (space_.checkMotion(g_.state(r), g_.state(rp)))
+        if (checks_->checkMotion(g_.state(r), g_.state(rp)))
         {
             if (params_.switches.l1Relaxation && graphPathNoLonger(r, rp, g_.distance(r, rp)))
                 continue;
@@ -531,7 +771,7 @@ bool SpannerBuilder::addQualityPath(VertexId v, VertexId r, VertexId rp, const I
         chain = {st(r), d.sigmaA, d.pointA, st(v), d.pointB, d.sigmaB, st(rp)};
     else
         chain = {st(r), d.sigmaB, d.pointB, st(v), d.pointA, d.sigmaA, st(rp)};
-    const auto path = shortcutPath(space_, chain);
+    const auto path = shortcutPath(*checks_, chain);
     if (path.size() < 2)
         return false;
     double length = 0.0;

@@ -40,6 +40,17 @@ Status SpannerParams::validate(const std::string &file) const
         return bad("algorithm.near_sample_tries", "must be positive");
     if (maxSeconds < 0.0 || !std::isfinite(maxSeconds))
         return bad("budget.max_seconds", "must be zero (none) or positive");
+    for (double v : latticeSpacing)
+        if (!(v >= 0.0) || !std::isfinite(v))
+            return bad("lattice.spacing", "must be zero (beta) or positive");
+    for (double v : latticeOffset)
+        if (!(v >= 0.0) || !std::isfinite(v))
+            return bad("lattice.offset", "must be zero or positive");
+    for (std::uint64_t v : tileSize)
+        if (v == 0)
+            return bad("lattice.tile_size", "must be at least 1");
+    if (sampleBatch == 0)
+        return bad("parallel.sample_batch", "must be at least 1");
     if (switches.latticeEdges && !switches.lattice)
         return bad("algorithm.switches.lattice_edges", "needs lattice on");
     return Status::ok();

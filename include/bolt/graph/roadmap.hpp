@@ -78,6 +78,11 @@ public:
 
     bool sameComponent(VertexId a, VertexId b) const;
     std::size_t numComponents() const;
+    /// Settles the lazily kept components (recomputed after removals, paths compressed) so
+    /// that sameComponentReadOnly may then be called from many threads while nobody writes.
+    void settleComponents() const;
+    /// sameComponent without writes; only valid after settleComponents() and before any write.
+    bool sameComponentReadOnly(VertexId a, VertexId b) const;
 
     /// A* from a to b (L1 heuristic, admissible since edges are straight L1 segments).
     /// When the shortest path is longer than `bound` the search may stop early and report

@@ -14,6 +14,20 @@
 //    modified Connected Interfaces theorem).
 // Samples come from per-sample streams Rng(seed, k), so sample k is the same whatever else
 // happens; the build is deterministic for a seed.
+//
+// Parallelism (both phases give the same roadmap for any thread count):
+//  - Lattice: the lattice is cut into tiles (bolt/lattice); tiles are checked in parallel
+//    (Executor::orderedStream, a bounded number in flight) and merged one by one in tile order.
+//  - Sampling: a batch of `sampleBatch` samples is drawn and pre-checked in parallel against
+//    the roadmap as it was at the start of the batch (validity, neighbours within Delta and
+//    their visibility, the near samples of the quality criterion and their representatives);
+//    then the samples are committed one by one in sample order with the criteria applied to the
+//    current roadmap. Checks are pure functions of the states, so a commit reuses every
+//    pre-computed answer it asks for again and computes the rest (e.g. against a vertex added
+//    earlier in the batch): the decisions are exactly those of a sequential build.
+//  - Visibility is computed lazily, with the same decisions as checking every neighbour: when
+//    all neighbours within Delta are in one component, only the nearest visible one (and
+//    whether the two nearest are visible) can matter.
 #include <array>
 #include <chrono>
 #include <cstdint>
@@ -27,6 +41,8 @@
 
 #include "bolt/graph/nearest.hpp"
 #include "bolt/graph/roadmap.hpp"
+#include "bolt/lattice/lattice.hpp"
+#include "bolt/lattice/tile.hpp"
 #include "bolt/space/cspace.hpp"
 #include "bolt/spanner/params.hpp"
 
@@ -64,6 +80,10 @@ struct BuildStats
     std::uint64_t samples = 0;           ///< random samples processed
     std::uint64_t latticePoints = 0;     ///< lattice points examined
     std::uint64_t latticeVertices = 0;   ///< valid ones added
+    std::uint64_t latticeEdges = 0;      ///< lattice-neighbour edges added
+    std::uint64_t latticeMotions = 0;    ///< motion checks of the tile phase
+    std::uint64_t tilesTotal = 0;        ///< tiles of the lattice
+    std::uint64_t tilesDone = 0;         ///< tiles merged
     std::uint64_t qualityEnabledAt = 0;  ///< sample index at which quality started (0 = from start)
     std::uint64_t consecutiveFailures = 0;
     std::uint64_t clearedEdges = 0;
@@ -80,6 +100,8 @@ struct InterfaceData
     double d = 0;  ///< |sigmaA - sigmaB| when both are set
 };
 
+class Executor;
+
 class SpannerBuilder
 {
 public:
@@ -93,10 +115,22 @@ public:
     const NearestNeighbors &nearest() const { return nn_; }
     const BuildStats &stats() const { return stats_; }
 
-    /// Both phases to the end (or a budget). `shouldStop` is polled between samples.
+    /// Where the parallel parts run (not owned; must outlive the builder's calls). Null or
+    /// never set: on the calling thread. The roadmap does not depend on it.
+    void setExecutor(const Executor *executor) { executor_ = executor; }
+
+    /// Both phases to the end (or a budget). `shouldStop` is polled between tiles and samples.
     BuildStats build(const std::function<bool()> &shouldStop = {});
-    /// Lattice pre-sampling (no-op unless the lattice switch is on).
-    void runLattice();
+    /// Lattice pre-sampling through tiles (no-op unless the lattice switch is on). Stops early on
+    /// max_tiles, max_seconds or shouldStop (status budget reached / interrupted).
+    void runLattice(const std::function<bool()> &shouldStop = {});
+    /// The lattice of this build (spacing, offset and counts from the parameters).
+    Lattice lattice() const;
+    /// Its tiles (tile size from the parameters, or automatic).
+    TileGrid tiles() const;
+    /// Adds one checked tile: its valid points as lattice vertices, and its valid lattice edges
+    /// when lattice_edges is on. Tiles must come in enumeration order (lower ends first).
+    void mergeTile(const TileResult &tile);
     /// Random sampling until M consecutive failures, a budget, or shouldStop.
     void runSampling(const std::function<bool()> &shouldStop = {});
 
@@ -109,7 +143,7 @@ public:
     VertexId addVertex(const double *q, VertexType type);
     bool connect(VertexId a, VertexId b) { return g_.addEdge(a, b); }
     const InterfaceData *interfaceData(VertexId v, VertexId r, VertexId rp) const;
-    /// Lattice geometry: points per axis and the first point (centred in the bounds).
+    /// Lattice geometry: points per axis and the first point.
     std::vector<std::size_t> latticeCounts() const;
     std::vector<double> latticeOrigin() const;
 
@@ -117,16 +151,31 @@ private:
     struct Neighborhood
     {
         std::vector<Neighbor> graph;     ///< within Delta, sorted
-        std::vector<VertexId> visible;   ///< of those, visible from q, same order
+        /// Of those, visible from q, same order; lazily computed: complete when the neighbours
+        /// span two or more components, else only the nearest visible one and, when it is
+        /// graph[0], graph[1] if visible (all the criteria can use then).
+        std::vector<VertexId> visible;
     };
-    Neighborhood findNeighborhood(const double *q) const;
+    struct Memo;
+    class MemoSpace;
+    struct Prefetched;
+    /// `concurrent`: read the components without writes (pre-checks in parallel).
+    Neighborhood findNeighborhood(const double *q, const CSpace &checks, Memo *memo, bool concurrent) const;
+    /// Vertices within Delta of p; a memo that searched p before only extends its list with
+    /// the vertices added since.
+    std::vector<Neighbor> within(const double *p, Memo *memo) const;
+    /// Pre-checks sample k against the roadmap as it is (const; runs concurrently).
+    void prefetch(std::uint64_t k, Prefetched &out) const;
+    /// Draws sample k (valid or not) into q; rng is left where processSample continues.
+    bool drawSample(Rng &rng, double *q, const CSpace &checks) const;
+    void countOutcome(SampleOutcome o);
     bool checkCoverage(const double *q, const Neighborhood &n);
     bool checkConnectivity(const double *q, const Neighborhood &n, SampleOutcome &out);
     bool checkInterface(const double *q, const Neighborhood &n, SampleOutcome &out);
     bool checkQuality(const double *q, const Neighborhood &n, Rng &rng, SampleOutcome &out);
 
     /// Nearest vertex within Delta visible from s, or none.
-    bool findRepresentative(const double *s, VertexId &rep) const;
+    bool findRepresentative(const double *s, VertexId &rep, const CSpace &checks, Memo *memo) const;
     void updatePairPoints(VertexId rep, const double *q, VertexId r, const double *s);
     void distanceCheck(VertexId rep, const double *q, VertexId r, const double *s, VertexId rp);
     std::vector<VertexId> computeVPP(VertexId v, VertexId vp) const;
@@ -146,6 +195,11 @@ private:
     InterfaceData &data(VertexId v, VertexId r, VertexId rp);
 
     const CSpace &space_;
+    std::unique_ptr<MemoSpace> checks_;  ///< space_ seen through the memo of the sample in commit
+    Memo *memo_ = nullptr;               ///< that memo, or null
+    const Executor *executor_ = nullptr;
+    std::unordered_map<std::uint64_t, VertexId> latticeIds_;  ///< lattice index -> vertex, tile phase only
+    std::unique_ptr<TileGrid> tilesCache_;
     SpannerParams params_;
     DerivedParams derived_;
     Roadmap g_;

@@ -5,6 +5,7 @@
 // override any switch in either.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "bolt/util/status.hpp"
 
@@ -55,6 +56,21 @@ struct SpannerParams
     /// Budgets: 0 means none. A build that stops on a budget reports "budget reached".
     std::uint64_t maxSamples = 0;
     double maxSeconds = 0.0;
+    /// Lattice tiles merged at most (0 = all); the sampling phase is then skipped.
+    std::uint64_t maxTiles = 0;
+
+    /// Lattice spacing per joint; empty = beta on every joint, an entry of 0 = beta for that joint.
+    std::vector<double> latticeSpacing;
+    /// Position of the first lattice point above each joint's lower limit; empty = centred.
+    std::vector<double> latticeOffset;
+    /// Lattice points per tile along each joint (one entry for all, or one per joint);
+    /// empty = automatic: floor(4096^(1/d)) per joint, at least 2 (2-D: 64, 3-D: 16, 6-D: 4, 12-D: 2).
+    std::vector<std::uint64_t> tileSize;
+    /// Tiles being checked at once (bounds the memory of the tile phase); 0 = 4 x threads.
+    std::size_t tilesInFlight = 0;
+    /// Random samples drawn and pre-checked in parallel per batch before they are committed
+    /// one by one in order. Affects speed only, never the roadmap. Default 64.
+    unsigned sampleBatch = 64;
     std::uint64_t seed = 1;
 
     /// Checks ranges; the error names the job key (e.g. "algorithm.delta_fraction").

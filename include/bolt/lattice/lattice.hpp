@@ -1,0 +1,77 @@
+#pragma once
+// The joint-space lattice of Bolt's pre-sampling step (Coleman & Correll, "Sparser Sparse
+// Roadmaps", eq. 3: a d-cubic honeycomb of spacing beta = 2 Delta / d - Psi) and its
+// partition into tiles, the unit of parallel (and later distributed) work.
+//
+// Lattice: along joint i there are counts[i] points origin[i] + k * spacing[i], k = 0..counts[i]-1.
+// Spacing defaults to beta on every joint; a job may override it per joint (a uniform lattice
+// in 12-D is far too large: see README "Sizing a lattice"). By default the points are centred
+// in the joint range; an offset per joint places the first point at lower[i] + offset[i].
+// A point has a linear index with joint 0 varying fastest (fits 64 bits: the constructor
+// refuses lattices of more than 2^62 points).
+//
+// Tiles: blocks of tileSize[i] consecutive indices along each joint (the last block along a
+// joint may be shorter), enumerated with joint 0 fastest. Tile t holds the points whose index
+// along each joint falls in its block; points of a tile are enumerated joint 0 fastest.
+//
+// Lattice and TileGrid are immutable values, safe to share between threads.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace bolt
+{
+class Lattice
+{
+public:
+    /// spacing[i] > 0 for every joint; offset empty (centred) or offset[i] in [0, upper-lower].
+    /// Throws std::invalid_argument on mismatched sizes, non-positive spacing, an offset outside
+    /// the range, or more than 2^62 points.
+    Lattice(const std::vector<double> &lower, const std::vector<double> &upper, std::vector<double> spacing,
+            const std::vector<double> &offset = {});
+
+    std::size_t dimension() const { return counts_.size(); }
+    const std::vector<std::uint64_t> &counts() const { return counts_; }
+    const std::vector<double> &origin() const { return origin_; }
+    const std::vector<double> &spacing() const { return spacing_; }
+    /// Number of lattice points (product of counts).
+    std::uint64_t size() const { return size_; }
+    /// strides[i] = product of counts[0..i-1].
+    const std::vector<std::uint64_t> &strides() const { return strides_; }
+
+    std::uint64_t linearIndex(const std::uint64_t *index) const;
+    void index(std::uint64_t linear, std::uint64_t *out) const;
+    /// The configuration of the point with this per-joint index.
+    void point(const std::uint64_t *index, double *out) const;
+    void pointAt(std::uint64_t linear, double *out) const;
+
+private:
+    std::vector<std::uint64_t> counts_, strides_;
+    std::vector<double> origin_, spacing_;
+    std::uint64_t size_ = 1;
+};
+
+class TileGrid
+{
+public:
+    /// tileSize: one entry per joint (>= 1), or a single entry used for every joint.
+    /// Throws std::invalid_argument on a zero size or a size list of the wrong length.
+    TileGrid(const Lattice &lattice, const std::vector<std::uint64_t> &tileSize);
+
+    const Lattice &lattice() const { return lattice_; }
+    std::uint64_t numTiles() const { return numTiles_; }
+    const std::vector<std::uint64_t> &tilesPerAxis() const { return tilesPerAxis_; }
+    const std::vector<std::uint64_t> &tileSize() const { return tileSize_; }
+    /// The first index (inclusive) and the end index (exclusive) of tile t along each joint.
+    void bounds(std::uint64_t tile, std::uint64_t *begin, std::uint64_t *end) const;
+    /// Number of lattice points in tile t.
+    std::uint64_t pointsIn(std::uint64_t tile) const;
+    /// Linear lattice indices of tile t's points, in enumeration order.
+    std::vector<std::uint64_t> points(std::uint64_t tile) const;
+
+private:
+    Lattice lattice_;
+    std::vector<std::uint64_t> tileSize_, tilesPerAxis_;
+    std::uint64_t numTiles_ = 1;
+};
+}  // namespace bolt
