@@ -25,7 +25,7 @@ bolt_module(render SOURCES render/render.cpp PUBLIC_DEPS bolt::graph bolt::space
 bolt_module(omplbridge SOURCES omplbridge/ompl_space.cpp omplbridge/spars2_ompl.cpp
   PUBLIC_DEPS bolt::spanner PRIVATE_DEPS bolt::ompl)
 bolt_module(run SOURCES run/job.cpp run/commands.cpp run/bench.cpp
-  PUBLIC_DEPS bolt::eval bolt::storage bolt::render bolt::omplbridge
+  PUBLIC_DEPS bolt::eval bolt::storage bolt::render bolt::omplbridge bolt::collision bolt::parallel
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json TBB::tbb)
 
 # ---- robot and collision modules (branch robot; self-contained block) ----
@@ -34,5 +34,5 @@ bolt_module(robot SOURCES robot/model.cpp robot/urdf_loader.cpp robot/srdf.cpp r
   PUBLIC_DEPS bolt::util Eigen3::Eigen PRIVATE_DEPS urdfdom::urdfdom_model tinyxml2::tinyxml2)
 # collision: FCL world, per-thread contexts, ArmSpace, ACM generation (FCL, assimp, Qhull only here).
 bolt_module(collision SOURCES collision/geometry.cpp collision/hull.cpp collision/checker.cpp collision/scene.cpp
-  collision/arm_space.cpp collision/acm.cpp collision/robot_info.cpp
+  collision/arm_space.cpp collision/arm_loader.cpp collision/acm.cpp collision/robot_info.cpp
   PUBLIC_DEPS bolt::robot bolt::space PRIVATE_DEPS fcl assimp::assimp Qhull::qhull_r tinyxml2::tinyxml2)

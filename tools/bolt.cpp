@@ -20,10 +20,15 @@ int main(int argc, char **argv)
     b->add_option("job", build.job, "Job file (YAML)")->required();
     b->add_option("--out", build.out, "Roadmap file to write (HDF5)")->required();
     auto *seedOpt = b->add_option("--seed", buildSeed, "Override the job's seed");
+    int buildThreads = 0;
+    auto *threadsOpt = b->add_option("--threads", buildThreads, "Threads (default: the job's parallel.threads; 0 = all)")
+                           ->check(CLI::Range(0, 1024));
     b->add_flag("--json", build.json, "Print the summary as JSON");
     b->callback([&] {
         if (*seedOpt)
             build.seed = buildSeed;
+        if (*threadsOpt)
+            build.threads = buildThreads;
         code = bolt::runBuild(build, std::cout, std::cerr);
     });
 

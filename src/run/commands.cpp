@@ -1,5 +1,7 @@
 #include "bolt/run/commands.hpp"
 
+#include "bolt/parallel/tbb_executor.hpp"
+
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -68,25 +70,57 @@ Status checkOutput(const std::string &path)
 struct Built
 {
     Job job;
-    std::shared_ptr<MapSpace> space;
+    std::shared_ptr<MapSpace> space;   ///< map jobs
+    std::optional<collision::LoadedArm> arm;  ///< robot jobs
+    const CSpace *cspace = nullptr;    ///< whichever of the two
+    std::unique_ptr<TbbExecutor> executor;
     std::unique_ptr<SpannerBuilder> builder;
     BuildStats stats;
 };
 
-Result<Built> buildFromJob(const std::string &jobPath, std::optional<std::uint64_t> seed)
+Result<Built> buildFromJob(const std::string &jobPath, std::optional<std::uint64_t> seed,
+                           std::optional<int> threads = std::nullopt)
 {
     auto job = loadJob(jobPath);
     if (!job)
         return job.status();
     if (seed)
         job->params.seed = *seed;
-    auto space = makeSpace(*job);
-    if (!space)
-        return space.status();
+    if (threads)
+        job->parallel.threads = *threads;
     Built b;
+    if (job->robot)
+    {
+        auto arm = makeArm(*job);
+        if (!arm)
+            return arm.status();
+        b.arm = std::move(*arm);
+        b.cspace = b.arm->space.get();
+    }
+    else
+    {
+        auto space = makeSpace(*job);
+        if (!space)
+            return space.status();
+        b.space = *space;
+        b.cspace = b.space.get();
+    }
     b.job = std::move(*job);
-    b.space = *space;
-    b.builder = std::make_unique<SpannerBuilder>(*b.space, b.job.params);
+    try
+    {
+        b.builder = std::make_unique<SpannerBuilder>(*b.cspace, b.job.params);
+        b.builder->tiles();  // checks lattice.spacing / offset / tile_size against the space
+    }
+    catch (const std::invalid_argument &e)
+    {
+        std::string msg = e.what();
+        const std::string key = msg.find("tile_size") != std::string::npos ? "lattice.tile_size"
+                                : msg.find("offset") != std::string::npos ? "lattice.offset"
+                                                                          : "lattice.spacing";
+        return Status::error(b.job.path, key, msg);
+    }
+    b.executor = std::make_unique<TbbExecutor>(b.job.parallel.threads);
+    b.builder->setExecutor(b.executor.get());
     b.stats = b.builder->build();
     return b;
 }
@@ -96,7 +130,7 @@ RoadmapMetadata metadataOf(const Built &b)
     RoadmapMetadata m;
     const auto &d = b.builder->derived();
     m.algorithm = algorithmName(b.job.params.algorithm);
-    m.spaceKind = "map" + std::to_string(b.job.space.dimension) + "d";
+    m.spaceKind = b.arm ? "robot" : "map" + std::to_string(b.job.space.dimension) + "d";
     m.delta = d.delta;
     m.denseDelta = d.denseDelta;
     m.stretch = d.stretch;
@@ -104,7 +138,18 @@ RoadmapMetadata metadataOf(const Built &b)
     m.seed = b.job.params.seed;
     m.jobHash = b.job.hash;
     m.jobText = b.job.text;
-    m.mapHash = b.space->map().contentHash;
+    if (b.arm)
+    {
+        m.jointNames = b.arm->jointNames;
+        m.robotModel = b.job.robotSpec.urdf;
+        m.robotModelHash = b.arm->modelHash;
+    }
+    else
+    {
+        m.mapHash = b.space->map().contentHash;
+        m.jointNames = {"x", "y", "z"};
+        m.jointNames.resize(b.space->dimension());
+    }
     m.buildStatus = buildStatusName(b.stats.status);
     m.samples = b.stats.samples;
     m.buildSeconds = b.stats.latticeSeconds + b.stats.samplingSeconds;
@@ -204,6 +249,15 @@ void printBuild(const Built &b, const std::string &outPath, const std::string &h
                          {"components", g.numComponents()},
                          {"vertex_types", typeCountsJson(g)},
                          {"samples", b.stats.samples},
+                         {"lattice", {{"points", b.stats.latticePoints},
+                                      {"vertices", b.stats.latticeVertices},
+                                      {"edges", b.stats.latticeEdges},
+                                      {"motions", b.stats.latticeMotions},
+                                      {"tiles_done", b.stats.tilesDone},
+                                      {"tiles_total", b.stats.tilesTotal},
+                                      {"seconds", b.stats.latticeSeconds}}},
+                         {"sampling_seconds", b.stats.samplingSeconds},
+                         {"threads", b.executor->concurrency()},
                          {"outcomes", outcomes},
                          {"cleared_edges", b.stats.clearedEdges},
                          {"delta", d.delta},
@@ -222,6 +276,11 @@ void printBuild(const Built &b, const std::string &outPath, const std::string &h
         << g.numComponents() << " component(s)\n";
     out << "  Delta " << d.delta << ", delta " << d.denseDelta << ", beta " << d.latticeStep << ", t " << d.stretch
         << ", seed " << b.job.params.seed << "\n";
+    if (b.stats.tilesTotal)
+        out << "  lattice: " << b.stats.tilesDone << " of " << b.stats.tilesTotal << " tiles, " << b.stats.latticePoints
+            << " points, " << b.stats.latticeVertices << " vertices, " << b.stats.latticeEdges << " edges in "
+            << b.stats.latticeSeconds << " s; sampling " << b.stats.samplingSeconds << " s; "
+            << b.executor->concurrency() << " thread(s)\n";
     out << "  wrote " << outPath << " (content hash " << hash << ")\n";
 }
 }  // namespace
@@ -231,7 +290,7 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
     const Status outOk = checkOutput(c.out);
     if (!outOk)
         return bad(err, outOk);
-    auto b = buildFromJob(c.job, c.seed);
+    auto b = buildFromJob(c.job, c.seed, c.threads);
     if (!b)
         return bad(err, b.status());
     const Status w = writeRoadmapFile(c.out, b->builder->roadmap(), metadataOf(*b));
@@ -271,6 +330,9 @@ int runInfo(const std::string &file, bool json, std::ostream &out, std::ostream 
                          {"samples", m.samples},
                          {"build_seconds", m.buildSeconds},
                          {"job_hash", m.jobHash},
+                         {"joint_names", m.jointNames},
+                         {"robot_model", m.robotModel},
+                         {"robot_model_hash", m.robotModelHash},
                          {"content_hash", rf->contentHash}};
         out << j.dump(2) << "\n";
         return kExitOk;
@@ -282,6 +344,15 @@ int runInfo(const std::string &file, bool json, std::ostream &out, std::ostream 
         << ", seed " << m.seed << "\n";
     out << "  build: " << m.buildStatus << ", " << m.samples << " samples, " << m.buildSeconds << " s\n";
     out << "  content hash " << rf->contentHash << ", job hash " << m.jobHash << "\n";
+    if (!m.jointNames.empty())
+    {
+        out << "  columns:";
+        for (const auto &n : m.jointNames)
+            out << " " << n;
+        out << "\n";
+    }
+    if (!m.robotModel.empty())
+        out << "  robot model " << m.robotModel << " (hash " << m.robotModelHash << ")\n";
     return kExitOk;
 }
 
@@ -402,6 +473,8 @@ int runJob(const std::string &jobPath, const std::string &outDir, std::ostream &
         return kExitFailure;
     }
     printBuild(*b, h5, roadmapContentHash(b->builder->roadmap()), false, out);
+    if (b->arm)
+        return kExitOk;  // verification against a dense reference: `bolt verify` (maps) / tests (arms)
     Roadmap g = b->builder->roadmap();
     GridReference ref(*b->space);
     const auto queries = makeQueries(*b->space, ref, b->job.verify.queries, b->job.verify.seed);

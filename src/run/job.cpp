@@ -109,26 +109,57 @@ Result<Job> parseJob(const std::string &text, const std::string &path)
         if (!root.IsMap())
             throw JobError{"(top level)", "must be a mapping with space: and algorithm:"};
         Reader top(root, "");
-        top.allow({"name", "space", "algorithm", "budget", "seed", "verify"});
+        top.allow({"name", "space", "algorithm", "lattice", "parallel", "budget", "seed", "verify"});
         job.name = top.get<std::string>("name", job.name, "a string");
         if (!top.has("space"))
             throw JobError{"space", "missing"};
         const Reader sp = top.sub("space");
-        sp.allow({"map", "dimension", "clearance", "motion_resolution"});
-        if (!sp.has("map"))
-            throw JobError{"space.map", "missing"};
-        const auto mapRel = sp.get<std::string>("map", "", "a path");
         const auto base = std::filesystem::path(path).parent_path();
-        job.space.map = std::filesystem::path(mapRel).is_absolute() ? mapRel : (base / mapRel).lexically_normal().string();
-        job.space.dimension = sp.get<int>("dimension", 2, "2 or 3");
-        if (job.space.dimension != 2 && job.space.dimension != 3)
-            throw JobError{"space.dimension", "must be 2 or 3 for a map space"};
-        job.space.clearance = sp.get<double>("clearance", 1.0, "a number");
-        if (!(job.space.clearance > 0))
-            throw JobError{"space.clearance", "must be positive"};
-        job.space.motionResolution = sp.get<double>("motion_resolution", 0.25, "a number");
-        if (!(job.space.motionResolution > 0 && job.space.motionResolution <= 0.5))
-            throw JobError{"space.motion_resolution", "must be in (0, 0.5] cells"};
+        auto resolve = [&](const std::string &rel) {
+            return std::filesystem::path(rel).is_absolute() ? rel : (base / rel).lexically_normal().string();
+        };
+        if (sp.has("robot"))
+        {
+            sp.allow({"robot"});
+            const Reader rb = sp.sub("robot");
+            rb.allow({"urdf", "srdf", "scene", "group", "chain", "joints", "motion_resolution", "convex_hulls",
+                      "self_collision"});
+            job.robot = true;
+            auto &r = job.robotSpec;
+            if (!rb.has("urdf"))
+                throw JobError{"space.robot.urdf", "missing"};
+            r.urdf = resolve(rb.get<std::string>("urdf", "", "a path"));
+            if (rb.has("srdf"))
+                r.srdf = resolve(rb.get<std::string>("srdf", "", "a path"));
+            if (rb.has("scene"))
+                r.scene = resolve(rb.get<std::string>("scene", "", "a path"));
+            r.group = rb.get<std::string>("group", "", "a group name");
+            r.chain = rb.get<std::string>("chain", "", "BASE_LINK:TIP_LINK");
+            r.joints = rb.get<std::vector<std::string>>("joints", {}, "a list of joint names");
+            if ((!r.group.empty()) + (!r.chain.empty()) + (!r.joints.empty()) > 1)
+                throw JobError{"space.robot", "give at most one of group, chain and joints"};
+            r.resolution = rb.get<double>("motion_resolution", r.resolution, "a number (rad)");
+            if (!(r.resolution > 0 && r.resolution <= 0.5))
+                throw JobError{"space.robot.motion_resolution", "must be in (0, 0.5] rad"};
+            r.convexHulls = rb.get<bool>("convex_hulls", r.convexHulls, "true or false");
+            r.selfCollision = rb.get<bool>("self_collision", r.selfCollision, "true or false");
+        }
+        else
+        {
+            sp.allow({"map", "dimension", "clearance", "motion_resolution"});
+            if (!sp.has("map"))
+                throw JobError{"space.map", "missing (or give space.robot)"};
+            job.space.map = resolve(sp.get<std::string>("map", "", "a path"));
+            job.space.dimension = sp.get<int>("dimension", 2, "2 or 3");
+            if (job.space.dimension != 2 && job.space.dimension != 3)
+                throw JobError{"space.dimension", "must be 2 or 3 for a map space"};
+            job.space.clearance = sp.get<double>("clearance", 1.0, "a number");
+            if (!(job.space.clearance > 0))
+                throw JobError{"space.clearance", "must be positive"};
+            job.space.motionResolution = sp.get<double>("motion_resolution", 0.25, "a number");
+            if (!(job.space.motionResolution > 0 && job.space.motionResolution <= 0.5))
+                throw JobError{"space.motion_resolution", "must be in (0, 0.5] cells"};
+        }
 
         SpannerParams &p = job.params;
         if (top.has("algorithm"))
@@ -186,9 +217,51 @@ Result<Job> parseJob(const std::string &text, const std::string &path)
         if (top.has("budget"))
         {
             const Reader b = top.sub("budget");
-            b.allow({"max_samples", "max_seconds"});
+            b.allow({"max_samples", "max_seconds", "max_tiles"});
             p.maxSamples = b.getCount("max_samples", 0);
             p.maxSeconds = b.get<double>("max_seconds", 0.0, "a number of seconds");
+            p.maxTiles = b.getCount("max_tiles", 0);
+        }
+        if (top.has("lattice"))
+        {
+            const Reader la = top.sub("lattice");
+            la.allow({"spacing", "offset", "tile_size", "tiles_in_flight"});
+            // A number (every joint) or a list (one per joint).
+            auto numbers = [&](const char *k, const char *what) {
+                std::vector<double> v;
+                if (!la.has(k))
+                    return v;
+                if (la.node()[k].IsSequence())
+                    return la.get<std::vector<double>>(k, {}, what);
+                v.push_back(la.get<double>(k, 0.0, what));
+                return v;
+            };
+            p.latticeSpacing = numbers("spacing", "a number or a list of numbers (rad), 0 = beta");
+            p.latticeOffset = numbers("offset", "a number or a list of numbers (rad)");
+            if (la.has("tile_size"))
+            {
+                if (la.node()["tile_size"].IsSequence())
+                {
+                    for (const auto &v : la.get<std::vector<long long>>("tile_size", {}, "a list of integers"))
+                    {
+                        if (v < 1)
+                            throw JobError{"lattice.tile_size", "must be at least 1"};
+                        p.tileSize.push_back(static_cast<std::uint64_t>(v));
+                    }
+                }
+                else
+                    p.tileSize = {la.getCount("tile_size", 0)};
+            }
+            p.tilesInFlight = la.getCount("tiles_in_flight", 0);
+        }
+        if (top.has("parallel"))
+        {
+            const Reader pa = top.sub("parallel");
+            pa.allow({"threads", "sample_batch"});
+            job.parallel.threads = static_cast<int>(pa.getCount("threads", 0));
+            if (job.parallel.threads > 1024)
+                throw JobError{"parallel.threads", "must be at most 1024"};
+            p.sampleBatch = static_cast<unsigned>(pa.getCount("sample_batch", p.sampleBatch));
         }
         p.seed = top.getCount("seed", 1);
         if (top.has("verify"))
@@ -213,8 +286,26 @@ Result<Job> parseJob(const std::string &text, const std::string &path)
     return job;
 }
 
+Result<collision::LoadedArm> makeArm(const Job &job)
+{
+    if (!job.robot)
+        return Status::error(job.path, "space.robot", "missing: this job plans on a map");
+    auto arm = collision::loadArm(job.robotSpec);
+    if (!arm)
+    {
+        const Status &st = arm.status();
+        // Spec-level errors come without a file: they are the job's.
+        if (st.file().empty())
+            return Status::error(job.path, st.field(), st.message());
+        return st;
+    }
+    return arm;
+}
+
 Result<std::shared_ptr<MapSpace>> makeSpace(const Job &job)
 {
+    if (job.robot)
+        return Status::error(job.path, "space.map", "missing: this job plans for a robot (space.robot)");
     auto map = loadGridMap(job.space.map);
     if (!map)
         return map.status();

@@ -168,19 +168,20 @@ Lattice SpannerBuilder::lattice() const
 {
     const std::size_t d = space_.dimension();
     std::vector<double> spacing(d, derived_.latticeStep);
-    if (!params_.latticeSpacing.empty())
-    {
-        if (params_.latticeSpacing.size() != d)
-            throw std::invalid_argument("SpannerBuilder: lattice.spacing needs one entry per joint (" +
+    // One entry: every joint; else one per joint.
+    auto perJoint = [&](const std::vector<double> &v, const char *key) {
+        if (v.size() == 1)
+            return std::vector<double>(d, v[0]);
+        if (!v.empty() && v.size() != d)
+            throw std::invalid_argument(std::string("SpannerBuilder: ") + key + " needs one entry or one per joint (" +
                                         std::to_string(d) + ")");
-        for (std::size_t i = 0; i < d; ++i)
-            if (params_.latticeSpacing[i] > 0.0)
-                spacing[i] = params_.latticeSpacing[i];
-    }
-    if (!params_.latticeOffset.empty() && params_.latticeOffset.size() != d)
-        throw std::invalid_argument("SpannerBuilder: lattice.offset needs one entry per joint (" + std::to_string(d) +
-                                    ")");
-    return Lattice(space_.lower(), space_.upper(), spacing, params_.latticeOffset);
+        return v;
+    };
+    const std::vector<double> given = perJoint(params_.latticeSpacing, "lattice.spacing");
+    for (std::size_t i = 0; i < given.size(); ++i)
+        if (given[i] > 0.0)
+            spacing[i] = given[i];
+    return Lattice(space_.lower(), space_.upper(), spacing, perJoint(params_.latticeOffset, "lattice.offset"));
 }
 
 TileGrid SpannerBuilder::tiles() const

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <vector>
@@ -246,6 +247,28 @@ Status writeRoadmapFile(const std::string &path, const Roadmap &g, const Roadmap
                   writeAttr(r, "content_hash", roadmapContentHash(g));
         if (!ok)
             return fail("/roadmap", "cannot write attributes");
+        if (!meta.robotModel.empty() &&
+            !(writeAttr(r, "robot_model", meta.robotModel) && writeAttr(r, "robot_model_hash", meta.robotModelHash)))
+            return fail("/roadmap@robot_model", "cannot write attributes");
+        if (!meta.jointNames.empty())
+        {
+            if (meta.jointNames.size() != g.dimension())
+                return fail("/roadmap/joint_names", "has " + std::to_string(meta.jointNames.size()) +
+                                                        " names for dimension " + std::to_string(g.dimension()));
+            std::size_t width = 1;
+            for (const auto &nm : meta.jointNames)
+                width = std::max(width, nm.size() + 1);
+            std::vector<char> buf(width * meta.jointNames.size(), '\0');
+            for (std::size_t i = 0; i < meta.jointNames.size(); ++i)
+                std::copy(meta.jointNames[i].begin(), meta.jointNames[i].end(), buf.begin() + static_cast<long>(i * width));
+            Handle st(H5Tcopy(H5T_C_S1), H5Tclose);
+            H5Tset_size(st.get(), width);
+            H5Tset_strpad(st.get(), H5T_STR_NULLTERM);
+            H5Tset_cset(st.get(), H5T_CSET_UTF8);
+            hsize_t jdims[1] = {meta.jointNames.size()};
+            if (!writeDataset(grp.get(), "joint_names", st.get(), 1, jdims, buf.data()))
+                return fail("/roadmap/joint_names", "write failed");
+        }
         Handle md(H5Gcreate2(file.get(), "metadata", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
         if (!md.ok() || !writeAttr(md.get(), "job_yaml", meta.jobText))
             return fail("/metadata", "cannot write");
@@ -348,6 +371,34 @@ Result<RoadmapFile> readRoadmapFile(const std::string &path)
     readAttr(r, "job_hash", m.jobHash);
     readAttr(r, "map_hash", m.mapHash);
     readAttr(r, "build_status", m.buildStatus);
+    readAttr(r, "robot_model", m.robotModel);
+    readAttr(r, "robot_model_hash", m.robotModelHash);
+    if (H5Lexists(r, "joint_names", H5P_DEFAULT) > 0)
+    {
+        Handle ds(H5Dopen2(r, "joint_names", H5P_DEFAULT), H5Dclose);
+        Handle ft(ds.ok() ? H5Dget_type(ds.get()) : -1, H5Tclose);
+        Handle sp(ds.ok() ? H5Dget_space(ds.get()) : -1, H5Sclose);
+        hsize_t jd[1] = {0};
+        if (!ft.ok() || !sp.ok() || H5Tget_class(ft.get()) != H5T_STRING || H5Tis_variable_str(ft.get()) > 0 ||
+            H5Sget_simple_extent_ndims(sp.get()) != 1)
+            return Status::error(path, "/roadmap/joint_names", "must be a 1-D dataset of fixed-length strings");
+        H5Sget_simple_extent_dims(sp.get(), jd, nullptr);
+        if (jd[0] != dim)
+            return Status::error(path, "/roadmap/joint_names", "has " + std::to_string(jd[0]) + " names, dimension is " +
+                                                                    std::to_string(dim));
+        const std::size_t width = H5Tget_size(ft.get());
+        Handle mt(H5Tcopy(H5T_C_S1), H5Tclose);
+        H5Tset_size(mt.get(), width);
+        H5Tset_strpad(mt.get(), H5T_STR_NULLTERM);
+        std::vector<char> buf(width * dim + 1, '\0');
+        if (H5Dread(ds.get(), mt.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()) < 0)
+            return Status::error(path, "/roadmap/joint_names", "cannot read");
+        for (std::size_t i = 0; i < dim; ++i)
+        {
+            const char *b = buf.data() + i * width;
+            m.jointNames.emplace_back(b, strnlen(b, width));
+        }
+    }
     if (!(m.delta > 0))
         return Status::error(path, "/roadmap@delta", "missing or not positive");
     if (!readAttr(r, "content_hash", out.contentHash))

@@ -18,6 +18,7 @@ struct BuildCommand
 {
     std::string job, out;
     std::optional<std::uint64_t> seed;
+    std::optional<int> threads;  ///< overrides parallel.threads
     bool json = false;
 };
 int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err);

@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "bolt/collision/arm_loader.hpp"
 #include "bolt/space/map_space.hpp"
 #include "bolt/spanner/params.hpp"
 #include "bolt/util/status.hpp"
@@ -18,6 +19,11 @@ struct SpaceSpec
     int dimension = 2;         ///< 2 or 3
     double clearance = 1.0;    ///< cells
     double motionResolution = 0.25;
+};
+
+struct ParallelSpec
+{
+    int threads = 0;  ///< 0 = all hardware threads; the roadmap does not depend on it
 };
 
 struct VerifySpec
@@ -33,7 +39,10 @@ struct Job
     std::string hash;      ///< FNV-1a of its bytes
     std::string name;      ///< optional `name:`; defaults to the file stem
     SpaceSpec space;
+    bool robot = false;            ///< space.robot: an arm (robot, below), else a map (space)
+    collision::ArmSpec robotSpec;  ///< paths resolved against the job's folder
     SpannerParams params;
+    ParallelSpec parallel;
     VerifySpec verify;
 };
 
@@ -43,4 +52,6 @@ Result<Job> parseJob(const std::string &text, const std::string &path);
 
 /// Loads the job's map and makes its space; errors name the map file or the job key.
 Result<std::shared_ptr<MapSpace>> makeSpace(const Job &job);
+/// Loads the job's arm (robot jobs only); errors name the model file or the job key.
+Result<collision::LoadedArm> makeArm(const Job &job);
 }  // namespace bolt

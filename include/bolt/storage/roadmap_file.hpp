@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "bolt/graph/roadmap.hpp"
 #include "bolt/util/status.hpp"
@@ -27,6 +28,11 @@ struct RoadmapMetadata
     std::uint64_t samples = 0;
     double buildSeconds = 0;
     std::map<std::string, std::string> extra;  ///< free-form string attributes (/metadata)
+    /// Names of the configuration columns (/roadmap/joint_names): planning joints in column
+    /// order for arms, "x", "y", "z" for maps. Empty: not written (older files have none).
+    std::vector<std::string> jointNames;
+    std::string robotModel;      ///< URDF path the roadmap was built for (arms; /roadmap@robot_model)
+    std::string robotModelHash;  ///< FNV-1a of its URDF, SRDF and scene bytes (/roadmap@robot_model_hash)
 };
 
 struct RoadmapFile

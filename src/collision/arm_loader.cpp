@@ -1,0 +1,97 @@
+#include "bolt/collision/arm_loader.hpp"
+
+#include <fstream>
+#include <iterator>
+
+#include "bolt/robot/srdf.hpp"
+#include "bolt/util/hash.hpp"
+
+namespace bolt
+{
+namespace collision
+{
+namespace
+{
+bool hashFile(const std::string &path, Fnv1a &h)
+{
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        return false;
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    h.updateString(bytes);
+    return true;
+}
+}  // namespace
+
+Result<LoadedArm> loadArm(const ArmSpec &spec)
+{
+    const std::string &f = spec.fieldPrefix;
+    if (spec.urdf.empty())
+        return Status::error("", f + ".urdf", "missing");
+    if (!(spec.resolution > 0.0))
+        return Status::error("", f + ".motion_resolution", "must be positive");
+    robot::LoadOptions lo;
+    if (!spec.chain.empty())
+    {
+        const auto colon = spec.chain.find(':');
+        if (colon == std::string::npos || colon == 0 || colon + 1 == spec.chain.size())
+            return Status::error("", f + ".chain", "expected BASE_LINK:TIP_LINK");
+        lo.planning.chainBase = spec.chain.substr(0, colon);
+        lo.planning.chainTip = spec.chain.substr(colon + 1);
+    }
+    else
+        lo.planning.joints = spec.joints;
+    Result<robot::RobotModel> m = robot::loadRobotModel(spec.urdf, lo);
+    if (!m)
+        return m.status();
+    robot::Srdf srdf;
+    if (!spec.srdf.empty())
+    {
+        Result<robot::Srdf> s = robot::loadSrdf(spec.srdf, *m);
+        if (!s)
+            return s.status();
+        srdf = std::move(*s);
+    }
+    if (!spec.group.empty())
+    {
+        if (spec.srdf.empty())
+            return Status::error("", f + ".group", "needs " + f + ".srdf");
+        Result<std::vector<std::string>> joints = robot::groupJoints(srdf, spec.group, *m, spec.srdf);
+        if (!joints)
+            return joints.status();
+        lo.planning = {};
+        lo.planning.joints = *joints;
+        m = robot::loadRobotModel(spec.urdf, lo);
+        if (!m)
+            return m.status();
+    }
+    Scene scene;
+    if (!spec.scene.empty())
+    {
+        Result<Scene> sc = loadScene(spec.scene);
+        if (!sc)
+            return sc.status();
+        scene = std::move(*sc);
+    }
+    LoadedArm arm;
+    arm.model = std::make_shared<const robot::RobotModel>(std::move(*m));
+    WorldOptions wo;
+    wo.convexHulls = spec.convexHulls;
+    wo.selfCollision = spec.selfCollision;
+    auto world = CollisionWorld::create(arm.model, srdf.disabled, scene, wo);
+    if (!world)
+        return world.status();
+    arm.world = *world;
+    ArmSpaceOptions ao;
+    ao.resolution = spec.resolution;
+    arm.space = std::make_shared<ArmSpace>(arm.world, ao);
+    arm.jointNames = arm.model->variableNames();
+    Fnv1a h;
+    for (const std::string *p : {&spec.urdf, &spec.srdf, &spec.scene})
+        if (!p->empty() && !hashFile(*p, h))
+            return Status::error(*p, "file", "cannot read");
+    arm.modelHash = h.hex();
+    return arm;
+}
+}  // namespace collision
+}  // namespace bolt
