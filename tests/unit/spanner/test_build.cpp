@@ -4,6 +4,7 @@
 
 #include "../test_support.hpp"
 #include "bolt/eval/verify.hpp"
+#include "bolt/parallel/tbb_executor.hpp"
 #include "bolt/spanner/builder.hpp"
 #include "bolt/storage/roadmap_file.hpp"
 
@@ -99,3 +100,29 @@ TEST_P(SpannerProperty, EveryQueryWithinTheStretchBound)
     EXPECT_GE(s.meanRawRatio, 0.99);  // never (much) shorter than the optimum
 }
 INSTANTIATE_TEST_SUITE_P(PaperMaps, SpannerProperty, ::testing::Values(1, 2, 3));
+
+TEST(Build, TwoThreadsGiveTheSameRoadmapAsOne)
+{
+    // Batches pre-checked in parallel, committed in order: the roadmap must not change (both
+    // algorithms, so every criterion and the quality samples run through the memo).
+    auto space = paperSpace(3, 3);
+    for (Algorithm a : {Algorithm::Bolt, Algorithm::Spars2})
+    {
+        SpannerParams p;
+        p.algorithm = a;
+        p.switches = a == Algorithm::Bolt ? BoltSwitches::allOn() : BoltSwitches::allOff();
+        p.maxFailures = 600;
+        p.coverageFailures = 300;
+        p.sampleBatch = 24;
+        SpannerBuilder serial(*space, p), parallel(*space, p);
+        TbbExecutor two(2);
+        parallel.setExecutor(&two);
+        serial.build();
+        parallel.build();
+        EXPECT_EQ(roadmapContentHash(parallel.roadmap()), roadmapContentHash(serial.roadmap())) << algorithmName(a);
+        EXPECT_EQ(parallel.stats().samples, serial.stats().samples);
+        EXPECT_GT(serial.stats().outcomes[static_cast<std::size_t>(SampleOutcome::QualityEdge)] +
+                      serial.stats().outcomes[static_cast<std::size_t>(SampleOutcome::QualityPath)],
+                  0u);
+    }
+}

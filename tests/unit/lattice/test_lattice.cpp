@@ -1,0 +1,246 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <set>
+#include <utility>
+
+#include "../test_support.hpp"
+#include "bolt/lattice/lattice.hpp"
+#include "bolt/lattice/tile.hpp"
+#include "bolt/parallel/tbb_executor.hpp"
+#include "bolt/space/cspace.hpp"
+#include "bolt/spanner/builder.hpp"
+#include "bolt/storage/roadmap_file.hpp"
+
+using namespace bolt;
+
+namespace
+{
+/// A box with a ball obstacle (L2 radius r at the centre); motions checked every `step`.
+class BallSpace : public CSpace
+{
+public:
+    BallSpace(std::size_t d, double r) : CSpace(std::vector<double>(d, 0.0), std::vector<double>(d, 10.0)), r_(r) {}
+    bool isValid(const double *q) const override
+    {
+        if (!inBounds(q))
+            return false;
+        double s = 0;
+        for (std::size_t i = 0; i < dimension(); ++i)
+            s += (q[i] - 5.0) * (q[i] - 5.0);
+        return std::sqrt(s) > r_;
+    }
+    bool checkMotion(const double *a, const double *b) const override
+    {
+        const int n = static_cast<int>(std::ceil(distance(a, b) / 0.05)) + 1;
+        std::vector<double> q(dimension());
+        for (int k = 0; k <= n; ++k)
+        {
+            interpolate(a, b, static_cast<double>(k) / n, q.data());
+            if (!isValid(q.data()))
+                return false;
+        }
+        return true;
+    }
+
+private:
+    double r_;
+};
+
+using EdgeSet = std::multiset<std::pair<std::uint64_t, std::uint64_t>>;
+
+EdgeSet edgesOf(const TileGrid &grid, const std::vector<TileResult> &tiles)
+{
+    EdgeSet e;
+    for (const TileResult &t : tiles)
+        for (std::size_t k = 0; k < t.points.size(); ++k)
+            for (std::size_t a = 0; a < grid.lattice().dimension(); ++a)
+                if (t.lowerEdges[k] & (1u << a))
+                    e.emplace(t.points[k] - grid.lattice().strides()[a], t.points[k]);
+    return e;
+}
+}  // namespace
+
+TEST(Lattice, IndexPointAndLinearIndexRoundTrip)
+{
+    Lattice lat({-1.0, 0.0, 2.0}, {1.0, 3.0, 2.5}, {0.5, 1.0, 0.2});
+    EXPECT_EQ(lat.counts(), (std::vector<std::uint64_t>{5, 4, 3}));
+    EXPECT_EQ(lat.size(), 60u);
+    // Centred: 2.5 - 2.0 = 0.5 holds 3 points 0.2 apart (0.4), starting 0.05 above the bound.
+    EXPECT_NEAR(lat.origin()[2], 2.05, 1e-12);
+    std::vector<std::uint64_t> idx(3);
+    std::vector<double> q(3), q2(3);
+    for (std::uint64_t lin = 0; lin < lat.size(); ++lin)
+    {
+        lat.index(lin, idx.data());
+        EXPECT_EQ(lat.linearIndex(idx.data()), lin);
+        lat.point(idx.data(), q.data());
+        lat.pointAt(lin, q2.data());
+        EXPECT_EQ(q, q2);
+    }
+    lat.index(7, idx.data());  // joint 0 fastest: 7 = 2 + 1 * 5
+    EXPECT_EQ(idx, (std::vector<std::uint64_t>{2, 1, 0}));
+}
+
+TEST(Lattice, OffsetPlacesTheFirstPointAndBadInputThrows)
+{
+    Lattice lat({0.0}, {1.0}, {0.3}, {0.1});
+    EXPECT_EQ(lat.counts()[0], 4u);  // 0.1, 0.4, 0.7, 1.0 (the upper limit is part of the range)
+    EXPECT_DOUBLE_EQ(lat.origin()[0], 0.1);
+    EXPECT_THROW(Lattice({0.0}, {1.0}, {0.0}), std::invalid_argument);
+    EXPECT_THROW(Lattice({0.0}, {1.0}, {0.1}, {2.0}), std::invalid_argument);
+    EXPECT_THROW(Lattice({0.0, 0.0}, {1.0, 1.0}, {0.1}), std::invalid_argument);
+    // 2^62 points at most: 64 joints of 3 points is too many.
+    EXPECT_THROW(Lattice(std::vector<double>(64, 0.0), std::vector<double>(64, 1.0), std::vector<double>(64, 0.5)),
+                 std::invalid_argument);
+}
+
+TEST(Lattice, TilesPartitionThePointsWhateverTheTileSize)
+{
+    Lattice lat({0, 0, 0}, {6, 4, 3}, {1, 1, 1});  // 7 x 5 x 4
+    for (std::uint64_t s : {1, 2, 3, 4, 100})
+    {
+        TileGrid grid(lat, {s});
+        std::vector<int> seen(lat.size(), 0);
+        std::uint64_t total = 0;
+        for (std::uint64_t t = 0; t < grid.numTiles(); ++t)
+        {
+            const auto pts = grid.points(t);
+            EXPECT_EQ(pts.size(), grid.pointsIn(t));
+            total += pts.size();
+            for (auto p : pts)
+                ++seen[p];
+        }
+        EXPECT_EQ(total, lat.size()) << "tile size " << s;
+        for (int c : seen)
+            EXPECT_EQ(c, 1) << "tile size " << s;
+    }
+    EXPECT_THROW(TileGrid(lat, {0}), std::invalid_argument);
+    EXPECT_THROW(TileGrid(lat, {1, 2}), std::invalid_argument);
+}
+
+TEST(Lattice, EveryEdgeAcrossTileBoundariesAppearsExactlyOnceAndTileSizeDoesNotMatter)
+{
+    BallSpace space(3, 2.5);
+    Lattice lat(space.lower(), space.upper(), {0.9, 1.1, 1.3});
+    // Reference: every pair of lattice neighbours whose motion is valid, by brute force.
+    EdgeSet expected;
+    std::set<std::uint64_t> validPoints;
+    std::vector<std::uint64_t> idx(3);
+    std::vector<double> a(3), b(3);
+    for (std::uint64_t lin = 0; lin < lat.size(); ++lin)
+    {
+        lat.index(lin, idx.data());
+        lat.point(idx.data(), b.data());
+        if (space.isValid(b.data()))
+            validPoints.insert(lin);
+        for (std::size_t ax = 0; ax < 3; ++ax)
+            if (idx[ax] > 0)
+            {
+                lat.pointAt(lin - lat.strides()[ax], a.data());
+                if (space.checkMotion(a.data(), b.data()))
+                    expected.emplace(lin - lat.strides()[ax], lin);
+            }
+    }
+    ASSERT_GT(expected.size(), 100u);
+    ASSERT_LT(validPoints.size(), lat.size());  // the ball removes some
+    for (std::vector<std::uint64_t> size : {std::vector<std::uint64_t>{1}, {2}, {3}, {4, 2, 3}, {1000}})
+    {
+        TileGrid grid(lat, size);
+        std::vector<TileResult> tiles;
+        std::set<std::uint64_t> points;
+        for (std::uint64_t t = 0; t < grid.numTiles(); ++t)
+        {
+            tiles.push_back(computeTile(space, grid, t, true));
+            points.insert(tiles.back().points.begin(), tiles.back().points.end());
+        }
+        EXPECT_EQ(edgesOf(grid, tiles), expected) << "tile size " << size[0];  // multiset: each once
+        EXPECT_EQ(points, validPoints);
+    }
+}
+
+namespace
+{
+SpannerParams latticeParams()
+{
+    SpannerParams p;
+    p.switches.latticeEdges = true;
+    p.maxFailures = 400;
+    p.coverageFailures = 200;
+    p.latticeSpacing = {1.7};
+    p.tileSize = {2};
+    p.sampleBatch = 16;
+    return p;
+}
+}  // namespace
+
+TEST(Lattice, OneAndTwoThreadsGiveTheSameRoadmapInBothPhases)
+{
+    BallSpace space(3, 2.5);
+    SpannerParams p = latticeParams();
+    SerialExecutor serial;
+    TbbExecutor one(1), two(2);
+    std::string hashes[3];
+    BuildStats stats[3];
+    const Executor *ex[3] = {&serial, &one, &two};
+    for (int i = 0; i < 3; ++i)
+    {
+        SpannerBuilder b(space, p);
+        b.setExecutor(ex[i]);
+        b.runLattice();
+        const std::string latticeHash = roadmapContentHash(b.roadmap());
+        if (i > 0)
+            EXPECT_EQ(latticeHash, hashes[0].substr(0, 16)) << "lattice phase, executor " << i;
+        b.runSampling();
+        stats[i] = b.stats();
+        hashes[i] = latticeHash + roadmapContentHash(b.roadmap());
+        EXPECT_EQ(b.stats().status, BuildStatus::Complete);
+        EXPECT_GT(b.stats().tilesTotal, 1u);
+        EXPECT_GT(b.stats().samples, b.stats().outcomes[0]);  // some samples added something
+    }
+    EXPECT_EQ(hashes[1], hashes[0]);
+    EXPECT_EQ(hashes[2], hashes[0]);
+    EXPECT_EQ(stats[2].samples, stats[0].samples);
+    EXPECT_EQ(stats[2].outcomes, stats[0].outcomes);
+}
+
+TEST(Lattice, TileSizeDoesNotChangeTheLatticeResult)
+{
+    BallSpace space(3, 2.5);
+    auto latticeOf = [&](std::vector<std::uint64_t> tile) {
+        SpannerParams p = latticeParams();
+        p.tileSize = tile;
+        SpannerBuilder b(space, p);
+        TbbExecutor two(2);
+        b.setExecutor(&two);
+        b.runLattice();
+        // The lattice as a set of states and of edges between states (ids depend on tile order).
+        std::set<std::vector<double>> vertices;
+        std::set<std::pair<std::vector<double>, std::vector<double>>> edges;
+        const Roadmap &g = b.roadmap();
+        auto st = [&](VertexId v) { return std::vector<double>(g.state(v), g.state(v) + 3); };
+        for (VertexId v = 0; v < g.numVertices(); ++v)
+            vertices.insert(st(v));
+        for (const Edge &e : g.edges())
+            edges.emplace(std::min(st(e.u), st(e.v)), std::max(st(e.u), st(e.v)));
+        return std::make_pair(vertices, edges);
+    };
+    const auto ref = latticeOf({1000});
+    EXPECT_GT(ref.second.size(), 50u);
+    for (std::vector<std::uint64_t> t : {std::vector<std::uint64_t>{1}, {2}, {3, 1, 2}})
+        EXPECT_EQ(latticeOf(t), ref);
+}
+
+TEST(Lattice, TileBudgetEndsTheBuildAsBudgetReached)
+{
+    BallSpace space(3, 2.5);
+    SpannerParams p = latticeParams();
+    p.maxTiles = 3;
+    SpannerBuilder b(space, p);
+    const BuildStats s = b.build();
+    EXPECT_EQ(s.status, BuildStatus::BudgetReached);
+    EXPECT_EQ(s.tilesDone, 3u);
+    EXPECT_GT(s.tilesTotal, 3u);
+    EXPECT_EQ(s.samples, 0u);
+}
