@@ -28,3 +28,5 @@ find_package(assimp REQUIRED)
 find_package(tinyxml2 REQUIRED)
 # Qhull (Debian libqhull-dev): convex hulls of collision meshes; target Qhull::qhull_r.
 find_package(Qhull REQUIRED)
+# std::thread (eval: the PRM* reference checks its edges on several threads).
+find_package(Threads REQUIRED)

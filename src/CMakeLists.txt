@@ -16,7 +16,8 @@ bolt_module(space SOURCES space/cspace.cpp space/grid_map.cpp space/map_space.cp
 bolt_module(graph SOURCES graph/roadmap.cpp graph/nearest.cpp PUBLIC_DEPS bolt::util PRIVATE_DEPS Boost::graph)
 bolt_module(spanner SOURCES spanner/params.cpp spanner/builder.cpp spanner/query.cpp
   PUBLIC_DEPS bolt::graph bolt::space)
-bolt_module(eval SOURCES eval/reference.cpp eval/verify.cpp PUBLIC_DEPS bolt::spanner)
+bolt_module(eval SOURCES eval/reference.cpp eval/prm_reference.cpp eval/verify.cpp PUBLIC_DEPS bolt::spanner
+  PRIVATE_DEPS Threads::Threads)
 bolt_module(storage SOURCES storage/roadmap_file.cpp PUBLIC_DEPS bolt::graph PRIVATE_DEPS hdf5::hdf5)
 bolt_module(render SOURCES render/render.cpp PUBLIC_DEPS bolt::graph bolt::space PRIVATE_DEPS PkgConfig::CAIRO)
 bolt_module(omplbridge SOURCES omplbridge/ompl_space.cpp omplbridge/spars2_ompl.cpp
