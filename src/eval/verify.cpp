@@ -1,13 +1,18 @@
 #include "bolt/eval/verify.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "bolt/spanner/query.hpp"
 #include "bolt/util/rng.hpp"
 
 namespace bolt
 {
-std::vector<QueryPair> makeQueries(const MapSpace &space, const GridReference &ref, std::size_t n, std::uint64_t seed,
+namespace
+{
+/// Pair i from stream Rng(seed, i): two valid uniform states, kept when `length` is finite.
+template <class Length>
+std::vector<QueryPair> drawQueries(const CSpace &space, const Length &length, std::size_t n, std::uint64_t seed,
                                    std::size_t *unreachableSkipped)
 {
     std::vector<QueryPair> out;
@@ -30,7 +35,7 @@ std::vector<QueryPair> makeQueries(const MapSpace &space, const GridReference &r
         };
         if (!draw(p.start) || !draw(p.goal))
             continue;
-        p.optimal = ref.shortestLength(p.start.data(), p.goal.data());
+        p.optimal = length(p.start.data(), p.goal.data());
         if (!std::isfinite(p.optimal) || p.optimal <= 0)
         {
             ++skipped;
@@ -41,6 +46,23 @@ std::vector<QueryPair> makeQueries(const MapSpace &space, const GridReference &r
     if (unreachableSkipped)
         *unreachableSkipped = skipped;
     return out;
+}
+}  // namespace
+
+std::vector<QueryPair> makeQueries(const MapSpace &space, const GridReference &ref, std::size_t n, std::uint64_t seed,
+                                   std::size_t *unreachableSkipped)
+{
+    const auto length = [&](const double *a, const double *b) { return ref.shortestLength(a, b); };
+    return drawQueries(space, length, n, seed, unreachableSkipped);
+}
+
+std::vector<QueryPair> makeQueries(const CSpace &space, PrmReference &ref, std::size_t n, std::uint64_t seed,
+                                   std::size_t *unreachableSkipped)
+{
+    if (&space != &ref.space())
+        throw std::invalid_argument("makeQueries: the PRM* reference was built over another space");
+    const auto length = [&](const double *a, const double *b) { return ref.shortestLength(a, b); };
+    return drawQueries(space, length, n, seed, unreachableSkipped);
 }
 
 NearestNeighbors buildNearest(const Roadmap &g, const CSpace &space, double cellSize)

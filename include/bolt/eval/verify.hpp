@@ -1,11 +1,13 @@
 #pragma once
-// Query sets and roadmap verification against the independent reference (GridReference).
+// Query sets and roadmap verification against an independent reference: GridReference for the
+// map spaces, PrmReference (a dense PRM*, an upper bound on the optimum) for any CSpace.
 // Stretch bound checked per query: raw length <= t * optimal + 4 Delta (SPARS's asymptotic
 // near-optimality with additive cost; the additive term covers the connections of start
 // and goal to the roadmap, each within Delta of a vertex, and the interface slack).
 #include <cstdint>
 #include <vector>
 
+#include "bolt/eval/prm_reference.hpp"
 #include "bolt/eval/reference.hpp"
 #include "bolt/graph/nearest.hpp"
 #include "bolt/graph/roadmap.hpp"
@@ -21,6 +23,12 @@ struct QueryPair
 /// n pairs of valid states connected in the free space (pairs the reference cannot connect
 /// are redrawn, and counted in `unreachableSkipped`). Pair i comes from stream Rng(seed, i).
 std::vector<QueryPair> makeQueries(const MapSpace &space, const GridReference &ref, std::size_t n, std::uint64_t seed,
+                                   std::size_t *unreachableSkipped = nullptr);
+/// The same for any CSpace, with `optimal` = the PRM* length (an upper bound on the optimum):
+/// pair i comes from stream Rng(seed, i); pairs the reference does not connect are redrawn and
+/// counted in `unreachableSkipped`. `space` must be the reference's space (else
+/// std::invalid_argument). Fewer than n pairs come back when 100 n streams were not enough.
+std::vector<QueryPair> makeQueries(const CSpace &space, PrmReference &ref, std::size_t n, std::uint64_t seed,
                                    std::size_t *unreachableSkipped = nullptr);
 
 struct VerifyStats

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "bolt/eval/prm_reference.hpp"
+#include "bolt/eval/verify.hpp"
 #include "bolt/storage/roadmap_file.hpp"
 
 using namespace bolt;
@@ -138,4 +139,30 @@ TEST(PrmReference, SameSeedSameRoadmapWhateverTheThreadCount)
     o.seed = 2;
     PrmReference other(space, o);
     EXPECT_NE(roadmapContentHash(one.roadmap()), roadmapContentHash(other.roadmap()));
+}
+
+TEST(PrmReference, QueriesAreConnectedPairsFromTheirOwnStreams)
+{
+    WallSquare space(0.7);
+    PrmReferenceOptions o;
+    o.samples = 1500;
+    PrmReference ref(space, o);
+    std::size_t skipped = 99;
+    const auto qs = makeQueries(space, ref, 20, 5, &skipped);
+    ASSERT_EQ(qs.size(), 20u);
+    EXPECT_EQ(skipped, 0u);
+    for (const auto &q : qs)
+    {
+        EXPECT_TRUE(space.isValid(q.start.data()));
+        EXPECT_GE(q.optimal, space.distance(q.start.data(), q.goal.data()) - 1e-12);
+    }
+    // Deterministic, and the first pairs do not depend on how many are asked for.
+    const auto again = makeQueries(space, ref, 5, 5);
+    for (std::size_t i = 0; i < again.size(); ++i)
+    {
+        EXPECT_EQ(again[i].start, qs[i].start);
+        EXPECT_EQ(again[i].optimal, qs[i].optimal);
+    }
+    FreeBox other(2);
+    EXPECT_THROW(makeQueries(other, ref, 1, 1), std::invalid_argument);
 }
