@@ -19,7 +19,8 @@ bolt_module(lattice SOURCES lattice/lattice.cpp lattice/tile.cpp PUBLIC_DEPS bol
 bolt_module(parallel SOURCES parallel/tbb_executor.cpp PUBLIC_DEPS bolt::util PRIVATE_DEPS TBB::tbb)
 bolt_module(spanner SOURCES spanner/params.cpp spanner/builder.cpp spanner/query.cpp
   PUBLIC_DEPS bolt::graph bolt::space bolt::lattice)
-bolt_module(eval SOURCES eval/reference.cpp eval/verify.cpp PUBLIC_DEPS bolt::spanner)
+bolt_module(eval SOURCES eval/reference.cpp eval/prm_reference.cpp eval/verify.cpp PUBLIC_DEPS bolt::spanner
+  PRIVATE_DEPS Threads::Threads)
 bolt_module(storage SOURCES storage/roadmap_file.cpp PUBLIC_DEPS bolt::graph PRIVATE_DEPS hdf5::hdf5)
 bolt_module(render SOURCES render/render.cpp PUBLIC_DEPS bolt::graph bolt::space PRIVATE_DEPS PkgConfig::CAIRO)
 bolt_module(omplbridge SOURCES omplbridge/ompl_space.cpp omplbridge/spars2_ompl.cpp
