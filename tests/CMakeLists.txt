@@ -27,3 +27,6 @@ add_test(NAME cli_h5py_reads_roadmap
 
 # Robot and collision modules (their own test binary and CLI script).
 include(${CMAKE_CURRENT_SOURCE_DIR}/robot.cmake)
+add_test(NAME cli_arm_build
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/arm_build.sh $<TARGET_FILE:bolt> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_arm_build PROPERTIES TIMEOUT 600)

@@ -390,6 +390,7 @@ Result<RoadmapFile> readRoadmapFile(const std::string &path)
         Handle mt(H5Tcopy(H5T_C_S1), H5Tclose);
         H5Tset_size(mt.get(), width);
         H5Tset_strpad(mt.get(), H5T_STR_NULLTERM);
+        H5Tset_cset(mt.get(), H5Tget_cset(ft.get()));
         std::vector<char> buf(width * dim + 1, '\0');
         if (H5Dread(ds.get(), mt.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()) < 0)
             return Status::error(path, "/roadmap/joint_names", "cannot read");

@@ -126,3 +126,26 @@ TEST(RoadmapFile, NotHdf5IsAOneLineError)
     EXPECT_EQ(r.status().field(), "file");
     EXPECT_EQ(r.status().toString().find('\n'), std::string::npos);
 }
+
+TEST(RoadmapFile, JointNamesAndRobotModelRoundTrip)
+{
+    bolt::test::TempDir dir;
+    const auto path = dir.file("arm.h5");
+    RoadmapMetadata m = meta();
+    m.spaceKind = "robot";
+    m.jointNames = {"shoulder_pan_joint", "elbow", "a_much_longer_wrist_joint_name"};
+    m.robotModel = "/robots/arm.urdf";
+    m.robotModelHash = "00112233445566ff";
+    ASSERT_TRUE(writeRoadmapFile(path, sample(), m).isOk());
+    auto r = readRoadmapFile(path);
+    ASSERT_TRUE(r.isOk()) << r.status().toString();
+    EXPECT_EQ(r->meta.jointNames, m.jointNames);
+    EXPECT_EQ(r->meta.robotModel, m.robotModel);
+    EXPECT_EQ(r->meta.robotModelHash, m.robotModelHash);
+    // A name list that does not match the dimension is refused at write time, leaving nothing.
+    m.jointNames.pop_back();
+    const Status st = writeRoadmapFile(dir.file("bad.h5"), sample(), m);
+    EXPECT_FALSE(st.isOk());
+    EXPECT_NE(st.toString().find("/roadmap/joint_names"), std::string::npos);
+    EXPECT_FALSE(std::filesystem::exists(dir.file("bad.h5")));
+}

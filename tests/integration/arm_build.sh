@@ -1,0 +1,88 @@
+#!/usr/bin/env bash
+# End-to-end: arm builds through `bolt build` (issue 4). Needs only the repository.
+# Usage: arm_build.sh BOLT SOURCE_DIR
+set -u
+BOLT=$1
+SRC=$2
+TMP=$(mktemp -d)
+trap 'rm -rf "$TMP"' EXIT
+pass=0
+fail=0
+ok() { pass=$((pass + 1)); }
+bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
+expect_error() {  # NAME WORD CMD...: exit 2, one stderr line containing WORD, no output file
+    local name=$1 word=$2; shift 2
+    "$@" >"$TMP/out" 2>"$TMP/err"
+    local rc=$? lines
+    lines=$(wc -l <"$TMP/err")
+    if [[ $rc -eq 2 && $lines -eq 1 ]] && grep -qF -- "$word" "$TMP/err" && [[ ! -e $TMP/bad.h5 ]]; then ok; else
+        bad "$name: exit $rc, $lines stderr lines: $(cat "$TMP/err")"; fi
+}
+hash_of() { python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['content_hash'])" "$1"; }
+
+# 1 and 2 threads: the same roadmap (tile phase and sampling phase).
+JOB=$SRC/jobs/arm6/arm6-small.yaml
+for t in 1 2; do
+    if "$BOLT" build "$JOB" --out "$TMP/t$t.h5" --threads "$t" --json >"$TMP/t$t.json" 2>"$TMP/err"; then ok; else
+        bad "build --threads $t: $(cat "$TMP/err")"; fi
+done
+h1=$(hash_of "$TMP/t1.json"); h2=$(hash_of "$TMP/t2.json")
+[[ -n $h1 && $h1 == "$h2" ]] && ok || bad "1 vs 2 threads: $h1 vs $h2"
+python3 - "$TMP/t2.json" <<'PY' && ok || bad "build summary"
+import json, sys
+d = json.load(open(sys.argv[1]))
+l = d["lattice"]
+assert d["status"] == "budget reached", d["status"]
+assert l["tiles_done"] == l["tiles_total"] == 729, l
+assert l["edges"] > 0 and l["vertices"] > 0 and d["samples"] == 20000, d
+assert d["threads"] == 2
+PY
+# The file names its columns and its robot model.
+"$BOLT" info "$TMP/t1.h5" --json >"$TMP/info.json" && ok || bad "info"
+python3 - "$TMP/info.json" <<'PY' && ok || bad "info joint names / robot model"
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["joint_names"] == ["shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint",
+                            "wrist_2_joint", "wrist_3_joint"], d["joint_names"]
+assert d["robot_model"].endswith("robots/arm6/arm6.urdf") and len(d["robot_model_hash"]) == 16, d
+assert d["space"] == "robot"
+PY
+if /usr/bin/python3 -c "import h5py" 2>/dev/null; then
+    /usr/bin/python3 - "$TMP/t1.h5" <<'PY' && ok || bad "h5py joint_names"
+import sys, h5py
+with h5py.File(sys.argv[1], "r") as f:
+    names = [n.decode() for n in f["/roadmap/joint_names"][()]]
+    assert names[0] == "shoulder_pan_joint" and len(names) == f["/roadmap/vertices"].shape[1], names
+    assert f["/roadmap"].attrs["robot_model_hash"]
+PY
+else
+    echo "SKIP: h5py not installed (system python3-h5py)"
+fi
+
+# A tile budget ends the build as "budget reached" and says how far it got.
+sed -e "s#\.\./\.\./robots#$SRC/robots#g" -e 's/max_samples: 20000/max_tiles: 10/' "$JOB" >"$TMP/tiles.yaml"
+"$BOLT" build "$TMP/tiles.yaml" --out "$TMP/tiles.h5" >"$TMP/out" 2>&1 && ok || bad "tile budget build"
+grep -q "budget reached" "$TMP/out" && grep -q "10 of 729 tiles" "$TMP/out" && ok || bad "tile budget: $(cat "$TMP/out")"
+
+# Bad robot jobs: one line naming the file and the field, exit 2, no output file.
+w() { sed -e "s#\.\./\.\./robots#$SRC/robots#g" "$JOB" >"$TMP/$1.yaml"; }
+w nourdf; sed -i '/urdf:/d' "$TMP/nourdf.yaml"
+expect_error "missing urdf" "space.robot.urdf" "$BOLT" build "$TMP/nourdf.yaml" --out "$TMP/bad.h5"
+w badgroup; sed -i 's/group: arm/group: legs/' "$TMP/badgroup.yaml"
+expect_error "unknown group" "legs" "$BOLT" build "$TMP/badgroup.yaml" --out "$TMP/bad.h5"
+w badspacing; sed -i 's/spacing: 1.5 .*/spacing: [1.0, 2.0]/' "$TMP/badspacing.yaml"
+expect_error "spacing list length" "lattice.spacing" "$BOLT" build "$TMP/badspacing.yaml" --out "$TMP/bad.h5"
+w negspacing; sed -i 's/spacing: 1.5 .*/spacing: -1/' "$TMP/negspacing.yaml"
+expect_error "negative spacing" "lattice.spacing" "$BOLT" build "$TMP/negspacing.yaml" --out "$TMP/bad.h5"
+w badtile; sed -i 's/tile_size: 2 .*/tile_size: 0/' "$TMP/badtile.yaml"
+expect_error "zero tile size" "lattice.tile_size" "$BOLT" build "$TMP/badtile.yaml" --out "$TMP/bad.h5"
+w badkey; printf 'parallel:\n  thread: 2\n' >>"$TMP/badkey.yaml"
+expect_error "unknown parallel key" "parallel.thread" "$BOLT" build "$TMP/badkey.yaml" --out "$TMP/bad.h5"
+w badurdf; printf '<robot name="x"><link name="a"/><joint name="j" type="revolute"><parent link="a"/></joint></robot>\n' >"$TMP/broken.urdf"
+sed -i "s#urdf: .*#urdf: $TMP/broken.urdf#; /srdf:/d; /group:/d" "$TMP/badurdf.yaml"
+expect_error "malformed urdf" "broken.urdf" "$BOLT" build "$TMP/badurdf.yaml" --out "$TMP/bad.h5"
+w mapverify
+expect_error "verify needs a map job" "space.map" "$BOLT" verify "$TMP/t1.h5" "$TMP/mapverify.yaml" --queries 5
+
+echo "arm_build: $pass passed, $fail failed"
+[[ $fail -eq 0 ]]
