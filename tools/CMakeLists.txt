@@ -2,3 +2,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/robot.cmake)
 
 add_executable(bolt bolt.cpp)
 target_link_libraries(bolt PRIVATE bolt::run bolt_robot_commands CLI11::CLI11 bolt_warnings)
+
+# Heap bytes per roadmap vertex and edge (docs/BENCHMARKS.md "Lattice tiles").
+add_executable(bolt_bench_memory bench_memory.cpp)
+target_link_libraries(bolt_bench_memory PRIVATE bolt::graph bolt::lattice bolt_warnings)
