@@ -8,6 +8,9 @@ find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(nlohmann_json 3 REQUIRED)
+# nanoflann (Debian libnanoflann-dev 1.4.3, whose CMake config calls itself 1.4.2): header only,
+# target nanoflann::nanoflann; used only inside the graph module (src/graph/kd_index.cpp).
+find_package(nanoflann 1.4 REQUIRED)
 
 # OMPL 1.5.2 exports no target: wrap its variables in one, includes marked SYSTEM.
 find_package(ompl 1.5 REQUIRED)

@@ -13,7 +13,8 @@ endfunction()
 
 bolt_module(util SOURCES util/status.cpp util/rng.cpp util/hash.cpp util/log.cpp)
 bolt_module(space SOURCES space/cspace.cpp space/grid_map.cpp space/map_space.cpp PUBLIC_DEPS bolt::util)
-bolt_module(graph SOURCES graph/roadmap.cpp graph/nearest.cpp PUBLIC_DEPS bolt::util PRIVATE_DEPS Boost::graph)
+bolt_module(graph SOURCES graph/roadmap.cpp graph/nearest.cpp graph/kd_index.cpp PUBLIC_DEPS bolt::util
+  PRIVATE_DEPS Boost::graph nanoflann::nanoflann)
 bolt_module(spanner SOURCES spanner/params.cpp spanner/builder.cpp spanner/query.cpp
   PUBLIC_DEPS bolt::graph bolt::space)
 bolt_module(eval SOURCES eval/reference.cpp eval/verify.cpp PUBLIC_DEPS bolt::spanner)

@@ -6,6 +6,7 @@ add_executable(bolt_unit_tests
   unit/util/test_util.cpp
   unit/space/test_space.cpp
   unit/graph/test_graph.cpp
+  unit/graph/test_nearest.cpp
   unit/spanner/test_formulas.cpp
   unit/spanner/test_criteria.cpp
   unit/spanner/test_build.cpp

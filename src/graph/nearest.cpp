@@ -2,35 +2,115 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "internal/kd_index.hpp"
 
 namespace bolt
 {
-NearestNeighbors::NearestNeighbors(std::vector<double> lower, std::vector<double> upper, double cellSize)
-  : lower_(std::move(lower)), upper_(std::move(upper)), cell_(cellSize)
+namespace
 {
-    useGrid_ = lower_.size() <= 3 && cell_ > 0.0;
-    if (useGrid_)
+// The one L1 sum every backend's answer is computed with (see nearest.hpp).
+double l1(const double *p, const double *q, std::size_t d)
+{
+    double s = 0.0;
+    for (std::size_t i = 0; i < d; ++i)
+        s += std::fabs(p[i] - q[i]);
+    return s;
+}
+
+// Relative slack of the kd-tree bounds; nanoflann's sums differ from ours by ~d * 1e-16.
+constexpr double kRelSlack = 1e-9;
+constexpr std::size_t kMaxGridCells = std::size_t(1) << 22;
+}  // namespace
+
+const char *nearestBackendName(NearestBackend b)
+{
+    switch (b)
+    {
+        case NearestBackend::Auto:
+            return "auto";
+        case NearestBackend::BruteForce:
+            return "brute_force";
+        case NearestBackend::Grid:
+            return "grid";
+        case NearestBackend::KdTree:
+            return "kdtree";
+        case NearestBackend::KdTreeDynamic:
+            return "kdtree_dynamic";
+    }
+    return "unknown";
+}
+
+NearestNeighbors::NearestNeighbors(std::vector<double> lower, std::vector<double> upper, double cellSize,
+                                   NearestOptions options)
+  : lower_(std::move(lower)), upper_(std::move(upper)), cell_(cellSize), options_(options)
+{
+    const std::size_t d = lower_.size();
+    if (upper_.size() != d)
+        throw std::invalid_argument("NearestNeighbors: lower and upper bounds differ in size");
+    // Absolute slack for the kd-tree bounds: far above the rounding of sums of coordinates of
+    // this magnitude, far below any distance that matters.
+    double scale = 1.0;
+    for (std::size_t i = 0; i < d; ++i)
+        scale += std::max(std::fabs(lower_[i]), std::fabs(upper_[i]));
+    slackAbs_ = 1e-12 * scale;
+
+    bool gridFits = d <= 3 && cell_ > 0.0;
+    if (gridFits)
     {
         std::size_t total = 1;
-        for (std::size_t i = 0; i < lower_.size(); ++i)
+        for (std::size_t i = 0; i < d && gridFits; ++i)
         {
-            const auto n = static_cast<std::size_t>(std::floor((upper_[i] - lower_[i]) / cell_)) + 1;
-            cellsPerAxis_.push_back(n);
-            total *= n;
+            const double n = std::floor((upper_[i] - lower_[i]) / cell_) + 1.0;
+            if (!(n >= 1.0) || n > static_cast<double>(kMaxGridCells))
+                gridFits = false;
+            else
+            {
+                cellsPerAxis_.push_back(static_cast<std::size_t>(n));
+                total *= cellsPerAxis_.back();
+                gridFits = total <= kMaxGridCells;
+            }
         }
-        if (total > (1u << 22))
-            useGrid_ = false;
-        else
+        if (gridFits)
             buckets_.resize(total);
+        else
+            cellsPerAxis_.clear();
     }
-    if (!useGrid_)
-        buckets_.resize(1);
+
+    switch (options_.backend)
+    {
+        case NearestBackend::Auto:
+            active_ = gridFits ? NearestBackend::Grid : NearestBackend::BruteForce;
+            break;
+        case NearestBackend::Grid:
+            if (!gridFits)
+                throw std::invalid_argument("NearestNeighbors: the grid backend needs d <= 3, a cell size > 0 and at most " +
+                                            std::to_string(kMaxGridCells) + " cells");
+            active_ = NearestBackend::Grid;
+            break;
+        case NearestBackend::BruteForce:
+        case NearestBackend::KdTree:
+        case NearestBackend::KdTreeDynamic:
+            active_ = options_.backend;
+            break;
+    }
+    if (active_ != NearestBackend::Grid)
+        buckets_.clear();
+    if (active_ == NearestBackend::KdTree || active_ == NearestBackend::KdTreeDynamic)
+        kd_ = std::make_unique<detail::KdIndex>(d, active_ == NearestBackend::KdTreeDynamic, options_.kdTailSize,
+                                                options_.kdLeafSize);
 }
+
+NearestNeighbors::~NearestNeighbors() = default;
+NearestNeighbors::NearestNeighbors(NearestNeighbors &&) noexcept = default;
+NearestNeighbors &NearestNeighbors::operator=(NearestNeighbors &&) noexcept = default;
+
+double NearestNeighbors::slack(double radius) const { return radius * (1.0 + kRelSlack) + slackAbs_; }
 
 std::size_t NearestNeighbors::cellIndex(const double *q) const
 {
-    if (!useGrid_)
-        return 0;
     std::size_t idx = 0;
     for (std::size_t i = lower_.size(); i-- > 0;)
     {
@@ -41,10 +121,35 @@ std::size_t NearestNeighbors::cellIndex(const double *q) const
     return idx;
 }
 
+void NearestNeighbors::startKdTree(const Roadmap &g, NearestBackend kind)
+{
+    kd_ = std::make_unique<detail::KdIndex>(lower_.size(), kind == NearestBackend::KdTreeDynamic, options_.kdTailSize,
+                                            options_.kdLeafSize);
+    for (VertexId v = 0; v < count_; ++v)
+        kd_->add(g.state(v));
+    active_ = kind;
+}
+
 void NearestNeighbors::add(const Roadmap &g, VertexId v)
 {
-    buckets_[cellIndex(g.state(v))].push_back(v);
+    if (v != count_)
+        throw std::logic_error("NearestNeighbors::add: vertices must be added in id order");
+    switch (active_)
+    {
+        case NearestBackend::Grid:
+            buckets_[cellIndex(g.state(v))].push_back(v);
+            break;
+        case NearestBackend::KdTree:
+        case NearestBackend::KdTreeDynamic:
+            kd_->add(g.state(v));
+            break;
+        default:
+            break;
+    }
     ++count_;
+    if (options_.backend == NearestBackend::Auto && active_ == NearestBackend::BruteForce &&
+        lower_.size() <= options_.autoKdMaxDimension && count_ >= options_.autoKdMinSize)
+        startKdTree(g, NearestBackend::KdTree);
 }
 
 std::vector<Neighbor> NearestNeighbors::withinRadius(const Roadmap &g, const double *q, double radius) const
@@ -52,34 +157,43 @@ std::vector<Neighbor> NearestNeighbors::withinRadius(const Roadmap &g, const dou
     std::vector<Neighbor> out;
     const std::size_t d = lower_.size();
     auto consider = [&](VertexId v) {
-        const double *p = g.state(v);
-        double s = 0.0;
-        for (std::size_t i = 0; i < d; ++i)
-            s += std::fabs(p[i] - q[i]);
+        const double s = l1(g.state(v), q, d);
         if (s <= radius)
             out.push_back({s, v});
     };
-    if (!useGrid_)
+    switch (active_)
     {
-        for (VertexId v : buckets_[0])
-            consider(v);
-    }
-    else
-    {
-        long lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
-        for (std::size_t i = 0; i < d; ++i)
+        case NearestBackend::Grid:
         {
-            const auto n = static_cast<long>(cellsPerAxis_[i]);
-            lo[i] = std::clamp<long>(static_cast<long>(std::floor((q[i] - radius - lower_[i]) / cell_)), 0, n - 1);
-            hi[i] = std::clamp<long>(static_cast<long>(std::floor((q[i] + radius - lower_[i]) / cell_)), 0, n - 1);
+            long lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+            for (std::size_t i = 0; i < d; ++i)
+            {
+                const auto n = static_cast<long>(cellsPerAxis_[i]);
+                lo[i] = std::clamp<long>(static_cast<long>(std::floor((q[i] - radius - lower_[i]) / cell_)), 0, n - 1);
+                hi[i] = std::clamp<long>(static_cast<long>(std::floor((q[i] + radius - lower_[i]) / cell_)), 0, n - 1);
+            }
+            const long n0 = static_cast<long>(cellsPerAxis_[0]);
+            const long n1 = d > 1 ? static_cast<long>(cellsPerAxis_[1]) : 1;
+            for (long c2 = lo[2]; c2 <= hi[2]; ++c2)
+                for (long c1 = lo[1]; c1 <= hi[1]; ++c1)
+                    for (long c0 = lo[0]; c0 <= hi[0]; ++c0)
+                        for (VertexId v : buckets_[static_cast<std::size_t>((c2 * n1 + c1) * n0 + c0)])
+                            consider(v);
+            break;
         }
-        const long n0 = static_cast<long>(cellsPerAxis_[0]);
-        const long n1 = d > 1 ? static_cast<long>(cellsPerAxis_[1]) : 1;
-        for (long c2 = lo[2]; c2 <= hi[2]; ++c2)
-            for (long c1 = lo[1]; c1 <= hi[1]; ++c1)
-                for (long c0 = lo[0]; c0 <= hi[0]; ++c0)
-                    for (VertexId v : buckets_[static_cast<std::size_t>((c2 * n1 + c1) * n0 + c0)])
-                        consider(v);
+        case NearestBackend::KdTree:
+        case NearestBackend::KdTreeDynamic:
+        {
+            std::vector<VertexId> candidates;
+            kd_->within(q, slack(radius), candidates);
+            for (VertexId v : candidates)
+                consider(v);
+            break;
+        }
+        default:
+            for (VertexId v = 0; v < count_; ++v)
+                consider(v);
+            break;
     }
     std::sort(out.begin(), out.end());
     return out;
@@ -87,17 +201,23 @@ std::vector<Neighbor> NearestNeighbors::withinRadius(const Roadmap &g, const dou
 
 std::vector<Neighbor> NearestNeighbors::nearestK(const Roadmap &g, const double *q, std::size_t k) const
 {
+    const std::size_t d = lower_.size();
     std::vector<Neighbor> all;
-    all.reserve(g.numVertices());
-    for (const auto &bucket : buckets_)
-        for (VertexId v : bucket)
-        {
-            const double *p = g.state(v);
-            double s = 0.0;
-            for (std::size_t i = 0; i < lower_.size(); ++i)
-                s += std::fabs(p[i] - q[i]);
-            all.push_back({s, v});
-        }
+    if (active_ == NearestBackend::KdTree || active_ == NearestBackend::KdTreeDynamic)
+    {
+        std::vector<VertexId> candidates;
+        kd_->nearest(q, k, kRelSlack, slackAbs_, candidates);
+        all.reserve(candidates.size());
+        for (VertexId v : candidates)
+            all.push_back({l1(g.state(v), q, d), v});
+    }
+    else
+    {
+        // The grid has no k-nearest search of its own: both scan (ids in order).
+        all.reserve(count_);
+        for (VertexId v = 0; v < count_; ++v)
+            all.push_back({l1(g.state(v), q, d), v});
+    }
     k = std::min(k, all.size());
     std::partial_sort(all.begin(), all.begin() + static_cast<long>(k), all.end());
     all.resize(k);

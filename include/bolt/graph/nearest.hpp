@@ -1,6 +1,35 @@
 #pragma once
-// Nearest-neighbour queries over a roadmap's vertices in the L1 metric. Results are sorted by
-// (distance, vertex id), so ties break the same way on every run.
+// Nearest-neighbour queries over a roadmap's vertices in the L1 metric.
+//
+// Every backend returns exactly the same vector: the vertices whose L1 distance s to q,
+// computed as the plain sum of |p_i - q_i| in index order, satisfies s <= radius, sorted by
+// (s, vertex id). Roadmap content hashes depend on this. The kd-tree backends ask nanoflann for
+// a superset (radius * (1 + 1e-9) plus a tiny absolute slack) and then filter and sort with
+// that same sum, so nanoflann's own rounding never decides membership or order.
+//
+// Backends (NearestBackend):
+// - BruteForce: scans every vertex.
+// - Grid: a uniform bucket grid over the bounds (d <= 3).
+// - KdTree: nanoflann static kd-trees over blocks of consecutive vertex ids whose sizes are
+//   kdTailSize * 2^i (the logarithmic method of Bentley and Saxe), plus a scanned tail of
+//   fewer than kdTailSize vertices. A full tail becomes a block; equal neighbouring blocks are
+//   merged and rebuilt, so each vertex is rebuilt into O(log n) trees in total.
+// - KdTreeDynamic: nanoflann's KDTreeSingleIndexDynamicAdaptor (the same method with blocks
+//   of 1, 2, 4, ... points).
+//
+// Auto (the default):
+// - d <= 3 and the grid fits (cell size > 0, at most 2^22 cells): Grid.
+// - 4 <= d <= autoKdMaxDimension: BruteForce while the index holds fewer than autoKdMinSize
+//   vertices, then KdTree (switched once, inside add()).
+// - otherwise BruteForce.
+// (Provisional thresholds; to be set from tools/bench_nn measurements.)
+//
+// Memory: the kd-tree backends keep their own copy of the coordinates (8 d bytes per vertex)
+// plus about 10 bytes per vertex for the trees.
+//
+// Thread safety: const members may be called from many threads while no thread calls add().
+#include <cstddef>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -15,27 +44,70 @@ struct Neighbor
     bool operator<(const Neighbor &o) const { return distance < o.distance || (distance == o.distance && id < o.id); }
 };
 
-/// Vertices within L1 `radius` of q (inclusive), sorted. `skip` excludes one vertex id.
-/// A uniform bucket grid over the bounds keeps this sublinear for the 2-D/3-D spaces; for
-/// higher dimensions it scans.
+enum class NearestBackend
+{
+    Auto,
+    BruteForce,
+    Grid,
+    KdTree,
+    KdTreeDynamic
+};
+const char *nearestBackendName(NearestBackend b);
+
+namespace detail
+{
+class KdIndex;
+}
+
+struct NearestOptions
+{
+    /// Which structure answers queries; Auto applies the rule in the header comment. Forcing
+    /// Grid where it cannot be built (d > 3, cell size <= 0, more than 2^22 cells) throws.
+    NearestBackend backend = NearestBackend::Auto;
+    /// Auto: the kd-tree is used from this many vertices on (below, the scan). Default 4096.
+    std::size_t autoKdMinSize = 4096;
+    /// Auto: the highest dimension given a kd-tree. Default 12 (the largest measured).
+    std::size_t autoKdMaxDimension = 12;
+    /// KdTree: vertices scanned before they become a tree block; the smallest block. Default 512.
+    std::size_t kdTailSize = 512;
+    /// Kd-tree backends: nanoflann's maximum leaf size. Default 16.
+    std::size_t kdLeafSize = 16;
+};
+
+/// Vertices within L1 `radius` of q (inclusive), sorted by (distance, id); see above.
 class NearestNeighbors
 {
 public:
-    NearestNeighbors(std::vector<double> lower, std::vector<double> upper, double cellSize);
-    /// Must be called for each vertex of the roadmap, in id order.
+    NearestNeighbors(std::vector<double> lower, std::vector<double> upper, double cellSize,
+                     NearestOptions options = {});
+    ~NearestNeighbors();
+    NearestNeighbors(NearestNeighbors &&) noexcept;
+    NearestNeighbors &operator=(NearestNeighbors &&) noexcept;
+
+    /// Must be called for each vertex of the roadmap, in id order (v == size(); else throws).
     void add(const Roadmap &g, VertexId v);
+    /// Every indexed vertex within L1 `radius` of q, sorted; g must hold the indexed vertices
+    /// (it may hold more, e.g. temporary query vertices, which are not reported).
     std::vector<Neighbor> withinRadius(const Roadmap &g, const double *q, double radius) const;
-    /// The k nearest (k may exceed the size).
+    /// The k nearest (k may exceed the size), sorted.
     std::vector<Neighbor> nearestK(const Roadmap &g, const double *q, std::size_t k) const;
     std::size_t size() const { return count_; }
+    /// The backend answering queries now (never Auto).
+    NearestBackend backend() const { return active_; }
 
 private:
     std::size_t cellIndex(const double *q) const;
+    void startKdTree(const Roadmap &g, NearestBackend kind);
+    double slack(double radius) const;
+
     std::vector<double> lower_, upper_;
     double cell_;
+    NearestOptions options_;
+    NearestBackend active_ = NearestBackend::BruteForce;
     std::vector<std::size_t> cellsPerAxis_;
-    bool useGrid_;
-    std::vector<std::vector<VertexId>> buckets_;
+    std::vector<std::vector<VertexId>> buckets_;  // Grid only
+    std::unique_ptr<detail::KdIndex> kd_;         // KdTree and KdTreeDynamic only
+    double slackAbs_ = 0.0;
     std::size_t count_ = 0;
 };
 }  // namespace bolt

@@ -1,0 +1,243 @@
+// Every NearestNeighbors backend returns exactly the brute-force answer: the same ids, the same
+// distances bit for bit, the same order (distance, then id), the radius inclusive.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include "bolt/graph/nearest.hpp"
+#include "bolt/graph/roadmap.hpp"
+#include "bolt/util/rng.hpp"
+
+using namespace bolt;
+
+namespace
+{
+double l1(const double *p, const double *q, std::size_t d)
+{
+    double s = 0.0;
+    for (std::size_t i = 0; i < d; ++i)
+        s += std::fabs(p[i] - q[i]);
+    return s;
+}
+
+/// The reference: the first n vertices of g, scanned.
+std::vector<Neighbor> bruteRadius(const Roadmap &g, std::size_t n, const double *q, double r)
+{
+    std::vector<Neighbor> out;
+    for (VertexId v = 0; v < n; ++v)
+    {
+        const double s = l1(g.state(v), q, g.dimension());
+        if (s <= r)
+            out.push_back({s, v});
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+std::vector<Neighbor> bruteK(const Roadmap &g, std::size_t n, const double *q, std::size_t k)
+{
+    std::vector<Neighbor> out;
+    for (VertexId v = 0; v < n; ++v)
+        out.push_back({l1(g.state(v), q, g.dimension()), v});
+    std::sort(out.begin(), out.end());
+    out.resize(std::min(k, out.size()));
+    return out;
+}
+
+void expectSame(const std::vector<Neighbor> &got, const std::vector<Neighbor> &want, const char *what)
+{
+    ASSERT_EQ(got.size(), want.size()) << what;
+    for (std::size_t i = 0; i < got.size(); ++i)
+    {
+        EXPECT_EQ(got[i].id, want[i].id) << what << " at " << i;
+        EXPECT_EQ(got[i].distance, want[i].distance) << what << " at " << i;  // bit for bit
+    }
+}
+
+std::vector<NearestBackend> backendsFor(std::size_t d)
+{
+    std::vector<NearestBackend> b = {NearestBackend::Auto, NearestBackend::BruteForce, NearestBackend::KdTree,
+                                     NearestBackend::KdTreeDynamic};
+    if (d <= 3)
+        b.push_back(NearestBackend::Grid);
+    return b;
+}
+
+/// Small blocks and leaves, so that a few hundred points exercise many blocks and merges, and
+/// Auto switches to the kd-tree early.
+NearestOptions smallOptions(NearestBackend b)
+{
+    NearestOptions o;
+    o.backend = b;
+    o.kdTailSize = 8;
+    o.kdLeafSize = 3;
+    o.autoKdMinSize = 40;
+    return o;
+}
+
+/// Checks radius and k queries of `nn` (holding the first n vertices of g) against brute force.
+void checkQueries(const NearestNeighbors &nn, const Roadmap &g, std::size_t n, const std::vector<double> &q,
+                  double radius, const char *what)
+{
+    expectSame(nn.withinRadius(g, q.data(), radius), bruteRadius(g, n, q.data(), radius), what);
+    for (std::size_t k : {std::size_t(0), std::size_t(1), std::size_t(7), n, n + 5})
+        expectSame(nn.nearestK(g, q.data(), k), bruteK(g, n, q.data(), k), what);
+}
+}  // namespace
+
+TEST(NearestBackends, RandomPointsInterleavedAddsAndQueries)
+{
+    for (std::size_t d : {2u, 3u, 6u, 12u})
+        for (NearestBackend b : backendsFor(d))
+        {
+            SCOPED_TRACE(std::string(nearestBackendName(b)) + " d=" + std::to_string(d));
+            Rng rng(11 + d, 0);
+            const double lo = -M_PI, hi = M_PI;
+            const double radius = 0.1 * std::sqrt(static_cast<double>(d)) * (hi - lo) * (d > 3 ? 3.0 : 1.0);
+            Roadmap g(d);
+            NearestNeighbors nn(std::vector<double>(d, lo), std::vector<double>(d, hi), radius, smallOptions(b));
+            std::vector<double> q(d);
+            for (int i = 0; i < 400; ++i)
+            {
+                for (auto &x : q)
+                    x = rng.uniform(lo, hi);
+                nn.add(g, g.addVertex(q.data(), VertexType::Coverage));
+                if (i % 13 == 0)
+                {
+                    for (auto &x : q)
+                        x = rng.uniform(lo, hi);
+                    checkQueries(nn, g, g.numVertices(), q, radius, "random");
+                    // a radius exactly equal to some vertex's distance: that vertex is included
+                    const auto v = static_cast<VertexId>(rng.below(g.numVertices()));
+                    const double r = l1(g.state(v), q.data(), d);
+                    const auto got = nn.withinRadius(g, q.data(), r);
+                    expectSame(got, bruteRadius(g, g.numVertices(), q.data(), r), "on the radius");
+                    EXPECT_TRUE(std::any_of(got.begin(), got.end(), [&](const Neighbor &x) { return x.id == v; }));
+                }
+            }
+            if (b == NearestBackend::Auto)
+                EXPECT_EQ(nn.backend(), d <= 3 ? NearestBackend::Grid : NearestBackend::KdTree);
+            else
+                EXPECT_EQ(nn.backend(), b);
+        }
+}
+
+TEST(NearestBackends, LatticeDuplicatesTiesAndPointsOnTheRadius)
+{
+    // Coordinates are multiples of 0.25, so distances are exact and many vertices lie exactly
+    // on the radius or at equal distances; every point appears twice (the copy has a larger id).
+    for (std::size_t d : {2u, 3u, 6u, 12u})
+        for (NearestBackend b : backendsFor(d))
+        {
+            SCOPED_TRACE(std::string(nearestBackendName(b)) + " d=" + std::to_string(d));
+            Rng rng(3 + d, 0);
+            Roadmap g(d);
+            NearestNeighbors nn(std::vector<double>(d, -2.0), std::vector<double>(d, 2.0), 1.0, smallOptions(b));
+            std::vector<double> p(d);
+            const std::size_t perAxis = d <= 3 ? 9 : 3;  // -1, -0.75, ... or -0.25, 0, 0.25
+            std::size_t total = 1;
+            for (std::size_t i = 0; i < d; ++i)
+                total *= perAxis;
+            total = std::min<std::size_t>(total, 300);
+            for (std::size_t lin = 0; lin < total; ++lin)
+            {
+                std::size_t rest = lin;
+                for (std::size_t i = 0; i < d; ++i)
+                {
+                    p[i] = 0.25 * (static_cast<double>(rest % perAxis) - static_cast<double>(perAxis / 2));
+                    rest /= perAxis;
+                }
+                nn.add(g, g.addVertex(p.data(), VertexType::Lattice));
+                nn.add(g, g.addVertex(p.data(), VertexType::Lattice));
+                if (lin % 17 == 0)
+                    for (double r : {0.0, 0.25, 0.5, 0.75, 1.0})
+                    {
+                        // queries on lattice points, between them, and at a random vertex
+                        for (std::size_t i = 0; i < d; ++i)
+                            p[i] = 0.25 * static_cast<double>(static_cast<long>(rng.below(perAxis)) -
+                                                              static_cast<long>(perAxis / 2));
+                        checkQueries(nn, g, g.numVertices(), p, r, "lattice point");
+                        for (std::size_t i = 0; i < d; ++i)
+                            p[i] += 0.125;
+                        checkQueries(nn, g, g.numVertices(), p, r, "between lattice points");
+                        const double *s = g.state(static_cast<VertexId>(rng.below(g.numVertices())));
+                        checkQueries(nn, g, g.numVertices(), std::vector<double>(s, s + d), r, "a vertex");
+                    }
+            }
+        }
+}
+
+TEST(NearestBackends, OnlyIndexedVerticesAreReported)
+{
+    // Temporary query vertices live in the roadmap but not in the index.
+    for (NearestBackend b : backendsFor(6))
+    {
+        Roadmap g(6);
+        NearestNeighbors nn(std::vector<double>(6, 0.0), std::vector<double>(6, 1.0), 0.5, smallOptions(b));
+        const std::vector<double> q(6, 0.5);
+        EXPECT_TRUE(nn.withinRadius(g, q.data(), 10.0).empty());
+        EXPECT_TRUE(nn.nearestK(g, q.data(), 3).empty());
+        Rng rng(1, 0);
+        std::vector<double> p(6);
+        for (int i = 0; i < 100; ++i)
+        {
+            for (auto &x : p)
+                x = rng.uniform01();
+            nn.add(g, g.addVertex(p.data(), VertexType::Coverage));
+        }
+        g.addVertex(q.data(), VertexType::Query);
+        const auto near = nn.withinRadius(g, q.data(), 10.0);
+        EXPECT_EQ(near.size(), 100u);
+        EXPECT_EQ(nn.nearestK(g, q.data(), 1000).size(), 100u);
+        expectSame(nn.nearestK(g, q.data(), 1000), bruteK(g, 100, q.data(), 1000), nearestBackendName(b));
+    }
+}
+
+TEST(NearestBackends, AutoSwitchesToTheKdTreeAtItsSize)
+{
+    NearestOptions o;
+    o.autoKdMinSize = 100;
+    Roadmap g(6);
+    NearestNeighbors nn(std::vector<double>(6, 0.0), std::vector<double>(6, 1.0), 0.3, o);
+    Rng rng(2, 0);
+    std::vector<double> p(6);
+    for (int i = 0; i < 150; ++i)
+    {
+        EXPECT_EQ(nn.backend(), i < 100 ? NearestBackend::BruteForce : NearestBackend::KdTree) << i;
+        for (auto &x : p)
+            x = rng.uniform01();
+        nn.add(g, g.addVertex(p.data(), VertexType::Coverage));
+        checkQueries(nn, g, g.numVertices(), p, 0.4, "auto");
+    }
+    // above the highest kd-tree dimension Auto keeps scanning
+    o.autoKdMaxDimension = 5;
+    NearestNeighbors scan(std::vector<double>(6, 0.0), std::vector<double>(6, 1.0), 0.3, o);
+    for (VertexId v = 0; v < g.numVertices(); ++v)
+        scan.add(g, v);
+    EXPECT_EQ(scan.backend(), NearestBackend::BruteForce);
+    // 2-D: the grid
+    Roadmap g2(2);
+    NearestNeighbors grid(std::vector<double>(2, 0.0), std::vector<double>(2, 1.0), 0.1);
+    EXPECT_EQ(grid.backend(), NearestBackend::Grid);
+}
+
+TEST(NearestBackends, PreconditionsThrow)
+{
+    NearestOptions o;
+    o.backend = NearestBackend::Grid;
+    EXPECT_THROW(NearestNeighbors(std::vector<double>(4, 0.0), std::vector<double>(4, 1.0), 0.1, o),
+                 std::invalid_argument);
+    EXPECT_THROW(NearestNeighbors(std::vector<double>(2, 0.0), std::vector<double>(2, 1.0), 0.0, o),
+                 std::invalid_argument);
+    EXPECT_THROW(NearestNeighbors(std::vector<double>(2, 0.0), std::vector<double>(3, 1.0), 0.1),
+                 std::invalid_argument);
+    Roadmap g(2);
+    const double p[2] = {0.5, 0.5};
+    g.addVertex(p, VertexType::Coverage);
+    g.addVertex(p, VertexType::Coverage);
+    NearestNeighbors nn(std::vector<double>(2, 0.0), std::vector<double>(2, 1.0), 0.1);
+    EXPECT_THROW(nn.add(g, 1), std::logic_error);
+}
