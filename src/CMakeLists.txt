@@ -20,7 +20,7 @@ bolt_module(spanner SOURCES spanner/params.cpp spanner/builder.cpp spanner/query
 bolt_module(eval SOURCES eval/reference.cpp eval/verify.cpp PUBLIC_DEPS bolt::spanner)
 bolt_module(storage SOURCES storage/roadmap_file.cpp PUBLIC_DEPS bolt::graph PRIVATE_DEPS hdf5::hdf5)
 bolt_module(render SOURCES render/render.cpp PUBLIC_DEPS bolt::graph bolt::space PRIVATE_DEPS PkgConfig::CAIRO)
-bolt_module(omplbridge SOURCES omplbridge/ompl_space.cpp omplbridge/spars2_ompl.cpp
+bolt_module(omplbridge SOURCES omplbridge/ompl_space.cpp omplbridge/spars2_ompl.cpp omplbridge/gnat_index.cpp
   PUBLIC_DEPS bolt::spanner PRIVATE_DEPS bolt::ompl)
 bolt_module(run SOURCES run/job.cpp run/commands.cpp run/bench.cpp
   PUBLIC_DEPS bolt::eval bolt::storage bolt::render bolt::omplbridge

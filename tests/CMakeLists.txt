@@ -12,7 +12,8 @@ add_executable(bolt_unit_tests
   unit/spanner/test_build.cpp
   unit/storage/test_roadmap_file.cpp
   unit/run/test_job.cpp
-  unit/eval/test_reference.cpp)
+  unit/eval/test_reference.cpp
+  unit/omplbridge/test_gnat_index.cpp)
 target_link_libraries(bolt_unit_tests PRIVATE bolt::run GTest::gtest_main bolt_warnings)
 target_compile_definitions(bolt_unit_tests PRIVATE
   BOLT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BOLT_SHARED_DIR="${BOLT_SHARED_DIR}")
