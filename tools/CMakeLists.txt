@@ -2,3 +2,8 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/robot.cmake)
 
 add_executable(bolt bolt.cpp)
 target_link_libraries(bolt PRIVATE bolt::run bolt_robot_commands CLI11::CLI11 bolt_warnings)
+
+# Nearest-neighbour benchmark (docs/BENCHMARKS.md, "Nearest neighbours"); GNAT through omplbridge.
+add_executable(bolt_bench_nn bench_nn.cpp)
+target_link_libraries(bolt_bench_nn PRIVATE bolt::graph bolt::omplbridge CLI11::CLI11 nlohmann_json::nlohmann_json
+  bolt_warnings)
