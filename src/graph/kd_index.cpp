@@ -87,10 +87,20 @@ struct KnnSet
     }
 };
 
-double l1(const double *a, const double *b, std::size_t d)
+/// The L1 distance when it is below `bound`, else some value >= bound (the scan of a point
+/// stops once a partial sum reaches the bound).
+double l1Below(const double *a, const double *b, std::size_t d, double bound)
 {
     double s = 0.0;
-    for (std::size_t i = 0; i < d; ++i)
+    std::size_t i = 0;
+    for (; i + 4 <= d; i += 4)
+    {
+        s += std::fabs(a[i] - b[i]) + std::fabs(a[i + 1] - b[i + 1]) + std::fabs(a[i + 2] - b[i + 2]) +
+             std::fabs(a[i + 3] - b[i + 3]);
+        if (!(s < bound))
+            return s;
+    }
+    for (; i < d; ++i)
         s += std::fabs(a[i] - b[i]);
     return s;
 }
@@ -102,8 +112,8 @@ struct KdIndex::Block
     StaticTree tree;
     Block(const std::vector<double> *points, std::size_t begin, std::size_t count, std::size_t dim,
           std::size_t leafSize)
-      : slice{points, begin, count, dim}
-      , tree(static_cast<int>(dim), slice, nanoflann::KDTreeSingleIndexAdaptorParams(leafSize))
+        : slice{points, begin, count, dim},
+          tree(static_cast<int>(dim), slice, nanoflann::KDTreeSingleIndexAdaptorParams(leafSize))
     {
     }
 };
@@ -113,15 +123,18 @@ struct KdIndex::Dynamic
     Slice all;  // count 0: the adaptor is told of each point by addPoints
     DynamicTree tree;
     Dynamic(const std::vector<double> *points, std::size_t dim, std::size_t leafSize)
-      : all{points, 0, 0, dim}
-      , tree(static_cast<int>(dim), all, nanoflann::KDTreeSingleIndexAdaptorParams(leafSize),
-             std::numeric_limits<std::uint32_t>::max())
+        : all{points, 0, 0, dim},
+          tree(static_cast<int>(dim), all, nanoflann::KDTreeSingleIndexAdaptorParams(leafSize),
+               std::numeric_limits<std::uint32_t>::max())
     {
     }
 };
 
 KdIndex::KdIndex(std::size_t dimension, bool dynamic, std::size_t tailSize, std::size_t leafSize)
-  : dim_(dimension), dynamic_(dynamic), tailSize_(std::max<std::size_t>(tailSize, 1)), leafSize_(std::max<std::size_t>(leafSize, 1))
+    : dim_(dimension),
+      dynamic_(dynamic),
+      tailSize_(std::max<std::size_t>(tailSize, 1)),
+      leafSize_(std::max<std::size_t>(leafSize, 1))
 {
     if (dynamic_)
         dyn_ = std::make_unique<Dynamic>(&points_, dim_, leafSize_);
@@ -168,7 +181,7 @@ void KdIndex::within(const double *q, double bound, std::vector<VertexId> &out) 
         b->tree.findNeighbors(set, q, params);
     }
     for (std::size_t v = blocked_; v < size(); ++v)
-        if (l1(points_.data() + v * dim_, q, dim_) < bound)
+        if (l1Below(points_.data() + v * dim_, q, dim_, bound) < bound)
             out.push_back(static_cast<VertexId>(v));
 }
 
@@ -191,7 +204,7 @@ void KdIndex::nearest(const double *q, std::size_t k, double relSlack, double ab
     {
         // The tail first: its newest points are often the closest, which tightens the bound.
         for (std::size_t v = blocked_; v < size(); ++v)
-            set.addPoint(l1(points_.data() + v * dim_, q, dim_), static_cast<std::uint32_t>(v));
+            set.addPoint(l1Below(points_.data() + v * dim_, q, dim_, set.worst), static_cast<std::uint32_t>(v));
         for (auto it = blocks_.rbegin(); it != blocks_.rend(); ++it)
         {
             set.base = static_cast<VertexId>((*it)->slice.begin);

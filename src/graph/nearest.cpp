@@ -20,6 +20,27 @@ double l1(const double *p, const double *q, std::size_t d)
     return s;
 }
 
+// The same sum, abandoned once a partial sum exceeds `bound`: the terms are >= 0, so partial
+// sums never decrease and such a point is beyond `bound` whatever follows. When it returns
+// true, s is the full sum, bit for bit as l1().
+bool l1AtMost(const double *p, const double *q, std::size_t d, double bound, double &s)
+{
+    s = 0.0;
+    std::size_t i = 0;
+    for (; i + 4 <= d; i += 4)
+    {
+        s += std::fabs(p[i] - q[i]);
+        s += std::fabs(p[i + 1] - q[i + 1]);
+        s += std::fabs(p[i + 2] - q[i + 2]);
+        s += std::fabs(p[i + 3] - q[i + 3]);
+        if (s > bound)
+            return false;
+    }
+    for (; i < d; ++i)
+        s += std::fabs(p[i] - q[i]);
+    return s <= bound;
+}
+
 // Relative slack of the kd-tree bounds; nanoflann's sums differ from ours by ~d * 1e-16.
 constexpr double kRelSlack = 1e-9;
 constexpr std::size_t kMaxGridCells = std::size_t(1) << 22;
@@ -45,7 +66,7 @@ const char *nearestBackendName(NearestBackend b)
 
 NearestNeighbors::NearestNeighbors(std::vector<double> lower, std::vector<double> upper, double cellSize,
                                    NearestOptions options)
-  : lower_(std::move(lower)), upper_(std::move(upper)), cell_(cellSize), options_(options)
+    : lower_(std::move(lower)), upper_(std::move(upper)), cell_(cellSize), options_(options)
 {
     const std::size_t d = lower_.size();
     if (upper_.size() != d)
@@ -86,8 +107,9 @@ NearestNeighbors::NearestNeighbors(std::vector<double> lower, std::vector<double
             break;
         case NearestBackend::Grid:
             if (!gridFits)
-                throw std::invalid_argument("NearestNeighbors: the grid backend needs d <= 3, a cell size > 0 and at most " +
-                                            std::to_string(kMaxGridCells) + " cells");
+                throw std::invalid_argument(
+                    "NearestNeighbors: the grid backend needs d <= 3, a cell size > 0 and at most " +
+                    std::to_string(kMaxGridCells) + " cells");
             active_ = NearestBackend::Grid;
             break;
         case NearestBackend::BruteForce:
@@ -107,7 +129,10 @@ NearestNeighbors::~NearestNeighbors() = default;
 NearestNeighbors::NearestNeighbors(NearestNeighbors &&) noexcept = default;
 NearestNeighbors &NearestNeighbors::operator=(NearestNeighbors &&) noexcept = default;
 
-double NearestNeighbors::slack(double radius) const { return radius * (1.0 + kRelSlack) + slackAbs_; }
+double NearestNeighbors::slack(double radius) const
+{
+    return radius * (1.0 + kRelSlack) + slackAbs_;
+}
 
 std::size_t NearestNeighbors::cellIndex(const double *q) const
 {
@@ -128,6 +153,7 @@ void NearestNeighbors::startKdTree(const Roadmap &g, NearestBackend kind)
     for (VertexId v = 0; v < count_; ++v)
         kd_->add(g.state(v));
     active_ = kind;
+    buckets_ = {};
 }
 
 void NearestNeighbors::add(const Roadmap &g, VertexId v)
@@ -147,8 +173,13 @@ void NearestNeighbors::add(const Roadmap &g, VertexId v)
             break;
     }
     ++count_;
-    if (options_.backend == NearestBackend::Auto && active_ == NearestBackend::BruteForce &&
-        lower_.size() <= options_.autoKdMaxDimension && count_ >= options_.autoKdMinSize)
+    if (options_.backend != NearestBackend::Auto)
+        return;
+    const bool grow = active_ == NearestBackend::Grid
+                          ? count_ >= options_.autoGridMaxSize
+                          : active_ == NearestBackend::BruteForce && lower_.size() <= options_.autoKdMaxDimension &&
+                                count_ >= options_.autoKdMinSize;
+    if (grow)
         startKdTree(g, NearestBackend::KdTree);
 }
 
@@ -156,9 +187,10 @@ std::vector<Neighbor> NearestNeighbors::withinRadius(const Roadmap &g, const dou
 {
     std::vector<Neighbor> out;
     const std::size_t d = lower_.size();
-    auto consider = [&](VertexId v) {
-        const double s = l1(g.state(v), q, d);
-        if (s <= radius)
+    auto consider = [&](VertexId v)
+    {
+        double s;
+        if (l1AtMost(g.state(v), q, d, radius, s))
             out.push_back({s, v});
     };
     switch (active_)
@@ -213,10 +245,29 @@ std::vector<Neighbor> NearestNeighbors::nearestK(const Roadmap &g, const double 
     }
     else
     {
-        // The grid has no k-nearest search of its own: both scan (ids in order).
-        all.reserve(count_);
+        // The grid has no k-nearest search of its own: both scan (ids in order), keeping the k
+        // smallest (distance, id) in a max-heap; a point is abandoned once it is beyond the k-th.
+        k = std::min(k, count_);
+        if (k == 0)
+            return all;
+        all.reserve(k);
         for (VertexId v = 0; v < count_; ++v)
-            all.push_back({l1(g.state(v), q, d), v});
+        {
+            double s;
+            if (all.size() < k)
+            {
+                all.push_back({l1(g.state(v), q, d), v});
+                std::push_heap(all.begin(), all.end());
+            }
+            else if (l1AtMost(g.state(v), q, d, all.front().distance, s) && Neighbor{s, v} < all.front())
+            {
+                std::pop_heap(all.begin(), all.end());
+                all.back() = {s, v};
+                std::push_heap(all.begin(), all.end());
+            }
+        }
+        std::sort(all.begin(), all.end());
+        return all;
     }
     k = std::min(k, all.size());
     std::partial_sort(all.begin(), all.begin() + static_cast<long>(k), all.end());

@@ -15,14 +15,24 @@
 //   fewer than kdTailSize vertices. A full tail becomes a block; equal neighbouring blocks are
 //   merged and rebuilt, so each vertex is rebuilt into O(log n) trees in total.
 // - KdTreeDynamic: nanoflann's KDTreeSingleIndexDynamicAdaptor (the same method with blocks
-//   of 1, 2, 4, ... points).
+//   of 1, 2, 4, ... points). Kept for comparison: KdTree was faster on 86 % of the 252
+//   measured workloads (median by 4.5 %, up to 1.35x on small high-dimensional sets), slower
+//   by more than 5 % only on 6 (at most 14 %, 4-D below 2000 points), and builds faster.
 //
-// Auto (the default):
-// - d <= 3 and the grid fits (cell size > 0, at most 2^22 cells): Grid.
-// - 4 <= d <= autoKdMaxDimension: BruteForce while the index holds fewer than autoKdMinSize
-//   vertices, then KdTree (switched once, inside add()).
-// - otherwise BruteForce.
-// (Provisional thresholds; to be set from tools/bench_nn measurements.)
+// Auto (the default), from tools/bench_nn on this project's machine (docs/BENCHMARKS.md,
+// "Nearest neighbours"; points in [-pi, pi]^d, radius Delta = 0.1 * L2 extent of the box):
+// - d <= 3 and the grid fits (cell size > 0, at most 2^22 cells): Grid while the index holds
+//   fewer than autoGridMaxSize (50000) vertices, then KdTree. 3-D, radius Delta/2: the grid
+//   took 0.54 us at 3e3 uniform points against 1.33 us for the kd-tree, 7.6 against 6.6 us at
+//   5e4, 718 against 257 us at 1e6 (2-D: within 1.5x either way); k-nearest in the grid is a
+//   scan (the kd-tree's is 2-300x faster).
+// - 4 <= d <= autoKdMaxDimension (16): BruteForce below autoKdMinSize (512) vertices, then
+//   KdTree. Speedup of the kd-tree over the scan, uniform points, radius Delta: 2.0x at 500
+//   points and 8.2x at 16000 (6-D), 1.4x and 4.8x (12-D), 1.1x and 3.6x (16-D); at 1e6
+//   points 10-11x (6-D) and 9-11x (12-D), radius Delta/2 36-45x, lattice points 60-320x.
+//   k = 10 nearest: 9-10x at 6-D, but at 12-D no faster than the scan (0.9-1.3x).
+// - otherwise (d > 16, or no grid for d <= 3 below autoKdMinSize) BruteForce.
+// All switches happen once, inside add(); answers never depend on the backend.
 //
 // Memory: the kd-tree backends keep their own copy of the coordinates (8 d bytes per vertex)
 // plus about 10 bytes per vertex for the trees.
@@ -64,12 +74,16 @@ struct NearestOptions
     /// Which structure answers queries; Auto applies the rule in the header comment. Forcing
     /// Grid where it cannot be built (d > 3, cell size <= 0, more than 2^22 cells) throws.
     NearestBackend backend = NearestBackend::Auto;
-    /// Auto: the kd-tree is used from this many vertices on (below, the scan). Default 4096.
-    std::size_t autoKdMinSize = 4096;
-    /// Auto: the highest dimension given a kd-tree. Default 12 (the largest measured).
-    std::size_t autoKdMaxDimension = 12;
-    /// KdTree: vertices scanned before they become a tree block; the smallest block. Default 512.
-    std::size_t kdTailSize = 512;
+    /// Auto, d <= 3: the grid is replaced by the kd-tree once the index holds this many
+    /// vertices. Default 50000.
+    std::size_t autoGridMaxSize = 50000;
+    /// Auto, 4 <= d <= autoKdMaxDimension: the scan is replaced by the kd-tree once the index
+    /// holds this many vertices. Default 512.
+    std::size_t autoKdMinSize = 512;
+    /// Auto: the highest dimension given a kd-tree. Default 16 (the largest measured).
+    std::size_t autoKdMaxDimension = 16;
+    /// KdTree: vertices scanned before they become a tree block; the smallest block. Default 128.
+    std::size_t kdTailSize = 128;
     /// Kd-tree backends: nanoflann's maximum leaf size. Default 16.
     std::size_t kdLeafSize = 16;
 };

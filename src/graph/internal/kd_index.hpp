@@ -43,7 +43,7 @@ private:
     std::size_t tailSize_, leafSize_;
     std::vector<double> points_;
     std::vector<std::unique_ptr<Block>> blocks_;  // consecutive id ranges, sizes decreasing
-    std::size_t blocked_ = 0;                      // ids [0, blocked_) are in blocks_
+    std::size_t blocked_ = 0;                     // ids [0, blocked_) are in blocks_
     std::unique_ptr<Dynamic> dyn_;
 };
 }  // namespace bolt::detail

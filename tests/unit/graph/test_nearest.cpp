@@ -75,6 +75,7 @@ NearestOptions smallOptions(NearestBackend b)
     o.kdTailSize = 8;
     o.kdLeafSize = 3;
     o.autoKdMinSize = 40;
+    o.autoGridMaxSize = 100;
     return o;
 }
 
@@ -119,7 +120,7 @@ TEST(NearestBackends, RandomPointsInterleavedAddsAndQueries)
                 }
             }
             if (b == NearestBackend::Auto)
-                EXPECT_EQ(nn.backend(), d <= 3 ? NearestBackend::Grid : NearestBackend::KdTree);
+                EXPECT_EQ(nn.backend(), NearestBackend::KdTree);  // from the grid (d <= 3) or the scan
             else
                 EXPECT_EQ(nn.backend(), b);
         }
@@ -218,10 +219,26 @@ TEST(NearestBackends, AutoSwitchesToTheKdTreeAtItsSize)
     for (VertexId v = 0; v < g.numVertices(); ++v)
         scan.add(g, v);
     EXPECT_EQ(scan.backend(), NearestBackend::BruteForce);
-    // 2-D: the grid
+    // 2-D: the grid, then the kd-tree
+    o = NearestOptions{};
+    o.autoGridMaxSize = 60;
     Roadmap g2(2);
-    NearestNeighbors grid(std::vector<double>(2, 0.0), std::vector<double>(2, 1.0), 0.1);
-    EXPECT_EQ(grid.backend(), NearestBackend::Grid);
+    NearestNeighbors grid(std::vector<double>(2, 0.0), std::vector<double>(2, 1.0), 0.1, o);
+    for (int i = 0; i < 80; ++i)
+    {
+        EXPECT_EQ(grid.backend(), i < 60 ? NearestBackend::Grid : NearestBackend::KdTree) << i;
+        p[0] = rng.uniform01();
+        p[1] = rng.uniform01();
+        grid.add(g2, g2.addVertex(p.data(), VertexType::Coverage));
+        checkQueries(grid, g2, g2.numVertices(), std::vector<double>(p.begin(), p.begin() + 2), 0.2, "auto 2-D");
+    }
+    // no grid possible (cell size 0): the scan, then the kd-tree
+    o.autoKdMinSize = 30;
+    NearestNeighbors noGrid(std::vector<double>(2, 0.0), std::vector<double>(2, 1.0), 0.0, o);
+    EXPECT_EQ(noGrid.backend(), NearestBackend::BruteForce);
+    for (VertexId v = 0; v < 30; ++v)
+        noGrid.add(g2, v);
+    EXPECT_EQ(noGrid.backend(), NearestBackend::KdTree);
 }
 
 TEST(NearestBackends, PreconditionsThrow)
