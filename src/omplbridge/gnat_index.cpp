@@ -67,9 +67,14 @@ std::size_t GnatIndex::size() const
 std::vector<Neighbor> GnatIndex::withinRadius(const double *q, double radius) const
 {
     std::copy(q, q + impl_->dim, impl_->query.begin());
+    // GNAT prunes with the triangle inequality on rounded distances and can miss a point lying
+    // exactly on the radius: ask for a little more, keep what the exact sum puts within it.
     std::vector<std::uint32_t> ids;
-    impl_->gnat.nearestR(kQueryId, radius, ids);
-    return impl_->sorted(ids);
+    impl_->gnat.nearestR(kQueryId, radius * (1.0 + 1e-9) + 1e-9, ids);
+    std::vector<Neighbor> out = impl_->sorted(ids);
+    out.erase(std::find_if(out.begin(), out.end(), [radius](const Neighbor &n) { return !(n.distance <= radius); }),
+              out.end());
+    return out;
 }
 
 std::vector<Neighbor> GnatIndex::nearestK(const double *q, std::size_t k) const

@@ -5,8 +5,11 @@
 //
 // Points are copied in (id = insertion order); GNAT stores ids and calls an L1 distance over
 // the copies, the way OMPL planners use it with states. Results are sorted by (distance, id);
-// the radius is inclusive. nearestK takes GNAT's k nearest as they are, so a tie at the k-th
-// distance may be broken differently from NearestNeighbors.
+// the radius is inclusive (GNAT is asked for a slightly larger radius, since its pruning on
+// rounded distances can miss a point exactly on it, and the answer is cut with the exact sum).
+// nearestK takes GNAT's k nearest as they are, so a tie at the k-th distance may be broken
+// differently from NearestNeighbors. GNAT picks its pivots with OMPL's process-wide RNG, so
+// its tree, and its timings, differ from run to run.
 //
 // Not thread-safe, not even for queries: the query point is passed to GNAT through a buffer.
 #include <cstddef>
