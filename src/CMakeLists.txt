@@ -14,7 +14,8 @@ endfunction()
 
 bolt_module(util SOURCES util/status.cpp util/rng.cpp util/hash.cpp util/log.cpp)
 bolt_module(space SOURCES space/cspace.cpp space/grid_map.cpp space/map_space.cpp PUBLIC_DEPS bolt::util)
-bolt_module(graph SOURCES graph/roadmap.cpp graph/nearest.cpp PUBLIC_DEPS bolt::util PRIVATE_DEPS Boost::graph)
+bolt_module(graph SOURCES graph/roadmap.cpp graph/nearest.cpp graph/kd_index.cpp PUBLIC_DEPS bolt::util
+  PRIVATE_DEPS Boost::graph nanoflann::nanoflann)
 bolt_module(lattice SOURCES lattice/lattice.cpp lattice/tile.cpp PUBLIC_DEPS bolt::space)
 bolt_module(parallel SOURCES parallel/tbb_executor.cpp PUBLIC_DEPS bolt::util PRIVATE_DEPS TBB::tbb)
 bolt_module(spanner SOURCES spanner/params.cpp spanner/builder.cpp spanner/query.cpp
@@ -23,7 +24,7 @@ bolt_module(eval SOURCES eval/reference.cpp eval/prm_reference.cpp eval/verify.c
   PRIVATE_DEPS Threads::Threads)
 bolt_module(storage SOURCES storage/roadmap_file.cpp PUBLIC_DEPS bolt::graph PRIVATE_DEPS hdf5::hdf5)
 bolt_module(render SOURCES render/render.cpp PUBLIC_DEPS bolt::graph bolt::space PRIVATE_DEPS PkgConfig::CAIRO)
-bolt_module(omplbridge SOURCES omplbridge/ompl_space.cpp omplbridge/spars2_ompl.cpp
+bolt_module(omplbridge SOURCES omplbridge/ompl_space.cpp omplbridge/spars2_ompl.cpp omplbridge/gnat_index.cpp
   PUBLIC_DEPS bolt::spanner PRIVATE_DEPS bolt::ompl)
 bolt_module(run SOURCES run/job.cpp run/commands.cpp run/bench.cpp
   PUBLIC_DEPS bolt::eval bolt::storage bolt::render bolt::omplbridge bolt::collision bolt::parallel

@@ -6,6 +6,7 @@ add_executable(bolt_unit_tests
   unit/util/test_util.cpp
   unit/space/test_space.cpp
   unit/graph/test_graph.cpp
+  unit/graph/test_nearest.cpp
   unit/spanner/test_formulas.cpp
   unit/spanner/test_criteria.cpp
   unit/spanner/test_build.cpp
@@ -13,7 +14,8 @@ add_executable(bolt_unit_tests
   unit/run/test_job.cpp
   unit/eval/test_reference.cpp
   unit/lattice/test_lattice.cpp
-  unit/eval/test_prm_reference.cpp)
+  unit/eval/test_prm_reference.cpp
+  unit/omplbridge/test_gnat_index.cpp)
 target_link_libraries(bolt_unit_tests PRIVATE bolt::run GTest::gtest_main bolt_warnings)
 target_compile_definitions(bolt_unit_tests PRIVATE
   BOLT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BOLT_SHARED_DIR="${BOLT_SHARED_DIR}")

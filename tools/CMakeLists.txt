@@ -6,3 +6,8 @@ target_link_libraries(bolt PRIVATE bolt::run bolt_robot_commands CLI11::CLI11 bo
 # Heap bytes per roadmap vertex and edge (docs/BENCHMARKS.md "Lattice tiles").
 add_executable(bolt_bench_memory bench_memory.cpp)
 target_link_libraries(bolt_bench_memory PRIVATE bolt::graph bolt::lattice bolt_warnings)
+
+# Nearest-neighbour benchmark (docs/BENCHMARKS.md, "Nearest neighbours"); GNAT through omplbridge.
+add_executable(bolt_bench_nn bench_nn.cpp)
+target_link_libraries(bolt_bench_nn PRIVATE bolt::graph bolt::omplbridge CLI11::CLI11 nlohmann_json::nlohmann_json
+  bolt_warnings)
