@@ -4,7 +4,6 @@
 #include <cmath>
 #include <functional>
 #include <stdexcept>
-#include <unordered_set>
 
 #include <boost/graph/adjacency_list.hpp>
 
@@ -21,14 +20,6 @@ using BVertex = boost::graph_traits<BoostGraph>::vertex_descriptor;
 struct Roadmap::Impl
 {
     BoostGraph g;
-    std::unordered_set<std::uint64_t> edgeKeys;  ///< O(1) hasEdge; key = (min << 32) | max
-
-    static std::uint64_t key(VertexId a, VertexId b)
-    {
-        if (a > b)
-            std::swap(a, b);
-        return (static_cast<std::uint64_t>(a) << 32) | b;
-    }
 };
 
 const char *vertexTypeName(VertexType t)
@@ -90,8 +81,6 @@ void Roadmap::popVertex()
         return;
     const auto v = static_cast<VertexId>(types_.size() - 1);
     const bool hadEdges = boost::degree(v, impl_->g) > 0;
-    for (auto [it, end] = boost::adjacent_vertices(v, impl_->g); it != end; ++it)
-        impl_->edgeKeys.erase(Impl::key(v, static_cast<VertexId>(*it)));
     boost::clear_vertex(v, impl_->g);
     boost::remove_vertex(v, impl_->g);
     states_.resize(states_.size() - dim_);
@@ -115,7 +104,6 @@ bool Roadmap::addEdge(VertexId u, VertexId v)
     if (u == v || hasEdge(u, v))
         return false;
     boost::add_edge(u, v, distance(u, v), impl_->g);
-    impl_->edgeKeys.insert(Impl::key(u, v));
     if (!componentsDirty_)
         unite(u, v);
     return true;
@@ -123,7 +111,14 @@ bool Roadmap::addEdge(VertexId u, VertexId v)
 
 bool Roadmap::hasEdge(VertexId u, VertexId v) const
 {
-    return impl_->edgeKeys.count(Impl::key(u, v)) != 0;
+    // Scan the shorter adjacency list: roadmap degrees are small (a lattice vertex has at most
+    // 2 d lattice edges), and a separate hash index of edges cost ~45 B per edge.
+    if (boost::out_degree(u, impl_->g) > boost::out_degree(v, impl_->g))
+        std::swap(u, v);
+    for (auto [it, end] = boost::adjacent_vertices(u, impl_->g); it != end; ++it)
+        if (static_cast<VertexId>(*it) == v)
+            return true;
+    return false;
 }
 
 bool Roadmap::removeEdge(VertexId u, VertexId v)
@@ -131,7 +126,6 @@ bool Roadmap::removeEdge(VertexId u, VertexId v)
     if (!hasEdge(u, v))
         return false;
     boost::remove_edge(u, v, impl_->g);
-    impl_->edgeKeys.erase(Impl::key(u, v));
     componentsDirty_ = true;
     return true;
 }
