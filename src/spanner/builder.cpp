@@ -199,6 +199,13 @@ TileGrid SpannerBuilder::tiles() const
     return TileGrid(lattice(), size);
 }
 
+const TileGrid &SpannerBuilder::tileGrid()
+{
+    if (!tilesCache_)
+        tilesCache_ = std::make_unique<TileGrid>(tiles());
+    return *tilesCache_;
+}
+
 std::vector<std::size_t> SpannerBuilder::latticeCounts() const
 {
     const Lattice lat = lattice();
@@ -210,9 +217,7 @@ std::vector<double> SpannerBuilder::latticeOrigin() const { return lattice().ori
 void SpannerBuilder::mergeTile(const TileResult &tile)
 {
     const std::size_t d = space_.dimension();
-    if (!tilesCache_)
-        tilesCache_ = std::make_unique<TileGrid>(tiles());
-    const Lattice &lat = tilesCache_->lattice();
+    const Lattice &lat = tileGrid().lattice();
     std::vector<double> q(d);
     stats_.latticePoints += tile.pointsChecked;
     stats_.latticeMotions += tile.motionsChecked;
@@ -253,9 +258,7 @@ void SpannerBuilder::runLattice(const std::function<bool()> &shouldStop)
     const auto t0 = std::chrono::steady_clock::now();
     const double alreadySpent = stats_.latticeSeconds;
     auto elapsed = [&] { return alreadySpent + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
-    if (!tilesCache_)
-        tilesCache_ = std::make_unique<TileGrid>(tiles());
-    const TileGrid &grid = *tilesCache_;
+    const TileGrid &grid = tileGrid();
     stats_.tilesTotal = grid.numTiles();
     const SerialExecutor serial;
     const Executor &ex = executor_ ? *executor_ : serial;
@@ -263,12 +266,10 @@ void SpannerBuilder::runLattice(const std::function<bool()> &shouldStop)
         params_.tilesInFlight ? params_.tilesInFlight : static_cast<std::size_t>(4 * std::max(1u, ex.concurrency()));
     std::vector<TileResult> slots(window);
     const std::uint64_t first = stats_.tilesDone;
-    std::uint64_t todo = grid.numTiles() - first;
-    if (params_.maxTiles && params_.maxTiles < grid.numTiles())
-        todo = params_.maxTiles > first ? params_.maxTiles - first : 0;
+    const std::uint64_t last = params_.maxTiles ? std::min(params_.maxTiles, grid.numTiles()) : grid.numTiles();
     const bool edges = params_.switches.latticeEdges;
     ex.orderedStream(
-        todo, window,
+        last > first ? last - first : 0, window,
         [&](std::uint64_t i, std::size_t slot) { slots[slot] = computeTile(space_, grid, first + i, edges); },
         [&](std::uint64_t, std::size_t slot) {
             mergeTile(slots[slot]);
@@ -328,14 +329,18 @@ void SpannerBuilder::prefetch(std::uint64_t k, Prefetched &out) const
     std::vector<double> s(d);
     for (unsigned i = 0; i < nearSamples_; ++i)
     {
-        bool found = false;
-        for (unsigned t = 0; t < params_.nearSampleTries && !found; ++t)
-            found = space_.sampleL1Ball(rng, out.q.data(), derived_.denseDelta, s.data()) && checks.isValid(s.data()) &&
-                    checks.checkMotion(out.q.data(), s.data());
         VertexId r;
-        if (found)
+        if (drawNearSample(rng, out.q.data(), s.data(), checks))
             findRepresentative(s.data(), r, checks, &out.memo);
     }
+}
+
+bool SpannerBuilder::drawNearSample(Rng &rng, const double *q, double *s, const CSpace &checks) const
+{
+    for (unsigned t = 0; t < params_.nearSampleTries; ++t)
+        if (space_.sampleL1Ball(rng, q, derived_.denseDelta, s) && checks.isValid(s) && checks.checkMotion(q, s))
+            return true;
+    return false;
 }
 
 void SpannerBuilder::countOutcome(SampleOutcome o)
@@ -603,11 +608,7 @@ bool SpannerBuilder::checkQuality(const double *q, const Neighborhood &n, Rng &r
     std::vector<double> s(d);
     for (unsigned i = 0; i < nearSamples_; ++i)
     {
-        bool found = false;
-        for (unsigned t = 0; t < params_.nearSampleTries && !found; ++t)
-            found = space_.sampleL1Ball(rng, q, derived_.denseDelta, s.data()) && checks_->isValid(s.data()) &&
-                    checks_->checkMotion(q, s.data());
-        if (!found)
+        if (!drawNearSample(rng, q, s.data(), *checks_))
             continue;  // every try failed: do not use the last draw
         VertexId r;
         if (!findRepresentative(s.data(), r, *checks_, memo_))

@@ -166,6 +166,11 @@ private:
     std::vector<Neighbor> within(const double *p, Memo *memo) const;
     /// Pre-checks sample k against the roadmap as it is (const; runs concurrently).
     void prefetch(std::uint64_t k, Prefetched &out) const;
+    /// One near sample of the quality criterion: a valid state within delta of q that q sees,
+    /// or false when every try failed (s then holds the last draw, not to be used).
+    bool drawNearSample(Rng &rng, const double *q, double *s, const CSpace &checks) const;
+    /// The tile grid of this build, made on first use.
+    const TileGrid &tileGrid();
     /// Draws sample k (valid or not) into q; rng is left where processSample continues.
     bool drawSample(Rng &rng, double *q, const CSpace &checks) const;
     void countOutcome(SampleOutcome o);

@@ -191,7 +191,9 @@ TEST(Lattice, OneAndTwoThreadsGiveTheSameRoadmapInBothPhases)
         b.runLattice();
         const std::string latticeHash = roadmapContentHash(b.roadmap());
         if (i > 0)
+        {
             EXPECT_EQ(latticeHash, hashes[0].substr(0, 16)) << "lattice phase, executor " << i;
+        }
         b.runSampling();
         stats[i] = b.stats();
         hashes[i] = latticeHash + roadmapContentHash(b.roadmap());
