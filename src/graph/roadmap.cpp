@@ -141,8 +141,10 @@ std::vector<VertexId> Roadmap::neighbors(VertexId v) const
 
 std::size_t Roadmap::degree(VertexId v) const { return boost::degree(v, impl_->g); }
 
-std::vector<Edge> Roadmap::edges() const
+std::vector<Edge> Roadmap::edgesInInsertionOrder() const
 {
+    // An undirected Boost adjacency_list keeps its edges in one list, appended on add_edge and
+    // erased in place on remove_edge: iterating it gives the insertion order of the survivors.
     std::vector<Edge> out;
     out.reserve(numEdges());
     auto weight = boost::get(boost::edge_weight, impl_->g);
@@ -154,6 +156,12 @@ std::vector<Edge> Roadmap::edges() const
             std::swap(a, b);
         out.push_back({a, b, weight[*it]});
     }
+    return out;
+}
+
+std::vector<Edge> Roadmap::edges() const
+{
+    std::vector<Edge> out = edgesInInsertionOrder();
     std::sort(out.begin(), out.end(), [](const Edge &x, const Edge &y) { return x.u < y.u || (x.u == y.u && x.v < y.v); });
     return out;
 }

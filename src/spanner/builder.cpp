@@ -214,6 +214,65 @@ std::vector<std::size_t> SpannerBuilder::latticeCounts() const
 
 std::vector<double> SpannerBuilder::latticeOrigin() const { return lattice().origin(); }
 
+SpannerState SpannerBuilder::state() const
+{
+    SpannerState s;
+    s.stats = stats_;
+    s.qualityOn = qualityOn_;
+    s.latticeDone = latticeDone_;
+    s.nextSample = nextSample_;
+    for (VertexId v = 0; v < iface_.size(); ++v)
+    {
+        const std::size_t first = s.interfaces.size();
+        for (const auto &[key, d] : iface_[v])
+            s.interfaces.push_back({v, keyFirst(key), keySecond(key), d});
+        std::sort(s.interfaces.begin() + static_cast<long>(first), s.interfaces.end(),
+                  [](const InterfaceRecord &a, const InterfaceRecord &b) { return a.r < b.r || (a.r == b.r && a.rp < b.rp); });
+    }
+    s.bridged.assign(bridged_.begin(), bridged_.end());
+    std::sort(s.bridged.begin(), s.bridged.end());
+    s.latticeIds.assign(latticeIds_.begin(), latticeIds_.end());
+    std::sort(s.latticeIds.begin(), s.latticeIds.end());
+    return s;
+}
+
+void SpannerBuilder::restore(Roadmap g, SpannerState s)
+{
+    const std::size_t d = space_.dimension();
+    if (g_.numVertices() != 0 || nextSample_ != 0 || stats_.tilesDone != 0)
+        throw std::invalid_argument("SpannerBuilder::restore: the builder is not fresh");
+    if (g.dimension() != d)
+        throw std::invalid_argument("SpannerBuilder::restore: the roadmap has dimension " + std::to_string(g.dimension()) +
+                                    ", the space " + std::to_string(d));
+    const std::size_t n = g.numVertices();
+    for (const InterfaceRecord &rec : s.interfaces)
+    {
+        const InterfaceData &x = rec.data;
+        auto sized = [&](const std::vector<double> &p, bool has) { return has ? p.size() == d : p.empty(); };
+        if (rec.v >= n || rec.r >= n || rec.rp >= n || rec.r >= rec.rp || !sized(x.pointA, x.hasA) ||
+            !sized(x.sigmaA, x.hasA) || !sized(x.pointB, x.hasB) || !sized(x.sigmaB, x.hasB))
+            throw std::invalid_argument("SpannerBuilder::restore: an interface record does not fit the roadmap");
+    }
+    for (std::uint64_t key : s.bridged)
+        if (keyFirst(key) >= keySecond(key) || keySecond(key) >= n)
+            throw std::invalid_argument("SpannerBuilder::restore: a bridged pair does not fit the roadmap");
+    for (const auto &[lin, v] : s.latticeIds)
+        if (v >= n)
+            throw std::invalid_argument("SpannerBuilder::restore: a lattice id does not fit the roadmap");
+    g_ = std::move(g);
+    for (VertexId v = 0; v < n; ++v)
+        nn_.add(g_, v);
+    iface_.assign(n, {});
+    for (InterfaceRecord &rec : s.interfaces)
+        iface_[rec.v].emplace(pairKey(rec.r, rec.rp), std::move(rec.data));
+    bridged_ = std::unordered_set<std::uint64_t>(s.bridged.begin(), s.bridged.end());
+    latticeIds_ = std::unordered_map<std::uint64_t, VertexId>(s.latticeIds.begin(), s.latticeIds.end());
+    stats_ = s.stats;
+    qualityOn_ = s.qualityOn;
+    latticeDone_ = s.latticeDone;
+    nextSample_ = s.nextSample;
+}
+
 void SpannerBuilder::mergeTile(const TileResult &tile)
 {
     const std::size_t d = space_.dimension();
@@ -274,7 +333,8 @@ void SpannerBuilder::runLattice(const std::function<bool()> &shouldStop)
         [&](std::uint64_t, std::size_t slot) {
             mergeTile(slots[slot]);
             slots[slot] = TileResult{};  // release its memory now
-            if (params_.maxSeconds > 0 && elapsed() >= params_.maxSeconds)
+            stats_.latticeSeconds = elapsed();  // current for the callback (progress, checkpoints)
+            if (params_.maxSeconds > 0 && stats_.latticeSeconds >= params_.maxSeconds)
                 return false;
             return !(shouldStop && shouldStop());
         });
@@ -383,7 +443,8 @@ void SpannerBuilder::runSampling(const std::function<bool()> &shouldStop)
         }
         if ((stats_.samples & 63) == 0)
         {
-            if (params_.maxSeconds > 0 && elapsed() >= params_.maxSeconds)
+            stats_.samplingSeconds = elapsed();  // current for the callback (progress, checkpoints)
+            if (params_.maxSeconds > 0 && stats_.samplingSeconds >= params_.maxSeconds)
             {
                 stats_.status = BuildStatus::BudgetReached;
                 break;

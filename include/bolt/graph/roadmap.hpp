@@ -75,6 +75,11 @@ public:
     std::size_t degree(VertexId v) const;
     /// Every edge once, u < v, sorted by (u, v).
     std::vector<Edge> edges() const;
+    /// Every edge once, u < v, in the order the surviving edges were added. Adding them in this
+    /// order to a roadmap with the same vertices gives every vertex the same neighbour order
+    /// (neighbors() lists edges in insertion order and removals keep the order of the rest), so
+    /// a restored roadmap makes the same decisions: checkpoints store this order.
+    std::vector<Edge> edgesInInsertionOrder() const;
 
     bool sameComponent(VertexId a, VertexId b) const;
     std::size_t numComponents() const;

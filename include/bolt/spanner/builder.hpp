@@ -100,6 +100,29 @@ struct InterfaceData
     double d = 0;  ///< |sigmaA - sigmaB| when both are set
 };
 
+/// One vertex's interface data for one neighbour pair, as a checkpoint stores it.
+struct InterfaceRecord
+{
+    VertexId v = 0, r = 0, rp = 0;  ///< r < rp
+    InterfaceData data;
+};
+
+/// Everything a builder holds besides its roadmap, so that a build can stop anywhere between two
+/// units of work (a merged tile, a committed sample) and continue to exactly the roadmap an
+/// uninterrupted build gives (checkpoints, bolt/storage/checkpoint_file.hpp). Random samples
+/// come from per-sample streams, so the next sample index is the whole RNG position.
+struct SpannerState
+{
+    BuildStats stats;
+    bool qualityOn = true;
+    bool latticeDone = false;
+    std::uint64_t nextSample = 0;
+    std::vector<InterfaceRecord> interfaces;  ///< sorted by (v, r, rp)
+    std::vector<std::uint64_t> bridged;       ///< pairs joined by a quality path, (r << 32) | r', r < r', sorted
+    /// Tile phase only: lattice index -> vertex of the lattice points merged so far, sorted.
+    std::vector<std::pair<std::uint64_t, VertexId>> latticeIds;
+};
+
 class Executor;
 
 class SpannerBuilder
@@ -133,6 +156,18 @@ public:
     void mergeTile(const TileResult &tile);
     /// Random sampling until M consecutive failures, a budget, or shouldStop.
     void runSampling(const std::function<bool()> &shouldStop = {});
+    /// True once every tile is merged (or the lattice is off): the next phase is sampling.
+    bool latticeDone() const { return latticeDone_; }
+
+    /// The state to save with the roadmap. Call it between units of work, e.g. from the
+    /// shouldStop callback (the builder's state is consistent there, and its stats' times
+    /// are up to date).
+    SpannerState state() const;
+    /// Continues from a saved state on a fresh builder (made with the same space and params).
+    /// `g` is the roadmap saved with it, its edges added in insertion order
+    /// (Roadmap::edgesInInsertionOrder). Throws std::invalid_argument when the builder is not
+    /// fresh or the two do not fit together.
+    void restore(Roadmap g, SpannerState s);
 
     /// Applies the criteria to one valid sample; rng supplies its near samples.
     SampleOutcome processSample(const double *q, Rng &rng);

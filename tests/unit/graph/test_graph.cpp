@@ -80,6 +80,44 @@ TEST(Roadmap, ComponentsFollowEdgeRemoval)
     EXPECT_EQ(g.numComponents(), 1u);
 }
 
+TEST(Roadmap, InsertionOrderRebuildsEveryNeighbourOrder)
+{
+    // Checkpoints store edges in insertion order; replaying them must give every vertex the
+    // neighbour order it had, removals included (the criteria walk neighbours in that order).
+    Rng rng(3, 0);
+    Roadmap g(2);
+    for (int i = 0; i < 60; ++i)
+    {
+        const double q[2] = {rng.uniform(0, 10), rng.uniform(0, 10)};
+        g.addVertex(q, VertexType::Coverage);
+    }
+    for (int k = 0; k < 400; ++k)
+    {
+        const auto a = static_cast<VertexId>(rng.below(60)), b = static_cast<VertexId>(rng.below(60));
+        if (rng.uniform(0, 1) < 0.3)
+            g.removeEdge(a, b);
+        else
+            g.addEdge(a, b);
+    }
+    const auto order = g.edgesInInsertionOrder();
+    ASSERT_EQ(order.size(), g.numEdges());
+    Roadmap h(2);
+    for (VertexId v = 0; v < g.numVertices(); ++v)
+        h.addVertex(g.state(v), g.type(v));
+    for (const Edge &e : order)
+        ASSERT_TRUE(h.addEdge(e.u, e.v));
+    for (VertexId v = 0; v < g.numVertices(); ++v)
+        EXPECT_EQ(h.neighbors(v), g.neighbors(v)) << "vertex " << v;
+    // The sorted listing alone would not do: some vertex lists its neighbours out of id order.
+    bool unsorted = false;
+    for (VertexId v = 0; v < g.numVertices(); ++v)
+    {
+        const auto n = g.neighbors(v);
+        unsorted = unsorted || !std::is_sorted(n.begin(), n.end());
+    }
+    EXPECT_TRUE(unsorted);
+}
+
 TEST(Roadmap, AStarMatchesDijkstraOnRandomGraphs)
 {
     Rng rng(5, 0);

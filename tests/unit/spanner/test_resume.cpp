@@ -1,0 +1,153 @@
+// A build stopped anywhere between two units of work and continued from its saved state (a
+// fresh builder, the roadmap replayed in insertion order) ends with exactly the roadmap of the
+// uninterrupted build: the in-process half of checkpoint/resume (the file half is in
+// tests/unit/storage/test_checkpoint_file.cpp, the CLI half in tests/integration/resume.sh).
+#include <gtest/gtest.h>
+
+#include "../test_support.hpp"
+#include "bolt/parallel/tbb_executor.hpp"
+#include "bolt/spanner/builder.hpp"
+#include "bolt/storage/roadmap_file.hpp"
+
+using namespace bolt;
+
+namespace
+{
+std::shared_ptr<MapSpace> paperSpace(int level, int dim)
+{
+    auto map = loadGridMap(bolt::test::paperMap(level));
+    EXPECT_TRUE(map.isOk());
+    return std::make_shared<MapSpace>(std::make_shared<const GridMap>(*map), dim, 1.0);
+}
+
+/// The roadmap as a checkpoint restores it: vertices, then edges in insertion order.
+Roadmap replay(const Roadmap &g)
+{
+    Roadmap h(g.dimension());
+    for (VertexId v = 0; v < g.numVertices(); ++v)
+        h.addVertex(g.state(v), g.type(v));
+    for (const Edge &e : g.edgesInInsertionOrder())
+        h.addEdge(e.u, e.v);
+    return h;
+}
+
+SpannerParams paramsFor(Algorithm a)
+{
+    SpannerParams p;
+    p.algorithm = a;
+    p.switches = a == Algorithm::Bolt ? BoltSwitches::allOn() : BoltSwitches::allOff();
+    p.maxFailures = 600;
+    p.coverageFailures = 300;
+    p.tileSize = {4};  // many small tiles, so that stops fall inside the tile phase too
+    p.sampleBatch = 16;
+    return p;
+}
+
+/// Builds in legs of `everyCalls` stop-callback calls, each leg on a fresh builder restored
+/// from the previous one's state. Returns the final builder's roadmap hash and sample count.
+std::pair<std::string, std::uint64_t> buildInLegs(const CSpace &space, const SpannerParams &p, unsigned everyCalls,
+                                                  const Executor *ex, int &legs)
+{
+    auto b = std::make_unique<SpannerBuilder>(space, p);
+    b->setExecutor(ex);
+    legs = 0;
+    while (true)
+    {
+        unsigned calls = 0;
+        const BuildStats st = b->build([&] { return ++calls >= everyCalls; });
+        if (st.status != BuildStatus::Interrupted)
+            break;
+        ++legs;
+        auto next = std::make_unique<SpannerBuilder>(space, p);
+        next->setExecutor(ex);
+        next->restore(replay(b->roadmap()), b->state());
+        b = std::move(next);
+    }
+    return {roadmapContentHash(b->roadmap()), b->stats().samples};
+}
+}  // namespace
+
+TEST(Resume, StoppedAndRestoredBuildsEndWithTheUninterruptedRoadmap)
+{
+    auto space = paperSpace(3, 3);
+    TbbExecutor two(2);
+    for (int variant = 0; variant < 3; ++variant)
+    {
+        const Algorithm a = variant == 2 ? Algorithm::Spars2 : Algorithm::Bolt;
+        SpannerParams p = paramsFor(a);
+        p.switches.latticeEdges = variant == 1;  // lattice edges cross tile boundaries
+        SpannerBuilder whole(*space, p);
+        whole.build();
+        ASSERT_EQ(whole.stats().status, BuildStatus::Complete);
+        const std::string want = roadmapContentHash(whole.roadmap());
+        // Serial and two threads, stops at different places.
+        for (const auto &[every, ex] : {std::pair<unsigned, const Executor *>{7u, nullptr}, {23u, &two}})
+            {
+                int legs = 0;
+                const auto [hash, samples] = buildInLegs(*space, p, every, ex, legs);
+                EXPECT_EQ(hash, want) << algorithmName(a) << ", stop every " << every << " calls";
+                EXPECT_EQ(samples, whole.stats().samples);
+                EXPECT_GT(legs, 5);
+            }
+    }
+}
+
+TEST(Resume, StateRoundTripsInterfaceDataBridgesAndLatticeIds)
+{
+    auto space = paperSpace(3, 2);
+    SpannerParams p = paramsFor(Algorithm::Spars2);
+    SpannerBuilder b(*space, p);
+    unsigned calls = 0;
+    b.build([&] { return ++calls >= 12; });
+    const SpannerState s = b.state();
+    EXPECT_FALSE(s.interfaces.empty());
+    for (std::size_t i = 1; i < s.interfaces.size(); ++i)
+    {
+        const auto &x = s.interfaces[i - 1], &y = s.interfaces[i];
+        EXPECT_TRUE(x.v < y.v || (x.v == y.v && (x.r < y.r || (x.r == y.r && x.rp < y.rp))));
+    }
+    SpannerBuilder c(*space, p);
+    c.restore(replay(b.roadmap()), s);
+    const SpannerState t = c.state();
+    ASSERT_EQ(t.interfaces.size(), s.interfaces.size());
+    for (std::size_t i = 0; i < s.interfaces.size(); ++i)
+    {
+        EXPECT_EQ(t.interfaces[i].v, s.interfaces[i].v);
+        EXPECT_EQ(t.interfaces[i].data.pointA, s.interfaces[i].data.pointA);
+        EXPECT_EQ(t.interfaces[i].data.sigmaB, s.interfaces[i].data.sigmaB);
+    }
+    EXPECT_EQ(t.bridged, s.bridged);
+    EXPECT_EQ(t.nextSample, s.nextSample);
+    EXPECT_EQ(t.stats.samples, s.stats.samples);
+
+    // Stopped inside the tile phase: the lattice ids travel too.
+    SpannerParams q = paramsFor(Algorithm::Bolt);
+    q.tileSize = {2};
+    q.switches.latticeEdges = true;
+    SpannerBuilder l(*space, q);
+    calls = 0;
+    l.build([&] { return ++calls >= 4; });
+    ASSERT_FALSE(l.latticeDone()) << l.stats().tilesTotal << " tiles";
+    EXPECT_GT(l.stats().latticeVertices, 0u);
+    EXPECT_EQ(l.state().latticeIds.size(), l.stats().latticeVertices);
+}
+
+TEST(Resume, RestoreRefusesABuilderInUseOrAStateThatDoesNotFit)
+{
+    auto space = paperSpace(3, 2);
+    SpannerParams p = paramsFor(Algorithm::Spars2);
+    SpannerBuilder b(*space, p);
+    unsigned calls = 0;
+    b.build([&] { return ++calls >= 5; });
+    SpannerBuilder used(*space, p);
+    calls = 0;
+    used.build([&] { return ++calls >= 2; });
+    ASSERT_GT(used.stats().samples, 0u);
+    EXPECT_THROW(used.restore(replay(b.roadmap()), b.state()), std::invalid_argument);
+    SpannerState bad = b.state();
+    bad.bridged.push_back((std::uint64_t(1) << 32) | 1000000u);
+    SpannerBuilder fresh(*space, p);
+    EXPECT_THROW(fresh.restore(replay(b.roadmap()), bad), std::invalid_argument);
+    SpannerBuilder other(*space, p);
+    EXPECT_THROW(other.restore(Roadmap(3), b.state()), std::invalid_argument);
+}
