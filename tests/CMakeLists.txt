@@ -12,6 +12,7 @@ add_executable(bolt_unit_tests
   unit/spanner/test_build.cpp
   unit/spanner/test_resume.cpp
   unit/storage/test_roadmap_file.cpp
+  unit/storage/test_checkpoint_file.cpp
   unit/run/test_job.cpp
   unit/eval/test_reference.cpp
   unit/lattice/test_lattice.cpp

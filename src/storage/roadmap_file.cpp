@@ -1,176 +1,22 @@
 #include "bolt/storage/roadmap_file.hpp"
 
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <cmath>
-#include <cstring>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <vector>
 
-#include <hdf5.h>
-
 #include "bolt/util/hash.hpp"
+#include "h5.hpp"
+#include "roadmap_group.hpp"
 
 namespace bolt
 {
-namespace
+namespace h5
 {
-/// HDF5 prints its error stack by default; we report our own one-line errors instead.
-struct QuietHdf5
-{
-    QuietHdf5() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
-};
-void quiet()
-{
-    static QuietHdf5 q;
-    (void)q;
-}
-
-/// Closes an HDF5 handle on scope exit.
-class Handle
-{
-public:
-    Handle(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
-    ~Handle()
-    {
-        if (id_ >= 0)
-            close_(id_);
-    }
-    Handle(const Handle &) = delete;
-    Handle &operator=(const Handle &) = delete;
-    hid_t get() const { return id_; }
-    bool ok() const { return id_ >= 0; }
-
-private:
-    hid_t id_;
-    herr_t (*close_)(hid_t);
-};
-
-bool writeDataset(hid_t loc, const char *name, hid_t type, int rank, const hsize_t *dims, const void *data)
-{
-    Handle space(H5Screate_simple(rank, dims, nullptr), H5Sclose);
-    if (!space.ok())
-        return false;
-    Handle ds(H5Dcreate2(loc, name, type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
-    if (!ds.ok())
-        return false;
-    std::size_t n = 1;
-    for (int i = 0; i < rank; ++i)
-        n *= dims[i];
-    return n == 0 || H5Dwrite(ds.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) >= 0;
-}
-
-bool writeAttr(hid_t loc, const char *name, hid_t type, const void *value)
-{
-    Handle space(H5Screate(H5S_SCALAR), H5Sclose);
-    Handle a(H5Acreate2(loc, name, type, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
-    return a.ok() && H5Awrite(a.get(), type, value) >= 0;
-}
-bool writeAttr(hid_t loc, const char *name, double v) { return writeAttr(loc, name, H5T_NATIVE_DOUBLE, &v); }
-bool writeAttrU64(hid_t loc, const char *name, std::uint64_t v) { return writeAttr(loc, name, H5T_NATIVE_UINT64, &v); }
-bool writeAttrI(hid_t loc, const char *name, int v) { return writeAttr(loc, name, H5T_NATIVE_INT, &v); }
-bool writeAttr(hid_t loc, const char *name, const std::string &s)
-{
-    Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
-    H5Tset_size(type.get(), s.size() + 1);  // room for the terminating NUL
-    H5Tset_strpad(type.get(), H5T_STR_NULLTERM);
-    H5Tset_cset(type.get(), H5T_CSET_UTF8);
-    Handle space(H5Screate(H5S_SCALAR), H5Sclose);
-    Handle a(H5Acreate2(loc, name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
-    return a.ok() && H5Awrite(a.get(), type.get(), s.c_str()) >= 0;
-}
-
-bool readAttr(hid_t loc, const char *name, hid_t type, void *out)
-{
-    if (H5Aexists(loc, name) <= 0)
-        return false;
-    Handle a(H5Aopen(loc, name, H5P_DEFAULT), H5Aclose);
-    return a.ok() && H5Aread(a.get(), type, out) >= 0;
-}
-bool readAttr(hid_t loc, const char *name, std::string &out)
-{
-    if (H5Aexists(loc, name) <= 0)
-        return false;
-    Handle a(H5Aopen(loc, name, H5P_DEFAULT), H5Aclose);
-    if (!a.ok())
-        return false;
-    Handle ftype(H5Aget_type(a.get()), H5Tclose);
-    if (H5Tget_class(ftype.get()) != H5T_STRING)
-        return false;
-    if (H5Tis_variable_str(ftype.get()) > 0)
-    {
-        Handle mtype(H5Tcopy(H5T_C_S1), H5Tclose);
-        H5Tset_size(mtype.get(), H5T_VARIABLE);
-        H5Tset_cset(mtype.get(), H5Tget_cset(ftype.get()));  // HDF5 converts no ASCII <-> UTF-8
-        char *p = nullptr;
-        if (H5Aread(a.get(), mtype.get(), &p) < 0)
-            return false;
-        out = p ? p : "";
-        Handle space(H5Aget_space(a.get()), H5Sclose);
-        H5Dvlen_reclaim(mtype.get(), space.get(), H5P_DEFAULT, &p);
-        return true;
-    }
-    const std::size_t size = H5Tget_size(ftype.get());
-    std::vector<char> buf(size + 1, '\0');
-    Handle mtype(H5Tcopy(H5T_C_S1), H5Tclose);
-    H5Tset_size(mtype.get(), size);
-    H5Tset_cset(mtype.get(), H5Tget_cset(ftype.get()));
-    if (H5Aread(a.get(), mtype.get(), buf.data()) < 0)
-        return false;
-    out.assign(buf.data());
-    return true;
-}
-
-/// Reads a dataset of the expected rank; dims receives its shape.
-bool readDataset(hid_t loc, const char *name, hid_t memType, int rank, std::vector<hsize_t> &dims,
-                 std::vector<unsigned char> &bytes, std::size_t elemSize, std::string &why)
-{
-    if (H5Lexists(loc, name, H5P_DEFAULT) <= 0)
-    {
-        why = "missing";
-        return false;
-    }
-    Handle ds(H5Dopen2(loc, name, H5P_DEFAULT), H5Dclose);
-    if (!ds.ok())
-    {
-        why = "cannot open";
-        return false;
-    }
-    Handle space(H5Dget_space(ds.get()), H5Sclose);
-    const int r = H5Sget_simple_extent_ndims(space.get());
-    if (r != rank)
-    {
-        why = "expected rank " + std::to_string(rank) + ", found " + std::to_string(r);
-        return false;
-    }
-    dims.assign(static_cast<std::size_t>(rank), 0);
-    H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
-    std::size_t n = 1;
-    for (auto d : dims)
-        n *= d;
-    bytes.assign(n * elemSize, 0);
-    if (n > 0 && H5Dread(ds.get(), memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data()) < 0)
-    {
-        why = "unreadable (corrupt or wrong type)";
-        return false;
-    }
-    return true;
-}
-
-bool fsyncPath(const std::string &path, bool directory)
-{
-    const int fd = ::open(path.c_str(), directory ? O_RDONLY | O_DIRECTORY : O_RDONLY);
-    if (fd < 0)
-        return false;
-    const bool ok = ::fsync(fd) == 0;
-    ::close(fd);
-    return ok;
-}
-}  // namespace
-
-std::string roadmapContentHash(const Roadmap &g)
+std::string contentHash(const Roadmap &g, const std::vector<Edge> &sorted)
 {
     Fnv1a h;
     h.updateValue<std::uint64_t>(g.dimension());
@@ -178,9 +24,8 @@ std::string roadmapContentHash(const Roadmap &g)
     h.update(g.states().data(), g.states().size() * sizeof(double));
     for (VertexId v = 0; v < g.numVertices(); ++v)
         h.updateValue<std::uint8_t>(static_cast<std::uint8_t>(g.type(v)));
-    const auto edges = g.edges();
-    h.updateValue<std::uint64_t>(edges.size());
-    for (const auto &e : edges)
+    h.updateValue<std::uint64_t>(sorted.size());
+    for (const auto &e : sorted)
     {
         h.updateValue<std::uint64_t>(e.u);
         h.updateValue<std::uint64_t>(e.v);
@@ -188,95 +33,134 @@ std::string roadmapContentHash(const Roadmap &g)
     }
     return h.hex();
 }
+}  // namespace h5
 
-Status writeRoadmapFile(const std::string &path, const Roadmap &g, const RoadmapMetadata &meta)
+std::string roadmapContentHash(const Roadmap &g) { return h5::contentHash(g, g.edges()); }
+
+namespace
+{
+/// The temp file being written, for removePendingTempFile (read from a signal handler).
+char g_tempFile[4096] = {0};
+}  // namespace
+
+void removePendingTempFile() noexcept
+{
+    if (g_tempFile[0])
+        ::unlink(g_tempFile);
+}
+
+namespace h5
+{
+void setTempFile(const std::string &tmp)
+{
+    g_tempFile[0] = '\0';  // never a half-copied name for the handler
+    if (tmp.size() + 1 > sizeof g_tempFile)
+        return;
+    std::memcpy(g_tempFile + 1, tmp.c_str() + 1, tmp.size());
+    g_tempFile[0] = tmp.empty() ? '\0' : tmp[0];
+}
+
+Status writeRoadmapGroup(hid_t file, const Roadmap &g, const RoadmapMetadata &meta, const std::vector<Edge> &sorted)
+{
+    auto fail = [&](const std::string &field, const std::string &msg) { return Status::error("", field, msg); };
+    Handle grp(H5Gcreate2(file, "roadmap", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+    if (!grp.ok())
+        return fail("/roadmap", "cannot create group");
+    const hsize_t n = g.numVertices(), d = g.dimension();
+    hsize_t vdims[2] = {n, d};
+    if (!writeDataset(grp.get(), "vertices", H5T_IEEE_F64LE, 2, vdims, g.states().data()))
+        return fail("/roadmap/vertices", "write failed");
+    std::vector<std::uint8_t> types(n);
+    for (VertexId v = 0; v < n; ++v)
+        types[v] = static_cast<std::uint8_t>(g.type(v));
+    hsize_t tdims[1] = {n};
+    if (!writeDataset(grp.get(), "vertex_types", H5T_STD_U8LE, 1, tdims, types.data()))
+        return fail("/roadmap/vertex_types", "write failed");
+    const auto edges = g.edges();
+    std::vector<std::uint64_t> ev(edges.size() * 2);
+    std::vector<double> ew(edges.size());
+    for (std::size_t i = 0; i < edges.size(); ++i)
+    {
+        ev[2 * i] = edges[i].u;
+        ev[2 * i + 1] = edges[i].v;
+        ew[i] = edges[i].weight;
+    }
+    hsize_t edims[2] = {edges.size(), 2}, wdims[1] = {edges.size()};
+    if (!writeDataset(grp.get(), "edges", H5T_STD_U64LE, 2, edims, ev.data()))
+        return fail("/roadmap/edges", "write failed");
+    if (!writeDataset(grp.get(), "edge_weights", H5T_IEEE_F64LE, 1, wdims, ew.data()))
+        return fail("/roadmap/edge_weights", "write failed");
+    std::string typeNames;
+    for (int t = 0; t < kNumStoredVertexTypes; ++t)
+        typeNames += std::string(t ? "," : "") + vertexTypeName(static_cast<VertexType>(t));
+    const hid_t r = grp.get();
+    bool ok = writeAttrI(r, "format_version", kRoadmapFormatVersion) &&
+              writeAttrU64(r, "dimension", g.dimension()) && writeAttr(r, "delta", meta.delta) &&
+              writeAttr(r, "dense_delta", meta.denseDelta) && writeAttr(r, "stretch", meta.stretch) &&
+              writeAttr(r, "lattice_step", meta.latticeStep) && writeAttrU64(r, "seed", meta.seed) &&
+              writeAttr(r, "algorithm", meta.algorithm) && writeAttr(r, "space", meta.spaceKind) &&
+              writeAttr(r, "job_hash", meta.jobHash) && writeAttr(r, "map_hash", meta.mapHash) &&
+              writeAttr(r, "build_status", meta.buildStatus) && writeAttrU64(r, "samples", meta.samples) &&
+              writeAttr(r, "build_seconds", meta.buildSeconds) &&
+              writeAttr(r, "vertex_type_names", typeNames) &&
+              writeAttr(r, "content_hash", contentHash(g, sorted));
+    if (!ok)
+        return fail("/roadmap", "cannot write attributes");
+    if (!meta.robotModel.empty() &&
+        !(writeAttr(r, "robot_model", meta.robotModel) && writeAttr(r, "robot_model_hash", meta.robotModelHash)))
+        return fail("/roadmap@robot_model", "cannot write attributes");
+    if (!meta.jointNames.empty())
+    {
+        if (meta.jointNames.size() != g.dimension())
+            return fail("/roadmap/joint_names", "has " + std::to_string(meta.jointNames.size()) +
+                                                    " names for dimension " + std::to_string(g.dimension()));
+        std::size_t width = 1;
+        for (const auto &nm : meta.jointNames)
+            width = std::max(width, nm.size() + 1);
+        std::vector<char> buf(width * meta.jointNames.size(), '\0');
+        for (std::size_t i = 0; i < meta.jointNames.size(); ++i)
+            std::copy(meta.jointNames[i].begin(), meta.jointNames[i].end(), buf.begin() + static_cast<long>(i * width));
+        Handle st(H5Tcopy(H5T_C_S1), H5Tclose);
+        H5Tset_size(st.get(), width);
+        H5Tset_strpad(st.get(), H5T_STR_NULLTERM);
+        H5Tset_cset(st.get(), H5T_CSET_UTF8);
+        hsize_t jdims[1] = {meta.jointNames.size()};
+        if (!writeDataset(grp.get(), "joint_names", st.get(), 1, jdims, buf.data()))
+            return fail("/roadmap/joint_names", "write failed");
+    }
+    Handle md(H5Gcreate2(file, "metadata", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+    if (!md.ok() || !writeAttr(md.get(), "job_yaml", meta.jobText))
+        return fail("/metadata", "cannot write");
+    for (const auto &[k, v] : meta.extra)
+        if (!writeAttr(md.get(), k.c_str(), v))
+            return fail("/metadata/" + k, "cannot write");
+    return Status::ok();
+}
+
+Status atomicWrite(const std::string &path, const std::function<Status(hid_t file)> &fill)
 {
     quiet();
     namespace fs = std::filesystem;
     const fs::path target(path);
     const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
     const std::string tmp = (dir / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()))).string();
+    setTempFile(tmp);
     auto fail = [&](const std::string &field, const std::string &msg) {
         std::remove(tmp.c_str());
+        setTempFile("");
         return Status::error(path, field, msg);
     };
     {
         Handle file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
         if (!file.ok())
-            return fail("file", "cannot create (folder missing or not writable?)");
-        Handle grp(H5Gcreate2(file.get(), "roadmap", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
-        if (!grp.ok())
-            return fail("/roadmap", "cannot create group");
-        const hsize_t n = g.numVertices(), d = g.dimension();
-        hsize_t vdims[2] = {n, d};
-        if (!writeDataset(grp.get(), "vertices", H5T_IEEE_F64LE, 2, vdims, g.states().data()))
-            return fail("/roadmap/vertices", "write failed");
-        std::vector<std::uint8_t> types(n);
-        for (VertexId v = 0; v < n; ++v)
-            types[v] = static_cast<std::uint8_t>(g.type(v));
-        hsize_t tdims[1] = {n};
-        if (!writeDataset(grp.get(), "vertex_types", H5T_STD_U8LE, 1, tdims, types.data()))
-            return fail("/roadmap/vertex_types", "write failed");
-        const auto edges = g.edges();
-        std::vector<std::uint64_t> ev(edges.size() * 2);
-        std::vector<double> ew(edges.size());
-        for (std::size_t i = 0; i < edges.size(); ++i)
-        {
-            ev[2 * i] = edges[i].u;
-            ev[2 * i + 1] = edges[i].v;
-            ew[i] = edges[i].weight;
-        }
-        hsize_t edims[2] = {edges.size(), 2}, wdims[1] = {edges.size()};
-        if (!writeDataset(grp.get(), "edges", H5T_STD_U64LE, 2, edims, ev.data()))
-            return fail("/roadmap/edges", "write failed");
-        if (!writeDataset(grp.get(), "edge_weights", H5T_IEEE_F64LE, 1, wdims, ew.data()))
-            return fail("/roadmap/edge_weights", "write failed");
-        std::string typeNames;
-        for (int t = 0; t < kNumStoredVertexTypes; ++t)
-            typeNames += std::string(t ? "," : "") + vertexTypeName(static_cast<VertexType>(t));
-        const hid_t r = grp.get();
-        bool ok = writeAttrI(r, "format_version", kRoadmapFormatVersion) &&
-                  writeAttrU64(r, "dimension", g.dimension()) && writeAttr(r, "delta", meta.delta) &&
-                  writeAttr(r, "dense_delta", meta.denseDelta) && writeAttr(r, "stretch", meta.stretch) &&
-                  writeAttr(r, "lattice_step", meta.latticeStep) && writeAttrU64(r, "seed", meta.seed) &&
-                  writeAttr(r, "algorithm", meta.algorithm) && writeAttr(r, "space", meta.spaceKind) &&
-                  writeAttr(r, "job_hash", meta.jobHash) && writeAttr(r, "map_hash", meta.mapHash) &&
-                  writeAttr(r, "build_status", meta.buildStatus) && writeAttrU64(r, "samples", meta.samples) &&
-                  writeAttr(r, "build_seconds", meta.buildSeconds) &&
-                  writeAttr(r, "vertex_type_names", typeNames) &&
-                  writeAttr(r, "content_hash", roadmapContentHash(g));
-        if (!ok)
-            return fail("/roadmap", "cannot write attributes");
-        if (!meta.robotModel.empty() &&
-            !(writeAttr(r, "robot_model", meta.robotModel) && writeAttr(r, "robot_model_hash", meta.robotModelHash)))
-            return fail("/roadmap@robot_model", "cannot write attributes");
-        if (!meta.jointNames.empty())
-        {
-            if (meta.jointNames.size() != g.dimension())
-                return fail("/roadmap/joint_names", "has " + std::to_string(meta.jointNames.size()) +
-                                                        " names for dimension " + std::to_string(g.dimension()));
-            std::size_t width = 1;
-            for (const auto &nm : meta.jointNames)
-                width = std::max(width, nm.size() + 1);
-            std::vector<char> buf(width * meta.jointNames.size(), '\0');
-            for (std::size_t i = 0; i < meta.jointNames.size(); ++i)
-                std::copy(meta.jointNames[i].begin(), meta.jointNames[i].end(), buf.begin() + static_cast<long>(i * width));
-            Handle st(H5Tcopy(H5T_C_S1), H5Tclose);
-            H5Tset_size(st.get(), width);
-            H5Tset_strpad(st.get(), H5T_STR_NULLTERM);
-            H5Tset_cset(st.get(), H5T_CSET_UTF8);
-            hsize_t jdims[1] = {meta.jointNames.size()};
-            if (!writeDataset(grp.get(), "joint_names", st.get(), 1, jdims, buf.data()))
-                return fail("/roadmap/joint_names", "write failed");
-        }
-        Handle md(H5Gcreate2(file.get(), "metadata", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
-        if (!md.ok() || !writeAttr(md.get(), "job_yaml", meta.jobText))
-            return fail("/metadata", "cannot write");
-        for (const auto &[k, v] : meta.extra)
-            if (!writeAttr(md.get(), k.c_str(), v))
-                return fail("/metadata/" + k, "cannot write");
+            return fail("file", "cannot create " + tmp + " (folder missing or not writable?)");
+        const Status st = fill(file.get());
+        if (!st)
+            return fail(st.field(), st.message());
         if (H5Fflush(file.get(), H5F_SCOPE_GLOBAL) < 0)
             return fail("file", "flush failed (disk full?)");
+        if (H5Fclose(file.release()) < 0)
+            return fail("file", "close failed (disk full?)");
     }
     if (!fsyncPath(tmp, false))
         return fail("file", "fsync failed");
@@ -284,27 +168,20 @@ Status writeRoadmapFile(const std::string &path, const Roadmap &g, const Roadmap
     fs::rename(tmp, target, ec);
     if (ec)
         return fail("file", "rename failed: " + ec.message());
+    setTempFile("");
     fsyncPath(dir.string(), true);
     return Status::ok();
 }
 
-Result<RoadmapFile> readRoadmapFile(const std::string &path)
+Result<RawRoadmap> readRoadmapGroup(hid_t file, const std::string &path)
 {
-    quiet();
-    if (!std::filesystem::exists(path))
-        return Status::error(path, "file", "does not exist");
-    if (H5Fis_hdf5(path.c_str()) <= 0)
-        return Status::error(path, "file", "not an HDF5 file (or truncated)");
-    Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
-    if (!file.ok())
-        return Status::error(path, "file", "cannot open as HDF5");
-    if (H5Lexists(file.get(), "roadmap", H5P_DEFAULT) <= 0)
+    if (H5Lexists(file, "roadmap", H5P_DEFAULT) <= 0)
         return Status::error(path, "/roadmap", "missing group");
-    Handle grp(H5Gopen2(file.get(), "roadmap", H5P_DEFAULT), H5Gclose);
+    Handle grp(H5Gopen2(file, "roadmap", H5P_DEFAULT), H5Gclose);
     if (!grp.ok())
         return Status::error(path, "/roadmap", "cannot open group");
     const hid_t r = grp.get();
-    RoadmapFile out;
+    RawRoadmap out;
     if (!readAttr(r, "format_version", H5T_NATIVE_INT, &out.formatVersion))
         return Status::error(path, "/roadmap@format_version", "missing attribute");
     if (out.formatVersion != kRoadmapFormatVersion)
@@ -347,17 +224,18 @@ Result<RoadmapFile> readRoadmapFile(const std::string &path)
         return Status::error(path, "/roadmap/edge_weights", why);
     if (dims[0] != e)
         return Status::error(path, "/roadmap/edge_weights", "length differs from the edge count");
-    out.roadmap = Roadmap(dim);
-    for (std::size_t i = 0; i < n; ++i)
-        out.roadmap.addVertex(states.data() + i * dim, static_cast<VertexType>(types[i]));
     for (std::size_t i = 0; i < e; ++i)
     {
         const auto u = ev[2 * i], v = ev[2 * i + 1];
         if (u >= n || v >= n || u >= v)
             return Status::error(path, "/roadmap/edges", "row " + std::to_string(i) + " is not a pair u < v < N");
-        if (!out.roadmap.addEdge(static_cast<VertexId>(u), static_cast<VertexId>(v)))
-            return Status::error(path, "/roadmap/edges", "row " + std::to_string(i) + " repeats an edge");
+        if (i > 0 && (ev[2 * i - 2] > u || (ev[2 * i - 2] == u && ev[2 * i - 1] >= v)))
+            return Status::error(path, "/roadmap/edges", "row " + std::to_string(i) + " repeats an edge or is out of order");
     }
+    out.dimension = dim;
+    out.states = std::move(states);
+    out.types = std::move(types);
+    out.edges = std::move(ev);
     auto &m = out.meta;
     readAttr(r, "delta", H5T_NATIVE_DOUBLE, &m.delta);
     readAttr(r, "dense_delta", H5T_NATIVE_DOUBLE, &m.denseDelta);
@@ -404,14 +282,68 @@ Result<RoadmapFile> readRoadmapFile(const std::string &path)
         return Status::error(path, "/roadmap@delta", "missing or not positive");
     if (!readAttr(r, "content_hash", out.contentHash))
         return Status::error(path, "/roadmap@content_hash", "missing attribute");
-    if (out.contentHash != roadmapContentHash(out.roadmap))
-        return Status::error(path, "/roadmap@content_hash", "does not match the data (file corrupt or edited)");
-    if (H5Lexists(file.get(), "metadata", H5P_DEFAULT) > 0)
+    if (H5Lexists(file, "metadata", H5P_DEFAULT) > 0)
     {
-        Handle md(H5Gopen2(file.get(), "metadata", H5P_DEFAULT), H5Gclose);
+        Handle md(H5Gopen2(file, "metadata", H5P_DEFAULT), H5Gclose);
         if (md.ok())
             readAttr(md.get(), "job_yaml", m.jobText);
     }
+    return out;
+}
+
+Result<Roadmap> makeRoadmap(const RawRoadmap &raw, const std::string &path, const std::vector<std::uint64_t> &rowOrder)
+{
+    Roadmap g(raw.dimension);
+    const std::size_t n = raw.numVertices(), e = raw.numEdges();
+    for (std::size_t i = 0; i < n; ++i)
+        g.addVertex(raw.states.data() + i * raw.dimension, static_cast<VertexType>(raw.types[i]));
+    for (std::size_t k = 0; k < e; ++k)
+    {
+        const std::size_t i = rowOrder.empty() ? k : rowOrder[k];
+        if (!g.addEdge(static_cast<VertexId>(raw.edges[2 * i]), static_cast<VertexId>(raw.edges[2 * i + 1])))
+            return Status::error(path, "/roadmap/edges", "row " + std::to_string(i) + " repeats an edge");
+    }
+    if (raw.contentHash != roadmapContentHash(g))
+        return Status::error(path, "/roadmap@content_hash", "does not match the data (file corrupt or edited)");
+    return g;
+}
+
+Result<FileHandle> openForRead(const std::string &path)
+{
+    quiet();
+    if (!std::filesystem::exists(path))
+        return Status::error(path, "file", "does not exist");
+    if (H5Fis_hdf5(path.c_str()) <= 0)
+        return Status::error(path, "file", "not an HDF5 file (or truncated)");
+    const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (id < 0)
+        return Status::error(path, "file", "cannot open as HDF5");
+    return FileHandle(id);
+}
+}  // namespace h5
+
+Status writeRoadmapFile(const std::string &path, const Roadmap &g, const RoadmapMetadata &meta)
+{
+    const auto sorted = g.edges();
+    return h5::atomicWrite(path, [&](hid_t file) { return h5::writeRoadmapGroup(file, g, meta, sorted); });
+}
+
+Result<RoadmapFile> readRoadmapFile(const std::string &path)
+{
+    auto file = h5::openForRead(path);
+    if (!file)
+        return file.status();
+    auto raw = h5::readRoadmapGroup(file->get(), path);
+    if (!raw)
+        return raw.status();
+    auto g = h5::makeRoadmap(*raw, path, {});
+    if (!g)
+        return g.status();
+    RoadmapFile out;
+    out.roadmap = std::move(*g);
+    out.meta = std::move(raw->meta);
+    out.contentHash = raw->contentHash;
+    out.formatVersion = raw->formatVersion;
     return out;
 }
 }  // namespace bolt

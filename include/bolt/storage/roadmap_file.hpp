@@ -49,4 +49,8 @@ std::string roadmapContentHash(const Roadmap &g);
 Status writeRoadmapFile(const std::string &path, const Roadmap &g, const RoadmapMetadata &meta);
 /// Errors name the file and the dataset or attribute that is missing or wrong.
 Result<RoadmapFile> readRoadmapFile(const std::string &path);
+
+/// Removes the temp file of a write in progress, if any: async-signal-safe, for a handler that
+/// exits at once (the target file is never touched before the final rename).
+void removePendingTempFile() noexcept;
 }  // namespace bolt

@@ -112,9 +112,13 @@ TEST(RoadmapFile, WriteFailureLeavesNothingAndKeepsTheOldFile)
     const Status s2 = writeRoadmapFile(path, Roadmap(3), meta());
     std::filesystem::permissions(dir.path, std::filesystem::perms::owner_all);
     if (::geteuid() != 0)  // root ignores folder permissions
+    {
         EXPECT_FALSE(s2.isOk());
+    }
     if (!s2.isOk())
+    {
         EXPECT_EQ(bytesOf(path), before);
+    }
 }
 
 TEST(RoadmapFile, NotHdf5IsAOneLineError)

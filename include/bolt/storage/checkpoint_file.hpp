@@ -1,0 +1,57 @@
+#pragma once
+// Checkpoints (layout in docs/FORMAT.md): a roadmap file (bolt/storage/roadmap_file.hpp) plus a
+// /checkpoint group holding the builder state (bolt/spanner/builder.hpp SpannerState), the
+// insertion order of the edges, and the identity of the build. Any roadmap reader can read a
+// checkpoint as the roadmap built so far. Written crash-safely like roadmap files.
+#include <cstdint>
+#include <string>
+
+#include "bolt/spanner/builder.hpp"
+#include "bolt/storage/roadmap_file.hpp"
+#include "bolt/util/status.hpp"
+
+namespace bolt
+{
+constexpr int kCheckpointFormatVersion = 1;
+
+/// What a checkpoint says about itself (attributes of /checkpoint).
+struct CheckpointInfo
+{
+    std::string buildHash;           ///< identity of the build: a checkpoint only resumes the same build
+    std::string phase;               ///< "tiles", "sampling" or "done"
+    std::uint64_t writes = 0;        ///< checkpoints this build has written, this one included
+    double writtenAt = 0;            ///< Unix time of this write
+    std::uint64_t maxFailures = 0;   ///< M, for progress displays
+    std::uint64_t coverageFailures = 0;
+};
+
+struct Checkpoint
+{
+    RoadmapFile file;  ///< the roadmap, edges added in their insertion order
+    CheckpointInfo info;
+    SpannerState state;
+};
+
+/// The phase a state is in ("tiles", "sampling", "done").
+std::string checkpointPhase(const SpannerState &s);
+
+/// Writes roadmap + state crash-safely; the previous file at `path` stays valid until the final
+/// rename. Errors name the file and the field that failed (a full disk shows as a failed write).
+Status writeCheckpointFile(const std::string &path, const Roadmap &g, const RoadmapMetadata &meta,
+                           const CheckpointInfo &info, const SpannerState &state);
+
+/// Reads and verifies everything (content hash of the roadmap, state hash of the rest, shapes,
+/// ranges, format versions). Errors name the file and the dataset or attribute.
+Result<Checkpoint> readCheckpointFile(const std::string &path);
+
+/// Attributes only (fast, for `bolt status`): nothing large is read and nothing is verified.
+struct CheckpointSummary
+{
+    RoadmapMetadata meta;
+    std::uint64_t vertices = 0, edges = 0;
+    bool hasCheckpoint = false;  ///< false: a roadmap file without /checkpoint
+    CheckpointInfo info;
+    BuildStats stats;
+};
+Result<CheckpointSummary> readCheckpointSummary(const std::string &path);
+}  // namespace bolt

@@ -1,0 +1,40 @@
+#pragma once
+// Private to the storage module: the /roadmap group, written and read inside an open file, so
+// that roadmap files and checkpoints (a roadmap file with a /checkpoint group) share it.
+#include <string>
+#include <vector>
+
+#include <hdf5.h>
+
+#include "bolt/graph/roadmap.hpp"
+#include "bolt/storage/roadmap_file.hpp"
+#include "bolt/util/status.hpp"
+
+namespace bolt::h5
+{
+/// The content hash of g given its sorted edges (roadmapContentHash without a second sort).
+std::string contentHash(const Roadmap &g, const std::vector<Edge> &sorted);
+
+/// Writes /roadmap and /metadata; `sorted` is g.edges() (callers that have it already pass it).
+Status writeRoadmapGroup(hid_t file, const Roadmap &g, const RoadmapMetadata &meta, const std::vector<Edge> &sorted);
+
+/// /roadmap as stored, checked for shape and range but not yet turned into a Roadmap.
+struct RawRoadmap
+{
+    std::size_t dimension = 0;
+    std::vector<double> states;
+    std::vector<std::uint8_t> types;
+    std::vector<std::uint64_t> edges;  ///< [E, 2] row-major, as stored (u < v, sorted)
+    RoadmapMetadata meta;
+    std::string contentHash;
+    int formatVersion = 0;
+    std::size_t numVertices() const { return types.size(); }
+    std::size_t numEdges() const { return edges.size() / 2; }
+};
+/// Errors name `path` and the dataset or attribute.
+Result<RawRoadmap> readRoadmapGroup(hid_t file, const std::string &path);
+
+/// Builds the roadmap, adding the edges in the given order of rows (empty: file order), and
+/// checks the stored content hash.
+Result<Roadmap> makeRoadmap(const RawRoadmap &raw, const std::string &path, const std::vector<std::uint64_t> &rowOrder);
+}  // namespace bolt::h5
