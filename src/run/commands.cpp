@@ -150,6 +150,8 @@ RoadmapMetadata metadataOf(const Built &b)
         m.jointNames = {"x", "y", "z"};
         m.jointNames.resize(b.space->dimension());
     }
+    m.lower = b.cspace->lower();
+    m.upper = b.cspace->upper();
     m.buildStatus = buildStatusName(b.stats.status);
     m.samples = b.stats.samples;
     m.buildSeconds = b.stats.latticeSeconds + b.stats.samplingSeconds;
@@ -334,6 +336,11 @@ int runInfo(const std::string &file, bool json, std::ostream &out, std::ostream 
                          {"robot_model", m.robotModel},
                          {"robot_model_hash", m.robotModelHash},
                          {"content_hash", rf->contentHash}};
+        if (!m.lower.empty())
+        {
+            j["lower"] = m.lower;
+            j["upper"] = m.upper;
+        }
         out << j.dump(2) << "\n";
         return kExitOk;
     }
@@ -349,6 +356,13 @@ int runInfo(const std::string &file, bool json, std::ostream &out, std::ostream 
         out << "  columns:";
         for (const auto &n : m.jointNames)
             out << " " << n;
+        out << "\n";
+    }
+    if (!m.lower.empty())
+    {
+        out << "  bounds:";
+        for (std::size_t k = 0; k < m.lower.size(); ++k)
+            out << " [" << m.lower[k] << ", " << m.upper[k] << "]";
         out << "\n";
     }
     if (!m.robotModel.empty())

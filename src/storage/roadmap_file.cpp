@@ -7,6 +7,7 @@
 #include <cstring>
 #include <cstdio>
 #include <filesystem>
+#include <utility>
 #include <vector>
 
 #include <hdf5.h>
@@ -159,6 +160,61 @@ bool readDataset(hid_t loc, const char *name, hid_t memType, int rank, std::vect
     return true;
 }
 
+/// /roadmap/lower and /roadmap/upper (optional, docs/FORMAT.md). Returns the failed field, or
+/// an empty string.
+std::string writeBounds(hid_t grp, const RoadmapMetadata &meta, std::size_t dim, std::string &why)
+{
+    if (meta.lower.empty() && meta.upper.empty())
+        return "";
+    const std::pair<const char *, const std::vector<double> *> sets[2] = {{"lower", &meta.lower},
+                                                                          {"upper", &meta.upper}};
+    for (const auto &[name, values] : sets)
+    {
+        const std::string field = std::string("/roadmap/") + name;
+        if (values->size() != dim)
+        {
+            why = "has " + std::to_string(values->size()) + " values for dimension " + std::to_string(dim);
+            return field;
+        }
+        const hsize_t dims[1] = {dim};
+        if (!writeDataset(grp, name, H5T_IEEE_F64LE, 1, dims, values->data()))
+        {
+            why = "write failed";
+            return field;
+        }
+    }
+    return "";
+}
+
+/// Reads the optional bounds; a file without them gives empty vectors.
+Status readBounds(hid_t grp, const std::string &path, std::size_t dim, RoadmapMetadata &m)
+{
+    const bool hasLower = H5Lexists(grp, "lower", H5P_DEFAULT) > 0, hasUpper = H5Lexists(grp, "upper", H5P_DEFAULT) > 0;
+    if (!hasLower && !hasUpper)
+        return Status::ok();
+    std::vector<double> *outs[2] = {&m.lower, &m.upper};
+    const char *names[2] = {"lower", "upper"};
+    for (int k = 0; k < 2; ++k)
+    {
+        const std::string field = std::string("/roadmap/") + names[k];
+        std::vector<hsize_t> dims;
+        std::vector<unsigned char> bytes;
+        std::string why;
+        if (!readDataset(grp, names[k], H5T_NATIVE_DOUBLE, 1, dims, bytes, sizeof(double), why))
+            return Status::error(path, field, why + (why == "missing" ? " (the other bound is present)" : ""));
+        if (dims[0] != dim)
+            return Status::error(path, field, "has " + std::to_string(dims[0]) + " values, dimension is " +
+                                                  std::to_string(dim));
+        outs[k]->resize(dim);
+        std::copy(bytes.begin(), bytes.end(), reinterpret_cast<unsigned char *>(outs[k]->data()));
+    }
+    for (std::size_t i = 0; i < dim; ++i)
+        if (!std::isfinite(m.lower[i]) || !std::isfinite(m.upper[i]) || m.lower[i] > m.upper[i])
+            return Status::error(path, "/roadmap/lower", "column " + std::to_string(i) +
+                                                             ": bounds not finite or lower > upper");
+    return Status::ok();
+}
+
 bool fsyncPath(const std::string &path, bool directory)
 {
     const int fd = ::open(path.c_str(), directory ? O_RDONLY | O_DIRECTORY : O_RDONLY);
@@ -269,6 +325,10 @@ Status writeRoadmapFile(const std::string &path, const Roadmap &g, const Roadmap
             if (!writeDataset(grp.get(), "joint_names", st.get(), 1, jdims, buf.data()))
                 return fail("/roadmap/joint_names", "write failed");
         }
+        std::string boundsWhy;
+        const std::string boundsField = writeBounds(grp.get(), meta, g.dimension(), boundsWhy);
+        if (!boundsField.empty())
+            return fail(boundsField, boundsWhy);
         Handle md(H5Gcreate2(file.get(), "metadata", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
         if (!md.ok() || !writeAttr(md.get(), "job_yaml", meta.jobText))
             return fail("/metadata", "cannot write");
@@ -400,6 +460,9 @@ Result<RoadmapFile> readRoadmapFile(const std::string &path)
             m.jointNames.emplace_back(b, strnlen(b, width));
         }
     }
+    const Status bounds = readBounds(r, path, dim, m);
+    if (!bounds)
+        return bounds;
     if (!(m.delta > 0))
         return Status::error(path, "/roadmap@delta", "missing or not positive");
     if (!readAttr(r, "content_hash", out.contentHash))

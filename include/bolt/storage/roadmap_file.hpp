@@ -33,6 +33,10 @@ struct RoadmapMetadata
     std::vector<std::string> jointNames;
     std::string robotModel;      ///< URDF path the roadmap was built for (arms; /roadmap@robot_model)
     std::string robotModelHash;  ///< FNV-1a of its URDF, SRDF and scene bytes (/roadmap@robot_model_hash)
+    /// Bounds of the c-space, one value per column (/roadmap/lower, /roadmap/upper): the map's
+    /// box or the joint limits, as the build's CSpace had them. Both empty: not written (files
+    /// written before them have none); otherwise both must have d values, lower <= upper.
+    std::vector<double> lower, upper;
 };
 
 struct RoadmapFile
