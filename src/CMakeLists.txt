@@ -2,6 +2,7 @@
 #   util <- space <- lattice, graph <- spanner <- eval <- run
 #   parallel (TBB only here: the Executor of util/executor.hpp)
 #   storage (HDF5 only here), render (cairo only here), omplbridge (OMPL only here)
+#   export (GraphML, CSV) <- storage
 function(bolt_module name)
   cmake_parse_arguments(M "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(bolt_${name} STATIC ${M_SOURCES})
@@ -12,7 +13,7 @@ function(bolt_module name)
   set_target_properties(bolt_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endfunction()
 
-bolt_module(util SOURCES util/status.cpp util/rng.cpp util/hash.cpp util/log.cpp)
+bolt_module(util SOURCES util/status.cpp util/rng.cpp util/hash.cpp util/log.cpp util/atomic_file.cpp)
 bolt_module(space SOURCES space/cspace.cpp space/grid_map.cpp space/map_space.cpp PUBLIC_DEPS bolt::util)
 bolt_module(graph SOURCES graph/roadmap.cpp graph/nearest.cpp graph/kd_index.cpp PUBLIC_DEPS bolt::util
   PRIVATE_DEPS Boost::graph nanoflann::nanoflann)
@@ -26,8 +27,11 @@ bolt_module(storage SOURCES storage/roadmap_file.cpp PUBLIC_DEPS bolt::graph PRI
 bolt_module(render SOURCES render/render.cpp PUBLIC_DEPS bolt::graph bolt::space PRIVATE_DEPS PkgConfig::CAIRO)
 bolt_module(omplbridge SOURCES omplbridge/ompl_space.cpp omplbridge/spars2_ompl.cpp omplbridge/gnat_index.cpp
   PUBLIC_DEPS bolt::spanner PRIVATE_DEPS bolt::ompl)
+# export: GraphML and CSV text exports of a stored roadmap (no third-party library; the OMPL
+# export is in omplbridge).
+bolt_module(export SOURCES export/graphml.cpp export/csv.cpp PUBLIC_DEPS bolt::storage)
 bolt_module(run SOURCES run/job.cpp run/commands.cpp run/bench.cpp
-  PUBLIC_DEPS bolt::eval bolt::storage bolt::render bolt::omplbridge bolt::collision bolt::parallel
+  PUBLIC_DEPS bolt::eval bolt::storage bolt::export bolt::render bolt::omplbridge bolt::collision bolt::parallel
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json TBB::tbb)
 
 # ---- robot and collision modules (branch robot; self-contained block) ----

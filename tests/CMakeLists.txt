@@ -16,7 +16,9 @@ add_executable(bolt_unit_tests
   unit/lattice/test_lattice.cpp
   unit/eval/test_prm_reference.cpp
   unit/omplbridge/test_gnat_index.cpp
-  unit/storage/test_roadmap_bounds.cpp)
+  unit/storage/test_roadmap_bounds.cpp
+  unit/export/test_text_export.cpp
+  unit/util/test_atomic_file.cpp)
 # hdf5: the bounds test writes broken files with the HDF5 C API.
 target_link_libraries(bolt_unit_tests PRIVATE bolt::run hdf5::hdf5 GTest::gtest_main bolt_warnings)
 target_compile_definitions(bolt_unit_tests PRIVATE
