@@ -26,7 +26,7 @@ bolt_module(eval SOURCES eval/reference.cpp eval/prm_reference.cpp eval/verify.c
 bolt_module(storage SOURCES storage/roadmap_file.cpp PUBLIC_DEPS bolt::graph PRIVATE_DEPS hdf5::hdf5)
 bolt_module(render SOURCES render/render.cpp PUBLIC_DEPS bolt::graph bolt::space PRIVATE_DEPS PkgConfig::CAIRO)
 bolt_module(omplbridge SOURCES omplbridge/ompl_space.cpp omplbridge/spars2_ompl.cpp omplbridge/gnat_index.cpp
-  PUBLIC_DEPS bolt::spanner PRIVATE_DEPS bolt::ompl)
+  omplbridge/planner_data_file.cpp PUBLIC_DEPS bolt::spanner PRIVATE_DEPS bolt::ompl)
 # export: GraphML and CSV text exports of a stored roadmap (no third-party library; the OMPL
 # export is in omplbridge).
 bolt_module(export SOURCES export/graphml.cpp export/csv.cpp PUBLIC_DEPS bolt::storage)

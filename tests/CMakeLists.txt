@@ -16,11 +16,13 @@ add_executable(bolt_unit_tests
   unit/lattice/test_lattice.cpp
   unit/eval/test_prm_reference.cpp
   unit/omplbridge/test_gnat_index.cpp
+  unit/omplbridge/test_planner_data_file.cpp
   unit/storage/test_roadmap_bounds.cpp
   unit/export/test_text_export.cpp
   unit/util/test_atomic_file.cpp)
-# hdf5: the bounds test writes broken files with the HDF5 C API.
-target_link_libraries(bolt_unit_tests PRIVATE bolt::run hdf5::hdf5 GTest::gtest_main bolt_warnings)
+# bolt::ompl and hdf5: the OMPL export test loads the file with OMPL itself; the bounds test
+# writes broken files with the HDF5 C API.
+target_link_libraries(bolt_unit_tests PRIVATE bolt::run bolt::ompl hdf5::hdf5 GTest::gtest_main bolt_warnings)
 target_compile_definitions(bolt_unit_tests PRIVATE
   BOLT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BOLT_SHARED_DIR="${BOLT_SHARED_DIR}")
 gtest_discover_tests(bolt_unit_tests DISCOVERY_TIMEOUT 60)
