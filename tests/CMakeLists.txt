@@ -17,9 +17,9 @@ add_executable(bolt_unit_tests
   unit/eval/test_prm_reference.cpp
   unit/omplbridge/test_gnat_index.cpp
   unit/omplbridge/test_planner_data_file.cpp
-  unit/storage/test_roadmap_bounds.cpp
   unit/export/test_text_export.cpp
-  unit/util/test_atomic_file.cpp)
+  unit/util/test_atomic_file.cpp
+  unit/storage/test_roadmap_bounds.cpp)
 # bolt::ompl and hdf5: the OMPL export test loads the file with OMPL itself; the bounds test
 # writes broken files with the HDF5 C API.
 target_link_libraries(bolt_unit_tests PRIVATE bolt::run bolt::ompl hdf5::hdf5 GTest::gtest_main bolt_warnings)
@@ -32,6 +32,8 @@ add_test(NAME cli_end_to_end
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/cli_test.sh $<TARGET_FILE:bolt> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_h5py_reads_roadmap
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/h5py_test.sh $<TARGET_FILE:bolt> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli_export
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/export_test.sh $<TARGET_FILE:bolt> ${PROJECT_SOURCE_DIR})
 
 # Robot and collision modules (their own test binary and CLI script).
 include(${CMAKE_CURRENT_SOURCE_DIR}/robot.cmake)

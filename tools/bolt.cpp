@@ -72,6 +72,14 @@ int main(int argc, char **argv)
     q->add_flag("--json", query.json, "JSON output");
     q->callback([&] { code = bolt::runQuery(query, std::cout, std::cerr); });
 
+    bolt::ExportCommand exportCmd;
+    auto *ex = app.add_subcommand("export", "Write a roadmap as OMPL PlannerData, GraphML or CSV (docs/FORMAT.md)");
+    ex->add_option("file", exportCmd.file, "Roadmap file (HDF5)")->required();
+    ex->add_option("--format", exportCmd.format, "ompl, graphml or csv")->required();
+    ex->add_option("--out", exportCmd.out, "File to write (csv: PREFIX of PREFIX.vertices.csv and PREFIX.edges.csv)")
+        ->required();
+    ex->callback([&] { code = bolt::runExport(exportCmd, std::cout, std::cerr); });
+
     std::string runJobPath, runOut = "out";
     auto *rj = app.add_subcommand("run", "Build, verify and draw a job (the README's default job)");
     rj->add_option("job", runJobPath, "Job file")->required();

@@ -48,6 +48,17 @@ struct QueryCommand
 };
 int runQuery(const QueryCommand &c, std::ostream &out, std::ostream &err);
 
+/// `bolt export`: a stored roadmap as an OMPL PlannerDataStorage file, GraphML or two CSV files
+/// (docs/FORMAT.md). The output is written crash-safely; bad input (unknown format, missing or
+/// corrupt roadmap, output folder missing or not writable) exits 2 with no output written.
+struct ExportCommand
+{
+    std::string file;    ///< roadmap file (HDF5)
+    std::string format;  ///< "ompl", "graphml" or "csv"
+    std::string out;     ///< output file; for csv the prefix of PREFIX.vertices.csv / PREFIX.edges.csv
+};
+int runExport(const ExportCommand &c, std::ostream &out, std::ostream &err);
+
 /// The default job: build, verify, render and print a summary into `outDir`.
 int runJob(const std::string &job, const std::string &outDir, std::ostream &out, std::ostream &err);
 }  // namespace bolt

@@ -148,7 +148,8 @@ TEST(GraphmlExport, HoldsEveryVertexAndEdgeWithExactNumbers)
     const RoadmapFile rf = sample();
     ASSERT_TRUE(writeGraphml(dir.file("r.graphml"), rf).isOk());
     const std::string text = bytesOf(dir.file("r.graphml"));
-    auto count = [&](const std::string &needle) {
+    auto count = [&](const std::string &needle)
+    {
         std::size_t n = 0;
         for (auto p = text.find(needle); p != std::string::npos; p = text.find(needle, p + 1))
             ++n;

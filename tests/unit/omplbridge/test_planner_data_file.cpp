@@ -156,9 +156,15 @@ TEST(PlannerDataFile, LoadsBackEveryVertexEdgeWeightAndType)
     }
 }
 
-TEST(PlannerDataFile, OmplPrmSolvesQueriesOnTheExportedRoadmap) { solveOnTheRoadmap<og::PRM>("PRM"); }
+TEST(PlannerDataFile, OmplPrmSolvesQueriesOnTheExportedRoadmap)
+{
+    solveOnTheRoadmap<og::PRM>("PRM");
+}
 
-TEST(PlannerDataFile, OmplLazyPrmSolvesQueriesOnTheExportedRoadmap) { solveOnTheRoadmap<og::LazyPRM>("LazyPRM"); }
+TEST(PlannerDataFile, OmplLazyPrmSolvesQueriesOnTheExportedRoadmap)
+{
+    solveOnTheRoadmap<og::LazyPRM>("LazyPRM");
+}
 
 TEST(PlannerDataFile, FailedWritesLeaveNoFile)
 {
