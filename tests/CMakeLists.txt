@@ -14,6 +14,7 @@ add_executable(bolt_unit_tests
   unit/storage/test_roadmap_file.cpp
   unit/storage/test_checkpoint_file.cpp
   unit/run/test_job.cpp
+  unit/run/test_progress.cpp
   unit/eval/test_reference.cpp
   unit/lattice/test_lattice.cpp
   unit/eval/test_prm_reference.cpp
@@ -42,3 +43,6 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/robot.cmake)
 add_test(NAME cli_arm_build
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/arm_build.sh $<TARGET_FILE:bolt> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_arm_build PROPERTIES TIMEOUT 600)
+add_test(NAME cli_resume
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/resume.sh $<TARGET_FILE:bolt> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_resume PROPERTIES TIMEOUT 900)

@@ -18,7 +18,7 @@ job_with_tiles() {  # SRC N DEST
 
 run() {  # JOB THREADS -> "seconds points vertices edges motions rss_kb"
   local json
-  json=$(/usr/bin/time -f "%M" -o "$TMP/rss" "$BOLT" build "$1" --out "$TMP/r.h5" --threads "$2" --json)
+  json=$(/usr/bin/time -f "%M" -o "$TMP/rss" "$BOLT" build "$1" --out "$TMP/r.h5" --fresh --progress none --threads "$2" --json)
   python3 - "$json" "$(cat "$TMP/rss")" <<'PY'
 import json, sys
 d = json.loads(sys.argv[1]); l = d["lattice"]

@@ -18,7 +18,15 @@ int main(int argc, char **argv)
     std::uint64_t buildSeed = 0;
     auto *b = app.add_subcommand("build", "Build a roadmap from a job file");
     b->add_option("job", build.job, "Job file (YAML)")->required();
-    b->add_option("--out", build.out, "Roadmap file to write (HDF5)")->required();
+    b->add_option("--out", build.out, "Roadmap and checkpoint file (HDF5); an existing checkpoint of the job is resumed")
+        ->required();
+    b->add_flag("--fresh", build.fresh, "Start over, replacing whatever --out holds");
+    double ckInterval = 0;
+    auto *ckOpt = b->add_option("--checkpoint-interval", ckInterval,
+                                "Seconds between checkpoints (default: the job's checkpoint.interval, 300; 0 = phase ends only)")
+                      ->check(CLI::NonNegativeNumber);
+    b->add_option("--progress", build.progress, "auto (bar on a terminal, JSON lines otherwise), bar, lines or none")
+        ->check(CLI::IsMember({"auto", "bar", "lines", "none"}));
     auto *seedOpt = b->add_option("--seed", buildSeed, "Override the job's seed");
     int buildThreads = 0;
     auto *threadsOpt = b->add_option("--threads", buildThreads, "Threads (default: the job's parallel.threads; 0 = all)")
@@ -29,8 +37,17 @@ int main(int argc, char **argv)
             build.seed = buildSeed;
         if (*threadsOpt)
             build.threads = buildThreads;
+        if (*ckOpt)
+            build.checkpointInterval = ckInterval;
         code = bolt::runBuild(build, std::cout, std::cerr);
     });
+
+    std::string statusFile;
+    bool statusJson = false;
+    auto *st = app.add_subcommand("status", "Show the progress stored in a checkpoint (fast: attributes only)");
+    st->add_option("file", statusFile, "Checkpoint or roadmap file")->required();
+    st->add_flag("--json", statusJson, "JSON output");
+    st->callback([&] { code = bolt::runStatus(statusFile, statusJson, std::cout, std::cerr); });
 
     std::string infoFile;
     bool infoJson = false;

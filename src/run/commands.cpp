@@ -2,6 +2,11 @@
 
 #include "bolt/parallel/tbb_executor.hpp"
 
+#include <signal.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -13,9 +18,13 @@
 #include "bolt/eval/verify.hpp"
 #include "bolt/render/render.hpp"
 #include "bolt/run/job.hpp"
+#include "bolt/run/progress.hpp"
+#include "bolt/run/signals.hpp"
 #include "bolt/spanner/builder.hpp"
 #include "bolt/spanner/query.hpp"
+#include "bolt/storage/checkpoint_file.hpp"
 #include "bolt/storage/roadmap_file.hpp"
+#include "bolt/util/hash.hpp"
 
 namespace bolt
 {
@@ -78,7 +87,8 @@ struct Built
     BuildStats stats;
 };
 
-Result<Built> buildFromJob(const std::string &jobPath, std::optional<std::uint64_t> seed,
+/// Loads the job and its space and makes the builder, without building.
+Result<Built> prepareBuild(const std::string &jobPath, std::optional<std::uint64_t> seed,
                            std::optional<int> threads = std::nullopt)
 {
     auto job = loadJob(jobPath);
@@ -121,8 +131,60 @@ Result<Built> buildFromJob(const std::string &jobPath, std::optional<std::uint64
     }
     b.executor = std::make_unique<TbbExecutor>(b.job.parallel.threads);
     b.builder->setExecutor(b.executor.get());
-    b.stats = b.builder->build();
     return b;
+}
+
+Result<Built> buildFromJob(const std::string &jobPath, std::optional<std::uint64_t> seed,
+                           std::optional<int> threads = std::nullopt)
+{
+    auto b = prepareBuild(jobPath, seed, threads);
+    if (b)
+        b->stats = b->builder->build();
+    return b;
+}
+
+/// The identity a checkpoint must match to be resumed: the job's roadmap-deciding keys, the
+/// seed in force (--seed included), and the content of the map or robot model files.
+std::string buildIdentity(const Built &b)
+{
+    Fnv1a h;
+    h.updateString("bolt-build-identity-1");
+    h.updateString(b.job.identity);
+    h.updateValue<std::uint64_t>(b.job.params.seed);
+    h.updateString(b.arm ? b.arm->modelHash : b.space->map().contentHash);
+    return h.hex();
+}
+
+/// Removes temp files `.NAME.tmp.PID` left by writers that died (kill -9 during a write); a
+/// live process's temp file is left alone.
+void removeStaleTempFiles(const std::string &out)
+{
+    namespace fs = std::filesystem;
+    const fs::path target(out);
+    const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+    const std::string prefix = "." + target.filename().string() + ".tmp.";
+    std::error_code ec;
+    for (const auto &entry : fs::directory_iterator(dir, ec))
+    {
+        const std::string name = entry.path().filename().string();
+        if (name.rfind(prefix, 0) != 0)
+            continue;
+        const std::string pid = name.substr(prefix.size());
+        if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos)
+            continue;
+        const long p = std::stol(pid);
+        if (p != ::getpid() && ::kill(static_cast<pid_t>(p), 0) != 0 && errno == ESRCH)
+            fs::remove(entry.path(), ec);
+    }
+}
+
+double unixNow()
+{
+    return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+double monotonicNow()
+{
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 RoadmapMetadata metadataOf(const Built &b)
@@ -292,16 +354,206 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
     const Status outOk = checkOutput(c.out);
     if (!outOk)
         return bad(err, outOk);
-    auto b = buildFromJob(c.job, c.seed, c.threads);
-    if (!b)
-        return bad(err, b.status());
-    const Status w = writeRoadmapFile(c.out, b->builder->roadmap(), metadataOf(*b));
-    if (!w)
+    auto prepared = prepareBuild(c.job, c.seed, c.threads);
+    if (!prepared)
+        return bad(err, prepared.status());
+    Built &b = *prepared;
+    SpannerBuilder &builder = *b.builder;
+    const double interval = c.checkpointInterval ? *c.checkpointInterval : b.job.run.checkpointInterval;
+    ProgressMode mode = ProgressMode::None;
+    if (c.progress == "bar" || (c.progress == "auto" && ::isatty(STDERR_FILENO)))
+        mode = ProgressMode::Bar;
+    else if (c.progress == "lines" || c.progress == "auto")
+        mode = ProgressMode::Lines;
+    else if (c.progress != "none")
+        return bad(err, Status::error("--progress", "value", "must be auto, bar, lines or none"));
+    ProgressReporter progress(err, mode, mode == ProgressMode::Bar ? 0.5 : b.job.run.progressInterval);
+
+    CheckpointInfo info;
+    info.buildHash = buildIdentity(b);
+    info.maxFailures = b.job.params.maxFailures;
+    info.coverageFailures = b.job.params.coverageFailures;
+    removeStaleTempFiles(c.out);
+    std::uint64_t samplesBefore = 0, tilesBefore = 0;
+    if (!c.fresh && std::filesystem::exists(c.out))
     {
-        err << "bolt: error: " << w.toString() << "\n";
+        // Resume, or refuse: a file we cannot resume is never overwritten without --fresh.
+        auto ck = readCheckpointFile(c.out);
+        if (!ck)
+            return bad(err, Status::error(ck.status().file(), ck.status().field(),
+                                          ck.status().message() + "; not resumed and left as it is (--fresh starts over)"));
+        if (ck->info.buildHash != info.buildHash)
+            return bad(err, Status::error(c.out, "/checkpoint@build_hash",
+                                          "belongs to another build (" + ck->info.buildHash + ", this job is " +
+                                              info.buildHash + "); left as it is (--fresh starts over, or pick another --out)"));
+        info.writes = ck->info.writes;
+        samplesBefore = ck->state.stats.samples;
+        tilesBefore = ck->state.stats.tilesDone;
+        const std::string phase = ck->info.phase;
+        try
+        {
+            builder.restore(std::move(ck->file.roadmap), std::move(ck->state));
+        }
+        catch (const std::invalid_argument &e)
+        {
+            return bad(err, Status::error(c.out, "/checkpoint", e.what()));
+        }
+        progress.event({{"event", "resume"}, {"path", c.out}, {"phase", phase}, {"tiles_done", tilesBefore},
+                        {"samples", samplesBefore}, {"vertices", builder.roadmap().numVertices()}},
+                       "bolt: resuming " + c.out + " (" + phase + ", " + std::to_string(tilesBefore) + " tiles, " +
+                           std::to_string(samplesBefore) + " samples, " +
+                           std::to_string(builder.roadmap().numVertices()) + " vertices)",
+                       true);
+    }
+
+    StopSignals signals;
+    Status writeError = Status::ok();
+    double lastWrite = monotonicNow();
+    auto snapshot = [&] {
+        const BuildStats &st = builder.stats();
+        ProgressSnapshot p;
+        p.phase = builder.latticeDone() ? "sampling" : "tiles";
+        p.tilesDone = st.tilesDone;
+        p.tilesTotal = st.tilesTotal;
+        p.vertices = builder.roadmap().numVertices();
+        p.edges = builder.roadmap().numEdges();
+        p.samples = st.samples;
+        p.failures = st.consecutiveFailures;
+        p.maxFailures = b.job.params.maxFailures;
+        p.elapsed = st.latticeSeconds + st.samplingSeconds;
+        return p;
+    };
+    auto writeCheckpoint = [&](const std::string &status) {
+        const double t0 = monotonicNow();
+        RoadmapMetadata meta = metadataOf(b);
+        meta.buildStatus = status;
+        const SpannerState state = builder.state();
+        info.phase = checkpointPhase(state);
+        ++info.writes;
+        info.writtenAt = unixNow();
+        const Status st = writeCheckpointFile(c.out, builder.roadmap(), meta, info, state);
+        const double dt = monotonicNow() - t0;
+        lastWrite = monotonicNow();
+        if (!st)
+        {
+            --info.writes;
+            return st;
+        }
+        std::error_code ec;
+        const auto bytes = std::filesystem::file_size(c.out, ec);
+        char human[160];
+        std::snprintf(human, sizeof human, "bolt: checkpoint %llu written to %s (%.2f s, %.1f MB)",
+                      static_cast<unsigned long long>(info.writes), c.out.c_str(), dt, static_cast<double>(bytes) / 1e6);
+        progress.event({{"event", "checkpoint"}, {"path", c.out}, {"writes", info.writes}, {"seconds", dt},
+                        {"bytes", bytes}, {"phase", info.phase}, {"status", status}},
+                       human);
+        return st;
+    };
+    // Polled between units of work (a merged tile, every 64 samples): the state is consistent.
+    auto atBoundary = [&] {
+        progress.update(snapshot(), monotonicNow());
+        if (signals.requested())
+            return true;
+        if (interval > 0 && monotonicNow() - lastWrite >= interval)
+        {
+            writeError = writeCheckpoint("in progress");
+            if (!writeError)
+                return true;  // stop cleanly: the previous checkpoint is intact
+        }
+        return false;
+    };
+
+    const bool wasLatticeDone = builder.latticeDone();
+    builder.runLattice(atBoundary);
+    if (writeError.isOk() && builder.latticeDone() && !signals.requested())
+    {
+        if (!wasLatticeDone && builder.stats().tilesDone > 0)
+            writeError = writeCheckpoint("in progress");  // end of the tile phase
+        if (writeError.isOk())
+            builder.runSampling(atBoundary);
+    }
+    b.stats = builder.stats();
+    progress.update(snapshot(), monotonicNow(), true);
+    progress.finish();
+    if (!writeError)
+    {
+        err << "bolt: error: " << writeError.toString() << "; the build stopped, "
+            << (info.writes ? "the last checkpoint " + c.out + " is intact" : "no checkpoint was written") << "\n";
         return kExitFailure;
     }
-    printBuild(*b, c.out, roadmapContentHash(b->builder->roadmap()), c.json, out);
+    const bool unchanged = b.stats.samples == samplesBefore && b.stats.tilesDone == tilesBefore && info.writes > 0;
+    if (!unchanged || b.stats.status == BuildStatus::Interrupted)
+    {
+        const Status w = writeCheckpoint(buildStatusName(b.stats.status));
+        if (!w)
+        {
+            err << "bolt: error: " << w.toString() << "; "
+                << (info.writes ? "the last checkpoint " + c.out + " is intact" : "no checkpoint was written") << "\n";
+            return kExitFailure;
+        }
+    }
+    if (b.stats.status == BuildStatus::Interrupted)
+    {
+        err << "bolt: stopped by " << StopSignals::name(signals.signal()) << " after "
+            << b.stats.tilesDone << " tiles and " << b.stats.samples << " samples; checkpoint " << c.out
+            << " written: run the same command to resume\n";
+        return kExitInterrupted;
+    }
+    if (unchanged)
+        err << "bolt: " << c.out << " is already " << buildStatusName(b.stats.status) << " for this job; nothing to do\n";
+    printBuild(b, c.out, roadmapContentHash(builder.roadmap()), c.json, out);
+    return kExitOk;
+}
+
+int runStatus(const std::string &file, bool json, std::ostream &out, std::ostream &err)
+{
+    auto s = readCheckpointSummary(file);
+    if (!s)
+        return bad(err, s.status());
+    const auto &st = s->stats;
+    const std::string status = s->meta.buildStatus;
+    if (json)
+    {
+        nlohmann::json j{{"file", file},
+                         {"checkpoint", s->hasCheckpoint},
+                         {"build_status", status},
+                         {"vertices", s->vertices},
+                         {"edges", s->edges},
+                         {"algorithm", s->meta.algorithm},
+                         {"space", s->meta.spaceKind},
+                         {"seed", s->meta.seed},
+                         {"job_hash", s->meta.jobHash}};
+        if (s->hasCheckpoint)
+        {
+            j["phase"] = s->info.phase;
+            j["build_hash"] = s->info.buildHash;
+            j["writes"] = s->info.writes;
+            j["written_at"] = s->info.writtenAt;
+            j["tiles_done"] = st.tilesDone;
+            j["tiles_total"] = st.tilesTotal;
+            j["samples"] = st.samples;
+            j["failures"] = st.consecutiveFailures;
+            j["max_failures"] = s->info.maxFailures;
+            j["lattice_seconds"] = st.latticeSeconds;
+            j["sampling_seconds"] = st.samplingSeconds;
+        }
+        out << j.dump(2) << "\n";
+        return kExitOk;
+    }
+    out << file << ": " << (s->hasCheckpoint ? "checkpoint" : "roadmap (no checkpoint)") << ", " << status << "\n";
+    out << "  " << s->vertices << " vertices, " << s->edges << " edges; " << s->meta.algorithm << ", seed "
+        << s->meta.seed << "\n";
+    if (s->hasCheckpoint)
+    {
+        const auto t = static_cast<std::time_t>(s->info.writtenAt);
+        char when[64];
+        std::strftime(when, sizeof when, "%Y-%m-%d %H:%M:%S UTC", std::gmtime(&t));
+        out << "  phase " << s->info.phase << ": tiles " << st.tilesDone << "/" << st.tilesTotal << ", samples "
+            << st.samples << ", consecutive failures " << st.consecutiveFailures << "/" << s->info.maxFailures << "\n";
+        out << "  build time " << formatDuration(st.latticeSeconds + st.samplingSeconds) << " (tiles "
+            << formatDuration(st.latticeSeconds) << ", sampling " << formatDuration(st.samplingSeconds) << "); checkpoint "
+            << s->info.writes << " written " << when << "\n";
+    }
     return kExitOk;
 }
 

@@ -2,7 +2,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <cmath>
 #include <iterator>
+#include <map>
 #include <set>
 
 #include <yaml-cpp/yaml.h>
@@ -77,6 +79,57 @@ private:
 };
 }  // namespace
 
+namespace
+{
+/// A node as canonical text: mappings with sorted keys, every scalar length-prefixed (so no
+/// two different trees print alike).
+void canonical(const YAML::Node &n, std::string &out)
+{
+    if (n.IsMap())
+    {
+        std::map<std::string, YAML::Node> sorted;
+        for (const auto &kv : n)
+            sorted.emplace(kv.first.as<std::string>(), kv.second);
+        out += '{';
+        for (const auto &[k, v] : sorted)
+        {
+            out += std::to_string(k.size()) + ':' + k + '=';
+            canonical(v, out);
+            out += ';';
+        }
+        out += '}';
+    }
+    else if (n.IsSequence())
+    {
+        out += '[';
+        for (const auto &v : n)
+        {
+            canonical(v, out);
+            out += ',';
+        }
+        out += ']';
+    }
+    else if (n.IsScalar())
+        out += std::to_string(n.Scalar().size()) + ':' + n.Scalar();
+    else
+        out += '~';
+}
+
+/// The keys that decide the roadmap (Job::identity).
+std::string canonicalIdentity(const YAML::Node &root)
+{
+    YAML::Node copy = YAML::Clone(root);
+    for (const char *k : {"name", "budget", "parallel", "checkpoint", "progress", "verify"})
+        copy.remove(k);
+    for (auto kv : copy)  // (a lookup of a missing key would make an invalid node)
+        if (kv.first.as<std::string>() == "lattice" && kv.second.IsMap())
+            kv.second.remove("tiles_in_flight");
+    std::string out;
+    canonical(copy, out);
+    return out;
+}
+}  // namespace
+
 Result<Job> loadJob(const std::string &path)
 {
     std::ifstream in(path, std::ios::binary);
@@ -109,7 +162,9 @@ Result<Job> parseJob(const std::string &text, const std::string &path)
         if (!root.IsMap())
             throw JobError{"(top level)", "must be a mapping with space: and algorithm:"};
         Reader top(root, "");
-        top.allow({"name", "space", "algorithm", "lattice", "parallel", "budget", "seed", "verify"});
+        top.allow({"name", "space", "algorithm", "lattice", "parallel", "budget", "seed", "verify", "checkpoint",
+                   "progress"});
+        job.identity = canonicalIdentity(root);
         job.name = top.get<std::string>("name", job.name, "a string");
         if (!top.has("space"))
             throw JobError{"space", "missing"};
@@ -264,6 +319,22 @@ Result<Job> parseJob(const std::string &text, const std::string &path)
             p.sampleBatch = static_cast<unsigned>(pa.getCount("sample_batch", p.sampleBatch));
         }
         p.seed = top.getCount("seed", 1);
+        if (top.has("checkpoint"))
+        {
+            const Reader c = top.sub("checkpoint");
+            c.allow({"interval"});
+            job.run.checkpointInterval = c.get<double>("interval", job.run.checkpointInterval, "a number of seconds");
+            if (!(job.run.checkpointInterval >= 0) || !std::isfinite(job.run.checkpointInterval))
+                throw JobError{"checkpoint.interval", "must be a number of seconds >= 0"};
+        }
+        if (top.has("progress"))
+        {
+            const Reader pr = top.sub("progress");
+            pr.allow({"interval"});
+            job.run.progressInterval = pr.get<double>("interval", job.run.progressInterval, "a number of seconds");
+            if (!(job.run.progressInterval > 0) || !std::isfinite(job.run.progressInterval))
+                throw JobError{"progress.interval", "must be a positive number of seconds"};
+        }
         if (top.has("verify"))
         {
             const Reader v = top.sub("verify");

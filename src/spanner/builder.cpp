@@ -220,6 +220,7 @@ SpannerState SpannerBuilder::state() const
     s.stats = stats_;
     s.qualityOn = qualityOn_;
     s.latticeDone = latticeDone_;
+    s.complete = complete_;
     s.nextSample = nextSample_;
     for (VertexId v = 0; v < iface_.size(); ++v)
     {
@@ -270,6 +271,7 @@ void SpannerBuilder::restore(Roadmap g, SpannerState s)
     stats_ = s.stats;
     qualityOn_ = s.qualityOn;
     latticeDone_ = s.latticeDone;
+    complete_ = s.complete;
     nextSample_ = s.nextSample;
 }
 
@@ -434,6 +436,7 @@ void SpannerBuilder::runSampling(const std::function<bool()> &shouldStop)
         if (qualityOn_ && stats_.consecutiveFailures >= params_.maxFailures)
         {
             stats_.status = BuildStatus::Complete;
+            complete_ = true;
             break;
         }
         if (params_.maxSamples && stats_.samples >= params_.maxSamples)

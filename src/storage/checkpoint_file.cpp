@@ -295,7 +295,7 @@ std::string checkpointPhase(const SpannerState &s)
 {
     if (!s.latticeDone)
         return "tiles";
-    return s.stats.status == BuildStatus::Complete ? "done" : "sampling";
+    return s.complete ? "done" : "sampling";
 }
 
 Status writeCheckpointFile(const std::string &path, const Roadmap &g, const RoadmapMetadata &meta,
@@ -406,6 +406,7 @@ Result<Checkpoint> readCheckpointFile(const std::string &path)
     s.stats = statsOf(f);
     s.qualityOn = f.qualityOn != 0;
     s.latticeDone = f.latticeDone != 0;
+    s.complete = f.info.phase == "done";
     s.nextSample = f.nextSample;
     s.interfaces.resize(ni);
     for (std::size_t i = 0; i < ni; ++i)

@@ -17,14 +17,23 @@
 
 namespace bolt::h5
 {
-/// HDF5 prints its error stack by default; we report our own one-line errors instead.
+/// HDF5 prints its error stack by default; we report our own one-line errors instead. Its
+/// settings are per thread (writes may run on a worker thread), so every thread sets them.
+/// Before the library starts we also turn off its atexit clean-up: after a failed write (a full
+/// disk) the file cannot be closed, and HDF5 1.10's clean-up at exit then crashes trying again;
+/// every file we write successfully is closed explicitly, so nothing is lost by skipping it.
 struct QuietHdf5
 {
-    QuietHdf5() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+    QuietHdf5()
+    {
+        static const bool noAtexit = (H5dont_atexit(), true);
+        (void)noAtexit;
+        H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    }
 };
 inline void quiet()
 {
-    static QuietHdf5 q;
+    thread_local QuietHdf5 q;
     (void)q;
 }
 

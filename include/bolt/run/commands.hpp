@@ -13,6 +13,9 @@ namespace bolt
 constexpr int kExitOk = 0;
 constexpr int kExitFailure = 1;
 constexpr int kExitBadInput = 2;
+/// `bolt build` stopped by SIGTERM, SIGINT or SIGUSR1 after writing its checkpoint: run the
+/// same command again to resume (EX_TEMPFAIL of sysexits.h; a job script can requeue on it).
+constexpr int kExitInterrupted = 75;
 
 struct BuildCommand
 {
@@ -20,8 +23,17 @@ struct BuildCommand
     std::optional<std::uint64_t> seed;
     std::optional<int> threads;  ///< overrides parallel.threads
     bool json = false;
+    bool fresh = false;          ///< start over even when `out` holds a checkpoint
+    std::optional<double> checkpointInterval;  ///< overrides checkpoint.interval (s)
+    std::string progress = "auto";             ///< auto, bar, lines or none
 };
+/// Builds, checkpointing into `out` (docs/FORMAT.md): periodically, at the end of the tile phase
+/// and at the end. An existing checkpoint of the same build is resumed (one of another build, or
+/// a file that is not a valid checkpoint, is refused and left alone, unless `fresh`).
 int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err);
+
+/// Prints the progress stored in a checkpoint (attributes only; fast on big files).
+int runStatus(const std::string &file, bool json, std::ostream &out, std::ostream &err);
 
 int runInfo(const std::string &file, bool json, std::ostream &out, std::ostream &err);
 

@@ -26,6 +26,13 @@ struct ParallelSpec
     int threads = 0;  ///< 0 = all hardware threads; the roadmap does not depend on it
 };
 
+/// Checkpoints and progress of `bolt build` (none of it changes the roadmap).
+struct RunSpec
+{
+    double checkpointInterval = 300;  ///< s between periodic checkpoints; 0 = phase ends and exit only
+    double progressInterval = 30;     ///< s between progress lines when not on a terminal
+};
+
 struct VerifySpec
 {
     std::size_t queries = 1000;
@@ -43,7 +50,14 @@ struct Job
     collision::ArmSpec robotSpec;  ///< paths resolved against the job's folder
     SpannerParams params;
     ParallelSpec parallel;
+    RunSpec run;
     VerifySpec verify;
+    /// The job's keys that decide the roadmap, in a canonical text (keys sorted): everything but
+    /// name, budget, parallel, lattice.tiles_in_flight, checkpoint, progress and verify. A
+    /// checkpoint resumes only a build with the same identity (see buildIdentity in commands);
+    /// budgets may change between runs, since a build continued with a larger budget ends
+    /// exactly as one started with it.
+    std::string identity;
 };
 
 Result<Job> loadJob(const std::string &path);

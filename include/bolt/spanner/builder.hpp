@@ -116,6 +116,7 @@ struct SpannerState
     BuildStats stats;
     bool qualityOn = true;
     bool latticeDone = false;
+    bool complete = false;  ///< sampling reached M consecutive failures: nothing left to do
     std::uint64_t nextSample = 0;
     std::vector<InterfaceRecord> interfaces;  ///< sorted by (v, r, rp)
     std::vector<std::uint64_t> bridged;       ///< pairs joined by a quality path, (r << 32) | r', r < r', sorted
@@ -250,6 +251,7 @@ private:
     BuildStats stats_;
     bool qualityOn_ = true;
     bool latticeDone_ = false;
+    bool complete_ = false;
     std::uint64_t nextSample_ = 0;
     unsigned nearSamples_ = 0;
 };

@@ -86,3 +86,49 @@ TEST(Job, MissingJobFileAndMissingMap)
     ASSERT_FALSE(space.isOk());
     EXPECT_EQ(space.status().file(), "/nonexistent/map.ppm");
 }
+
+TEST(Job, CheckpointAndProgressKeys)
+{
+    const std::string base = "space:\n  map: a.ppm\n";
+    auto j = parseJob(base + "checkpoint:\n  interval: 60\nprogress:\n  interval: 5\n", "/jobs/x.yaml");
+    ASSERT_TRUE(j.isOk()) << j.status().toString();
+    EXPECT_DOUBLE_EQ(j->run.checkpointInterval, 60);
+    EXPECT_DOUBLE_EQ(j->run.progressInterval, 5);
+    auto d = parseJob(base, "/jobs/x.yaml");
+    ASSERT_TRUE(d.isOk());
+    EXPECT_DOUBLE_EQ(d->run.checkpointInterval, 300);  // the documented defaults
+    EXPECT_DOUBLE_EQ(d->run.progressInterval, 30);
+    EXPECT_EQ(field(base + "checkpoint:\n  interval: -1\n"), "checkpoint.interval");
+    EXPECT_EQ(field(base + "checkpoint:\n  every: 3\n"), "checkpoint.every");
+    EXPECT_EQ(field(base + "progress:\n  interval: 0\n"), "progress.interval");
+}
+
+TEST(Job, IdentityHoldsWhatDecidesTheRoadmapOnly)
+{
+    // A checkpoint resumes only a build of the same identity. Budgets, threads, tiles in
+    // flight, intervals, verify settings, the name, key order and comments do not change it;
+    // any key that changes the roadmap does.
+    const std::string a = "space:\n  map: a.ppm\nalgorithm:\n  name: bolt\n  max_failures: 100\nseed: 3\n"
+                          "lattice:\n  spacing: 1.5\n";
+    auto identity = [](const std::string &text) {
+        auto j = parseJob(text, "/jobs/x.yaml");
+        EXPECT_TRUE(j.isOk()) << j.status().toString();
+        return j.isOk() ? j->identity : std::string();
+    };
+    const std::string id = identity(a);
+    EXPECT_FALSE(id.empty());
+    EXPECT_EQ(identity(a + "budget:\n  max_samples: 10\nparallel:\n  threads: 2\nname: other\n"), id);
+    EXPECT_EQ(identity(a + "checkpoint:\n  interval: 5\nprogress:\n  interval: 1\nverify:\n  queries: 3\n"), id);
+    EXPECT_EQ(identity("# comment\nseed: 3\nlattice:\n  tiles_in_flight: 9\n  spacing: 1.5\nalgorithm:\n  max_failures: 100\n"
+                       "  name: bolt\nspace:\n  map: a.ppm\n"),
+              id);
+    EXPECT_NE(identity("space:\n  map: a.ppm\nalgorithm:\n  name: bolt\n  max_failures: 101\nseed: 3\n"
+                       "lattice:\n  spacing: 1.5\n"),
+              id);
+    EXPECT_NE(identity("space:\n  map: a.ppm\nalgorithm:\n  name: bolt\n  max_failures: 100\nseed: 4\n"
+                       "lattice:\n  spacing: 1.5\n"),
+              id);
+    EXPECT_NE(identity("space:\n  map: a.ppm\nalgorithm:\n  name: bolt\n  max_failures: 100\nseed: 3\n"
+                       "lattice:\n  spacing: 1.5\n  tile_size: 3\n"),
+              id);
+}

@@ -1,0 +1,25 @@
+#pragma once
+// Stop requests for long builds. While a StopSignals lives, SIGTERM, SIGINT and SIGUSR1 ask the
+// build to stop at the next unit boundary (it then writes a checkpoint and exits with
+// kExitInterrupted); a second SIGINT exits at once (exit code 130), removing the temp file of a
+// checkpoint being written, so the last complete checkpoint stays as it was. SIGXFSZ is
+// ignored, so that a file-size limit shows up as a failed write (reported) rather than a kill.
+// One instance at a time; POSIX only.
+namespace bolt
+{
+class StopSignals
+{
+public:
+    StopSignals();
+    ~StopSignals();
+    StopSignals(const StopSignals &) = delete;
+    StopSignals &operator=(const StopSignals &) = delete;
+
+    /// True once a stop signal arrived.
+    bool requested() const;
+    /// The first stop signal (0 = none).
+    int signal() const;
+    /// "SIGTERM", ...
+    static const char *name(int sig);
+};
+}  // namespace bolt

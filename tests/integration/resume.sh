@@ -1,0 +1,219 @@
+#!/usr/bin/env bash
+# Resumable builds through the CLI (issue 5), on a small 6-DOF arm build of robots/arm6 (both
+# phases, about 8 s uninterrupted): kill -9 at random moments and resume to the uninterrupted
+# roadmap; SIGTERM / SIGUSR1 / double SIGINT; damaged, foreign and future checkpoints refused
+# and left alone; a full disk at checkpoint time; bolt status; chunk layout seen by h5py.
+# Needs only the repository (and Debian's python3-h5py).
+set -u
+BOLT="$1"
+SRC=$(cd "$2" && pwd)
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+PY=/usr/bin/python3
+pass=0
+fail=0
+ok() { pass=$((pass + 1)); }
+bad() {
+    echo "FAIL: $*"
+    fail=$((fail + 1))
+}
+hash_of() { "$BOLT" info "$1" --json 2>/dev/null | "$PY" -c 'import json,sys; print(json.load(sys.stdin)["content_hash"])'; }
+now() { date +%s.%N; }
+
+cat >"$T/job.yaml" <<EOF
+name: resume-test
+space:
+  robot:
+    urdf: $SRC/robots/arm6/arm6.urdf
+    srdf: $SRC/robots/arm6/arm6.srdf
+    group: arm
+    motion_resolution: 0.05
+algorithm:
+  name: bolt
+  delta_fraction: 0.15
+  max_failures: 300
+  coverage_failures: 150
+  switches:
+    lattice_edges: true
+lattice:
+  spacing: 1.2     # 6 points per joint: 46656 points in 729 tiles
+  tile_size: 2
+budget:
+  max_samples: 50000
+checkpoint:
+  interval: 0.3
+seed: 3
+EOF
+JOB="$T/job.yaml"
+
+# The uninterrupted build.
+"$BOLT" build "$JOB" --out "$T/ref.h5" --progress none >/dev/null 2>"$T/ref.err" || bad "reference build: $(cat "$T/ref.err")"
+REF=$(hash_of "$T/ref.h5")
+[ -n "$REF" ] && ok || bad "no reference hash"
+
+# 1. kill -9 at random moments, resuming each time; the last run finishes.
+RANDOM=$$
+delays=""
+out="$T/k.h5"
+for k in 1 2 3 4 5 6; do
+    d=$(printf '0.%03d' $((200 + RANDOM % 1300)))  # 0.2 .. 1.5 s into the run
+    [ $k -eq 1 ] && d=1.5                          # the first one falls in the tile phase, after a checkpoint
+    delays="$delays $d"
+    "$BOLT" build "$JOB" --out "$out" --progress none >/dev/null 2>"$T/k$k.err" &
+    pid=$!
+    sleep "$d"
+    kill -9 $pid 2>/dev/null
+    wait $pid 2>/dev/null
+    if [ -e "$out" ]; then
+        "$BOLT" info "$out" >/dev/null 2>&1 && ok || bad "kill $k (after $d s): the checkpoint left behind is not readable"
+    fi
+done
+"$BOLT" build "$JOB" --out "$out" --progress none >/dev/null 2>"$T/final.err" || bad "final resume failed: $(cat "$T/final.err")"
+GOT=$(hash_of "$out")
+[ "$GOT" = "$REF" ] && ok || bad "kill -9 at$delays s and resume: hash $GOT, uninterrupted $REF"
+grep -q resum "$T/final.err" && ok || bad "the final run did not resume: $(cat "$T/final.err")"
+ls -a "$T" | grep -q '\.tmp\.' && bad "temp files left behind: $(ls -a "$T")" || ok
+
+# 2. SIGTERM and SIGUSR1: checkpoint written, exit 75 within the bound (stated: 30 s), resume
+#    gives the uninterrupted roadmap.
+for sig in TERM USR1; do
+    f="$T/s$sig.h5"
+    "$BOLT" build "$JOB" --out "$f" --progress none >/dev/null 2>"$T/s.err" &
+    pid=$!
+    sleep 2
+    t0=$(now)
+    kill -$sig $pid
+    wait $pid
+    rc=$?
+    dt=$(echo "$(now) - $t0" | bc)
+    [ $rc -eq 75 ] && ok || bad "SIG$sig: exit $rc, want 75: $(cat "$T/s.err")"
+    [ "$(echo "$dt < 10" | bc)" = 1 ] && ok || bad "SIG$sig: took $dt s to exit"
+    grep -q "stopped by SIG$sig" "$T/s.err" && ok || bad "SIG$sig: no message: $(cat "$T/s.err")"
+    st=$("$BOLT" status "$f" --json | "$PY" -c 'import json,sys; print(json.load(sys.stdin)["build_status"])')
+    [ "$st" = interrupted ] && ok || bad "SIG$sig: status '$st'"
+    "$BOLT" build "$JOB" --out "$f" --progress none >/dev/null 2>&1 || bad "SIG$sig: resume failed"
+    [ "$(hash_of "$f")" = "$REF" ] && ok || bad "SIG$sig: resumed roadmap differs"
+done
+echo "signal exit: last SIGTERM/SIGUSR1 took $dt s"
+
+# 3. Two SIGINTs: stop at once (130); the last checkpoint is intact, no temp file left.
+f="$T/int.h5"
+"$BOLT" build "$JOB" --out "$f" --progress none >/dev/null 2>&1 &
+pid=$!
+sleep 2
+kill -INT $pid
+kill -INT $pid
+wait $pid
+rc=$?
+[ $rc -eq 130 ] || [ $rc -eq 75 ] && ok || bad "double SIGINT: exit $rc"
+"$BOLT" info "$f" >/dev/null 2>&1 && ok || bad "double SIGINT: the checkpoint is not readable"
+ls -a "$T" | grep -q '\.tmp\.' && bad "double SIGINT left a temp file" || ok
+
+# 4. bolt status on a checkpoint, and the JSON progress lines off a terminal.
+"$BOLT" status "$T/sTERM.h5" >"$T/status.txt" 2>&1 && ok || bad "bolt status failed"
+grep -q "checkpoint, budget reached" "$T/status.txt" && grep -q "phase sampling: tiles 729/729, samples 50000" "$T/status.txt" &&
+    ok || bad "status: $(cat "$T/status.txt")"
+"$BOLT" build "$JOB" --out "$T/p.h5" --fresh --progress lines >/dev/null 2>"$T/lines.err" || bad "progress lines build"
+"$PY" - "$T/lines.err" <<'PYEOF' && ok || bad "progress lines: $(head -3 "$T/lines.err")"
+import json, sys
+events = [json.loads(l) for l in open(sys.argv[1]) if l.startswith("{")]
+kinds = {e["event"] for e in events}
+assert {"progress", "checkpoint"} <= kinds, kinds
+p = [e for e in events if e["event"] == "progress"]
+assert p[-1]["phase"] == "sampling" and p[-1]["tiles_done"] == p[-1]["tiles_total"] == 729, p[-1]
+PYEOF
+
+# 5. Bad checkpoints: an error naming the file and the field, exit 2, the file untouched.
+refuse() {  # name, expected text, file
+    cp "$3" "$T/before"
+    "$BOLT" build "$JOB" --out "$3" --progress none >/dev/null 2>"$T/e"
+    rc=$?
+    [ $rc -eq 2 ] && ok || bad "$1: exit $rc, want 2"
+    [ "$(wc -l <"$T/e")" -eq 1 ] && grep -q "$(basename "$3")" "$T/e" && grep -q -- "$2" "$T/e" && ok ||
+        bad "$1: error '$(cat "$T/e")' lacks the file or '$2'"
+    cmp -s "$3" "$T/before" && ok || bad "$1: the file was changed"
+}
+CK="$T/sTERM.h5"  # a complete checkpoint of the job
+size=$(stat -c %s "$CK")
+for frac in 0 10 35 60 85 99; do
+    head -c $((size * frac / 100)) "$CK" >"$T/trunc$frac.h5"
+    refuse "truncated at $frac %" "trunc$frac.h5: " "$T/trunc$frac.h5"
+done
+"$PY" - "$CK" "$T/flip.h5" <<'PYEOF'
+import h5py, sys
+src, dst = sys.argv[1], sys.argv[2]
+with h5py.File(src, "r") as f:
+    needle = f["/roadmap/vertices"][100].tobytes()
+data = bytearray(open(src, "rb").read())
+at = data.find(needle)
+assert at >= 0
+data[at + 5] ^= 0x40
+open(dst, "wb").write(data)
+PYEOF
+refuse "flipped bytes" "content_hash" "$T/flip.h5"
+sed 's/seed: 3/seed: 4/' "$JOB" >"$T/other.yaml"
+"$BOLT" build "$T/other.yaml" --out "$T/other.h5" --progress none >/dev/null 2>&1 || bad "other job build"
+refuse "another job's checkpoint" "another build" "$T/other.h5"
+for attr in /checkpoint /roadmap; do
+    cp "$CK" "$T/future.h5"
+    "$PY" -c "import h5py, numpy; f = h5py.File('$T/future.h5', 'r+'); f['$attr'].attrs['format_version'] = numpy.int32(99)"
+    refuse "future format ($attr)" "unsupported version 99" "$T/future.h5"
+done
+"$BOLT" build "$JOB" --out "$T/other.h5" --fresh --progress none >/dev/null 2>&1 && ok || bad "--fresh did not start over"
+[ "$(hash_of "$T/other.h5")" = "$REF" ] && ok || bad "--fresh build differs from the reference"
+
+# 6. A full disk at checkpoint time (a file-size limit: writes fail with EFBIG): the error is
+#    reported, the build stops (exit 1), the previous checkpoint survives byte for byte.
+f="$T/disk.h5"
+"$BOLT" build "$JOB" --out "$f" --progress none >/dev/null 2>&1 &
+pid=$!
+sleep 1.2
+kill -TERM $pid
+wait $pid
+cp "$f" "$T/disk.before"
+limit=$(($(stat -c %s "$f") / 1024 + 4))  # KiB: the next, bigger checkpoint cannot fit
+(
+    ulimit -f $limit
+    "$BOLT" build "$JOB" --out "$f" --progress none >/dev/null 2>"$T/disk.err"
+)
+rc=$?
+[ $rc -eq 1 ] && ok || bad "full disk: exit $rc, want 1: $(cat "$T/disk.err")"
+grep -q "disk.h5" "$T/disk.err" && grep -qi "intact" "$T/disk.err" && ok || bad "full disk: message '$(cat "$T/disk.err")'"
+cmp -s "$f" "$T/disk.before" && ok || bad "full disk: the previous checkpoint changed"
+ls -a "$T" | grep -q '\.disk\.h5\.tmp\.' && bad "full disk: temp file left" || ok
+"$BOLT" build "$JOB" --out "$f" --progress none >/dev/null 2>&1 && [ "$(hash_of "$f")" = "$REF" ] && ok ||
+    bad "resume after the full disk differs"
+# An unwritable folder (not testable as root: root ignores permissions).
+if [ "$(id -u)" -ne 0 ]; then
+    mkdir "$T/ro" && cp "$T/disk.before" "$T/ro/c.h5" && chmod a-w "$T/ro"
+    "$BOLT" build "$JOB" --out "$T/ro/c.h5" --progress none >/dev/null 2>"$T/ro.err"
+    rc=$?
+    chmod u+w "$T/ro"
+    [ $rc -eq 1 ] && cmp -s "$T/ro/c.h5" "$T/disk.before" && ok || bad "read-only folder: exit $rc: $(cat "$T/ro.err")"
+else
+    echo "skipped: the read-only folder case (running as root, which ignores folder permissions)"
+fi
+
+# 7. Layout: arrays of 1 MiB or more are chunked in >= 1 MiB chunks, nothing is compressed.
+"$PY" - "$T/ref.h5" <<'PYEOF' && ok || bad "chunk layout"
+import h5py, sys
+big = 0
+def check(name, obj):
+    global big
+    if isinstance(obj, h5py.Dataset):
+        assert obj.compression is None, name
+        if obj.nbytes >= 1 << 20:
+            big += 1
+            assert obj.chunks is not None, name
+            chunk = obj.dtype.itemsize
+            for c in obj.chunks:
+                chunk *= c
+            assert chunk >= 1 << 20, (name, obj.chunks)
+with h5py.File(sys.argv[1], "r") as f:
+    f.visititems(check)
+    assert "checkpoint" in f and "edge_rank" in f["checkpoint"]
+assert big >= 2, big
+PYEOF
+
+echo "resume: $pass passed, $fail failed"
+[ $fail -eq 0 ]
