@@ -1,6 +1,11 @@
 // bolt: command-line front end. Parses arguments and calls the library (src/run).
+#include <unistd.h>
+
 #include <algorithm>
+#include <cstdlib>
+#include <cstring>
 #include <iostream>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -8,8 +13,35 @@
 #include "bolt/run/commands.hpp"
 #include "robot_commands.hpp"
 
+namespace
+{
+/// Roadmaps are millions of small heap objects: on this kind of machine (transparent huge pages
+/// on "madvise") asking glibc for huge pages halves the time spent in page faults, e.g.
+/// resuming a 1.6M-vertex checkpoint 8.8 s -> 5.4 s (docs/BENCHMARKS.md). glibc reads the
+/// setting from the environment at start-up only, so bolt re-executes itself once with it set.
+/// BOLT_HUGEPAGES=0 turns this off; a failed exec simply continues without it.
+void useHugePages(char **argv)
+{
+    const char *off = std::getenv("BOLT_HUGEPAGES");
+    if (off && std::strcmp(off, "0") == 0)
+        return;
+    const char *old = std::getenv("GLIBC_TUNABLES");
+    const std::string have = old ? old : "";
+    if (have.find("glibc.malloc.hugetlb") != std::string::npos)
+        return;  // set already (by us before the exec, or by the user)
+    const std::string want = have.empty() ? "glibc.malloc.hugetlb=1" : have + ":glibc.malloc.hugetlb=1";
+    if (::setenv("GLIBC_TUNABLES", want.c_str(), 1) != 0)
+        return;
+    ::execv("/proc/self/exe", argv);
+    ::unsetenv("GLIBC_TUNABLES");  // the exec failed: carry on as we are
+    if (old)
+        ::setenv("GLIBC_TUNABLES", old, 1);
+}
+}  // namespace
+
 int main(int argc, char **argv)
 {
+    useHugePages(argv);
     CLI::App app{"Bolt: sparse roadmap spanners (Coleman & Correll, \"Sparser Sparse Roadmaps\")", "bolt"};
     app.require_subcommand(1);
     int code = bolt::kExitOk;

@@ -152,6 +152,37 @@ void KdIndex::add(const double *q)
         addToBlocks();
 }
 
+void KdIndex::addMany(const double *q, std::size_t n)
+{
+    if (dynamic_)
+    {
+        for (std::size_t i = 0; i < n; ++i)
+            add(q + i * dim_);
+        return;
+    }
+    points_.insert(points_.end(), q, q + n * dim_);
+    // add() keeps a binary counter of full tails: the blocks are the binary digits of their
+    // number, largest first. Keep the blocks the new number shares, build the others once.
+    const std::size_t tails = size() / tailSize_;
+    std::vector<std::pair<std::size_t, std::size_t>> want;  // (begin, count)
+    std::size_t begin = 0;
+    for (int bit = 63; bit >= 0; --bit)
+        if (tails & (std::size_t(1) << bit))
+        {
+            const std::size_t count = (std::size_t(1) << bit) * tailSize_;
+            want.emplace_back(begin, count);
+            begin += count;
+        }
+    std::size_t keep = 0;
+    while (keep < blocks_.size() && keep < want.size() && blocks_[keep]->slice.begin == want[keep].first &&
+           blocks_[keep]->slice.count == want[keep].second)
+        ++keep;
+    blocks_.resize(keep);
+    for (std::size_t i = keep; i < want.size(); ++i)
+        blocks_.push_back(std::make_unique<Block>(&points_, want[i].first, want[i].second, dim_, leafSize_));
+    blocked_ = tails * tailSize_;
+}
+
 void KdIndex::addToBlocks()
 {
     // Binary counter over blocks: the full tail joins every trailing block of its size.

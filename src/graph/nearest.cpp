@@ -183,6 +183,19 @@ void NearestNeighbors::add(const Roadmap &g, VertexId v)
         startKdTree(g, NearestBackend::KdTree);
 }
 
+void NearestNeighbors::addAll(const Roadmap &g)
+{
+    const std::size_t n = g.numVertices();
+    while (count_ < n && active_ != NearestBackend::KdTree)
+        add(g, static_cast<VertexId>(count_));
+    if (count_ < n)
+    {
+        // Past the last backend switch (the static kd-tree stays): one bulk insertion.
+        kd_->addMany(g.state(static_cast<VertexId>(count_)), n - count_);
+        count_ = n;
+    }
+}
+
 std::vector<Neighbor> NearestNeighbors::withinRadius(const Roadmap &g, const double *q, double radius) const
 {
     std::vector<Neighbor> out;

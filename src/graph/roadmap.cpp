@@ -75,6 +75,14 @@ VertexId Roadmap::addVertex(const double *q, VertexType type)
     return id;
 }
 
+void Roadmap::reserve(std::size_t vertices)
+{
+    states_.reserve(vertices * dim_);
+    types_.reserve(vertices);
+    parent_.reserve(vertices);
+    impl_->g.m_vertices.reserve(vertices);
+}
+
 void Roadmap::popVertex()
 {
     if (types_.empty())
@@ -107,6 +115,19 @@ bool Roadmap::addEdge(VertexId u, VertexId v)
     if (!componentsDirty_)
         unite(u, v);
     return true;
+}
+
+void Roadmap::reserveDegrees(const std::vector<std::uint32_t> &degree)
+{
+    for (std::size_t v = 0; v < degree.size() && v < numVertices(); ++v)
+        impl_->g.m_vertices[v].m_out_edges.reserve(degree[v]);
+}
+
+void Roadmap::addNewEdge(VertexId u, VertexId v)
+{
+    boost::add_edge(u, v, distance(u, v), impl_->g);
+    if (!componentsDirty_)
+        unite(u, v);
 }
 
 bool Roadmap::hasEdge(VertexId u, VertexId v) const
@@ -161,9 +182,30 @@ std::vector<Edge> Roadmap::edgesInInsertionOrder() const
 
 std::vector<Edge> Roadmap::edges() const
 {
-    std::vector<Edge> out = edgesInInsertionOrder();
-    std::sort(out.begin(), out.end(), [](const Edge &x, const Edge &y) { return x.u < y.u || (x.u == y.u && x.v < y.v); });
+    const std::vector<Edge> inserted = edgesInInsertionOrder();
+    std::vector<Edge> out(inserted.size());
+    const std::vector<std::size_t> order = sortedEdgeOrder(inserted, numVertices());
+    for (std::size_t i = 0; i < order.size(); ++i)
+        out[i] = inserted[order[i]];
     return out;
+}
+
+std::vector<std::size_t> sortedEdgeOrder(const std::vector<Edge> &edges, std::size_t numVertices)
+{
+    // Bucket by u (linear), then sort each bucket by v: buckets are a vertex's degree, small.
+    std::vector<std::size_t> start(numVertices + 1, 0);
+    for (const Edge &e : edges)
+        ++start[e.u + 1];
+    for (std::size_t v = 0; v < numVertices; ++v)
+        start[v + 1] += start[v];
+    std::vector<std::size_t> order(edges.size());
+    std::vector<std::size_t> next(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < edges.size(); ++i)
+        order[next[edges[i].u]++] = i;
+    for (std::size_t v = 0; v < numVertices; ++v)
+        std::sort(order.begin() + static_cast<long>(start[v]), order.begin() + static_cast<long>(start[v + 1]),
+                  [&](std::size_t a, std::size_t b) { return edges[a].v < edges[b].v; });
+    return order;
 }
 
 VertexId Roadmap::find(VertexId a) const

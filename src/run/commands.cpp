@@ -378,6 +378,7 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
     if (!c.fresh && std::filesystem::exists(c.out))
     {
         // Resume, or refuse: a file we cannot resume is never overwritten without --fresh.
+        const double tRead = monotonicNow();
         auto ck = readCheckpointFile(c.out);
         if (!ck)
             return bad(err, Status::error(ck.status().file(), ck.status().field(),
@@ -390,6 +391,7 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
         samplesBefore = ck->state.stats.samples;
         tilesBefore = ck->state.stats.tilesDone;
         const std::string phase = ck->info.phase;
+        const double tRestore = monotonicNow();
         try
         {
             builder.restore(std::move(ck->file.roadmap), std::move(ck->state));
@@ -398,11 +400,15 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
         {
             return bad(err, Status::error(c.out, "/checkpoint", e.what()));
         }
+        const double tDone = monotonicNow();
+        char secs[96];
+        std::snprintf(secs, sizeof secs, "read %.2f s, restored %.2f s", tRestore - tRead, tDone - tRestore);
         progress.event({{"event", "resume"}, {"path", c.out}, {"phase", phase}, {"tiles_done", tilesBefore},
-                        {"samples", samplesBefore}, {"vertices", builder.roadmap().numVertices()}},
+                        {"samples", samplesBefore}, {"vertices", builder.roadmap().numVertices()},
+                        {"read_s", tRestore - tRead}, {"restore_s", tDone - tRestore}},
                        "bolt: resuming " + c.out + " (" + phase + ", " + std::to_string(tilesBefore) + " tiles, " +
                            std::to_string(samplesBefore) + " samples, " +
-                           std::to_string(builder.roadmap().numVertices()) + " vertices)",
+                           std::to_string(builder.roadmap().numVertices()) + " vertices; " + secs + ")",
                        true);
     }
 

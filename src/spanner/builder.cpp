@@ -261,8 +261,7 @@ void SpannerBuilder::restore(Roadmap g, SpannerState s)
         if (v >= n)
             throw std::invalid_argument("SpannerBuilder::restore: a lattice id does not fit the roadmap");
     g_ = std::move(g);
-    for (VertexId v = 0; v < n; ++v)
-        nn_.add(g_, v);
+    nn_.addAll(g_);
     iface_.assign(n, {});
     for (InterfaceRecord &rec : s.interfaces)
         iface_[rec.v].emplace(pairKey(rec.r, rec.rp), std::move(rec.data));

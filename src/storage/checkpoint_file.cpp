@@ -163,16 +163,13 @@ template <typename T>
 bool readArray(hid_t g, const char *name, hid_t memType, std::vector<T> &out, std::string &why, std::size_t cols = 0)
 {
     std::vector<hsize_t> dims;
-    std::vector<unsigned char> bytes;
-    if (!readDataset(g, name, memType, cols ? 2 : 1, dims, bytes, sizeof(T), why))
+    if (!readDataset(g, name, memType, cols ? 2 : 1, dims, out, why))
         return false;
     if (cols && dims[1] != cols)
     {
         why = "expected " + std::to_string(cols) + " columns, found " + std::to_string(dims[1]);
         return false;
     }
-    out.resize(bytes.size() / sizeof(T));
-    std::copy(bytes.begin(), bytes.end(), reinterpret_cast<unsigned char *>(out.data()));
     return true;
 }
 
@@ -303,11 +300,8 @@ Status writeCheckpointFile(const std::string &path, const Roadmap &g, const Road
 {
     // /roadmap/edges is sorted; edge_rank gives each sorted row its place in insertion order.
     const std::vector<Edge> inserted = g.edgesInInsertionOrder();
-    std::vector<std::uint64_t> order(inserted.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](std::uint64_t a, std::uint64_t b) {
-        return inserted[a].u < inserted[b].u || (inserted[a].u == inserted[b].u && inserted[a].v < inserted[b].v);
-    });
+    const std::vector<std::size_t> byEnds = sortedEdgeOrder(inserted, g.numVertices());
+    std::vector<std::uint64_t> order(byEnds.begin(), byEnds.end());
     std::vector<Edge> sorted(inserted.size());
     for (std::size_t i = 0; i < order.size(); ++i)
         sorted[i] = inserted[order[i]];
@@ -345,16 +339,13 @@ Result<Checkpoint> readCheckpointFile(const std::string &path)
         return bad("interface_flags");
     {
         std::vector<hsize_t> dims;
-        std::vector<unsigned char> bytes;
-        if (!readDataset(c, "interface_points", H5T_NATIVE_DOUBLE, 3, dims, bytes, sizeof(double), why))
+        if (!readDataset(c, "interface_points", H5T_NATIVE_DOUBLE, 3, dims, f.interfacePoints, why))
             return bad("interface_points");
         if (dims[1] != 4 || dims[2] != d)
         {
             why = "expected shape [I, 4, " + std::to_string(d) + "]";
             return bad("interface_points");
         }
-        f.interfacePoints.resize(bytes.size() / sizeof(double));
-        std::copy(bytes.begin(), bytes.end(), reinterpret_cast<unsigned char *>(f.interfacePoints.data()));
     }
     if (!readArray(c, "interface_d", H5T_NATIVE_DOUBLE, f.interfaceD, why))
         return bad("interface_d");

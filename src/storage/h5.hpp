@@ -179,20 +179,24 @@ inline bool readAttr(hid_t loc, const char *name, std::string &out)
 }
 
 /// Reads a dataset of the expected rank; dims receives its shape.
-inline bool readDataset(hid_t loc, const char *name, hid_t memType, int rank, std::vector<hsize_t> &dims,
-                 std::vector<unsigned char> &bytes, std::size_t elemSize, std::string &why)
+/// Opens a dataset of the given rank and checks that its stored data fills its shape (no
+/// compression, no fill values: a shape damaged into a huge one is refused before anything is
+/// allocated or read). dims receives the shape; `why` says what is wrong.
+inline bool checkDataset(hid_t loc, const char *name, int rank, std::vector<hsize_t> &dims, std::string &why,
+                         hid_t *openOut = nullptr)
 {
     if (H5Lexists(loc, name, H5P_DEFAULT) <= 0)
     {
         why = "missing";
         return false;
     }
-    Handle ds(H5Dopen2(loc, name, H5P_DEFAULT), H5Dclose);
-    if (!ds.ok())
+    const hid_t id = H5Dopen2(loc, name, H5P_DEFAULT);
+    if (id < 0)
     {
         why = "cannot open";
         return false;
     }
+    Handle ds(id, H5Dclose);
     Handle space(H5Dget_space(ds.get()), H5Sclose);
     const int r = H5Sget_simple_extent_ndims(space.get());
     if (r != rank)
@@ -205,16 +209,31 @@ inline bool readDataset(hid_t loc, const char *name, hid_t memType, int rank, st
     std::size_t n = 1;
     for (auto d : dims)
         n *= d;
-    // Every element must be stored (no compression, no fill values): a shape damaged into a
-    // huge one is refused before anything is allocated or read.
     Handle ftype(H5Dget_type(ds.get()), H5Tclose);
     if (!ftype.ok() || H5Dget_storage_size(ds.get()) < n * H5Tget_size(ftype.get()))
     {
         why = "shape does not match the stored data (file corrupt or truncated)";
         return false;
     }
-    bytes.assign(n * elemSize, 0);
-    if (n > 0 && H5Dread(ds.get(), memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data()) < 0)
+    if (openOut)
+        *openOut = ds.release();
+    return true;
+}
+
+/// Reads a dataset of the given rank straight into `out` (resized to its element count).
+template <typename T>
+bool readDataset(hid_t loc, const char *name, hid_t memType, int rank, std::vector<hsize_t> &dims,
+                 std::vector<T> &out, std::string &why)
+{
+    hid_t id = -1;
+    if (!checkDataset(loc, name, rank, dims, why, &id))
+        return false;
+    Handle ds(id, H5Dclose);
+    std::size_t n = 1;
+    for (auto d : dims)
+        n *= d;
+    out.resize(n);
+    if (n > 0 && H5Dread(ds.get(), memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
     {
         why = "unreadable (corrupt or wrong type)";
         return false;

@@ -92,15 +92,12 @@ Status readBounds(hid_t grp, const std::string &path, std::size_t dim, RoadmapMe
     {
         const std::string field = std::string("/roadmap/") + names[k];
         std::vector<hsize_t> dims;
-        std::vector<unsigned char> bytes;
         std::string why;
-        if (!readDataset(grp, names[k], H5T_NATIVE_DOUBLE, 1, dims, bytes, sizeof(double), why))
+        if (!readDataset(grp, names[k], H5T_NATIVE_DOUBLE, 1, dims, *outs[k], why))
             return Status::error(path, field, why + (why == "missing" ? " (the other bound is present)" : ""));
         if (dims[0] != dim)
             return Status::error(path, field, "has " + std::to_string(dims[0]) + " values, dimension is " +
                                                   std::to_string(dim));
-        outs[k]->resize(dim);
-        std::copy(bytes.begin(), bytes.end(), reinterpret_cast<unsigned char *>(outs[k]->data()));
     }
     for (std::size_t i = 0; i < dim; ++i)
         if (!std::isfinite(m.lower[i]) || !std::isfinite(m.upper[i]) || m.lower[i] > m.upper[i])
@@ -256,35 +253,33 @@ Result<RawRoadmap> readRoadmapGroup(hid_t file, const std::string &path)
     if (!readAttr(r, "dimension", H5T_NATIVE_UINT64, &dim) || dim == 0 || dim > 64)
         return Status::error(path, "/roadmap@dimension", "missing or out of range");
     std::vector<hsize_t> dims;
-    std::vector<unsigned char> bytes;
+    std::vector<double> states;
     std::string why;
-    if (!readDataset(r, "vertices", H5T_NATIVE_DOUBLE, 2, dims, bytes, sizeof(double), why))
+    if (!readDataset(r, "vertices", H5T_NATIVE_DOUBLE, 2, dims, states, why))
         return Status::error(path, "/roadmap/vertices", why);
     if (dims[1] != dim)
         return Status::error(path, "/roadmap/vertices", "has " + std::to_string(dims[1]) + " columns, dimension is " +
                                                             std::to_string(dim));
     const std::size_t n = dims[0];
-    std::vector<double> states(n * dim);
-    std::copy(bytes.begin(), bytes.end(), reinterpret_cast<unsigned char *>(states.data()));
     for (double x : states)
         if (!std::isfinite(x))
             return Status::error(path, "/roadmap/vertices", "contains a non-finite value");
-    if (!readDataset(r, "vertex_types", H5T_NATIVE_UINT8, 1, dims, bytes, 1, why))
+    std::vector<std::uint8_t> types;
+    if (!readDataset(r, "vertex_types", H5T_NATIVE_UINT8, 1, dims, types, why))
         return Status::error(path, "/roadmap/vertex_types", why);
     if (dims[0] != n)
         return Status::error(path, "/roadmap/vertex_types", "length differs from the vertex count");
-    std::vector<std::uint8_t> types(bytes.begin(), bytes.end());
     for (auto t : types)
         if (t >= kNumStoredVertexTypes)
             return Status::error(path, "/roadmap/vertex_types", "unknown type " + std::to_string(t));
-    if (!readDataset(r, "edges", H5T_NATIVE_UINT64, 2, dims, bytes, sizeof(std::uint64_t), why))
+    std::vector<std::uint64_t> ev;
+    if (!readDataset(r, "edges", H5T_NATIVE_UINT64, 2, dims, ev, why))
         return Status::error(path, "/roadmap/edges", why);
     if (dims[1] != 2)
         return Status::error(path, "/roadmap/edges", "must have 2 columns");
     const std::size_t e = dims[0];
-    std::vector<std::uint64_t> ev(e * 2);
-    std::copy(bytes.begin(), bytes.end(), reinterpret_cast<unsigned char *>(ev.data()));
-    if (!readDataset(r, "edge_weights", H5T_NATIVE_DOUBLE, 1, dims, bytes, sizeof(double), why))
+    std::vector<double> weights;
+    if (!readDataset(r, "edge_weights", H5T_NATIVE_DOUBLE, 1, dims, weights, why))
         return Status::error(path, "/roadmap/edge_weights", why);
     if (dims[0] != e)
         return Status::error(path, "/roadmap/edge_weights", "length differs from the edge count");
@@ -297,6 +292,7 @@ Result<RawRoadmap> readRoadmapGroup(hid_t file, const std::string &path)
             return Status::error(path, "/roadmap/edges", "row " + std::to_string(i) + " repeats an edge or is out of order");
     }
     out.dimension = dim;
+    out.weights = std::move(weights);
     out.states = std::move(states);
     out.types = std::move(types);
     out.edges = std::move(ev);
@@ -362,16 +358,43 @@ Result<Roadmap> makeRoadmap(const RawRoadmap &raw, const std::string &path, cons
 {
     Roadmap g(raw.dimension);
     const std::size_t n = raw.numVertices(), e = raw.numEdges();
+    g.reserve(n);
     for (std::size_t i = 0; i < n; ++i)
         g.addVertex(raw.states.data() + i * raw.dimension, static_cast<VertexType>(raw.types[i]));
+    // The content hash straight from the stored rows (sorted and unique, checked on reading),
+    // with the weights the roadmap computes: no second sort of the edges.
+    Fnv1a h;
+    h.updateValue<std::uint64_t>(g.dimension());
+    h.updateValue<std::uint64_t>(n);
+    h.update(g.states().data(), g.states().size() * sizeof(double));
+    h.update(raw.types.data(), raw.types.size());
+    h.updateValue<std::uint64_t>(e);
+    std::size_t badWeight = e;
+    for (std::size_t i = 0; i < e; ++i)
+    {
+        const std::uint64_t u = raw.edges[2 * i], v = raw.edges[2 * i + 1];
+        h.updateValue<std::uint64_t>(u);
+        h.updateValue<std::uint64_t>(v);
+        const double w = g.distance(static_cast<VertexId>(u), static_cast<VertexId>(v));
+        if (w != raw.weights[i] && badWeight == e)
+            badWeight = i;
+        h.updateValue<double>(w);
+    }
+    if (raw.contentHash != h.hex())
+        return Status::error(path, "/roadmap@content_hash", "does not match the data (file corrupt or edited)");
+    if (badWeight != e)
+        return Status::error(path, "/roadmap/edge_weights", "row " + std::to_string(badWeight) +
+                                                                " is not the L1 length of its edge (file corrupt or edited)");
+    // Rows are unique and u < v < N (checked on reading): add them without look-ups.
+    std::vector<std::uint32_t> degree(n, 0);
+    for (std::size_t i = 0; i < 2 * e; ++i)
+        ++degree[raw.edges[i]];
+    g.reserveDegrees(degree);
     for (std::size_t k = 0; k < e; ++k)
     {
         const std::size_t i = rowOrder.empty() ? k : rowOrder[k];
-        if (!g.addEdge(static_cast<VertexId>(raw.edges[2 * i]), static_cast<VertexId>(raw.edges[2 * i + 1])))
-            return Status::error(path, "/roadmap/edges", "row " + std::to_string(i) + " repeats an edge");
+        g.addNewEdge(static_cast<VertexId>(raw.edges[2 * i]), static_cast<VertexId>(raw.edges[2 * i + 1]));
     }
-    if (raw.contentHash != roadmapContentHash(g))
-        return Status::error(path, "/roadmap@content_hash", "does not match the data (file corrupt or edited)");
     return g;
 }
 

@@ -25,6 +25,7 @@ struct RawRoadmap
     std::vector<double> states;
     std::vector<std::uint8_t> types;
     std::vector<std::uint64_t> edges;  ///< [E, 2] row-major, as stored (u < v, sorted)
+    std::vector<double> weights;       ///< [E] as stored (checked against the states)
     RoadmapMetadata meta;
     std::string contentHash;
     int formatVersion = 0;

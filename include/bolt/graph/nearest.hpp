@@ -52,6 +52,7 @@ struct Neighbor
     double distance;
     VertexId id;
     bool operator<(const Neighbor &o) const { return distance < o.distance || (distance == o.distance && id < o.id); }
+    bool operator==(const Neighbor &o) const { return distance == o.distance && id == o.id; }
 };
 
 enum class NearestBackend
@@ -100,6 +101,9 @@ public:
 
     /// Must be called for each vertex of the roadmap, in id order (v == size(); else throws).
     void add(const Roadmap &g, VertexId v);
+    /// add() for every vertex of g not indexed yet, faster on big roadmaps (the kd-tree blocks
+    /// are built once); the index ends as those add() calls would leave it.
+    void addAll(const Roadmap &g);
     /// Every indexed vertex within L1 `radius` of q, sorted; g must hold the indexed vertices
     /// (it may hold more, e.g. temporary query vertices, which are not reported).
     std::vector<Neighbor> withinRadius(const Roadmap &g, const double *q, double radius) const;

@@ -42,6 +42,10 @@ struct PathResult
     std::vector<VertexId> vertices;  ///< from start to goal, both included
 };
 
+/// The positions of `edges` (each u < v < numVertices, no repeats) sorted by (u, v), in linear
+/// time plus a sort of each vertex's few edges.
+std::vector<std::size_t> sortedEdgeOrder(const std::vector<Edge> &edges, std::size_t numVertices);
+
 class Roadmap
 {
 public:
@@ -57,6 +61,8 @@ public:
     std::size_t numEdges() const;
 
     VertexId addVertex(const double *q, VertexType type);
+    /// Room for this many vertices (a roadmap read from a file).
+    void reserve(std::size_t vertices);
     /// Removes the most recently added vertex and its edges (queries' temporary vertices).
     void popVertex();
     const double *state(VertexId v) const { return states_.data() + static_cast<std::size_t>(v) * dim_; }
@@ -68,6 +74,10 @@ public:
     /// Adds u-v with the L1 length as weight; false when it exists already or u == v.
     bool addEdge(VertexId u, VertexId v);
     bool hasEdge(VertexId u, VertexId v) const;
+    /// Bulk loading (a roadmap read from a file): room for each vertex's edges, and addEdge
+    /// without the look-up, for edges known to be new (u != v, not present).
+    void reserveDegrees(const std::vector<std::uint32_t> &degree);
+    void addNewEdge(VertexId u, VertexId v);
     /// Removes u-v if present; components are recomputed lazily.
     bool removeEdge(VertexId u, VertexId v);
     /// Neighbours of v in insertion order.

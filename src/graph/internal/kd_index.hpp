@@ -22,6 +22,9 @@ public:
 
     /// Appends a point; its id is the previous size().
     void add(const double *q);
+    /// Adds n points (row-major); the blocks end as n calls of add() would leave them, each built
+    /// once (restoring a big roadmap).
+    void addMany(const double *q, std::size_t n);
     std::size_t size() const { return points_.size() / dim_; }
     std::size_t dimension() const { return dim_; }
     double coordinate(std::size_t id, std::size_t i) const { return points_[id * dim_ + i]; }

@@ -258,3 +258,45 @@ TEST(NearestBackends, PreconditionsThrow)
     NearestNeighbors nn(std::vector<double>(2, 0.0), std::vector<double>(2, 1.0), 0.1);
     EXPECT_THROW(nn.add(g, 1), std::logic_error);
 }
+
+TEST(NearestNeighbors, AddAllEndsAsOneAddPerVertex)
+{
+    // Restoring a checkpoint indexes a whole roadmap at once: same backend switches, same
+    // answers as the build's one-by-one adds (kd blocks built once instead of merged).
+    for (std::size_t d : {2u, 6u})
+    {
+        Rng rng(11, d);
+        Roadmap g(d);
+        std::vector<double> q(d);
+        for (int i = 0; i < 7000; ++i)
+        {
+            for (auto &x : q)
+                x = rng.uniform(0, 10);
+            g.addVertex(q.data(), VertexType::Coverage);
+        }
+        NearestOptions opt;
+        opt.kdTailSize = 16;  // many blocks
+        opt.autoGridMaxSize = 1000;
+        std::vector<double> lo(d, 0.0), hi(d, 10.0);
+        NearestNeighbors one(lo, hi, 1.0, opt), partly(lo, hi, 1.0, opt), bulk(lo, hi, 1.0, opt);
+        for (VertexId v = 0; v < g.numVertices(); ++v)
+            one.add(g, v);
+        for (VertexId v = 0; v < 1500; ++v)
+            partly.add(g, v);
+        partly.addAll(g);
+        bulk.addAll(g);
+        EXPECT_EQ(bulk.size(), one.size());
+        EXPECT_EQ(bulk.backend(), one.backend());
+        EXPECT_EQ(partly.backend(), one.backend());
+        for (int k = 0; k < 200; ++k)
+        {
+            for (auto &x : q)
+                x = rng.uniform(0, 10);
+            const double r = d == 2 ? 0.8 : 5.0;
+            const auto want = one.withinRadius(g, q.data(), r);
+            ASSERT_EQ(bulk.withinRadius(g, q.data(), r), want);
+            ASSERT_EQ(partly.withinRadius(g, q.data(), r), want);
+            ASSERT_EQ(bulk.nearestK(g, q.data(), 7), one.nearestK(g, q.data(), 7));
+        }
+    }
+}
