@@ -4,11 +4,13 @@
 # time and size, the overhead of periodic checkpoints (measured at a short interval against a
 # build that writes only at the end, in the same script, and projected to the default 300 s),
 # and the time to resume (load + restore) from the 1M-vertex checkpoint.
-#   tools/bench_checkpoint.sh [BOLT] [TILES] [SHORT_INTERVAL]
+# Also the time from SIGTERM to exit (checkpoint written) while that build continues.
+#   tools/bench_checkpoint.sh [BOLT] [TILES] [SHORT_INTERVAL] [RESULTS.json]
 set -eu
 BOLT=${1:-build/tools/bolt}
 TILES=${2:-5500}
-SHORT=${3:-10}
+SHORT=${3:-30}
+JSON=${4:-}
 SRC=$(cd "$(dirname "$0")/.." && pwd)
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
@@ -32,10 +34,23 @@ for i in 1 2 3; do
     "$BOLT" build "$TMP/job.yaml" --out "$TMP/end.h5" --progress lines >/dev/null 2>"$TMP/resume$i.err"
     resume+=("$(echo "$(now) - $t0" | bc)")
 done
-/usr/bin/python3 - "$TMP" "$wall_end" "$wall_short" "$SHORT" "${resume[@]}" <<'PYEOF'
+# SIGTERM while the build continues past its budget (2000 more tiles), 10 s after it resumed.
+sed "s/max_tiles: $TILES/max_tiles: $((TILES + 2000))/" "$TMP/job.yaml" >"$TMP/more.yaml"
+"$BOLT" build "$TMP/more.yaml" --out "$TMP/end.h5" --progress lines >/dev/null 2>"$TMP/term.err" &
+pid=$!
+until grep -q '"event":"resume"' "$TMP/term.err" 2>/dev/null; do sleep 0.2; done
+sleep 10
+t0=$(now)
+kill -TERM $pid
+rc=0
+wait $pid || rc=$?
+term=$(echo "$(now) - $t0" | bc)
+[ $rc -eq 75 ] || echo "warning: SIGTERM exit code $rc, expected 75"
+/usr/bin/python3 - "$TMP" "$wall_end" "$wall_short" "$SHORT" "$term" "$JSON" "${resume[@]}" <<'PYEOF'
 import json, sys, statistics
 tmp, wall_end, wall_short, short = sys.argv[1], float(sys.argv[2]), float(sys.argv[3]), float(sys.argv[4])
-resumes = sorted(float(x) for x in sys.argv[5:])
+term, out_json = float(sys.argv[5]), sys.argv[6]
+resumes = sorted(float(x) for x in sys.argv[7:])
 def events(name):
     return [json.loads(l) for l in open(f"{tmp}/{name}.err") if l.startswith("{")]
 end = json.load(open(f"{tmp}/end.json"))
@@ -58,4 +73,20 @@ print(f"resume (read + verify the checkpoint, restore the builder): median {stat
       f"{', '.join(f'{x:.2f}' for x in inner)} (read {res[0]['read_s']:.2f} s, restore {res[0]['restore_s']:.2f} s in run 1)")
 print(f"whole process (start, load the robot, resume, see the budget is reached, exit): median "
       f"{statistics.median(resumes):.2f} s")
+term_ck = [e for e in events("term") if e["event"] == "checkpoint"]
+term_v = [e for e in events("term") if e["event"] == "progress"]
+print(f"SIGTERM to exit, checkpoint written: {term:.2f} s (last checkpoint {term_ck[-1]['bytes']/1e6:.1f} MB, "
+      f"{term_ck[-1]['seconds']:.2f} s; {term_v[-1]['vertices'] if term_v else '?'} vertices)")
+results = {
+    "vertices": end["vertices"], "edges": end["edges"], "tiles": end["lattice"]["tiles_done"],
+    "checkpoint_bytes": last["bytes"], "checkpoint_write_s": w,
+    "wall_end_only_s": wall_end, "wall_short_interval_s": wall_short, "short_interval_s": short,
+    "checkpoints_short": len(ck_short), "writing_s_short": sum(e["seconds"] for e in ck_short),
+    "overhead_short_pct": 100 * (wall_short - wall_end) / wall_end,
+    "projected_overhead_300s_pct": 100 * w / 300,
+    "resume_s": inner, "resume_process_s": resumes, "sigterm_to_exit_s": term,
+}
+if out_json:
+    json.dump(results, open(out_json, "w"), indent=2)
+    print(f"wrote {out_json}")
 PYEOF

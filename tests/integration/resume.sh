@@ -123,6 +123,15 @@ p = [e for e in events if e["event"] == "progress"]
 assert p[-1]["phase"] == "sampling" and p[-1]["tiles_done"] == p[-1]["tiles_total"] == 729, p[-1]
 PYEOF
 
+# On a terminal (script(1) gives the build a pseudo-terminal): the live bar, redrawn in place.
+if command -v script >/dev/null; then
+    script -qec "'$BOLT' build '$JOB' --out '$T/tty.h5' --fresh" /dev/null >"$T/tty.out" 2>&1 || bad "build on a tty"
+    grep -q $'\r\[tiles\] tiles [0-9]*/729 |' "$T/tty.out" && grep -q $'\r\[sampling\] samples' "$T/tty.out" &&
+        grep -q "ETA" "$T/tty.out" && ok || bad "no progress bar on a terminal: $(head -c 300 "$T/tty.out" | od -c | head -5)"
+else
+    echo "skipped: the terminal progress bar (script(1) not installed)"
+fi
+
 # 5. Bad checkpoints: an error naming the file and the field, exit 2, the file untouched.
 refuse() {  # name, expected text, file
     cp "$3" "$T/before"
