@@ -14,8 +14,8 @@ function(bolt_module name)
 endfunction()
 
 bolt_module(util SOURCES util/status.cpp util/rng.cpp util/hash.cpp util/log.cpp util/atomic_file.cpp)
-bolt_module(space SOURCES space/cspace.cpp space/grid_map.cpp space/map_space.cpp PUBLIC_DEPS bolt::util)
-bolt_module(graph SOURCES graph/roadmap.cpp graph/nearest.cpp graph/kd_index.cpp PUBLIC_DEPS bolt::util
+bolt_module(space SOURCES space/cspace.cpp space/grid_map.cpp space/map_space.cpp space/added_obstacles.cpp PUBLIC_DEPS bolt::util)
+bolt_module(graph SOURCES graph/roadmap.cpp graph/nearest.cpp graph/kd_index.cpp graph/frozen_roadmap.cpp PUBLIC_DEPS bolt::util
   PRIVATE_DEPS Boost::graph nanoflann::nanoflann)
 bolt_module(lattice SOURCES lattice/lattice.cpp lattice/tile.cpp PUBLIC_DEPS bolt::space)
 bolt_module(parallel SOURCES parallel/tbb_executor.cpp PUBLIC_DEPS bolt::util PRIVATE_DEPS TBB::tbb)
@@ -26,11 +26,12 @@ bolt_module(eval SOURCES eval/reference.cpp eval/prm_reference.cpp eval/verify.c
 bolt_module(storage SOURCES storage/roadmap_file.cpp storage/checkpoint_file.cpp PUBLIC_DEPS bolt::spanner PRIVATE_DEPS hdf5::hdf5)
 bolt_module(render SOURCES render/render.cpp PUBLIC_DEPS bolt::graph bolt::space PRIVATE_DEPS PkgConfig::CAIRO)
 bolt_module(omplbridge SOURCES omplbridge/ompl_space.cpp omplbridge/spars2_ompl.cpp omplbridge/gnat_index.cpp
-  omplbridge/planner_data_file.cpp PUBLIC_DEPS bolt::spanner PRIVATE_DEPS bolt::ompl)
+  omplbridge/planner_data_file.cpp omplbridge/bolt_planner.cpp PUBLIC_DEPS bolt::spanner
+  PRIVATE_DEPS bolt::ompl bolt::storage)
 # export: GraphML and CSV text exports of a stored roadmap (no third-party library; the OMPL
 # export is in omplbridge).
 bolt_module(export SOURCES export/graphml.cpp export/csv.cpp PUBLIC_DEPS bolt::storage)
-bolt_module(run SOURCES run/job.cpp run/commands.cpp run/bench.cpp run/export_command.cpp
+bolt_module(run SOURCES run/job.cpp run/commands.cpp run/bench.cpp run/export_command.cpp run/query_command.cpp
   PUBLIC_DEPS bolt::eval bolt::storage bolt::export bolt::render bolt::omplbridge bolt::collision bolt::parallel
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json TBB::tbb)
 

@@ -19,6 +19,7 @@ add_executable(bolt_unit_tests
   unit/eval/test_prm_reference.cpp
   unit/omplbridge/test_gnat_index.cpp
   unit/omplbridge/test_planner_data_file.cpp
+  unit/omplbridge/test_bolt_planner.cpp
   unit/export/test_text_export.cpp
   unit/util/test_atomic_file.cpp
   unit/storage/test_roadmap_bounds.cpp)

@@ -1,0 +1,137 @@
+#pragma once
+// A roadmap frozen for queries: the stored graph as compressed sparse rows (offsets, targets,
+// edge ids; built once), plus an overlay of vertices and edges added later (the Bolt planner's
+// repair samples), a per-edge and per-vertex check state for lazy validation, and a layered A*
+// for multi-step tasks.
+//
+// Multi-step tasks (Coleman & Correll, "Sparser Sparse Roadmaps": one copy of the roadmap per
+// discrete step): a search over waypoints w_0 (start), w_1 ... w_{K-1} (mode switches, the via
+// points), w_K (goal) runs on K layers, each a copy of the graph. Layer l joins w_l to w_{l+1};
+// the only way from layer l to layer l+1 is through w_{l+1}. The layers are virtual (search
+// nodes are (layer, vertex) pairs), so no copy is made. Every layer shares the edge and vertex
+// check states: the steps share one environment here (a step whose collision geometry differs,
+// e.g. a grasped object, would need per-layer checks; not needed for via points).
+//
+// Waypoints are not graph vertices: a search gets, for each waypoint, its attachments (graph
+// vertices it can reach by an already validated motion, with the L1 length) and whether it can
+// reach the next waypoint directly.
+//
+// Not thread-safe: the search keeps its buffers in the object.
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <utility>
+#include <vector>
+
+#include "bolt/graph/roadmap.hpp"
+
+namespace bolt
+{
+using EdgeId = std::uint32_t;
+
+/// Lazy validation state of an edge or a vertex against the current environment.
+enum class Check : std::uint8_t
+{
+    Unknown = 0,
+    Valid = 1,
+    Invalid = 2
+};
+
+struct Attachment
+{
+    VertexId vertex;
+    double length;  ///< L1 length of the (validated) motion
+};
+
+struct WaypointLinks
+{
+    std::vector<Attachment> attachments;
+    bool seesNext = false;  ///< the straight motion to the next waypoint is valid
+};
+
+/// One element of a task path: a graph vertex or a waypoint, and how it was reached.
+struct TaskPathStep
+{
+    bool isWaypoint = false;
+    std::size_t index = 0;  ///< vertex id, or waypoint index
+    std::size_t layer = 0;  ///< the step (0 ... K-1) this element belongs to; a via point w_l
+                            ///< (0 < l < K) is listed once, with layer l (it starts that step)
+    /// Edge from the previous element when both are graph vertices, else kNoEdge.
+    EdgeId edge = std::numeric_limits<EdgeId>::max();
+};
+constexpr EdgeId kNoEdge = std::numeric_limits<EdgeId>::max();
+
+struct TaskPath
+{
+    bool found = false;
+    double length = std::numeric_limits<double>::infinity();
+    std::vector<TaskPathStep> steps;  ///< from w_0 to w_K
+};
+
+class FrozenRoadmap
+{
+public:
+    explicit FrozenRoadmap(const Roadmap &g);
+
+    std::size_t dimension() const { return dim_; }
+    std::size_t numVertices() const { return checkV_.size(); }
+    std::size_t numBaseVertices() const { return baseVertices_; }
+    std::size_t numEdges() const { return edgeU_.size(); }
+    std::size_t numBaseEdges() const { return baseEdges_; }
+    const double *state(VertexId v) const { return states_.data() + static_cast<std::size_t>(v) * dim_; }
+    double distance(const double *a, const double *b) const;
+
+    /// Overlay: a vertex (state copied) and an edge with its L1 length. Overlay edges start Unknown.
+    VertexId addVertex(const double *q);
+    EdgeId addEdge(VertexId u, VertexId v);
+    /// Drops every overlay vertex and edge and sets every check back to Unknown.
+    void reset();
+
+    VertexId edgeSource(EdgeId e) const { return edgeU_[e]; }
+    VertexId edgeTarget(EdgeId e) const { return edgeV_[e]; }
+    double edgeWeight(EdgeId e) const { return edgeW_[e]; }
+    Check edgeCheck(EdgeId e) const { return checkE_[e]; }
+    void setEdgeCheck(EdgeId e, Check c) { checkE_[e] = c; }
+    Check vertexCheck(VertexId v) const { return checkV_[v]; }
+    void setVertexCheck(VertexId v, Check c) { checkV_[v] = c; }
+
+    /// Calls f(neighbour, edge id) for every edge of v (stored, then overlay), whatever its check.
+    template <typename F>
+    void forEachEdge(VertexId v, F &&f) const
+    {
+        if (v < baseVertices_)
+            for (std::size_t k = offsets_[v]; k < offsets_[v + 1]; ++k)
+                f(targets_[k], edgeIds_[k]);
+        for (const auto &[w, e] : extra_[v])
+            f(w, e);
+    }
+
+    /// Layered A* (L1 heuristic: distance to the layer's next waypoint plus the straight chain of
+    /// the remaining ones; consistent) from w_0 to w_K over edges and vertices not Invalid.
+    /// `waypoints` holds K + 1 >= 2 states, `links` one entry per waypoint (the last one's
+    /// seesNext is ignored).
+    TaskPath search(const std::vector<std::vector<double>> &waypoints, const std::vector<WaypointLinks> &links);
+
+private:
+    std::size_t dim_;
+    std::size_t baseVertices_, baseEdges_;
+    std::vector<double> states_;
+    std::vector<std::size_t> offsets_;
+    std::vector<VertexId> targets_;
+    std::vector<EdgeId> edgeIds_;
+    std::vector<VertexId> edgeU_, edgeV_;
+    std::vector<double> edgeW_;
+    std::vector<Check> checkE_, checkV_;
+    std::vector<std::vector<std::pair<VertexId, EdgeId>>> extra_;
+
+    struct Scratch
+    {
+        std::vector<std::uint32_t> stamp;
+        std::vector<double> dist;
+        std::vector<std::size_t> pred;
+        std::vector<EdgeId> predEdge;
+        std::vector<char> closed;
+        std::uint32_t generation = 0;
+    } scratch_;
+};
+}  // namespace bolt

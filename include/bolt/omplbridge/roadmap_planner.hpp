@@ -1,0 +1,98 @@
+#pragma once
+// Queries on a stored roadmap in a possibly changed environment: the Bolt planner's options and
+// outcomes, and RoadmapPlanner, a facade over the OMPL planner (omplbridge/bolt_planner.hpp)
+// for callers that should not include OMPL (the CLI, benchmarks). OMPL headers stay in the .cpp.
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bolt/graph/roadmap.hpp"
+#include "bolt/space/cspace.hpp"
+#include "bolt/util/status.hpp"
+
+namespace bolt
+{
+/// Parameters of the Bolt planner; each has an OMPL parameter of the same name (declareParam).
+struct BoltPlannerOptions
+{
+    /// Start, via and goal states join every visible vertex within this L1 radius; when none is
+    /// visible there, the `connection_k` nearest are tried in order of distance. 0 (default): the
+    /// roadmap's Delta (as `bolt query` and `bolt verify` did before).
+    double connectionRadius = 0;
+    /// Nearest vertices tried when none is visible within the radius. Default 20.
+    std::size_t connectionK = 20;
+    /// Repair: states drawn near the cut per solve() before it reports failure (0: no repair).
+    /// Default 3000.
+    std::size_t maxRepairSamples = 3000;
+    /// Repair: samples are drawn in L1 balls of radius repairRadius x Delta around the cut,
+    /// growing linearly to twice that over the sample budget. Default 1.0.
+    double repairRadius = 1.0;
+    /// Repair: a new sample is joined to at most this many visible vertices within Delta
+    /// (nearest first). Default 8.
+    std::size_t repairConnections = 8;
+    /// Smooth the path with OMPL's PathSimplifier (reduceVertices, shortcutPath), each step
+    /// between via points on its own so every via point stays on the path. Default true.
+    bool simplify = true;
+    /// Seed of the repair sampler (solve k uses the stream (seed, k)). OMPL's PathSimplifier uses
+    /// OMPL's process-wide RNG, so smoothed paths are reproducible only with ompl::RNG::setSeed.
+    std::uint64_t seed = 1;
+
+    /// Error naming the field when a value is out of range.
+    Status validate() const;
+};
+
+/// What one solve did.
+struct BoltQueryStats
+{
+    double totalSeconds = 0;
+    double connectSeconds = 0;   ///< joining start, via and goal states to the roadmap
+    double searchSeconds = 0;    ///< A* (all rounds)
+    double validateSeconds = 0;  ///< lazy checks of path vertices and edges
+    double repairSeconds = 0;    ///< local sampling
+    double simplifySeconds = 0;  ///< PathSimplifier
+    std::size_t searches = 0;            ///< A* rounds
+    std::size_t invalidatedEdges = 0;    ///< stored or repair edges found invalid (this solve)
+    std::size_t invalidatedVertices = 0;
+    std::size_t repairDraws = 0;         ///< states drawn by the repair (valid or not)
+    std::size_t repairVertices = 0;      ///< valid repair states kept (this solve)
+    double rawLength = 0;  ///< of the validated roadmap path, before smoothing
+    double length = 0;     ///< of the returned (smoothed) path
+};
+
+struct PlanResult
+{
+    bool solved = false;
+    std::string status;   ///< OMPL's PlannerStatus as text ("Exact solution", "Timeout", ...)
+    std::string failure;  ///< why not, when !solved
+    std::vector<std::vector<double>> path;     ///< the returned path (smoothed when enabled)
+    std::vector<std::vector<double>> rawPath;  ///< the validated roadmap path
+    BoltQueryStats stats;
+};
+
+/// The Bolt planner over one CSpace (the current environment, which may hold obstacles the
+/// roadmap was not built with). The space must outlive the planner. Lazy validation results and
+/// repair samples are kept between plan() calls (the environment is assumed unchanged) until
+/// clear(). Not thread-safe.
+class RoadmapPlanner
+{
+public:
+    /// `delta`: the roadmap's visibility radius (/roadmap@delta). Throws std::invalid_argument
+    /// when the dimensions differ, delta <= 0 or the options do not validate.
+    RoadmapPlanner(const CSpace &space, const Roadmap &roadmap, double delta, const BoltPlannerOptions &options = {});
+    ~RoadmapPlanner();
+    RoadmapPlanner(const RoadmapPlanner &) = delete;
+    RoadmapPlanner &operator=(const RoadmapPlanner &) = delete;
+
+    /// waypoints: start, via points..., goal (at least 2, each of the space's dimension).
+    /// `seconds`: wall-time limit of the whole solve (repair stops there).
+    PlanResult plan(const std::vector<std::vector<double>> &waypoints, double seconds);
+    /// Forgets the lazy checks and the repair samples.
+    void clear();
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+}  // namespace bolt

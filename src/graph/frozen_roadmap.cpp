@@ -1,0 +1,207 @@
+#include "bolt/graph/frozen_roadmap.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <stdexcept>
+#include <unordered_map>
+
+namespace bolt
+{
+FrozenRoadmap::FrozenRoadmap(const Roadmap &g)
+  : dim_(g.dimension()), baseVertices_(g.numVertices()), states_(g.states())
+{
+    const std::vector<Edge> edges = g.edges();
+    baseEdges_ = edges.size();
+    if (baseVertices_ >= std::numeric_limits<VertexId>::max() || baseEdges_ >= kNoEdge)
+        throw std::invalid_argument("FrozenRoadmap: too many vertices or edges");
+    offsets_.assign(baseVertices_ + 1, 0);
+    for (const Edge &e : edges)
+    {
+        ++offsets_[e.u + 1];
+        ++offsets_[e.v + 1];
+    }
+    for (std::size_t v = 0; v < baseVertices_; ++v)
+        offsets_[v + 1] += offsets_[v];
+    targets_.resize(2 * baseEdges_);
+    edgeIds_.resize(2 * baseEdges_);
+    std::vector<std::size_t> fill(offsets_.begin(), offsets_.end() - 1);
+    for (std::size_t k = 0; k < edges.size(); ++k)
+    {
+        const Edge &e = edges[k];
+        edgeU_.push_back(e.u);
+        edgeV_.push_back(e.v);
+        edgeW_.push_back(e.weight);
+        targets_[fill[e.u]] = e.v;
+        edgeIds_[fill[e.u]++] = static_cast<EdgeId>(k);
+        targets_[fill[e.v]] = e.u;
+        edgeIds_[fill[e.v]++] = static_cast<EdgeId>(k);
+    }
+    checkE_.assign(baseEdges_, Check::Unknown);
+    checkV_.assign(baseVertices_, Check::Unknown);
+    extra_.resize(baseVertices_);
+}
+
+double FrozenRoadmap::distance(const double *a, const double *b) const
+{
+    double s = 0;
+    for (std::size_t i = 0; i < dim_; ++i)
+        s += std::fabs(a[i] - b[i]);
+    return s;
+}
+
+VertexId FrozenRoadmap::addVertex(const double *q)
+{
+    const auto v = static_cast<VertexId>(numVertices());
+    states_.insert(states_.end(), q, q + dim_);
+    checkV_.push_back(Check::Unknown);
+    extra_.emplace_back();
+    return v;
+}
+
+EdgeId FrozenRoadmap::addEdge(VertexId u, VertexId v)
+{
+    const auto e = static_cast<EdgeId>(numEdges());
+    edgeU_.push_back(std::min(u, v));
+    edgeV_.push_back(std::max(u, v));
+    edgeW_.push_back(distance(state(u), state(v)));
+    checkE_.push_back(Check::Unknown);
+    extra_[u].emplace_back(v, e);
+    extra_[v].emplace_back(u, e);
+    return e;
+}
+
+void FrozenRoadmap::reset()
+{
+    states_.resize(baseVertices_ * dim_);
+    edgeU_.resize(baseEdges_);
+    edgeV_.resize(baseEdges_);
+    edgeW_.resize(baseEdges_);
+    checkE_.assign(baseEdges_, Check::Unknown);
+    checkV_.assign(baseVertices_, Check::Unknown);
+    extra_.resize(baseVertices_);
+    for (auto &x : extra_)
+        x.clear();
+}
+
+TaskPath FrozenRoadmap::search(const std::vector<std::vector<double>> &waypoints,
+                               const std::vector<WaypointLinks> &links)
+{
+    TaskPath result;
+    if (waypoints.size() < 2 || links.size() != waypoints.size())
+        throw std::invalid_argument("FrozenRoadmap::search: needs >= 2 waypoints, one link list each");
+    const std::size_t K = waypoints.size() - 1;  // layers
+    const std::size_t N = numVertices();
+    const std::size_t n = N + waypoints.size();  // nodes per layer
+    // chain[j]: straight L1 length from w_j through w_{j+1} ... to w_K
+    std::vector<double> chain(K + 1, 0.0);
+    for (std::size_t j = K; j-- > 0;)
+        chain[j] = distance(waypoints[j].data(), waypoints[j + 1].data()) + chain[j + 1];
+    // graph vertex -> (waypoint, length) it is attached to
+    std::unordered_map<VertexId, std::vector<std::pair<std::size_t, double>>> reverse;
+    for (std::size_t j = 0; j < links.size(); ++j)
+        for (const Attachment &a : links[j].attachments)
+            reverse[a.vertex].emplace_back(j, a.length);
+
+    auto pointOf = [&](std::size_t local) -> const double * {
+        return local < N ? state(static_cast<VertexId>(local)) : waypoints[local - N].data();
+    };
+    auto heuristic = [&](std::size_t layer, std::size_t local) {
+        return distance(pointOf(local), waypoints[layer + 1].data()) + chain[layer + 1];
+    };
+    // The node of waypoint j entered from layer j - 1: the start of layer j, or the goal.
+    auto waypointNode = [&](std::size_t j) { return j < K ? j * n + N + j : (K - 1) * n + N + K; };
+    const std::size_t startNode = N, goalNode = waypointNode(K);
+
+    Scratch &s = scratch_;
+    const std::size_t total = K * n;
+    if (s.stamp.size() < total)
+    {
+        s.stamp.resize(total, 0);
+        s.dist.resize(total);
+        s.pred.resize(total);
+        s.predEdge.resize(total);
+        s.closed.resize(total);
+    }
+    if (++s.generation == 0)
+    {
+        std::fill(s.stamp.begin(), s.stamp.end(), 0);
+        s.generation = 1;
+    }
+    const std::uint32_t gen = s.generation;
+    using Entry = std::pair<double, std::size_t>;  // (f, node); min-heap, ties by node id
+    std::vector<Entry> heap;
+    auto relax = [&](std::size_t from, std::size_t to, double nd, EdgeId e) {
+        if (s.stamp[to] == gen && (s.closed[to] || nd >= s.dist[to]))
+            return;
+        s.stamp[to] = gen;
+        s.dist[to] = nd;
+        s.pred[to] = from;
+        s.predEdge[to] = e;
+        s.closed[to] = false;
+        heap.emplace_back(nd + heuristic(to / n, to % n), to);
+        std::push_heap(heap.begin(), heap.end(), std::greater<>());
+    };
+    s.stamp[startNode] = gen;
+    s.dist[startNode] = 0;
+    s.pred[startNode] = startNode;
+    s.predEdge[startNode] = kNoEdge;
+    s.closed[startNode] = false;
+    heap.emplace_back(heuristic(0, N), startNode);
+    bool reached = false;
+    while (!heap.empty())
+    {
+        std::pop_heap(heap.begin(), heap.end(), std::greater<>());
+        const auto [f, u] = heap.back();
+        heap.pop_back();
+        if (s.closed[u] || f != s.dist[u] + heuristic(u / n, u % n))
+            continue;  // stale
+        if (u == goalNode)
+        {
+            reached = true;
+            break;
+        }
+        s.closed[u] = true;
+        const std::size_t layer = u / n, local = u % n, base = layer * n;
+        const double du = s.dist[u];
+        if (local >= N)
+        {
+            // the start of this layer: waypoint `layer`
+            const std::size_t j = local - N;
+            for (const Attachment &a : links[j].attachments)
+                if (checkV_[a.vertex] != Check::Invalid)
+                    relax(u, base + a.vertex, du + a.length, kNoEdge);
+            if (links[j].seesNext)
+                relax(u, waypointNode(j + 1), du + distance(waypoints[j].data(), waypoints[j + 1].data()), kNoEdge);
+            continue;
+        }
+        const auto v = static_cast<VertexId>(local);
+        forEachEdge(v, [&](VertexId w, EdgeId e) {
+            if (checkE_[e] != Check::Invalid && checkV_[w] != Check::Invalid)
+                relax(u, base + w, du + edgeW_[e], e);
+        });
+        if (auto it = reverse.find(v); it != reverse.end())
+            for (const auto &[j, len] : it->second)
+                if (j == layer + 1)
+                    relax(u, waypointNode(j), du + len, kNoEdge);
+    }
+    if (!reached)
+        return result;
+    result.found = true;
+    result.length = s.dist[goalNode];
+    for (std::size_t x = goalNode;; x = s.pred[x])
+    {
+        TaskPathStep st;
+        st.layer = x / n;
+        const std::size_t local = x % n;
+        st.isWaypoint = local >= N;
+        st.index = st.isWaypoint ? local - N : local;
+        st.edge = s.predEdge[x];
+        result.steps.push_back(st);
+        if (x == startNode)
+            break;
+    }
+    std::reverse(result.steps.begin(), result.steps.end());
+    return result;
+}
+}  // namespace bolt

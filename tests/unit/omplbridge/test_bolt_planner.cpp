@@ -1,0 +1,321 @@
+// The Bolt planner (omplbridge/bolt_planner.hpp): on every paper map its queries succeed and give
+// the same roadmap path length as A* on the stored graph (solveQuery); after 1-5 random boxes are
+// added to a map, repaired paths are collision-free at a fine resolution or failures are reported
+// as an OMPL status; a 3-step task passes through every via point; it runs inside
+// ompl::tools::Benchmark next to RRTConnect.
+#include <gtest/gtest.h>
+
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/tools/benchmark/Benchmark.h>
+#include <ompl/util/Console.h>
+
+#include <map>
+#include <memory>
+
+#include "../test_support.hpp"
+#include "bolt/eval/reference.hpp"
+#include "bolt/eval/verify.hpp"
+#include "bolt/graph/frozen_roadmap.hpp"
+#include "bolt/omplbridge/bolt_planner.hpp"
+#include "bolt/omplbridge/ompl_space.hpp"
+#include "bolt/space/added_obstacles.hpp"
+#include "bolt/spanner/builder.hpp"
+#include "bolt/spanner/query.hpp"
+#include "bolt/util/rng.hpp"
+
+using namespace bolt;
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace
+{
+struct MapRoadmap
+{
+    std::shared_ptr<const GridMap> map;
+    std::shared_ptr<MapSpace> space;
+    Roadmap roadmap{2};
+    double delta = 0;
+};
+
+/// A Bolt roadmap of paper map `level` (2-D), built once per test binary.
+const MapRoadmap &paperRoadmap(int level)
+{
+    static std::map<int, MapRoadmap> cache;
+    auto it = cache.find(level);
+    if (it != cache.end())
+        return it->second;
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    MapRoadmap r;
+    auto m = loadGridMap(bolt::test::paperMap(level));
+    EXPECT_TRUE(m.isOk());
+    r.map = std::make_shared<const GridMap>(*m);
+    r.space = std::make_shared<MapSpace>(r.map, 2, 1.0);
+    SpannerParams p;
+    p.maxFailures = 3000;
+    p.coverageFailures = 1000;
+    SpannerBuilder b(*r.space, p);
+    b.build();
+    r.roadmap = b.roadmap();
+    r.delta = b.derived().delta;
+    return cache.emplace(level, std::move(r)).first->second;
+}
+
+std::vector<double> validState(const CSpace &space, Rng &rng)
+{
+    std::vector<double> q(space.dimension());
+    do
+        space.sampleUniform(rng, q.data());
+    while (!space.isValid(q.data()));
+    return q;
+}
+
+/// A start and a goal joined by a path in `space` (the maps have closed pockets).
+std::pair<std::vector<double>, std::vector<double>> feasibleQuery(const CSpace &space, const GridReference &ref,
+                                                                  Rng &rng)
+{
+    for (;;)
+    {
+        auto a = validState(space, rng), b = validState(space, rng);
+        if (std::isfinite(ref.shortestLength(a.data(), b.data())))
+            return {a, b};
+    }
+}
+
+/// Clearance of the fine check: the planner checks motions every 0.25 cells, so between two
+/// checked points a segment may come up to 1 - sqrt(1 - 0.125^2) = 0.008 cells closer to an
+/// obstacle corner than the clearance of 1.
+constexpr double kFineClearance = 0.99;
+
+/// Every segment valid every 0.02 cells.
+bool fineValid(const GridMap &map, const std::vector<std::vector<double>> &path)
+{
+    MapSpace fine(std::make_shared<const GridMap>(map), 2, kFineClearance, 0.02);
+    for (std::size_t k = 0; k + 1 < path.size(); ++k)
+        if (!fine.checkMotion(path[k].data(), path[k + 1].data()))
+            return false;
+    return !path.empty();
+}
+
+std::vector<CellBox> randomBoxes(Rng &rng, const GridMap &map, int count)
+{
+    std::vector<CellBox> boxes;
+    for (int k = 0; k < count; ++k)
+    {
+        const int w = 2 + static_cast<int>(rng.below(5)), h = 2 + static_cast<int>(rng.below(5));
+        const int x = static_cast<int>(rng.below(static_cast<std::uint64_t>(map.width - w)));
+        const int y = static_cast<int>(rng.below(static_cast<std::uint64_t>(map.height - h)));
+        boxes.push_back({x, y, x + w - 1, y + h - 1});
+    }
+    return boxes;
+}
+}  // namespace
+
+TEST(FrozenRoadmap, CsrHoldsEveryEdgeAndSearchMatchesRoadmapAStar)
+{
+    const MapRoadmap &r = paperRoadmap(3);
+    FrozenRoadmap f(r.roadmap);
+    ASSERT_EQ(f.numVertices(), r.roadmap.numVertices());
+    ASSERT_EQ(f.numEdges(), r.roadmap.numEdges());
+    std::size_t degrees = 0;
+    for (VertexId v = 0; v < f.numVertices(); ++v)
+        f.forEachEdge(v, [&](VertexId w, EdgeId e) {
+            EXPECT_TRUE(r.roadmap.hasEdge(v, w));
+            EXPECT_EQ(f.edgeWeight(e), r.roadmap.distance(v, w));
+            ++degrees;
+        });
+    EXPECT_EQ(degrees, 2 * r.roadmap.numEdges());
+    for (VertexId a = 0; a < f.numVertices(); a += 17)
+    {
+        const VertexId b = static_cast<VertexId>(f.numVertices() - 1 - a);
+        const std::vector<std::vector<double>> wps{{r.roadmap.state(a), r.roadmap.state(a) + 2},
+                                                   {r.roadmap.state(b), r.roadmap.state(b) + 2}};
+        std::vector<WaypointLinks> links(2);
+        links[0].attachments = {{a, 0.0}};
+        links[1].attachments = {{b, 0.0}};
+        const TaskPath p = f.search(wps, links);
+        const double expected = r.roadmap.shortestPathLength(a, b);
+        ASSERT_EQ(p.found, std::isfinite(expected)) << a << " " << b;
+        if (p.found)
+        {
+            EXPECT_NEAR(p.length, expected, 1e-9 * (1 + expected));
+        }
+    }
+}
+
+TEST(BoltPlanner, QueriesOnEveryPaperMapSucceedAndMatchAStarOnTheStoredGraph)
+{
+    for (int level = 1; level <= 5; ++level)
+    {
+        SCOPED_TRACE("level" + std::to_string(level));
+        const MapRoadmap &r = paperRoadmap(level);
+        auto nn = buildNearest(r.roadmap, *r.space, r.delta);
+        Roadmap g = r.roadmap;
+        RoadmapPlanner planner(*r.space, r.roadmap, r.delta);
+        Rng rng(11, static_cast<std::uint64_t>(level));
+        GridReference grid(*r.space);
+        int compared = 0;
+        for (int k = 0; k < 30; ++k)
+        {
+            const auto [a, b] = feasibleQuery(*r.space, grid, rng);
+            QueryOptions o;
+            o.connectRadius = r.delta;
+            o.smooth = false;
+            const QueryResult ref = solveQuery(g, nn, *r.space, a.data(), b.data(), o);
+            const PlanResult p = planner.plan({a, b}, 5.0);
+            ASSERT_TRUE(p.solved) << p.status << ": " << p.failure;
+            EXPECT_TRUE(fineValid(*r.map, p.path));
+            EXPECT_EQ(p.path.front(), a);
+            EXPECT_EQ(p.path.back(), b);
+            EXPECT_EQ(p.stats.invalidatedEdges, 0u);
+            EXPECT_LE(p.stats.length, p.stats.rawLength + 1e-9);
+            if (ref.solved)
+            {
+                EXPECT_NEAR(p.stats.rawLength, ref.rawLength, 1e-9 * (1 + ref.rawLength));
+                ++compared;
+            }
+        }
+        EXPECT_GE(compared, 28);  // solveQuery has no repair: a start may see no vertex
+    }
+}
+
+TEST(BoltPlanner, RepairedPathsAfterAddedBoxesAreCollisionFreeOrReportedFailures)
+{
+    std::size_t feasible = 0, solved = 0, invalidated = 0, repaired = 0;
+    for (int level = 1; level <= 5; ++level)
+    {
+        const MapRoadmap &r = paperRoadmap(level);
+        for (int trial = 0; trial < 3; ++trial)
+        {
+            SCOPED_TRACE("level" + std::to_string(level) + " trial " + std::to_string(trial));
+            Rng rng(23, static_cast<std::uint64_t>(level * 10 + trial));
+            const GridMap changed = withBoxes(*r.map, randomBoxes(rng, *r.map, 1 + trial * 2));
+            MapSpace env(std::make_shared<const GridMap>(changed), 2, 1.0);
+            GridReference ref(env);
+            RoadmapPlanner planner(env, r.roadmap, r.delta);
+            for (int k = 0; k < 8; ++k)
+            {
+                const auto a = validState(env, rng), b = validState(env, rng);
+                const bool possible = std::isfinite(ref.shortestLength(a.data(), b.data()));
+                const PlanResult p = planner.plan({a, b}, 2.0);
+                invalidated += p.stats.invalidatedEdges;
+                repaired += p.stats.repairVertices > 0;
+                if (p.solved)
+                {
+                    EXPECT_TRUE(possible);
+                    EXPECT_TRUE(fineValid(changed, p.path)) << "query " << k;
+                    EXPECT_EQ(p.path.front(), a);
+                    EXPECT_EQ(p.path.back(), b);
+                    ++solved;
+                }
+                else
+                {
+                    EXPECT_FALSE(p.failure.empty());
+                    EXPECT_NE(p.status, "Exact solution");
+                }
+                feasible += possible;
+            }
+        }
+    }
+    EXPECT_GT(invalidated, 0u);  // the boxes did cut the roadmaps
+    EXPECT_GT(repaired, 0u);
+    EXPECT_GE(solved, feasible * 9 / 10) << solved << " of " << feasible << " feasible queries";
+}
+
+TEST(BoltPlanner, ThreeStepTaskPassesThroughEveryViaPoint)
+{
+    const MapRoadmap &r = paperRoadmap(3);
+    RoadmapPlanner planner(*r.space, r.roadmap, r.delta);
+    Rng rng(5, 0);
+    GridReference grid(*r.space);
+    for (int k = 0; k < 5; ++k)
+    {
+        std::vector<std::vector<double>> wps;
+        while (wps.size() < 4)
+        {
+            auto q = validState(*r.space, rng);
+            if (wps.empty() || std::isfinite(grid.shortestLength(wps.back().data(), q.data())))
+                wps.push_back(q);
+        }
+        const PlanResult p = planner.plan(wps, 5.0);
+        ASSERT_TRUE(p.solved) << p.failure;
+        EXPECT_TRUE(fineValid(*r.map, p.path));
+        // every via point on the path, in order
+        std::size_t next = 0;
+        for (const auto &q : p.path)
+            if (next < wps.size() && q == wps[next])
+                ++next;
+        EXPECT_EQ(next, wps.size());
+        // one A* over the 3 layers is as short as the 3 steps planned one by one
+        double sum = 0;
+        for (int i = 0; i < 3; ++i)
+        {
+            const PlanResult s = planner.plan({wps[i], wps[i + 1]}, 5.0);
+            ASSERT_TRUE(s.solved);
+            sum += s.stats.rawLength;
+        }
+        EXPECT_NEAR(p.stats.rawLength, sum, 1e-9 * (1 + sum));
+    }
+}
+
+TEST(BoltPlanner, BadInputIsAStatusNotAnExit)
+{
+    const MapRoadmap &r = paperRoadmap(3);
+    RoadmapPlanner planner(*r.space, r.roadmap, r.delta);
+    const PlanResult outside = planner.plan({{2, 2}, {60, 47}}, 1.0);
+    EXPECT_FALSE(outside.solved);
+    EXPECT_EQ(outside.status, "Invalid goal");
+    const PlanResult blocked = planner.plan({{6, 2}, {47, 47}}, 1.0);  // (6, 2) is in collision
+    EXPECT_EQ(blocked.status, "Invalid start");
+    EXPECT_THROW(planner.plan({{2, 2, 2}, {47, 47}}, 1.0), std::invalid_argument);
+    auto si = makeSpaceInformation(*r.space);
+    EXPECT_THROW(BoltPlanner(si, Roadmap(3), r.delta), std::invalid_argument);
+    BoltPlannerOptions o;
+    o.connectionK = 0;
+    EXPECT_THROW(BoltPlanner(si, r.roadmap, r.delta, o), std::invalid_argument);
+}
+
+TEST(BoltPlanner, RunsInsideOmplBenchmarkNextToRrtConnect)
+{
+    const MapRoadmap &r = paperRoadmap(3);
+    Rng rng(3, 0);
+    const GridMap changed = withBoxes(*r.map, randomBoxes(rng, *r.map, 3));
+    MapSpace env(std::make_shared<const GridMap>(changed), 2, 1.0);
+    auto si = makeSpaceInformation(env);
+    og::SimpleSetup ss(si);
+    ob::ScopedState<> start(si), goal(si);
+    const auto a = validState(env, rng);
+    std::vector<double> b;
+    GridReference ref(env);
+    do
+        b = validState(env, rng);
+    while (env.distance(a.data(), b.data()) < 40 || !std::isfinite(ref.shortestLength(a.data(), b.data())));
+    for (int i = 0; i < 2; ++i)
+    {
+        start[i] = a[i];
+        goal[i] = b[i];
+    }
+    ss.setStartAndGoalStates(start, goal);
+    ompl::tools::Benchmark bench(ss, "bolt-vs-rrtconnect");
+    bench.addPlanner(std::make_shared<BoltPlanner>(si, r.roadmap, r.delta));
+    bench.addPlanner(std::make_shared<og::RRTConnect>(si));
+    ompl::tools::Benchmark::Request req(5.0, 4096.0, 2);
+    req.displayProgress = false;
+    req.saveConsoleOutput = false;
+    bench.benchmark(req);
+    const auto &exp = bench.getRecordedExperimentData();
+    ASSERT_EQ(exp.planners.size(), 2u);
+    EXPECT_NE(exp.planners[0].name.find("Bolt"), std::string::npos);
+    for (const auto &p : exp.planners)
+    {
+        ASSERT_EQ(p.runs.size(), 2u) << p.name;
+        for (const auto &run : p.runs)
+        {
+            ASSERT_TRUE(run.count("solved BOOLEAN")) << p.name;
+            EXPECT_EQ(run.at("solved BOOLEAN"), "1") << p.name;
+            EXPECT_TRUE(run.count("time REAL"));
+        }
+    }
+}
