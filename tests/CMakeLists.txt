@@ -43,3 +43,5 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/robot.cmake)
 add_test(NAME cli_arm_build
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/arm_build.sh $<TARGET_FILE:bolt> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_arm_build PROPERTIES TIMEOUT 600)
+add_test(NAME cli_query
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/query_test.sh $<TARGET_FILE:bolt> ${PROJECT_SOURCE_DIR})

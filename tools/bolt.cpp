@@ -64,13 +64,23 @@ int main(int argc, char **argv)
     r->callback([&] { code = bolt::runRender(render, std::cout, std::cerr); });
 
     bolt::QueryCommand query;
-    auto *q = app.add_subcommand("query", "Solve one query on a stored roadmap");
+    std::size_t repairSamples = 0;
+    auto *q = app.add_subcommand("query", "Plan on a stored map roadmap with the Bolt planner (lazy checks, repair)");
     q->add_option("file", query.file, "Roadmap file")->required();
     q->add_option("job", query.job, "Job file")->required();
-    q->add_option("--from", query.from, "Start, comma-separated")->required();
-    q->add_option("--to", query.to, "Goal, comma-separated")->required();
-    q->add_flag("--json", query.json, "JSON output");
-    q->callback([&] { code = bolt::runQuery(query, std::cout, std::cerr); });
+    q->add_option("--from", query.from, "Start, comma-separated");
+    q->add_option("--to", query.to, "Goal, comma-separated");
+    q->add_option("--via", query.via, "Via point (mode switch), comma-separated; repeat for more, in order");
+    q->add_option("--queries", query.queries, "Batch file: one query per line, \"x1,y1 [via ...] x2,y2\" (docs/FORMAT.md)");
+    q->add_option("--obstacles", query.obstacles, "Added box obstacles, YAML/JSON (docs/FORMAT.md)");
+    q->add_option("--time-limit", query.timeLimit, "Seconds per query (default 5)");
+    auto *repairOpt = q->add_option("--repair-samples", repairSamples, "Repair sample budget per query (default 3000)");
+    q->add_flag("--json", query.json, "JSON output (one object per line)");
+    q->callback([&] {
+        if (*repairOpt)
+            query.repairSamples = repairSamples;
+        code = bolt::runQuery(query, std::cout, std::cerr);
+    });
 
     bolt::ExportCommand exportCmd;
     auto *ex = app.add_subcommand("export", "Write a roadmap as OMPL PlannerData, GraphML or CSV (docs/FORMAT.md)");

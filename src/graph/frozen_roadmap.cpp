@@ -84,6 +84,30 @@ void FrozenRoadmap::reset()
         x.clear();
 }
 
+void FrozenRoadmap::truncate(std::size_t vertices, std::size_t edges)
+{
+    vertices = std::max(vertices, baseVertices_);
+    edges = std::max(edges, baseEdges_);
+    for (std::size_t e = edges; e < numEdges(); ++e)
+        for (VertexId v : {edgeU_[e], edgeV_[e]})
+            if (v < vertices)
+                while (!extra_[v].empty() && extra_[v].back().second >= edges)
+                    extra_[v].pop_back();  // overlay edges are appended in id order
+    if (vertices < numVertices())
+    {
+        states_.resize(vertices * dim_);
+        checkV_.resize(vertices);
+        extra_.resize(vertices);
+    }
+    if (edges < numEdges())
+    {
+        edgeU_.resize(edges);
+        edgeV_.resize(edges);
+        edgeW_.resize(edges);
+        checkE_.resize(edges);
+    }
+}
+
 TaskPath FrozenRoadmap::search(const std::vector<std::vector<double>> &waypoints,
                                const std::vector<WaypointLinks> &links)
 {

@@ -339,6 +339,7 @@ ob::PlannerStatus BoltPlanner::solve(const ob::PlannerTerminationCondition &ptc)
 
     // 2-4. Search, validate lazily, repair.
     Rng rng(options_.seed, im.solves++);
+    const std::size_t overlayVertices = im.frozen->numVertices(), overlayEdges = im.frozen->numEdges();
     std::size_t draws = 0;
     TaskPath path;
     for (;;)
@@ -447,6 +448,10 @@ ob::PlannerStatus BoltPlanner::solve(const ob::PlannerTerminationCondition &ptc)
         stats_.repairSeconds += since(tr);
         if (!joined)
         {
+            // A failed repair keeps none of its samples: mostly they fill a pocket the query
+            // cannot leave, and every later query would scan them.
+            im.frozen->truncate(overlayVertices, overlayEdges);
+            stats_.repairVertices = 0;
             if (ptc)
                 return finish(ob::PlannerStatus::TIMEOUT, "time limit reached during repair");
             return finish(ob::PlannerStatus::ABORT, "the roadmap cannot connect the query and repair found no connection in " +

@@ -14,7 +14,6 @@
 #include "bolt/render/render.hpp"
 #include "bolt/run/job.hpp"
 #include "bolt/spanner/builder.hpp"
-#include "bolt/spanner/query.hpp"
 #include "bolt/storage/roadmap_file.hpp"
 
 namespace bolt
@@ -181,31 +180,6 @@ Result<Loaded> loadWithJob(const std::string &file, const std::string &jobPath)
                              std::to_string(rf->roadmap.dimension()) + " does not match space.dimension " +
                                  std::to_string((*space)->dimension()) + " of " + jobPath);
     return Loaded{std::move(*rf), std::move(*job), *space};
-}
-
-Result<std::vector<double>> parseState(const std::string &text, std::size_t dim, const std::string &flag)
-{
-    std::vector<double> q;
-    std::stringstream ss(text);
-    std::string item;
-    while (std::getline(ss, item, ','))
-    {
-        try
-        {
-            std::size_t used = 0;
-            q.push_back(std::stod(item, &used));
-            if (used != item.size())
-                throw std::invalid_argument("");
-        }
-        catch (...)
-        {
-            return Status::error(flag, "value", "'" + item + "' is not a number");
-        }
-    }
-    if (q.size() != dim)
-        return Status::error(flag, "value",
-                             "has " + std::to_string(q.size()) + " coordinates, the space has " + std::to_string(dim));
-    return q;
 }
 
 void printVerify(const VerifyStats &s, bool json, std::ostream &out)
@@ -423,50 +397,6 @@ int runRender(const RenderCommand &c, std::ostream &out, std::ostream &err)
     }
     out << "wrote " << c.out << "\n";
     return kExitOk;
-}
-
-int runQuery(const QueryCommand &c, std::ostream &out, std::ostream &err)
-{
-    auto l = loadWithJob(c.file, c.job);
-    if (!l)
-        return bad(err, l.status());
-    const std::size_t d = l->space->dimension();
-    auto from = parseState(c.from, d, "--from");
-    if (!from)
-        return bad(err, from.status());
-    auto to = parseState(c.to, d, "--to");
-    if (!to)
-        return bad(err, to.status());
-    if (!l->space->inBounds(from->data()))
-        return bad(err, Status::error("--from", "value", "outside the bounds of the space"));
-    if (!l->space->inBounds(to->data()))
-        return bad(err, Status::error("--to", "value", "outside the bounds of the space"));
-    if (!l->space->isValid(from->data()))
-        return bad(err, Status::error("--from", "value", "start state is in collision"));
-    if (!l->space->isValid(to->data()))
-        return bad(err, Status::error("--to", "value", "goal state is in collision"));
-    auto nn = buildNearest(l->file.roadmap, *l->space, l->file.meta.delta);
-    QueryOptions o;
-    o.connectRadius = l->file.meta.delta;
-    const QueryResult r = solveQuery(l->file.roadmap, nn, *l->space, from->data(), to->data(), o);
-    if (c.json)
-    {
-        nlohmann::json j{{"solved", r.solved},
-                         {"length", r.rawLength},
-                         {"smoothed_length", r.smoothedLength},
-                         {"astar_us", r.searchSeconds * 1e6},
-                         {"path", r.path},
-                         {"smoothed_path", r.smoothed}};
-        if (!r.solved)
-            j["failure"] = r.failure;
-        out << j.dump() << "\n";
-    }
-    else if (r.solved)
-        out << "solved: length " << r.rawLength << " (smoothed " << r.smoothedLength << "), " << r.path.size()
-            << " states\n";
-    else
-        out << "not solved: " << r.failure << "\n";
-    return r.solved ? kExitOk : kExitFailure;
 }
 
 int runJob(const std::string &jobPath, const std::string &outDir, std::ostream &out, std::ostream &err)

@@ -86,6 +86,9 @@ public:
     EdgeId addEdge(VertexId u, VertexId v);
     /// Drops every overlay vertex and edge and sets every check back to Unknown.
     void reset();
+    /// Drops the overlay vertices with ids >= `vertices` and the overlay edges with ids >= `edges`
+    /// (both at least the stored counts; every dropped vertex's edges must be dropped too).
+    void truncate(std::size_t vertices, std::size_t edges);
 
     VertexId edgeSource(EdgeId e) const { return edgeU_[e]; }
     VertexId edgeTarget(EdgeId e) const { return edgeV_[e]; }

@@ -20,8 +20,9 @@
 //    start, via and goal states), kept when valid and joined to the vertices within Delta they
 //    see; as soon as a union-find over the remaining graph says the query is connected again,
 //    back to step 2. After max_repair_samples draws, or when ptc fires, solve() reports
-//    ABORT or TIMEOUT (never exits). Where we deviate from the original Bolt: repair samples go
-//    into an overlay that stays until clear(), not into the stored roadmap.
+//    ABORT or TIMEOUT (never exits). Repair samples go into an overlay, not into the stored
+//    roadmap: the samples of a successful repair stay (later queries use them) until clear();
+//    a failed repair keeps none (they would mostly fill a closed pocket).
 // 5. The path is smoothed with OMPL's PathSimplifier, each step between via points on its own.
 //
 // Goals: GoalState, or any GoalSampleableRegion (its first sample is used). clear() (called by

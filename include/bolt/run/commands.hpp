@@ -41,10 +41,18 @@ struct RenderCommand
 };
 int runRender(const RenderCommand &c, std::ostream &out, std::ostream &err);
 
+/// `bolt query` (src/run/query_command.cpp): one query (--from, --via..., --to) or a batch file
+/// (--queries; docs/FORMAT.md "Query files") on a stored map roadmap with the Bolt planner, in the
+/// map plus optional added box obstacles (--obstacles; docs/FORMAT.md "Added obstacles").
 struct QueryCommand
 {
     std::string file, job, from, to;  ///< from/to: comma-separated coordinates
     bool json = false;
+    std::vector<std::string> via;     ///< via points (mode switches), in order
+    std::string queries;              ///< batch file; exclusive with from/to/via
+    std::string obstacles;            ///< added obstacles file (YAML/JSON), empty = none
+    double timeLimit = 5.0;           ///< seconds per query
+    std::optional<std::size_t> repairSamples;  ///< overrides BoltPlannerOptions::maxRepairSamples
 };
 int runQuery(const QueryCommand &c, std::ostream &out, std::ostream &err);
 

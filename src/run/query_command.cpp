@@ -1,0 +1,318 @@
+// `bolt query` (issue 6): the Bolt planner (omplbridge/roadmap_planner.hpp) on a stored map
+// roadmap, one query or a batch file, in the map plus optional added box obstacles. Kept apart
+// from commands.cpp so that the query path and the build path change independently.
+#include <cmath>
+#include <fstream>
+#include <ostream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include "bolt/omplbridge/roadmap_planner.hpp"
+#include "bolt/run/commands.hpp"
+#include "bolt/run/job.hpp"
+#include "bolt/space/added_obstacles.hpp"
+#include "bolt/storage/roadmap_file.hpp"
+
+namespace bolt
+{
+namespace
+{
+int badInput(std::ostream &err, const Status &s)
+{
+    err << "bolt: error: " << s.toString() << "\n";
+    return kExitBadInput;
+}
+
+/// Comma-separated coordinates; errors name `file` and `field`.
+Result<std::vector<double>> parseState(const std::string &text, std::size_t dim, const std::string &file,
+                                       const std::string &field)
+{
+    std::vector<double> q;
+    std::stringstream ss(text);
+    std::string item;
+    while (std::getline(ss, item, ','))
+    {
+        try
+        {
+            std::size_t used = 0;
+            q.push_back(std::stod(item, &used));
+            if (used != item.size() || !std::isfinite(q.back()))
+                throw std::invalid_argument("");
+        }
+        catch (...)
+        {
+            return Status::error(file, field, "'" + item + "' is not a number");
+        }
+    }
+    if (q.size() != dim)
+        return Status::error(file, field,
+                             "has " + std::to_string(q.size()) + " coordinates, the space has " + std::to_string(dim));
+    return q;
+}
+
+/// docs/FORMAT.md "Added obstacles".
+Result<std::vector<CellBox>> loadObstacleFile(const std::string &path, const GridMap &map)
+{
+    YAML::Node root;
+    try
+    {
+        root = YAML::LoadFile(path);
+    }
+    catch (const YAML::BadFile &)
+    {
+        return Status::error(path, "--obstacles", "cannot open");
+    }
+    catch (const YAML::Exception &e)
+    {
+        return Status::error(path, "line " + std::to_string(e.mark.line + 1), "not YAML/JSON: " + e.msg);
+    }
+    if (!root.IsMap())
+        return Status::error(path, "boxes", "the file must be a mapping with the key 'boxes'");
+    for (const auto &kv : root)
+        if (kv.first.as<std::string>() != "boxes")
+            return Status::error(path, kv.first.as<std::string>(), "unknown key (expected 'boxes')");
+    const YAML::Node boxes = root["boxes"];
+    if (!boxes || !boxes.IsSequence())
+        return Status::error(path, "boxes", "must be a list of {x: [x0, x1], y: [y0, y1]}");
+    std::vector<CellBox> out;
+    for (std::size_t k = 0; k < boxes.size(); ++k)
+    {
+        const std::string where = "boxes[" + std::to_string(k) + "]";
+        const YAML::Node b = boxes[k];
+        if (!b.IsMap())
+            return Status::error(path, where, "must be {x: [x0, x1], y: [y0, y1]}");
+        int range[2][2] = {};
+        const char *axes[2] = {"x", "y"};
+        for (const auto &kv : b)
+        {
+            const std::string key = kv.first.as<std::string>();
+            if (key != "x" && key != "y")
+                return Status::error(path, where + "." + key, "unknown key (expected x and y)");
+        }
+        for (int a = 0; a < 2; ++a)
+        {
+            const std::string field = where + "." + axes[a];
+            const YAML::Node r = b[axes[a]];
+            if (!r || !r.IsSequence() || r.size() != 2)
+                return Status::error(path, field, "must be a list of two cell indices [first, last]");
+            for (int i = 0; i < 2; ++i)
+            {
+                try
+                {
+                    range[a][i] = r[i].as<int>();
+                }
+                catch (const YAML::Exception &)
+                {
+                    return Status::error(path, field, "'" + r[i].as<std::string>() + "' is not an integer cell index");
+                }
+            }
+            if (range[a][0] > range[a][1])
+                return Status::error(path, field, "first is greater than last");
+            const int size = a == 0 ? map.width : map.height;
+            if (range[a][1] < 0 || range[a][0] >= size)
+                return Status::error(path, field,
+                                     "outside the map (cells 0.." + std::to_string(size - 1) + ")");
+        }
+        out.push_back({range[0][0], range[1][0], range[0][1], range[1][1]});
+    }
+    return out;
+}
+
+struct Query
+{
+    std::vector<std::vector<double>> waypoints;  ///< start, via..., goal
+    std::vector<std::string> names;              ///< for errors: "--from", "--via", "line 3: start", ...
+    std::string file;                            ///< the batch file, or empty
+};
+
+/// docs/FORMAT.md "Query files".
+Result<std::vector<Query>> loadQueryFile(const std::string &path, std::size_t dim)
+{
+    std::ifstream in(path);
+    if (!in)
+        return Status::error(path, "--queries", "cannot open");
+    std::vector<Query> out;
+    std::string line;
+    for (std::size_t n = 1; std::getline(in, line); ++n)
+    {
+        if (const auto hash = line.find('#'); hash != std::string::npos)
+            line.resize(hash);
+        std::stringstream ss(line);
+        std::vector<std::string> items;
+        for (std::string item; ss >> item;)
+            items.push_back(item);
+        if (items.empty())
+            continue;
+        const std::string where = "line " + std::to_string(n);
+        if (items.size() < 2)
+            return Status::error(path, where, "needs a start and a goal (\"x1,y1 x2,y2\")");
+        Query q;
+        q.file = path;
+        for (std::size_t k = 0; k < items.size(); ++k)
+        {
+            const std::string name = where + ": " +
+                                     (k == 0                  ? std::string("start")
+                                      : k + 1 == items.size() ? std::string("goal")
+                                                              : "via " + std::to_string(k));
+            auto s = parseState(items[k], dim, path, name);
+            if (!s)
+                return s.status();
+            q.waypoints.push_back(std::move(*s));
+            q.names.push_back(name);
+        }
+        out.push_back(std::move(q));
+    }
+    if (out.empty())
+        return Status::error(path, "--queries", "holds no query");
+    return out;
+}
+
+nlohmann::json resultJson(const PlanResult &r, const Query &q)
+{
+    const BoltQueryStats &s = r.stats;
+    nlohmann::json j{{"solved", r.solved},
+                     {"status", r.status},
+                     {"start", q.waypoints.front()},
+                     {"goal", q.waypoints.back()},
+                     {"via", std::vector<std::vector<double>>(q.waypoints.begin() + 1, q.waypoints.end() - 1)},
+                     {"length", s.length},
+                     {"raw_length", s.rawLength},
+                     {"path", r.path},
+                     {"raw_path", r.rawPath},
+                     {"timings_ms",
+                      {{"total", s.totalSeconds * 1e3},
+                       {"connect", s.connectSeconds * 1e3},
+                       {"search", s.searchSeconds * 1e3},
+                       {"validate", s.validateSeconds * 1e3},
+                       {"repair", s.repairSeconds * 1e3},
+                       {"simplify", s.simplifySeconds * 1e3}}},
+                     {"searches", s.searches},
+                     {"invalidated_edges", s.invalidatedEdges},
+                     {"invalidated_vertices", s.invalidatedVertices},
+                     {"repair_draws", s.repairDraws},
+                     {"repair_vertices", s.repairVertices}};
+    if (!r.solved)
+        j["failure"] = r.failure;
+    return j;
+}
+}  // namespace
+
+int runQuery(const QueryCommand &c, std::ostream &out, std::ostream &err)
+{
+    const bool single = !c.from.empty() || !c.to.empty() || !c.via.empty();
+    if (single == !c.queries.empty())
+        return badInput(err, Status::error("", "--queries", "give either --from and --to (and --via) or --queries FILE"));
+    if (single && (c.from.empty() || c.to.empty()))
+        return badInput(err, Status::error("", c.from.empty() ? "--from" : "--to", "is required with --from/--to/--via"));
+    if (!(c.timeLimit > 0) || !std::isfinite(c.timeLimit))
+        return badInput(err, Status::error("", "--time-limit", "must be positive"));
+
+    auto rf = readRoadmapFile(c.file);
+    if (!rf)
+        return badInput(err, rf.status());
+    auto job = loadJob(c.job);
+    if (!job)
+        return badInput(err, job.status());
+    if (job->robot)
+        return badInput(err, Status::error(c.job, "space.robot", "bolt query works on map jobs only"));
+    auto base = makeSpace(*job);
+    if (!base)
+        return badInput(err, base.status());
+    const std::size_t d = (*base)->dimension();
+    if (rf->roadmap.dimension() != d)
+        return badInput(err, Status::error(c.file, "/roadmap@dimension",
+                                           std::to_string(rf->roadmap.dimension()) + " does not match space.dimension " +
+                                               std::to_string(d) + " of " + c.job));
+    std::shared_ptr<MapSpace> space = *base;
+    std::size_t addedBoxes = 0;
+    if (!c.obstacles.empty())
+    {
+        auto boxes = loadObstacleFile(c.obstacles, (*base)->map());
+        if (!boxes)
+            return badInput(err, boxes.status());
+        addedBoxes = boxes->size();
+        space = std::make_shared<MapSpace>(std::make_shared<const GridMap>(withBoxes((*base)->map(), *boxes)),
+                                           job->space.dimension, job->space.clearance, job->space.motionResolution);
+    }
+
+    std::vector<Query> queries;
+    if (single)
+    {
+        Query q;
+        std::vector<std::pair<std::string, std::string>> items{{c.from, "--from"}};
+        for (std::size_t k = 0; k < c.via.size(); ++k)
+            items.emplace_back(c.via[k], c.via.size() == 1 ? "--via" : "--via " + std::to_string(k + 1));
+        items.emplace_back(c.to, "--to");
+        for (const auto &[text, flag] : items)
+        {
+            auto s = parseState(text, d, "", flag);
+            if (!s)
+                return badInput(err, Status::error("", flag, s.status().message()));
+            q.waypoints.push_back(std::move(*s));
+            q.names.push_back(flag);
+        }
+        queries.push_back(std::move(q));
+    }
+    else
+    {
+        auto qs = loadQueryFile(c.queries, d);
+        if (!qs)
+            return badInput(err, qs.status());
+        queries = std::move(*qs);
+    }
+    const std::string env = addedBoxes ? " (with the added obstacles)" : "";
+    for (const Query &q : queries)
+        for (std::size_t k = 0; k < q.waypoints.size(); ++k)
+        {
+            if (!space->inBounds(q.waypoints[k].data()))
+                return badInput(err, Status::error(q.file, q.names[k], "outside the bounds of the space"));
+            if (!space->isValid(q.waypoints[k].data()))
+                return badInput(err, Status::error(q.file, q.names[k], "state is in collision" + env));
+        }
+
+    BoltPlannerOptions options;
+    if (c.repairSamples)
+        options.maxRepairSamples = *c.repairSamples;
+    RoadmapPlanner planner(*space, rf->roadmap, rf->meta.delta, options);
+    std::size_t solved = 0;
+    double totalMs = 0;
+    for (std::size_t i = 0; i < queries.size(); ++i)
+    {
+        const PlanResult r = planner.plan(queries[i].waypoints, c.timeLimit);
+        solved += r.solved;
+        totalMs += r.stats.totalSeconds * 1e3;
+        if (c.json)
+        {
+            nlohmann::json j = resultJson(r, queries[i]);
+            if (!single)
+                j["query"] = i;
+            out << j.dump() << "\n";
+        }
+        else
+        {
+            out << (single ? "" : "query " + std::to_string(i) + ": ");
+            if (r.solved)
+                out << "solved: length " << r.stats.length << " (roadmap path " << r.stats.rawLength << "), "
+                    << r.path.size() << " states, " << r.stats.totalSeconds * 1e3 << " ms";
+            else
+                out << "not solved: " << r.failure;
+            if (r.stats.invalidatedEdges || r.stats.repairDraws)
+                out << " [" << r.stats.invalidatedEdges << " edges invalidated, " << r.stats.repairVertices
+                    << " repair vertices]";
+            out << "\n";
+        }
+    }
+    if (!single)
+    {
+        if (c.json)
+            out << nlohmann::json{{"summary", {{"queries", queries.size()}, {"solved", solved}, {"total_ms", totalMs}}}}
+                       .dump()
+                << "\n";
+        else
+            out << "solved " << solved << " of " << queries.size() << " queries in " << totalMs << " ms\n";
+    }
+    return solved == queries.size() ? kExitOk : kExitFailure;
+}
+}  // namespace bolt
