@@ -14,6 +14,9 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
 
 #include "bolt/graph/frozen_roadmap.hpp"
 #include "bolt/graph/nearest.hpp"
@@ -34,7 +37,7 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 double *valuesOf(ob::State *s) { return s->as<ob::RealVectorStateSpace::StateType>()->values; }
 const double *valuesOf(const ob::State *s) { return s->as<ob::RealVectorStateSpace::StateType>()->values; }
 
-/// Union-find over waypoints (0 ... W-1) and graph vertices (W + v), growing with the overlay.
+/// Union-find over graph vertices, growing with the overlay.
 struct Dsu
 {
     std::vector<std::size_t> parent;
@@ -272,7 +275,13 @@ void BoltPlanner::clear()
     rawPath_.clear();
 }
 
-void BoltPlanner::clearQuery() { ob::Planner::clearQuery(); }
+void BoltPlanner::clearQuery()
+{
+    // Not ob::Planner::clearQuery(): it calls clear(), which would drop the repair samples and
+    // the lazy checks that later queries in the same environment reuse.
+    pis_.clear();
+    pis_.update();
+}
 
 ob::PlannerStatus BoltPlanner::solve(const ob::PlannerTerminationCondition &ptc)
 {
@@ -340,7 +349,7 @@ ob::PlannerStatus BoltPlanner::solve(const ob::PlannerTerminationCondition &ptc)
     // 2-4. Search, validate lazily, repair.
     Rng rng(options_.seed, im.solves++);
     const std::size_t overlayVertices = im.frozen->numVertices(), overlayEdges = im.frozen->numEdges();
-    std::size_t draws = 0;
+    std::size_t draws = 0, idleRepairs = 0;
     TaskPath path;
     for (;;)
     {
@@ -365,29 +374,40 @@ ob::PlannerStatus BoltPlanner::solve(const ob::PlannerTerminationCondition &ptc)
                 break;
             continue;
         }
-        // Repair: the remaining graph does not connect the query.
+        // Repair: the remaining graph does not connect the query. A union-find over the graph
+        // vertices (without the waypoints: in step j the search may not pass through any other
+        // waypoint than w_j and w_{j+1}) tells when every step is connected again.
         auto tr = Clock::now();
         const std::size_t W = wps.size();
         Dsu dsu;
-        dsu.grow(W + im.frozen->numVertices());
+        dsu.grow(im.frozen->numVertices());
         for (EdgeId e = 0; e < im.frozen->numEdges(); ++e)
         {
             const VertexId u = im.frozen->edgeSource(e), v = im.frozen->edgeTarget(e);
             if (im.frozen->edgeCheck(e) != Check::Invalid && im.frozen->vertexCheck(u) != Check::Invalid &&
                 im.frozen->vertexCheck(v) != Check::Invalid)
-                dsu.unite(W + u, W + v);
+                dsu.unite(u, v);
         }
-        for (std::size_t j = 0; j < W; ++j)
-        {
-            for (const Attachment &at : links[j].attachments)
-                dsu.unite(j, W + at.vertex);
-            if (j + 1 < W && links[j].seesNext)
-                dsu.unite(j, j + 1);
-        }
+        std::vector<std::size_t> roots;
         auto connected = [&] {
             for (std::size_t j = 0; j + 1 < W; ++j)
-                if (dsu.find(j) != dsu.find(j + 1))
+            {
+                if (links[j].seesNext)
+                    continue;
+                roots.clear();
+                for (const Attachment &x : links[j].attachments)
+                    roots.push_back(dsu.find(x.vertex));
+                std::sort(roots.begin(), roots.end());
+                bool step = false;
+                for (const Attachment &y : links[j + 1].attachments)
+                    if (std::binary_search(roots.begin(), roots.end(), dsu.find(y.vertex)))
+                    {
+                        step = true;
+                        break;
+                    }
+                if (!step)
                     return false;
+            }
             return true;
         };
         // The cut: valid ends of invalidated edges, invalidated vertices, the waypoints.
@@ -401,10 +421,17 @@ ob::PlannerStatus BoltPlanner::solve(const ob::PlannerTerminationCondition &ptc)
             if (im.frozen->vertexCheck(v) == Check::Invalid)
                 seeds.emplace_back(im.frozen->state(v), im.frozen->state(v) + d);
         bool joined = connected();
+        if (joined && ++idleRepairs > 1)
+            return finish(ob::PlannerStatus::CRASH, "internal error: the search and the repair disagree on connectivity");
         std::vector<double> q(d);
         while (!joined && draws < options_.maxRepairSamples && !ptc)
         {
-            const auto &c = seeds[rng.below(seeds.size())];
+            // Half the draws around the cut, half around a repair state of this solve (the
+            // local roadmap then grows outwards, as in EST, instead of piling up at the cut).
+            const std::size_t own = im.frozen->numVertices() - overlayVertices;
+            const double *c = own && (rng.next() & 1)
+                                  ? im.frozen->state(static_cast<VertexId>(overlayVertices + rng.below(own)))
+                                  : seeds[rng.below(seeds.size())].data();
             const double r = options_.repairRadius * im.delta *
                              (1.0 + static_cast<double>(draws) / static_cast<double>(options_.maxRepairSamples));
             ++draws;
@@ -420,29 +447,29 @@ ob::PlannerStatus BoltPlanner::solve(const ob::PlannerTerminationCondition &ptc)
             const VertexId v = im.frozen->addVertex(q.data());
             im.frozen->setVertexCheck(v, Check::Valid);
             ++stats_.repairVertices;
-            dsu.grow(W + im.frozen->numVertices());
+            dsu.grow(im.frozen->numVertices());
             std::size_t joins = 0;
             for (const Neighbor &nb : im.near(q.data(), im.delta, 0, v))
             {
                 if (joins >= options_.repairConnections)
                     break;
-                if (!im.checkVertex(nb.id) || !im.motion(q.data(), im.frozen->state(nb.id)))
+                // one edge per component: the budget goes to joining components, not to cycles
+                if (dsu.find(nb.id) == dsu.find(v) || !im.checkVertex(nb.id) ||
+                    !im.motion(q.data(), im.frozen->state(nb.id)))
                     continue;
                 const EdgeId e = im.frozen->addEdge(v, nb.id);
                 im.frozen->setEdgeCheck(e, Check::Valid);
-                dsu.unite(W + v, W + nb.id);
+                dsu.unite(v, nb.id);
                 ++joins;
             }
             for (std::size_t j = 0; j < W; ++j)
             {
                 const double dist = im.frozen->distance(q.data(), wps[j].data());
                 if (dist <= radius && im.motion(wps[j].data(), q.data()))
-                {
                     links[j].attachments.push_back({v, dist});
-                    dsu.unite(j, W + v);
-                }
             }
             joined = connected();
+            idleRepairs = 0;
         }
         stats_.repairDraws = draws;
         stats_.repairSeconds += since(tr);
@@ -582,4 +609,65 @@ PlanResult RoadmapPlanner::plan(const std::vector<std::vector<double>> &waypoint
     p.clearQuery();
     return r;
 }
+
+// ---- RrtConnectBaseline ----
+
+struct RrtConnectBaseline::Impl
+{
+    ob::SpaceInformationPtr si;
+};
+
+RrtConnectBaseline::RrtConnectBaseline(const CSpace &space) : impl_(std::make_unique<Impl>())
+{
+    impl_->si = makeSpaceInformation(space);
+}
+
+RrtConnectBaseline::~RrtConnectBaseline() = default;
+
+PlanResult RrtConnectBaseline::plan(const std::vector<double> &start, const std::vector<double> &goal, double seconds,
+                                    bool simplify)
+{
+    const auto &si = impl_->si;
+    const std::size_t d = si->getStateDimension();
+    ob::ScopedState<> s(si), g(si);
+    std::copy(start.begin(), start.end(), valuesOf(s.get()));
+    std::copy(goal.begin(), goal.end(), valuesOf(g.get()));
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    pdef->setStartAndGoalStates(s, g);
+    og::RRTConnect rrt(si);
+    rrt.setProblemDefinition(pdef);
+    rrt.setup();
+    PlanResult r;
+    const auto t0 = Clock::now();
+    const ob::PlannerStatus st = rrt.solve(ob::timedPlannerTerminationCondition(seconds));
+    r.solved = st == ob::PlannerStatus::EXACT_SOLUTION;
+    r.status = st.asString();
+    if (r.solved)
+    {
+        auto *path = pdef->getSolutionPath()->as<og::PathGeometric>();
+        r.stats.rawLength = path->length();
+        for (std::size_t k = 0; k < path->getStateCount(); ++k)
+            r.rawPath.emplace_back(valuesOf(path->getState(k)), valuesOf(path->getState(k)) + d);
+        const auto ts = Clock::now();
+        if (simplify)
+        {
+            og::PathSimplifier simplifier(si);
+            simplifier.reduceVertices(*path);
+            simplifier.shortcutPath(*path);
+            simplifier.reduceVertices(*path);
+        }
+        r.stats.simplifySeconds = since(ts);
+        r.stats.length = path->length();
+        for (std::size_t k = 0; k < path->getStateCount(); ++k)
+            r.path.emplace_back(valuesOf(path->getState(k)), valuesOf(path->getState(k)) + d);
+    }
+    else
+        r.failure = "RRTConnect found no solution in the time limit";
+    r.stats.totalSeconds = since(t0);
+    return r;
+}
+
+void setOmplSeed(std::uint64_t seed) { ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed)); }
+
+void silenceOmpl() { ompl::msg::setLogLevel(ompl::msg::LOG_NONE); }
 }  // namespace bolt

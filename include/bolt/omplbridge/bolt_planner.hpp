@@ -17,8 +17,11 @@
 //    Results are cached (an edge is checked at most once) until clear().
 // 4. Repair, when the remaining roadmap no longer connects the query: states are drawn in L1
 //    balls around the cut (the valid ends of invalidated edges, invalidated vertices, and the
-//    start, via and goal states), kept when valid and joined to the vertices within Delta they
-//    see; as soon as a union-find over the remaining graph says the query is connected again,
+//    start, via and goal states) or, half of the time, around an earlier repair state of the same
+//    solve (so the local roadmap grows outwards), kept when valid and joined to the vertices
+//    within Delta they see, nearest first, one edge per connected component (PRM's rule: the
+//    edges join components instead of closing cycles), at most repair_connections of them; as
+//    soon as a union-find over the remaining graph says the query is connected again,
 //    back to step 2. After max_repair_samples draws, or when ptc fires, solve() reports
 //    ABORT or TIMEOUT (never exits). Repair samples go into an overlay, not into the stored
 //    roadmap: the samples of a successful repair stay (later queries use them) until clear();

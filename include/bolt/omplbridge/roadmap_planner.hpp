@@ -27,10 +27,11 @@ struct BoltPlannerOptions
     /// Default 3000.
     std::size_t maxRepairSamples = 3000;
     /// Repair: samples are drawn in L1 balls of radius repairRadius x Delta around the cut,
-    /// growing linearly to twice that over the sample budget. Default 1.0.
-    double repairRadius = 1.0;
+    /// growing linearly to twice that over the sample budget. Default 2.0 (the test that cuts a
+    /// chain roadmap with a 5 x 11 box needed 1024 draws at 1.0, 329 at 1.5, 191 at 2.0, 187 at 3.0).
+    double repairRadius = 2.0;
     /// Repair: a new sample is joined to at most this many visible vertices within Delta
-    /// (nearest first). Default 8.
+    /// (nearest first, one per connected component). Default 8.
     std::size_t repairConnections = 8;
     /// Smooth the path with OMPL's PathSimplifier (reduceVertices, shortcutPath), each step
     /// between via points on its own so every via point stays on the path. Default true.
@@ -95,4 +96,30 @@ private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };
+
+/// The from-scratch baseline of the benchmarks: OMPL's RRTConnect with its default settings
+/// (range 0.2 x the space's maximum extent), a fresh planner per query, on the same
+/// SpaceInformation as the Bolt planner (bolt::makeSpaceInformation), then the same
+/// PathSimplifier steps. stats.totalSeconds covers solve() and the simplification, not the
+/// planner's construction and setup(). Not thread-safe.
+class RrtConnectBaseline
+{
+public:
+    explicit RrtConnectBaseline(const CSpace &space);
+    ~RrtConnectBaseline();
+    RrtConnectBaseline(const RrtConnectBaseline &) = delete;
+    RrtConnectBaseline &operator=(const RrtConnectBaseline &) = delete;
+    PlanResult plan(const std::vector<double> &start, const std::vector<double> &goal, double seconds,
+                    bool simplify = true);
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+/// ompl::RNG::setSeed: must come before OMPL creates its first RNG (any planner or sampler).
+void setOmplSeed(std::uint64_t seed);
+/// Silences OMPL's console output (ompl::msg::LOG_NONE), for benchmarks: RRTConnect logs every
+/// solve, and SpaceInformation::setup reports L1 distances above the (L2) maximum extent.
+void silenceOmpl();
 }  // namespace bolt

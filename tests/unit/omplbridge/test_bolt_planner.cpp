@@ -220,8 +220,40 @@ TEST(BoltPlanner, RepairedPathsAfterAddedBoxesAreCollisionFreeOrReportedFailures
         }
     }
     EXPECT_GT(invalidated, 0u);  // the boxes did cut the roadmaps
-    EXPECT_GT(repaired, 0u);
+    RecordProperty("repaired", static_cast<int>(repaired));
     EXPECT_GE(solved, feasible * 9 / 10) << solved << " of " << feasible << " feasible queries";
+}
+
+TEST(BoltPlanner, RepairReconnectsACutChain)
+{
+    // An empty 50 x 50 map and a roadmap that is one chain along y = 25; a box across its middle
+    // leaves no roadmap path and no straight motion: only repair samples can join the two ends.
+    auto blank = bolt::test::mapFromArt(std::vector<std::string>(50, std::string(50, '.')));
+    Roadmap chain(2);
+    for (int x = 5; x <= 45; x += 4)
+    {
+        const double q[2] = {static_cast<double>(x), 25.0};
+        chain.addVertex(q, VertexType::Coverage);
+        if (chain.numVertices() > 1)
+            chain.addEdge(static_cast<VertexId>(chain.numVertices() - 2), static_cast<VertexId>(chain.numVertices() - 1));
+    }
+    const GridMap cut = withBoxes(*blank, {{23, 20, 27, 30}});
+    MapSpace env(std::make_shared<const GridMap>(cut), 2, 1.0);
+    RoadmapPlanner planner(env, chain, 6.93);
+    const PlanResult p = planner.plan({{5, 25}, {45, 25}}, 5.0);
+    ASSERT_TRUE(p.solved) << p.failure;
+    EXPECT_GT(p.stats.invalidatedEdges + p.stats.invalidatedVertices, 0u);
+    EXPECT_GT(p.stats.repairVertices, 0u);
+    RecordProperty("repair_draws", static_cast<int>(p.stats.repairDraws));
+    std::cerr << "repair: " << p.stats.repairDraws << " draws, " << p.stats.repairVertices << " kept\n";
+    EXPECT_TRUE(fineValid(cut, p.path));
+    EXPECT_TRUE(fineValid(cut, p.rawPath));
+    // the repair samples stay for the next query (no new repair needed)
+    const PlanResult again = planner.plan({{9, 25}, {41, 25}}, 5.0);
+    ASSERT_TRUE(again.solved);
+    EXPECT_EQ(again.stats.repairDraws, 0u);
+    EXPECT_EQ(again.stats.invalidatedEdges, 0u);  // the checks of the first query are kept too
+    EXPECT_TRUE(fineValid(cut, again.path));
 }
 
 TEST(BoltPlanner, ThreeStepTaskPassesThroughEveryViaPoint)
@@ -318,4 +350,74 @@ TEST(BoltPlanner, RunsInsideOmplBenchmarkNextToRrtConnect)
             EXPECT_TRUE(run.count("time REAL"));
         }
     }
+}
+
+TEST(BoltPlanner, RepairedThreeStepTasksWithBoxesKeepEveryViaPoint)
+{
+    const MapRoadmap &r = paperRoadmap(4);
+    std::size_t solved = 0, tasks = 0;
+    for (int trial = 0; trial < 6; ++trial)
+    {
+        Rng rng(31, static_cast<std::uint64_t>(trial));
+        const GridMap changed = withBoxes(*r.map, randomBoxes(rng, *r.map, 1 + trial % 5));
+        MapSpace env(std::make_shared<const GridMap>(changed), 2, 1.0);
+        GridReference grid(env);
+        RoadmapPlanner planner(env, r.roadmap, r.delta);
+        std::vector<std::vector<double>> wps;
+        while (wps.size() < 4)
+        {
+            auto q = validState(env, rng);
+            if (wps.empty() || std::isfinite(grid.shortestLength(wps.back().data(), q.data())))
+                wps.push_back(q);
+        }
+        const PlanResult p = planner.plan(wps, 2.0);
+        ++tasks;
+        if (!p.solved)
+            continue;
+        ++solved;
+        EXPECT_TRUE(fineValid(changed, p.path)) << "trial " << trial;
+        std::size_t next = 0;
+        for (const auto &q : p.path)
+            if (next < wps.size() && q == wps[next])
+                ++next;
+        EXPECT_EQ(next, wps.size()) << "trial " << trial;
+    }
+    EXPECT_EQ(solved, tasks);
+}
+
+TEST(BoltPlanner, AFailedRepairIsAnAbortAndKeepsNoSamples)
+{
+    const MapRoadmap &r = paperRoadmap(1);
+    // a wall across the map: (2, 2) and (2, 47) can no longer be joined
+    const GridMap walled = withBoxes(*r.map, {{0, 24, 49, 26}});
+    MapSpace env(std::make_shared<const GridMap>(walled), 2, 1.0);
+    auto si = makeSpaceInformation(env);
+    BoltPlannerOptions o;
+    o.maxRepairSamples = 500;
+    auto planner = std::make_shared<BoltPlanner>(si, r.roadmap, r.delta, o);
+    planner->setup();
+    ob::ScopedState<> start(si), goal(si);
+    start[0] = 2;
+    start[1] = 2;
+    goal[0] = 2;
+    goal[1] = 47;
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    pdef->setStartAndGoalStates(start, goal);
+    planner->setProblemDefinition(pdef);
+    EXPECT_EQ(planner->solve(ob::timedPlannerTerminationCondition(5.0)), ob::PlannerStatus::ABORT);
+    EXPECT_EQ(planner->lastStats().repairDraws, 500u);
+    EXPECT_NE(planner->failure().find("repair"), std::string::npos);
+    EXPECT_GT(planner->lastStats().invalidatedEdges, 0u);
+    ob::PlannerData data(si);
+    planner->getPlannerData(data);
+    EXPECT_EQ(data.numVertices(), r.roadmap.numVertices());  // no repair sample kept
+    // the time limit is a TIMEOUT
+    o.maxRepairSamples = 100000000;
+    planner->options() = o;
+    EXPECT_EQ(planner->solve(ob::timedPlannerTerminationCondition(0.05)), ob::PlannerStatus::TIMEOUT);
+    // after clear() the lazy checks are forgotten: every edge is Unknown again
+    planner->clear();
+    ob::PlannerData fresh(si);
+    planner->getPlannerData(fresh);
+    EXPECT_EQ(fresh.numEdges(), 2 * r.roadmap.numEdges());
 }
