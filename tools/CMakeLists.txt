@@ -11,3 +11,7 @@ target_link_libraries(bolt_bench_memory PRIVATE bolt::graph bolt::lattice bolt_w
 add_executable(bolt_bench_nn bench_nn.cpp)
 target_link_libraries(bolt_bench_nn PRIVATE bolt::graph bolt::omplbridge CLI11::CLI11 nlohmann_json::nlohmann_json
   bolt_warnings)
+
+# Query benchmark (docs/BENCHMARKS.md, "Queries and repair"): Bolt planner vs RRTConnect.
+add_executable(bolt_bench_query bench_query.cpp)
+target_link_libraries(bolt_bench_query PRIVATE bolt::run CLI11::CLI11 nlohmann_json::nlohmann_json bolt_warnings)

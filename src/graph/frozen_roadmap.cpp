@@ -4,12 +4,11 @@
 #include <cmath>
 #include <functional>
 #include <stdexcept>
-#include <unordered_map>
 
 namespace bolt
 {
 FrozenRoadmap::FrozenRoadmap(const Roadmap &g)
-  : dim_(g.dimension()), baseVertices_(g.numVertices()), states_(g.states())
+    : dim_(g.dimension()), baseVertices_(g.numVertices()), states_(g.states())
 {
     const std::vector<Edge> edges = g.edges();
     baseEdges_ = edges.size();
@@ -121,23 +120,23 @@ TaskPath FrozenRoadmap::search(const std::vector<std::vector<double>> &waypoints
     std::vector<double> chain(K + 1, 0.0);
     for (std::size_t j = K; j-- > 0;)
         chain[j] = distance(waypoints[j].data(), waypoints[j + 1].data()) + chain[j + 1];
-    // graph vertex -> (waypoint, length) it is attached to
-    std::unordered_map<VertexId, std::vector<std::pair<std::size_t, double>>> reverse;
+    Scratch &s = scratch_;
+    // graph vertex -> the attachments that reach it, sorted by vertex
+    s.reverse.clear();
     for (std::size_t j = 0; j < links.size(); ++j)
-        for (const Attachment &a : links[j].attachments)
-            reverse[a.vertex].emplace_back(j, a.length);
+        for (std::size_t k = 0; k < links[j].attachments.size(); ++k)
+            if (links[j].attachments[k].check != Check::Invalid)
+                s.reverse.emplace_back(links[j].attachments[k].vertex, j, k);
+    std::sort(s.reverse.begin(), s.reverse.end());
 
-    auto pointOf = [&](std::size_t local) -> const double * {
-        return local < N ? state(static_cast<VertexId>(local)) : waypoints[local - N].data();
-    };
-    auto heuristic = [&](std::size_t layer, std::size_t local) {
-        return distance(pointOf(local), waypoints[layer + 1].data()) + chain[layer + 1];
-    };
+    auto pointOf = [&](std::size_t local) -> const double *
+    { return local < N ? state(static_cast<VertexId>(local)) : waypoints[local - N].data(); };
+    auto heuristic = [&](std::size_t layer, std::size_t local)
+    { return distance(pointOf(local), waypoints[layer + 1].data()) + chain[layer + 1]; };
     // The node of waypoint j entered from layer j - 1: the start of layer j, or the goal.
     auto waypointNode = [&](std::size_t j) { return j < K ? j * n + N + j : (K - 1) * n + N + K; };
     const std::size_t startNode = N, goalNode = waypointNode(K);
 
-    Scratch &s = scratch_;
     const std::size_t total = K * n;
     if (s.stamp.size() < total)
     {
@@ -145,6 +144,7 @@ TaskPath FrozenRoadmap::search(const std::vector<std::vector<double>> &waypoints
         s.dist.resize(total);
         s.pred.resize(total);
         s.predEdge.resize(total);
+        s.predLink.resize(total);
         s.closed.resize(total);
     }
     if (++s.generation == 0)
@@ -153,15 +153,17 @@ TaskPath FrozenRoadmap::search(const std::vector<std::vector<double>> &waypoints
         s.generation = 1;
     }
     const std::uint32_t gen = s.generation;
-    using Entry = std::pair<double, std::size_t>;  // (f, node); min-heap, ties by node id
-    std::vector<Entry> heap;
-    auto relax = [&](std::size_t from, std::size_t to, double nd, EdgeId e) {
+    auto &heap = s.heap;  // (f, node); min-heap, ties by node id
+    heap.clear();
+    auto relax = [&](std::size_t from, std::size_t to, double nd, EdgeId e, long link)
+    {
         if (s.stamp[to] == gen && (s.closed[to] || nd >= s.dist[to]))
             return;
         s.stamp[to] = gen;
         s.dist[to] = nd;
         s.pred[to] = from;
         s.predEdge[to] = e;
+        s.predLink[to] = link;
         s.closed[to] = false;
         heap.emplace_back(nd + heuristic(to / n, to % n), to);
         std::push_heap(heap.begin(), heap.end(), std::greater<>());
@@ -170,6 +172,7 @@ TaskPath FrozenRoadmap::search(const std::vector<std::vector<double>> &waypoints
     s.dist[startNode] = 0;
     s.pred[startNode] = startNode;
     s.predEdge[startNode] = kNoEdge;
+    s.predLink[startNode] = -1;
     s.closed[startNode] = false;
     heap.emplace_back(heuristic(0, N), startNode);
     bool reached = false;
@@ -192,22 +195,30 @@ TaskPath FrozenRoadmap::search(const std::vector<std::vector<double>> &waypoints
         {
             // the start of this layer: waypoint `layer`
             const std::size_t j = local - N;
-            for (const Attachment &a : links[j].attachments)
-                if (checkV_[a.vertex] != Check::Invalid)
-                    relax(u, base + a.vertex, du + a.length, kNoEdge);
-            if (links[j].seesNext)
-                relax(u, waypointNode(j + 1), du + distance(waypoints[j].data(), waypoints[j + 1].data()), kNoEdge);
+            const auto &att = links[j].attachments;
+            for (std::size_t k = 0; k < att.size(); ++k)
+                if (att[k].check != Check::Invalid && checkV_[att[k].vertex] != Check::Invalid)
+                    relax(u, base + att[k].vertex, du + att[k].length, kNoEdge, static_cast<long>((j << 32) | k));
+            if (links[j].next != Check::Invalid)
+                relax(u, waypointNode(j + 1), du + distance(waypoints[j].data(), waypoints[j + 1].data()), kNoEdge, -2);
             continue;
         }
         const auto v = static_cast<VertexId>(local);
-        forEachEdge(v, [&](VertexId w, EdgeId e) {
-            if (checkE_[e] != Check::Invalid && checkV_[w] != Check::Invalid)
-                relax(u, base + w, du + edgeW_[e], e);
-        });
-        if (auto it = reverse.find(v); it != reverse.end())
-            for (const auto &[j, len] : it->second)
-                if (j == layer + 1)
-                    relax(u, waypointNode(j), du + len, kNoEdge);
+        forEachEdge(v,
+                    [&](VertexId w, EdgeId e)
+                    {
+                        if (checkE_[e] != Check::Invalid && checkV_[w] != Check::Invalid)
+                            relax(u, base + w, du + edgeW_[e], e, -1);
+                    });
+        auto it =
+            std::lower_bound(s.reverse.begin(), s.reverse.end(), std::make_tuple(v, std::size_t{0}, std::size_t{0}));
+        for (; it != s.reverse.end() && std::get<0>(*it) == v; ++it)
+        {
+            const auto [vv, j, k] = *it;
+            if (j == layer + 1)
+                relax(u, waypointNode(j), du + links[j].attachments[k].length, kNoEdge,
+                      static_cast<long>((j << 32) | k));
+        }
     }
     if (!reached)
         return result;
@@ -221,6 +232,13 @@ TaskPath FrozenRoadmap::search(const std::vector<std::vector<double>> &waypoints
         st.isWaypoint = local >= N;
         st.index = st.isWaypoint ? local - N : local;
         st.edge = s.predEdge[x];
+        const long link = s.predLink[x];
+        st.direct = link == -2;
+        if (link >= 0)
+        {
+            st.linkWaypoint = link >> 32;
+            st.linkIndex = static_cast<std::size_t>(link & 0xffffffffL);
+        }
         result.steps.push_back(st);
         if (x == startNode)
             break;

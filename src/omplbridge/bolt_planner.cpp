@@ -32,10 +32,19 @@ namespace bolt
 namespace
 {
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double since(Clock::time_point t0)
+{
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
-double *valuesOf(ob::State *s) { return s->as<ob::RealVectorStateSpace::StateType>()->values; }
-const double *valuesOf(const ob::State *s) { return s->as<ob::RealVectorStateSpace::StateType>()->values; }
+double *valuesOf(ob::State *s)
+{
+    return s->as<ob::RealVectorStateSpace::StateType>()->values;
+}
+const double *valuesOf(const ob::State *s)
+{
+    return s->as<ob::RealVectorStateSpace::StateType>()->values;
+}
 
 /// Union-find over graph vertices, growing with the overlay.
 struct Dsu
@@ -117,7 +126,7 @@ struct BoltPlanner::Impl
         if (c == Check::Unknown)
         {
             c = motion(frozen->state(frozen->edgeSource(e)), frozen->state(frozen->edgeTarget(e))) ? Check::Valid
-                                                                                                      : Check::Invalid;
+                                                                                                   : Check::Invalid;
             frozen->setEdgeCheck(e, c);
             if (c == Check::Invalid)
                 ++invalidEdges;
@@ -141,20 +150,46 @@ struct BoltPlanner::Impl
             out.resize(k);
         return out;
     }
-    /// Every visible vertex within the radius; when none, the visible ones among the k nearest.
-    WaypointLinks attach(const double *q, double radius, std::size_t k)
+    /// Candidates (checked lazily, when a path uses them): the vertices within the radius not
+    /// known to be invalid; when there are none, the k nearest.
+    WaypointLinks attach(const double *q, double radius, std::size_t k) const
     {
         WaypointLinks links;
         for (int pass = 0; pass < 2 && links.attachments.empty(); ++pass)
             for (const Neighbor &nb : near(q, radius, pass == 0 ? 0 : k, kNoEdge))
-                if (checkVertex(nb.id) && motion(q, frozen->state(nb.id)))
-                    links.attachments.push_back({nb.id, nb.distance});
+                if (frozen->vertexCheck(nb.id) != Check::Invalid)
+                    links.attachments.push_back({nb.id, nb.distance, Check::Unknown});
         return links;
+    }
+    /// The k nearest not among the candidates yet (for a waypoint whose every candidate within
+    /// the radius turned out invalid). False when there is nothing new to try.
+    bool addFallback(WaypointLinks &links, const double *q, std::size_t k) const
+    {
+        bool added = false;
+        for (const Neighbor &nb : near(q, 0, k, kNoEdge))
+        {
+            bool known = false;
+            for (const Attachment &a : links.attachments)
+                known = known || a.vertex == nb.id;
+            if (!known && frozen->vertexCheck(nb.id) != Check::Invalid)
+            {
+                links.attachments.push_back({nb.id, nb.distance, Check::Unknown});
+                added = true;
+            }
+        }
+        return added;
+    }
+    /// Lazy check of one attachment (the vertex and the straight motion to it).
+    bool checkLink(Attachment &a, const double *q)
+    {
+        if (a.check == Check::Unknown)
+            a.check = checkVertex(a.vertex) && motion(q, frozen->state(a.vertex)) ? Check::Valid : Check::Invalid;
+        return a.check == Check::Valid;
     }
 };
 
 BoltPlanner::BoltPlanner(const ob::SpaceInformationPtr &si, const BoltPlannerOptions &options)
-  : ob::Planner(si, "Bolt"), impl_(std::make_unique<Impl>()), options_(options)
+    : ob::Planner(si, "Bolt"), impl_(std::make_unique<Impl>()), options_(options)
 {
     impl_->si = si.get();
     specs_.approximateSolutions = false;
@@ -170,20 +205,21 @@ BoltPlanner::BoltPlanner(const ob::SpaceInformationPtr &si, const BoltPlannerOpt
         "max_repair_samples", [this](unsigned v) { options_.maxRepairSamples = v; },
         [this] { return static_cast<unsigned>(options_.maxRepairSamples); });
     params_.declareParam<double>(
-        "repair_radius", [this](double v) { options_.repairRadius = v; },
-        [this] { return options_.repairRadius; });
+        "repair_radius", [this](double v) { options_.repairRadius = v; }, [this] { return options_.repairRadius; });
     params_.declareParam<unsigned>(
         "repair_connections", [this](unsigned v) { options_.repairConnections = v; },
         [this] { return static_cast<unsigned>(options_.repairConnections); });
     params_.declareParam<bool>(
         "simplify", [this](bool v) { options_.simplify = v; }, [this] { return options_.simplify; });
+    params_.declareParam<bool>(
+        "check_around", [this](bool v) { options_.checkAround = v; }, [this] { return options_.checkAround; });
     if (const Status s = options_.validate(); !s)
         throw std::invalid_argument("BoltPlanner: " + s.toString());
 }
 
 BoltPlanner::BoltPlanner(const ob::SpaceInformationPtr &si, Roadmap roadmap, double delta,
                          const BoltPlannerOptions &options)
-  : BoltPlanner(si, options)
+    : BoltPlanner(si, options)
 {
     if (const Status s = setRoadmap(std::move(roadmap), delta); !s)
         throw std::invalid_argument("BoltPlanner: " + s.toString());
@@ -298,7 +334,8 @@ ob::PlannerStatus BoltPlanner::solve(const ob::PlannerTerminationCondition &ptc)
     }
     im.invalidEdges = im.invalidVertices = 0;
     const std::size_t d = im.dim();
-    auto finish = [&](ob::PlannerStatus::StatusType st, std::string why) {
+    auto finish = [&](ob::PlannerStatus::StatusType st, std::string why)
+    {
         failure_ = std::move(why);
         stats_.invalidatedEdges = im.invalidEdges;
         stats_.invalidatedVertices = im.invalidVertices;
@@ -338,12 +375,9 @@ ob::PlannerStatus BoltPlanner::solve(const ob::PlannerTerminationCondition &ptc)
     auto tc = Clock::now();
     const double radius = options_.connectionRadius > 0 ? options_.connectionRadius : im.delta;
     std::vector<WaypointLinks> links;
+    std::vector<char> fallback(wps.size(), 0);  // the k nearest were added
     for (std::size_t j = 0; j < wps.size(); ++j)
-    {
         links.push_back(im.attach(wps[j].data(), radius, options_.connectionK));
-        if (j + 1 < wps.size())
-            links.back().seesNext = im.motion(wps[j].data(), wps[j + 1].data());
-    }
     stats_.connectSeconds = since(tc);
 
     // 2-4. Search, validate lazily, repair.
@@ -366,13 +400,59 @@ ob::PlannerStatus BoltPlanner::solve(const ob::PlannerTerminationCondition &ptc)
             for (const TaskPathStep &s : path.steps)
                 if (!s.isWaypoint && !im.checkVertex(static_cast<VertexId>(s.index)))
                     ok = false;
-            for (std::size_t k = 0; ok && k < path.steps.size(); ++k)
-                if (path.steps[k].edge != kNoEdge && !im.checkEdge(path.steps[k].edge))
-                    ok = false;
+            for (std::size_t k = 1; ok && k < path.steps.size(); ++k)
+            {
+                const TaskPathStep &s = path.steps[k];
+                if (s.linkWaypoint >= 0)
+                {
+                    const auto j = static_cast<std::size_t>(s.linkWaypoint);
+                    ok = im.checkLink(links[j].attachments[s.linkIndex], wps[j].data());
+                    if (!ok && options_.checkAround)
+                        for (Attachment &a : links[j].attachments)
+                            im.checkLink(a, wps[j].data());
+                }
+                else if (s.direct)
+                {
+                    WaypointLinks &l = links[s.index - 1];
+                    if (l.next == Check::Unknown)
+                        l.next =
+                            im.motion(wps[s.index - 1].data(), wps[s.index].data()) ? Check::Valid : Check::Invalid;
+                    ok = l.next == Check::Valid;
+                }
+                else if (s.edge != kNoEdge)
+                {
+                    ok = im.checkEdge(s.edge);
+                    if (!ok && options_.checkAround)
+                    {
+                        // An obstacle that cuts this edge likely cuts its neighbours too: check the
+                        // other unknown edges at both ends now rather than one per A* round.
+                        for (VertexId x : {im.frozen->edgeSource(s.edge), im.frozen->edgeTarget(s.edge)})
+                            if (im.frozen->vertexCheck(x) == Check::Valid)
+                                im.frozen->forEachEdge(x, [&](VertexId, EdgeId e) { im.checkEdge(e); });
+                    }
+                }
+            }
             stats_.validateSeconds += since(tv);
             if (ok)
                 break;
             continue;
+        }
+        // No path: first widen the candidates of a waypoint whose every candidate was invalid
+        // (the k nearest, as bolt::solveQuery does when it sees no vertex within the radius).
+        {
+            bool widened = false;
+            for (std::size_t j = 0; j < wps.size(); ++j)
+            {
+                bool allInvalid = true;
+                for (const Attachment &a : links[j].attachments)
+                    allInvalid = allInvalid && a.check == Check::Invalid;
+                if (fallback[j] || !allInvalid)
+                    continue;
+                fallback[j] = 1;
+                widened = im.addFallback(links[j], wps[j].data(), options_.connectionK) || widened;
+            }
+            if (widened)
+                continue;
         }
         // Repair: the remaining graph does not connect the query. A union-find over the graph
         // vertices (without the waypoints: in step j the search may not pass through any other
@@ -389,18 +469,21 @@ ob::PlannerStatus BoltPlanner::solve(const ob::PlannerTerminationCondition &ptc)
                 dsu.unite(u, v);
         }
         std::vector<std::size_t> roots;
-        auto connected = [&] {
+        auto connected = [&]
+        {
             for (std::size_t j = 0; j + 1 < W; ++j)
             {
-                if (links[j].seesNext)
+                if (links[j].next != Check::Invalid)
                     continue;
                 roots.clear();
                 for (const Attachment &x : links[j].attachments)
-                    roots.push_back(dsu.find(x.vertex));
+                    if (x.check != Check::Invalid && im.frozen->vertexCheck(x.vertex) != Check::Invalid)
+                        roots.push_back(dsu.find(x.vertex));
                 std::sort(roots.begin(), roots.end());
                 bool step = false;
                 for (const Attachment &y : links[j + 1].attachments)
-                    if (std::binary_search(roots.begin(), roots.end(), dsu.find(y.vertex)))
+                    if (y.check != Check::Invalid && im.frozen->vertexCheck(y.vertex) != Check::Invalid &&
+                        std::binary_search(roots.begin(), roots.end(), dsu.find(y.vertex)))
                     {
                         step = true;
                         break;
@@ -422,7 +505,8 @@ ob::PlannerStatus BoltPlanner::solve(const ob::PlannerTerminationCondition &ptc)
                 seeds.emplace_back(im.frozen->state(v), im.frozen->state(v) + d);
         bool joined = connected();
         if (joined && ++idleRepairs > 1)
-            return finish(ob::PlannerStatus::CRASH, "internal error: the search and the repair disagree on connectivity");
+            return finish(ob::PlannerStatus::CRASH,
+                          "internal error: the search and the repair disagree on connectivity");
         std::vector<double> q(d);
         while (!joined && draws < options_.maxRepairSamples && !ptc)
         {
@@ -466,7 +550,7 @@ ob::PlannerStatus BoltPlanner::solve(const ob::PlannerTerminationCondition &ptc)
             {
                 const double dist = im.frozen->distance(q.data(), wps[j].data());
                 if (dist <= radius && im.motion(wps[j].data(), q.data()))
-                    links[j].attachments.push_back({v, dist});
+                    links[j].attachments.push_back({v, dist, Check::Valid});
             }
             joined = connected();
             idleRepairs = 0;
@@ -481,17 +565,17 @@ ob::PlannerStatus BoltPlanner::solve(const ob::PlannerTerminationCondition &ptc)
             stats_.repairVertices = 0;
             if (ptc)
                 return finish(ob::PlannerStatus::TIMEOUT, "time limit reached during repair");
-            return finish(ob::PlannerStatus::ABORT, "the roadmap cannot connect the query and repair found no connection in " +
-                                                        std::to_string(draws) + " samples");
+            return finish(ob::PlannerStatus::ABORT,
+                          "the roadmap cannot connect the query and repair found no connection in " +
+                              std::to_string(draws) + " samples");
         }
     }
 
     // 5. The path, smoothed per step between waypoints.
     auto tsimp = Clock::now();
     stats_.rawLength = path.length;
-    auto pointOf = [&](const TaskPathStep &s) -> const double * {
-        return s.isWaypoint ? wps[s.index].data() : im.frozen->state(static_cast<VertexId>(s.index));
-    };
+    auto pointOf = [&](const TaskPathStep &s) -> const double *
+    { return s.isWaypoint ? wps[s.index].data() : im.frozen->state(static_cast<VertexId>(s.index)); };
     for (const TaskPathStep &s : path.steps)
         rawPath_.emplace_back(pointOf(s), pointOf(s) + d);
     auto full = std::make_shared<og::PathGeometric>(si_);
@@ -539,13 +623,15 @@ void BoltPlanner::getPlannerData(ob::PlannerData &data) const
         ob::State *s = si_->allocState();
         std::copy(f.state(v), f.state(v) + f.dimension(), valuesOf(s));
         temp.push_back(s);
-        const int tag = v < f.numBaseVertices() ? static_cast<int>(im.roadmap.type(v)) : static_cast<int>(VertexType::Query);
+        const int tag =
+            v < f.numBaseVertices() ? static_cast<int>(im.roadmap.type(v)) : static_cast<int>(VertexType::Query);
         data.addVertex(ob::PlannerDataVertex(s, tag));
     }
     for (EdgeId e = 0; e < f.numEdges(); ++e)
     {
         const VertexId u = f.edgeSource(e), v = f.edgeTarget(e);
-        if (f.edgeCheck(e) == Check::Invalid || f.vertexCheck(u) == Check::Invalid || f.vertexCheck(v) == Check::Invalid)
+        if (f.edgeCheck(e) == Check::Invalid || f.vertexCheck(u) == Check::Invalid ||
+            f.vertexCheck(v) == Check::Invalid)
             continue;
         data.addEdge(u, v, ob::PlannerDataEdge(), ob::Cost(f.edgeWeight(e)));
         data.addEdge(v, u, ob::PlannerDataEdge(), ob::Cost(f.edgeWeight(e)));
@@ -565,7 +651,7 @@ struct RoadmapPlanner::Impl
 
 RoadmapPlanner::RoadmapPlanner(const CSpace &space, const Roadmap &roadmap, double delta,
                                const BoltPlannerOptions &options)
-  : impl_(std::make_unique<Impl>())
+    : impl_(std::make_unique<Impl>())
 {
     impl_->si = makeSpaceInformation(space);
     impl_->planner = std::make_shared<BoltPlanner>(impl_->si, roadmap, delta, options);
@@ -574,7 +660,10 @@ RoadmapPlanner::RoadmapPlanner(const CSpace &space, const Roadmap &roadmap, doub
 
 RoadmapPlanner::~RoadmapPlanner() = default;
 
-void RoadmapPlanner::clear() { impl_->planner->clear(); }
+void RoadmapPlanner::clear()
+{
+    impl_->planner->clear();
+}
 
 PlanResult RoadmapPlanner::plan(const std::vector<std::vector<double>> &waypoints, double seconds)
 {
@@ -667,7 +756,13 @@ PlanResult RrtConnectBaseline::plan(const std::vector<double> &start, const std:
     return r;
 }
 
-void setOmplSeed(std::uint64_t seed) { ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed)); }
+void setOmplSeed(std::uint64_t seed)
+{
+    ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed));
+}
 
-void silenceOmpl() { ompl::msg::setLogLevel(ompl::msg::LOG_NONE); }
+void silenceOmpl()
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+}
 }  // namespace bolt

@@ -112,8 +112,7 @@ Result<std::vector<CellBox>> loadObstacleFile(const std::string &path, const Gri
                 return Status::error(path, field, "first is greater than last");
             const int size = a == 0 ? map.width : map.height;
             if (range[a][1] < 0 || range[a][0] >= size)
-                return Status::error(path, field,
-                                     "outside the map (cells 0.." + std::to_string(size - 1) + ")");
+                return Status::error(path, field, "outside the map (cells 0.." + std::to_string(size - 1) + ")");
         }
         out.push_back({range[0][0], range[1][0], range[0][1], range[1][1]});
     }
@@ -203,9 +202,11 @@ int runQuery(const QueryCommand &c, std::ostream &out, std::ostream &err)
 {
     const bool single = !c.from.empty() || !c.to.empty() || !c.via.empty();
     if (single == !c.queries.empty())
-        return badInput(err, Status::error("", "--queries", "give either --from and --to (and --via) or --queries FILE"));
+        return badInput(err,
+                        Status::error("", "--queries", "give either --from and --to (and --via) or --queries FILE"));
     if (single && (c.from.empty() || c.to.empty()))
-        return badInput(err, Status::error("", c.from.empty() ? "--from" : "--to", "is required with --from/--to/--via"));
+        return badInput(err,
+                        Status::error("", c.from.empty() ? "--from" : "--to", "is required with --from/--to/--via"));
     if (!(c.timeLimit > 0) || !std::isfinite(c.timeLimit))
         return badInput(err, Status::error("", "--time-limit", "must be positive"));
 
@@ -222,9 +223,10 @@ int runQuery(const QueryCommand &c, std::ostream &out, std::ostream &err)
         return badInput(err, base.status());
     const std::size_t d = (*base)->dimension();
     if (rf->roadmap.dimension() != d)
-        return badInput(err, Status::error(c.file, "/roadmap@dimension",
-                                           std::to_string(rf->roadmap.dimension()) + " does not match space.dimension " +
-                                               std::to_string(d) + " of " + c.job));
+        return badInput(err,
+                        Status::error(c.file, "/roadmap@dimension",
+                                      std::to_string(rf->roadmap.dimension()) + " does not match space.dimension " +
+                                          std::to_string(d) + " of " + c.job));
     std::shared_ptr<MapSpace> space = *base;
     std::size_t addedBoxes = 0;
     if (!c.obstacles.empty())

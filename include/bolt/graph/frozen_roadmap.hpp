@@ -13,13 +13,15 @@
 // e.g. a grasped object, would need per-layer checks; not needed for via points).
 //
 // Waypoints are not graph vertices: a search gets, for each waypoint, its attachments (graph
-// vertices it can reach by an already validated motion, with the L1 length) and whether it can
-// reach the next waypoint directly.
+// vertices it may reach by a straight motion, with the L1 length and the motion's check state)
+// and the check state of the straight motion to the next waypoint. Like edges, attachments are
+// used unless Invalid, so they too can be validated lazily.
 //
 // Not thread-safe: the search keeps its buffers in the object.
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -40,13 +42,14 @@ enum class Check : std::uint8_t
 struct Attachment
 {
     VertexId vertex;
-    double length;  ///< L1 length of the (validated) motion
+    double length;  ///< L1 length of the motion
+    Check check = Check::Unknown;
 };
 
 struct WaypointLinks
 {
     std::vector<Attachment> attachments;
-    bool seesNext = false;  ///< the straight motion to the next waypoint is valid
+    Check next = Check::Unknown;  ///< the straight motion to the next waypoint
 };
 
 /// One element of a task path: a graph vertex or a waypoint, and how it was reached.
@@ -58,6 +61,12 @@ struct TaskPathStep
                             ///< (0 < l < K) is listed once, with layer l (it starts that step)
     /// Edge from the previous element when both are graph vertices, else kNoEdge.
     EdgeId edge = std::numeric_limits<EdgeId>::max();
+    /// Reached from the previous element through links[linkWaypoint].attachments[linkIndex]
+    /// (a waypoint to or from a vertex); -1 when not.
+    long linkWaypoint = -1;
+    std::size_t linkIndex = 0;
+    /// Reached by the straight motion from the previous waypoint (links[index - 1].next).
+    bool direct = false;
 };
 constexpr EdgeId kNoEdge = std::numeric_limits<EdgeId>::max();
 
@@ -112,7 +121,8 @@ public:
     /// Layered A* (L1 heuristic: distance to the layer's next waypoint plus the straight chain of
     /// the remaining ones; consistent) from w_0 to w_K over edges and vertices not Invalid.
     /// `waypoints` holds K + 1 >= 2 states, `links` one entry per waypoint (the last one's
-    /// seesNext is ignored).
+    /// `next` is ignored). Attachments, `next` motions, edges and vertices that are Invalid are
+    /// not used.
     TaskPath search(const std::vector<std::vector<double>> &waypoints, const std::vector<WaypointLinks> &links);
 
 private:
@@ -133,6 +143,9 @@ private:
         std::vector<double> dist;
         std::vector<std::size_t> pred;
         std::vector<EdgeId> predEdge;
+        std::vector<long> predLink;  ///< -1 none, -2 direct, else waypoint * 2^32 + attachment index
+        std::vector<std::tuple<VertexId, std::size_t, std::size_t>> reverse;  ///< (vertex, waypoint, index)
+        std::vector<std::pair<double, std::size_t>> heap;
         std::vector<char> closed;
         std::uint32_t generation = 0;
     } scratch_;

@@ -6,14 +6,17 @@
 //
 // solve(ptc):
 // 1. Start, via points (setViaPoints) and goal join the roadmap: every vertex within the
-//    connection radius that they see (checked now with the SpaceInformation's MotionValidator),
-//    nearest first; when none, the connection_k nearest, in order of distance. Repair samples are
-//    candidates as well.
+//    connection radius is a candidate (repair samples too); when there is none, or every one
+//    turns out invalid, the connection_k nearest. Candidates are checked lazily, like edges
+//    (step 3), so only those on a found path cost a motion check; the result is the same as
+//    checking them all first (bolt::solveQuery's rule: the visible ones within the radius, else
+//    the visible ones among the k nearest).
 // 2. A* on a frozen compact copy of the roadmap (CSR arrays built once; FrozenRoadmap). With via
 //    points the search runs on K copies of the roadmap joined at the via points, one A* for
 //    start -> via_1 -> ... -> goal (the paper's roadmap per discrete step).
-// 3. Lazy validation: the vertices and edges of the found path are checked against the current
-//    StateValidityChecker and MotionValidator; what is invalid is removed and A* runs again.
+// 3. Lazy validation: the vertices, edges and start/via/goal motions of the found path are
+//    checked against the current StateValidityChecker and MotionValidator (nearest the start
+//    first, up to the first invalid one); what is invalid is removed and A* runs again.
 //    Results are cached (an edge is checked at most once) until clear().
 // 4. Repair, when the remaining roadmap no longer connects the query: states are drawn in L1
 //    balls around the cut (the valid ends of invalidated edges, invalidated vertices, and the

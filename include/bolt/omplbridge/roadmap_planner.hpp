@@ -17,9 +17,9 @@ namespace bolt
 /// Parameters of the Bolt planner; each has an OMPL parameter of the same name (declareParam).
 struct BoltPlannerOptions
 {
-    /// Start, via and goal states join every visible vertex within this L1 radius; when none is
-    /// visible there, the `connection_k` nearest are tried in order of distance. 0 (default): the
-    /// roadmap's Delta (as `bolt query` and `bolt verify` did before).
+    /// Start, via and goal states join the visible vertices within this L1 radius; when none is
+    /// visible there, the visible ones among the `connection_k` nearest (checked lazily). 0
+    /// (default): the roadmap's Delta (as bolt::solveQuery and `bolt verify`).
     double connectionRadius = 0;
     /// Nearest vertices tried when none is visible within the radius. Default 20.
     std::size_t connectionK = 20;
@@ -33,6 +33,12 @@ struct BoltPlannerOptions
     /// Repair: a new sample is joined to at most this many visible vertices within Delta
     /// (nearest first, one per connected component). Default 8.
     std::size_t repairConnections = 8;
+    /// Lazy checks: when a path edge (or a start/via/goal candidate) is invalid, also check the
+    /// other unknown edges at both its ends (the other candidates of that state) at once, instead
+    /// of finding them one per A* round. Default false: measured neutral (3-D maps with 1-5 boxes,
+    /// tools/bench_query, two runs each: median 0.061-0.062 ms on, 0.056-0.059 off; p95 0.285-0.289
+    /// on, 0.304-0.322 off; A* rounds the same).
+    bool checkAround = false;
     /// Smooth the path with OMPL's PathSimplifier (reduceVertices, shortcutPath), each step
     /// between via points on its own so every via point stays on the path. Default true.
     bool simplify = true;
@@ -48,25 +54,25 @@ struct BoltPlannerOptions
 struct BoltQueryStats
 {
     double totalSeconds = 0;
-    double connectSeconds = 0;   ///< joining start, via and goal states to the roadmap
-    double searchSeconds = 0;    ///< A* (all rounds)
-    double validateSeconds = 0;  ///< lazy checks of path vertices and edges
-    double repairSeconds = 0;    ///< local sampling
-    double simplifySeconds = 0;  ///< PathSimplifier
-    std::size_t searches = 0;            ///< A* rounds
-    std::size_t invalidatedEdges = 0;    ///< stored or repair edges found invalid (this solve)
+    double connectSeconds = 0;         ///< finding the candidates of start, via and goal states
+    double searchSeconds = 0;          ///< A* (all rounds)
+    double validateSeconds = 0;        ///< lazy checks of path vertices, edges and start/goal motions
+    double repairSeconds = 0;          ///< local sampling
+    double simplifySeconds = 0;        ///< PathSimplifier
+    std::size_t searches = 0;          ///< A* rounds
+    std::size_t invalidatedEdges = 0;  ///< stored or repair edges found invalid (this solve)
     std::size_t invalidatedVertices = 0;
-    std::size_t repairDraws = 0;         ///< states drawn by the repair (valid or not)
-    std::size_t repairVertices = 0;      ///< valid repair states kept (this solve)
-    double rawLength = 0;  ///< of the validated roadmap path, before smoothing
-    double length = 0;     ///< of the returned (smoothed) path
+    std::size_t repairDraws = 0;     ///< states drawn by the repair (valid or not)
+    std::size_t repairVertices = 0;  ///< valid repair states kept (this solve)
+    double rawLength = 0;            ///< of the validated roadmap path, before smoothing
+    double length = 0;               ///< of the returned (smoothed) path
 };
 
 struct PlanResult
 {
     bool solved = false;
-    std::string status;   ///< OMPL's PlannerStatus as text ("Exact solution", "Timeout", ...)
-    std::string failure;  ///< why not, when !solved
+    std::string status;                        ///< OMPL's PlannerStatus as text ("Exact solution", "Timeout", ...)
+    std::string failure;                       ///< why not, when !solved
     std::vector<std::vector<double>> path;     ///< the returned path (smoothed when enabled)
     std::vector<std::vector<double>> rawPath;  ///< the validated roadmap path
     BoltQueryStats stats;

@@ -121,11 +121,13 @@ TEST(FrozenRoadmap, CsrHoldsEveryEdgeAndSearchMatchesRoadmapAStar)
     ASSERT_EQ(f.numEdges(), r.roadmap.numEdges());
     std::size_t degrees = 0;
     for (VertexId v = 0; v < f.numVertices(); ++v)
-        f.forEachEdge(v, [&](VertexId w, EdgeId e) {
-            EXPECT_TRUE(r.roadmap.hasEdge(v, w));
-            EXPECT_EQ(f.edgeWeight(e), r.roadmap.distance(v, w));
-            ++degrees;
-        });
+        f.forEachEdge(v,
+                      [&](VertexId w, EdgeId e)
+                      {
+                          EXPECT_TRUE(r.roadmap.hasEdge(v, w));
+                          EXPECT_EQ(f.edgeWeight(e), r.roadmap.distance(v, w));
+                          ++degrees;
+                      });
     EXPECT_EQ(degrees, 2 * r.roadmap.numEdges());
     for (VertexId a = 0; a < f.numVertices(); a += 17)
     {
@@ -133,8 +135,9 @@ TEST(FrozenRoadmap, CsrHoldsEveryEdgeAndSearchMatchesRoadmapAStar)
         const std::vector<std::vector<double>> wps{{r.roadmap.state(a), r.roadmap.state(a) + 2},
                                                    {r.roadmap.state(b), r.roadmap.state(b) + 2}};
         std::vector<WaypointLinks> links(2);
-        links[0].attachments = {{a, 0.0}};
-        links[1].attachments = {{b, 0.0}};
+        links[0].attachments = {{a, 0.0, Check::Valid}};
+        links[1].attachments = {{b, 0.0, Check::Valid}};
+        links[0].next = Check::Invalid;
         const TaskPath p = f.search(wps, links);
         const double expected = r.roadmap.shortestPathLength(a, b);
         ASSERT_EQ(p.found, std::isfinite(expected)) << a << " " << b;
@@ -235,7 +238,8 @@ TEST(BoltPlanner, RepairReconnectsACutChain)
         const double q[2] = {static_cast<double>(x), 25.0};
         chain.addVertex(q, VertexType::Coverage);
         if (chain.numVertices() > 1)
-            chain.addEdge(static_cast<VertexId>(chain.numVertices() - 2), static_cast<VertexId>(chain.numVertices() - 1));
+            chain.addEdge(static_cast<VertexId>(chain.numVertices() - 2),
+                          static_cast<VertexId>(chain.numVertices() - 1));
     }
     const GridMap cut = withBoxes(*blank, {{23, 20, 27, 30}});
     MapSpace env(std::make_shared<const GridMap>(cut), 2, 1.0);
