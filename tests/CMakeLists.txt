@@ -20,6 +20,7 @@ add_executable(bolt_unit_tests
   unit/eval/test_prm_reference.cpp
   unit/omplbridge/test_gnat_index.cpp
   unit/omplbridge/test_planner_data_file.cpp
+  unit/omplbridge/test_bolt_planner.cpp
   unit/export/test_text_export.cpp
   unit/util/test_atomic_file.cpp
   unit/storage/test_roadmap_bounds.cpp)
@@ -46,3 +47,5 @@ set_tests_properties(cli_arm_build PROPERTIES TIMEOUT 600)
 add_test(NAME cli_resume
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/resume.sh $<TARGET_FILE:bolt> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_resume PROPERTIES TIMEOUT 900)
+add_test(NAME cli_query
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/query_test.sh $<TARGET_FILE:bolt> ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,131 @@
+#pragma once
+// Queries on a stored roadmap in a possibly changed environment: the Bolt planner's options and
+// outcomes, and RoadmapPlanner, a facade over the OMPL planner (omplbridge/bolt_planner.hpp)
+// for callers that should not include OMPL (the CLI, benchmarks). OMPL headers stay in the .cpp.
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bolt/graph/roadmap.hpp"
+#include "bolt/space/cspace.hpp"
+#include "bolt/util/status.hpp"
+
+namespace bolt
+{
+/// Parameters of the Bolt planner; each has an OMPL parameter of the same name (declareParam).
+struct BoltPlannerOptions
+{
+    /// Start, via and goal states join the visible vertices within this L1 radius; when none is
+    /// visible there, the visible ones among the `connection_k` nearest (checked lazily). 0
+    /// (default): the roadmap's Delta (as bolt::solveQuery and `bolt verify`).
+    double connectionRadius = 0;
+    /// Nearest vertices tried when none is visible within the radius. Default 20.
+    std::size_t connectionK = 20;
+    /// Repair: states drawn near the cut per solve() before it reports failure (0: no repair).
+    /// Default 3000.
+    std::size_t maxRepairSamples = 3000;
+    /// Repair: samples are drawn in L1 balls of radius repairRadius x Delta around the cut,
+    /// growing linearly to twice that over the sample budget. Default 2.0 (the test that cuts a
+    /// chain roadmap with a 5 x 11 box needed 1024 draws at 1.0, 329 at 1.5, 191 at 2.0, 187 at 3.0).
+    double repairRadius = 2.0;
+    /// Repair: a new sample is joined to at most this many visible vertices within Delta
+    /// (nearest first, one per connected component). Default 8.
+    std::size_t repairConnections = 8;
+    /// Lazy checks: when a path edge (or a start/via/goal candidate) is invalid, also check the
+    /// other unknown edges at both its ends (the other candidates of that state) at once, instead
+    /// of finding them one per A* round. Default false: measured neutral (3-D maps with 1-5 boxes,
+    /// tools/bench_query, two runs each: median 0.061-0.062 ms on, 0.056-0.059 off; p95 0.285-0.289
+    /// on, 0.304-0.322 off; A* rounds the same).
+    bool checkAround = false;
+    /// Smooth the path with OMPL's PathSimplifier (reduceVertices, shortcutPath), each step
+    /// between via points on its own so every via point stays on the path. Default true.
+    bool simplify = true;
+    /// Seed of the repair sampler (solve k uses the stream (seed, k)). OMPL's PathSimplifier uses
+    /// OMPL's process-wide RNG, so smoothed paths are reproducible only with ompl::RNG::setSeed.
+    std::uint64_t seed = 1;
+
+    /// Error naming the field when a value is out of range.
+    Status validate() const;
+};
+
+/// What one solve did.
+struct BoltQueryStats
+{
+    double totalSeconds = 0;
+    double connectSeconds = 0;         ///< finding the candidates of start, via and goal states
+    double searchSeconds = 0;          ///< A* (all rounds)
+    double validateSeconds = 0;        ///< lazy checks of path vertices, edges and start/goal motions
+    double repairSeconds = 0;          ///< local sampling
+    double simplifySeconds = 0;        ///< PathSimplifier
+    std::size_t searches = 0;          ///< A* rounds
+    std::size_t invalidatedEdges = 0;  ///< stored or repair edges found invalid (this solve)
+    std::size_t invalidatedVertices = 0;
+    std::size_t repairDraws = 0;     ///< states drawn by the repair (valid or not)
+    std::size_t repairVertices = 0;  ///< valid repair states kept (this solve)
+    double rawLength = 0;            ///< of the validated roadmap path, before smoothing
+    double length = 0;               ///< of the returned (smoothed) path
+};
+
+struct PlanResult
+{
+    bool solved = false;
+    std::string status;                        ///< OMPL's PlannerStatus as text ("Exact solution", "Timeout", ...)
+    std::string failure;                       ///< why not, when !solved
+    std::vector<std::vector<double>> path;     ///< the returned path (smoothed when enabled)
+    std::vector<std::vector<double>> rawPath;  ///< the validated roadmap path
+    BoltQueryStats stats;
+};
+
+/// The Bolt planner over one CSpace (the current environment, which may hold obstacles the
+/// roadmap was not built with). The space must outlive the planner. Lazy validation results and
+/// repair samples are kept between plan() calls (the environment is assumed unchanged) until
+/// clear(). Not thread-safe.
+class RoadmapPlanner
+{
+public:
+    /// `delta`: the roadmap's visibility radius (/roadmap@delta). Throws std::invalid_argument
+    /// when the dimensions differ, delta <= 0 or the options do not validate.
+    RoadmapPlanner(const CSpace &space, const Roadmap &roadmap, double delta, const BoltPlannerOptions &options = {});
+    ~RoadmapPlanner();
+    RoadmapPlanner(const RoadmapPlanner &) = delete;
+    RoadmapPlanner &operator=(const RoadmapPlanner &) = delete;
+
+    /// waypoints: start, via points..., goal (at least 2, each of the space's dimension).
+    /// `seconds`: wall-time limit of the whole solve (repair stops there).
+    PlanResult plan(const std::vector<std::vector<double>> &waypoints, double seconds);
+    /// Forgets the lazy checks and the repair samples.
+    void clear();
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+/// The from-scratch baseline of the benchmarks: OMPL's RRTConnect with its default settings
+/// (range 0.2 x the space's maximum extent), a fresh planner per query, on the same
+/// SpaceInformation as the Bolt planner (bolt::makeSpaceInformation), then the same
+/// PathSimplifier steps. stats.totalSeconds covers solve() and the simplification, not the
+/// planner's construction and setup(). Not thread-safe.
+class RrtConnectBaseline
+{
+public:
+    explicit RrtConnectBaseline(const CSpace &space);
+    ~RrtConnectBaseline();
+    RrtConnectBaseline(const RrtConnectBaseline &) = delete;
+    RrtConnectBaseline &operator=(const RrtConnectBaseline &) = delete;
+    PlanResult plan(const std::vector<double> &start, const std::vector<double> &goal, double seconds,
+                    bool simplify = true);
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+/// ompl::RNG::setSeed: must come before OMPL creates its first RNG (any planner or sampler).
+void setOmplSeed(std::uint64_t seed);
+/// Silences OMPL's console output (ompl::msg::LOG_NONE), for benchmarks: RRTConnect logs every
+/// solve, and SpaceInformation::setup reports L1 distances above the (L2) maximum extent.
+void silenceOmpl();
+}  // namespace bolt
