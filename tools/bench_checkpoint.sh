@@ -18,16 +18,17 @@ sed "s|\.\./\.\./robots|$SRC/robots|" "$SRC/jobs/arm6/arm6-beta.yaml" >"$TMP/job
 printf 'budget:\n  max_tiles: %s\n' "$TILES" >>"$TMP/job.yaml"
 now() { date +%s.%N; }
 
-run() {  # out interval -> wall seconds; events in $TMP/$1.err
+run() {  # out interval max_overhead -> wall seconds; events in $TMP/$1.err
     local t0 t1
     t0=$(now)
     "$BOLT" build "$TMP/job.yaml" --out "$TMP/$1.h5" --fresh --threads 2 --checkpoint-interval "$2" \
-        --progress lines --json >"$TMP/$1.json" 2>"$TMP/$1.err"
+        --checkpoint-max-overhead "$3" --progress lines --json >"$TMP/$1.json" 2>"$TMP/$1.err"
     t1=$(now)
     echo "$t1 - $t0" | bc
 }
-wall_end=$(run end 0)
-wall_short=$(run short "$SHORT")
+wall_end=$(run end 0 1)
+wall_short=$(run short "$SHORT" 1)        # every SHORT s, however long a write takes
+wall_policy=$(run policy "$SHORT" 0.05)   # every SHORT s, stretched to keep writing within 5 %
 resume=()
 for i in 1 2 3; do
     t0=$(now)
@@ -46,11 +47,11 @@ rc=0
 wait $pid || rc=$?
 term=$(echo "$(now) - $t0" | bc)
 [ $rc -eq 75 ] || echo "warning: SIGTERM exit code $rc, expected 75"
-/usr/bin/python3 - "$TMP" "$wall_end" "$wall_short" "$SHORT" "$term" "$JSON" "${resume[@]}" <<'PYEOF'
+/usr/bin/python3 - "$TMP" "$wall_end" "$wall_short" "$SHORT" "$term" "$JSON" "$wall_policy" "${resume[@]}" <<'PYEOF'
 import json, sys, statistics
 tmp, wall_end, wall_short, short = sys.argv[1], float(sys.argv[2]), float(sys.argv[3]), float(sys.argv[4])
-term, out_json = float(sys.argv[5]), sys.argv[6]
-resumes = sorted(float(x) for x in sys.argv[7:])
+term, out_json, wall_policy = float(sys.argv[5]), sys.argv[6], float(sys.argv[7])
+resumes = sorted(float(x) for x in sys.argv[8:])
 def events(name):
     return [json.loads(l) for l in open(f"{tmp}/{name}.err") if l.startswith("{")]
 end = json.load(open(f"{tmp}/end.json"))
@@ -66,7 +67,13 @@ print(f"build with a checkpoint every {short:g} s: {wall_short:.1f} s wall ({len
       f"{sum(e['seconds'] for e in ck_short):.1f} s writing)")
 print(f"measured overhead at {short:g} s: {100*(wall_short-wall_end)/wall_end:+.1f} % "
       f"(writing time / build time: {100*sum(e['seconds'] for e in ck_short[:-1])/wall_end:.1f} %)")
-print(f"projected overhead at the default 300 s with this roadmap (largest write / interval): {100*w/300:.2f} %")
+per = (wall_short - wall_end) / max(1, len(ck_short) - len(ck_end))
+print(f"wall cost of one periodic checkpoint: {per:.2f} s (the write itself: {w:.2f} s)")
+ck_policy = [e for e in events("policy") if e["event"] == "checkpoint"]
+print(f"build with max_overhead 0.05 (interval {short:g} s stretched): {wall_policy:.1f} s wall "
+      f"({len(ck_policy)} checkpoints): measured overhead {100*(wall_policy-wall_end)/wall_end:+.1f} %")
+print(f"projected overhead at the defaults (300 s, max_overhead 0.01) with this roadmap: "
+      f"{100*per/max(300, 100*w):.2f} %")
 res = [[e for e in events(f"resume{i}") if e["event"] == "resume"][0] for i in (1, 2, 3)]
 inner = sorted(e["read_s"] + e["restore_s"] for e in res)
 print(f"resume (read + verify the checkpoint, restore the builder): median {statistics.median(inner):.2f} s of "
@@ -83,7 +90,10 @@ results = {
     "wall_end_only_s": wall_end, "wall_short_interval_s": wall_short, "short_interval_s": short,
     "checkpoints_short": len(ck_short), "writing_s_short": sum(e["seconds"] for e in ck_short),
     "overhead_short_pct": 100 * (wall_short - wall_end) / wall_end,
-    "projected_overhead_300s_pct": 100 * w / 300,
+    "wall_cost_per_checkpoint_s": per,
+    "wall_policy_5pct_s": wall_policy, "checkpoints_policy": len(ck_policy),
+    "overhead_policy_5pct_pct": 100 * (wall_policy - wall_end) / wall_end,
+    "projected_overhead_defaults_pct": 100 * per / max(300, 100 * w),
     "resume_s": inner, "resume_process_s": resumes, "sigterm_to_exit_s": term,
 }
 if out_json:

@@ -57,6 +57,15 @@ int main(int argc, char **argv)
     auto *ckOpt = b->add_option("--checkpoint-interval", ckInterval,
                                 "Seconds between checkpoints (default: the job's checkpoint.interval, 300; 0 = phase ends only)")
                       ->check(CLI::NonNegativeNumber);
+    double ckOverhead = 0;
+    auto *ckOverheadOpt =
+        b->add_option("--checkpoint-max-overhead", ckOverhead,
+                      "Stretch the interval so writing stays within this fraction of build time (default: the job's "
+                      "checkpoint.max_overhead, 0.01)")
+            ->check(CLI::Range(1e-6, 1.0));
+    bool foregroundCk = false;
+    b->add_flag("--foreground-checkpoints", foregroundCk,
+                "Write periodic checkpoints on the build's thread instead of a forked writer");
     b->add_option("--progress", build.progress, "auto (bar on a terminal, JSON lines otherwise), bar, lines or none")
         ->check(CLI::IsMember({"auto", "bar", "lines", "none"}));
     auto *seedOpt = b->add_option("--seed", buildSeed, "Override the job's seed");
@@ -71,6 +80,9 @@ int main(int argc, char **argv)
             build.threads = buildThreads;
         if (*ckOpt)
             build.checkpointInterval = ckInterval;
+        build.backgroundWrites = !foregroundCk;
+        if (*ckOverheadOpt)
+            build.checkpointMaxOverhead = ckOverhead;
         code = bolt::runBuild(build, std::cout, std::cerr);
     });
 

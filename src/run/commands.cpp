@@ -3,6 +3,7 @@
 #include "bolt/parallel/tbb_executor.hpp"
 
 #include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -323,6 +324,13 @@ void printBuild(const Built &b, const std::string &outPath, const std::string &h
 }
 }  // namespace
 
+double checkpointDelay(double interval, double lastWriteSeconds, double maxOverhead)
+{
+    if (!(maxOverhead > 0))
+        return interval;
+    return std::max(interval, lastWriteSeconds / maxOverhead);
+}
+
 int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
 {
     const Status outOk = checkOutput(c.out);
@@ -334,6 +342,8 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
     Built &b = *prepared;
     SpannerBuilder &builder = *b.builder;
     const double interval = c.checkpointInterval ? *c.checkpointInterval : b.job.run.checkpointInterval;
+    const double maxOverhead = c.checkpointMaxOverhead ? *c.checkpointMaxOverhead : b.job.run.checkpointMaxOverhead;
+    double lastWriteSeconds = 0;  // how long the last checkpoint took (stretches the interval)
     ProgressMode mode = ProgressMode::None;
     if (c.progress == "bar" || (c.progress == "auto" && ::isatty(STDERR_FILENO)))
         mode = ProgressMode::Bar;
@@ -414,6 +424,7 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
         const Status st = writeCheckpointFile(c.out, builder.roadmap(), meta, info, state);
         const double dt = monotonicNow() - t0;
         lastWrite = monotonicNow();
+        lastWriteSeconds = dt;
         if (!st)
         {
             --info.writes;
@@ -429,16 +440,83 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
                        human);
         return st;
     };
+    // Periodic checkpoints are written by a forked child from its copy-on-write snapshot of
+    // the builder, so the build does not stall for the write (the tile pipeline would drain:
+    // +21 % wall time at a 30 s interval on a 1.6M-vertex build, docs/BENCHMARKS.md). The child
+    // dies with the parent, cleaning its temp file (StopSignals::becomeWriterChild), uses no
+    // threads, and reports through its exit code; at most one is in flight, and it is reaped
+    // before any other write.
+    pid_t writer = -1;
+    double writerStart = 0;
+    auto reapWriter = [&](bool block) {
+        if (writer < 0)
+            return;
+        int status = 0;
+        const pid_t r = ::waitpid(writer, &status, block ? 0 : WNOHANG);
+        if (r == 0)
+            return;  // still writing
+        writer = -1;
+        if (r < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+        {
+            writeError = Status::error(c.out, "file", "the checkpoint write failed (see above)");
+            return;
+        }
+        ++info.writes;
+        const double dt = monotonicNow() - writerStart;
+        lastWriteSeconds = dt;
+        std::error_code ec;
+        const auto bytes = std::filesystem::file_size(c.out, ec);
+        char human[160];
+        std::snprintf(human, sizeof human, "bolt: checkpoint %llu written to %s in the background (%.2f s, %.1f MB)",
+                      static_cast<unsigned long long>(info.writes), c.out.c_str(), dt, static_cast<double>(bytes) / 1e6);
+        progress.event({{"event", "checkpoint"}, {"path", c.out}, {"writes", info.writes}, {"seconds", dt},
+                        {"bytes", bytes}, {"phase", info.phase}, {"status", "in progress"}, {"background", true}},
+                       human);
+    };
+    auto startWriter = [&] {
+        const pid_t parent = ::getpid();
+        const pid_t pid = ::fork();
+        if (pid < 0)
+            return writeCheckpoint("in progress");  // no fork: write here
+        if (pid == 0)
+        {
+            if (!StopSignals::becomeWriterChild(parent))
+                ::_exit(1);
+            RoadmapMetadata meta = metadataOf(b);
+            meta.buildStatus = "in progress";
+            const SpannerState state = builder.state();
+            CheckpointInfo mine = info;
+            mine.phase = checkpointPhase(state);
+            ++mine.writes;
+            mine.writtenAt = unixNow();
+            const Status st = writeCheckpointFile(c.out, builder.roadmap(), meta, mine, state);
+            if (!st)
+            {
+                const std::string line = "bolt: error: " + st.toString() + "\n";
+                [[maybe_unused]] const auto n = ::write(STDERR_FILENO, line.data(), line.size());
+            }
+            ::_exit(st ? 0 : 1);
+        }
+        writer = pid;
+        writerStart = monotonicNow();
+        info.phase = builder.latticeDone() ? "sampling" : "tiles";
+        return Status::ok();
+    };
     // Polled between units of work (a merged tile, every 64 samples): the state is consistent.
     auto atBoundary = [&] {
         progress.update(snapshot(), monotonicNow());
+        reapWriter(false);
+        if (!writeError)
+            return true;  // stop cleanly: the previous checkpoint is intact
         if (signals.requested())
             return true;
-        if (interval > 0 && monotonicNow() - lastWrite >= interval)
+        if (interval > 0 && writer < 0 &&
+            monotonicNow() - lastWrite >= checkpointDelay(interval, lastWriteSeconds, maxOverhead))
         {
-            writeError = writeCheckpoint("in progress");
+            lastWrite = monotonicNow();
+            writeError = c.backgroundWrites ? startWriter() : writeCheckpoint("in progress");
             if (!writeError)
-                return true;  // stop cleanly: the previous checkpoint is intact
+                return true;
         }
         return false;
     };
@@ -447,12 +525,15 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
     builder.runLattice(atBoundary);
     if (writeError.isOk() && builder.latticeDone() && !signals.requested())
     {
-        if (!wasLatticeDone && builder.stats().tilesDone > 0)
+        reapWriter(true);
+        if (writeError.isOk() && !wasLatticeDone && builder.stats().tilesDone > 0)
             writeError = writeCheckpoint("in progress");  // end of the tile phase
         if (writeError.isOk())
             builder.runSampling(atBoundary);
     }
     b.stats = builder.stats();
+    reapWriter(true);  // its rename must come before ours
+    removeStaleTempFiles(c.out);  // e.g. of a writer killed with an earlier run
     progress.update(snapshot(), monotonicNow(), true);
     progress.finish();
     if (!writeError)

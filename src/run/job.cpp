@@ -322,10 +322,14 @@ Result<Job> parseJob(const std::string &text, const std::string &path)
         if (top.has("checkpoint"))
         {
             const Reader c = top.sub("checkpoint");
-            c.allow({"interval"});
+            c.allow({"interval", "max_overhead"});
             job.run.checkpointInterval = c.get<double>("interval", job.run.checkpointInterval, "a number of seconds");
             if (!(job.run.checkpointInterval >= 0) || !std::isfinite(job.run.checkpointInterval))
                 throw JobError{"checkpoint.interval", "must be a number of seconds >= 0"};
+            job.run.checkpointMaxOverhead =
+                c.get<double>("max_overhead", job.run.checkpointMaxOverhead, "a fraction of build time");
+            if (!(job.run.checkpointMaxOverhead > 0 && job.run.checkpointMaxOverhead <= 1))
+                throw JobError{"checkpoint.max_overhead", "must be in (0, 1]"};
         }
         if (top.has("progress"))
         {

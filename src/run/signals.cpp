@@ -1,6 +1,7 @@
 #include "bolt/run/signals.hpp"
 
 #include <signal.h>
+#include <sys/prctl.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -29,7 +30,23 @@ extern "C" void onStopSignal(int sig)
         ::_exit(130);
     }
 }
+extern "C" void onWriterSignal(int)
+{
+    removePendingTempFile();
+    ::_exit(1);
+}
 }  // namespace
+
+bool StopSignals::becomeWriterChild(int parentPid)
+{
+    struct sigaction sa = {};
+    sa.sa_handler = onWriterSignal;
+    sigemptyset(&sa.sa_mask);
+    for (int sig : {SIGTERM, SIGINT, SIGUSR1, SIGHUP})
+        sigaction(sig, &sa, nullptr);
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+    return ::getppid() == parentPid;
+}
 
 StopSignals::StopSignals()
 {

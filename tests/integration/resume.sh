@@ -42,6 +42,7 @@ budget:
   max_samples: 50000
 checkpoint:
   interval: 0.3
+  max_overhead: 1   # checkpoint as often as asked (the default stretches 0.3 s to 100x a write)
 seed: 3
 EOF
 JOB="$T/job.yaml"
@@ -106,6 +107,7 @@ kill -INT $pid
 wait $pid
 rc=$?
 [ $rc -eq 130 ] || [ $rc -eq 75 ] && ok || bad "double SIGINT: exit $rc"
+sleep 0.5  # a background checkpoint writer removes its temp file as its parent goes
 "$BOLT" info "$f" >/dev/null 2>&1 && ok || bad "double SIGINT: the checkpoint is not readable"
 ls -a "$T" | grep -q '\.tmp\.' && bad "double SIGINT left a temp file" || ok
 

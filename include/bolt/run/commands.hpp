@@ -17,6 +17,13 @@ constexpr int kExitBadInput = 2;
 /// same command again to resume (EX_TEMPFAIL of sysexits.h; a job script can requeue on it).
 constexpr int kExitInterrupted = 75;
 
+/// Seconds from one periodic checkpoint to the next: the configured interval, stretched so that
+/// writing (the last write took `lastWriteSeconds`) stays within `maxOverhead` of build time.
+/// A checkpoint's cost grows with the roadmap (about 2-3 s per million vertices of a 6-DOF
+/// lattice roadmap here) while the interval is fixed, so without the stretch a days-long build
+/// would spend ever more of its time writing.
+double checkpointDelay(double interval, double lastWriteSeconds, double maxOverhead);
+
 struct BuildCommand
 {
     std::string job, out;
@@ -25,7 +32,11 @@ struct BuildCommand
     bool json = false;
     bool fresh = false;          ///< start over even when `out` holds a checkpoint
     std::optional<double> checkpointInterval;  ///< overrides checkpoint.interval (s)
+    std::optional<double> checkpointMaxOverhead;  ///< overrides checkpoint.max_overhead
     std::string progress = "auto";             ///< auto, bar, lines or none
+    /// Periodic checkpoints from a forked child (the build goes on meanwhile); false: on the
+    /// build's thread. Phase-end, final and stop checkpoints are always written in process.
+    bool backgroundWrites = true;
 };
 /// Builds, checkpointing into `out` (docs/FORMAT.md): periodically, at the end of the tile phase
 /// and at the end. An existing checkpoint of the same build is resumed (one of another build, or

@@ -30,6 +30,9 @@ struct ParallelSpec
 struct RunSpec
 {
     double checkpointInterval = 300;  ///< s between periodic checkpoints; 0 = phase ends and exit only
+    /// The interval is stretched so that writing takes at most this fraction of build time
+    /// (a checkpoint's cost grows with the roadmap; see checkpointDelay in commands.hpp).
+    double checkpointMaxOverhead = 0.01;
     double progressInterval = 30;     ///< s between progress lines when not on a terminal
 };
 

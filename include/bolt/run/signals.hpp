@@ -21,5 +21,11 @@ public:
     int signal() const;
     /// "SIGTERM", ...
     static const char *name(int sig);
+
+    /// In a forked checkpoint writer: SIGTERM, SIGINT, SIGUSR1 and SIGHUP remove the temp file
+    /// being written and exit(1) at once, and the child gets SIGTERM when its parent dies
+    /// (even by kill -9), so no writer outlives the build or leaves a temp file behind.
+    /// Returns false when the parent is already gone (then exit).
+    static bool becomeWriterChild(int parentPid);
 };
 }  // namespace bolt

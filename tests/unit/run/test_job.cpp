@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "bolt/run/commands.hpp"
 #include "bolt/run/job.hpp"
 
 using namespace bolt;
@@ -90,17 +91,30 @@ TEST(Job, MissingJobFileAndMissingMap)
 TEST(Job, CheckpointAndProgressKeys)
 {
     const std::string base = "space:\n  map: a.ppm\n";
-    auto j = parseJob(base + "checkpoint:\n  interval: 60\nprogress:\n  interval: 5\n", "/jobs/x.yaml");
+    auto j = parseJob(base + "checkpoint:\n  interval: 60\n  max_overhead: 0.05\nprogress:\n  interval: 5\n",
+                      "/jobs/x.yaml");
     ASSERT_TRUE(j.isOk()) << j.status().toString();
     EXPECT_DOUBLE_EQ(j->run.checkpointInterval, 60);
+    EXPECT_DOUBLE_EQ(j->run.checkpointMaxOverhead, 0.05);
     EXPECT_DOUBLE_EQ(j->run.progressInterval, 5);
     auto d = parseJob(base, "/jobs/x.yaml");
     ASSERT_TRUE(d.isOk());
     EXPECT_DOUBLE_EQ(d->run.checkpointInterval, 300);  // the documented defaults
     EXPECT_DOUBLE_EQ(d->run.progressInterval, 30);
+    EXPECT_DOUBLE_EQ(d->run.checkpointMaxOverhead, 0.01);
+    EXPECT_EQ(field(base + "checkpoint:\n  max_overhead: 0\n"), "checkpoint.max_overhead");
+    EXPECT_EQ(field(base + "checkpoint:\n  max_overhead: 2\n"), "checkpoint.max_overhead");
     EXPECT_EQ(field(base + "checkpoint:\n  interval: -1\n"), "checkpoint.interval");
     EXPECT_EQ(field(base + "checkpoint:\n  every: 3\n"), "checkpoint.every");
     EXPECT_EQ(field(base + "progress:\n  interval: 0\n"), "progress.interval");
+}
+
+TEST(Job, CheckpointIntervalStretchesToBoundTheOverhead)
+{
+    EXPECT_DOUBLE_EQ(checkpointDelay(300, 0.5, 0.01), 300);   // small roadmap: the interval
+    EXPECT_DOUBLE_EQ(checkpointDelay(300, 12.0, 0.01), 1200);  // 12 s writes: 1 % of 1200 s
+    EXPECT_DOUBLE_EQ(checkpointDelay(300, 0.0, 0.01), 300);    // nothing written yet
+    EXPECT_DOUBLE_EQ(checkpointDelay(0.3, 0.05, 1.0), 0.3);
 }
 
 TEST(Job, IdentityHoldsWhatDecidesTheRoadmapOnly)
