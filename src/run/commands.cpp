@@ -324,11 +324,22 @@ void printBuild(const Built &b, const std::string &outPath, const std::string &h
 }
 }  // namespace
 
-double checkpointDelay(double interval, double lastWriteSeconds, double maxOverhead)
+double checkpointDelay(double interval, double writeSeconds, double maxOverhead)
 {
     if (!(maxOverhead > 0))
         return interval;
-    return std::max(interval, lastWriteSeconds / maxOverhead);
+    return std::max(interval, writeSeconds / maxOverhead);
+}
+
+double predictWriteSeconds(double bytes, double lastBytes, double lastSeconds)
+{
+    const double rate = lastBytes > 0 && lastSeconds > 0 ? lastBytes / lastSeconds : 100e6;
+    return bytes / rate;
+}
+
+double checkpointBytes(std::size_t dimension, std::size_t vertices, std::size_t edges)
+{
+    return static_cast<double>(vertices) * static_cast<double>(8 * dimension + 1) + 32.0 * static_cast<double>(edges);
 }
 
 int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
@@ -343,7 +354,12 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
     SpannerBuilder &builder = *b.builder;
     const double interval = c.checkpointInterval ? *c.checkpointInterval : b.job.run.checkpointInterval;
     const double maxOverhead = c.checkpointMaxOverhead ? *c.checkpointMaxOverhead : b.job.run.checkpointMaxOverhead;
-    double lastWriteSeconds = 0;  // how long the last checkpoint took (stretches the interval)
+    double lastWriteSeconds = 0, lastWriteBytes = 0;  // the last checkpoint (stretches the interval)
+    auto nextDelay = [&] {
+        const Roadmap &g = builder.roadmap();
+        const double bytes = checkpointBytes(g.dimension(), g.numVertices(), g.numEdges());
+        return checkpointDelay(interval, predictWriteSeconds(bytes, lastWriteBytes, lastWriteSeconds), maxOverhead);
+    };
     ProgressMode mode = ProgressMode::None;
     if (c.progress == "bar" || (c.progress == "auto" && ::isatty(STDERR_FILENO)))
         mode = ProgressMode::Bar;
@@ -425,6 +441,8 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
         const double dt = monotonicNow() - t0;
         lastWrite = monotonicNow();
         lastWriteSeconds = dt;
+        lastWriteBytes = checkpointBytes(builder.roadmap().dimension(), builder.roadmap().numVertices(),
+                                         builder.roadmap().numEdges());
         if (!st)
         {
             --info.writes;
@@ -447,7 +465,7 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
     // threads, and reports through its exit code; at most one is in flight, and it is reaped
     // before any other write.
     pid_t writer = -1;
-    double writerStart = 0;
+    double writerStart = 0, writerBytes = 0;
     auto reapWriter = [&](bool block) {
         if (writer < 0)
             return;
@@ -464,6 +482,7 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
         ++info.writes;
         const double dt = monotonicNow() - writerStart;
         lastWriteSeconds = dt;
+        lastWriteBytes = writerBytes;
         std::error_code ec;
         const auto bytes = std::filesystem::file_size(c.out, ec);
         char human[160];
@@ -499,6 +518,8 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
         }
         writer = pid;
         writerStart = monotonicNow();
+        writerBytes = checkpointBytes(builder.roadmap().dimension(), builder.roadmap().numVertices(),
+                                      builder.roadmap().numEdges());
         info.phase = builder.latticeDone() ? "sampling" : "tiles";
         return Status::ok();
     };
@@ -511,7 +532,7 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
         if (signals.requested())
             return true;
         if (interval > 0 && writer < 0 &&
-            monotonicNow() - lastWrite >= checkpointDelay(interval, lastWriteSeconds, maxOverhead))
+            monotonicNow() - lastWrite >= nextDelay())
         {
             lastWrite = monotonicNow();
             writeError = c.backgroundWrites ? startWriter() : writeCheckpoint("in progress");
