@@ -474,6 +474,8 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
         if (r == 0)
             return;  // still writing
         writer = -1;
+        if (r > 0 && WIFEXITED(status) && WEXITSTATUS(status) == StopSignals::kWriterStopped)
+            return;  // stopped by a signal with the build: nothing written, the build writes its own
         if (r < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
         {
             writeError = Status::error(c.out, "file", "the checkpoint write failed (see above)");

@@ -33,7 +33,7 @@ extern "C" void onStopSignal(int sig)
 extern "C" void onWriterSignal(int)
 {
     removePendingTempFile();
-    ::_exit(1);
+    ::_exit(StopSignals::kWriterStopped);
 }
 }  // namespace
 

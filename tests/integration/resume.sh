@@ -97,6 +97,22 @@ for sig in TERM USR1; do
 done
 echo "signal exit: last SIGTERM/SIGUSR1 took $dt s"
 
+# SIGTERM to the whole process group, as a scheduler sends it, while a background checkpoint
+# writer may be running: the writer stops, the build still writes its checkpoint and exits 75.
+# (Three times at different moments: a writer is in flight at about a third of them.)
+f="$T/group.h5"
+for d in 1.7 2.1 2.6; do
+    setsid "$BOLT" build "$JOB" --out "$f" --progress none >/dev/null 2>"$T/g.err" &
+    pid=$!
+    sleep $d
+    kill -TERM -- -$pid
+    wait $pid
+    rc=$?
+    [ $rc -eq 75 ] && ok || bad "SIGTERM to the group after $d s: exit $rc: $(cat "$T/g.err")"
+done
+"$BOLT" build "$JOB" --out "$f" --progress none >/dev/null 2>&1 && [ "$(hash_of "$f")" = "$REF" ] && ok ||
+    bad "SIGTERM to the group: resume differs"
+
 # 3. Two SIGINTs: stop at once (130); the last checkpoint is intact, no temp file left.
 f="$T/int.h5"
 "$BOLT" build "$JOB" --out "$f" --progress none >/dev/null 2>&1 &

@@ -22,8 +22,12 @@ public:
     /// "SIGTERM", ...
     static const char *name(int sig);
 
+    /// Exit code of a checkpoint writer stopped by a signal (not a failed write: a scheduler's
+    /// SIGTERM reaches every process of the job; the build then writes its own checkpoint).
+    static constexpr int kWriterStopped = 3;
+
     /// In a forked checkpoint writer: SIGTERM, SIGINT, SIGUSR1 and SIGHUP remove the temp file
-    /// being written and exit(1) at once, and the child gets SIGTERM when its parent dies
+    /// being written and exit(kWriterStopped) at once, and the child gets SIGTERM when its parent dies
     /// (even by kill -9), so no writer outlives the build or leaves a temp file behind.
     /// Returns false when the parent is already gone (then exit).
     static bool becomeWriterChild(int parentPid);
