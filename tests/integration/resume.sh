@@ -99,10 +99,10 @@ echo "signal exit: last SIGTERM/SIGUSR1 took $dt s"
 
 # SIGTERM to the whole process group, as a scheduler sends it, while a background checkpoint
 # writer may be running: the writer stops, the build still writes its checkpoint and exits 75.
-# (Three times at different moments: a writer is in flight at about a third of them.)
+# (Three fresh builds stopped at different moments: a writer is in flight at about a third.)
 f="$T/group.h5"
 for d in 1.7 2.1 2.6; do
-    setsid "$BOLT" build "$JOB" --out "$f" --progress none >/dev/null 2>"$T/g.err" &
+    setsid "$BOLT" build "$JOB" --out "$f" --fresh --progress none >/dev/null 2>"$T/g.err" &
     pid=$!
     sleep $d
     kill -TERM -- -$pid
