@@ -1,13 +1,13 @@
 #include "bolt/render/render.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 
 #include <cairo.h>
+
+#include "bolt/util/atomic_file.hpp"
 
 namespace bolt
 {
@@ -88,8 +88,7 @@ Status writePng(cairo_surface_t *surf, const std::string &pngPath)
 {
     namespace fs = std::filesystem;
     const fs::path target(pngPath);
-    const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-    const std::string tmp = (dir / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()))).string();
+    const std::string tmp = tempFileFor(pngPath);
     const cairo_status_t st = cairo_surface_write_to_png(surf, tmp.c_str());
     cairo_surface_destroy(surf);
     if (st != CAIRO_STATUS_SUCCESS)

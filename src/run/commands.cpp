@@ -2,11 +2,9 @@
 
 #include "bolt/parallel/tbb_executor.hpp"
 
-#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -24,6 +22,7 @@
 #include "bolt/spanner/builder.hpp"
 #include "bolt/storage/checkpoint_file.hpp"
 #include "bolt/storage/roadmap_file.hpp"
+#include "bolt/util/atomic_file.hpp"
 #include "bolt/util/hash.hpp"
 
 namespace bolt
@@ -153,29 +152,6 @@ std::string buildIdentity(const Built &b)
     h.updateValue<std::uint64_t>(b.job.params.seed);
     h.updateString(b.arm ? b.arm->modelHash : b.space->map().contentHash);
     return h.hex();
-}
-
-/// Removes temp files `.NAME.tmp.PID` left by writers that died (kill -9 during a write); a
-/// live process's temp file is left alone.
-void removeStaleTempFiles(const std::string &out)
-{
-    namespace fs = std::filesystem;
-    const fs::path target(out);
-    const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-    const std::string prefix = "." + target.filename().string() + ".tmp.";
-    std::error_code ec;
-    for (const auto &entry : fs::directory_iterator(dir, ec))
-    {
-        const std::string name = entry.path().filename().string();
-        if (name.rfind(prefix, 0) != 0)
-            continue;
-        const std::string pid = name.substr(prefix.size());
-        if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos)
-            continue;
-        const long p = std::stol(pid);
-        if (p != ::getpid() && ::kill(static_cast<pid_t>(p), 0) != 0 && errno == ESRCH)
-            fs::remove(entry.path(), ec);
-    }
 }
 
 double unixNow()

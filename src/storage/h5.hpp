@@ -1,9 +1,6 @@
 #pragma once
 // Private to the storage module: thin RAII and read/write helpers over the HDF5 C API, and the
 // crash-safe file write shared by roadmap and checkpoint files.
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
@@ -239,16 +236,6 @@ bool readDataset(hid_t loc, const char *name, hid_t memType, int rank, std::vect
         return false;
     }
     return true;
-}
-
-inline bool fsyncPath(const std::string &path, bool directory)
-{
-    const int fd = ::open(path.c_str(), directory ? O_RDONLY | O_DIRECTORY : O_RDONLY);
-    if (fd < 0)
-        return false;
-    const bool ok = ::fsync(fd) == 0;
-    ::close(fd);
-    return ok;
 }
 
 /// The temp file being written now ("" when none), for removePendingTempFile().

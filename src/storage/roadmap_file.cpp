@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "bolt/util/atomic_file.hpp"
 #include "bolt/util/hash.hpp"
 #include "h5.hpp"
 #include "roadmap_group.hpp"
@@ -201,10 +202,7 @@ Status writeRoadmapGroup(hid_t file, const Roadmap &g, const RoadmapMetadata &me
 Status atomicWrite(const std::string &path, const std::function<Status(hid_t file)> &fill)
 {
     quiet();
-    namespace fs = std::filesystem;
-    const fs::path target(path);
-    const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-    const std::string tmp = (dir / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()))).string();
+    const std::string tmp = tempFileFor(path);
     setTempFile(tmp);
     auto fail = [&](const std::string &field, const std::string &msg) {
         std::remove(tmp.c_str());
@@ -223,15 +221,9 @@ Status atomicWrite(const std::string &path, const std::function<Status(hid_t fil
         if (H5Fclose(file.release()) < 0)
             return fail("file", "close failed (disk full?)");
     }
-    if (!fsyncPath(tmp, false))
-        return fail("file", "fsync failed");
-    std::error_code ec;
-    fs::rename(tmp, target, ec);
-    if (ec)
-        return fail("file", "rename failed: " + ec.message());
+    const Status committed = commitTempFile(tmp, path);
     setTempFile("");
-    fsyncPath(dir.string(), true);
-    return Status::ok();
+    return committed;
 }
 
 Result<RawRoadmap> readRoadmapGroup(hid_t file, const std::string &path)

@@ -1,7 +1,10 @@
 #include "bolt/util/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
+
+#include <cerrno>
 
 #include <cstdio>
 #include <filesystem>
@@ -10,6 +13,13 @@ namespace bolt
 {
 namespace
 {
+std::filesystem::path folderOf(const std::filesystem::path &p)
+{
+    return p.has_parent_path() ? p.parent_path() : std::filesystem::path(".");
+}
+std::string tempPrefixFor(const std::filesystem::path &target) { return "." + target.filename().string() + ".tmp."; }
+}  // namespace
+
 bool fsyncPath(const std::string &path, bool directory)
 {
     const int fd = ::open(path.c_str(), directory ? O_RDONLY | O_DIRECTORY : O_RDONLY);
@@ -20,16 +30,53 @@ bool fsyncPath(const std::string &path, bool directory)
     return ok;
 }
 
-std::filesystem::path folderOf(const std::filesystem::path &p)
+std::string tempFileFor(const std::string &target)
 {
-    return p.has_parent_path() ? p.parent_path() : std::filesystem::path(".");
+    const std::filesystem::path t(target);
+    return (folderOf(t) / (tempPrefixFor(t) + std::to_string(::getpid()))).string();
 }
-}  // namespace
+
+Status commitTempFile(const std::string &tmp, const std::string &target)
+{
+    if (!fsyncPath(tmp, false))
+    {
+        std::remove(tmp.c_str());
+        return Status::error(target, "file", "fsync failed");
+    }
+    std::error_code ec;
+    std::filesystem::rename(tmp, target, ec);
+    if (ec)
+    {
+        std::remove(tmp.c_str());
+        return Status::error(target, "file", "rename failed: " + ec.message());
+    }
+    fsyncPath(folderOf(std::filesystem::path(target)).string(), true);
+    return Status::ok();
+}
+
+void removeStaleTempFiles(const std::string &target)
+{
+    namespace fs = std::filesystem;
+    const fs::path t(target);
+    const std::string prefix = tempPrefixFor(t);
+    std::error_code ec;
+    for (const auto &entry : fs::directory_iterator(folderOf(t), ec))
+    {
+        const std::string name = entry.path().filename().string();
+        if (name.rfind(prefix, 0) != 0)
+            continue;
+        const std::string pid = name.substr(prefix.size());
+        if (pid.empty() || pid.size() > 9 || pid.find_first_not_of("0123456789") != std::string::npos)
+            continue;
+        const long p = std::stol(pid);
+        if (p != ::getpid() && ::kill(static_cast<pid_t>(p), 0) != 0 && errno == ESRCH)
+            fs::remove(entry.path(), ec);
+    }
+}
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path))
 {
-    const std::filesystem::path target(path_);
-    tmp_ = (folderOf(target) / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()))).string();
+    tmp_ = tempFileFor(path_);
     out_.open(tmp_, std::ios::binary | std::ios::trunc);
     opened_ = out_.is_open();
 }
@@ -90,12 +137,15 @@ Status AtomicFile::commit()
     Status s = finish();
     if (!s)
         return s;
-    std::error_code ec;
-    std::filesystem::rename(tmp_, path_, ec);
-    if (ec)
-        return fail("rename failed: " + ec.message());
+    // finish() fsynced the file already; the second fsync of commitTempFile is cheap.
+    s = commitTempFile(tmp_, path_);
+    if (!s)
+    {
+        opened_ = false;  // commitTempFile removed it
+        error_ = s.message();
+        return s;
+    }
     committed_ = true;
-    fsyncPath(folderOf(std::filesystem::path(path_)).string(), true);
     return Status::ok();
 }
 }  // namespace bolt

@@ -14,6 +14,20 @@
 
 namespace bolt
 {
+// The crash-safe write protocol, shared by AtomicFile and the writers that create their file by
+// path themselves (HDF5 in bolt/storage, PNG in bolt/render).
+
+/// The temp file of this process's write of `target`: `.NAME.tmp.PID` in the same folder.
+std::string tempFileFor(const std::string &target);
+/// fsyncs `tmp`, renames it over `target` and fsyncs the folder; on failure `tmp` is removed and
+/// `target` is untouched. Errors name `target` and the field "file".
+Status commitTempFile(const std::string &tmp, const std::string &target);
+/// fsync of a file or a folder; false when it cannot be opened or synced.
+bool fsyncPath(const std::string &path, bool directory);
+/// Removes the temp files of `target` left by writers that died (kill -9 during a write);
+/// a live process's temp file is left alone.
+void removeStaleTempFiles(const std::string &target);
+
 class AtomicFile
 {
 public:
