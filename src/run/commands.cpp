@@ -331,10 +331,13 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
     const double interval = c.checkpointInterval ? *c.checkpointInterval : b.job.run.checkpointInterval;
     const double maxOverhead = c.checkpointMaxOverhead ? *c.checkpointMaxOverhead : b.job.run.checkpointMaxOverhead;
     double lastWriteSeconds = 0, lastWriteBytes = 0;  // the last checkpoint (stretches the interval)
-    auto nextDelay = [&] {
+    auto currentBytes = [&] {
         const Roadmap &g = builder.roadmap();
-        const double bytes = checkpointBytes(g.dimension(), g.numVertices(), g.numEdges());
-        return checkpointDelay(interval, predictWriteSeconds(bytes, lastWriteBytes, lastWriteSeconds), maxOverhead);
+        return checkpointBytes(g.dimension(), g.numVertices(), g.numEdges());
+    };
+    auto nextDelay = [&] {
+        return checkpointDelay(interval, predictWriteSeconds(currentBytes(), lastWriteBytes, lastWriteSeconds),
+                               maxOverhead);
     };
     ProgressMode mode = ProgressMode::None;
     if (c.progress == "bar" || (c.progress == "auto" && ::isatty(STDERR_FILENO)))
@@ -391,10 +394,11 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
     StopSignals signals;
     Status writeError = Status::ok();
     double lastWrite = monotonicNow();
+    auto runningPhase = [&] { return builder.latticeDone() ? "sampling" : "tiles"; };
     auto snapshot = [&] {
         const BuildStats &st = builder.stats();
         ProgressSnapshot p;
-        p.phase = builder.latticeDone() ? "sampling" : "tiles";
+        p.phase = runningPhase();
         p.tilesDone = st.tilesDone;
         p.tilesTotal = st.tilesTotal;
         p.vertices = builder.roadmap().numVertices();
@@ -405,33 +409,41 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
         p.elapsed = st.latticeSeconds + st.samplingSeconds;
         return p;
     };
-    auto writeCheckpoint = [&](const std::string &status) {
-        const double t0 = monotonicNow();
+    // Writes the builder as it is now, counting the write in `inf` (the child's copy, or info).
+    auto writeNow = [&](const std::string &status, CheckpointInfo &inf) {
         RoadmapMetadata meta = metadataOf(b);
         meta.buildStatus = status;
         const SpannerState state = builder.state();
-        info.phase = checkpointPhase(state);
-        ++info.writes;
-        info.writtenAt = unixNow();
-        const Status st = writeCheckpointFile(c.out, builder.roadmap(), meta, info, state);
-        const double dt = monotonicNow() - t0;
+        inf.phase = checkpointPhase(state);
+        ++inf.writes;
+        inf.writtenAt = unixNow();
+        return writeCheckpointFile(c.out, builder.roadmap(), meta, inf, state);
+    };
+    auto reportCheckpoint = [&](double seconds, double bytesEstimate, const std::string &status, bool background) {
+        lastWriteSeconds = seconds;
+        lastWriteBytes = bytesEstimate;
+        std::error_code ec;
+        const auto bytes = std::filesystem::file_size(c.out, ec);
+        char human[192];
+        std::snprintf(human, sizeof human, "bolt: checkpoint %llu written to %s%s (%.2f s, %.1f MB)",
+                      static_cast<unsigned long long>(info.writes), c.out.c_str(), background ? " in the background" : "",
+                      seconds, static_cast<double>(bytes) / 1e6);
+        nlohmann::json e{{"event", "checkpoint"}, {"path", c.out}, {"writes", info.writes}, {"seconds", seconds},
+                         {"bytes", bytes}, {"phase", info.phase}, {"status", status}};
+        if (background)
+            e["background"] = true;
+        progress.event(e, human);
+    };
+    auto writeCheckpoint = [&](const std::string &status) {
+        const double t0 = monotonicNow();
+        const Status st = writeNow(status, info);
         lastWrite = monotonicNow();
-        lastWriteSeconds = dt;
-        lastWriteBytes = checkpointBytes(builder.roadmap().dimension(), builder.roadmap().numVertices(),
-                                         builder.roadmap().numEdges());
         if (!st)
         {
             --info.writes;
             return st;
         }
-        std::error_code ec;
-        const auto bytes = std::filesystem::file_size(c.out, ec);
-        char human[160];
-        std::snprintf(human, sizeof human, "bolt: checkpoint %llu written to %s (%.2f s, %.1f MB)",
-                      static_cast<unsigned long long>(info.writes), c.out.c_str(), dt, static_cast<double>(bytes) / 1e6);
-        progress.event({{"event", "checkpoint"}, {"path", c.out}, {"writes", info.writes}, {"seconds", dt},
-                        {"bytes", bytes}, {"phase", info.phase}, {"status", status}},
-                       human);
+        reportCheckpoint(lastWrite - t0, currentBytes(), status, false);
         return st;
     };
     // Periodic checkpoints are written by a forked child from its copy-on-write snapshot of
@@ -458,17 +470,7 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
             return;
         }
         ++info.writes;
-        const double dt = monotonicNow() - writerStart;
-        lastWriteSeconds = dt;
-        lastWriteBytes = writerBytes;
-        std::error_code ec;
-        const auto bytes = std::filesystem::file_size(c.out, ec);
-        char human[160];
-        std::snprintf(human, sizeof human, "bolt: checkpoint %llu written to %s in the background (%.2f s, %.1f MB)",
-                      static_cast<unsigned long long>(info.writes), c.out.c_str(), dt, static_cast<double>(bytes) / 1e6);
-        progress.event({{"event", "checkpoint"}, {"path", c.out}, {"writes", info.writes}, {"seconds", dt},
-                        {"bytes", bytes}, {"phase", info.phase}, {"status", "in progress"}, {"background", true}},
-                       human);
+        reportCheckpoint(monotonicNow() - writerStart, writerBytes, "in progress", true);
     };
     auto startWriter = [&] {
         const pid_t parent = ::getpid();
@@ -479,14 +481,8 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
         {
             if (!StopSignals::becomeWriterChild(parent))
                 ::_exit(1);
-            RoadmapMetadata meta = metadataOf(b);
-            meta.buildStatus = "in progress";
-            const SpannerState state = builder.state();
             CheckpointInfo mine = info;
-            mine.phase = checkpointPhase(state);
-            ++mine.writes;
-            mine.writtenAt = unixNow();
-            const Status st = writeCheckpointFile(c.out, builder.roadmap(), meta, mine, state);
+            const Status st = writeNow("in progress", mine);
             if (!st)
             {
                 const std::string line = "bolt: error: " + st.toString() + "\n";
@@ -496,9 +492,8 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
         }
         writer = pid;
         writerStart = monotonicNow();
-        writerBytes = checkpointBytes(builder.roadmap().dimension(), builder.roadmap().numVertices(),
-                                      builder.roadmap().numEdges());
-        info.phase = builder.latticeDone() ? "sampling" : "tiles";
+        writerBytes = currentBytes();
+        info.phase = runningPhase();
         return Status::ok();
     };
     // Polled between units of work (a merged tile, every 64 samples): the state is consistent.
