@@ -3,36 +3,13 @@
 #include <ostream>
 
 #include "bolt/util/atomic_file.hpp"
+#include "bolt/util/xml.hpp"
 #include "internal/columns.hpp"
 
 namespace bolt
 {
 namespace
 {
-std::string xmlEscape(const std::string &s)
-{
-    std::string out;
-    for (char c : s)
-        switch (c)
-        {
-            case '&':
-                out += "&amp;";
-                break;
-            case '<':
-                out += "&lt;";
-                break;
-            case '>':
-                out += "&gt;";
-                break;
-            case '"':
-                out += "&quot;";
-                break;
-            default:
-                out += c;
-        }
-    return out;
-}
-
 std::string joined(const std::vector<double> &v)
 {
     std::string s;

@@ -11,6 +11,8 @@
 
 #include <unistd.h>
 
+#include "bolt/util/xml.hpp"
+
 namespace bolt
 {
 namespace robot
@@ -28,32 +30,6 @@ std::string modelJointName(const std::string &n, const RobotModel &model)
     if (slash != std::string::npos && model.findJoint(n.substr(slash + 1)) >= 0)
         return n.substr(slash + 1);
     return {};
-}
-
-std::string xmlEscape(const std::string &s)
-{
-    std::string out;
-    for (char c : s)
-    {
-        switch (c)
-        {
-            case '&':
-                out += "&amp;";
-                break;
-            case '<':
-                out += "&lt;";
-                break;
-            case '>':
-                out += "&gt;";
-                break;
-            case '"':
-                out += "&quot;";
-                break;
-            default:
-                out += c;
-        }
-    }
-    return out;
 }
 }  // namespace
 
