@@ -3,30 +3,33 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
+
+#include <stdlib.h>
 
 #include "bolt/space/map_space.hpp"
 
 namespace bolt::test
 {
-/// A temp folder removed at the end of the test.
+/// A new, empty temp folder, removed at the end of the test. mkdtemp makes the name unique:
+/// a name built from the pid and a counter was once reused by a later test process that got the
+/// same pid, which then found the files a killed test had left in "its" folder.
 struct TempDir
 {
     std::filesystem::path path;
     TempDir()
     {
-        path = std::filesystem::temp_directory_path() /
-               ("bolt-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter()++));
-        std::filesystem::create_directories(path);
+        std::string name = (std::filesystem::temp_directory_path() / "bolt-test-XXXXXX").string();
+        if (!::mkdtemp(name.data()))
+            throw std::runtime_error("TempDir: mkdtemp failed for " + name);
+        path = name;
     }
+    TempDir(const TempDir &) = delete;
+    TempDir &operator=(const TempDir &) = delete;
     ~TempDir() { std::filesystem::remove_all(path); }
     std::string file(const std::string &name) const { return (path / name).string(); }
-    static int &counter()
-    {
-        static int c = 0;
-        return c;
-    }
 };
 
 /// '#' = obstacle, anything else free; rows top to bottom.
