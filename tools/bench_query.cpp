@@ -111,7 +111,7 @@ bool fineValid(const GridMap &map, const std::vector<std::vector<double>> &path)
 struct Tally
 {
     std::vector<double> ms;         // solved queries only
-    std::vector<double> phases[6];  // µs: connect, search, validate, repair, simplify; A* rounds
+    std::vector<double> phases[7];  // µs: connect, search, validate, repair, simplify; A* rounds, expansions
     std::size_t solved = 0, invalid = 0, n = 0;
     void add(const PlanResult &r, const GridMap &map)
     {
@@ -120,10 +120,10 @@ struct Tally
             return;
         ++solved;
         ms.push_back(r.stats.totalSeconds * 1e3);
-        const double p[6] = {r.stats.connectSeconds * 1e6,  r.stats.searchSeconds * 1e6,
+        const double p[7] = {r.stats.connectSeconds * 1e6,  r.stats.searchSeconds * 1e6,
                              r.stats.validateSeconds * 1e6, r.stats.repairSeconds * 1e6,
-                             r.stats.simplifySeconds * 1e6, static_cast<double>(r.stats.searches)};
-        for (int k = 0; k < 6; ++k)
+                             r.stats.simplifySeconds * 1e6, static_cast<double>(r.stats.searches), static_cast<double>(r.stats.expanded)};
+        for (int k = 0; k < 7; ++k)
             phases[k].push_back(p[k]);
         if (!fineValid(map, r.path))
             ++invalid;
@@ -185,7 +185,11 @@ int main(int argc, char **argv)
         "| map | solved | of RRTConnect's solved | p50 ms | p95 ms | hard p50 ms | hard p95 ms | invalid "
         "paths |\n|---|---|---|---|---|---|---|---|\n";
     std::string phaseTable =
-        "| map | connect | A* | lazy checks | repair | simplify | A* rounds |\n|---|---|---|---|---|---|---|\n";
+        "| map | connect | A* | lazy checks | repair | simplify | A* rounds | A* expansions |\n|---|---|---|---|---|---|---|---|\n";
+    std::string hardPhaseTable =
+        "| map | Bolt connect | Bolt A* | Bolt lazy checks | Bolt repair | Bolt simplify | Bolt A* rounds | Bolt A* "
+        "expansions | Bolt total | RRTConnect solve | RRTConnect simplify | RRTConnect total "
+        "|\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     std::size_t allBoth = 0, allRepaired = 0, allHardBoth = 0;
     std::string hardTable =
         "| map | hard queries | Bolt solved | RRTConnect solved | Bolt / RRTConnect solved | Bolt p50 ms | "
@@ -261,14 +265,17 @@ int main(int argc, char **argv)
                 RoadmapPlanner planner(env, bolt.roadmap, bolt.delta, boltOptions);
                 RoadmapPlanner kept(env, bolt.roadmap, bolt.delta, boltOptions);  // never cleared in this environment
                 RrtConnectBaseline rrt(env);
-                for (std::size_t q = 0; q < envQueries; ++q)
+                // The queries first: the grid reference's Dijkstra sweeps megabytes, and run between
+                // the solves it would leave every planner's memory cold for each query.
+                std::vector<std::pair<std::vector<double>, std::vector<double>>> envQs;
+                while (envQs.size() < envQueries)
                 {
-                    std::vector<double> a, b;
-                    do
-                    {
-                        a = validState(env, rng);
-                        b = validState(env, rng);
-                    } while (!std::isfinite(ref.shortestLength(a.data(), b.data())));
+                    std::vector<double> a = validState(env, rng), b = validState(env, rng);
+                    if (std::isfinite(ref.shortestLength(a.data(), b.data())))
+                        envQs.emplace_back(std::move(a), std::move(b));
+                }
+                for (const auto &[a, b] : envQs)
+                {
                     planner.clear();
                     const PlanResult pb = planner.plan({a, b}, timeLimit);
                     const PlanResult pr = rrt.plan(a, b, timeLimit);
@@ -328,6 +335,21 @@ int main(int argc, char **argv)
             for (const auto &ph : tb.phases)
                 phaseTable += " " + fmt(quantile(ph, 0.5), 1) + " / " + fmt(quantile(ph, 0.95), 1) + " |";
             phaseTable += "\n";
+            hardPhaseTable += "| " + name + " |";
+            for (const auto &ph : hb.phases)
+                hardPhaseTable += " " + fmt(quantile(ph, 0.5), 1) + " |";
+            {
+                std::vector<double> bt, rs, rt;
+                for (double x : hb.ms)
+                    bt.push_back(x * 1e3);
+                for (std::size_t k = 0; k < hr.ms.size(); ++k)
+                {
+                    rt.push_back(hr.ms[k] * 1e3);
+                    rs.push_back(hr.ms[k] * 1e3 - hr.phases[4][k]);
+                }
+                hardPhaseTable += " " + fmt(quantile(bt, 0.5), 1) + " | " + fmt(quantile(rs, 0.5), 1) + " | " +
+                                  fmt(quantile(hr.phases[4], 0.5), 1) + " | " + fmt(quantile(rt, 0.5), 1) + " |\n";
+            }
             keptTable += "| " + name + " | " + std::to_string(tk.solved) + "/" + std::to_string(tk.n) + " | " +
                          fmt(100.0 * keptBoth / std::max<std::size_t>(1, tr.solved), 1) + " % | " +
                          fmt(quantile(tk.ms, 0.5)) + " | " + fmt(quantile(tk.ms, 0.95)) + " | " +
@@ -382,6 +404,8 @@ int main(int argc, char **argv)
               << keptTable;
     std::cout << "\nBolt's solve by phase (repair part, solved queries), p50 / p95 µs (A* rounds: count):\n\n"
               << phaseTable;
+    std::cout << "\nHard queries by phase, p50 µs (RRTConnect solve = its total minus its PathSimplifier steps):\n\n"
+              << hardPhaseTable;
     const double share = 100.0 * allBoth / std::max<std::size_t>(1, allRrt.solved);
     const bool faster = quantile(allBolt.ms, 0.5) < quantile(allRrt.ms, 0.5);
     const double hardShare = 100.0 * allHardBoth / std::max<std::size_t>(1, allHardRrt.solved);

@@ -134,63 +134,78 @@ TaskPath FrozenRoadmap::search(const std::vector<std::vector<double>> &waypoints
     auto heuristic = [&](std::size_t layer, std::size_t local)
     { return distance(pointOf(local), waypoints[layer + 1].data()) + chain[layer + 1]; };
     // The node of waypoint j entered from layer j - 1: the start of layer j, or the goal.
-    auto waypointNode = [&](std::size_t j) { return j < K ? j * n + N + j : (K - 1) * n + N + K; };
+    auto waypointLayer = [&](std::size_t j) { return j < K ? j : K - 1; };
+    auto waypointNode = [&](std::size_t j) { return waypointLayer(j) * n + N + j; };
     const std::size_t startNode = N, goalNode = waypointNode(K);
 
     const std::size_t total = K * n;
-    if (s.stamp.size() < total)
-    {
-        s.stamp.resize(total, 0);
-        s.dist.resize(total);
-        s.pred.resize(total);
-        s.predEdge.resize(total);
-        s.predLink.resize(total);
-        s.closed.resize(total);
-    }
+    if (s.nodes.size() < total)
+        s.nodes.resize(total);
     if (++s.generation == 0)
     {
-        std::fill(s.stamp.begin(), s.stamp.end(), 0);
+        for (Scratch::Node &x : s.nodes)
+            x.stamp = 0;
         s.generation = 1;
     }
     const std::uint32_t gen = s.generation;
-    auto &heap = s.heap;  // (f, node); min-heap, ties by node id
+    // (f, h, node): min-heap on f; among equal f the node nearest its goal (largest g) first,
+    // then by node id. With the L1 metric many paths have the same length (every monotone
+    // staircase between two points does), and breaking those ties towards the deeper node makes
+    // A* follow one of them instead of expanding the whole plateau of equal f.
+    auto &heap = s.heap;
     heap.clear();
-    auto relax = [&](std::size_t from, std::size_t to, double nd, EdgeId e, long link)
+    // `to` is node layer * n + local; both parts are passed in. A node's search data is one
+    // record (one cache line, not six arrays: the first search of a query was 3x slower than a
+    // repeated one, from L1 misses).
+    auto relax = [&](std::size_t from, std::size_t toLayer, std::size_t toLocal, double nd, EdgeId e, long link)
     {
-        if (s.stamp[to] == gen && (s.closed[to] || nd >= s.dist[to]))
+        const std::size_t to = toLayer * n + toLocal;
+        Scratch::Node &x = s.nodes[to];
+        if (x.stamp == gen && (x.closed || nd >= x.dist))
             return;
-        s.stamp[to] = gen;
-        s.dist[to] = nd;
-        s.pred[to] = from;
-        s.predEdge[to] = e;
-        s.predLink[to] = link;
-        s.closed[to] = false;
-        heap.emplace_back(nd + heuristic(to / n, to % n), to);
+        if (x.stamp != gen)
+        {
+            x.stamp = gen;
+            x.h = heuristic(toLayer, toLocal);
+        }
+        x.dist = nd;
+        x.pred = from;
+        x.predEdge = e;
+        x.predLink = link;
+        x.closed = false;
+        heap.emplace_back(nd + x.h, x.h, to);
         std::push_heap(heap.begin(), heap.end(), std::greater<>());
     };
-    s.stamp[startNode] = gen;
-    s.dist[startNode] = 0;
-    s.pred[startNode] = startNode;
-    s.predEdge[startNode] = kNoEdge;
-    s.predLink[startNode] = -1;
-    s.closed[startNode] = false;
-    heap.emplace_back(heuristic(0, N), startNode);
+    {
+        Scratch::Node &x = s.nodes[startNode];
+        x.stamp = gen;
+        x.h = heuristic(0, N);
+        x.dist = 0;
+        x.pred = startNode;
+        x.predEdge = kNoEdge;
+        x.predLink = -1;
+        x.closed = false;
+        heap.emplace_back(x.h, x.h, startNode);
+    }
     bool reached = false;
     while (!heap.empty())
     {
         std::pop_heap(heap.begin(), heap.end(), std::greater<>());
-        const auto [f, u] = heap.back();
+        const double f = std::get<0>(heap.back());
+        const std::size_t u = std::get<2>(heap.back());
         heap.pop_back();
-        if (s.closed[u] || f != s.dist[u] + heuristic(u / n, u % n))
+        Scratch::Node &xu = s.nodes[u];
+        if (xu.closed || f != xu.dist + xu.h)
             continue;  // stale
         if (u == goalNode)
         {
             reached = true;
             break;
         }
-        s.closed[u] = true;
-        const std::size_t layer = u / n, local = u % n, base = layer * n;
-        const double du = s.dist[u];
+        xu.closed = true;
+        ++result.expanded;
+        const std::size_t layer = u / n, local = u - layer * n;
+        const double du = xu.dist;
         if (local >= N)
         {
             // the start of this layer: waypoint `layer`
@@ -198,9 +213,10 @@ TaskPath FrozenRoadmap::search(const std::vector<std::vector<double>> &waypoints
             const auto &att = links[j].attachments;
             for (std::size_t k = 0; k < att.size(); ++k)
                 if (att[k].check != Check::Invalid && checkV_[att[k].vertex] != Check::Invalid)
-                    relax(u, base + att[k].vertex, du + att[k].length, kNoEdge, static_cast<long>((j << 32) | k));
+                    relax(u, layer, att[k].vertex, du + att[k].length, kNoEdge, static_cast<long>((j << 32) | k));
             if (links[j].next != Check::Invalid)
-                relax(u, waypointNode(j + 1), du + distance(waypoints[j].data(), waypoints[j + 1].data()), kNoEdge, -2);
+                relax(u, waypointLayer(j + 1), N + j + 1,
+                      du + distance(waypoints[j].data(), waypoints[j + 1].data()), kNoEdge, -2);
             continue;
         }
         const auto v = static_cast<VertexId>(local);
@@ -208,7 +224,7 @@ TaskPath FrozenRoadmap::search(const std::vector<std::vector<double>> &waypoints
                     [&](VertexId w, EdgeId e)
                     {
                         if (checkE_[e] != Check::Invalid && checkV_[w] != Check::Invalid)
-                            relax(u, base + w, du + edgeW_[e], e, -1);
+                            relax(u, layer, w, du + edgeW_[e], e, -1);
                     });
         auto it =
             std::lower_bound(s.reverse.begin(), s.reverse.end(), std::make_tuple(v, std::size_t{0}, std::size_t{0}));
@@ -216,23 +232,23 @@ TaskPath FrozenRoadmap::search(const std::vector<std::vector<double>> &waypoints
         {
             const auto [vv, j, k] = *it;
             if (j == layer + 1)
-                relax(u, waypointNode(j), du + links[j].attachments[k].length, kNoEdge,
+                relax(u, waypointLayer(j), N + j, du + links[j].attachments[k].length, kNoEdge,
                       static_cast<long>((j << 32) | k));
         }
     }
     if (!reached)
         return result;
     result.found = true;
-    result.length = s.dist[goalNode];
-    for (std::size_t x = goalNode;; x = s.pred[x])
+    result.length = s.nodes[goalNode].dist;
+    for (std::size_t x = goalNode;; x = s.nodes[x].pred)
     {
         TaskPathStep st;
         st.layer = x / n;
         const std::size_t local = x % n;
         st.isWaypoint = local >= N;
         st.index = st.isWaypoint ? local - N : local;
-        st.edge = s.predEdge[x];
-        const long link = s.predLink[x];
+        st.edge = s.nodes[x].predEdge;
+        const long link = s.nodes[x].predLink;
         st.direct = link == -2;
         if (link >= 0)
         {

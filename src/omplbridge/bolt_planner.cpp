@@ -85,6 +85,9 @@ struct BoltPlanner::Impl
     double delta = 0;
     std::unique_ptr<NearestNeighbors> nn;
     std::unique_ptr<FrozenRoadmap> frozen;
+    /// One simplifier for every solve: constructing one seeds an OMPL RNG (a Mersenne twister
+    /// state), which was a tenth of a whole solve on the 3-D maps.
+    std::unique_ptr<og::PathSimplifier> simplifier;
     ob::State *a = nullptr, *b = nullptr;
     std::uint64_t solves = 0;
     std::size_t invalidEdges = 0, invalidVertices = 0;  // counters for the current solve
@@ -249,6 +252,7 @@ Status BoltPlanner::setRoadmap(Roadmap roadmap, double delta)
     im->frozen = std::make_unique<FrozenRoadmap>(im->roadmap);
     im->a = si_->allocState();
     im->b = si_->allocState();
+    im->simplifier = std::make_unique<og::PathSimplifier>(si_);
     impl_ = std::move(im);
     setup_ = false;
     return Status::ok();
@@ -371,13 +375,46 @@ ob::PlannerStatus BoltPlanner::solve(const ob::PlannerTerminationCondition &ptc)
                           name + " is outside the bounds or in collision");
         }
 
+    // 0. The straight motions between consecutive waypoints first. They are the shortest paths
+    // (the L1 triangle inequality), so A* would try them first anyway; when every one is valid
+    // that is the answer, and no candidate is looked up. Otherwise their checks are kept.
+    std::vector<WaypointLinks> links(wps.size());
+    {
+        auto tv = Clock::now();
+        bool allDirect = true;
+        for (std::size_t j = 0; allDirect && j + 1 < wps.size(); ++j)
+        {
+            links[j].next = im.motion(wps[j].data(), wps[j + 1].data()) ? Check::Valid : Check::Invalid;
+            allDirect = links[j].next == Check::Valid;
+        }
+        stats_.validateSeconds += since(tv);
+        if (allDirect)
+        {
+            auto direct = std::make_shared<og::PathGeometric>(si_);
+            ob::ScopedState<> st(si_);
+            for (const auto &w : wps)
+            {
+                std::copy(w.begin(), w.end(), valuesOf(st.get()));
+                direct->append(st.get());
+                rawPath_.push_back(w);
+            }
+            stats_.rawLength = stats_.length = direct->length();
+            pdef_->addSolutionPath(direct, false, 0.0, getName());
+            finish(ob::PlannerStatus::EXACT_SOLUTION, "");
+            return ob::PlannerStatus::EXACT_SOLUTION;
+        }
+    }
+
     // 1. Connect.
     auto tc = Clock::now();
     const double radius = options_.connectionRadius > 0 ? options_.connectionRadius : im.delta;
-    std::vector<WaypointLinks> links;
     std::vector<char> fallback(wps.size(), 0);  // the k nearest were added
     for (std::size_t j = 0; j < wps.size(); ++j)
-        links.push_back(im.attach(wps[j].data(), radius, options_.connectionK));
+    {
+        const Check next = links[j].next;
+        links[j] = im.attach(wps[j].data(), radius, options_.connectionK);
+        links[j].next = next;
+    }
     stats_.connectSeconds = since(tc);
 
     // 2-4. Search, validate lazily, repair.
@@ -392,6 +429,7 @@ ob::PlannerStatus BoltPlanner::solve(const ob::PlannerTerminationCondition &ptc)
         auto ts = Clock::now();
         path = im.frozen->search(wps, links);
         ++stats_.searches;
+        stats_.expanded += path.expanded;
         stats_.searchSeconds += since(ts);
         if (path.found)
         {
@@ -579,7 +617,7 @@ ob::PlannerStatus BoltPlanner::solve(const ob::PlannerTerminationCondition &ptc)
     for (const TaskPathStep &s : path.steps)
         rawPath_.emplace_back(pointOf(s), pointOf(s) + d);
     auto full = std::make_shared<og::PathGeometric>(si_);
-    og::PathSimplifier simplifier(si_);
+    og::PathSimplifier &simplifier = *im.simplifier;
     std::size_t segStart = 0;
     for (std::size_t k = 1; k < path.steps.size(); ++k)
     {

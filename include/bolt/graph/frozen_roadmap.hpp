@@ -75,6 +75,7 @@ struct TaskPath
     bool found = false;
     double length = std::numeric_limits<double>::infinity();
     std::vector<TaskPathStep> steps;  ///< from w_0 to w_K
+    std::size_t expanded = 0;         ///< search nodes expanded (closed), found or not
 };
 
 class FrozenRoadmap
@@ -139,14 +140,19 @@ private:
 
     struct Scratch
     {
-        std::vector<std::uint32_t> stamp;
-        std::vector<double> dist;
-        std::vector<std::size_t> pred;
-        std::vector<EdgeId> predEdge;
-        std::vector<long> predLink;  ///< -1 none, -2 direct, else waypoint * 2^32 + attachment index
+        struct Node
+        {
+            double dist;         ///< g
+            double h;            ///< heuristic, computed when the node is first reached
+            std::size_t pred;    ///< predecessor node
+            long predLink;       ///< -1 none, -2 direct, else waypoint * 2^32 + attachment index
+            EdgeId predEdge;     ///< edge from pred, or kNoEdge
+            std::uint32_t stamp = 0;  ///< == generation: the fields are of this search
+            bool closed;
+        };
+        std::vector<Node> nodes;
         std::vector<std::tuple<VertexId, std::size_t, std::size_t>> reverse;  ///< (vertex, waypoint, index)
-        std::vector<std::pair<double, std::size_t>> heap;
-        std::vector<char> closed;
+        std::vector<std::tuple<double, double, std::size_t>> heap;  ///< (f, h, node)
         std::uint32_t generation = 0;
     } scratch_;
 };

@@ -5,6 +5,9 @@
 // OMPL: include it only where OMPL is used (callers without OMPL: omplbridge/roadmap_planner.hpp).
 //
 // solve(ptc):
+// 0. The straight motions start -> via_1 -> ... -> goal are checked first: when all are valid,
+//    that is the path (A* would return it anyway: in L1 no roadmap path is shorter), with no
+//    candidate lookup, search or smoothing; otherwise their checks are kept for step 2.
 // 1. Start, via points (setViaPoints) and goal join the roadmap: every vertex within the
 //    connection radius is a candidate (repair samples too); when there is none, or every one
 //    turns out invalid, the connection_k nearest. Candidates are checked lazily, like edges

@@ -60,6 +60,7 @@ struct BoltQueryStats
     double repairSeconds = 0;          ///< local sampling
     double simplifySeconds = 0;        ///< PathSimplifier
     std::size_t searches = 0;          ///< A* rounds
+    std::size_t expanded = 0;          ///< A* nodes expanded, all rounds
     std::size_t invalidatedEdges = 0;  ///< stored or repair edges found invalid (this solve)
     std::size_t invalidatedVertices = 0;
     std::size_t repairDraws = 0;     ///< states drawn by the repair (valid or not)
