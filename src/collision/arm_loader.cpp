@@ -86,12 +86,20 @@ Result<LoadedArm> loadArm(const ArmSpec &spec)
     ao.resolution = spec.resolution;
     arm.space = std::make_shared<ArmSpace>(arm.world, ao);
     arm.jointNames = arm.model->variableNames();
+    Result<std::string> hash = modelHash(spec);
+    if (!hash)
+        return hash.status();
+    arm.modelHash = std::move(*hash);
+    return arm;
+}
+
+Result<std::string> modelHash(const ArmSpec &spec)
+{
     Fnv1a h;
     for (const std::string *p : {&spec.urdf, &spec.srdf, &spec.scene})
         if (!p->empty() && !hashFile(*p, h))
             return Status::error(*p, "file", "cannot read");
-    arm.modelHash = h.hex();
-    return arm;
+    return h.hex();
 }
 }  // namespace collision
 }  // namespace bolt

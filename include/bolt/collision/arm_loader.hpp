@@ -41,5 +41,10 @@ struct LoadedArm
 };
 
 Result<LoadedArm> loadArm(const ArmSpec &spec);
+
+/// LoadedArm::modelHash of the spec's files without loading them: FNV-1a over the bytes of the
+/// URDF, SRDF and scene, in that order, skipping empty paths. Lets a caller that plans in another
+/// scene check a roadmap against the files it was built from. Errors name the unreadable file.
+Result<std::string> modelHash(const ArmSpec &spec);
 }  // namespace collision
 }  // namespace bolt
