@@ -126,14 +126,18 @@ int main(int argc, char **argv)
 
     bolt::QueryCommand query;
     std::size_t repairSamples = 0;
-    auto *q = app.add_subcommand("query", "Plan on a stored map roadmap with the Bolt planner (lazy checks, repair)");
+    auto *q = app.add_subcommand("query",
+                                 "Plan on a stored roadmap (map or arm) with the Bolt planner (lazy checks, repair)");
     q->add_option("file", query.file, "Roadmap file")->required();
     q->add_option("job", query.job, "Job file")->required();
-    q->add_option("--from", query.from, "Start, comma-separated");
+    q->add_option("--from", query.from,
+                  "Start, comma-separated (map: x,y[,z]; arm: joint values in the order of /roadmap/joint_names)");
     q->add_option("--to", query.to, "Goal, comma-separated");
     q->add_option("--via", query.via, "Via point (mode switch), comma-separated; repeat for more, in order");
     q->add_option("--queries", query.queries, "Batch file: one query per line, \"x1,y1 [via ...] x2,y2\" (docs/FORMAT.md)");
-    q->add_option("--obstacles", query.obstacles, "Added box obstacles, YAML/JSON (docs/FORMAT.md)");
+    q->add_option("--obstacles", query.obstacles, "Map jobs: added box obstacles, YAML/JSON (docs/FORMAT.md)");
+    q->add_option("--scene", query.scene,
+                  "Robot jobs: the current scene (XML, docs/FORMAT.md \"Scene\"), used instead of space.robot.scene");
     q->add_option("--time-limit", query.timeLimit, "Seconds per query (default 5)");
     auto *repairOpt = q->add_option("--repair-samples", repairSamples, "Repair sample budget per query (default 3000)");
     q->add_flag("--json", query.json, "JSON output (one object per line)");

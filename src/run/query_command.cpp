@@ -1,14 +1,17 @@
-// `bolt query` (issue 6): the Bolt planner (omplbridge/roadmap_planner.hpp) on a stored map
-// roadmap, one query or a batch file, in the map plus optional added box obstacles. Kept apart
-// from commands.cpp so that the query path and the build path change independently.
+// `bolt query` (issue 6): the Bolt planner (omplbridge/roadmap_planner.hpp) on a stored roadmap,
+// one query or a batch file: on a map job in the map plus optional added box obstacles, on a robot
+// job in the arm's scene or the one given with --scene. Kept apart from commands.cpp so that the
+// query path and the build path change independently.
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <ostream>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include "bolt/collision/arm_loader.hpp"
 #include "bolt/omplbridge/roadmap_planner.hpp"
 #include "bolt/run/commands.hpp"
 #include "bolt/run/job.hpp"
@@ -119,6 +122,126 @@ Result<std::vector<CellBox>> loadObstacleFile(const std::string &path, const Gri
     return out;
 }
 
+/// The environment a query runs in, and how to say why a state is not valid in it.
+struct QuerySpace
+{
+    std::shared_ptr<const CSpace> space;  ///< outlives the planner; keeps its map or world alive
+    /// Empty when q is valid, else why not ("outside ...", "state is in collision ...").
+    std::function<std::string(const std::vector<double> &)> whyInvalid;
+    std::string warning;  ///< printed (one line) once every input is checked; empty: none
+};
+
+std::string joinNames(const std::vector<std::string> &names)
+{
+    std::string s = "[";
+    for (std::size_t i = 0; i < names.size(); ++i)
+        s += (i ? ", " : "") + names[i];
+    return s + "]";
+}
+
+/// Map jobs: the map plus the --obstacles boxes.
+Result<QuerySpace> mapQuerySpace(const QueryCommand &c, const Job &job, const RoadmapFile &rf)
+{
+    if (!c.scene.empty())
+        return Status::error("", "--scene", "works on robot jobs only (space.robot); for a map job use --obstacles");
+    auto base = makeSpace(job);
+    if (!base)
+        return base.status();
+    const std::size_t d = (*base)->dimension();
+    if (rf.roadmap.dimension() != d)
+        return Status::error(c.file, "/roadmap@dimension",
+                             std::to_string(rf.roadmap.dimension()) + " does not match space.dimension " +
+                                 std::to_string(d) + " of " + c.job);
+    std::shared_ptr<const MapSpace> space = *base;
+    std::string env;
+    if (!c.obstacles.empty())
+    {
+        auto boxes = loadObstacleFile(c.obstacles, (*base)->map());
+        if (!boxes)
+            return boxes.status();
+        if (!boxes->empty())
+            env = " (with the added obstacles)";
+        space = std::make_shared<MapSpace>(std::make_shared<const GridMap>(withBoxes((*base)->map(), *boxes)),
+                                           job.space.dimension, job.space.clearance, job.space.motionResolution);
+    }
+    QuerySpace qs;
+    qs.space = space;
+    qs.whyInvalid = [space, env](const std::vector<double> &q) -> std::string {
+        if (!space->inBounds(q.data()))
+            return "outside the bounds of the space";
+        if (!space->isValid(q.data()))
+            return "state is in collision" + env;
+        return "";
+    };
+    return qs;
+}
+
+/// Robot jobs: the job's arm, in the --scene file when given (instead of space.robot.scene).
+/// The roadmap must name the arm's planning joints; other model bytes only warn (below).
+Result<QuerySpace> armQuerySpace(const QueryCommand &c, const Job &job, const RoadmapFile &rf)
+{
+    if (!c.obstacles.empty())
+        return Status::error("", "--obstacles", "works on map jobs only; for a robot job use --scene SCENE.xml");
+    Job current = job;
+    if (!c.scene.empty())
+    {
+        if (!std::ifstream(c.scene))
+            return Status::error(c.scene, "--scene", "cannot open");
+        current.robotSpec.scene = c.scene;
+    }
+    auto loaded = makeArm(current);
+    if (!loaded)
+        return loaded.status();
+    auto arm = std::make_shared<const collision::LoadedArm>(std::move(*loaded));
+    if (rf.meta.jointNames != arm->jointNames)
+        return Status::error(c.file, "/roadmap/joint_names",
+                             (rf.meta.jointNames.empty() ? std::string("missing") : joinNames(rf.meta.jointNames)) +
+                                 " does not match the planning joints of " + c.job + " " + joinNames(arm->jointNames));
+
+    QuerySpace qs;
+    // robot_model_hash covers the URDF, SRDF and scene bytes of the build. A different scene is
+    // what --scene is for, so compare with the job's own files; a roadmap whose URDF or SRDF
+    // changed is still usable (every path edge is checked against the current model, and
+    // vertices outside the current limits or in collision are dropped), so it is a warning.
+    if (!rf.meta.robotModelHash.empty())
+    {
+        auto built = collision::modelHash(job.robotSpec);
+        if (!built)
+            qs.warning = c.file + ": /roadmap@robot_model_hash: cannot compare with the model files of " + c.job +
+                         " (" + built.status().toString() + ")";
+        else if (*built != rf.meta.robotModelHash)
+            qs.warning = c.file + ": /roadmap@robot_model_hash: " + rf.meta.robotModelHash +
+                         " differs from the URDF, SRDF and scene of " + c.job + " (" + *built +
+                         "): the roadmap was built for other model files; every returned path is checked "
+                         "against the current ones";
+    }
+    const std::string sceneFile = current.robotSpec.scene;
+    qs.space = std::shared_ptr<const CSpace>(arm, arm->space.get());
+    qs.whyInvalid = [arm, sceneFile](const std::vector<double> &q) -> std::string {
+        const collision::ArmSpace &space = *arm->space;
+        for (std::size_t i = 0; i < q.size(); ++i)
+            if (!(q[i] >= space.lower()[i] && q[i] <= space.upper()[i]))
+            {
+                std::ostringstream s;
+                s << "outside the joint limits (" << arm->jointNames[i] << " = " << q[i] << " not in ["
+                  << space.lower()[i] << ", " << space.upper()[i] << "])";
+                return s.str();
+            }
+        if (space.isValid(q.data()))
+            return "";
+        const auto &links = arm->model->links();
+        const auto ctx = arm->world->makeContext();
+        const auto pairs = arm->world->collidingPairs(q.data(), *ctx);
+        if (pairs.empty())
+            return "state is in collision";
+        const auto [a, b] = pairs.front();
+        const std::string what = b < 0 ? links[a].name + " hits the scene " + sceneFile
+                                       : links[a].name + " hits " + links[b].name + " (self collision)";
+        return "state is in collision: " + what;
+    };
+    return qs;
+}
+
 struct Query
 {
     std::vector<std::vector<double>> waypoints;  ///< start, via..., goal
@@ -216,28 +339,11 @@ int runQuery(const QueryCommand &c, std::ostream &out, std::ostream &err)
     auto job = loadJob(c.job);
     if (!job)
         return badInput(err, job.status());
-    if (job->robot)
-        return badInput(err, Status::error(c.job, "space.robot", "bolt query works on map jobs only"));
-    auto base = makeSpace(*job);
-    if (!base)
-        return badInput(err, base.status());
-    const std::size_t d = (*base)->dimension();
-    if (rf->roadmap.dimension() != d)
-        return badInput(err,
-                        Status::error(c.file, "/roadmap@dimension",
-                                      std::to_string(rf->roadmap.dimension()) + " does not match space.dimension " +
-                                          std::to_string(d) + " of " + c.job));
-    std::shared_ptr<MapSpace> space = *base;
-    std::size_t addedBoxes = 0;
-    if (!c.obstacles.empty())
-    {
-        auto boxes = loadObstacleFile(c.obstacles, (*base)->map());
-        if (!boxes)
-            return badInput(err, boxes.status());
-        addedBoxes = boxes->size();
-        space = std::make_shared<MapSpace>(std::make_shared<const GridMap>(withBoxes((*base)->map(), *boxes)),
-                                           job->space.dimension, job->space.clearance, job->space.motionResolution);
-    }
+    auto env = job->robot ? armQuerySpace(c, *job, *rf) : mapQuerySpace(c, *job, *rf);
+    if (!env)
+        return badInput(err, env.status());
+    const CSpace &space = *env->space;
+    const std::size_t d = space.dimension();
 
     std::vector<Query> queries;
     if (single)
@@ -264,20 +370,17 @@ int runQuery(const QueryCommand &c, std::ostream &out, std::ostream &err)
             return badInput(err, qs.status());
         queries = std::move(*qs);
     }
-    const std::string env = addedBoxes ? " (with the added obstacles)" : "";
     for (const Query &q : queries)
         for (std::size_t k = 0; k < q.waypoints.size(); ++k)
-        {
-            if (!space->inBounds(q.waypoints[k].data()))
-                return badInput(err, Status::error(q.file, q.names[k], "outside the bounds of the space"));
-            if (!space->isValid(q.waypoints[k].data()))
-                return badInput(err, Status::error(q.file, q.names[k], "state is in collision" + env));
-        }
+            if (const std::string why = env->whyInvalid(q.waypoints[k]); !why.empty())
+                return badInput(err, Status::error(q.file, q.names[k], why));
+    if (!env->warning.empty())
+        err << "bolt: warning: " << env->warning << "\n";
 
     BoltPlannerOptions options;
     if (c.repairSamples)
         options.maxRepairSamples = *c.repairSamples;
-    RoadmapPlanner planner(*space, rf->roadmap, rf->meta.delta, options);
+    RoadmapPlanner planner(space, rf->roadmap, rf->meta.delta, options);
     std::size_t solved = 0;
     double totalMs = 0;
     for (std::size_t i = 0; i < queries.size(); ++i)
@@ -300,9 +403,9 @@ int runQuery(const QueryCommand &c, std::ostream &out, std::ostream &err)
                     << r.path.size() << " states, " << r.stats.totalSeconds * 1e3 << " ms";
             else
                 out << "not solved: " << r.failure;
-            if (r.stats.invalidatedEdges || r.stats.repairDraws)
-                out << " [" << r.stats.invalidatedEdges << " edges invalidated, " << r.stats.repairVertices
-                    << " repair vertices]";
+            if (r.stats.invalidatedEdges || r.stats.invalidatedVertices || r.stats.repairDraws)
+                out << " [" << r.stats.invalidatedEdges << " edges and " << r.stats.invalidatedVertices
+                    << " vertices invalidated, " << r.stats.repairVertices << " repair vertices]";
             out << "\n";
         }
     }

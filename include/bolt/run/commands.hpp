@@ -73,15 +73,19 @@ struct RenderCommand
 int runRender(const RenderCommand &c, std::ostream &out, std::ostream &err);
 
 /// `bolt query` (src/run/query_command.cpp): one query (--from, --via..., --to) or a batch file
-/// (--queries; docs/FORMAT.md "Query files") on a stored map roadmap with the Bolt planner, in the
-/// map plus optional added box obstacles (--obstacles; docs/FORMAT.md "Added obstacles").
+/// (--queries; docs/FORMAT.md "Query files") on a stored roadmap with the Bolt planner. Map jobs:
+/// in the map plus optional added box obstacles (--obstacles; docs/FORMAT.md "Added obstacles").
+/// Robot jobs: states are joint values in the roadmap's joint order, checked against the arm in
+/// the job's scene or in `scene` (docs/FORMAT.md "Scene"); the roadmap's joint names must be the
+/// arm's planning joints, and a roadmap built from other URDF/SRDF bytes gets a warning.
 struct QueryCommand
 {
     std::string file, job, from, to;  ///< from/to: comma-separated coordinates
     bool json = false;
     std::vector<std::string> via;     ///< via points (mode switches), in order
     std::string queries;              ///< batch file; exclusive with from/to/via
-    std::string obstacles;            ///< added obstacles file (YAML/JSON), empty = none
+    std::string obstacles;            ///< added obstacles file (YAML/JSON), empty = none; map jobs only
+    std::string scene;                ///< scene file replacing space.robot.scene, empty = the job's; robot jobs only
     double timeLimit = 5.0;           ///< seconds per query
     std::optional<std::size_t> repairSamples;  ///< overrides BoltPlannerOptions::maxRepairSamples
 };
