@@ -199,21 +199,32 @@ Result<QuerySpace> armQuerySpace(const QueryCommand &c, const Job &job, const Ro
                                  " does not match the planning joints of " + c.job + " " + joinNames(arm->jointNames));
 
     QuerySpace qs;
-    // robot_model_hash covers the URDF, SRDF and scene bytes of the build. A different scene is
-    // what --scene is for, so compare with the job's own files; a roadmap whose URDF or SRDF
-    // changed is still usable (every path edge is checked against the current model, and
-    // vertices outside the current limits or in collision are dropped), so it is a warning.
+    // robot_model_hash covers the URDF, SRDF and scene bytes of the build; the build's scene may
+    // be the job's, none, or the one given now, and a different scene is what --scene is for. So
+    // the URDF and SRDF count as unchanged when the hash matches any of the three. Otherwise a
+    // warning, not an error: the roadmap is still usable (every returned path is checked against
+    // the current model; vertices outside its limits or in collision are dropped), only less
+    // of it survives.
     if (!rf.meta.robotModelHash.empty())
     {
-        auto built = collision::modelHash(job.robotSpec);
-        if (!built)
-            qs.warning = c.file + ": /roadmap@robot_model_hash: cannot compare with the model files of " + c.job +
-                         " (" + built.status().toString() + ")";
-        else if (*built != rf.meta.robotModelHash)
+        bool same = false;
+        std::string unreadable;
+        for (const std::string &scene : {job.robotSpec.scene, std::string(), c.scene})
+        {
+            collision::ArmSpec spec = job.robotSpec;
+            spec.scene = scene;
+            auto h = collision::modelHash(spec);
+            if (h)
+                same = same || *h == rf.meta.robotModelHash;
+            else if (unreadable.empty())
+                unreadable = h.status().toString();
+        }
+        if (!same)
             qs.warning = c.file + ": /roadmap@robot_model_hash: " + rf.meta.robotModelHash +
-                         " differs from the URDF, SRDF and scene of " + c.job + " (" + *built +
-                         "): the roadmap was built for other model files; every returned path is checked "
-                         "against the current ones";
+                         " is not the hash of the URDF and SRDF of " + c.job +
+                         " with its scene, no scene or --scene: the roadmap was built for other model files" +
+                         (unreadable.empty() ? "" : " (" + unreadable + ")") +
+                         "; every returned path is checked against the current model";
     }
     const std::string sceneFile = current.robotSpec.scene;
     qs.space = std::shared_ptr<const CSpace>(arm, arm->space.get());
