@@ -49,3 +49,6 @@ add_test(NAME cli_resume
 set_tests_properties(cli_resume PROPERTIES TIMEOUT 900)
 add_test(NAME cli_query
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/query_test.sh $<TARGET_FILE:bolt> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli_arm_query
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/arm_query.sh $<TARGET_FILE:bolt> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_arm_query PROPERTIES TIMEOUT 300)

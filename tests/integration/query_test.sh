@@ -110,6 +110,9 @@ expect_bad "obstacle range reversed" "boxes[0].x" "$BOLT" query "$R" "$J" --from
 printf '{"boxes": [{"x": [1, 2], "y": [70, 80]}]}\n' > "$T/o3.json"
 expect_bad "obstacle outside the map (JSON)" "boxes[0].y" "$BOLT" query "$R" "$J" --from 2,2 --to 47,47 --obstacles "$T/o3.json"
 expect_bad "missing obstacle file" "--obstacles" "$BOLT" query "$R" "$J" --from 2,2 --to 47,47 --obstacles "$T/none.yaml"
+printf '<scene/>\n' > "$T/scene.xml"
+expect_bad "--scene on a map job" "--scene: works on robot jobs only" \
+    "$BOLT" query "$R" "$J" --from 2,2 --to 47,47 --scene "$T/scene.xml"
 
 echo "$pass passed, $fails failed"
 [ $fails -eq 0 ]
