@@ -21,6 +21,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -274,12 +275,21 @@ int main(int argc, char **argv)
                     if (std::isfinite(ref.shortestLength(a.data(), b.data())))
                         envQs.emplace_back(std::move(a), std::move(b));
                 }
+                // Solve all of them, then check and tally: the fine re-check builds its own
+                // clearance grid, and run between the solves it too evicted the planners' data.
+                std::vector<std::array<PlanResult, 3>> solved;
                 for (const auto &[a, b] : envQs)
                 {
                     planner.clear();
-                    const PlanResult pb = planner.plan({a, b}, timeLimit);
-                    const PlanResult pr = rrt.plan(a, b, timeLimit);
-                    const PlanResult pk = kept.plan({a, b}, timeLimit);
+                    PlanResult pb = planner.plan({a, b}, timeLimit);
+                    PlanResult pr = rrt.plan(a, b, timeLimit);
+                    PlanResult pk = kept.plan({a, b}, timeLimit);
+                    solved.push_back({std::move(pb), std::move(pr), std::move(pk)});
+                }
+                for (std::size_t q = 0; q < envQs.size(); ++q)
+                {
+                    const auto &[a, b] = envQs[q];
+                    const auto &[pb, pr, pk] = solved[q];
                     tk.add(pk, changed);
                     keptBoth += pk.solved && pr.solved;
                     tb.add(pb, changed);

@@ -155,8 +155,8 @@ TaskPath FrozenRoadmap::search(const std::vector<std::vector<double>> &waypoints
     auto &heap = s.heap;
     heap.clear();
     // `to` is node layer * n + local; both parts are passed in. A node's search data is one
-    // record (one cache line, not six arrays: the first search of a query was 3x slower than a
-    // repeated one, from L1 misses).
+    // record, so a relax touches one cache line of it instead of six arrays, and its heuristic
+    // is computed once per search.
     auto relax = [&](std::size_t from, std::size_t toLayer, std::size_t toLocal, double nd, EdgeId e, long link)
     {
         const std::size_t to = toLayer * n + toLocal;

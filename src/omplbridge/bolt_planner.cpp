@@ -336,6 +336,7 @@ ob::PlannerStatus BoltPlanner::solve(const ob::PlannerTerminationCondition &ptc)
         failure_ = "no roadmap loaded";
         return ob::PlannerStatus::CRASH;
     }
+    const std::uint64_t solveIndex = im.solves++;  // the repair sampler's stream, whatever path this solve takes
     im.invalidEdges = im.invalidVertices = 0;
     const std::size_t d = im.dim();
     auto finish = [&](ob::PlannerStatus::StatusType st, std::string why)
@@ -418,7 +419,7 @@ ob::PlannerStatus BoltPlanner::solve(const ob::PlannerTerminationCondition &ptc)
     stats_.connectSeconds = since(tc);
 
     // 2-4. Search, validate lazily, repair.
-    Rng rng(options_.seed, im.solves++);
+    Rng rng(options_.seed, solveIndex);
     const std::size_t overlayVertices = im.frozen->numVertices(), overlayEdges = im.frozen->numEdges();
     std::size_t draws = 0, idleRepairs = 0;
     TaskPath path;
