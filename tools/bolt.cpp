@@ -63,9 +63,13 @@ int main(int argc, char **argv)
                       "Stretch the interval so writing stays within this fraction of build time (default: the job's "
                       "checkpoint.max_overhead, 0.01)")
             ->check(CLI::Range(1e-6, 1.0));
-    bool foregroundCk = false;
+    bool foregroundCk = false, backgroundCk = false;
     b->add_flag("--foreground-checkpoints", foregroundCk,
-                "Write periodic checkpoints on the build's thread instead of a forked writer");
+                "Write periodic checkpoints on the build's thread (the default)");
+    b->add_flag("--background-checkpoints", backgroundCk,
+                "Write periodic checkpoints from a forked copy-on-write child while the build goes on (with huge "
+                "pages this slowed the build more than writing in place: docs/BENCHMARKS.md)")
+        ->excludes("--foreground-checkpoints");
     b->add_option("--progress", build.progress, "auto (bar on a terminal, JSON lines otherwise), bar, lines or none")
         ->check(CLI::IsMember({"auto", "bar", "lines", "none"}));
     auto *seedOpt = b->add_option("--seed", buildSeed, "Override the job's seed");
@@ -80,7 +84,7 @@ int main(int argc, char **argv)
             build.threads = buildThreads;
         if (*ckOpt)
             build.checkpointInterval = ckInterval;
-        build.backgroundWrites = !foregroundCk;
+        build.backgroundWrites = backgroundCk;
         if (*ckOverheadOpt)
             build.checkpointMaxOverhead = ckOverhead;
         code = bolt::runBuild(build, std::cout, std::cerr);

@@ -60,7 +60,9 @@ for k in 1 2 3 4 5 6; do
     d=$(printf '0.%03d' $((200 + RANDOM % 1300)))  # 0.2 .. 1.5 s into the run
     [ $k -eq 1 ] && d=1.5                          # the first one falls in the tile phase, after a checkpoint
     delays="$delays $d"
-    "$BOLT" build "$JOB" --out "$out" --progress none >/dev/null 2>"$T/k$k.err" &
+    mode=""
+    [ $((k % 2)) -eq 0 ] && mode=--background-checkpoints  # both ways of writing periodic checkpoints
+    "$BOLT" build "$JOB" --out "$out" $mode --progress none >/dev/null 2>"$T/k$k.err" &
     pid=$!
     sleep "$d"
     kill -9 $pid 2>/dev/null
@@ -102,7 +104,7 @@ echo "signal exit: last SIGTERM/SIGUSR1 took $dt s"
 # (Three fresh builds stopped at different moments: a writer is in flight at about a third.)
 f="$T/group.h5"
 for d in 1.7 2.1 2.6; do
-    setsid "$BOLT" build "$JOB" --out "$f" --fresh --progress none >/dev/null 2>"$T/g.err" &
+    setsid "$BOLT" build "$JOB" --out "$f" --fresh --background-checkpoints --progress none >/dev/null 2>"$T/g.err" &
     pid=$!
     sleep $d
     kill -TERM -- -$pid

@@ -42,9 +42,12 @@ struct BuildCommand
     std::optional<double> checkpointInterval;  ///< overrides checkpoint.interval (s)
     std::optional<double> checkpointMaxOverhead;  ///< overrides checkpoint.max_overhead
     std::string progress = "auto";             ///< auto, bar, lines or none
-    /// Periodic checkpoints from a forked child (the build goes on meanwhile); false: on the
-    /// build's thread. Phase-end, final and stop checkpoints are always written in process.
-    bool backgroundWrites = true;
+    /// Periodic checkpoints from a forked child (the build goes on meanwhile); false (default):
+    /// on the build's thread. Off by default: after each fork the build ran slower for minutes
+    /// (its transparent huge pages split on copy-on-write; +7 % over a 30-minute arm6 build at the
+    /// default interval, docs/BENCHMARKS.md). Phase-end, final and stop checkpoints are always
+    /// written in process.
+    bool backgroundWrites = false;
 };
 /// Builds, checkpointing into `out` (docs/FORMAT.md): periodically, at the end of the tile phase
 /// and at the end. An existing checkpoint of the same build is resumed (one of another build, or
