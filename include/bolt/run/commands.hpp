@@ -44,9 +44,9 @@ struct BuildCommand
     std::string progress = "auto";             ///< auto, bar, lines or none
     /// Periodic checkpoints from a forked child (the build goes on meanwhile); false (default):
     /// on the build's thread. Off by default: after each fork the build ran slower for minutes
-    /// (its transparent huge pages split on copy-on-write; +7 % over a 30-minute arm6 build at the
-    /// default interval, docs/BENCHMARKS.md). Phase-end, final and stop checkpoints are always
-    /// written in process.
+    /// (likely its transparent huge pages split on copy-on-write): +15.4 % over a 30-minute arm6
+    /// build at the default interval, against +1.4 % writing in place (docs/BENCHMARKS.md).
+    /// Phase-end, final and stop checkpoints are always written in process.
     bool backgroundWrites = false;
 };
 /// Builds, checkpointing into `out` (docs/FORMAT.md): periodically, at the end of the tile phase
