@@ -376,6 +376,47 @@ ob::PlannerStatus BoltPlanner::solve(const ob::PlannerTerminationCondition &ptc)
                           name + " is outside the bounds or in collision");
         }
 
+    // 5. The path, smoothed per step between waypoints (a step that is one straight motion
+    // stays as it is).
+    auto emit = [&](const TaskPath &path)
+    {
+        auto tsimp = Clock::now();
+        stats_.rawLength = path.length;
+        auto pointOf = [&](const TaskPathStep &s) -> const double *
+        { return s.isWaypoint ? wps[s.index].data() : im.frozen->state(static_cast<VertexId>(s.index)); };
+        for (const TaskPathStep &s : path.steps)
+            rawPath_.emplace_back(pointOf(s), pointOf(s) + d);
+        auto full = std::make_shared<og::PathGeometric>(si_);
+        og::PathSimplifier &simplifier = *im.simplifier;
+        std::size_t segStart = 0;
+        for (std::size_t k = 1; k < path.steps.size(); ++k)
+        {
+            if (!path.steps[k].isWaypoint)
+                continue;
+            og::PathGeometric seg(si_);
+            ob::ScopedState<> st(si_);
+            for (std::size_t m = segStart; m <= k; ++m)
+            {
+                std::copy(pointOf(path.steps[m]), pointOf(path.steps[m]) + d, valuesOf(st.get()));
+                seg.append(st.get());
+            }
+            if (options_.simplify && seg.getStateCount() > 2)
+            {
+                simplifier.reduceVertices(seg);
+                simplifier.shortcutPath(seg);
+                simplifier.reduceVertices(seg);
+            }
+            for (std::size_t m = full->getStateCount() ? 1 : 0; m < seg.getStateCount(); ++m)
+                full->append(seg.getState(m));
+            segStart = k;
+        }
+        stats_.length = full->length();
+        stats_.simplifySeconds = since(tsimp);
+        pdef_->addSolutionPath(full, false, 0.0, getName());
+        finish(ob::PlannerStatus::EXACT_SOLUTION, "");
+        return ob::PlannerStatus::EXACT_SOLUTION;
+    };
+
     // 0. The straight motions between consecutive waypoints first. They are the shortest paths
     // (the L1 triangle inequality), so A* would try them first anyway; when every one is valid
     // that is the answer, and no candidate is looked up. Otherwise their checks are kept.
@@ -391,18 +432,21 @@ ob::PlannerStatus BoltPlanner::solve(const ob::PlannerTerminationCondition &ptc)
         stats_.validateSeconds += since(tv);
         if (allDirect)
         {
-            auto direct = std::make_shared<og::PathGeometric>(si_);
-            ob::ScopedState<> st(si_);
-            for (const auto &w : wps)
+            TaskPath direct;
+            direct.found = true;
+            direct.length = 0;
+            for (std::size_t j = 0; j < wps.size(); ++j)
             {
-                std::copy(w.begin(), w.end(), valuesOf(st.get()));
-                direct->append(st.get());
-                rawPath_.push_back(w);
+                TaskPathStep st;
+                st.isWaypoint = true;
+                st.index = j;
+                st.layer = j + 1 < wps.size() ? j : j - 1;
+                st.direct = j > 0;
+                direct.steps.push_back(st);
+                if (j > 0)
+                    direct.length += im.frozen->distance(wps[j - 1].data(), wps[j].data());
             }
-            stats_.rawLength = stats_.length = direct->length();
-            pdef_->addSolutionPath(direct, false, 0.0, getName());
-            finish(ob::PlannerStatus::EXACT_SOLUTION, "");
-            return ob::PlannerStatus::EXACT_SOLUTION;
+            return emit(direct);
         }
     }
 
@@ -610,42 +654,7 @@ ob::PlannerStatus BoltPlanner::solve(const ob::PlannerTerminationCondition &ptc)
         }
     }
 
-    // 5. The path, smoothed per step between waypoints.
-    auto tsimp = Clock::now();
-    stats_.rawLength = path.length;
-    auto pointOf = [&](const TaskPathStep &s) -> const double *
-    { return s.isWaypoint ? wps[s.index].data() : im.frozen->state(static_cast<VertexId>(s.index)); };
-    for (const TaskPathStep &s : path.steps)
-        rawPath_.emplace_back(pointOf(s), pointOf(s) + d);
-    auto full = std::make_shared<og::PathGeometric>(si_);
-    og::PathSimplifier &simplifier = *im.simplifier;
-    std::size_t segStart = 0;
-    for (std::size_t k = 1; k < path.steps.size(); ++k)
-    {
-        if (!path.steps[k].isWaypoint)
-            continue;
-        og::PathGeometric seg(si_);
-        ob::ScopedState<> st(si_);
-        for (std::size_t m = segStart; m <= k; ++m)
-        {
-            std::copy(pointOf(path.steps[m]), pointOf(path.steps[m]) + d, valuesOf(st.get()));
-            seg.append(st.get());
-        }
-        if (options_.simplify && seg.getStateCount() > 2)
-        {
-            simplifier.reduceVertices(seg);
-            simplifier.shortcutPath(seg);
-            simplifier.reduceVertices(seg);
-        }
-        for (std::size_t m = full->getStateCount() ? 1 : 0; m < seg.getStateCount(); ++m)
-            full->append(seg.getState(m));
-        segStart = k;
-    }
-    stats_.length = full->length();
-    stats_.simplifySeconds = since(tsimp);
-    pdef_->addSolutionPath(full, false, 0.0, getName());
-    finish(ob::PlannerStatus::EXACT_SOLUTION, "");
-    return ob::PlannerStatus::EXACT_SOLUTION;
+    return emit(path);
 }
 
 void BoltPlanner::getPlannerData(ob::PlannerData &data) const
