@@ -15,3 +15,8 @@ target_link_libraries(bolt_bench_nn PRIVATE bolt::graph bolt::omplbridge CLI11::
 # Query benchmark (docs/BENCHMARKS.md, "Queries and repair"): Bolt planner vs RRTConnect.
 add_executable(bolt_bench_query bench_query.cpp)
 target_link_libraries(bolt_bench_query PRIVATE bolt::run CLI11::CLI11 nlohmann_json::nlohmann_json bolt_warnings)
+
+# A* benchmark (docs/BENCHMARKS.md, "Queries and repair"): L1 heuristic against landmarks.
+add_executable(bolt_bench_astar bench_astar.cpp)
+target_link_libraries(bolt_bench_astar PRIVATE bolt::graph bolt::storage CLI11::CLI11 nlohmann_json::nlohmann_json
+  bolt_warnings)

@@ -158,6 +158,7 @@ int main(int argc, char **argv)
     app.add_option("--box-min", boxMin, "Smallest box side, cells")->check(CLI::Range(1, 40));
     app.add_option("--box-max", boxMax, "Largest box side, cells")->check(CLI::Range(1, 40));
     app.add_flag("--check-around", checkAround, "Bolt: BoltPlannerOptions::checkAround on");
+    app.add_option("--landmarks", boltOptions.landmarks, "Bolt: A* landmarks (BoltPlannerOptions::landmarks; 0: L1 only)");
     app.add_option("--time-limit", timeLimit, "Seconds per query, both planners");
     app.add_option("--seed", seed, "Seed of queries and boxes (and OMPL's RNG)");
     app.add_option("--jobs", jobs, "Folder with levelN-Dd.yaml and levelN-Dd-spars2.yaml");

@@ -2,11 +2,29 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <functional>
+#include <numeric>
 #include <stdexcept>
 
 namespace bolt
 {
+namespace
+{
+using HeapKey = FrozenRoadmap::HeapKey;
+std::uint64_t bitsOf(double x)
+{
+    std::uint64_t b;
+    std::memcpy(&b, &x, sizeof b);
+    return b;
+}
+/// f and h are >= 0 (L1 lengths), so their bit patterns order as the numbers do.
+HeapKey heapKey(double f, double h, std::size_t node)
+{
+    return (static_cast<HeapKey>(bitsOf(f)) << 64) | ((bitsOf(h) & ~std::uint64_t{0xffffffff}) | node);
+}
+}  // namespace
+
 FrozenRoadmap::FrozenRoadmap(const Roadmap &g)
     : dim_(g.dimension()), baseVertices_(g.numVertices()), states_(g.states())
 {
@@ -22,8 +40,7 @@ FrozenRoadmap::FrozenRoadmap(const Roadmap &g)
     }
     for (std::size_t v = 0; v < baseVertices_; ++v)
         offsets_[v + 1] += offsets_[v];
-    targets_.resize(2 * baseEdges_);
-    edgeIds_.resize(2 * baseEdges_);
+    slots_.resize(2 * baseEdges_);
     std::vector<std::size_t> fill(offsets_.begin(), offsets_.end() - 1);
     for (std::size_t k = 0; k < edges.size(); ++k)
     {
@@ -31,10 +48,8 @@ FrozenRoadmap::FrozenRoadmap(const Roadmap &g)
         edgeU_.push_back(e.u);
         edgeV_.push_back(e.v);
         edgeW_.push_back(e.weight);
-        targets_[fill[e.u]] = e.v;
-        edgeIds_[fill[e.u]++] = static_cast<EdgeId>(k);
-        targets_[fill[e.v]] = e.u;
-        edgeIds_[fill[e.v]++] = static_cast<EdgeId>(k);
+        slots_[fill[e.u]++] = {e.v, static_cast<EdgeId>(k), e.weight};
+        slots_[fill[e.v]++] = {e.u, static_cast<EdgeId>(k), e.weight};
     }
     checkE_.assign(baseEdges_, Check::Unknown);
     checkV_.assign(baseVertices_, Check::Unknown);
@@ -107,6 +122,130 @@ void FrozenRoadmap::truncate(std::size_t vertices, std::size_t edges)
     }
 }
 
+std::vector<double> FrozenRoadmap::baseDistancesFrom(VertexId source) const
+{
+    std::vector<double> dist(baseVertices_, std::numeric_limits<double>::infinity());
+    std::vector<HeapKey> heap;  // min-heap of (distance bits, vertex), lazy deletion
+    dist[source] = 0;
+    heap.push_back(source);
+    while (!heap.empty())
+    {
+        std::pop_heap(heap.begin(), heap.end(), std::greater<>());
+        const auto u = static_cast<VertexId>(heap.back());
+        const auto duBits = static_cast<std::uint64_t>(heap.back() >> 64);
+        heap.pop_back();
+        const double du = dist[u];
+        if (duBits != bitsOf(du))
+            continue;
+        for (std::size_t k = offsets_[u]; k < offsets_[u + 1]; ++k)
+        {
+            const VertexId w = slots_[k].target;
+            const double nd = du + slots_[k].weight;
+            if (nd < dist[w])
+            {
+                dist[w] = nd;
+                heap.push_back((static_cast<HeapKey>(bitsOf(nd)) << 64) | w);
+                std::push_heap(heap.begin(), heap.end(), std::greater<>());
+            }
+        }
+    }
+    return dist;
+}
+
+void FrozenRoadmap::buildLandmarks(std::size_t count, std::size_t perSearch)
+{
+    landmarks_ = 0;
+    landmarksPerSearch_ = std::max<std::size_t>(perSearch, 1);
+    landmarkDist_.clear();
+    landmarkVertices_.clear();
+    count = std::min(count, baseVertices_);
+    if (count == 0)
+        return;
+    // Components of the stored graph, and their sizes.
+    constexpr auto kNone = std::numeric_limits<std::size_t>::max();
+    std::vector<std::size_t> component(baseVertices_, kNone), size;
+    for (VertexId r = 0; r < baseVertices_; ++r)
+    {
+        if (component[r] != kNone)
+            continue;
+        const std::size_t c = size.size();
+        std::vector<VertexId> stack{r};
+        component[r] = c;
+        std::size_t n = 0;
+        while (!stack.empty())
+        {
+            const VertexId u = stack.back();
+            stack.pop_back();
+            ++n;
+            for (std::size_t k = offsets_[u]; k < offsets_[u + 1]; ++k)
+                if (component[slots_[k].target] == kNone)
+                {
+                    component[slots_[k].target] = c;
+                    stack.push_back(slots_[k].target);
+                }
+        }
+        size.push_back(n);
+    }
+    // A component of at least N / (2 count) vertices gets a landmark first, largest first: a
+    // landmark in the component of either end of a query shows the query hopeless, and only a
+    // large component is costly to search through. Smaller components get none (searching one
+    // is cheap). Then farthest-first: each next landmark is the vertex farthest (in the graph)
+    // from every landmark so far.
+    const std::size_t bigEnough = std::max<std::size_t>(2, baseVertices_ / (2 * count));
+    std::vector<std::size_t> order(size.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return size[a] > size[b]; });
+    std::size_t nextBig = 0;
+    std::vector<char> hasLandmark(size.size(), 0);
+    auto farthestFrom = [&](VertexId v)
+    {
+        const std::vector<double> d = baseDistancesFrom(v);
+        VertexId best = v;
+        for (VertexId w = 0; w < baseVertices_; ++w)
+            if (std::isfinite(d[w]) && d[w] > d[best])
+                best = w;
+        return best;
+    };
+    std::vector<double> nearest(baseVertices_, std::numeric_limits<double>::infinity());
+    std::vector<std::vector<double>> rows;
+    while (rows.size() < count)
+    {
+        while (nextBig < order.size() && hasLandmark[order[nextBig]])
+            ++nextBig;
+        VertexId next = 0;
+        if (nextBig < order.size() && (rows.empty() || size[order[nextBig]] >= bigEnough))
+        {
+            // a periphery vertex of the largest component without a landmark
+            VertexId first = 0;
+            while (component[first] != order[nextBig])
+                ++first;
+            next = farthestFrom(first);
+        }
+        else
+        {
+            double far = -1;
+            for (VertexId v = 0; v < baseVertices_; ++v)
+                if (std::isfinite(nearest[v]) && nearest[v] > far)
+                {
+                    far = nearest[v];
+                    next = v;
+                }
+            if (far <= 0)
+                break;  // every vertex of the landmarks' components is a landmark already
+        }
+        hasLandmark[component[next]] = 1;
+        landmarkVertices_.push_back(next);
+        rows.push_back(baseDistancesFrom(next));
+        for (VertexId v = 0; v < baseVertices_; ++v)
+            nearest[v] = std::min(nearest[v], rows.back()[v]);
+    }
+    landmarks_ = rows.size();
+    landmarkDist_.resize(baseVertices_ * landmarks_);
+    for (std::size_t l = 0; l < landmarks_; ++l)
+        for (std::size_t v = 0; v < baseVertices_; ++v)
+            landmarkDist_[v * landmarks_ + l] = rows[l][v];
+}
+
 TaskPath FrozenRoadmap::search(const std::vector<std::vector<double>> &waypoints,
                                const std::vector<WaypointLinks> &links)
 {
@@ -129,29 +268,120 @@ TaskPath FrozenRoadmap::search(const std::vector<std::vector<double>> &waypoints
                 s.reverse.emplace_back(links[j].attachments[k].vertex, j, k);
     std::sort(s.reverse.begin(), s.reverse.end());
 
+    // Landmark bounds (see buildLandmarks): only while the graph is the stored one; overlay
+    // edges (repair samples) may make paths shorter than the stored graph's distances.
+    const bool alt = landmarks_ > 0 && numEdges() == baseEdges_ && N == baseVertices_;
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    // Per layer l: the usable attachments b of w_{l+1} (the only ways out of the layer's graph
+    // vertices) and the layer's active landmarks, the `landmarksPerSearch_` that bound the
+    // distance between the nearest usable attachments of w_l and w_{l+1} best (a landmark that
+    // shows them in different components first). The bound of a vertex v is
+    // min_b (max_active |d(l, v) - d(l, b)| + |b w_{l+1}|): landmarks x attachments operations,
+    // so only a few landmarks per search (ALT's "active landmarks").
+    const std::size_t L = landmarks_, A = std::min(landmarksPerSearch_, L);
+    auto &targets = s.targets;  // (landmark row, length), all layers
+    auto &layerTargets = s.layerTargets;  // layer l's are [layerTargets[l], layerTargets[l + 1])
+    auto &active = s.active;    // layer l's are [l * A, (l + 1) * A)
+    targets.clear();
+    layerTargets.assign(1, 0);
+    active.clear();
+    auto &layerAlt = s.layerAlt;
+    layerAlt.clear();
+    auto rowOf = [&](VertexId v) { return landmarkDist_.data() + static_cast<std::size_t>(v) * L; };
+    auto firstUsable = [&](const WaypointLinks &w) -> const Attachment *
+    {
+        const Attachment *best = nullptr;
+        for (const Attachment &a : w.attachments)
+            if (a.check != Check::Invalid && checkV_[a.vertex] != Check::Invalid && (!best || a.length < best->length))
+                best = &a;
+        return best;
+    };
+    for (std::size_t l = 0; alt && l < K; ++l)
+    {
+        for (const Attachment &a : links[l + 1].attachments)
+            if (a.check != Check::Invalid && checkV_[a.vertex] != Check::Invalid)
+                targets.emplace_back(rowOf(a.vertex), a.length);
+        layerTargets.push_back(targets.size());
+        s.score.clear();
+        const Attachment *from = firstUsable(links[l]), *to = firstUsable(links[l + 1]);
+        for (std::size_t i = 0; i < L; ++i)
+        {
+            // |d(i, from) - d(i, to)|: inf ranks first (two components), NaN (neither reached) last
+            double score = from && to ? std::fabs(rowOf(from->vertex)[i] - rowOf(to->vertex)[i]) : 0;
+            if (std::isnan(score))
+                score = -1;
+            s.score.emplace_back(-score, i);
+        }
+        std::partial_sort(s.score.begin(), s.score.begin() + static_cast<std::ptrdiff_t>(A), s.score.end());
+        for (std::size_t i = 0; i < A; ++i)
+            active.push_back(s.score[i].second);
+        // Where the best bound between the two is hardly above their L1 distance (open space,
+        // or a detour around an obstacle the stored graph never saw), the landmarks would cost
+        // more per node than they save: L1 alone for this layer. 1.2 from a same-process A/B on
+        // the 3-D paper roadmaps (1.1 and 1.3 within noise of it; 0, always on, slower at the
+        // median on level1-2, where expansions drop 23.6 -> 14.7 but each costs more).
+        constexpr double kGain = 1.2;
+        const double l1 = from && to ? distance(state(from->vertex), state(to->vertex)) : 0;
+        layerAlt.push_back(!to || -s.score[0].first > kGain * l1);
+    }
+
     auto pointOf = [&](std::size_t local) -> const double *
     { return local < N ? state(static_cast<VertexId>(local)) : waypoints[local - N].data(); };
     auto heuristic = [&](std::size_t layer, std::size_t local)
-    { return distance(pointOf(local), waypoints[layer + 1].data()) + chain[layer + 1]; };
+    {
+        double h = distance(pointOf(local), waypoints[layer + 1].data());
+        if (alt && local < N && layerAlt[layer])
+        {
+            // A landmark that reaches v and not b (or the reverse) shows b out of reach: inf.
+            // Where it reaches neither, it gives no bound (NaN compares false). No usable
+            // attachment at all: the layer's target is out of reach, inf.
+            const double *dv = rowOf(static_cast<VertexId>(local));
+            const std::size_t *act = active.data() + layer * A;
+            double best = std::numeric_limits<double>::infinity();
+            for (std::size_t t = layerTargets[layer]; t < layerTargets[layer + 1]; ++t)
+            {
+                const auto &[db, len] = targets[t];
+                double m = 0;
+                for (std::size_t i = 0; i < A; ++i)
+                {
+                    const double x = std::fabs(dv[act[i]] - db[act[i]]);
+                    m = x > m ? x : m;
+                }
+                best = std::min(best, m + len);
+            }
+            h = std::max(h, best);
+        }
+        return h + chain[layer + 1];
+    };
     // The node of waypoint j entered from layer j - 1: the start of layer j, or the goal.
     auto waypointLayer = [&](std::size_t j) { return j < K ? j : K - 1; };
     auto waypointNode = [&](std::size_t j) { return waypointLayer(j) * n + N + j; };
     const std::size_t startNode = N, goalNode = waypointNode(K);
 
     const std::size_t total = K * n;
+    if (total > std::numeric_limits<std::uint32_t>::max())
+        throw std::invalid_argument("FrozenRoadmap::search: too many waypoints for this roadmap (2^32 search nodes)");
     if (s.nodes.size() < total)
         s.nodes.resize(total);
     if (++s.generation == 0)
     {
         for (Scratch::Node &x : s.nodes)
             x.stamp = 0;
+        std::fill(s.attached.begin(), s.attached.end(), 0);
         s.generation = 1;
     }
     const std::uint32_t gen = s.generation;
-    // (f, h, node): min-heap on f; among equal f the node nearest its goal (largest g) first,
-    // then by node id. With the L1 metric many paths have the same length (every monotone
-    // staircase between two points does), and breaking those ties towards the deeper node makes
-    // A* follow one of them instead of expanding the whole plateau of equal f.
+    if (s.attached.size() < N)
+        s.attached.resize(N, 0);
+    for (const auto &r : s.reverse)
+        s.attached[std::get<0>(r)] = gen;
+    // Min-heap on (f, h, node): among equal f the node nearest its goal (largest g) first. With
+    // the L1 metric many paths have the same length (every monotone staircase between two points
+    // does), and breaking those ties towards the deeper node makes A* follow one of them instead
+    // of expanding the whole plateau of equal f. An entry is one 128-bit key: the bits of f (a
+    // double >= 0 orders as its bit pattern), then those of h with the node in their low 32 bits
+    // (h's last 32 mantissa bits only break ties). One integer compare per heap step instead of
+    // a tuple's three-way branches: the heap was half of the search time.
     auto &heap = s.heap;
     heap.clear();
     // `to` is node layer * n + local; both parts are passed in. A node's search data is one
@@ -167,13 +397,18 @@ TaskPath FrozenRoadmap::search(const std::vector<std::vector<double>> &waypoints
         {
             x.stamp = gen;
             x.h = heuristic(toLayer, toLocal);
+            if (x.h == kInf)
+            {
+                x.closed = true;  // the landmarks show the layer's target is out of reach from here
+                return;
+            }
         }
         x.dist = nd;
         x.pred = from;
         x.predEdge = e;
         x.predLink = link;
         x.closed = false;
-        heap.emplace_back(nd + x.h, x.h, to);
+        heap.push_back(heapKey(nd + x.h, x.h, to));
         std::push_heap(heap.begin(), heap.end(), std::greater<>());
     };
     {
@@ -185,17 +420,17 @@ TaskPath FrozenRoadmap::search(const std::vector<std::vector<double>> &waypoints
         x.predEdge = kNoEdge;
         x.predLink = -1;
         x.closed = false;
-        heap.emplace_back(x.h, x.h, startNode);
+        heap.push_back(heapKey(x.h, x.h, startNode));
     }
     bool reached = false;
     while (!heap.empty())
     {
         std::pop_heap(heap.begin(), heap.end(), std::greater<>());
-        const double f = std::get<0>(heap.back());
-        const std::size_t u = std::get<2>(heap.back());
+        const HeapKey top = heap.back();
         heap.pop_back();
+        const std::size_t u = static_cast<std::uint32_t>(top);
         Scratch::Node &xu = s.nodes[u];
-        if (xu.closed || f != xu.dist + xu.h)
+        if (xu.closed || static_cast<std::uint64_t>(top >> 64) != bitsOf(xu.dist + xu.h))
             continue;  // stale
         if (u == goalNode)
         {
@@ -221,11 +456,13 @@ TaskPath FrozenRoadmap::search(const std::vector<std::vector<double>> &waypoints
         }
         const auto v = static_cast<VertexId>(local);
         forEachEdge(v,
-                    [&](VertexId w, EdgeId e)
+                    [&](VertexId w, EdgeId e, double weight)
                     {
                         if (checkE_[e] != Check::Invalid && checkV_[w] != Check::Invalid)
-                            relax(u, layer, w, du + edgeW_[e], e, -1);
+                            relax(u, layer, w, du + weight, e, -1);
                     });
+        if (s.attached[v] != gen)
+            continue;  // no waypoint attaches here: most vertices, and no search of `reverse`
         auto it =
             std::lower_bound(s.reverse.begin(), s.reverse.end(), std::make_tuple(v, std::size_t{0}, std::size_t{0}));
         for (; it != s.reverse.end() && std::get<0>(*it) == v; ++it)

@@ -214,6 +214,15 @@ BoltPlanner::BoltPlanner(const ob::SpaceInformationPtr &si, const BoltPlannerOpt
         [this] { return static_cast<unsigned>(options_.repairConnections); });
     params_.declareParam<bool>(
         "simplify", [this](bool v) { options_.simplify = v; }, [this] { return options_.simplify; });
+    params_.declareParam<unsigned>(
+        "landmarks",
+        [this](unsigned v)
+        {
+            options_.landmarks = v;
+            if (impl_->frozen)
+                impl_->frozen->buildLandmarks(v);
+        },
+        [this] { return static_cast<unsigned>(options_.landmarks); });
     params_.declareParam<bool>(
         "check_around", [this](bool v) { options_.checkAround = v; }, [this] { return options_.checkAround; });
     if (const Status s = options_.validate(); !s)
@@ -250,6 +259,7 @@ Status BoltPlanner::setRoadmap(Roadmap roadmap, double delta)
     for (VertexId v = 0; v < im->roadmap.numVertices(); ++v)
         im->nn->add(im->roadmap, v);
     im->frozen = std::make_unique<FrozenRoadmap>(im->roadmap);
+    im->frozen->buildLandmarks(options_.landmarks);
     im->a = si_->allocState();
     im->b = si_->allocState();
     im->simplifier = std::make_unique<og::PathSimplifier>(si_);

@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <limits>
 #include <tuple>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -108,35 +109,73 @@ public:
     Check vertexCheck(VertexId v) const { return checkV_[v]; }
     void setVertexCheck(VertexId v, Check c) { checkV_[v] = c; }
 
-    /// Calls f(neighbour, edge id) for every edge of v (stored, then overlay), whatever its check.
+    /// Calls f(neighbour, edge id) or f(neighbour, edge id, L1 length) for every edge of v
+    /// (stored, then overlay), whatever its check.
     template <typename F>
     void forEachEdge(VertexId v, F &&f) const
     {
+        auto call = [&](VertexId w, EdgeId e, double weight)
+        {
+            if constexpr (std::is_invocable_v<F &, VertexId, EdgeId, double>)
+                f(w, e, weight);
+            else
+                f(w, e);
+        };
         if (v < baseVertices_)
             for (std::size_t k = offsets_[v]; k < offsets_[v + 1]; ++k)
-                f(targets_[k], edgeIds_[k]);
-        for (const auto &[w, e] : extra_[v])
-            f(w, e);
+                call(slots_[k].target, slots_[k].edge, slots_[k].weight);
+        if (edgeU_.size() != baseEdges_)  // an overlay: not the per-vertex list's cache line otherwise
+            for (const auto &[w, e] : extra_[v])
+                call(w, e, edgeW_[e]);
     }
 
-    /// Layered A* (L1 heuristic: distance to the layer's next waypoint plus the straight chain of
-    /// the remaining ones; consistent) from w_0 to w_K over edges and vertices not Invalid.
+    /// Landmark lower bounds for A* (ALT: Goldberg & Harrelson, "Computing the shortest path: A*
+    /// search meets graph theory", SODA 2005): the stored graph's distances from `count`
+    /// landmarks chosen farthest-first (count Dijkstra runs; count doubles per vertex). By the
+    /// triangle inequality |d(l, v) - d(l, b)| <= d(v, b) in the stored graph, and removing edges
+    /// or vertices (Invalid) only makes paths longer, so the bound stays a consistent heuristic
+    /// under lazy invalidation; it also shows at once that two components do not meet. Searches
+    /// use it only while there is no overlay vertex or edge (an overlay edge may be a shortcut the
+    /// stored distances do not know). 0 turns it off.
+    /// `perSearch`: the landmarks a search uses (chosen per query, see search()).
+    void buildLandmarks(std::size_t count, std::size_t perSearch = 2);
+    std::size_t numLandmarks() const { return landmarks_; }
+    const std::vector<VertexId> &landmarkVertices() const { return landmarkVertices_; }
+
+    /// Layered A* from w_0 to w_K over edges and vertices not Invalid. Heuristic (consistent):
+    /// the L1 distance to the layer's next waypoint, raised to the landmark bound to its
+    /// attachments where there are landmarks, plus the straight chain of the remaining ones.
     /// `waypoints` holds K + 1 >= 2 states, `links` one entry per waypoint (the last one's
     /// `next` is ignored). Attachments, `next` motions, edges and vertices that are Invalid are
     /// not used.
     TaskPath search(const std::vector<std::vector<double>> &waypoints, const std::vector<WaypointLinks> &links);
+
+    /// A* open-list entry: f's bits, then h's with the node in the low 32 bits (see search()).
+    __extension__ typedef unsigned __int128 HeapKey;
 
 private:
     std::size_t dim_;
     std::size_t baseVertices_, baseEdges_;
     std::vector<double> states_;
     std::vector<std::size_t> offsets_;
-    std::vector<VertexId> targets_;
-    std::vector<EdgeId> edgeIds_;
+    /// One CSR entry: a search reads the neighbour, the edge and its length from one place.
+    struct Slot
+    {
+        VertexId target;
+        EdgeId edge;
+        double weight;
+    };
+    std::vector<Slot> slots_;
     std::vector<VertexId> edgeU_, edgeV_;
     std::vector<double> edgeW_;
     std::vector<Check> checkE_, checkV_;
     std::vector<std::vector<std::pair<VertexId, EdgeId>>> extra_;
+    std::size_t landmarks_ = 0, landmarksPerSearch_ = 2;
+    std::vector<double> landmarkDist_;  ///< [vertex][landmark], stored graph; inf: not reached
+    std::vector<VertexId> landmarkVertices_;
+
+    /// Dijkstra over the stored graph (every edge, whatever its check).
+    std::vector<double> baseDistancesFrom(VertexId source) const;
 
     struct Scratch
     {
@@ -152,7 +191,12 @@ private:
         };
         std::vector<Node> nodes;
         std::vector<std::tuple<VertexId, std::size_t, std::size_t>> reverse;  ///< (vertex, waypoint, index)
-        std::vector<std::tuple<double, double, std::size_t>> heap;  ///< (f, h, node)
+        std::vector<std::uint32_t> attached;  ///< per graph vertex: == generation when in `reverse`
+        std::vector<HeapKey> heap;
+        std::vector<std::pair<const double *, double>> targets;  ///< see search()
+        std::vector<std::size_t> layerTargets, active;
+        std::vector<std::pair<double, std::size_t>> score;
+        std::vector<char> layerAlt;
         std::uint32_t generation = 0;
     } scratch_;
 };
