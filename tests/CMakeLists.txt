@@ -18,6 +18,7 @@ add_executable(bolt_unit_tests
   unit/run/test_progress.cpp
   unit/eval/test_reference.cpp
   unit/lattice/test_lattice.cpp
+  unit/lattice/test_tile_spool.cpp
   unit/eval/test_prm_reference.cpp
   unit/omplbridge/test_gnat_index.cpp
   unit/omplbridge/test_planner_data_file.cpp
@@ -48,6 +49,9 @@ set_tests_properties(cli_arm_build PROPERTIES TIMEOUT 600)
 add_test(NAME cli_resume
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/resume.sh $<TARGET_FILE:bolt> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_resume PROPERTIES TIMEOUT 900)
+add_test(NAME cli_spool
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/spool.sh $<TARGET_FILE:bolt> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_spool PROPERTIES TIMEOUT 600)
 add_test(NAME cli_query
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/query_test.sh $<TARGET_FILE:bolt> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_arm_query

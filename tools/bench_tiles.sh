@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Tile-phase benchmark (issue 4): throughput at 1 and 2 threads, and peak RSS from 100 to
 # 1000 tiles. Ratios are against the 1-thread / 100-tile runs made by this same script.
-#   tools/bench_tiles.sh [BOLT_BINARY]
+#   tools/bench_tiles.sh [BOLT_BINARY]         (MEMORY_ONLY=1: only the peak RSS part)
 # Prints a Markdown table; writes build/bench_tiles.json.
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
@@ -26,9 +26,10 @@ print(l["seconds"], l["points"], l["vertices"], l["edges"], l["motions"], sys.ar
 PY
 }
 
+results=()
+if [ "${MEMORY_ONLY:-0}" != 1 ]; then
 echo "| run | tiles | threads | tile phase s | points/s | vertices/s | edges/s | peak RSS MiB | hash |"
 echo "|---|---|---|---|---|---|---|---|---|"
-results=()
 for spec in "arm6:$ROOT/jobs/arm6/arm6.yaml:1000" "dual_arm12:$ROOT/jobs/dual_arm12/dual_arm12-tiles.yaml:1000"; do
   IFS=: read -r name src tiles <<< "$spec"
   job_with_tiles "$src" "$tiles" "$TMP/$name.yaml"
@@ -41,14 +42,22 @@ for spec in "arm6:$ROOT/jobs/arm6/arm6.yaml:1000" "dual_arm12:$ROOT/jobs/dual_ar
   done
   eval "echo \"speedup $name 2 threads vs 1: \$(echo \"\$sec_${name}_1 / \$sec_${name}_2\" | bc -l | cut -c1-5)x\""
 done
-# Memory from 100 to 1000 tiles (12-DOF, 2 threads).
-for tiles in 100 1000; do
-  job_with_tiles "$ROOT/jobs/dual_arm12/dual_arm12-tiles.yaml" "$tiles" "$TMP/mem.yaml"
-  read -r s p v e m rss h <<< "$(run "$TMP/mem.yaml" 2)"
-  eval "rss_$tiles=$rss"
-  echo "dual_arm12 $tiles tiles: peak RSS $(echo "$rss / 1024" | bc -l | cut -c1-6) MiB, $v vertices, $e edges"
-  results+=("{\"run\":\"memory\",\"tiles\":$tiles,\"threads\":2,\"seconds\":$s,\"points\":$p,\"vertices\":$v,\"edges\":$e,\"rss_kb\":$rss}")
+fi
+# Memory from 100 to 1000 tiles (12-DOF, 2 threads): merged in memory as they come (direct),
+# and spooled to OUT.tiles (lattice.spool: merged when the last tile is in, which a tile budget
+# never reaches here).
+for mode in direct spool; do
+  for tiles in 100 1000; do
+    job_with_tiles "$ROOT/jobs/dual_arm12/dual_arm12-tiles.yaml" "$tiles" "$TMP/mem.yaml"
+    flag=false
+    [ "$mode" = spool ] && flag=true
+    sed -i "s/^  spool: .*/  spool: $flag/" "$TMP/mem.yaml"
+    read -r s p v e m rss h <<< "$(run "$TMP/mem.yaml" 2)"
+    eval "rss_${mode}_$tiles=$rss"
+    echo "dual_arm12 $mode $tiles tiles: peak RSS $(echo "$rss / 1024" | bc -l | cut -c1-6) MiB, $v vertices, $e edges, $(printf '%.1f' "$s") s"
+    results+=("{\"run\":\"memory-$mode\",\"tiles\":$tiles,\"threads\":2,\"seconds\":$s,\"points\":$p,\"vertices\":$v,\"edges\":$e,\"rss_kb\":$rss}")
+  done
+  eval "echo \"$mode: peak RSS 1000 / 100 tiles: \$(echo \"\$rss_${mode}_1000 / \$rss_${mode}_100\" | bc -l | cut -c1-5)\""
 done
-echo "peak RSS 1000 / 100 tiles: $(echo "$rss_1000 / $rss_100" | bc -l | cut -c1-5)"
 printf '[%s]\n' "$(IFS=,; echo "${results[*]}")" > "$OUT"
 echo "wrote $OUT"

@@ -20,6 +20,7 @@
 #include "bolt/run/progress.hpp"
 #include "bolt/run/signals.hpp"
 #include "bolt/spanner/builder.hpp"
+#include "bolt/lattice/tile_spool.hpp"
 #include "bolt/storage/checkpoint_file.hpp"
 #include "bolt/storage/roadmap_file.hpp"
 #include "bolt/util/atomic_file.hpp"
@@ -354,6 +355,9 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
     info.coverageFailures = b.job.params.coverageFailures;
     removeStaleTempFiles(c.out);
     std::uint64_t samplesBefore = 0, tilesBefore = 0;
+    // The tile spool (lattice.spool): OUT.tiles, next to the checkpoint that counts its records.
+    const std::string spoolPath = c.out + ".tiles";
+    std::unique_ptr<TileSpoolFile> spool;
     if (!c.fresh && std::filesystem::exists(c.out))
     {
         // Resume, or refuse: a file we cannot resume is never overwritten without --fresh.
@@ -379,6 +383,18 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
         {
             return bad(err, Status::error(c.out, "/checkpoint", e.what()));
         }
+        if (const std::uint64_t n = builder.spooledTiles(); n > 0)
+        {
+            auto sp = TileSpoolFile::open(spoolPath, info.buildHash, b.cspace->dimension(), n);
+            if (!sp)
+                return bad(err, Status::error(sp.status().file(), sp.status().field(),
+                                              sp.status().message() + "; " + c.out +
+                                                  " needs it to resume and is left as it is (--fresh starts over)"));
+            spool = std::move(*sp);
+            if (!b.job.run.spoolTiles)
+                err << "bolt: warning: continuing the tile phase through " << spoolPath
+                    << " (lattice.spool was on when it began)\n";
+        }
         const double tDone = monotonicNow();
         char secs[96];
         std::snprintf(secs, sizeof secs, "read %.2f s, restored %.2f s", tRestore - tRead, tDone - tRestore);
@@ -391,6 +407,35 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
                        true);
     }
 
+    {
+        std::error_code ec;
+        const SpannerState st = builder.state();
+        if (st.spooledTiles == 0 && b.job.run.spoolTiles && b.job.params.switches.lattice && !st.latticeDone)
+        {
+            if (st.stats.tilesDone > 0)
+                err << "bolt: warning: lattice.spool ignored: the tile phase of " << c.out
+                    << " began without a spool\n";
+            else
+            {
+                auto sp = TileSpoolFile::create(spoolPath, info.buildHash, b.cspace->dimension());
+                if (!sp)
+                    return bad(err, sp.status());
+                spool = std::move(*sp);
+            }
+        }
+        else if (!spool && std::filesystem::exists(spoolPath, ec))
+            std::filesystem::remove(spoolPath, ec);  // of an earlier build of this file: nobody counts on it
+        builder.setTileSpool(spool.get());
+    }
+    auto dropSpoolIfMerged = [&] {
+        if (spool && builder.spooledTiles() == 0)
+        {
+            spool.reset();
+            std::error_code ec;
+            std::filesystem::remove(spoolPath, ec);
+        }
+    };
+
     StopSignals signals;
     Status writeError = Status::ok();
     double lastWrite = monotonicNow();
@@ -401,8 +446,9 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
         p.phase = runningPhase();
         p.tilesDone = st.tilesDone;
         p.tilesTotal = st.tilesTotal;
-        p.vertices = builder.roadmap().numVertices();
-        p.edges = builder.roadmap().numEdges();
+        // a spooled tile phase holds its vertices and edges in the spool, not the roadmap
+        p.vertices = std::max<std::uint64_t>(builder.roadmap().numVertices(), st.latticeVertices);
+        p.edges = std::max<std::uint64_t>(builder.roadmap().numEdges(), st.latticeEdges);
         p.samples = st.samples;
         p.failures = st.consecutiveFailures;
         p.maxFailures = b.job.params.maxFailures;
@@ -411,6 +457,9 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
     };
     // Writes the builder as it is now, counting the write in `inf` (the child's copy, or info).
     auto writeNow = [&](const std::string &status, CheckpointInfo &inf) {
+        if (spool && builder.spooledTiles() > 0)
+            if (const Status st = spool->sync(); !st)
+                return st;  // the checkpoint must not count tiles that are not on disk
         RoadmapMetadata meta = metadataOf(b);
         meta.buildStatus = status;
         const SpannerState state = builder.state();
@@ -516,14 +565,24 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
     };
 
     const bool wasLatticeDone = builder.latticeDone();
-    builder.runLattice(atBoundary);
+    try
+    {
+        builder.runLattice(atBoundary);
+    }
+    catch (const std::runtime_error &e)  // the spool's reads and writes
+    {
+        writeError = Status::error(spoolPath, "file", e.what());
+    }
     if (writeError.isOk() && builder.latticeDone() && !signals.requested())
     {
         reapWriter(true);
         if (writeError.isOk() && !wasLatticeDone && builder.stats().tilesDone > 0)
             writeError = writeCheckpoint("in progress");  // end of the tile phase
         if (writeError.isOk())
+        {
+            dropSpoolIfMerged();  // that checkpoint holds the merged roadmap
             builder.runSampling(atBoundary);
+        }
     }
     b.stats = builder.stats();
     reapWriter(true);  // its rename must come before ours
@@ -547,6 +606,7 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
             return kExitFailure;
         }
     }
+    dropSpoolIfMerged();
     if (b.stats.status == BuildStatus::Interrupted)
     {
         err << "bolt: stopped by " << StopSignals::name(signals.signal()) << " after "
@@ -586,6 +646,7 @@ int runStatus(const std::string &file, bool json, std::ostream &out, std::ostrea
             j["written_at"] = s->info.writtenAt;
             j["tiles_done"] = st.tilesDone;
             j["tiles_total"] = st.tilesTotal;
+            j["spooled_tiles"] = s->spooledTiles;
             j["samples"] = st.samples;
             j["failures"] = st.consecutiveFailures;
             j["max_failures"] = s->info.maxFailures;
@@ -605,6 +666,9 @@ int runStatus(const std::string &file, bool json, std::ostream &out, std::ostrea
         std::strftime(when, sizeof when, "%Y-%m-%d %H:%M:%S UTC", std::gmtime(&t));
         out << "  phase " << s->info.phase << ": tiles " << st.tilesDone << "/" << st.tilesTotal << ", samples "
             << st.samples << ", consecutive failures " << st.consecutiveFailures << "/" << s->info.maxFailures << "\n";
+        if (s->spooledTiles > 0)
+            out << "  tile spool " << file << ".tiles: " << s->spooledTiles << " tiles, " << st.latticeVertices
+                << " vertices and " << st.latticeEdges << " edges, merged when the last tile is in\n";
         out << "  build time " << formatDuration(st.latticeSeconds + st.samplingSeconds) << " (tiles "
             << formatDuration(st.latticeSeconds) << ", sampling " << formatDuration(st.samplingSeconds) << "); checkpoint "
             << s->info.writes << " written " << when << "\n";

@@ -123,7 +123,10 @@ std::string canonicalIdentity(const YAML::Node &root)
         copy.remove(k);
     for (auto kv : copy)  // (a lookup of a missing key would make an invalid node)
         if (kv.first.as<std::string>() == "lattice" && kv.second.IsMap())
+        {
             kv.second.remove("tiles_in_flight");
+            kv.second.remove("spool");
+        }
     std::string out;
     canonical(copy, out);
     return out;
@@ -280,7 +283,7 @@ Result<Job> parseJob(const std::string &text, const std::string &path)
         if (top.has("lattice"))
         {
             const Reader la = top.sub("lattice");
-            la.allow({"spacing", "offset", "tile_size", "tiles_in_flight"});
+            la.allow({"spacing", "offset", "tile_size", "tiles_in_flight", "spool"});
             // A number (every joint) or a list (one per joint).
             auto numbers = [&](const char *k, const char *what) {
                 std::vector<double> v;
@@ -308,6 +311,7 @@ Result<Job> parseJob(const std::string &text, const std::string &path)
                     p.tileSize = {la.getCount("tile_size", 0)};
             }
             p.tilesInFlight = la.getCount("tiles_in_flight", 0);
+            job.run.spoolTiles = la.get<bool>("spool", false, "true or false");
         }
         if (top.has("parallel"))
         {

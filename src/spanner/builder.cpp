@@ -1,5 +1,7 @@
 #include "bolt/spanner/builder.hpp"
 
+#include "bolt/lattice/tile_spool.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -234,6 +236,7 @@ SpannerState SpannerBuilder::state() const
     std::sort(s.bridged.begin(), s.bridged.end());
     s.latticeIds.assign(latticeIds_.begin(), latticeIds_.end());
     std::sort(s.latticeIds.begin(), s.latticeIds.end());
+    s.spooledTiles = spooledTiles_;
     return s;
 }
 
@@ -260,6 +263,9 @@ void SpannerBuilder::restore(Roadmap g, SpannerState s)
     for (const auto &[lin, v] : s.latticeIds)
         if (v >= n)
             throw std::invalid_argument("SpannerBuilder::restore: a lattice id does not fit the roadmap");
+    if (s.spooledTiles != 0 && (s.spooledTiles != s.stats.tilesDone || s.latticeDone || n != 0))
+        throw std::invalid_argument("SpannerBuilder::restore: spooled tiles (" + std::to_string(s.spooledTiles) +
+                                    ") do not fit the state");
     g_ = std::move(g);
     nn_.addAll(g_);
     iface_.assign(n, {});
@@ -272,15 +278,37 @@ void SpannerBuilder::restore(Roadmap g, SpannerState s)
     latticeDone_ = s.latticeDone;
     complete_ = s.complete;
     nextSample_ = s.nextSample;
+    spooledTiles_ = s.spooledTiles;
 }
 
-void SpannerBuilder::mergeTile(const TileResult &tile)
+void SpannerBuilder::setTileSpool(TileSpool *spool)
+{
+    if (spool && spooledTiles_ != stats_.tilesDone)
+        throw std::logic_error("SpannerBuilder::setTileSpool: " + std::to_string(stats_.tilesDone) +
+                               " tiles were merged without a spool");
+    if (spool && spool->size() != spooledTiles_)
+        throw std::logic_error("SpannerBuilder::setTileSpool: the spool holds " + std::to_string(spool->size()) +
+                               " tiles, the state " + std::to_string(spooledTiles_));
+    if (!spool && spooledTiles_ > 0)
+        throw std::logic_error("SpannerBuilder::setTileSpool: the spooled tiles need their spool");
+    spool_ = spool;
+}
+
+void SpannerBuilder::countTile(const TileResult &tile)
+{
+    stats_.latticePoints += tile.pointsChecked;
+    stats_.latticeMotions += tile.motionsChecked;
+    stats_.latticeVertices += tile.points.size();
+    if (params_.switches.latticeEdges)
+        stats_.latticeEdges += tile.numEdges();  // lattice edges are distinct: every one is added
+    ++stats_.tilesDone;
+}
+
+void SpannerBuilder::mergeTile(const TileResult &tile, bool count)
 {
     const std::size_t d = space_.dimension();
     const Lattice &lat = tileGrid().lattice();
     std::vector<double> q(d);
-    stats_.latticePoints += tile.pointsChecked;
-    stats_.latticeMotions += tile.motionsChecked;
     for (std::size_t k = 0; k < tile.points.size(); ++k)
     {
         const std::uint64_t lin = tile.points[k];
@@ -290,7 +318,6 @@ void SpannerBuilder::mergeTile(const TileResult &tile)
         const VertexId v = g_.addVertex(q.data(), VertexType::Lattice);
         nn_.add(g_, v);
         iface_.emplace_back();
-        ++stats_.latticeVertices;
         if (!params_.switches.latticeEdges)
             continue;
         latticeIds_.emplace(lin, v);
@@ -301,11 +328,12 @@ void SpannerBuilder::mergeTile(const TileResult &tile)
                 auto it = latticeIds_.find(lin - lat.strides()[a]);
                 if (it == latticeIds_.end())
                     throw std::logic_error("mergeTile: an edge's lower end was not merged (tiles out of order)");
-                if (g_.addEdge(it->second, v))
-                    ++stats_.latticeEdges;
+                if (!g_.addEdge(it->second, v))
+                    throw std::logic_error("mergeTile: a lattice edge came twice");
             }
     }
-    ++stats_.tilesDone;
+    if (count)
+        countTile(tile);
 }
 
 void SpannerBuilder::runLattice(const std::function<bool()> &shouldStop)
@@ -332,7 +360,14 @@ void SpannerBuilder::runLattice(const std::function<bool()> &shouldStop)
         last > first ? last - first : 0, window,
         [&](std::uint64_t i, std::size_t slot) { slots[slot] = computeTile(space_, grid, first + i, edges); },
         [&](std::uint64_t, std::size_t slot) {
-            mergeTile(slots[slot]);
+            if (spool_)
+            {
+                spool_->append(slots[slot]);
+                countTile(slots[slot]);
+                ++spooledTiles_;
+            }
+            else
+                mergeTile(slots[slot]);
             slots[slot] = TileResult{};  // release its memory now
             stats_.latticeSeconds = elapsed();  // current for the callback (progress, checkpoints)
             if (params_.maxSeconds > 0 && stats_.latticeSeconds >= params_.maxSeconds)
@@ -346,6 +381,15 @@ void SpannerBuilder::runLattice(const std::function<bool()> &shouldStop)
                             (params_.maxSeconds > 0 && elapsed() >= params_.maxSeconds);
         stats_.status = budget ? BuildStatus::BudgetReached : BuildStatus::Interrupted;
         return;
+    }
+    if (spool_)
+    {
+        // Every tile is in: merge them, in tile order, as the direct path would have (not
+        // interruptible: a stop request waits for the end of the merge).
+        for (std::uint64_t t = 0; t < spooledTiles_; ++t)
+            mergeTile(spool_->read(t), false);
+        spooledTiles_ = 0;
+        spool_ = nullptr;
     }
     latticeDone_ = true;
     latticeIds_ = {};

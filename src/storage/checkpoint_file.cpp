@@ -43,6 +43,7 @@ struct Flat
     std::string status;
     std::uint64_t nextSample = 0;
     int qualityOn = 0, latticeDone = 0;
+    std::uint64_t spooledTiles = 0;
     std::array<std::uint64_t, 10> counters{};
     double latticeSeconds = 0, samplingSeconds = 0;
     std::vector<std::uint64_t> outcomes, edgeRank, bridged, latticeIndex;
@@ -72,6 +73,7 @@ std::string stateHash(const Flat &f)
     h.updateValue<std::uint64_t>(f.nextSample);
     h.updateValue<std::int32_t>(f.qualityOn);
     h.updateValue<std::int32_t>(f.latticeDone);
+    h.updateValue<std::uint64_t>(f.spooledTiles);
     for (std::uint64_t c : f.counters)
         h.updateValue<std::uint64_t>(c);
     h.updateValue<double>(f.latticeSeconds);
@@ -104,6 +106,7 @@ Flat flatten(const CheckpointInfo &info, const SpannerState &s, std::vector<std:
     f.nextSample = s.nextSample;
     f.qualityOn = s.qualityOn;
     f.latticeDone = s.latticeDone;
+    f.spooledTiles = s.spooledTiles;
     for (std::size_t i = 0; i < kCounters.size(); ++i)
         f.counters[i] = s.stats.*(kCounters[i].member);
     f.latticeSeconds = s.stats.latticeSeconds;
@@ -186,7 +189,8 @@ Status writeCheckpointGroup(hid_t file, const Flat &f, std::size_t d)
               writeAttrU64(c, "max_failures", f.info.maxFailures) &&
               writeAttrU64(c, "coverage_failures", f.info.coverageFailures) &&
               writeAttrU64(c, "next_sample", f.nextSample) && writeAttrI(c, "quality_on", f.qualityOn) &&
-              writeAttrI(c, "lattice_done", f.latticeDone) && writeAttr(c, "lattice_seconds", f.latticeSeconds) &&
+              writeAttrI(c, "lattice_done", f.latticeDone) && writeAttrU64(c, "spooled_tiles", f.spooledTiles) &&
+              writeAttr(c, "lattice_seconds", f.latticeSeconds) &&
               writeAttr(c, "sampling_seconds", f.samplingSeconds) && writeAttr(c, "outcome_names", outcomeNames());
     for (std::size_t i = 0; i < kCounters.size() && ok; ++i)
         ok = writeAttrU64(c, kCounters[i].name, f.counters[i]);
@@ -262,6 +266,8 @@ Status readCheckpointAttrs(hid_t file, const std::string &path, Flat &f, std::st
         return missing("quality_on");
     if (!readAttr(c, "lattice_done", H5T_NATIVE_INT, &f.latticeDone))
         return missing("lattice_done");
+    if (!readAttr(c, "spooled_tiles", H5T_NATIVE_UINT64, &f.spooledTiles))
+        return missing("spooled_tiles");
     struct D
     {
         const char *name;
@@ -397,6 +403,7 @@ Result<Checkpoint> readCheckpointFile(const std::string &path)
     s.stats = statsOf(f);
     s.qualityOn = f.qualityOn != 0;
     s.latticeDone = f.latticeDone != 0;
+    s.spooledTiles = f.spooledTiles;
     s.complete = f.info.phase == "done";
     s.nextSample = f.nextSample;
     s.interfaces.resize(ni);
@@ -483,6 +490,7 @@ Result<CheckpointSummary> readCheckpointSummary(const std::string &path)
     out.hasCheckpoint = true;
     out.info = f.info;
     out.stats = statsOf(f);
+    out.spooledTiles = f.spooledTiles;
     Handle grp(H5Gopen2(file->get(), "checkpoint", H5P_DEFAULT), H5Gclose);
     std::string why;
     std::vector<std::uint64_t> outcomes;

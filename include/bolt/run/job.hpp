@@ -34,6 +34,9 @@ struct RunSpec
     /// (a checkpoint's cost grows with the roadmap; see checkpointDelay in commands.hpp).
     double checkpointMaxOverhead = 0.01;
     double progressInterval = 30;     ///< s between progress lines when not on a terminal
+    /// lattice.spool: tile results go to OUT.tiles during the tile phase and are merged when
+    /// the last tile is in (flat memory in the tile phase; the same roadmap).
+    bool spoolTiles = false;
 };
 
 struct VerifySpec
@@ -56,7 +59,7 @@ struct Job
     RunSpec run;
     VerifySpec verify;
     /// The job's keys that decide the roadmap, in a canonical text (keys sorted): everything but
-    /// name, budget, parallel, lattice.tiles_in_flight, checkpoint, progress and verify. A
+    /// name, budget, parallel, lattice.tiles_in_flight, lattice.spool, checkpoint, progress and verify. A
     /// checkpoint resumes only a build with the same identity (see buildIdentity in commands);
     /// budgets may change between runs, since a build continued with a larger budget ends
     /// exactly as one started with it.

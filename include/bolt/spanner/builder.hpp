@@ -122,9 +122,13 @@ struct SpannerState
     std::vector<std::uint64_t> bridged;       ///< pairs joined by a quality path, (r << 32) | r', r < r', sorted
     /// Tile phase only: lattice index -> vertex of the lattice points merged so far, sorted.
     std::vector<std::pair<std::uint64_t, VertexId>> latticeIds;
+    /// A spooled tile phase (SpannerBuilder::setTileSpool): the tiles done so far are in the
+    /// spool, not in the roadmap (then equal to stats.tilesDone; 0 otherwise).
+    std::uint64_t spooledTiles = 0;
 };
 
 class Executor;
+class TileSpool;
 
 class SpannerBuilder
 {
@@ -142,6 +146,14 @@ public:
     /// Where the parallel parts run (not owned; must outlive the builder's calls). Null or
     /// never set: on the calling thread. The roadmap does not depend on it.
     void setExecutor(const Executor *executor) { executor_ = executor; }
+    /// Out-of-core tile phase (not owned; must outlive the builder's calls): tile results are
+    /// appended to `spool` as they come in order, not merged, so the phase's memory stays flat;
+    /// when the last tile is in, the spool is merged in tile order, giving the same roadmap as
+    /// merging directly. Set it before the tile phase starts, or, on a builder restored from a
+    /// spooled state, to the spool holding its state's tiles. Throws std::logic_error otherwise.
+    void setTileSpool(TileSpool *spool);
+    /// Tiles in the spool and not yet in the roadmap.
+    std::uint64_t spooledTiles() const { return spooledTiles_; }
 
     /// Both phases to the end (or a budget). `shouldStop` is polled between tiles and samples.
     BuildStats build(const std::function<bool()> &shouldStop = {});
@@ -154,7 +166,7 @@ public:
     TileGrid tiles() const;
     /// Adds one checked tile: its valid points as lattice vertices, and its valid lattice edges
     /// when lattice_edges is on. Tiles must come in enumeration order (lower ends first).
-    void mergeTile(const TileResult &tile);
+    void mergeTile(const TileResult &tile) { mergeTile(tile, true); }
     /// Random sampling until M consecutive failures, a budget, or shouldStop.
     void runSampling(const std::function<bool()> &shouldStop = {});
     /// True once every tile is merged (or the lattice is off): the next phase is sampling.
@@ -240,6 +252,12 @@ private:
     Memo *memo_ = nullptr;               ///< that memo, or null
     const Executor *executor_ = nullptr;
     std::unordered_map<std::uint64_t, VertexId> latticeIds_;  ///< lattice index -> vertex, tile phase only
+    TileSpool *spool_ = nullptr;
+    std::uint64_t spooledTiles_ = 0;
+    /// `count`: add the tile to the stats (false when it was counted as it went to the spool).
+    void mergeTile(const TileResult &tile, bool count);
+    /// Stats of a tile as merging it adds them.
+    void countTile(const TileResult &tile);
     std::unique_ptr<TileGrid> tilesCache_;
     SpannerParams params_;
     DerivedParams derived_;

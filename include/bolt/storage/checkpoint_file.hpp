@@ -12,7 +12,8 @@
 
 namespace bolt
 {
-constexpr int kCheckpointFormatVersion = 1;
+/// 2: adds /checkpoint@spooled_tiles (format 1 checkpoints are refused: start them over).
+constexpr int kCheckpointFormatVersion = 2;
 
 /// What a checkpoint says about itself (attributes of /checkpoint).
 struct CheckpointInfo
@@ -52,6 +53,7 @@ struct CheckpointSummary
     bool hasCheckpoint = false;  ///< false: a roadmap file without /checkpoint
     CheckpointInfo info;
     BuildStats stats;
+    std::uint64_t spooledTiles = 0;  ///< SpannerState::spooledTiles (in FILE.tiles, not /roadmap)
 };
 Result<CheckpointSummary> readCheckpointSummary(const std::string &path);
 }  // namespace bolt

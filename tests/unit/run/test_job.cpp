@@ -143,6 +143,15 @@ TEST(Job, IdentityHoldsWhatDecidesTheRoadmapOnly)
     EXPECT_EQ(identity("# comment\nseed: 3\nlattice:\n  tiles_in_flight: 9\n  spacing: 1.5\nalgorithm:\n  max_failures: 100\n"
                        "  name: bolt\nspace:\n  map: a.ppm\n"),
               id);
+    // lattice.spool: how the tile phase keeps its results, not what they are
+    EXPECT_EQ(identity(a + "  spool: true\n"), id);
+    auto spooled = parseJob(a + "  spool: true\n", "/jobs/x.yaml");
+    ASSERT_TRUE(spooled.isOk());
+    EXPECT_TRUE(spooled->run.spoolTiles);
+    EXPECT_FALSE(parseJob(a, "/jobs/x.yaml")->run.spoolTiles);
+    auto badSpool = parseJob(a + "  spool: maybe\n", "/jobs/x.yaml");
+    ASSERT_FALSE(badSpool.isOk());
+    EXPECT_EQ(badSpool.status().field(), "lattice.spool");
     EXPECT_NE(identity("space:\n  map: a.ppm\nalgorithm:\n  name: bolt\n  max_failures: 101\nseed: 3\n"
                        "lattice:\n  spacing: 1.5\n"),
               id);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "../test_support.hpp"
+#include "bolt/lattice/tile_spool.hpp"
 #include "bolt/parallel/tbb_executor.hpp"
 #include "bolt/spanner/builder.hpp"
 #include "bolt/storage/roadmap_file.hpp"
@@ -150,4 +151,89 @@ TEST(Resume, RestoreRefusesABuilderInUseOrAStateThatDoesNotFit)
     EXPECT_THROW(fresh.restore(replay(b.roadmap()), bad), std::invalid_argument);
     SpannerBuilder other(*space, p);
     EXPECT_THROW(other.restore(Roadmap(3), b.state()), std::invalid_argument);
+}
+
+TEST(Resume, SpooledTilePhaseEndsWithTheRoadmapOfMergingInMemory)
+{
+    // Tiles go to a spool file and are merged when the last one is in: the same roadmap and
+    // stats, serial and on two threads, straight through and stopped/restored in many legs.
+    auto space = paperSpace(3, 3);
+    TbbExecutor two(2);
+    SpannerParams p = paramsFor(Algorithm::Bolt);
+    p.switches.latticeEdges = true;
+    SpannerBuilder whole(*space, p);
+    whole.build();
+    const std::string want = roadmapContentHash(whole.roadmap());
+    test::TempDir dir;
+    for (const Executor *ex : {static_cast<const Executor *>(nullptr), static_cast<const Executor *>(&two)})
+    {
+        const std::string path = dir.file("s.tiles");
+        auto spool = TileSpoolFile::create(path, "id", 3);
+        ASSERT_TRUE(spool.isOk());
+        SpannerBuilder b(*space, p);
+        b.setExecutor(ex);
+        b.setTileSpool(spool->get());
+        b.runLattice();
+        ASSERT_TRUE(b.latticeDone());
+        EXPECT_EQ(b.spooledTiles(), 0u);
+        EXPECT_EQ((*spool)->size(), whole.stats().tilesDone);
+        b.runSampling();
+        EXPECT_EQ(roadmapContentHash(b.roadmap()), want);
+        EXPECT_EQ(b.stats().latticeVertices, whole.stats().latticeVertices);
+        EXPECT_EQ(b.stats().latticeEdges, whole.stats().latticeEdges);
+        EXPECT_EQ(b.stats().latticePoints, whole.stats().latticePoints);
+        EXPECT_EQ(b.stats().latticeMotions, whole.stats().latticeMotions);
+    }
+    // In legs: each leg reopens the spool at the count its state holds (as bolt build does).
+    const std::string path = dir.file("legs.tiles");
+    auto first = TileSpoolFile::create(path, "id", 3);
+    ASSERT_TRUE(first.isOk());
+    std::unique_ptr<TileSpoolFile> spool = std::move(*first);
+    auto b = std::make_unique<SpannerBuilder>(*space, p);
+    b->setExecutor(&two);
+    b->setTileSpool(spool.get());
+    int legs = 0, spooledLegs = 0;
+    for (;;)
+    {
+        unsigned calls = 0;
+        // short legs in the tile phase, long ones after (the sampling legs are tested above)
+        const BuildStats st = b->build([&] { return ++calls >= (b->latticeDone() ? 400u : 5u); });
+        if (st.status != BuildStatus::Interrupted)
+            break;
+        ++legs;
+        const SpannerState state = b->state();
+        if (state.spooledTiles > 0)
+        {
+            ++spooledLegs;
+            EXPECT_EQ(b->roadmap().numVertices(), 0u);  // the tiles are in the spool only
+        }
+        auto next = std::make_unique<SpannerBuilder>(*space, p);
+        next->setExecutor(&two);
+        next->restore(replay(b->roadmap()), state);
+        spool.reset();
+        if (state.spooledTiles > 0)
+        {
+            auto reopened = TileSpoolFile::open(path, "id", 3, state.spooledTiles);
+            ASSERT_TRUE(reopened.isOk()) << reopened.status().toString();
+            spool = std::move(*reopened);
+            next->setTileSpool(spool.get());
+        }
+        b = std::move(next);
+    }
+    EXPECT_GT(spooledLegs, 2);
+    EXPECT_GT(legs, spooledLegs);
+    EXPECT_EQ(roadmapContentHash(b->roadmap()), want);
+    // A spooled state needs its spool, and a spool comes before the first tile.
+    SpannerBuilder late(*space, p);
+    late.runLattice([] { return true; });
+    ASSERT_GT(late.stats().tilesDone, 0u);
+    auto other = TileSpoolFile::create(dir.file("late.tiles"), "id", 3);
+    ASSERT_TRUE(other.isOk());
+    EXPECT_THROW(late.setTileSpool(other->get()), std::logic_error);
+    SpannerBuilder restored(*space, p);
+    SpannerState spooled;
+    spooled.stats.tilesDone = spooled.spooledTiles = 4;
+    restored.restore(Roadmap(3), spooled);
+    EXPECT_THROW(restored.setTileSpool(nullptr), std::logic_error);     // its tiles are in a spool
+    EXPECT_THROW(restored.setTileSpool(other->get()), std::logic_error);  // holding 0 tiles, not 4
 }

@@ -102,6 +102,7 @@ TEST(CheckpointFile, RoundTripRestoresTheBuildExactly)
             EXPECT_EQ(ck->state.latticeDone, saved.latticeDone);
             EXPECT_EQ(ck->state.bridged, saved.bridged);
             EXPECT_EQ(ck->state.latticeIds, saved.latticeIds);
+            EXPECT_EQ(ck->state.spooledTiles, 0u);
             ASSERT_EQ(ck->state.interfaces.size(), saved.interfaces.size());
             for (std::size_t i = 0; i < saved.interfaces.size(); ++i)
             {
@@ -198,4 +199,28 @@ TEST(CheckpointFile, ABigFileIsHardlyBiggerThanItsData)
     EXPECT_GT(size, raw);
     // At most one partly used 1 MiB chunk for each of the five big arrays, plus metadata.
     EXPECT_LT(size, raw + 5 * 1048576.0 + 65536);
+}
+
+TEST(CheckpointFile, ASpooledTilePhaseKeepsItsCount)
+{
+    // A spooled tile phase (lattice.spool): an empty roadmap, the tiles counted in the state.
+    bolt::test::TempDir dir;
+    const std::string path = dir.file("c.h5");
+    SpannerState s;
+    s.stats.tilesDone = s.spooledTiles = 42;
+    s.stats.tilesTotal = 100;
+    s.stats.latticeVertices = 1234;
+    s.stats.status = BuildStatus::BudgetReached;
+    CheckpointInfo in = info();
+    in.phase = checkpointPhase(s);
+    ASSERT_TRUE(writeCheckpointFile(path, Roadmap(2), meta(), in, s).isOk());
+    auto ck = readCheckpointFile(path);
+    ASSERT_TRUE(ck.isOk()) << ck.status().toString();
+    EXPECT_EQ(ck->state.spooledTiles, 42u);
+    EXPECT_EQ(ck->state.stats.latticeVertices, 1234u);
+    EXPECT_EQ(ck->info.phase, "tiles");
+    auto summary = readCheckpointSummary(path);
+    ASSERT_TRUE(summary.isOk());
+    EXPECT_EQ(summary->spooledTiles, 42u);
+    EXPECT_EQ(summary->vertices, 0u);
 }
