@@ -3,13 +3,10 @@
 # Usage: arm_build.sh BOLT SOURCE_DIR
 set -u
 BOLT=$1
+source "$(dirname "$0")/lib.sh"
 SRC=$2
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
-pass=0
-fail=0
-ok() { pass=$((pass + 1)); }
-bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
 expect_error() {  # NAME WORD CMD...: exit 2, one stderr line containing WORD, no output file
     local name=$1 word=$2; shift 2
     "$@" >"$TMP/out" 2>"$TMP/err"
@@ -18,7 +15,7 @@ expect_error() {  # NAME WORD CMD...: exit 2, one stderr line containing WORD, n
     if [[ $rc -eq 2 && $lines -eq 1 ]] && grep -qF -- "$word" "$TMP/err" && [[ ! -e $TMP/bad.h5 ]]; then ok; else
         bad "$name: exit $rc, $lines stderr lines: $(cat "$TMP/err")"; fi
 }
-hash_of() { python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['content_hash'])" "$1"; }
+json_hash() { python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['content_hash'])" "$1"; }
 
 # 1 and 2 threads: the same roadmap (tile phase and sampling phase).
 JOB=$SRC/jobs/arm6/arm6-small.yaml
@@ -26,7 +23,7 @@ for t in 1 2; do
     if "$BOLT" build "$JOB" --out "$TMP/t$t.h5" --threads "$t" --json >"$TMP/t$t.json" 2>"$TMP/err"; then ok; else
         bad "build --threads $t: $(cat "$TMP/err")"; fi
 done
-h1=$(hash_of "$TMP/t1.json"); h2=$(hash_of "$TMP/t2.json")
+h1=$(json_hash "$TMP/t1.json"); h2=$(json_hash "$TMP/t2.json")
 [[ -n $h1 && $h1 == "$h2" ]] && ok || bad "1 vs 2 threads: $h1 vs $h2"
 python3 - "$TMP/t2.json" <<'PY' && ok || bad "build summary"
 import json, sys
@@ -84,5 +81,4 @@ expect_error "malformed urdf" "broken.urdf" "$BOLT" build "$TMP/badurdf.yaml" --
 w mapverify
 expect_error "verify needs a map job" "space.map" "$BOLT" verify "$TMP/t1.h5" "$TMP/mapverify.yaml" --queries 5
 
-echo "arm_build: $pass passed, $fail failed"
-[[ $fail -eq 0 ]]
+finish arm_build

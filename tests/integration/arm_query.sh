@@ -8,13 +8,10 @@
 # Usage: arm_query.sh BOLT SOURCE_DIR
 set -u
 BOLT=$1
+source "$(dirname "$0")/lib.sh"
 SRC=$2
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
-pass=0
-fails=0
-ok() { pass=$((pass + 1)); }
-bad() { echo "FAIL: $*"; fails=$((fails + 1)); }
 expect_bad() { # DESCRIPTION NEEDLE CMD...: exit 2, one stderr line containing NEEDLE, empty stdout
     local what=$1 needle=$2
     shift 2
@@ -172,5 +169,4 @@ sed -e "s#group: arm#joints: [shoulder_pan_joint, shoulder_lift_joint, elbow_joi
 expect_bad "roadmap of other joints" "arm6.h5: /roadmap/joint_names" \
     "$BOLT" query "$R" "$T/arm3.yaml" --from 0,0,0 --to 1,0,0
 
-echo "arm_query: $pass passed, $fails failed"
-[ $fails -eq 0 ]
+finish arm_query

@@ -3,13 +3,10 @@
 # (one line naming the file and the field, exit code 2, no output file left behind).
 set -u
 BOLT="$1"
+source "$(dirname "$0")/lib.sh"
 SRC="$2"
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
-fails=0
-pass=0
-ok() { pass=$((pass + 1)); }
-bad() { echo "FAIL: $*"; fails=$((fails + 1)); }
 
 MAPS="$SRC/robots/maps/paper"
 mkjob() { # name map dim extra...
@@ -126,5 +123,4 @@ expect_bad "unknown subcommand" "" -- "$BOLT" frobnicate
 [ -s "$T/bench/r.json" ] && [ -s "$T/bench/b.md" ] && [ -s "$T/bench/reduction_2d.png" ] && ok || bad "bench outputs missing"
 python3 -c 'import json,sys; r=json.load(open(sys.argv[1]))["runs"]; assert {x["variant"] for x in r} == {"bolt","spars2","ompl"}, r' "$T/bench/r.json" && ok || bad "bench variants"
 
-echo "$pass passed, $fails failed"
-[ $fails -eq 0 ]
+finish cli

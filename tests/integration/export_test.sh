@@ -5,14 +5,11 @@
 # input exits 2 with one line naming the file and the field, and leaves no output (nor temp file).
 set -u
 BOLT="$1"
+source "$(dirname "$0")/lib.sh"
 SRC="$2"
 PY=/usr/bin/python3  # Debian's python3-h5py and python3-networkx are for the system interpreter
 T=$(mktemp -d)
 trap 'chmod -R u+w "$T"; rm -rf "$T"' EXIT
-fails=0
-pass=0
-ok() { pass=$((pass + 1)); }
-bad() { echo "FAIL: $*"; fails=$((fails + 1)); }
 # expect_bad DESCRIPTION FIELD-SUBSTRING CMD... (the command writes into $OUT, which must stay
 # as it was: empty, or holding only the folders a test put there)
 expect_bad() {
@@ -124,5 +121,4 @@ cp "$T/r.graphml" "$T/keep.graphml"
 "$BOLT" export "$T/junk.h5" --format graphml --out "$T/keep.graphml" 2> /dev/null
 cmp -s "$T/r.graphml" "$T/keep.graphml" && ok || bad "failed export changed the old output"
 
-echo "$pass passed, $fails failed"
-[ $fails -eq 0 ]
+finish export

@@ -4,13 +4,10 @@
 # naming the flag, line or field; exit code 2).
 set -u
 BOLT="$1"
+source "$(dirname "$0")/lib.sh"
 SRC="$2"
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
-fails=0
-pass=0
-ok() { pass=$((pass + 1)); }
-bad() { echo "FAIL: $*"; fails=$((fails + 1)); }
 expect_bad() { # DESCRIPTION FIELD-SUBSTRING CMD...
     local what=$1 needle=$2
     shift 2
@@ -114,5 +111,4 @@ printf '<scene/>\n' > "$T/scene.xml"
 expect_bad "--scene on a map job" "--scene: works on robot jobs only" \
     "$BOLT" query "$R" "$J" --from 2,2 --to 47,47 --scene "$T/scene.xml"
 
-echo "$pass passed, $fails failed"
-[ $fails -eq 0 ]
+finish query

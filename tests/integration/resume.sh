@@ -6,18 +6,11 @@
 # Needs only the repository (and Debian's python3-h5py).
 set -u
 BOLT="$1"
+source "$(dirname "$0")/lib.sh"
 SRC=$(cd "$2" && pwd)
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 PY=/usr/bin/python3
-pass=0
-fail=0
-ok() { pass=$((pass + 1)); }
-bad() {
-    echo "FAIL: $*"
-    fail=$((fail + 1))
-}
-hash_of() { "$BOLT" info "$1" --json 2>/dev/null | "$PY" -c 'import json,sys; print(json.load(sys.stdin)["content_hash"])'; }
 now() { date +%s.%N; }
 
 cat >"$T/job.yaml" <<EOF
@@ -244,5 +237,4 @@ with h5py.File(sys.argv[1], "r") as f:
 assert big >= 2, big
 PYEOF
 
-echo "resume: $pass passed, $fail failed"
-[ $fail -eq 0 ]
+finish resume

@@ -4,14 +4,11 @@
 # BOLT_COMMAND is any executable that registers the robot commands (bolt or bolt_robot_cli).
 set -u
 BOLT=$1
+source "$(dirname "$0")/lib.sh"
 SRC=$2
 SHARED=$3/robots
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
-pass=0
-fail=0
-ok() { pass=$((pass + 1)); }
-bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
 
 # expect_ok NAME CMD...: exit code 0
 expect_ok() {
@@ -94,5 +91,4 @@ grep -q "obstacles: 1" "$TMP/out" && ok || bad "scene obstacle count"
 echo '<scene><box name="t" size="1 1"/></scene>' >"$TMP/bad_scene.xml"
 expect_error "bad scene" "bad_scene.xml: <box> 't'" "$BOLT" robot-info "$ARM" --scene "$TMP/bad_scene.xml"
 
-echo "$pass passed, $fail failed"
-[[ $fail -eq 0 ]]
+finish robot_cli

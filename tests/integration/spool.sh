@@ -6,18 +6,11 @@
 # build of robots/arm6. Needs only the repository.
 set -u
 BOLT="$1"
+source "$(dirname "$0")/lib.sh"
 SRC=$(cd "$2" && pwd)
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 PY=/usr/bin/python3
-pass=0
-fail=0
-ok() { pass=$((pass + 1)); }
-bad() {
-    echo "FAIL: $*"
-    fail=$((fail + 1))
-}
-hash_of() { "$BOLT" info "$1" --json 2>/dev/null | "$PY" -c 'import json,sys; print(json.load(sys.stdin)["content_hash"])'; }
 sum_of() { md5sum "$1" | cut -d' ' -f1; }
 
 job() {  # SPOOL(true|false) SEED [MAX_TILES] > job file
@@ -133,5 +126,4 @@ restore && printf 'TILE\x05\x00\x00\x00' >>"$T/b.h5.tiles" &&
     "$BOLT" build "$T/spool.yaml" --out "$T/b.h5" --progress none >/dev/null 2>"$T/e" && ok || bad "torn tail: $(cat "$T/e")"
 [ "$(hash_of "$T/b.h5")" = "$REF" ] && ok || bad "torn tail: hash differs"
 
-echo "spool: $pass passed, $fail failed"
-[ $fail -eq 0 ]
+finish spool
