@@ -30,12 +30,14 @@ struct Header
 
 std::string errnoText() { return std::strerror(errno); }
 
-bool writeAll(int fd, const void *data, std::size_t bytes, std::uint64_t offset)
+/// pwrite or pread of all `bytes` at `offset` (short transfers and EINTR retried); false on an
+/// error or end of file.
+template <typename Byte, typename Io>
+bool transferAll(Io io, int fd, Byte *p, std::size_t bytes, std::uint64_t offset)
 {
-    const auto *p = static_cast<const char *>(data);
     while (bytes > 0)
     {
-        const ssize_t n = ::pwrite(fd, p, bytes, static_cast<off_t>(offset));
+        const ssize_t n = io(fd, p, bytes, static_cast<off_t>(offset));
         if (n < 0 && errno == EINTR)
             continue;
         if (n <= 0)
@@ -47,21 +49,14 @@ bool writeAll(int fd, const void *data, std::size_t bytes, std::uint64_t offset)
     return true;
 }
 
+bool writeAll(int fd, const void *data, std::size_t bytes, std::uint64_t offset)
+{
+    return transferAll(::pwrite, fd, static_cast<const char *>(data), bytes, offset);
+}
+
 bool readAll(int fd, void *data, std::size_t bytes, std::uint64_t offset)
 {
-    auto *p = static_cast<char *>(data);
-    while (bytes > 0)
-    {
-        const ssize_t n = ::pread(fd, p, bytes, static_cast<off_t>(offset));
-        if (n < 0 && errno == EINTR)
-            continue;
-        if (n <= 0)
-            return false;
-        p += n;
-        bytes -= static_cast<std::size_t>(n);
-        offset += static_cast<std::uint64_t>(n);
-    }
-    return true;
+    return transferAll(::pread, fd, static_cast<char *>(data), bytes, offset);
 }
 
 template <typename T>
