@@ -1,5 +1,6 @@
 # Tile phase of the real dual UR5 (12 joints, meshes; ../shared/robots/dual_ur5: not part of a
-# clone; this job needs it): the first 1000 tiles of a 1.2 rad lattice.
+# clone; this job needs it): the first 1000 tiles of a 1.2 rad lattice, spooled to OUT.tiles
+# (lattice.spool: the tile phase's memory stays flat).
 name: dual_ur5-tiles
 space:
   robot:
@@ -13,6 +14,7 @@ algorithm:
 lattice:
   spacing: 1.2
   tile_size: 2
+  spool: true
 budget:
   max_tiles: 1000
 seed: 1
