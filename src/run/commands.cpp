@@ -319,6 +319,43 @@ double checkpointBytes(std::size_t dimension, std::size_t vertices, std::size_t 
     return static_cast<double>(vertices) * static_cast<double>(8 * dimension + 1) + 32.0 * static_cast<double>(edges);
 }
 
+/// The tile spool of a build writing `out` (lattice.spool; docs/FORMAT.md "Tile spool"): the one a
+/// restored spooled tile phase counts on (verified and cut back to its tiles), a new one for a tile
+/// phase the job spools and that has not begun, or none (a stale OUT.tiles is removed). Set on the
+/// builder. Errors name OUT.tiles and the field.
+Result<std::unique_ptr<TileSpoolFile>> setUpSpool(const Built &b, SpannerBuilder &builder, const std::string &out,
+                                                  const std::string &identity, std::ostream &err)
+{
+    const std::string path = out + ".tiles";
+    std::unique_ptr<TileSpoolFile> spool;
+    const BuildStats &st = builder.stats();
+    if (const std::uint64_t n = builder.spooledTiles(); n > 0)
+    {
+        auto sp = TileSpoolFile::open(path, identity, b.cspace->dimension(), n);
+        if (!sp)
+            return Status::error(sp.status().file(), sp.status().field(),
+                                 sp.status().message() + "; " + out +
+                                     " needs it to resume and is left as it is (--fresh starts over)");
+        spool = std::move(*sp);
+        if (!b.job.run.spoolTiles)
+            err << "bolt: warning: continuing the tile phase through " << path << " (lattice.spool was on when it began)\n";
+    }
+    else if (b.job.run.spoolTiles && b.job.params.switches.lattice && !builder.latticeDone() && st.tilesDone > 0)
+        err << "bolt: warning: lattice.spool ignored: the tile phase of " << out << " began without a spool\n";
+    else if (b.job.run.spoolTiles && b.job.params.switches.lattice && !builder.latticeDone())
+    {
+        auto sp = TileSpoolFile::create(path, identity, b.cspace->dimension());
+        if (!sp)
+            return sp.status();
+        spool = std::move(*sp);
+    }
+    std::error_code ec;
+    if (!spool && std::filesystem::exists(path, ec))
+        std::filesystem::remove(path, ec);  // of an earlier build of this file: nobody counts on it
+    builder.setTileSpool(spool.get());
+    return spool;
+}
+
 int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
 {
     const Status outOk = checkOutput(c.out);
@@ -357,7 +394,8 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
     std::uint64_t samplesBefore = 0, tilesBefore = 0;
     // The tile spool (lattice.spool): OUT.tiles, next to the checkpoint that counts its records.
     const std::string spoolPath = c.out + ".tiles";
-    std::unique_ptr<TileSpoolFile> spool;
+    nlohmann::json resumeEvent;
+    std::string resumeLine;
     if (!c.fresh && std::filesystem::exists(c.out))
     {
         // Resume, or refuse: a file we cannot resume is never overwritten without --fresh.
@@ -383,50 +421,22 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
         {
             return bad(err, Status::error(c.out, "/checkpoint", e.what()));
         }
-        if (const std::uint64_t n = builder.spooledTiles(); n > 0)
-        {
-            auto sp = TileSpoolFile::open(spoolPath, info.buildHash, b.cspace->dimension(), n);
-            if (!sp)
-                return bad(err, Status::error(sp.status().file(), sp.status().field(),
-                                              sp.status().message() + "; " + c.out +
-                                                  " needs it to resume and is left as it is (--fresh starts over)"));
-            spool = std::move(*sp);
-            if (!b.job.run.spoolTiles)
-                err << "bolt: warning: continuing the tile phase through " << spoolPath
-                    << " (lattice.spool was on when it began)\n";
-        }
         const double tDone = monotonicNow();
         char secs[96];
         std::snprintf(secs, sizeof secs, "read %.2f s, restored %.2f s", tRestore - tRead, tDone - tRestore);
-        progress.event({{"event", "resume"}, {"path", c.out}, {"phase", phase}, {"tiles_done", tilesBefore},
-                        {"samples", samplesBefore}, {"vertices", builder.roadmap().numVertices()},
-                        {"read_s", tRestore - tRead}, {"restore_s", tDone - tRestore}},
-                       "bolt: resuming " + c.out + " (" + phase + ", " + std::to_string(tilesBefore) + " tiles, " +
-                           std::to_string(samplesBefore) + " samples, " +
-                           std::to_string(builder.roadmap().numVertices()) + " vertices; " + secs + ")",
-                       true);
+        resumeEvent = {{"event", "resume"}, {"path", c.out}, {"phase", phase}, {"tiles_done", tilesBefore},
+                       {"samples", samplesBefore}, {"vertices", builder.roadmap().numVertices()},
+                       {"read_s", tRestore - tRead}, {"restore_s", tDone - tRestore}};
+        resumeLine = "bolt: resuming " + c.out + " (" + phase + ", " + std::to_string(tilesBefore) + " tiles, " +
+                     std::to_string(samplesBefore) + " samples, " +
+                     std::to_string(builder.roadmap().numVertices()) + " vertices; " + secs + ")";
     }
-
-    {
-        std::error_code ec;
-        const SpannerState st = builder.state();
-        if (st.spooledTiles == 0 && b.job.run.spoolTiles && b.job.params.switches.lattice && !st.latticeDone)
-        {
-            if (st.stats.tilesDone > 0)
-                err << "bolt: warning: lattice.spool ignored: the tile phase of " << c.out
-                    << " began without a spool\n";
-            else
-            {
-                auto sp = TileSpoolFile::create(spoolPath, info.buildHash, b.cspace->dimension());
-                if (!sp)
-                    return bad(err, sp.status());
-                spool = std::move(*sp);
-            }
-        }
-        else if (!spool && std::filesystem::exists(spoolPath, ec))
-            std::filesystem::remove(spoolPath, ec);  // of an earlier build of this file: nobody counts on it
-        builder.setTileSpool(spool.get());
-    }
+    auto spooled = setUpSpool(b, builder, c.out, info.buildHash, err);
+    if (!spooled)
+        return bad(err, spooled.status());  // before the resume notice: a refusal is one line
+    std::unique_ptr<TileSpoolFile> spool = std::move(*spooled);
+    if (!resumeLine.empty())
+        progress.event(resumeEvent, resumeLine, true);
     auto dropSpoolIfMerged = [&] {
         if (spool && builder.spooledTiles() == 0)
         {
