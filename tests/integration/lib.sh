@@ -4,6 +4,9 @@
 #   bad MESSAGE...         count a failed one and print it
 #   hash_of FILE           content hash of a roadmap file (bolt info --json)
 #   finish NAME            print "NAME: P passed, F failed"; status 0 when nothing failed
+#   arm6_job NAME          the start of a small 6-DOF job on robots/arm6 (needs SRC), ending
+#                          inside its lattice: section (the caller may add lattice keys, then
+#                          budget, checkpoint and seed)
 pass=0
 fail=0
 ok() { pass=$((pass + 1)); }
@@ -15,4 +18,25 @@ hash_of() { "$BOLT" info "$1" --json 2>/dev/null | python3 -c 'import json,sys; 
 finish() {
     echo "$1: $pass passed, $fail failed"
     [ "$fail" -eq 0 ]
+}
+arm6_job() {
+    cat <<EOF
+name: $1
+space:
+  robot:
+    urdf: $SRC/robots/arm6/arm6.urdf
+    srdf: $SRC/robots/arm6/arm6.srdf
+    group: arm
+    motion_resolution: 0.05
+algorithm:
+  name: bolt
+  delta_fraction: 0.15
+  max_failures: 300
+  coverage_failures: 150
+  switches:
+    lattice_edges: true
+lattice:
+  spacing: 1.2     # 6 points per joint: 46656 points in 729 tiles
+  tile_size: 2
+EOF
 }

@@ -13,24 +13,9 @@ trap 'rm -rf "$T"' EXIT
 PY=/usr/bin/python3
 now() { date +%s.%N; }
 
-cat >"$T/job.yaml" <<EOF
-name: resume-test
-space:
-  robot:
-    urdf: $SRC/robots/arm6/arm6.urdf
-    srdf: $SRC/robots/arm6/arm6.srdf
-    group: arm
-    motion_resolution: 0.05
-algorithm:
-  name: bolt
-  delta_fraction: 0.15
-  max_failures: 300
-  coverage_failures: 150
-  switches:
-    lattice_edges: true
-lattice:
-  spacing: 1.2     # 6 points per joint: 46656 points in 729 tiles
-  tile_size: 2
+{
+    arm6_job resume-test
+    cat <<EOF
 budget:
   max_samples: 50000
 checkpoint:
@@ -38,6 +23,7 @@ checkpoint:
   max_overhead: 1   # checkpoint as often as asked (the default stretches 0.3 s to 100x a write)
 seed: 3
 EOF
+} >"$T/job.yaml"
 JOB="$T/job.yaml"
 
 # The uninterrupted build.

@@ -14,24 +14,8 @@ PY=/usr/bin/python3
 sum_of() { md5sum "$1" | cut -d' ' -f1; }
 
 job() {  # SPOOL(true|false) SEED [MAX_TILES] > job file
+    arm6_job spool-test
     cat <<EOF
-name: spool-test
-space:
-  robot:
-    urdf: $SRC/robots/arm6/arm6.urdf
-    srdf: $SRC/robots/arm6/arm6.srdf
-    group: arm
-    motion_resolution: 0.05
-algorithm:
-  name: bolt
-  delta_fraction: 0.15
-  max_failures: 300
-  coverage_failures: 150
-  switches:
-    lattice_edges: true
-lattice:
-  spacing: 1.2     # 6 points per joint: 46656 points in 729 tiles
-  tile_size: 2
   spool: $1
 budget:
   max_samples: 3000
