@@ -125,9 +125,9 @@ void FrozenRoadmap::truncate(std::size_t vertices, std::size_t edges)
 std::vector<double> FrozenRoadmap::baseDistancesFrom(VertexId source) const
 {
     std::vector<double> dist(baseVertices_, std::numeric_limits<double>::infinity());
-    std::vector<HeapKey> heap;  // min-heap of (distance bits, vertex), lazy deletion
+    std::vector<HeapKey> heap;  // min-heap on the distance, lazy deletion
     dist[source] = 0;
-    heap.push_back(source);
+    heap.push_back(heapKey(0.0, 0.0, source));
     while (!heap.empty())
     {
         std::pop_heap(heap.begin(), heap.end(), std::greater<>());
@@ -144,7 +144,7 @@ std::vector<double> FrozenRoadmap::baseDistancesFrom(VertexId source) const
             if (nd < dist[w])
             {
                 dist[w] = nd;
-                heap.push_back((static_cast<HeapKey>(bitsOf(nd)) << 64) | w);
+                heap.push_back(heapKey(nd, 0.0, w));
                 std::push_heap(heap.begin(), heap.end(), std::greater<>());
             }
         }
@@ -288,18 +288,19 @@ TaskPath FrozenRoadmap::search(const std::vector<std::vector<double>> &waypoints
     auto &layerAlt = s.layerAlt;
     layerAlt.clear();
     auto rowOf = [&](VertexId v) { return landmarkDist_.data() + static_cast<std::size_t>(v) * L; };
+    auto usable = [&](const Attachment &a) { return a.check != Check::Invalid && checkV_[a.vertex] != Check::Invalid; };
     auto firstUsable = [&](const WaypointLinks &w) -> const Attachment *
     {
         const Attachment *best = nullptr;
         for (const Attachment &a : w.attachments)
-            if (a.check != Check::Invalid && checkV_[a.vertex] != Check::Invalid && (!best || a.length < best->length))
+            if (usable(a) && (!best || a.length < best->length))
                 best = &a;
         return best;
     };
     for (std::size_t l = 0; alt && l < K; ++l)
     {
         for (const Attachment &a : links[l + 1].attachments)
-            if (a.check != Check::Invalid && checkV_[a.vertex] != Check::Invalid)
+            if (usable(a))
                 targets.emplace_back(rowOf(a.vertex), a.length);
         layerTargets.push_back(targets.size());
         s.score.clear();
@@ -447,7 +448,7 @@ TaskPath FrozenRoadmap::search(const std::vector<std::vector<double>> &waypoints
             const std::size_t j = local - N;
             const auto &att = links[j].attachments;
             for (std::size_t k = 0; k < att.size(); ++k)
-                if (att[k].check != Check::Invalid && checkV_[att[k].vertex] != Check::Invalid)
+                if (usable(att[k]))
                     relax(u, layer, att[k].vertex, du + att[k].length, kNoEdge, static_cast<long>((j << 32) | k));
             if (links[j].next != Check::Invalid)
                 relax(u, waypointLayer(j + 1), N + j + 1,

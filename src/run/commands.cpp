@@ -319,6 +319,11 @@ double checkpointBytes(std::size_t dimension, std::size_t vertices, std::size_t 
     return static_cast<double>(vertices) * static_cast<double>(8 * dimension + 1) + 32.0 * static_cast<double>(edges);
 }
 
+namespace
+{
+/// Where the tile spool of a checkpoint `out` lives (docs/FORMAT.md "Tile spool").
+std::string tileSpoolPath(const std::string &out) { return out + ".tiles"; }
+
 /// The tile spool of a build writing `out` (lattice.spool; docs/FORMAT.md "Tile spool"): the one a
 /// restored spooled tile phase counts on (verified and cut back to its tiles), a new one for a tile
 /// phase the job spools and that has not begun, or none (a stale OUT.tiles is removed). Set on the
@@ -326,9 +331,9 @@ double checkpointBytes(std::size_t dimension, std::size_t vertices, std::size_t 
 Result<std::unique_ptr<TileSpoolFile>> setUpSpool(const Built &b, SpannerBuilder &builder, const std::string &out,
                                                   const std::string &identity, std::ostream &err)
 {
-    const std::string path = out + ".tiles";
+    const std::string path = tileSpoolPath(out);
     std::unique_ptr<TileSpoolFile> spool;
-    const BuildStats &st = builder.stats();
+    const bool jobSpools = b.job.run.spoolTiles && b.job.params.switches.lattice && !builder.latticeDone();
     if (const std::uint64_t n = builder.spooledTiles(); n > 0)
     {
         auto sp = TileSpoolFile::open(path, identity, b.cspace->dimension(), n);
@@ -340,9 +345,9 @@ Result<std::unique_ptr<TileSpoolFile>> setUpSpool(const Built &b, SpannerBuilder
         if (!b.job.run.spoolTiles)
             err << "bolt: warning: continuing the tile phase through " << path << " (lattice.spool was on when it began)\n";
     }
-    else if (b.job.run.spoolTiles && b.job.params.switches.lattice && !builder.latticeDone() && st.tilesDone > 0)
+    else if (jobSpools && builder.stats().tilesDone > 0)
         err << "bolt: warning: lattice.spool ignored: the tile phase of " << out << " began without a spool\n";
-    else if (b.job.run.spoolTiles && b.job.params.switches.lattice && !builder.latticeDone())
+    else if (jobSpools)
     {
         auto sp = TileSpoolFile::create(path, identity, b.cspace->dimension());
         if (!sp)
@@ -355,6 +360,8 @@ Result<std::unique_ptr<TileSpoolFile>> setUpSpool(const Built &b, SpannerBuilder
     builder.setTileSpool(spool.get());
     return spool;
 }
+
+}  // namespace
 
 int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
 {
@@ -392,8 +399,6 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
     info.coverageFailures = b.job.params.coverageFailures;
     removeStaleTempFiles(c.out);
     std::uint64_t samplesBefore = 0, tilesBefore = 0;
-    // The tile spool (lattice.spool): OUT.tiles, next to the checkpoint that counts its records.
-    const std::string spoolPath = c.out + ".tiles";
     nlohmann::json resumeEvent;
     std::string resumeLine;
     if (!c.fresh && std::filesystem::exists(c.out))
@@ -440,9 +445,10 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
     auto dropSpoolIfMerged = [&] {
         if (spool && builder.spooledTiles() == 0)
         {
+            const std::string path = spool->path();
             spool.reset();
             std::error_code ec;
-            std::filesystem::remove(spoolPath, ec);
+            std::filesystem::remove(path, ec);
         }
     };
 
@@ -581,7 +587,7 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
     }
     catch (const std::runtime_error &e)  // the spool's reads and writes
     {
-        writeError = Status::error(spoolPath, "file", e.what());
+        writeError = Status::error(tileSpoolPath(c.out), "file", e.what());
     }
     if (writeError.isOk() && builder.latticeDone() && !signals.requested())
     {
@@ -677,7 +683,7 @@ int runStatus(const std::string &file, bool json, std::ostream &out, std::ostrea
         out << "  phase " << s->info.phase << ": tiles " << st.tilesDone << "/" << st.tilesTotal << ", samples "
             << st.samples << ", consecutive failures " << st.consecutiveFailures << "/" << s->info.maxFailures << "\n";
         if (s->spooledTiles > 0)
-            out << "  tile spool " << file << ".tiles: " << s->spooledTiles << " tiles, " << st.latticeVertices
+            out << "  tile spool " << tileSpoolPath(file) << ": " << s->spooledTiles << " tiles, " << st.latticeVertices
                 << " vertices and " << st.latticeEdges << " edges, merged when the last tile is in\n";
         out << "  build time " << formatDuration(st.latticeSeconds + st.samplingSeconds) << " (tiles "
             << formatDuration(st.latticeSeconds) << ", sampling " << formatDuration(st.samplingSeconds) << "); checkpoint "

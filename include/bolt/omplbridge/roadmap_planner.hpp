@@ -43,10 +43,11 @@ struct BoltPlannerOptions
     /// between via points on its own so every via point stays on the path. Default true.
     bool simplify = true;
     /// A* landmarks (FrozenRoadmap::buildLandmarks): graph distances from this many vertices,
-    /// computed when the roadmap is set (one Dijkstra each, 8 bytes per vertex each; 8 took
-    /// 0.3 s on a 301k-vertex 6-DOF roadmap). They raise the L1 heuristic where obstacles make
-    /// roadmap paths much longer than straight lines, and show at once that a query's ends lie
-    /// in different components (on that roadmap, 541 components: A* mean 17.3 -> 1.5 ms). Not
+    /// computed when the roadmap is set (one Dijkstra each, plus one per large component; 8 bytes
+    /// per vertex each; 8 took 1.1-1.3 s on a 301k-vertex 6-DOF roadmap). They raise the L1
+    /// heuristic where obstacles make roadmap paths much longer than straight lines, and show at
+    /// once that a query's ends lie in different components (on that roadmap, 541 components:
+    /// search mean 28.2 -> 2.4 ms, tools/bench_astar, docs/BENCHMARKS.md). Not
     /// used while repair samples are kept (until clear()). 0: L1 only. Default 8.
     std::size_t landmarks = 8;
     /// Seed of the repair sampler (solve k uses the stream (seed, k)). OMPL's PathSimplifier uses
