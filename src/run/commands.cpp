@@ -36,6 +36,14 @@ int bad(std::ostream &err, const Status &s)
     return kExitBadInput;
 }
 
+std::size_t typeCount(const Roadmap &g, VertexType type)
+{
+    std::size_t n = 0;
+    for (VertexId v = 0; v < g.numVertices(); ++v)
+        n += g.type(v) == type;
+    return n;
+}
+
 std::string typeCounts(const Roadmap &g)
 {
     std::size_t counts[kNumStoredVertexTypes] = {};
@@ -266,7 +274,9 @@ void printBuild(const Built &b, const std::string &outPath, const std::string &h
                          {"vertex_types", typeCountsJson(g)},
                          {"samples", b.stats.samples},
                          {"lattice", {{"points", b.stats.latticePoints},
-                                      {"vertices", b.stats.latticeVertices},
+                                      {"valid", b.stats.latticeVertices},
+                                      {"vertices", typeCount(g, VertexType::Lattice)},
+                                      {"thin", d.latticeThin},
                                       {"edges", b.stats.latticeEdges},
                                       {"motions", b.stats.latticeMotions},
                                       {"tiles_done", b.stats.tilesDone},
@@ -294,7 +304,11 @@ void printBuild(const Built &b, const std::string &outPath, const std::string &h
         << ", seed " << b.job.params.seed << "\n";
     if (b.stats.tilesTotal)
         out << "  lattice: " << b.stats.tilesDone << " of " << b.stats.tilesTotal << " tiles, " << b.stats.latticePoints
-            << " points, " << b.stats.latticeVertices << " vertices, " << b.stats.latticeEdges << " edges in "
+            << " points, " << b.stats.latticeVertices << " valid, "
+            << (d.latticeThin > 0 ? std::to_string(typeCount(g, VertexType::Lattice)) + " kept (thin " +
+                                        std::to_string(d.latticeThin) + " Delta), "
+                                  : std::string())
+            << b.stats.latticeEdges << " edges in "
             << b.stats.latticeSeconds << " s; sampling " << b.stats.samplingSeconds << " s; "
             << b.executor->concurrency() << " thread(s)\n";
     out << "  wrote " << outPath << " (content hash " << hash << ")\n";
@@ -759,6 +773,19 @@ int runInfo(const std::string &file, bool json, std::ostream &out, std::ostream 
 
 int runVerify(const VerifyCommand &c, std::ostream &out, std::ostream &err)
 {
+    {
+        auto job = loadJob(c.job);
+        if (!job)
+            return bad(err, job.status());
+        if (job->robot)
+            return runArmVerify(c, out, err);
+    }
+    for (const auto &[given, flag] : {std::pair{c.blocked.has_value(), "--blocked"},
+                                      {c.referenceRuns.has_value(), "--reference-runs"},
+                                      {c.coverageSamples.has_value(), "--coverage-samples"},
+                                      {!c.scene.empty(), "--scene"}})
+        if (given)
+            return bad(err, Status::error(c.job, flag, "works on robot jobs only (space.robot)"));
     auto l = loadWithJob(c.file, c.job);
     if (!l)
         return bad(err, l.status());

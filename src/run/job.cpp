@@ -283,7 +283,18 @@ Result<Job> parseJob(const std::string &text, const std::string &path)
         if (top.has("lattice"))
         {
             const Reader la = top.sub("lattice");
-            la.allow({"spacing", "offset", "tile_size", "tiles_in_flight", "spool"});
+            la.allow({"spacing", "offset", "tile_size", "tiles_in_flight", "spool", "thin"});
+            if (la.has("thin"))
+            {
+                if (la.node()["thin"].IsScalar() && la.node()["thin"].Scalar() == "auto")
+                    p.latticeThin = -1.0;
+                else
+                {
+                    p.latticeThin = la.get<double>("thin", 0.0, "auto or a fraction of Delta in [0, 2]");
+                    if (!(p.latticeThin >= 0.0))
+                        throw JobError{"lattice.thin", "must be auto or a fraction of Delta in [0, 2]"};
+                }
+            }
             // A number (every joint) or a list (one per joint).
             auto numbers = [&](const char *k, const char *what) {
                 std::vector<double> v;
@@ -346,9 +357,12 @@ Result<Job> parseJob(const std::string &text, const std::string &path)
         if (top.has("verify"))
         {
             const Reader v = top.sub("verify");
-            v.allow({"queries", "seed"});
+            v.allow({"queries", "seed", "blocked", "reference_runs", "coverage_samples"});
             job.verify.queries = v.getCount("queries", job.verify.queries);
             job.verify.seed = v.getCount("seed", job.verify.seed);
+            job.verify.blocked = v.getCount("blocked", job.verify.blocked);
+            job.verify.referenceRuns = v.getCount("reference_runs", job.verify.referenceRuns);
+            job.verify.coverageSamples = v.getCount("coverage_samples", job.verify.coverageSamples);
         }
     }
     catch (const JobError &e)

@@ -309,10 +309,16 @@ void SpannerBuilder::mergeTile(const TileResult &tile, bool count)
     const std::size_t d = space_.dimension();
     const Lattice &lat = tileGrid().lattice();
     std::vector<double> q(d);
+    // Thinning (lattice.thin): a point joins only when no vertex already in the roadmap lies
+    // within thin x Delta. Merging runs in tile order on one thread, so the kept set does not
+    // depend on the thread count.
+    const double thinRadius = derived_.latticeThin * derived_.delta;
     for (std::size_t k = 0; k < tile.points.size(); ++k)
     {
         const std::uint64_t lin = tile.points[k];
         lat.pointAt(lin, q.data());
+        if (thinRadius > 0.0 && !nn_.withinRadius(g_, q.data(), thinRadius).empty())
+            continue;
         // Lattice vertices are added as the pre-sampling step does (no criteria, no abandoning:
         // nobody has interface data yet).
         const VertexId v = g_.addVertex(q.data(), VertexType::Lattice);

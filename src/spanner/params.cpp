@@ -53,6 +53,10 @@ Status SpannerParams::validate(const std::string &file) const
         return bad("parallel.sample_batch", "must be at least 1");
     if (switches.latticeEdges && !switches.lattice)
         return bad("algorithm.switches.lattice_edges", "needs lattice on");
+    if (!std::isfinite(latticeThin) || latticeThin > 2.0)
+        return bad("lattice.thin", "must be auto or a fraction of Delta in [0, 2]");
+    if (latticeThin > 0.0 && switches.latticeEdges)
+        return bad("lattice.thin", "needs algorithm.switches.lattice_edges off (thinned points have no lattice neighbours)");
     return Status::ok();
 }
 
@@ -68,6 +72,22 @@ double computedStretch(int d, double beta, double denseDelta, double *clampedDen
     return d * beta / (beta - 4.0 * dd);
 }
 
+double computedStretchFor(int d, double beta, double denseDelta, double highDimensionStretch, double *clampedDenseDelta)
+{
+    if (d < kHighDimension)
+        return computedStretch(d, beta, denseDelta, clampedDenseDelta);
+    if (clampedDenseDelta)
+        *clampedDenseDelta = denseDelta;
+    return highDimensionStretch;
+}
+
+double latticeThin(const SpannerParams &p, int d)
+{
+    if (p.latticeThin >= 0.0)
+        return p.latticeThin;
+    return d >= kHighDimension && !p.switches.latticeEdges ? 1.0 : 0.0;
+}
+
 DerivedParams deriveParams(const SpannerParams &p, int d, double maximumExtent)
 {
     DerivedParams r;
@@ -78,12 +98,14 @@ DerivedParams deriveParams(const SpannerParams &p, int d, double maximumExtent)
     if (p.switches.computedStretch)
     {
         double dd = r.denseDelta;
-        r.stretch = computedStretch(d, r.latticeStep, r.denseDelta, &dd);
+        r.stretch = computedStretchFor(d, r.latticeStep, r.denseDelta, p.stretch, &dd);
+        r.stretchFromDimension = d >= kHighDimension;
         r.denseDeltaClamped = dd != r.denseDelta;
         r.denseDelta = dd;
     }
     else
         r.stretch = p.stretch;
+    r.latticeThin = p.switches.lattice ? latticeThin(p, d) : 0.0;
     return r;
 }
 }  // namespace bolt

@@ -78,7 +78,9 @@ expect_error "unknown parallel key" "parallel.thread" "$BOLT" build "$TMP/badkey
 w badurdf; printf '<robot name="x"><link name="a"/><joint name="j" type="revolute"><parent link="a"/></joint></robot>\n' >"$TMP/broken.urdf"
 sed -i "s#urdf: .*#urdf: $TMP/broken.urdf#; /srdf:/d; /group:/d" "$TMP/badurdf.yaml"
 expect_error "malformed urdf" "broken.urdf" "$BOLT" build "$TMP/badurdf.yaml" --out "$TMP/bad.h5"
-w mapverify
-expect_error "verify needs a map job" "space.map" "$BOLT" verify "$TMP/t1.h5" "$TMP/mapverify.yaml" --queries 5
+w thinedges; sed -i 's/^lattice:/lattice:\n  thin: 1.0/' "$TMP/thinedges.yaml"  # arm6-small keeps lattice_edges on
+expect_error "thinning with lattice edges" "lattice.thin" "$BOLT" build "$TMP/thinedges.yaml" --out "$TMP/bad.h5"
+w badthin; sed -i 's/^lattice:/lattice:\n  thin: lots/' "$TMP/badthin.yaml"
+expect_error "thin not a number" "lattice.thin" "$BOLT" build "$TMP/badthin.yaml" --out "$TMP/bad.h5"
 
 finish arm_build

@@ -79,7 +79,7 @@ struct BuildStats
     BuildStatus status = BuildStatus::Complete;
     std::uint64_t samples = 0;           ///< random samples processed
     std::uint64_t latticePoints = 0;     ///< lattice points examined
-    std::uint64_t latticeVertices = 0;   ///< valid ones added
+    std::uint64_t latticeVertices = 0;   ///< valid ones (added unless lattice.thin drops them)
     std::uint64_t latticeEdges = 0;      ///< lattice-neighbour edges added
     std::uint64_t latticeMotions = 0;    ///< motion checks of the tile phase
     std::uint64_t tilesTotal = 0;        ///< tiles of the lattice

@@ -22,7 +22,7 @@ struct BoltSwitches
 {
     bool lattice = true;             ///< lattice pre-sampling with beta = 2 Delta / d - Psi
     bool latticeEdges = false;       ///< also connect lattice neighbours along each axis directly
-    bool computedStretch = true;     ///< t = d beta / (beta - 4 delta) instead of `stretch`
+    bool computedStretch = true;     ///< t from the dimension (highDimensionStretch) instead of `stretch`
     bool delayedQuality = true;      ///< quality criterion only after M_coverage failures
     bool clearEdges = true;          ///< clear the edges within Delta of each new vertex
     bool directConnectivity = true;  ///< join components by a direct edge before adding a vertex
@@ -43,7 +43,8 @@ struct SpannerParams
     double denseDeltaFraction = 0.1;
     /// Psi = penetrationFraction * Delta. Default 0.01.
     double penetrationFraction = 0.01;
-    /// Stretch factor t used when the computed stretch is off. Default 3.0 (OMPL's default).
+    /// Stretch factor t used when the computed stretch is off, and by the computed stretch for
+    /// d >= kHighDimension. Default 3.0 (OMPL's default).
     double stretch = 3.0;
     /// M: stop after this many consecutive samples that added nothing. Default 15000 (paper).
     std::uint64_t maxFailures = 15000;
@@ -59,6 +60,12 @@ struct SpannerParams
     /// Lattice tiles merged at most (0 = all); the sampling phase is then skipped.
     std::uint64_t maxTiles = 0;
 
+    /// Lattice thinning (job key lattice.thin), a fraction of Delta: a valid lattice point joins the
+    /// roadmap only when no vertex already in it lies within thin x Delta (L1), decided in tile
+    /// order while merging, so the roadmap is the same for every thread count. 0: every valid
+    /// point (the paper). Negative (default, `auto`): 1 for d >= kHighDimension without
+    /// lattice_edges, else 0 (see latticeThin()). Needs lattice_edges off when positive.
+    double latticeThin = -1.0;
     /// Lattice spacing per joint; empty = beta on every joint, an entry of 0 = beta for that joint.
     std::vector<double> latticeSpacing;
     /// Position of the first lattice point above each joint's lower limit; empty = centred.
@@ -77,6 +84,14 @@ struct SpannerParams
     Status validate(const std::string &file) const;
 };
 
+/// From this dimension on, the paper's lattice oversamples coverage (d^d / d! beta-cells per
+/// Delta ball: 65 at d = 6) and its computed stretch is at least d: the high-dimension rules of
+/// computedStretch and latticeThin apply. docs/STRETCH.md derives both.
+constexpr int kHighDimension = 4;
+
+/// The thinning fraction in use: p.latticeThin, or its `auto` value for dimension d.
+double latticeThin(const SpannerParams &p, int d);
+
 /// Derived quantities of the paper's formulas for a space of dimension d and extent.
 struct DerivedParams
 {
@@ -85,16 +100,23 @@ struct DerivedParams
     double penetration = 0;    ///< Psi
     double latticeStep = 0;    ///< beta = 2 Delta / d - Psi
     double stretch = 0;        ///< t in use
+    double latticeThin = 0;    ///< thinning radius in use, as a fraction of Delta (0: none)
     bool denseDeltaClamped = false;
+    bool stretchFromDimension = false;  ///< t came from the high-dimension rule (d >= kHighDimension)
 };
 
 /// beta = 2 Delta / d - Psi (paper eq. 3).
 double latticeStep(double delta, int d, double penetration);
-/// t = d beta / (beta - 4 delta). The paper prints 2 delta in eq. 6; the table's values
-/// (3.36, 7.68) and the derivation (pi* = beta - 4 delta) use 4 delta. The formula is only
-/// meaningful while beta - 4 delta > 0, which fails for d >= 5 with delta = 0.1 Delta.
-/// Rule (documented in README): delta is clamped to beta / 5, so pi* >= beta / 5 and t <= 5 d.
-/// `clampedDenseDelta` receives the delta actually used.
+/// The paper's t = d beta / (beta - 4 delta) (d < kHighDimension). The paper prints 2 delta in
+/// eq. 6; the table's values (3.36, 7.68) and the derivation (pi* = beta - 4 delta) use 4 delta.
+/// The formula is only meaningful while beta - 4 delta > 0; when beta - 4 delta < beta / 5,
+/// delta is clamped to beta / 5 (then t = 5 d). `clampedDenseDelta` receives the delta used.
+/// For d >= kHighDimension use computedStretchFor: there the formula is at least d for any
+/// delta (beta / (beta - 4 delta) >= 1), so it can never keep a quality promise worth having.
 double computedStretch(int d, double beta, double denseDelta, double *clampedDenseDelta = nullptr);
+/// The computed stretch rule of deriveParams: the paper's formula below kHighDimension, else
+/// `highDimensionStretch` (the job's `stretch`, default 3), with delta unchanged. docs/STRETCH.md.
+double computedStretchFor(int d, double beta, double denseDelta, double highDimensionStretch,
+                          double *clampedDenseDelta = nullptr);
 DerivedParams deriveParams(const SpannerParams &p, int d, double maximumExtent);
 }  // namespace bolt

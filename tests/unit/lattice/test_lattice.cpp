@@ -246,3 +246,69 @@ TEST(Lattice, TileBudgetEndsTheBuildAsBudgetReached)
     EXPECT_GT(s.tilesTotal, 3u);
     EXPECT_EQ(s.samples, 0u);
 }
+
+// lattice.thin (issue 13): in high dimensions a valid lattice point joins only when no vertex
+// already in the roadmap lies within thin x Delta, decided in tile order.
+TEST(Lattice, ThinningKeepsAPackingThatStillCoversEveryValidPoint)
+{
+    const std::size_t d = 5;
+    BallSpace space(d, 2.0);
+    SpannerParams p;
+    p.latticeSpacing = {1.5};  // 7 points per joint: 16807 points
+    p.tileSize = {3};
+    ASSERT_LT(p.latticeThin, 0.0);  // auto
+    EXPECT_DOUBLE_EQ(latticeThin(p, 5), 1.0);
+    EXPECT_DOUBLE_EQ(latticeThin(p, 3), 0.0);
+    SpannerParams edges = p;
+    edges.switches.latticeEdges = true;
+    EXPECT_DOUBLE_EQ(latticeThin(edges, 6), 0.0);  // auto never thins a lattice with edges
+
+    auto build = [&](const SpannerParams &q, int threads) {
+        auto b = std::make_unique<SpannerBuilder>(space, q);
+        TbbExecutor ex(threads);
+        b->setExecutor(&ex);
+        b->runLattice();
+        EXPECT_TRUE(b->latticeDone());
+        return b;
+    };
+    const auto full = [&] {
+        SpannerParams q = p;
+        q.latticeThin = 0.0;
+        return build(q, 1);
+    }();
+    const auto thin = build(p, 1);
+    const double r = thin->derived().delta;
+    ASSERT_DOUBLE_EQ(thin->derived().latticeThin, 1.0);
+    const Roadmap &gf = full->roadmap(), &gt = thin->roadmap();
+    EXPECT_EQ(gf.numVertices(), full->stats().latticeVertices);
+    EXPECT_EQ(thin->stats().latticeVertices, full->stats().latticeVertices);  // the same valid points
+    // spacing 1.5 against Delta 2.24: neighbours one step apart see each other, two steps do not,
+    // so at most every other point (a checkerboard) survives
+    EXPECT_LE(gt.numVertices() * 2, gf.numVertices() + 1);
+    EXPECT_GT(gt.numVertices(), 10u);
+    for (VertexId a = 0; a < gt.numVertices(); ++a)
+        for (VertexId b = a + 1; b < gt.numVertices(); ++b)
+            ASSERT_GT(gt.distance(a, b), r) << a << " " << b;
+    // every valid lattice point is within r of a kept one (else it would have been kept)
+    for (VertexId v = 0; v < gf.numVertices(); ++v)
+    {
+        double best = 1e300;
+        for (VertexId k = 0; k < gt.numVertices(); ++k)
+            best = std::min(best, space.distance(gf.state(v), gt.state(k)));
+        ASSERT_LE(best, r) << v;
+    }
+    // the thread count does not change the kept set
+    EXPECT_EQ(roadmapContentHash(build(p, 2)->roadmap()), roadmapContentHash(gt));
+}
+
+TEST(Lattice, ThinningNeedsLatticeEdgesOff)
+{
+    SpannerParams p;
+    p.latticeThin = 1.0;
+    p.switches.latticeEdges = true;
+    EXPECT_EQ(p.validate("j.yaml").field(), "lattice.thin");
+    p.switches.latticeEdges = false;
+    EXPECT_TRUE(p.validate("j.yaml").isOk());
+    p.latticeThin = 3.0;
+    EXPECT_EQ(p.validate("j.yaml").field(), "lattice.thin");
+}

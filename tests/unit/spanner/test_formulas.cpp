@@ -33,23 +33,41 @@ TEST(Formulas, StretchUsesFourDeltaNotTwo)
     EXPECT_GT(std::fabs(computedStretch(2, beta, dd) - 2 * beta / (beta - 2 * dd)), 0.5);
 }
 
-TEST(Formulas, HighDimensionsClampDeltaSoTheStretchStaysPositive)
+TEST(Formulas, BelowTheHighDimensionRuleThePaperFormulaIsClampedToStayPositive)
 {
+    // d < kHighDimension with a large delta: delta is clamped to beta / 5, so t = 5 d
+    EXPECT_NEAR(computedStretch(3, 1.0, 0.3), 15.0, 1e-12);
+    EXPECT_NEAR(computedStretchFor(3, 1.0, 0.3, 3.0), 15.0, 1e-12);
+    double dd = 0;
+    EXPECT_NEAR(computedStretchFor(2, 0.99, 0.1, 3.0, &dd), 2 * 0.99 / (0.99 - 0.4), 1e-12);
+    EXPECT_DOUBLE_EQ(dd, 0.1);
+}
+
+TEST(Formulas, HighDimensionsUseTheJobStretchOfAtMostThreeByDefault)
+{
+    // The paper's t = d beta / (beta - 4 delta) is at least d for every delta >= 0, so from
+    // d = 4 on it cannot stay at or below 3; there the computed stretch is `stretch` (3).
+    for (int d = 1; d <= 3; ++d)
+        for (double dd : {0.0, 0.01, 0.05})
+            EXPECT_GE(computedStretch(d, 1.0, dd), d - 1e-12);
     SpannerParams p;
-    for (int d = 4; d <= 12; ++d)
+    for (int d = kHighDimension; d <= 12; ++d)
     {
         const double extent = std::sqrt(static_cast<double>(d)) * 2 * M_PI;
         const auto r = deriveParams(p, d, extent);
         EXPECT_GT(r.latticeStep, 0);
-        EXPECT_GT(r.stretch, 1) << d;
-        EXPECT_TRUE(std::isfinite(r.stretch)) << d;
-        EXPECT_LE(r.stretch, 5.0 * d + 1e-9) << d;
-        EXPECT_GE(r.latticeStep - 4 * r.denseDelta, r.latticeStep / 5 - 1e-12) << d;
+        EXPECT_DOUBLE_EQ(r.stretch, 3.0) << d;
+        EXPECT_TRUE(r.stretchFromDimension) << d;
+        EXPECT_FALSE(r.denseDeltaClamped) << d;
+        EXPECT_DOUBLE_EQ(r.denseDelta, 0.1 * r.delta) << d;
     }
-    // d >= 5: the unclamped formula is negative, so the clamp is in force (t = 5 d)
-    const auto r6 = deriveParams(p, 6, 10.0);
-    EXPECT_TRUE(r6.denseDeltaClamped);
-    EXPECT_NEAR(r6.stretch, 30.0, 1e-9);
+    EXPECT_FALSE(deriveParams(p, 3, 10.0).stretchFromDimension);
+    // a job's stretch is the high-dimension value (computed_stretch on) ...
+    p.stretch = 1.5;
+    EXPECT_DOUBLE_EQ(deriveParams(p, 6, 10.0).stretch, 1.5);
+    // ... and overrides everywhere with computed_stretch off
+    p.switches.computedStretch = false;
+    EXPECT_DOUBLE_EQ(deriveParams(p, 2, 10.0).stretch, 1.5);
 }
 
 TEST(Formulas, ComputedStretchCanBeSwitchedOff)
