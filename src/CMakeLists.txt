@@ -21,7 +21,8 @@ bolt_module(lattice SOURCES lattice/lattice.cpp lattice/tile.cpp lattice/tile_sp
 bolt_module(parallel SOURCES parallel/tbb_executor.cpp PUBLIC_DEPS bolt::util PRIVATE_DEPS TBB::tbb)
 bolt_module(spanner SOURCES spanner/params.cpp spanner/builder.cpp spanner/query.cpp
   PUBLIC_DEPS bolt::graph bolt::space bolt::lattice)
-bolt_module(eval SOURCES eval/reference.cpp eval/prm_reference.cpp eval/verify.cpp PUBLIC_DEPS bolt::spanner
+bolt_module(eval SOURCES eval/reference.cpp eval/prm_reference.cpp eval/verify.cpp eval/arm_verify.cpp
+  PUBLIC_DEPS bolt::spanner bolt::omplbridge
   PRIVATE_DEPS Threads::Threads)
 bolt_module(storage SOURCES storage/roadmap_file.cpp storage/checkpoint_file.cpp PUBLIC_DEPS bolt::spanner PRIVATE_DEPS hdf5::hdf5)
 bolt_module(render SOURCES render/render.cpp PUBLIC_DEPS bolt::graph bolt::space PRIVATE_DEPS PkgConfig::CAIRO)
@@ -32,7 +33,7 @@ bolt_module(omplbridge SOURCES omplbridge/ompl_space.cpp omplbridge/spars2_ompl.
 # export is in omplbridge).
 bolt_module(export SOURCES export/graphml.cpp export/csv.cpp PUBLIC_DEPS bolt::storage)
 bolt_module(run SOURCES run/job.cpp run/commands.cpp run/bench.cpp run/progress.cpp run/signals.cpp run/export_command.cpp
-  run/query_command.cpp
+  run/query_command.cpp run/verify_command.cpp
   PUBLIC_DEPS bolt::eval bolt::storage bolt::export bolt::render bolt::omplbridge bolt::collision bolt::parallel
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json TBB::tbb)
 

@@ -57,3 +57,6 @@ add_test(NAME cli_query
 add_test(NAME cli_arm_query
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/arm_query.sh $<TARGET_FILE:bolt> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_arm_query PROPERTIES TIMEOUT 300)
+add_test(NAME cli_arm_verify
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/arm_verify.sh $<TARGET_FILE:bolt> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_arm_verify PROPERTIES TIMEOUT 300)

@@ -113,11 +113,26 @@ int main(int argc, char **argv)
     auto *nqOpt = v->add_option("--queries", nq, "Number of queries (default: the job's verify.queries)");
     auto *vsOpt = v->add_option("--seed", vseed, "Query seed (default: the job's verify.seed)");
     v->add_flag("--json", verify.json, "JSON output");
+    std::size_t vblocked = 0, vruns = 0, vcov = 0;
+    auto *vbOpt = v->add_option("--blocked", vblocked,
+                                "Robot jobs: draw pairs until this many have a blocked straight motion (verify.blocked)");
+    auto *vrOpt = v->add_option("--reference-runs", vruns,
+                                "Robot jobs: RRTConnect + simplify runs per blocked pair (verify.reference_runs)");
+    auto *vcOpt = v->add_option("--coverage-samples", vcov,
+                                "Robot jobs: states of the coverage estimate (verify.coverage_samples)");
+    v->add_option("--time-limit", verify.timeLimit, "Robot jobs: seconds per query and per reference run (2)");
+    v->add_option("--scene", verify.scene, "Robot jobs: scene file replacing space.robot.scene");
     v->callback([&] {
         if (*nqOpt)
             verify.queries = nq;
         if (*vsOpt)
             verify.seed = vseed;
+        if (*vbOpt)
+            verify.blocked = vblocked;
+        if (*vrOpt)
+            verify.referenceRuns = vruns;
+        if (*vcOpt)
+            verify.coverageSamples = vcov;
         code = bolt::runVerify(verify, std::cout, std::cerr);
     });
 

@@ -275,6 +275,21 @@ std::size_t Roadmap::numComponents() const
     return n;
 }
 
+std::vector<std::size_t> Roadmap::componentSizes() const
+{
+    if (componentsDirty_)
+        recomputeComponents();
+    std::vector<std::size_t> count(parent_.size(), 0);
+    for (std::size_t i = 0; i < parent_.size(); ++i)
+        ++count[find(static_cast<VertexId>(i))];
+    std::vector<std::size_t> sizes;
+    for (std::size_t c : count)
+        if (c)
+            sizes.push_back(c);
+    std::sort(sizes.begin(), sizes.end(), std::greater<>());
+    return sizes;
+}
+
 PathResult Roadmap::shortestPath(VertexId a, VertexId b, double bound) const
 {
     PathResult result;

@@ -17,6 +17,7 @@
 #include "bolt/run/job.hpp"
 #include "bolt/space/added_obstacles.hpp"
 #include "bolt/storage/roadmap_file.hpp"
+#include "internal/names.hpp"
 
 namespace bolt
 {
@@ -131,13 +132,7 @@ struct QuerySpace
     std::string warning;  ///< printed (one line) once every input is checked; empty: none
 };
 
-std::string joinNames(const std::vector<std::string> &names)
-{
-    std::string s = "[";
-    for (std::size_t i = 0; i < names.size(); ++i)
-        s += (i ? ", " : "") + names[i];
-    return s + "]";
-}
+using detail::joinNames;
 
 /// Map jobs: the map plus the --obstacles boxes.
 Result<QuerySpace> mapQuerySpace(const QueryCommand &c, const Job &job, const RoadmapFile &rf)

@@ -93,6 +93,8 @@ public:
 
     bool sameComponent(VertexId a, VertexId b) const;
     std::size_t numComponents() const;
+    /// The number of vertices of each connected component, largest first.
+    std::vector<std::size_t> componentSizes() const;
     /// Settles the lazily kept components (recomputed after removals, paths compressed) so
     /// that sameComponentReadOnly may then be called from many threads while nobody writes.
     void settleComponents() const;

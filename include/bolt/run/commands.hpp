@@ -65,8 +65,19 @@ struct VerifyCommand
     std::optional<std::size_t> queries;
     std::optional<std::uint64_t> seed;
     bool json = false;
+    // Robot jobs only (bolt/eval/arm_verify.hpp):
+    std::optional<std::size_t> blocked;        ///< blocked pairs wanted at least (verify.blocked)
+    std::optional<std::size_t> referenceRuns;  ///< RRTConnect runs per blocked pair (verify.reference_runs)
+    std::optional<std::size_t> coverageSamples;  ///< states of the coverage estimate (verify.coverage_samples)
+    double timeLimit = 2.0;                    ///< seconds per Bolt query and per reference run
+    std::string scene;                         ///< scene replacing space.robot.scene, empty = the job's
 };
+/// Map jobs: queries against the grid reference (eval/verify.hpp). Robot jobs: the arm
+/// verification of eval/arm_verify.hpp (random and blocked queries, RRTConnect reference and
+/// timings, coverage estimate), in the job's scene or `scene`.
 int runVerify(const VerifyCommand &c, std::ostream &out, std::ostream &err);
+/// The robot-job part of runVerify (src/run/verify_command.cpp).
+int runArmVerify(const VerifyCommand &c, std::ostream &out, std::ostream &err);
 
 struct RenderCommand
 {

@@ -43,6 +43,10 @@ struct VerifySpec
 {
     std::size_t queries = 1000;
     std::uint64_t seed = 7;
+    // robot jobs (bolt verify, eval/arm_verify.hpp)
+    std::size_t blocked = 200;          ///< blocked pairs wanted at least
+    std::size_t referenceRuns = 3;      ///< RRTConnect + simplify runs per blocked pair
+    std::size_t coverageSamples = 1000;  ///< states of the coverage estimate
 };
 
 struct Job

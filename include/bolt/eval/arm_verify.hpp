@@ -1,0 +1,99 @@
+#pragma once
+// Verification of a roadmap in any CSpace, arms above all (issue 13; `bolt verify` on robot
+// jobs): how well the roadmap answers queries drawn independently of it, against planning from
+// scratch on the same checker.
+//
+// - Queries: pair i comes from the stream Rng(seed, i): two states drawn uniformly inside the
+//   bounds until valid. The first `queries` pairs are the random set; a pair is *blocked* when
+//   its straight motion start -> goal is invalid. Pairs are drawn on past the random set, keeping
+//   only blocked ones, until `minBlocked` blocked pairs are in hand (or `maxPairs` pairs were
+//   drawn): the blocked set is every blocked pair drawn.
+// - Bolt: the Bolt planner (RoadmapPlanner, lazy validation, repair, smoothing) on the roadmap,
+//   one planner for the whole set (its lazy checks are kept, as a user's planner keeps them).
+// - Reference (independent of the roadmap): an unblocked pair's straight motion, which is the L1
+//   optimum; a blocked pair's shortest of `referenceRuns` runs of OMPL's RRTConnect followed by
+//   OMPL's PathSimplifier (an upper bound on the optimum, so ratios may fall below 1). The same
+//   runs give RRTConnect's query time (solve + simplify) on the same checker.
+// - Every returned path (smoothed and raw roadmap path) is re-checked with `recheck`, a checker
+//   of the same scene at a finer motion resolution; a path failing it counts as unsolved.
+// - Stretch bound: a raw roadmap path within t x reference + 4 Delta (SPARS's additive term:
+//   start and goal each join the roadmap within Delta, and the interface slack).
+// - Coverage estimate: the fraction of `coverageSamples` random valid states (their own streams)
+//   that see (a valid straight motion) a roadmap vertex within Delta.
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "bolt/graph/roadmap.hpp"
+#include "bolt/omplbridge/roadmap_planner.hpp"
+#include "bolt/space/cspace.hpp"
+
+namespace bolt
+{
+struct ArmVerifyOptions
+{
+    std::size_t queries = 1000;        ///< random valid pairs. Default 1000.
+    std::size_t minBlocked = 200;      ///< blocked pairs wanted at least. Default 200.
+    std::size_t maxPairs = 0;          ///< pairs drawn at most (0: 100 x (queries + minBlocked)).
+    std::uint64_t seed = 7;            ///< query streams Rng(seed, i); coverage uses seed + 1.
+    std::size_t referenceRuns = 3;     ///< RRTConnect + simplify runs per blocked pair. Default 3.
+    double referenceSeconds = 2.0;     ///< time limit of one reference run. Default 2 s.
+    double querySeconds = 2.0;         ///< Bolt planner time limit per query. Default 2 s.
+    std::size_t coverageSamples = 1000;  ///< states of the coverage estimate. Default 1000.
+    BoltPlannerOptions planner;        ///< the Bolt planner's options (connection radius = Delta)
+    /// Called after each query with (done, total) for progress; may be empty.
+    std::function<void(std::size_t, std::size_t)> progress;
+};
+
+/// One query of the verification.
+struct ArmQueryRecord
+{
+    std::uint64_t stream = 0;   ///< the pair's stream index i
+    bool inRandomSet = false;   ///< one of the first `queries` pairs
+    bool blocked = false;       ///< straight start-goal motion invalid
+    bool solved = false;        ///< Bolt returned a path that passed the re-check
+    bool recheckFailed = false;  ///< Bolt returned a path that failed the re-check
+    bool referenceFound = false;
+    double reference = 0;       ///< reference length (L1), when found
+    double rawLength = 0, smoothedLength = 0;  ///< Bolt's, when solved
+    double boltSeconds = 0;
+    std::vector<double> rrtSeconds;  ///< each reference run that solved (blocked pairs only)
+};
+
+/// Figures over one set of queries (the random set, or the blocked set).
+struct ArmVerifyGroup
+{
+    std::size_t queries = 0, solved = 0, recheckFailed = 0;
+    std::size_t withReference = 0;   ///< queries with a reference length
+    std::size_t withinBound = 0;     ///< solved with a reference, raw <= t ref + 4 Delta
+    std::size_t rrtSolved = 0;       ///< queries at least one reference run solved (blocked only)
+    double meanRawRatio = 0, meanSmoothedRatio = 0, worstRawRatio = 0;  ///< Bolt / reference
+    double boltP50 = 0, boltP95 = 0;  ///< seconds, solved queries
+    double rrtP50 = 0, rrtP95 = 0;    ///< seconds, solved reference runs (0 when none ran)
+    double successRate() const { return queries ? static_cast<double>(solved) / queries : 0.0; }
+};
+
+struct ArmVerifyReport
+{
+    ArmVerifyGroup random, blocked;
+    std::size_t pairsDrawn = 0;       ///< streams used in all
+    std::size_t invalidDraws = 0;     ///< streams with no valid state in 10000 draws (skipped)
+    double coverage = 0;              ///< fraction of coverage samples seeing a vertex within Delta
+    std::size_t coverageSamples = 0;
+    std::size_t vertices = 0, edges = 0, components = 0, largestComponent = 0;
+    double delta = 0, stretch = 0, additive = 0;
+    std::vector<ArmQueryRecord> records;  ///< random set first, then the extra blocked pairs
+};
+
+/// Quantile q in [0, 1] of the values (nearest rank; 0 for none).
+double quantile(std::vector<double> values, double q);
+
+/// Runs the verification. `space` is the planning checker (the build's scene or another one),
+/// `recheck` the same environment at a finer motion resolution; `delta` and `stretch` are the
+/// roadmap's. Deterministic in the queries and the reference lengths' inputs; the timings and
+/// RRTConnect's paths are not (OMPL's process RNG). Not thread-safe.
+ArmVerifyReport verifyArmRoadmap(const Roadmap &g, const CSpace &space, const CSpace &recheck, double delta,
+                                 double stretch, const ArmVerifyOptions &options);
+}  // namespace bolt

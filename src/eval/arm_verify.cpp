@@ -1,0 +1,222 @@
+#include "bolt/eval/arm_verify.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "bolt/eval/verify.hpp"
+#include "bolt/util/rng.hpp"
+
+namespace bolt
+{
+namespace
+{
+constexpr int kValidDraws = 10000;
+
+bool drawValid(const CSpace &space, Rng &rng, std::vector<double> &q)
+{
+    for (int t = 0; t < kValidDraws; ++t)
+    {
+        space.sampleUniform(rng, q.data());
+        if (space.isValid(q.data()))
+            return true;
+    }
+    return false;
+}
+
+double pathLength(const CSpace &space, const std::vector<std::vector<double>> &path)
+{
+    double len = 0;
+    for (std::size_t k = 1; k < path.size(); ++k)
+        len += space.distance(path[k - 1].data(), path[k].data());
+    return len;
+}
+
+/// Every state valid and every segment a valid motion under `recheck`, from `start` to `goal`.
+bool pathValid(const CSpace &recheck, const std::vector<std::vector<double>> &path, const std::vector<double> &start,
+               const std::vector<double> &goal)
+{
+    if (path.empty() || path.front() != start || path.back() != goal)
+        return false;
+    if (path.size() == 1)
+        return recheck.isValid(path[0].data());
+    for (std::size_t k = 1; k < path.size(); ++k)
+        if (!recheck.checkMotion(path[k - 1].data(), path[k].data()))
+            return false;
+    return true;
+}
+
+void summarize(ArmVerifyGroup &gr, const std::vector<const ArmQueryRecord *> &recs, double stretch, double additive)
+{
+    std::vector<double> bolt, rrt;
+    double raw = 0, smoothed = 0;
+    std::size_t ratios = 0;
+    for (const ArmQueryRecord *r : recs)
+    {
+        ++gr.queries;
+        gr.recheckFailed += r->recheckFailed;
+        if (!r->rrtSeconds.empty())
+            ++gr.rrtSolved;
+        rrt.insert(rrt.end(), r->rrtSeconds.begin(), r->rrtSeconds.end());
+        if (r->referenceFound)
+            ++gr.withReference;
+        if (!r->solved)
+            continue;
+        ++gr.solved;
+        bolt.push_back(r->boltSeconds);
+        if (!r->referenceFound || !(r->reference > 0))
+            continue;
+        ++ratios;
+        raw += r->rawLength / r->reference;
+        smoothed += r->smoothedLength / r->reference;
+        gr.worstRawRatio = std::max(gr.worstRawRatio, r->rawLength / r->reference);
+        if (r->rawLength <= stretch * r->reference + additive + 1e-9)
+            ++gr.withinBound;
+    }
+    if (ratios)
+    {
+        gr.meanRawRatio = raw / ratios;
+        gr.meanSmoothedRatio = smoothed / ratios;
+    }
+    gr.boltP50 = quantile(bolt, 0.5);
+    gr.boltP95 = quantile(bolt, 0.95);
+    gr.rrtP50 = quantile(rrt, 0.5);
+    gr.rrtP95 = quantile(rrt, 0.95);
+}
+}  // namespace
+
+double quantile(std::vector<double> values, double q)
+{
+    if (values.empty())
+        return 0.0;
+    std::sort(values.begin(), values.end());
+    const double rank = std::ceil(q * static_cast<double>(values.size()));
+    const std::size_t k = rank < 1 ? 0 : static_cast<std::size_t>(rank) - 1;
+    return values[std::min(k, values.size() - 1)];
+}
+
+ArmVerifyReport verifyArmRoadmap(const Roadmap &g, const CSpace &space, const CSpace &recheck, double delta,
+                                 double stretch, const ArmVerifyOptions &o)
+{
+    ArmVerifyReport rep;
+    rep.delta = delta;
+    rep.stretch = stretch;
+    rep.additive = 4 * delta;
+    rep.vertices = g.numVertices();
+    rep.edges = g.numEdges();
+    const auto sizes = g.componentSizes();
+    rep.components = sizes.size();
+    rep.largestComponent = sizes.empty() ? 0 : sizes.front();
+    const std::size_t d = space.dimension();
+
+    // The query set: independent of the roadmap (streams of the seed only).
+    const std::size_t maxPairs = o.maxPairs ? o.maxPairs : 100 * (o.queries + o.minBlocked + 1);
+    std::vector<std::pair<std::vector<double>, std::vector<double>>> pairs;
+    std::size_t randomTaken = 0, blocked = 0;
+    for (std::uint64_t i = 0; i < maxPairs && (randomTaken < o.queries || blocked < o.minBlocked); ++i)
+    {
+        Rng rng(o.seed, i);
+        std::vector<double> a(d), b(d);
+        ++rep.pairsDrawn;
+        if (!drawValid(space, rng, a) || !drawValid(space, rng, b))
+        {
+            ++rep.invalidDraws;
+            continue;
+        }
+        const bool isBlocked = !space.checkMotion(a.data(), b.data());
+        const bool inRandom = randomTaken < o.queries;
+        if (!inRandom && !isBlocked)
+            continue;
+        ArmQueryRecord r;
+        r.stream = i;
+        r.inRandomSet = inRandom;
+        r.blocked = isBlocked;
+        randomTaken += inRandom;
+        blocked += isBlocked;
+        rep.records.push_back(std::move(r));
+        pairs.emplace_back(std::move(a), std::move(b));
+    }
+
+    // Bolt on the roadmap, one planner for the whole set.
+    RoadmapPlanner planner(space, g, delta, o.planner);
+    for (std::size_t k = 0; k < pairs.size(); ++k)
+    {
+        ArmQueryRecord &r = rep.records[k];
+        const auto &[a, b] = pairs[k];
+        const PlanResult res = planner.plan({a, b}, o.querySeconds);
+        r.boltSeconds = res.stats.totalSeconds;
+        if (res.solved)
+        {
+            const bool ok = pathValid(recheck, res.path, a, b) && pathValid(recheck, res.rawPath, a, b);
+            r.recheckFailed = !ok;
+            r.solved = ok;
+            r.smoothedLength = pathLength(space, res.path);
+            r.rawLength = pathLength(space, res.rawPath);
+        }
+        if (o.progress)
+            o.progress(k + 1, 2 * pairs.size());
+    }
+
+    // The reference, from scratch: the straight motion (the L1 optimum) or the best RRTConnect.
+    RrtConnectBaseline rrt(space);
+    for (std::size_t k = 0; k < pairs.size(); ++k)
+    {
+        ArmQueryRecord &r = rep.records[k];
+        const auto &[a, b] = pairs[k];
+        if (!r.blocked)
+        {
+            r.referenceFound = true;
+            r.reference = space.distance(a.data(), b.data());
+        }
+        else
+        {
+            double best = std::numeric_limits<double>::infinity();
+            for (std::size_t run = 0; run < o.referenceRuns; ++run)
+            {
+                const PlanResult res = rrt.plan(a, b, o.referenceSeconds, true);
+                if (!res.solved || !pathValid(recheck, res.path, a, b))
+                    continue;
+                r.rrtSeconds.push_back(res.stats.totalSeconds);
+                best = std::min(best, pathLength(space, res.path));
+            }
+            // Bolt's own validated path bounds the optimum too; the reference stays the
+            // from-scratch one, so a Bolt path shorter than it shows as a ratio below 1.
+            r.referenceFound = std::isfinite(best);
+            r.reference = r.referenceFound ? best : 0.0;
+        }
+        if (o.progress)
+            o.progress(pairs.size() + k + 1, 2 * pairs.size());
+    }
+
+    std::vector<const ArmQueryRecord *> inRandom, inBlocked;
+    for (const ArmQueryRecord &r : rep.records)
+    {
+        if (r.inRandomSet)
+            inRandom.push_back(&r);
+        if (r.blocked)
+            inBlocked.push_back(&r);
+    }
+    summarize(rep.random, inRandom, stretch, rep.additive);
+    summarize(rep.blocked, inBlocked, stretch, rep.additive);
+
+    // Coverage: random valid states that see a vertex within Delta.
+    const NearestNeighbors nn = buildNearest(g, space, delta);
+    std::size_t seen = 0;
+    for (std::size_t i = 0; i < o.coverageSamples; ++i)
+    {
+        Rng rng(o.seed + 1, i);
+        std::vector<double> q(d);
+        if (!drawValid(space, rng, q))
+            continue;
+        ++rep.coverageSamples;
+        for (const Neighbor &nb : nn.withinRadius(g, q.data(), delta))
+            if (space.checkMotion(q.data(), g.state(nb.id)))
+            {
+                ++seen;
+                break;
+            }
+    }
+    rep.coverage = rep.coverageSamples ? static_cast<double>(seen) / rep.coverageSamples : 0.0;
+    return rep;
+}
+}  // namespace bolt

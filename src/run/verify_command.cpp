@@ -1,0 +1,152 @@
+// `bolt verify` on robot jobs (issue 13): the arm verification of eval/arm_verify.hpp on a
+// stored roadmap, in the job's scene or --scene, printed as a table or JSON.
+#include <fstream>
+#include <iomanip>
+#include <ostream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "bolt/eval/arm_verify.hpp"
+#include "bolt/run/commands.hpp"
+#include "bolt/run/job.hpp"
+#include "bolt/storage/roadmap_file.hpp"
+#include "internal/names.hpp"
+
+namespace bolt
+{
+namespace
+{
+int badInput(std::ostream &err, const Status &s)
+{
+    err << "bolt: error: " << s.toString() << "\n";
+    return kExitBadInput;
+}
+
+nlohmann::json groupJson(const ArmVerifyGroup &g)
+{
+    return {{"queries", g.queries},
+            {"solved", g.solved},
+            {"success_rate", g.successRate()},
+            {"recheck_failed", g.recheckFailed},
+            {"with_reference", g.withReference},
+            {"within_bound", g.withinBound},
+            {"rrt_solved", g.rrtSolved},
+            {"mean_raw_ratio", g.meanRawRatio},
+            {"mean_smoothed_ratio", g.meanSmoothedRatio},
+            {"worst_raw_ratio", g.worstRawRatio},
+            {"bolt_p50_ms", g.boltP50 * 1e3},
+            {"bolt_p95_ms", g.boltP95 * 1e3},
+            {"rrt_p50_ms", g.rrtP50 * 1e3},
+            {"rrt_p95_ms", g.rrtP95 * 1e3}};
+}
+
+void printText(const ArmVerifyReport &r, const std::string &file, std::ostream &out)
+{
+    out << file << ": " << r.vertices << " vertices, " << r.edges << " edges, " << r.components
+        << " component(s) (largest " << r.largestComponent << ")\n";
+    out << std::fixed << std::setprecision(3);
+    out << "  coverage estimate " << 100.0 * r.coverage << " % of " << r.coverageSamples
+        << " valid states see a vertex within Delta " << r.delta << "\n";
+    out << "  queries: " << r.random.queries << " random, " << r.blocked.queries << " blocked (" << r.pairsDrawn
+        << " pairs drawn); stretch bound t " << r.stretch << " x reference + " << r.additive << "\n";
+    out << "  set      queries  solved   success  recheck-fail  within-bound  raw/ref  smoothed/ref  "
+           "bolt p50/p95 ms     rrt p50/p95 ms\n";
+    auto row = [&](const char *name, const ArmVerifyGroup &g) {
+        out << "  " << std::left << std::setw(8) << name << std::right << std::setw(8) << g.queries << std::setw(8)
+            << g.solved << std::setw(9) << std::setprecision(2) << 100.0 * g.successRate() << " %" << std::setw(13)
+            << g.recheckFailed << std::setw(8) << g.withinBound << "/" << std::left << std::setw(5) << g.withReference
+            << std::right << std::setprecision(4) << std::setw(9) << g.meanRawRatio << std::setw(14)
+            << g.meanSmoothedRatio << std::setprecision(3) << std::setw(10) << g.boltP50 * 1e3 << "/" << std::left
+            << std::setw(9) << g.boltP95 * 1e3 << std::right << std::setw(9) << g.rrtP50 * 1e3 << "/" << g.rrtP95 * 1e3
+            << "\n";
+    };
+    row("random", r.random);
+    row("blocked", r.blocked);
+}
+}  // namespace
+
+int runArmVerify(const VerifyCommand &c, std::ostream &out, std::ostream &err)
+{
+    auto job = loadJob(c.job);
+    if (!job)
+        return badInput(err, job.status());
+    if (c.queries && *c.queries == 0)
+        return badInput(err, Status::error("", "--queries", "must be at least 1"));
+    if (c.referenceRuns && *c.referenceRuns == 0)
+        return badInput(err, Status::error("", "--reference-runs", "must be at least 1"));
+    if (job->verify.referenceRuns == 0)
+        return badInput(err, Status::error(c.job, "verify.reference_runs", "must be at least 1"));
+    if (job->verify.queries == 0 && !c.queries)
+        return badInput(err, Status::error(c.job, "verify.queries", "must be at least 1"));
+    if (!(c.timeLimit > 0))
+        return badInput(err, Status::error("", "--time-limit", "must be a positive number of seconds"));
+    auto rf = readRoadmapFile(c.file);
+    if (!rf)
+        return badInput(err, rf.status());
+    Job current = *job;
+    if (!c.scene.empty())
+    {
+        if (!std::ifstream(c.scene))
+            return badInput(err, Status::error(c.scene, "--scene", "cannot open"));
+        current.robotSpec.scene = c.scene;
+    }
+    auto arm = makeArm(current);
+    if (!arm)
+        return badInput(err, arm.status());
+    if (rf->roadmap.dimension() != arm->space->dimension())
+        return badInput(err, Status::error(c.file, "/roadmap@dimension",
+                                           std::to_string(rf->roadmap.dimension()) + " does not match the " +
+                                               std::to_string(arm->space->dimension()) + " planning joints of " +
+                                               c.job));
+    if (rf->meta.jointNames != arm->jointNames)
+        return badInput(err, Status::error(c.file, "/roadmap/joint_names",
+                                           (rf->meta.jointNames.empty() ? std::string("missing")
+                                                                        : detail::joinNames(rf->meta.jointNames)) +
+                                               " does not match the planning joints of " + c.job + " " +
+                                               detail::joinNames(arm->jointNames)));
+    if (!(rf->meta.delta > 0))
+        return badInput(err, Status::error(c.file, "/roadmap@delta", "must be positive"));
+
+    // The re-check: the same world at a fifth of the motion resolution.
+    collision::ArmSpaceOptions fine = arm->space->options();
+    fine.resolution /= 5.0;
+    const collision::ArmSpace recheck(arm->world, fine);
+
+    ArmVerifyOptions o;
+    o.queries = c.queries.value_or(job->verify.queries);
+    o.seed = c.seed.value_or(job->verify.seed);
+    o.minBlocked = c.blocked.value_or(job->verify.blocked);
+    o.referenceRuns = c.referenceRuns.value_or(job->verify.referenceRuns);
+    o.coverageSamples = c.coverageSamples.value_or(job->verify.coverageSamples);
+    o.querySeconds = c.timeLimit;
+    o.referenceSeconds = c.timeLimit;
+    silenceOmpl();
+    setOmplSeed(o.seed);
+    const ArmVerifyReport r =
+        verifyArmRoadmap(rf->roadmap, *arm->space, recheck, rf->meta.delta, rf->meta.stretch, o);
+    if (c.json)
+    {
+        nlohmann::json j{{"file", c.file},
+                         {"job", c.job},
+                         {"vertices", r.vertices},
+                         {"edges", r.edges},
+                         {"components", r.components},
+                         {"largest_component", r.largestComponent},
+                         {"coverage", r.coverage},
+                         {"coverage_samples", r.coverageSamples},
+                         {"pairs_drawn", r.pairsDrawn},
+                         {"delta", r.delta},
+                         {"stretch", r.stretch},
+                         {"additive", r.additive},
+                         {"reference", "straight motion (unblocked) or best of " + std::to_string(o.referenceRuns) +
+                                           " RRTConnect + PathSimplifier runs (blocked)"},
+                         {"random", groupJson(r.random)},
+                         {"blocked", groupJson(r.blocked)}};
+        out << j.dump(2) << "\n";
+    }
+    else
+        printText(r, c.file, out);
+    return kExitOk;
+}
+}  // namespace bolt

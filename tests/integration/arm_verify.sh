@@ -1,0 +1,96 @@
+#!/usr/bin/env bash
+# End-to-end: `bolt verify` on robot jobs (issue 13), on the small 6-DOF job of the repository:
+# random and blocked query sets, JSON figures, --scene, the thinned lattice and t = 3 through the
+# CLI, and every bad input (exit 2, one line naming file and field, nothing on stdout).
+# Usage: arm_verify.sh BOLT SOURCE_DIR
+set -u
+BOLT=$1
+source "$(dirname "$0")/lib.sh"
+SRC=$2
+TMP=$(mktemp -d)
+trap 'rm -rf "$TMP"' EXIT
+expect_bad() {  # NAME WORD CMD...: exit 2, one stderr line containing WORD, empty stdout
+    local name=$1 word=$2; shift 2
+    "$@" >"$TMP/out" 2>"$TMP/err"
+    local rc=$? lines
+    lines=$(wc -l <"$TMP/err")
+    if [[ $rc -eq 2 && $lines -eq 1 && ! -s $TMP/out ]] && grep -qF -- "$word" "$TMP/err"; then ok; else
+        bad "$name: exit $rc, $lines stderr lines: $(cat "$TMP/err")"; fi
+}
+
+JOB=$SRC/jobs/arm6/arm6-small.yaml
+"$BOLT" build "$JOB" --out "$TMP/a.h5" --progress none >/dev/null 2>"$TMP/err" && ok || bad "build: $(cat "$TMP/err")"
+"$BOLT" verify "$TMP/a.h5" "$JOB" --queries 60 --blocked 12 --reference-runs 2 --coverage-samples 200 --json \
+    >"$TMP/v.json" 2>"$TMP/err" && ok || bad "verify: $(cat "$TMP/err")"
+python3 - "$TMP/v.json" <<'PY' && ok || bad "verify figures"
+import json, sys
+v = json.load(open(sys.argv[1]))
+r, b = v["random"], v["blocked"]
+assert r["queries"] == 60, r
+assert b["queries"] >= 12, b                     # drawn on until there are 12
+assert v["pairs_drawn"] >= 60, v
+assert v["stretch"] == 3.0, v                    # the d >= 4 default
+assert abs(v["additive"] - 4 * v["delta"]) < 1e-9
+assert 0.0 < v["coverage"] <= 1.0 and v["coverage_samples"] == 200, v
+assert v["components"] >= 1 and v["largest_component"] <= v["vertices"], v
+for g in (r, b):
+    assert g["recheck_failed"] == 0, g
+    assert g["solved"] >= 0.9 * g["queries"], g
+    assert g["within_bound"] <= g["solved"], g
+    assert g["mean_smoothed_ratio"] >= 0.5, g
+    assert g["bolt_p50_ms"] > 0 and g["bolt_p95_ms"] >= g["bolt_p50_ms"], g
+assert b["rrt_solved"] >= 1 and b["rrt_p50_ms"] > 0, b
+assert b["with_reference"] == b["rrt_solved"], b
+assert r["with_reference"] >= r["queries"] - b["queries"], r  # unblocked ones: the straight motion
+PY
+# The same query set for the same seed; another seed, other queries.
+"$BOLT" verify "$TMP/a.h5" "$JOB" --queries 60 --blocked 12 --reference-runs 2 --coverage-samples 200 --json \
+    >"$TMP/v2.json" 2>/dev/null
+"$BOLT" verify "$TMP/a.h5" "$JOB" --queries 60 --blocked 12 --reference-runs 2 --coverage-samples 200 --json \
+    --seed 99 >"$TMP/v3.json" 2>/dev/null
+python3 - "$TMP/v.json" "$TMP/v2.json" "$TMP/v3.json" <<'PY' && ok || bad "query sets by seed"
+import json, sys
+a, b, c = (json.load(open(f)) for f in sys.argv[1:])
+key = lambda v: (v["pairs_drawn"], v["blocked"]["queries"], v["coverage"], v["random"]["mean_smoothed_ratio"] > 0)
+assert key(a) == key(b), (key(a), key(b))
+assert (a["pairs_drawn"], a["coverage"]) != (c["pairs_drawn"], c["coverage"]), (key(a), key(c))
+PY
+# Text output: one row per set.
+"$BOLT" verify "$TMP/a.h5" "$JOB" --queries 20 --blocked 2 --coverage-samples 50 >"$TMP/v.txt" 2>"$TMP/err" &&
+    grep -q '^  random ' "$TMP/v.txt" && grep -q '^  blocked ' "$TMP/v.txt" && grep -q 'coverage estimate' "$TMP/v.txt" &&
+    ok || bad "text output: $(cat "$TMP/v.txt" "$TMP/err")"
+# In a scene: a wall right through the workspace blocks more straight motions.
+cat >"$TMP/wall.xml" <<'XML'
+<scene><box name="wall" size="0.05 2 2"><origin xyz="0.25 0 0.5"/></box></scene>
+XML
+"$BOLT" verify "$TMP/a.h5" "$JOB" --queries 40 --blocked 5 --coverage-samples 50 --scene "$TMP/wall.xml" --json \
+    >"$TMP/vs.json" 2>"$TMP/err" && ok || bad "verify --scene: $(cat "$TMP/err")"
+python3 - "$TMP/vs.json" <<'PY' && ok || bad "scene figures"
+import json, sys
+v = json.load(open(sys.argv[1]))
+assert v["random"]["recheck_failed"] == 0 and v["blocked"]["recheck_failed"] == 0, v
+PY
+
+# Bad input.
+expect_bad "missing roadmap" "nothere.h5" "$BOLT" verify "$TMP/nothere.h5" "$JOB" --queries 5
+printf 'not hdf5\n' >"$TMP/junk.h5"
+expect_bad "not a roadmap" "junk.h5" "$BOLT" verify "$TMP/junk.h5" "$JOB" --queries 5
+expect_bad "zero queries" "--queries" "$BOLT" verify "$TMP/a.h5" "$JOB" --queries 0
+expect_bad "zero reference runs" "--reference-runs" "$BOLT" verify "$TMP/a.h5" "$JOB" --reference-runs 0
+expect_bad "bad time limit" "--time-limit" "$BOLT" verify "$TMP/a.h5" "$JOB" --time-limit 0
+expect_bad "missing scene" "--scene" "$BOLT" verify "$TMP/a.h5" "$JOB" --scene "$TMP/none.xml"
+printf '<scene><box name="b"/></scene>\n' >"$TMP/badscene.xml"
+expect_bad "malformed scene" "badscene.xml" "$BOLT" verify "$TMP/a.h5" "$JOB" --scene "$TMP/badscene.xml"
+sed 's/^  queries:.*//' "$JOB" >"$TMP/j.yaml"; printf 'verify:\n  reference_runs: 0\n' >>"$TMP/j.yaml"
+sed -i "s#\.\./\.\./robots#$SRC/robots#g" "$TMP/j.yaml"
+expect_bad "job reference_runs 0" "verify.reference_runs" "$BOLT" verify "$TMP/a.h5" "$TMP/j.yaml"
+sed "s#\.\./\.\./robots#$SRC/robots#g" "$JOB" >"$TMP/k.yaml"; printf 'verify:\n  blocks: 3\n' >>"$TMP/k.yaml"
+expect_bad "unknown verify key" "verify.blocks" "$BOLT" verify "$TMP/a.h5" "$TMP/k.yaml"
+# A roadmap of another robot (the 12-joint dual arm's job) is refused by its joint count.
+expect_bad "other robot" "/roadmap@dimension" "$BOLT" verify "$TMP/a.h5" "$SRC/jobs/dual_arm12/dual_arm12.yaml"
+# A map roadmap with a robot job, and robot-only flags on a map job.
+"$BOLT" build "$SRC/jobs/paper/level1-2d.yaml" --out "$TMP/m.h5" --progress none >/dev/null 2>&1
+expect_bad "map roadmap, robot job" "/roadmap@dimension" "$BOLT" verify "$TMP/m.h5" "$JOB"
+expect_bad "robot flag on a map job" "--blocked" "$BOLT" verify "$TMP/m.h5" "$SRC/jobs/paper/level1-2d.yaml" --blocked 3
+
+finish arm_verify
