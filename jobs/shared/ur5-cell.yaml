@@ -1,0 +1,19 @@
+# The real UR5 (mesh model, ../shared/robots/ur5: not part of a clone; this job needs it) in a
+# work cell (robots/scenes/ur5_cell.xml: a table under it, a wall beside it, a shelf board in
+# front), so that many straight joint-space motions are blocked (issue 13). Joint-limited model
+# (+-pi on every joint). The defaults for d >= 4: t = 3 (docs/STRETCH.md) and the lattice
+# thinned to points with no vertex within Delta (lattice.thin: auto).
+name: ur5-cell
+space:
+  robot:
+    urdf: ../../../shared/robots/ur5/ur5_joint_limited_robot.urdf
+    srdf: ../../../shared/robots/ur5/ur5_joint_limited_robot.srdf
+    scene: ../../robots/scenes/ur5_cell.xml
+    motion_resolution: 0.02
+algorithm:
+  name: bolt
+  max_failures: 15000
+  coverage_failures: 5000
+lattice:
+  thin: auto
+seed: 1
