@@ -151,6 +151,14 @@ bool Roadmap::removeEdge(VertexId u, VertexId v)
     return true;
 }
 
+bool Roadmap::removeEdgeKeepingComponents(VertexId u, VertexId v)
+{
+    if (!hasEdge(u, v))
+        return false;
+    boost::remove_edge(u, v, impl_->g);
+    return true;
+}
+
 std::vector<VertexId> Roadmap::neighbors(VertexId v) const
 {
     std::vector<VertexId> out;

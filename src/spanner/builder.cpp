@@ -936,7 +936,9 @@ void SpannerBuilder::clearEdgesNear(VertexId q)
     for (const auto &[u, w] : candidates)
     {
         const double len = g_.distance(u, w);
-        g_.removeEdge(u, w);
+        // Either the search below finds another u-w path, or the edge goes back: the components
+        // stay as they are.
+        g_.removeEdgeKeepingComponents(u, w);
         if (g_.shortestPath(u, w, derived_.stretch * len * (1.0 + 1e-9)).found)
         {
             ++stats_.clearedEdges;

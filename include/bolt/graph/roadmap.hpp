@@ -80,6 +80,12 @@ public:
     void addNewEdge(VertexId u, VertexId v);
     /// Removes u-v if present; components are recomputed lazily.
     bool removeEdge(VertexId u, VertexId v);
+    /// Removes u-v if present and keeps the components as they are: the caller guarantees that
+    /// u and v stay joined (another path), or puts u-v back before anything asks about
+    /// components other than a search between u and v. Saves the O(V + E) recomputation that
+    /// removeEdge makes the next component query pay (the spanner's edge clearing removes
+    /// edges only on those terms).
+    bool removeEdgeKeepingComponents(VertexId u, VertexId v);
     /// Neighbours of v in insertion order.
     std::vector<VertexId> neighbors(VertexId v) const;
     std::size_t degree(VertexId v) const;
