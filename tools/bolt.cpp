@@ -136,6 +136,20 @@ int main(int argc, char **argv)
         code = bolt::runVerify(verify, std::cout, std::cerr);
     });
 
+    bolt::EstimateCommand estimate;
+    int estThreads = 0;
+    auto *es = app.add_subcommand("estimate", "Predict a build's lattice, costs, time, memory and coverage");
+    es->add_option("job", estimate.job, "Job file")->required();
+    es->add_option("--samples", estimate.samples, "States drawn to measure the check costs (4000)");
+    es->add_option("--seed", estimate.seed, "Seed of those states (1)");
+    auto *etOpt = es->add_option("--threads", estThreads, "Threads the build will use (default: the job's)");
+    es->add_flag("--json", estimate.json, "JSON output");
+    es->callback([&] {
+        if (*etOpt)
+            estimate.threads = estThreads;
+        code = bolt::runEstimate(estimate, std::cout, std::cerr);
+    });
+
     bolt::RenderCommand render;
     auto *r = app.add_subcommand("render", "Draw roadmaps over their map (several files: side by side)");
     r->add_option("file", render.files, "Roadmap file(s)")->required();

@@ -25,6 +25,7 @@
 #include "bolt/storage/roadmap_file.hpp"
 #include "bolt/util/atomic_file.hpp"
 #include "bolt/util/hash.hpp"
+#include "internal/build_setup.hpp"
 
 namespace bolt
 {
@@ -84,63 +85,8 @@ Status checkOutput(const std::string &path)
     return Status::ok();
 }
 
-struct Built
-{
-    Job job;
-    std::shared_ptr<MapSpace> space;   ///< map jobs
-    std::optional<collision::LoadedArm> arm;  ///< robot jobs
-    const CSpace *cspace = nullptr;    ///< whichever of the two
-    std::unique_ptr<TbbExecutor> executor;
-    std::unique_ptr<SpannerBuilder> builder;
-    BuildStats stats;
-};
-
-/// Loads the job and its space and makes the builder, without building.
-Result<Built> prepareBuild(const std::string &jobPath, std::optional<std::uint64_t> seed,
-                           std::optional<int> threads = std::nullopt)
-{
-    auto job = loadJob(jobPath);
-    if (!job)
-        return job.status();
-    if (seed)
-        job->params.seed = *seed;
-    if (threads)
-        job->parallel.threads = *threads;
-    Built b;
-    if (job->robot)
-    {
-        auto arm = makeArm(*job);
-        if (!arm)
-            return arm.status();
-        b.arm = std::move(*arm);
-        b.cspace = b.arm->space.get();
-    }
-    else
-    {
-        auto space = makeSpace(*job);
-        if (!space)
-            return space.status();
-        b.space = *space;
-        b.cspace = b.space.get();
-    }
-    b.job = std::move(*job);
-    try
-    {
-        b.builder = std::make_unique<SpannerBuilder>(*b.cspace, b.job.params);
-        b.builder->tiles();  // checks lattice.spacing / offset / tile_size against the space
-    }
-    catch (const std::invalid_argument &e)
-    {
-        std::string msg = e.what();
-        const std::string key = msg.find("tile_size") != std::string::npos ? "lattice.tile_size"
-                                : msg.find("offset") != std::string::npos ? "lattice.offset"
-                                                                          : "lattice.spacing";
-        return Status::error(b.job.path, key, msg);
-    }
-    b.executor = std::make_unique<TbbExecutor>(b.job.parallel.threads);
-    b.builder->setExecutor(b.executor.get());
-    return b;
-}
+using detail::Built;
+using detail::prepareBuild;
 
 Result<Built> buildFromJob(const std::string &jobPath, std::optional<std::uint64_t> seed,
                            std::optional<int> threads = std::nullopt)

@@ -116,6 +116,20 @@ struct ExportCommand
 };
 int runExport(const ExportCommand &c, std::ostream &out, std::ostream &err);
 
+/// `bolt estimate` (src/run/estimate_command.cpp): a build's cost predicted before it runs: lattice
+/// points (valid and kept by lattice.thin), the job checker's state and motion check times
+/// measured on `samples` states, the tile phase's time, memory and file size, the Delta balls
+/// needed to cover the free space, and the least time the M-failure termination test takes.
+struct EstimateCommand
+{
+    std::string job;
+    std::size_t samples = 4000;  ///< states drawn for the measured costs
+    std::uint64_t seed = 1;
+    std::optional<int> threads;  ///< overrides parallel.threads
+    bool json = false;
+};
+int runEstimate(const EstimateCommand &c, std::ostream &out, std::ostream &err);
+
 /// The default job: build, verify, render and print a summary into `outDir`.
 int runJob(const std::string &job, const std::string &outDir, std::ostream &out, std::ostream &err);
 }  // namespace bolt

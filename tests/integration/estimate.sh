@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# End-to-end: `bolt estimate` (issue 13) on the repository's jobs: the figures and their
+# arithmetic, the prediction against the real tile phase of a small arm job, bad input.
+# Usage: estimate.sh BOLT SOURCE_DIR
+set -u
+BOLT=$1
+source "$(dirname "$0")/lib.sh"
+SRC=$2
+TMP=$(mktemp -d)
+trap 'rm -rf "$TMP"' EXIT
+expect_bad() {  # NAME WORD CMD...: exit 2, one stderr line containing WORD, empty stdout
+    local name=$1 word=$2; shift 2
+    "$@" >"$TMP/out" 2>"$TMP/err"
+    local rc=$? lines
+    lines=$(wc -l <"$TMP/err")
+    if [[ $rc -eq 2 && $lines -eq 1 && ! -s $TMP/out ]] && grep -qF -- "$word" "$TMP/err"; then ok; else
+        bad "$name: exit $rc, $lines stderr lines: $(cat "$TMP/err")"; fi
+}
+
+# A 6-joint job with the thinned lattice: predicted against the real tile phase (within 2x).
+sed -e "s#\.\./\.\./robots#$SRC/robots#g" -e '/lattice_edges/d' -e '/switches:/d' -e 's/spacing: 1.5 .*/spacing: 0.9/' \
+    -e 's/max_samples: .*/max_samples: 1/' "$SRC/jobs/arm6/arm6-small.yaml" >"$TMP/thin.yaml"
+"$BOLT" estimate "$TMP/thin.yaml" --json >"$TMP/e.json" 2>"$TMP/err" && ok || bad "estimate: $(cat "$TMP/err")"
+"$BOLT" build "$TMP/thin.yaml" --out "$TMP/t.h5" --progress none --json >"$TMP/b.json" 2>"$TMP/err" && ok ||
+    bad "build: $(cat "$TMP/err")"
+python3 - "$TMP/e.json" "$TMP/b.json" <<'PY' && ok || bad "estimate against the build"
+import json, math, sys
+e, b = (json.load(open(f)) for f in sys.argv[1:])
+l = b["lattice"]
+assert e["dimension"] == 6 and e["stretch"] == 3.0 and e["lattice_thin"] == 1.0, e
+assert e["lattice_points"] == l["points"], (e["lattice_points"], l["points"])   # exact
+for key, real in (("lattice_valid", l["valid"]), ("lattice_kept", l["vertices"])):
+    assert 0.5 <= e[key] / real <= 2.0, (key, e[key], real)
+assert l["vertices"] < l["valid"], l
+# Delta balls: free volume over (2 Delta)^d / d!
+d, delta = e["dimension"], e["delta"]
+assert abs(e["delta_balls"] - e["volume"] * e["valid_fraction"] / ((2 * delta) ** d / math.factorial(d))) < 1e-6 * e["delta_balls"]
+assert e["state_check_us"] > 0 and e["motion_check_us"] > 0 and e["tile_phase_seconds"] > 0
+PY
+"$BOLT" estimate "$SRC/jobs/paper/level3-2d.yaml" >"$TMP/e.txt" 2>"$TMP/err" && grep -q 'Delta balls' "$TMP/e.txt" &&
+    grep -q 'lattice points' "$TMP/e.txt" && ok || bad "estimate text: $(cat "$TMP/e.txt" "$TMP/err")"
+
+expect_bad "missing job" "nothere.yaml" "$BOLT" estimate "$TMP/nothere.yaml"
+sed -e 's/delta_fraction: 0.15/delta_fraction: 7/' "$TMP/thin.yaml" >"$TMP/bad.yaml"
+expect_bad "bad job value" "algorithm.delta_fraction" "$BOLT" estimate "$TMP/bad.yaml"
+sed -e "s#\.\./\.\./robots#$SRC/robots#g" -e 's#urdf: .*arm6.urdf#urdf: /nonexistent/arm.urdf#' "$SRC/jobs/arm6/arm6-small.yaml" >"$TMP/nourdf.yaml"
+expect_bad "missing urdf" "arm.urdf" "$BOLT" estimate "$TMP/nourdf.yaml"
+expect_bad "too few samples" "--samples" "$BOLT" estimate "$TMP/thin.yaml" --samples 5
+
+finish estimate
