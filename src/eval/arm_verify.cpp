@@ -63,6 +63,7 @@ void summarize(ArmVerifyGroup &gr, const std::vector<const ArmQueryRecord *> &re
         if (!r->solved)
             continue;
         ++gr.solved;
+        gr.solvedWithReference += r->referenceFound;
         bolt.push_back(r->boltSeconds);
         if (!r->referenceFound || !(r->reference > 0))
             continue;

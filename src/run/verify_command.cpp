@@ -30,6 +30,8 @@ nlohmann::json groupJson(const ArmVerifyGroup &g)
             {"success_rate", g.successRate()},
             {"recheck_failed", g.recheckFailed},
             {"with_reference", g.withReference},
+            {"solved_with_reference", g.solvedWithReference},
+            {"solvable_success_rate", g.solvableSuccessRate()},
             {"within_bound", g.withinBound},
             {"rrt_solved", g.rrtSolved},
             {"mean_raw_ratio", g.meanRawRatio},
@@ -50,11 +52,12 @@ void printText(const ArmVerifyReport &r, const std::string &file, std::ostream &
         << " valid states see a vertex within Delta " << r.delta << "\n";
     out << "  queries: " << r.random.queries << " random, " << r.blocked.queries << " blocked (" << r.pairsDrawn
         << " pairs drawn); stretch bound t " << r.stretch << " x reference + " << r.additive << "\n";
-    out << "  set      queries  solved   success  recheck-fail  within-bound  raw/ref  smoothed/ref  "
+    out << "  set      queries  solved   success  of-solvable  recheck-fail  within-bound  raw/ref  smoothed/ref  "
            "bolt p50/p95 ms     rrt p50/p95 ms\n";
     auto row = [&](const char *name, const ArmVerifyGroup &g) {
         out << "  " << std::left << std::setw(8) << name << std::right << std::setw(8) << g.queries << std::setw(8)
-            << g.solved << std::setw(9) << std::setprecision(2) << 100.0 * g.successRate() << " %" << std::setw(13)
+            << g.solved << std::setw(9) << std::setprecision(2) << 100.0 * g.successRate() << " %" << std::setw(11)
+            << 100.0 * g.solvableSuccessRate() << " %" << std::setw(13)
             << g.recheckFailed << std::setw(8) << g.withinBound << "/" << std::left << std::setw(5) << g.withReference
             << std::right << std::setprecision(4) << std::setw(9) << g.meanRawRatio << std::setw(14)
             << g.meanSmoothedRatio << std::setprecision(3) << std::setw(10) << g.boltP50 * 1e3 << "/" << std::left

@@ -66,13 +66,19 @@ struct ArmQueryRecord
 struct ArmVerifyGroup
 {
     std::size_t queries = 0, solved = 0, recheckFailed = 0;
-    std::size_t withReference = 0;   ///< queries with a reference length
+    std::size_t withReference = 0;   ///< queries with a reference length (known to be solvable)
+    std::size_t solvedWithReference = 0;  ///< of those, solved by Bolt
     std::size_t withinBound = 0;     ///< solved with a reference, raw <= t ref + 4 Delta
     std::size_t rrtSolved = 0;       ///< queries at least one reference run solved (blocked only)
     double meanRawRatio = 0, meanSmoothedRatio = 0, worstRawRatio = 0;  ///< Bolt / reference
     double boltP50 = 0, boltP95 = 0;  ///< seconds, solved queries
     double rrtP50 = 0, rrtP95 = 0;    ///< seconds, solved reference runs (0 when none ran)
     double successRate() const { return queries ? static_cast<double>(solved) / queries : 0.0; }
+    /// Success among the queries the reference solved (those known to be solvable).
+    double solvableSuccessRate() const
+    {
+        return withReference ? static_cast<double>(solvedWithReference) / withReference : 0.0;
+    }
 };
 
 struct ArmVerifyReport
