@@ -58,6 +58,14 @@ void summarize(ArmVerifyGroup &gr, const std::vector<const ArmQueryRecord *> &re
         if (!r->rrtSeconds.empty())
             ++gr.rrtSolved;
         rrt.insert(rrt.end(), r->rrtSeconds.begin(), r->rrtSeconds.end());
+        const BoltQueryStats &st = r->boltStats;
+        gr.meanConnect += st.connectSeconds;
+        gr.meanSearch += st.searchSeconds;
+        gr.meanValidate += st.validateSeconds;
+        gr.meanRepair += st.repairSeconds;
+        gr.meanSimplify += st.simplifySeconds;
+        gr.meanInvalidatedEdges += static_cast<double>(st.invalidatedEdges);
+        gr.meanRepairDraws += static_cast<double>(st.repairDraws);
         if (r->referenceFound)
             ++gr.withReference;
         if (!r->solved)
@@ -74,6 +82,10 @@ void summarize(ArmVerifyGroup &gr, const std::vector<const ArmQueryRecord *> &re
         if (r->rawLength <= stretch * r->reference + additive + 1e-9)
             ++gr.withinBound;
     }
+    if (gr.queries)
+        for (double *m : {&gr.meanConnect, &gr.meanSearch, &gr.meanValidate, &gr.meanRepair, &gr.meanSimplify,
+                          &gr.meanInvalidatedEdges, &gr.meanRepairDraws})
+            *m /= static_cast<double>(gr.queries);
     if (ratios)
     {
         gr.meanRawRatio = raw / ratios;
@@ -144,8 +156,11 @@ ArmVerifyReport verifyArmRoadmap(const Roadmap &g, const CSpace &space, const CS
     {
         ArmQueryRecord &r = rep.records[k];
         const auto &[a, b] = pairs[k];
+        if (o.clearBetweenQueries)
+            planner.clear();
         const PlanResult res = planner.plan({a, b}, o.querySeconds);
         r.boltSeconds = res.stats.totalSeconds;
+        r.boltStats = res.stats;
         if (res.solved)
         {
             const bool ok = pathValid(recheck, res.path, a, b) && pathValid(recheck, res.rawPath, a, b);

@@ -91,6 +91,15 @@ struct BoltPlanner::Impl
     ob::State *a = nullptr, *b = nullptr;
     std::uint64_t solves = 0;
     std::size_t invalidEdges = 0, invalidVertices = 0;  // counters for the current solve
+    bool trusted = false;  // the stored vertices and edges are marked valid (trustRoadmap)
+    void trustStored()
+    {
+        for (VertexId v = 0; v < roadmap.numVertices(); ++v)
+            frozen->setVertexCheck(v, Check::Valid);
+        for (EdgeId e = 0; e < static_cast<EdgeId>(frozen->numBaseEdges()); ++e)
+            frozen->setEdgeCheck(e, Check::Valid);
+        trusted = true;
+    }
 
     ~Impl()
     {
@@ -224,6 +233,8 @@ BoltPlanner::BoltPlanner(const ob::SpaceInformationPtr &si, const BoltPlannerOpt
         },
         [this] { return static_cast<unsigned>(options_.landmarks); });
     params_.declareParam<bool>(
+        "trust_roadmap", [this](bool v) { options_.trustRoadmap = v; }, [this] { return options_.trustRoadmap; });
+    params_.declareParam<bool>(
         "check_around", [this](bool v) { options_.checkAround = v; }, [this] { return options_.checkAround; });
     if (const Status s = options_.validate(); !s)
         throw std::invalid_argument("BoltPlanner: " + s.toString());
@@ -319,7 +330,10 @@ void BoltPlanner::clear()
 {
     ob::Planner::clear();
     if (impl_->frozen)
+    {
         impl_->frozen->reset();
+        impl_->trusted = false;
+    }
     stats_ = {};
     failure_.clear();
     rawPath_.clear();
@@ -341,6 +355,8 @@ ob::PlannerStatus BoltPlanner::solve(const ob::PlannerTerminationCondition &ptc)
     rawPath_.clear();
     checkValidity();
     Impl &im = *impl_;
+    if (options_.trustRoadmap && !im.trusted)
+        im.trustStored();
     if (!im.frozen)
     {
         failure_ = "no roadmap loaded";

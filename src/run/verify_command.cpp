@@ -40,7 +40,14 @@ nlohmann::json groupJson(const ArmVerifyGroup &g)
             {"bolt_p50_ms", g.boltP50 * 1e3},
             {"bolt_p95_ms", g.boltP95 * 1e3},
             {"rrt_p50_ms", g.rrtP50 * 1e3},
-            {"rrt_p95_ms", g.rrtP95 * 1e3}};
+            {"rrt_p95_ms", g.rrtP95 * 1e3},
+            {"bolt_mean_ms", {{"connect", g.meanConnect * 1e3},
+                              {"search", g.meanSearch * 1e3},
+                              {"validate", g.meanValidate * 1e3},
+                              {"repair", g.meanRepair * 1e3},
+                              {"simplify", g.meanSimplify * 1e3}}},
+            {"mean_invalidated_edges", g.meanInvalidatedEdges},
+            {"mean_repair_draws", g.meanRepairDraws}};
 }
 
 void printText(const ArmVerifyReport &r, const std::string &file, std::ostream &out)
@@ -123,6 +130,9 @@ int runArmVerify(const VerifyCommand &c, std::ostream &out, std::ostream &err)
     o.referenceRuns = c.referenceRuns.value_or(job->verify.referenceRuns);
     o.coverageSamples = c.coverageSamples.value_or(job->verify.coverageSamples);
     o.querySeconds = c.timeLimit;
+    // Built from these very files in this very scene: the stored roadmap is valid as it stands.
+    const bool trusted = !rf->meta.robotModelHash.empty() && rf->meta.robotModelHash == arm->modelHash;
+    o.planner.trustRoadmap = trusted;
     o.referenceSeconds = c.timeLimit;
     silenceOmpl();
     setOmplSeed(o.seed);
@@ -142,6 +152,7 @@ int runArmVerify(const VerifyCommand &c, std::ostream &out, std::ostream &err)
                          {"delta", r.delta},
                          {"stretch", r.stretch},
                          {"additive", r.additive},
+                         {"roadmap_trusted", trusted},
                          {"reference", "straight motion (unblocked) or best of " + std::to_string(o.referenceRuns) +
                                            " RRTConnect + PathSimplifier runs (blocked)"},
                          {"random", groupJson(r.random)},
@@ -149,7 +160,11 @@ int runArmVerify(const VerifyCommand &c, std::ostream &out, std::ostream &err)
         out << j.dump(2) << "\n";
     }
     else
+    {
         printText(r, c.file, out);
+        out << (trusted ? "  the roadmap's model hash matches the job's URDF, SRDF and scene: its edges are not re-checked\n"
+                        : "  the roadmap was built for other model or scene files: its edges are checked lazily\n");
+    }
     return kExitOk;
 }
 }  // namespace bolt

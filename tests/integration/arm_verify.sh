@@ -30,6 +30,10 @@ assert r["queries"] == 60, r
 assert b["queries"] >= 12, b                     # drawn on until there are 12
 assert v["pairs_drawn"] >= 60, v
 assert v["stretch"] == 3.0, v                    # the d >= 4 default
+assert v["roadmap_trusted"] is True, v           # built from these files, in this scene
+for g in (v["random"], v["blocked"]):
+    assert g["solved_with_reference"] <= g["with_reference"] and 0 <= g["solvable_success_rate"] <= 1, g
+    assert set(g["bolt_mean_ms"]) == {"connect", "search", "validate", "repair", "simplify"}, g
 assert abs(v["additive"] - 4 * v["delta"]) < 1e-9
 assert 0.0 < v["coverage"] <= 1.0 and v["coverage_samples"] == 200, v
 assert v["components"] >= 1 and v["largest_component"] <= v["vertices"], v
@@ -69,6 +73,7 @@ python3 - "$TMP/vs.json" <<'PY' && ok || bad "scene figures"
 import json, sys
 v = json.load(open(sys.argv[1]))
 assert v["random"]["recheck_failed"] == 0 and v["blocked"]["recheck_failed"] == 0, v
+assert v["roadmap_trusted"] is False, v          # another scene: edges checked lazily
 PY
 
 # Bad input.

@@ -9,7 +9,7 @@
 //   only blocked ones, until `minBlocked` blocked pairs are in hand (or `maxPairs` pairs were
 //   drawn): the blocked set is every blocked pair drawn.
 // - Bolt: the Bolt planner (RoadmapPlanner, lazy validation, repair, smoothing) on the roadmap,
-//   one planner for the whole set (its lazy checks are kept, as a user's planner keeps them).
+//   cleared before each query (clearBetweenQueries) so each query measures the stored roadmap.
 // - Reference (independent of the roadmap): an unblocked pair's straight motion, which is the L1
 //   optimum; a blocked pair's shortest of `referenceRuns` runs of OMPL's RRTConnect followed by
 //   OMPL's PathSimplifier (an upper bound on the optimum, so ratios may fall below 1). The same
@@ -43,6 +43,9 @@ struct ArmVerifyOptions
     double querySeconds = 2.0;         ///< Bolt planner time limit per query. Default 2 s.
     std::size_t coverageSamples = 1000;  ///< states of the coverage estimate. Default 1000.
     BoltPlannerOptions planner;        ///< the Bolt planner's options (connection radius = Delta)
+    /// clear() the planner before each query, so that every query sees the stored roadmap alone
+    /// (no repair samples or lazy checks of earlier queries). Default true.
+    bool clearBetweenQueries = true;
     /// Called after each query with (done, total) for progress; may be empty.
     std::function<void(std::size_t, std::size_t)> progress;
 };
@@ -59,6 +62,7 @@ struct ArmQueryRecord
     double reference = 0;       ///< reference length (L1), when found
     double rawLength = 0, smoothedLength = 0;  ///< Bolt's, when solved
     double boltSeconds = 0;
+    BoltQueryStats boltStats;        ///< the Bolt planner's phases and counts
     std::vector<double> rrtSeconds;  ///< each reference run that solved (blocked pairs only)
 };
 
@@ -73,6 +77,9 @@ struct ArmVerifyGroup
     double meanRawRatio = 0, meanSmoothedRatio = 0, worstRawRatio = 0;  ///< Bolt / reference
     double boltP50 = 0, boltP95 = 0;  ///< seconds, solved queries
     double rrtP50 = 0, rrtP95 = 0;    ///< seconds, solved reference runs (0 when none ran)
+    /// Mean seconds of the Bolt planner's phases over all queries of the set (BoltQueryStats).
+    double meanConnect = 0, meanSearch = 0, meanValidate = 0, meanRepair = 0, meanSimplify = 0;
+    double meanInvalidatedEdges = 0, meanRepairDraws = 0;
     double successRate() const { return queries ? static_cast<double>(solved) / queries : 0.0; }
     /// Success among the queries the reference solved (those known to be solvable).
     double solvableSuccessRate() const

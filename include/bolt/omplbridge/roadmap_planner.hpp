@@ -50,6 +50,12 @@ struct BoltPlannerOptions
     /// search mean 28.2 -> 2.4 ms, tools/bench_astar, docs/BENCHMARKS.md). Not
     /// used while repair samples are kept (until clear()). 0: L1 only. Default 8.
     std::size_t landmarks = 8;
+    /// The stored roadmap's vertices and edges count as valid without a check: set it when the
+    /// environment is the one the roadmap was built in (bolt verify does when the roadmap's
+    /// robot_model_hash matches the job's URDF, SRDF and scene). Start, via and goal
+    /// connections and the smoothed path are still checked. Applied at the next solve after
+    /// the roadmap is set or clear(); turning it off takes effect at clear(). Default false.
+    bool trustRoadmap = false;
     /// Seed of the repair sampler (solve k uses the stream (seed, k)). OMPL's PathSimplifier uses
     /// OMPL's process-wide RNG, so smoothed paths are reproducible only with ompl::RNG::setSeed.
     std::uint64_t seed = 1;

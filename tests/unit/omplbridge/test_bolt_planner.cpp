@@ -425,3 +425,39 @@ TEST(BoltPlanner, AFailedRepairIsAnAbortAndKeepsNoSamples)
     planner->getPlannerData(fresh);
     EXPECT_EQ(fresh.numEdges(), 2 * r.roadmap.numEdges());
 }
+
+TEST(BoltPlanner, ATrustedRoadmapIsNotReCheckedButItsConnectionsAre)
+{
+    // The cut chain again: trusted, the planner takes the stored chain through the box (it was
+    // told the environment is the roadmap's); not trusted, it finds the cut. Either way the
+    // start and goal connections are checked: a start inside the box fails.
+    auto blank = bolt::test::mapFromArt(std::vector<std::string>(50, std::string(50, '.')));
+    Roadmap chain(2);
+    for (int x = 5; x <= 45; x += 4)
+    {
+        const double q[2] = {static_cast<double>(x), 25.0};
+        chain.addVertex(q, VertexType::Coverage);
+        if (chain.numVertices() > 1)
+            chain.addEdge(static_cast<VertexId>(chain.numVertices() - 2),
+                          static_cast<VertexId>(chain.numVertices() - 1));
+    }
+    const GridMap cut = withBoxes(*blank, {{23, 20, 27, 30}});
+    MapSpace env(std::make_shared<const GridMap>(cut), 2, 1.0);
+    BoltPlannerOptions trust;
+    trust.trustRoadmap = true;
+    trust.simplify = false;
+    RoadmapPlanner trusted(env, chain, 6.93, trust);
+    const PlanResult p = trusted.plan({{5, 26}, {45, 26}}, 5.0);
+    ASSERT_TRUE(p.solved) << p.failure;
+    EXPECT_EQ(p.stats.invalidatedEdges + p.stats.invalidatedVertices, 0u);
+    EXPECT_EQ(p.stats.repairDraws, 0u);
+    EXPECT_FALSE(fineValid(cut, p.rawPath));  // through the box: the stored edges were believed
+    EXPECT_FALSE(trusted.plan({{25, 25}, {45, 26}}, 1.0).solved);  // start in the box: still refused
+    BoltPlannerOptions lazy = trust;
+    lazy.trustRoadmap = false;
+    RoadmapPlanner checked(env, chain, 6.93, lazy);
+    const PlanResult q = checked.plan({{5, 26}, {45, 26}}, 5.0);
+    ASSERT_TRUE(q.solved) << q.failure;
+    EXPECT_GT(q.stats.invalidatedEdges + q.stats.invalidatedVertices, 0u);  // the vertex at x = 25 is in the box
+    EXPECT_TRUE(fineValid(cut, q.rawPath));
+}
