@@ -150,6 +150,14 @@ int main(int argc, char **argv)
         code = bolt::runEstimate(estimate, std::cout, std::cerr);
     });
 
+    bolt::Spars2OmplCommand spars2;
+    auto *sp = app.add_subcommand("spars2-ompl", "OMPL's SPARStwo on a job's space, for comparisons");
+    sp->add_option("job", spars2.job, "Job file")->required();
+    sp->add_option("--out", spars2.out, "Roadmap file to write")->required();
+    sp->add_option("--seconds", spars2.seconds, "Wall-time cap (60)");
+    sp->add_flag("--json", spars2.json, "JSON output");
+    sp->callback([&] { code = bolt::runSpars2Ompl(spars2, std::cout, std::cerr); });
+
     bolt::RenderCommand render;
     auto *r = app.add_subcommand("render", "Draw roadmaps over their map (several files: side by side)");
     r->add_option("file", render.files, "Roadmap file(s)")->required();

@@ -1,5 +1,6 @@
 #include "internal/build_setup.hpp"
 
+#include <filesystem>
 #include <stdexcept>
 
 namespace bolt::detail
@@ -48,6 +49,53 @@ Result<Built> prepareBuild(const std::string &jobPath, std::optional<std::uint64
     b.executor = std::make_unique<TbbExecutor>(b.job.parallel.threads);
     b.builder->setExecutor(b.executor.get());
     return b;
+}
+
+RoadmapMetadata metadataOf(const Built &b)
+{
+    RoadmapMetadata m;
+    const auto &d = b.builder->derived();
+    m.algorithm = algorithmName(b.job.params.algorithm);
+    m.spaceKind = b.arm ? "robot" : "map" + std::to_string(b.job.space.dimension) + "d";
+    m.delta = d.delta;
+    m.denseDelta = d.denseDelta;
+    m.stretch = d.stretch;
+    m.latticeStep = d.latticeStep;
+    m.seed = b.job.params.seed;
+    m.jobHash = b.job.hash;
+    m.jobText = b.job.text;
+    if (b.arm)
+    {
+        m.jointNames = b.arm->jointNames;
+        m.robotModel = b.job.robotSpec.urdf;
+        m.robotModelHash = b.arm->modelHash;
+    }
+    else
+    {
+        m.mapHash = b.space->map().contentHash;
+        m.jointNames = {"x", "y", "z"};
+        m.jointNames.resize(b.space->dimension());
+    }
+    m.lower = b.cspace->lower();
+    m.upper = b.cspace->upper();
+    m.buildStatus = buildStatusName(b.stats.status);
+    m.samples = b.stats.samples;
+    m.buildSeconds = b.stats.latticeSeconds + b.stats.samplingSeconds;
+    return m;
+}
+
+/// Checks that the output folder exists and is writable before a long build starts.
+Status checkOutput(const std::string &path)
+{
+    namespace fs = std::filesystem;
+    const fs::path p(path);
+    const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec))
+        return Status::error(path, "--out", "folder " + dir.string() + " does not exist");
+    if (fs::is_directory(p, ec))
+        return Status::error(path, "--out", "is a folder");
+    return Status::ok();
 }
 
 }  // namespace bolt::detail

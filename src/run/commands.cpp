@@ -71,20 +71,7 @@ nlohmann::json typeCountsJson(const Roadmap &g)
     return j;
 }
 
-/// Checks that the output folder exists and is writable before a long build starts.
-Status checkOutput(const std::string &path)
-{
-    namespace fs = std::filesystem;
-    const fs::path p(path);
-    const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
-    std::error_code ec;
-    if (!fs::is_directory(dir, ec))
-        return Status::error(path, "--out", "folder " + dir.string() + " does not exist");
-    if (fs::is_directory(p, ec))
-        return Status::error(path, "--out", "is a folder");
-    return Status::ok();
-}
-
+using detail::checkOutput;
 using detail::Built;
 using detail::prepareBuild;
 
@@ -118,38 +105,7 @@ double monotonicNow()
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-RoadmapMetadata metadataOf(const Built &b)
-{
-    RoadmapMetadata m;
-    const auto &d = b.builder->derived();
-    m.algorithm = algorithmName(b.job.params.algorithm);
-    m.spaceKind = b.arm ? "robot" : "map" + std::to_string(b.job.space.dimension) + "d";
-    m.delta = d.delta;
-    m.denseDelta = d.denseDelta;
-    m.stretch = d.stretch;
-    m.latticeStep = d.latticeStep;
-    m.seed = b.job.params.seed;
-    m.jobHash = b.job.hash;
-    m.jobText = b.job.text;
-    if (b.arm)
-    {
-        m.jointNames = b.arm->jointNames;
-        m.robotModel = b.job.robotSpec.urdf;
-        m.robotModelHash = b.arm->modelHash;
-    }
-    else
-    {
-        m.mapHash = b.space->map().contentHash;
-        m.jointNames = {"x", "y", "z"};
-        m.jointNames.resize(b.space->dimension());
-    }
-    m.lower = b.cspace->lower();
-    m.upper = b.cspace->upper();
-    m.buildStatus = buildStatusName(b.stats.status);
-    m.samples = b.stats.samples;
-    m.buildSeconds = b.stats.latticeSeconds + b.stats.samplingSeconds;
-    return m;
-}
+using detail::metadataOf;
 
 /// Loads a roadmap and the job's space, and checks they belong together.
 struct Loaded

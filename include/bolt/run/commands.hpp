@@ -130,6 +130,17 @@ struct EstimateCommand
 };
 int runEstimate(const EstimateCommand &c, std::ostream &out, std::ostream &err);
 
+/// `bolt spars2-ompl` (src/run/spars2_command.cpp): OMPL's SPARStwo on the job's space with the
+/// job's Delta, delta, t and M, stopped at M failures or after `seconds`, written to `out` as a
+/// roadmap file (algorithm "ompl-spars2"), for comparisons at equal build time.
+struct Spars2OmplCommand
+{
+    std::string job, out;
+    double seconds = 60;
+    bool json = false;
+};
+int runSpars2Ompl(const Spars2OmplCommand &c, std::ostream &out, std::ostream &err);
+
 /// The default job: build, verify, render and print a summary into `outDir`.
 int runJob(const std::string &job, const std::string &outDir, std::ostream &out, std::ostream &err);
 }  // namespace bolt

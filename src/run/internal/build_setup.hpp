@@ -9,6 +9,7 @@
 #include "bolt/parallel/tbb_executor.hpp"
 #include "bolt/run/job.hpp"
 #include "bolt/spanner/builder.hpp"
+#include "bolt/storage/roadmap_file.hpp"
 #include "bolt/util/status.hpp"
 
 namespace bolt::detail
@@ -28,4 +29,11 @@ struct Built
 /// and the job key.
 Result<Built> prepareBuild(const std::string &jobPath, std::optional<std::uint64_t> seed,
                            std::optional<int> threads = std::nullopt);
+/// The folder of `path` exists and `path` is not a folder (field "--out"): checked before a
+/// long computation whose result goes there.
+Status checkOutput(const std::string &path);
+
+/// The roadmap file's metadata of a build (algorithm, parameters, job, model or map, bounds,
+/// status and time from b.stats).
+RoadmapMetadata metadataOf(const Built &b);
 }  // namespace bolt::detail
