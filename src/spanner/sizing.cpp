@@ -75,7 +75,7 @@ double thinnedFraction(const std::vector<double> &spacing, double radius, double
     if (!enumerate(0, radius))
         return -1.0;
     // As large a torus as the work allows (the wrap-around disturbs only its last points),
-    // at most 4 million points.
+    // at most 4 million points (the early exit at the first kept neighbour makes the real work far less than the bound).
     const double perPoint = static_cast<double>(std::max<std::size_t>(1, offsets.size()));
     const double budget = std::min(4e6, maxWork / perPoint);
     auto side = static_cast<long>(std::floor(std::pow(budget, 1.0 / static_cast<double>(d)) + 1e-9));

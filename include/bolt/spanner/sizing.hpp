@@ -22,5 +22,5 @@ double latticeBallCount(int d, int r);
 /// rule in lattice order on a torus of side > 2 radius / spacing (no boundary effects). 1 when
 /// radius <= 0; -1 when that would take more than `maxWork` point-offset tests (e.g. 12 joints at
 /// the default Delta: the torus has 13^12 points).
-double thinnedFraction(const std::vector<double> &spacing, double radius, double maxWork = 4e8);
+double thinnedFraction(const std::vector<double> &spacing, double radius, double maxWork = 3e9);
 }  // namespace bolt

@@ -1,0 +1,267 @@
+#!/usr/bin/env python3
+"""Tables and plots of the issue-13 measurements, from the committed results in DIR
+(docs/bench/issue13): rewrites the block between <!-- issue13:begin --> and <!-- issue13:end -->
+of BENCHMARKS.md and, when matplotlib is importable, writes DIR/*.png.
+
+    tools/report_issue13.py docs/bench/issue13 docs/BENCHMARKS.md
+
+Files read (each optional; a missing one leaves its table out):
+  anytime/NAME-<T>min.build.json, .verify.json   tools/anytime.sh
+  spars2/NAME-<S>.build.json, .verify.json        bolt spars2-ompl + bolt verify
+  estimate-NAME.json, tiles-NAME.build.json       bolt estimate --json, the tile-phase build
+  stretch.json                                    tools/bench_stretch.sh
+  sampling-NAME.json                              tools/bench_sampling.sh
+"""
+import glob
+import json
+import os
+import re
+import sys
+
+
+def load(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+def pct(x):
+    return f"{100 * x:.1f} %"
+
+
+def anytime_rows(d):
+    rows = []
+    for b in glob.glob(os.path.join(d, "anytime", "*min.build.json")):
+        m = re.match(r"(.*)-(\d+)min\.build\.json$", os.path.basename(b))
+        v = b.replace(".build.json", ".verify.json")
+        if not m or not os.path.exists(v):
+            continue
+        rows.append((m.group(1), int(m.group(2)), load(b), load(v)))
+    return sorted(rows, key=lambda r: (r[0], r[1]))
+
+
+def spars2_rows(d):
+    rows = []
+    for b in glob.glob(os.path.join(d, "spars2", "*.build.json")):
+        v = b.replace(".build.json", ".verify.json")
+        if os.path.exists(v):
+            bj = load(b)
+            rows.append((os.path.basename(b).split("-spars2")[0], bj["seconds"], bj, load(v)))
+    return sorted(rows, key=lambda r: (r[0], r[1]))
+
+
+def verify_cells(v):
+    r, b = v["random"], v["blocked"]
+    return [pct(r["success_rate"]), pct(r["solvable_success_rate"]), f'{b["queries"]}', pct(b["success_rate"]),
+            pct(b["solvable_success_rate"]), f'{r["mean_smoothed_ratio"]:.3f}', f'{b["mean_smoothed_ratio"]:.3f}',
+            f'{b["within_bound"]}/{b["solved"]}', f'{b["bolt_p50_ms"]:.2f} / {b["bolt_p95_ms"]:.1f}',
+            f'{b["rrt_p50_ms"]:.2f} / {b["rrt_p95_ms"]:.1f}', pct(v["coverage"]), f'{v["components"]}']
+
+
+VERIFY_HEAD = ("success (random) | of solvable | blocked pairs | success (blocked) | of solvable | "
+               "smoothed/ref (random) | smoothed/ref (blocked) | within bound (blocked) | "
+               "Bolt p50 / p95 ms (blocked) | RRTConnect p50 / p95 ms (blocked) | coverage | components")
+
+
+def table(head, rows):
+    cols = head.count("|") + 1
+    out = ["| " + head + " |", "|" + "---|" * cols]
+    out += ["| " + " | ".join(str(c) for c in r) + " |" for r in rows]
+    return "\n".join(out)
+
+
+def report(d):
+    parts = []
+    any_rows = anytime_rows(d)
+    if any_rows:
+        rows = []
+        prev = None
+        for name, t, b, v in any_rows:
+            added = sum(b["outcomes"][k] for k in b["outcomes"] if k != "nothing")
+            rate = ""
+            if prev is not None and prev[0] == name:
+                pb = prev[2]
+                padded = sum(pb["outcomes"][k] for k in pb["outcomes"] if k != "nothing")
+                ds = b["samples"] - pb["samples"]
+                rate = f'{(added - padded) / ds:.4f}' if ds > 0 else ""
+            prev = (name, t, b)
+            rows.append([name, f"{t} min", b["status"], f'{b["vertices"]:,}', f'{b["edges"]:,}', f'{b["samples"]:,}',
+                         rate] + verify_cells(v))
+        parts.append("#### Anytime curve (tools/anytime.sh), Bolt\n\n" + table(
+            "job | build time | status | vertices | edges | samples | additions per sample since the last stop | "
+            + VERIFY_HEAD, rows))
+        # Projection to termination: additions per sample p falls with the samples drawn n; fit
+        # p = a n^-b through the last two stops' rates and find n where p = 1 / M (a run of M
+        # failures then has probability (1 - 1/M)^M ~ 1/e per attempt: termination is near).
+        proj = []
+        for name in sorted({r[0] for r in any_rows}):
+            rs = [r for r in any_rows if r[0] == name]
+            pts = []
+            for (_, _, pb, _), (_, t, b, _) in zip(rs, rs[1:]):
+                adds = lambda x: sum(x["outcomes"][k] for k in x["outcomes"] if k != "nothing")
+                ds = b["samples"] - pb["samples"]
+                if ds > 0 and adds(b) > adds(pb):
+                    pts.append(((b["samples"] + pb["samples"]) / 2, (adds(b) - adds(pb)) / ds, t))
+            if len(pts) >= 2:
+                import math
+                (n1, p1, _), (n2, p2, t2) = pts[-2], pts[-1]
+                bexp = -math.log(p2 / p1) / math.log(n2 / n1) if p2 < p1 else 0.0
+                m = 15000
+                last = rs[-1][2]
+                rate = (last["samples"] - rs[-2][2]["samples"]) / max(1e-9, (rs[-1][1] - rs[-2][1]) * 60)
+                if bexp > 0:
+                    n_end = n2 * (p2 * m) ** (1 / bexp)
+                    hours = (n_end - last["samples"]) / rate / 3600
+                    proj.append(f"- {name}: additions per sample {p1:.4g} at {n1:,.0f} samples, {p2:.4g} at "
+                                f"{n2:,.0f}: p ~ n^-{bexp:.2f}; p = 1/M = {1 / m:.2g} at about {n_end:.3g} samples, "
+                                f"about {hours:.3g} more hours at the last stage's {rate:,.0f} samples/s.")
+                else:
+                    proj.append(f"- {name}: additions per sample did not fall between the last two stops "
+                                f"({p1:.4g} -> {p2:.4g}): no projection.")
+        if proj:
+            parts.append("Projection to termination (M = 15000 consecutive failures), from the last two intervals:\n\n"
+                         + "\n".join(proj))
+    sp = spars2_rows(d)
+    if sp:
+        rows = [[name, f'{s:.0f} s', b["status"], f'{b["vertices"]:,}', f'{b["edges"]:,}'] + verify_cells(v)
+                for name, s, b, v in sp]
+        parts.append("#### OMPL SPARStwo on the same job and checker (bolt spars2-ompl, one thread)\n\n" + table(
+            "job | build time | status | vertices | edges | " + VERIFY_HEAD, rows))
+    est = []
+    for e in sorted(glob.glob(os.path.join(d, "estimate-*.json"))):
+        name = os.path.basename(e)[len("estimate-"):-5]
+        ej = load(e)
+        tb = os.path.join(d, f"tiles-{name}.build.json")
+        real = load(tb) if os.path.exists(tb) else None
+        def cell(pred, actual):
+            if actual is None:
+                return f"{pred:.4g}"
+            return f"{pred:.4g} / {actual:.4g} ({pred / actual:.2f}x)" if actual else f"{pred:.4g} / 0"
+        l = real["lattice"] if real else None
+        est.append([name, cell(ej["lattice_points"], l["points"] if l else None),
+                    cell(ej["lattice_valid"], l["valid"] if l else None),
+                    cell(ej["lattice_kept"], l["vertices"] if l else None),
+                    cell(ej["tile_phase_seconds"], l["seconds"] if l else None),
+                    f'{ej["delta_balls"]:.3g}', f'{ej["state_check_us"]:.1f}', f'{ej["motion_check_us"]:.1f}'])
+    if est:
+        parts.append("#### bolt estimate against the real tile phase (predicted / real (ratio))\n\n" + table(
+            "job | lattice points | valid | kept (lattice.thin) | tile phase s | Delta balls | state check us | "
+            "motion check us", est))
+    sf = os.path.join(d, "stretch.json")
+    if os.path.exists(sf):
+        rows = []
+        for r in load(sf):
+            if r["kind"] == "map":
+                rows.append([r["space"], r["t"], f'{r["t_value"]:.2f}', r["vertices"], r["edges"], r["status"],
+                             pct(r["success"]), f'{r["raw_ratio"]:.4f}', f'{r["smoothed_ratio"]:.4f}',
+                             pct(r["within_bound"]), f'{r["build_seconds"]:.1f}'])
+            else:
+                b = r["blocked"]
+                rows.append([r["space"] + " (blocked pairs)", r["t"], f'{r["t_value"]:.2f}', r["vertices"], r["edges"],
+                             r["status"], pct(b["solvable_success_rate"]) + " of solvable",
+                             f'{b["mean_raw_ratio"]:.4f}', f'{b["mean_smoothed_ratio"]:.4f}',
+                             f'{b["within_bound"]}/{b["solved"]}', f'{r["build_seconds"]:.1f}'])
+        parts.append("#### Stretch trade-off (tools/bench_stretch.sh)\n\n" + table(
+            "space | t (job) | t | vertices | edges | status | success | raw / reference | smoothed / reference | "
+            "within t ref + 4 Delta | build s", rows))
+    srows = []
+    for f in sorted(glob.glob(os.path.join(d, "sampling-*.json"))):
+        s = load(f)
+        for sp_ in s["speedups"]:
+            one = next(r for r in s["runs"] if r["sample_batch"] == sp_["sample_batch"] and r["threads"] == 1)
+            two = next(r for r in s["runs"] if r["sample_batch"] == sp_["sample_batch"] and r["threads"] == 2)
+            srows.append([os.path.basename(f)[9:-5], f'{s["start_samples"]:,}', f'{one["samples"]:,}',
+                          sp_["sample_batch"], f'{one["wall_seconds"]:.1f}', f'{two["wall_seconds"]:.1f}',
+                          f'{sp_["speedup"]:.2f}x', "yes" if sp_["same_hash"] else "NO"])
+    if srows:
+        parts.append("#### Sampling phase, 1 against 2 threads (tools/bench_sampling.sh)\n\n" + table(
+            "run | from sample | samples | sample_batch | 1 thread s | 2 threads s | speedup | same roadmap", srows))
+    return "\n\n".join(parts)
+
+
+def plots(d):
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        print("report_issue13: matplotlib missing (apt-get install python3-matplotlib): no plots")
+        return
+    rows = anytime_rows(d)
+    sp = spars2_rows(d)
+    names = sorted({r[0] for r in rows})
+    for name in names:
+        rs = [r for r in rows if r[0] == name]
+        ss = [r for r in sp if r[0] == name]
+        fig, ax = plt.subplots(1, 3, figsize=(15, 4.2))
+        t = [r[1] for r in rs]
+        ax[0].plot(t, [r[2]["vertices"] for r in rs], "o-", label="Bolt vertices")
+        ax[0].plot(t, [r[2]["edges"] for r in rs], "s-", label="Bolt edges")
+        if ss:
+            ax[0].plot([s[1] / 60 for s in ss], [s[2]["vertices"] for s in ss], "o--", label="SPARStwo vertices")
+            ax[0].plot([s[1] / 60 for s in ss], [s[2]["edges"] for s in ss], "s--", label="SPARStwo edges")
+        ax[0].set_xlabel("build time (min)")
+        ax[0].set_yscale("log")
+        ax[0].legend()
+        ax[0].set_title(f"{name}: size")
+        for key, style, lab in (("random", "o-", "random"), ("blocked", "s-", "blocked")):
+            ax[1].plot(t, [100 * r[3][key]["success_rate"] for r in rs], style, label=f"Bolt, {lab}")
+            ax[1].plot(t, [100 * r[3][key]["solvable_success_rate"] for r in rs], style.replace("-", ":"),
+                       label=f"Bolt, {lab}, of solvable")
+            if ss:
+                ax[1].plot([s[1] / 60 for s in ss], [100 * s[3][key]["success_rate"] for s in ss],
+                           style.replace("-", "--"), label=f"SPARStwo, {lab}")
+        ax[1].set_xlabel("build time (min)")
+        ax[1].set_ylabel("% solved")
+        ax[1].legend(fontsize=7)
+        ax[1].set_title("success")
+        ax[2].plot(t, [r[3]["blocked"]["bolt_p50_ms"] for r in rs], "o-", label="Bolt p50 (blocked)")
+        ax[2].plot(t, [r[3]["blocked"]["rrt_p50_ms"] for r in rs], "s-", label="RRTConnect p50 (blocked)")
+        ax[2].plot(t, [100 * r[3]["coverage"] for r in rs], "^-", label="coverage estimate (%)")
+        ax[2].set_xlabel("build time (min)")
+        ax[2].legend(fontsize=8)
+        ax[2].set_title("query time (ms) and coverage")
+        fig.tight_layout()
+        out = os.path.join(d, f"anytime-{name}.png")
+        fig.savefig(out, dpi=90)
+        print("report_issue13: wrote", out)
+    sf = os.path.join(d, "stretch.json")
+    if os.path.exists(sf):
+        data = load(sf)
+        spaces = sorted({r["space"] for r in data})
+        fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
+        for s in spaces:
+            rs = [r for r in data if r["space"] == s]
+            ts = [r["t_value"] for r in rs]
+            ax[0].plot(ts, [r["edges"] for r in rs], "o-", label=s)
+            q = [r["smoothed_ratio"] if r["kind"] == "map" else r["blocked"]["mean_smoothed_ratio"] for r in rs]
+            ax[1].plot(ts, q, "o-", label=s)
+        ax[0].set_xscale("log")
+        ax[0].set_yscale("log")
+        ax[0].set_xlabel("t")
+        ax[0].set_ylabel("edges")
+        ax[0].legend(fontsize=8)
+        ax[1].set_xscale("log")
+        ax[1].set_xlabel("t")
+        ax[1].set_ylabel("smoothed length / reference")
+        ax[1].legend(fontsize=8)
+        fig.tight_layout()
+        out = os.path.join(d, "stretch.png")
+        fig.savefig(out, dpi=90)
+        print("report_issue13: wrote", out)
+
+
+def main():
+    d, md = sys.argv[1], sys.argv[2]
+    text = open(md).read()
+    block = "<!-- issue13:begin (tools/report_issue13.py writes this block) -->\n" + report(d) + "\n<!-- issue13:end -->"
+    if "<!-- issue13:begin" in text:
+        text = re.sub(r"<!-- issue13:begin.*?<!-- issue13:end -->", lambda m: block, text, flags=re.S)
+    else:
+        text += "\n" + block + "\n"
+    open(md, "w").write(text)
+    print("report_issue13: wrote the tables into", md)
+    plots(d)
+
+
+if __name__ == "__main__":
+    main()
