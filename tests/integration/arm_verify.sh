@@ -98,4 +98,21 @@ expect_bad "other robot" "/roadmap@dimension" "$BOLT" verify "$TMP/a.h5" "$SRC/j
 expect_bad "map roadmap, robot job" "/roadmap@dimension" "$BOLT" verify "$TMP/m.h5" "$JOB"
 expect_bad "robot flag on a map job" "--blocked" "$BOLT" verify "$TMP/m.h5" "$SRC/jobs/paper/level1-2d.yaml" --blocked 3
 
+# OMPL's SPARStwo as a roadmap file bolt verify reads (bolt spars2-ompl).
+"$BOLT" spars2-ompl "$JOB" --out "$TMP/s.h5" --seconds 2 --json >"$TMP/s.json" 2>"$TMP/err" && ok ||
+    bad "spars2-ompl: $(cat "$TMP/err")"
+python3 - "$TMP/s.json" <<'PY' && ok || bad "spars2-ompl summary"
+import json, sys
+s = json.load(open(sys.argv[1]))
+assert s["algorithm"] == "ompl-spars2" and s["vertices"] > 0 and s["status"] in ("time cap", "complete"), s
+assert 1.9 < s["seconds"] < 10, s
+PY
+"$BOLT" info "$TMP/s.h5" --json | python3 -c "import json,sys; d=json.load(sys.stdin); assert d['algorithm']=='ompl-spars2', d" &&
+    ok || bad "spars2-ompl file metadata"
+"$BOLT" verify "$TMP/s.h5" "$JOB" --queries 20 --blocked 2 --coverage-samples 20 --json >/dev/null 2>"$TMP/err" && ok ||
+    bad "verify a SPARStwo roadmap: $(cat "$TMP/err")"
+expect_bad "spars2-ompl zero seconds" "--seconds" "$BOLT" spars2-ompl "$JOB" --out "$TMP/z.h5" --seconds 0
+expect_bad "spars2-ompl no folder" "--out" "$BOLT" spars2-ompl "$JOB" --out "$TMP/none/z.h5" --seconds 1
+[[ ! -e $TMP/z.h5 ]] && ok || bad "spars2-ompl wrote a file on bad input"
+
 finish arm_verify
