@@ -163,6 +163,9 @@ int main(int argc, char **argv)
     r->add_option("file", render.files, "Roadmap file(s)")->required();
     r->add_option("--job", render.job, "Job file (for the map)")->required();
     r->add_option("--out", render.out, "PNG to write")->required();
+    r->add_option("--pose", render.pose, "Robot jobs: SRDF group_state to draw the links at (default: mid-limits)");
+    r->add_option("--link", render.link, "Robot jobs: link whose positions are drawn (default: the tool)");
+    r->add_option("--max-edges", render.maxEdges, "Robot jobs: edges drawn at most (200000)");
     r->callback([&] { code = bolt::runRender(render, std::cout, std::cerr); });
 
     bolt::QueryCommand query;

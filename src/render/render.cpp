@@ -181,4 +181,118 @@ Status renderBarChart(const std::string &pngPath, const std::string &title, cons
     cairo_destroy(cr);
     return writePng(surf, pngPath);
 }
+
+Status renderWorkspace(const std::string &pngPath, const WorkspaceDrawing &dr, int pp)
+{
+    // Views: (horizontal axis, vertical axis, name); vertical axes point up.
+    const int views[3][2] = {{0, 1}, {0, 2}, {1, 2}};
+    const char *names[3] = {"top (x right, y up)", "front (x right, z up)", "side (y right, z up)"};
+    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+    auto grow = [&](const std::array<double, 3> &p) {
+        for (int a = 0; a < 3; ++a)
+        {
+            lo[a] = std::min(lo[a], p[a]);
+            hi[a] = std::max(hi[a], p[a]);
+        }
+    };
+    for (const auto &p : dr.points)
+        grow(p);
+    for (const auto &[a, b] : dr.skeleton)
+    {
+        grow(a);
+        grow(b);
+    }
+    double span = 1e-6;
+    for (int a = 0; a < 3; ++a)
+    {
+        if (lo[a] > hi[a])
+            lo[a] = hi[a] = 0;
+        span = std::max(span, hi[a] - lo[a]);
+    }
+    span *= 1.08;
+    const int margin = 20, titleH = 44, legendH = 26;
+    const int W = 3 * (pp + margin) + margin, H = pp + titleH + legendH + 2 * margin;
+    cairo_surface_t *surf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, W, H);
+    cairo_t *cr = cairo_create(surf);
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_paint(cr);
+    cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_set_font_size(cr, 15);
+    cairo_move_to(cr, margin, margin + 14);
+    cairo_show_text(cr, dr.title.c_str());
+    for (int v = 0; v < 3; ++v)
+    {
+        const int ha = views[v][0], va = views[v][1];
+        const double ox = margin + v * (pp + margin), oy = margin + titleH;
+        const double cx = 0.5 * (lo[ha] + hi[ha]), cy = 0.5 * (lo[va] + hi[va]);
+        auto X = [&](const std::array<double, 3> &p) { return ox + pp * (0.5 + (p[ha] - cx) / span); };
+        auto Y = [&](const std::array<double, 3> &p) { return oy + pp * (0.5 - (p[va] - cy) / span); };
+        cairo_set_source_rgb(cr, 0.97, 0.97, 0.97);
+        cairo_rectangle(cr, ox, oy, pp, pp);
+        cairo_fill(cr);
+        cairo_save(cr);
+        cairo_rectangle(cr, ox, oy, pp, pp);
+        cairo_clip(cr);
+        cairo_set_line_width(cr, 0.4);
+        cairo_set_source_rgba(cr, 0.3, 0.3, 0.3, 0.15);
+        // One stroke per few hundred segments: cairo's cost for one path grows faster than its length.
+        std::size_t inPath = 0;
+        for (const auto &[a, b] : dr.edges)
+        {
+            cairo_move_to(cr, X(dr.points[a]), Y(dr.points[a]));
+            cairo_line_to(cr, X(dr.points[b]), Y(dr.points[b]));
+            if (++inPath == 256)
+            {
+                cairo_stroke(cr);
+                inPath = 0;
+            }
+        }
+        cairo_stroke(cr);
+        for (std::size_t k = 0; k < dr.points.size(); ++k)
+        {
+            double r, g, b;
+            typeColor(dr.types[k], r, g, b);
+            cairo_set_source_rgba(cr, r, g, b, 0.55);
+            cairo_rectangle(cr, X(dr.points[k]) - 0.8, Y(dr.points[k]) - 0.8, 1.6, 1.6);
+            cairo_fill(cr);
+        }
+        cairo_set_line_width(cr, 3.0);
+        cairo_set_source_rgb(cr, 0.05, 0.05, 0.05);
+        for (const auto &[a, b] : dr.skeleton)
+        {
+            cairo_move_to(cr, X(a), Y(a));
+            cairo_line_to(cr, X(b), Y(b));
+        }
+        cairo_stroke(cr);
+        cairo_restore(cr);
+        cairo_set_source_rgb(cr, 0, 0, 0);
+        cairo_set_font_size(cr, 12);
+        cairo_move_to(cr, ox, oy - 6);
+        cairo_show_text(cr, names[v]);
+    }
+    const std::pair<VertexType, const char *> legend[] = {{VertexType::Lattice, "lattice"},
+                                                          {VertexType::Coverage, "coverage"},
+                                                          {VertexType::Connectivity, "connectivity"},
+                                                          {VertexType::Interface, "interface"},
+                                                          {VertexType::Quality, "quality"}};
+    double lx = margin;
+    const double ly = margin + titleH + pp + 18;
+    for (const auto &[t, name] : legend)
+    {
+        double r, g, b;
+        typeColor(t, r, g, b);
+        cairo_set_source_rgb(cr, r, g, b);
+        cairo_rectangle(cr, lx, ly - 9, 10, 10);
+        cairo_fill(cr);
+        cairo_set_source_rgb(cr, 0, 0, 0);
+        cairo_move_to(cr, lx + 14, ly);
+        cairo_show_text(cr, name);
+        lx += 110;
+    }
+    cairo_move_to(cr, lx, ly);
+    cairo_show_text(cr, "black: the robot's links at the drawn pose");
+    cairo_destroy(cr);
+    return writePng(surf, pngPath);
+}
 }  // namespace bolt

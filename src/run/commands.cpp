@@ -710,6 +710,8 @@ int runRender(const RenderCommand &c, std::ostream &out, std::ostream &err)
     auto job = loadJob(c.job);
     if (!job)
         return bad(err, job.status());
+    if (job->robot)
+        return runArmRender(c, out, err);
     auto space = makeSpace(*job);
     if (!space)
         return bad(err, space.status());

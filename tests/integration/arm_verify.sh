@@ -98,6 +98,15 @@ expect_bad "other robot" "/roadmap@dimension" "$BOLT" verify "$TMP/a.h5" "$SRC/j
 expect_bad "map roadmap, robot job" "/roadmap@dimension" "$BOLT" verify "$TMP/m.h5" "$JOB"
 expect_bad "robot flag on a map job" "--blocked" "$BOLT" verify "$TMP/m.h5" "$SRC/jobs/paper/level1-2d.yaml" --blocked 3
 
+# bolt render on an arm roadmap: three views of the tool positions over the links at a pose.
+"$BOLT" render "$TMP/a.h5" --job "$JOB" --out "$TMP/arm.png" >/dev/null 2>"$TMP/err" &&
+    [[ $(head -c 8 "$TMP/arm.png" | od -An -tx1 | tr -d ' \n') == 89504e470d0a1a0a ]] && ok ||
+    bad "render an arm roadmap: $(cat "$TMP/err")"
+expect_bad "render: unknown pose" "--pose" "$BOLT" render "$TMP/a.h5" --job "$JOB" --out "$TMP/p.png" --pose nowhere
+expect_bad "render: unknown link" "--link" "$BOLT" render "$TMP/a.h5" --job "$JOB" --out "$TMP/p.png" --link nolink
+expect_bad "render: two arm roadmaps" "FILE" "$BOLT" render "$TMP/a.h5" "$TMP/a.h5" --job "$JOB" --out "$TMP/p.png"
+[[ ! -e $TMP/p.png ]] && ok || bad "render wrote a picture on bad input"
+
 # OMPL's SPARStwo as a roadmap file bolt verify reads (bolt spars2-ompl).
 "$BOLT" spars2-ompl "$JOB" --out "$TMP/s.h5" --seconds 2 --json >"$TMP/s.json" 2>"$TMP/err" && ok ||
     bad "spars2-ompl: $(cat "$TMP/err")"

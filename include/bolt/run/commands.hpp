@@ -83,8 +83,14 @@ struct RenderCommand
 {
     std::vector<std::string> files;  ///< one panel per roadmap, side by side
     std::string job, out;
+    // Robot jobs (src/run/arm_render_command.cpp): one roadmap, three orthographic views.
+    std::string pose;                ///< SRDF group_state the links are drawn at; empty: mid-limits
+    std::string link;                ///< the link whose positions are drawn; empty: the last joint's child
+    std::size_t maxEdges = 200000;   ///< edges drawn at most (every k-th)
 };
+/// Map jobs: the roadmaps over their map. Robot jobs: runArmRender.
 int runRender(const RenderCommand &c, std::ostream &out, std::ostream &err);
+int runArmRender(const RenderCommand &c, std::ostream &out, std::ostream &err);
 
 /// `bolt query` (src/run/query_command.cpp): one query (--from, --via..., --to) or a batch file
 /// (--queries; docs/FORMAT.md "Query files") on a stored roadmap with the Bolt planner. Map jobs:
