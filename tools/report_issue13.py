@@ -166,6 +166,8 @@ def report(d):
     srows = []
     for f in sorted(glob.glob(os.path.join(d, "sampling-*.json"))):
         s = load(f)
+        if "speedups" not in s:  # the old-binary comparison files, read below
+            continue
         for sp_ in s["speedups"]:
             one = next(r for r in s["runs"] if r["sample_batch"] == sp_["sample_batch"] and r["threads"] == 1)
             two = next(r for r in s["runs"] if r["sample_batch"] == sp_["sample_batch"] and r["threads"] == 2)
@@ -175,6 +177,35 @@ def report(d):
     if srows:
         parts.append("#### Sampling phase, 1 against 2 threads (tools/bench_sampling.sh)\n\n" + table(
             "run | from sample | samples | sample_batch | 1 thread s | 2 threads s | speedup | same roadmap", srows))
+    ob, ot = (os.path.join(d, "sampling-ur5-at-30min-old-binary" + x) for x in (".build.json", ".time.json"))
+    nf = os.path.join(d, "sampling-ur5-at-30min.json")
+    if os.path.exists(ob) and os.path.exists(ot) and os.path.exists(nf):
+        new = next(r for r in load(nf)["runs"] if r["threads"] == 2 and r["sample_batch"] == 64)
+        old_s = load(ot)["wall_seconds"]
+        same = load(ob)["content_hash"] == new["content_hash"]
+        parts.append("The same 150,000 samples from the 30-minute checkpoint at 2 threads (sample_batch 64) with the "
+                     f"binary from before edge clearing stopped dirtying the union-find: {old_s:.1f} s, against "
+                     f"{new['wall_seconds']:.1f} s now ({old_s / new['wall_seconds']:.2f}x); same roadmap: "
+                     f"{'yes' if same else 'NO'}.")
+    fi = os.path.join(d, "interface-arm6-small.json")
+    if os.path.exists(fi):
+        x = load(fi)
+        rows = [[leg, x[leg]["samples"], x[leg]["vertices"], x[leg]["edges"], f'{x[leg]["sampling_seconds"]:.2f}',
+                 f'{x[leg]["peak_rss_kb"] / 1024:.1f}', x[leg]["interface_records"],
+                 f'{x[leg]["records_per_vertex"]:.2f}', x[leg]["max_records_per_vertex"],
+                 x[leg]["quality_edges"] + x[leg]["quality_paths"]] for leg in ("delayed", "from_start")]
+        parts.append("#### The quality criterion's interface data at 6 joints (tools/bench_interface.sh, arm6-small, "
+                     "one thread)\n\n" + table(
+                         "quality criterion | samples | vertices | edges | sampling s | peak RSS MiB | interface records | "
+                         "per vertex | most on one vertex | quality edges + paths", rows)
+                     + f"\n\nSampling {x['sampling_time_ratio']:.1f}x slower per sample with quality on; "
+                       f"{x['rss_bytes_per_record']:.0f} bytes of peak RSS per interface record.")
+    db, dv = (os.path.join(d, "dual_ur5-30min" + x) for x in (".build.json", ".verify.json"))
+    if os.path.exists(db) and os.path.exists(dv):
+        b, v = load(db), load(dv)
+        parts.append("#### Dual UR5 (12 joints), jobs/shared/dual_ur5.yaml, a 30-minute build (nice 10, shared machine)\n\n"
+                     + table("status | samples | vertices | edges | " + VERIFY_HEAD,
+                             [[b["status"], f'{b["samples"]:,}', f'{b["vertices"]:,}', f'{b["edges"]:,}'] + verify_cells(v)]))
     return "\n\n".join(parts)
 
 
@@ -216,10 +247,16 @@ def plots(d):
         ax[1].set_title("success")
         ax[2].plot(t, [r[3]["blocked"]["bolt_p50_ms"] for r in rs], "o-", label="Bolt p50 (blocked)")
         ax[2].plot(t, [r[3]["blocked"]["rrt_p50_ms"] for r in rs], "s-", label="RRTConnect p50 (blocked)")
-        ax[2].plot(t, [100 * r[3]["coverage"] for r in rs], "^-", label="coverage estimate (%)")
+        ax[2].set_ylabel("ms")
+        ax[2].set_ylim(bottom=0)
+        cov = ax[2].twinx()
+        cov.plot(t, [100 * r[3]["coverage"] for r in rs], "^-", color="green", label="coverage estimate (%)")
+        cov.set_ylabel("coverage estimate (%)")
+        cov.set_ylim(0, 100)
         ax[2].set_xlabel("build time (min)")
-        ax[2].legend(fontsize=8)
-        ax[2].set_title("query time (ms) and coverage")
+        ax[2].legend(fontsize=8, loc="center left")
+        cov.legend(fontsize=8, loc="lower right")
+        ax[2].set_title("query time (blocked pairs) and coverage")
         fig.tight_layout()
         out = os.path.join(d, f"anytime-{name}.png")
         fig.savefig(out, dpi=90)

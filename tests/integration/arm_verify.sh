@@ -9,14 +9,6 @@ source "$(dirname "$0")/lib.sh"
 SRC=$2
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
-expect_bad() {  # NAME WORD CMD...: exit 2, one stderr line containing WORD, empty stdout
-    local name=$1 word=$2; shift 2
-    "$@" >"$TMP/out" 2>"$TMP/err"
-    local rc=$? lines
-    lines=$(wc -l <"$TMP/err")
-    if [[ $rc -eq 2 && $lines -eq 1 && ! -s $TMP/out ]] && grep -qF -- "$word" "$TMP/err"; then ok; else
-        bad "$name: exit $rc, $lines stderr lines: $(cat "$TMP/err")"; fi
-}
 
 JOB=$SRC/jobs/arm6/arm6-small.yaml
 "$BOLT" build "$JOB" --out "$TMP/a.h5" --progress none >/dev/null 2>"$TMP/err" && ok || bad "build: $(cat "$TMP/err")"
@@ -77,34 +69,34 @@ assert v["roadmap_trusted"] is False, v          # another scene: edges checked 
 PY
 
 # Bad input.
-expect_bad "missing roadmap" "nothere.h5" "$BOLT" verify "$TMP/nothere.h5" "$JOB" --queries 5
+expect_refused "missing roadmap" "nothere.h5" "$BOLT" verify "$TMP/nothere.h5" "$JOB" --queries 5
 printf 'not hdf5\n' >"$TMP/junk.h5"
-expect_bad "not a roadmap" "junk.h5" "$BOLT" verify "$TMP/junk.h5" "$JOB" --queries 5
-expect_bad "zero queries" "--queries" "$BOLT" verify "$TMP/a.h5" "$JOB" --queries 0
-expect_bad "zero reference runs" "--reference-runs" "$BOLT" verify "$TMP/a.h5" "$JOB" --reference-runs 0
-expect_bad "bad time limit" "--time-limit" "$BOLT" verify "$TMP/a.h5" "$JOB" --time-limit 0
-expect_bad "missing scene" "--scene" "$BOLT" verify "$TMP/a.h5" "$JOB" --scene "$TMP/none.xml"
+expect_refused "not a roadmap" "junk.h5" "$BOLT" verify "$TMP/junk.h5" "$JOB" --queries 5
+expect_refused "zero queries" "--queries" "$BOLT" verify "$TMP/a.h5" "$JOB" --queries 0
+expect_refused "zero reference runs" "--reference-runs" "$BOLT" verify "$TMP/a.h5" "$JOB" --reference-runs 0
+expect_refused "bad time limit" "--time-limit" "$BOLT" verify "$TMP/a.h5" "$JOB" --time-limit 0
+expect_refused "missing scene" "--scene" "$BOLT" verify "$TMP/a.h5" "$JOB" --scene "$TMP/none.xml"
 printf '<scene><box name="b"/></scene>\n' >"$TMP/badscene.xml"
-expect_bad "malformed scene" "badscene.xml" "$BOLT" verify "$TMP/a.h5" "$JOB" --scene "$TMP/badscene.xml"
+expect_refused "malformed scene" "badscene.xml" "$BOLT" verify "$TMP/a.h5" "$JOB" --scene "$TMP/badscene.xml"
 sed 's/^  queries:.*//' "$JOB" >"$TMP/j.yaml"; printf 'verify:\n  reference_runs: 0\n' >>"$TMP/j.yaml"
 sed -i "s#\.\./\.\./robots#$SRC/robots#g" "$TMP/j.yaml"
-expect_bad "job reference_runs 0" "verify.reference_runs" "$BOLT" verify "$TMP/a.h5" "$TMP/j.yaml"
+expect_refused "job reference_runs 0" "verify.reference_runs" "$BOLT" verify "$TMP/a.h5" "$TMP/j.yaml"
 sed "s#\.\./\.\./robots#$SRC/robots#g" "$JOB" >"$TMP/k.yaml"; printf 'verify:\n  blocks: 3\n' >>"$TMP/k.yaml"
-expect_bad "unknown verify key" "verify.blocks" "$BOLT" verify "$TMP/a.h5" "$TMP/k.yaml"
+expect_refused "unknown verify key" "verify.blocks" "$BOLT" verify "$TMP/a.h5" "$TMP/k.yaml"
 # A roadmap of another robot (the 12-joint dual arm's job) is refused by its joint count.
-expect_bad "other robot" "/roadmap@dimension" "$BOLT" verify "$TMP/a.h5" "$SRC/jobs/dual_arm12/dual_arm12.yaml"
+expect_refused "other robot" "/roadmap@dimension" "$BOLT" verify "$TMP/a.h5" "$SRC/jobs/dual_arm12/dual_arm12.yaml"
 # A map roadmap with a robot job, and robot-only flags on a map job.
 "$BOLT" build "$SRC/jobs/paper/level1-2d.yaml" --out "$TMP/m.h5" --progress none >/dev/null 2>&1
-expect_bad "map roadmap, robot job" "/roadmap@dimension" "$BOLT" verify "$TMP/m.h5" "$JOB"
-expect_bad "robot flag on a map job" "--blocked" "$BOLT" verify "$TMP/m.h5" "$SRC/jobs/paper/level1-2d.yaml" --blocked 3
+expect_refused "map roadmap, robot job" "/roadmap@dimension" "$BOLT" verify "$TMP/m.h5" "$JOB"
+expect_refused "robot flag on a map job" "--blocked" "$BOLT" verify "$TMP/m.h5" "$SRC/jobs/paper/level1-2d.yaml" --blocked 3
 
 # bolt render on an arm roadmap: three views of the tool positions over the links at a pose.
 "$BOLT" render "$TMP/a.h5" --job "$JOB" --out "$TMP/arm.png" >/dev/null 2>"$TMP/err" &&
     [[ $(head -c 8 "$TMP/arm.png" | od -An -tx1 | tr -d ' \n') == 89504e470d0a1a0a ]] && ok ||
     bad "render an arm roadmap: $(cat "$TMP/err")"
-expect_bad "render: unknown pose" "--pose" "$BOLT" render "$TMP/a.h5" --job "$JOB" --out "$TMP/p.png" --pose nowhere
-expect_bad "render: unknown link" "--link" "$BOLT" render "$TMP/a.h5" --job "$JOB" --out "$TMP/p.png" --link nolink
-expect_bad "render: two arm roadmaps" "FILE" "$BOLT" render "$TMP/a.h5" "$TMP/a.h5" --job "$JOB" --out "$TMP/p.png"
+expect_refused "render: unknown pose" "--pose" "$BOLT" render "$TMP/a.h5" --job "$JOB" --out "$TMP/p.png" --pose nowhere
+expect_refused "render: unknown link" "--link" "$BOLT" render "$TMP/a.h5" --job "$JOB" --out "$TMP/p.png" --link nolink
+expect_refused "render: two arm roadmaps" "FILE" "$BOLT" render "$TMP/a.h5" "$TMP/a.h5" --job "$JOB" --out "$TMP/p.png"
 [[ ! -e $TMP/p.png ]] && ok || bad "render wrote a picture on bad input"
 
 # OMPL's SPARStwo as a roadmap file bolt verify reads (bolt spars2-ompl).
@@ -120,8 +112,8 @@ PY
     ok || bad "spars2-ompl file metadata"
 "$BOLT" verify "$TMP/s.h5" "$JOB" --queries 20 --blocked 2 --coverage-samples 20 --json >/dev/null 2>"$TMP/err" && ok ||
     bad "verify a SPARStwo roadmap: $(cat "$TMP/err")"
-expect_bad "spars2-ompl zero seconds" "--seconds" "$BOLT" spars2-ompl "$JOB" --out "$TMP/z.h5" --seconds 0
-expect_bad "spars2-ompl no folder" "--out" "$BOLT" spars2-ompl "$JOB" --out "$TMP/none/z.h5" --seconds 1
+expect_refused "spars2-ompl zero seconds" "--seconds" "$BOLT" spars2-ompl "$JOB" --out "$TMP/z.h5" --seconds 0
+expect_refused "spars2-ompl no folder" "--out" "$BOLT" spars2-ompl "$JOB" --out "$TMP/none/z.h5" --seconds 1
 [[ ! -e $TMP/z.h5 ]] && ok || bad "spars2-ompl wrote a file on bad input"
 
 finish arm_verify

@@ -8,14 +8,6 @@ source "$(dirname "$0")/lib.sh"
 SRC=$2
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
-expect_bad() {  # NAME WORD CMD...: exit 2, one stderr line containing WORD, empty stdout
-    local name=$1 word=$2; shift 2
-    "$@" >"$TMP/out" 2>"$TMP/err"
-    local rc=$? lines
-    lines=$(wc -l <"$TMP/err")
-    if [[ $rc -eq 2 && $lines -eq 1 && ! -s $TMP/out ]] && grep -qF -- "$word" "$TMP/err"; then ok; else
-        bad "$name: exit $rc, $lines stderr lines: $(cat "$TMP/err")"; fi
-}
 
 # A 6-joint job with the thinned lattice: predicted against the real tile phase (within 2x).
 sed -e "s#\.\./\.\./robots#$SRC/robots#g" -e '/lattice_edges/d' -e '/switches:/d' -e 's/spacing: 1.5 .*/spacing: 0.9/' \
@@ -40,11 +32,11 @@ PY
 "$BOLT" estimate "$SRC/jobs/paper/level3-2d.yaml" >"$TMP/e.txt" 2>"$TMP/err" && grep -q 'Delta balls' "$TMP/e.txt" &&
     grep -q 'lattice points' "$TMP/e.txt" && ok || bad "estimate text: $(cat "$TMP/e.txt" "$TMP/err")"
 
-expect_bad "missing job" "nothere.yaml" "$BOLT" estimate "$TMP/nothere.yaml"
+expect_refused "missing job" "nothere.yaml" "$BOLT" estimate "$TMP/nothere.yaml"
 sed -e 's/delta_fraction: 0.15/delta_fraction: 7/' "$TMP/thin.yaml" >"$TMP/bad.yaml"
-expect_bad "bad job value" "algorithm.delta_fraction" "$BOLT" estimate "$TMP/bad.yaml"
+expect_refused "bad job value" "algorithm.delta_fraction" "$BOLT" estimate "$TMP/bad.yaml"
 sed -e "s#\.\./\.\./robots#$SRC/robots#g" -e 's#urdf: .*arm6.urdf#urdf: /nonexistent/arm.urdf#' "$SRC/jobs/arm6/arm6-small.yaml" >"$TMP/nourdf.yaml"
-expect_bad "missing urdf" "arm.urdf" "$BOLT" estimate "$TMP/nourdf.yaml"
-expect_bad "too few samples" "--samples" "$BOLT" estimate "$TMP/thin.yaml" --samples 5
+expect_refused "missing urdf" "arm.urdf" "$BOLT" estimate "$TMP/nourdf.yaml"
+expect_refused "too few samples" "--samples" "$BOLT" estimate "$TMP/thin.yaml" --samples 5
 
 finish estimate

@@ -113,6 +113,21 @@ std::vector<CellBox> randomBoxes(Rng &rng, const GridMap &map, int count)
 }
 }  // namespace
 
+/// A chain of vertices x = 5, 9, ..., 45 along y = 25, each joined to the next.
+static Roadmap chainAlongY25()
+{
+    Roadmap chain(2);
+    for (int x = 5; x <= 45; x += 4)
+    {
+        const double q[2] = {static_cast<double>(x), 25.0};
+        chain.addVertex(q, VertexType::Coverage);
+        if (chain.numVertices() > 1)
+            chain.addEdge(static_cast<VertexId>(chain.numVertices() - 2),
+                          static_cast<VertexId>(chain.numVertices() - 1));
+    }
+    return chain;
+}
+
 TEST(FrozenRoadmap, CsrHoldsEveryEdgeAndSearchMatchesRoadmapAStar)
 {
     const MapRoadmap &r = paperRoadmap(3);
@@ -232,15 +247,7 @@ TEST(BoltPlanner, RepairReconnectsACutChain)
     // An empty 50 x 50 map and a roadmap that is one chain along y = 25; a box across its middle
     // leaves no roadmap path and no straight motion: only repair samples can join the two ends.
     auto blank = bolt::test::mapFromArt(std::vector<std::string>(50, std::string(50, '.')));
-    Roadmap chain(2);
-    for (int x = 5; x <= 45; x += 4)
-    {
-        const double q[2] = {static_cast<double>(x), 25.0};
-        chain.addVertex(q, VertexType::Coverage);
-        if (chain.numVertices() > 1)
-            chain.addEdge(static_cast<VertexId>(chain.numVertices() - 2),
-                          static_cast<VertexId>(chain.numVertices() - 1));
-    }
+    const Roadmap chain = chainAlongY25();
     const GridMap cut = withBoxes(*blank, {{23, 20, 27, 30}});
     MapSpace env(std::make_shared<const GridMap>(cut), 2, 1.0);
     RoadmapPlanner planner(env, chain, 6.93);
@@ -432,15 +439,7 @@ TEST(BoltPlanner, ATrustedRoadmapIsNotReCheckedButItsConnectionsAre)
     // told the environment is the roadmap's); not trusted, it finds the cut. Either way the
     // start and goal connections are checked: a start inside the box fails.
     auto blank = bolt::test::mapFromArt(std::vector<std::string>(50, std::string(50, '.')));
-    Roadmap chain(2);
-    for (int x = 5; x <= 45; x += 4)
-    {
-        const double q[2] = {static_cast<double>(x), 25.0};
-        chain.addVertex(q, VertexType::Coverage);
-        if (chain.numVertices() > 1)
-            chain.addEdge(static_cast<VertexId>(chain.numVertices() - 2),
-                          static_cast<VertexId>(chain.numVertices() - 1));
-    }
+    const Roadmap chain = chainAlongY25();
     const GridMap cut = withBoxes(*blank, {{23, 20, 27, 30}});
     MapSpace env(std::make_shared<const GridMap>(cut), 2, 1.0);
     BoltPlannerOptions trust;

@@ -162,3 +162,34 @@ TEST(Job, IdentityHoldsWhatDecidesTheRoadmapOnly)
                        "lattice:\n  spacing: 1.5\n  tile_size: 3\n"),
               id);
 }
+
+TEST(Job, LatticeThinAndArmVerifyKeys)
+{
+    const std::string base = "space:\n  map: a.ppm\n";
+    auto j = parseJob(base, "/jobs/x.yaml");
+    ASSERT_TRUE(j.isOk());
+    EXPECT_LT(j->params.latticeThin, 0.0);  // auto
+    EXPECT_EQ(j->verify.blocked, 200u);
+    EXPECT_EQ(j->verify.referenceRuns, 3u);
+    EXPECT_EQ(j->verify.coverageSamples, 1000u);
+    j = parseJob(base + "lattice:\n  thin: 0.5\nverify:\n  blocked: 7\n  reference_runs: 2\n  coverage_samples: 9\n",
+                 "/jobs/x.yaml");
+    ASSERT_TRUE(j.isOk()) << j.status().toString();
+    EXPECT_DOUBLE_EQ(j->params.latticeThin, 0.5);
+    EXPECT_EQ(j->verify.blocked, 7u);
+    EXPECT_EQ(j->verify.referenceRuns, 2u);
+    EXPECT_EQ(j->verify.coverageSamples, 9u);
+    j = parseJob(base + "lattice:\n  thin: auto\n", "/jobs/x.yaml");
+    ASSERT_TRUE(j.isOk());
+    EXPECT_LT(j->params.latticeThin, 0.0);
+    EXPECT_EQ(field(base + "lattice:\n  thin: -1\n"), "lattice.thin");
+    EXPECT_EQ(field(base + "lattice:\n  thin: 5\n"), "lattice.thin");
+    EXPECT_EQ(field(base + "lattice:\n  thin: lots\n"), "lattice.thin");
+    EXPECT_EQ(field(base + "lattice:\n  thin: 1\nalgorithm:\n  switches:\n    lattice_edges: true\n"), "lattice.thin");
+    EXPECT_EQ(field(base + "verify:\n  blocks: 3\n"), "verify.blocks");
+    // the thinning decides the roadmap: part of the identity
+    auto a = parseJob(base + "lattice:\n  thin: 0.5\n", "/jobs/x.yaml");
+    auto b = parseJob(base + "lattice:\n  thin: 0.6\n", "/jobs/x.yaml");
+    ASSERT_TRUE(a.isOk() && b.isOk());
+    EXPECT_NE(a->identity, b->identity);
+}
