@@ -5,6 +5,7 @@
 # fixed number of samples, so the roadmap does not depend on the machine's speed; verified with
 # bolt verify against the straight motion or the best RRTConnect run).
 #   tools/bench_stretch.sh BOLT OUT.json [UR5_SAMPLES]    (UR5 part needs ../shared; 0 skips it)
+# MAPS="level3-2d level5-2d" (environment) picks the maps; MAPS="" runs the UR5 part alone.
 set -euo pipefail
 BOLT="$1"; OUT="$2"; UR5_SAMPLES="${3:-400000}"
 SRC="$(cd "$(dirname "$0")/.." && pwd)"
@@ -33,7 +34,7 @@ set_stretch() {  # JOB T: the job with algorithm.stretch set to T
     if grep -q '^  stretch:' "$1"; then sed "s/^  stretch: .*/  stretch: $2/" "$1"
     else sed "s/^algorithm:/algorithm:\n  stretch: $2/" "$1"; fi
 }
-for map in level3-2d level5-2d level3-3d level5-3d; do
+for map in ${MAPS-level3-2d level5-2d level3-3d level5-3d}; do
     for t in 1.5 2 3 auto; do
         job="$SRC/jobs/paper/.stretch-$map-$t.yaml"
         set_stretch "$SRC/jobs/paper/$map.yaml" "$t" >"$job"
@@ -52,7 +53,7 @@ if [ "$UR5_SAMPLES" != 0 ] && [ -e "$SRC/../shared/robots/ur5" ]; then
         printf 'budget:\n  max_samples: %s\n' "$UR5_SAMPLES" >>"$job"
         "$BOLT" build "$job" --out "$TMP/u.h5" --fresh --progress none --json >"$TMP/b.json"
         "$BOLT" verify "$TMP/u.h5" "$job" --queries 300 --blocked 60 --reference-runs 2 --coverage-samples 200 \
-            --json >"$TMP/v.json"
+            --time-limit 0.5 --json >"$TMP/v.json"
         rm -f "$job"
         row arm ur5-cell "$t" "$job" "$TMP/u.h5" "$TMP/v.json" "$TMP/b.json"
         echo "bench_stretch: ur5 t=$t: $(tail -1 "$TMP/rows.jsonl")"
