@@ -1,7 +1,8 @@
 # The real dual UR5 (12 joints, meshes, self and arm-arm collision; ../shared/robots/dual_ur5: not
 # part of a clone; this job needs it), built directly in 12-D (issue 13). Delta = 0.3 x extent,
-# chosen with `bolt estimate`: about 5.4e4 Delta balls cover its free space (at the default 0.1:
-# 7e9 at 0.2, 4e10 at 0.1, which no build can cover), the same order as the UR5's 1.5e4 at 0.1.
+# chosen with `bolt estimate`: at least 5.3e4 Delta balls cover its free space
+# (docs/bench/issue13/estimate-dual_ur5.json), the same order as the UR5's 1.5e4 at the default
+# 0.1; at 0.2 it is 7e6 and at 0.1 about 4e10, which no build can cover.
 # No lattice: even thinned, its tile phase would check 1.4e10 points at this Delta.
 name: dual_ur5
 space:
