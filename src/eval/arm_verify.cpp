@@ -5,33 +5,13 @@
 #include <limits>
 
 #include "bolt/eval/verify.hpp"
+#include "bolt/spanner/query.hpp"
 #include "bolt/util/rng.hpp"
 
 namespace bolt
 {
 namespace
 {
-constexpr int kValidDraws = 10000;
-
-bool drawValid(const CSpace &space, Rng &rng, std::vector<double> &q)
-{
-    for (int t = 0; t < kValidDraws; ++t)
-    {
-        space.sampleUniform(rng, q.data());
-        if (space.isValid(q.data()))
-            return true;
-    }
-    return false;
-}
-
-double pathLength(const CSpace &space, const std::vector<std::vector<double>> &path)
-{
-    double len = 0;
-    for (std::size_t k = 1; k < path.size(); ++k)
-        len += space.distance(path[k - 1].data(), path[k].data());
-    return len;
-}
-
 /// Every state valid and every segment a valid motion under `recheck`, from `start` to `goal`.
 bool pathValid(const CSpace &recheck, const std::vector<std::vector<double>> &path, const std::vector<double> &start,
                const std::vector<double> &goal)
@@ -131,7 +111,7 @@ ArmVerifyReport verifyArmRoadmap(const Roadmap &g, const CSpace &space, const CS
         Rng rng(o.seed, i);
         std::vector<double> a(d), b(d);
         ++rep.pairsDrawn;
-        if (!drawValid(space, rng, a) || !drawValid(space, rng, b))
+        if (!drawValidState(space, rng, a.data()) || !drawValidState(space, rng, b.data()))
         {
             ++rep.invalidDraws;
             continue;
@@ -169,8 +149,6 @@ ArmVerifyReport verifyArmRoadmap(const Roadmap &g, const CSpace &space, const CS
             r.smoothedLength = pathLength(space, res.path);
             r.rawLength = pathLength(space, res.rawPath);
         }
-        if (o.progress)
-            o.progress(k + 1, 2 * pairs.size());
     }
 
     // The reference, from scratch: the straight motion (the L1 optimum) or the best RRTConnect.
@@ -200,8 +178,6 @@ ArmVerifyReport verifyArmRoadmap(const Roadmap &g, const CSpace &space, const CS
             r.referenceFound = std::isfinite(best);
             r.reference = r.referenceFound ? best : 0.0;
         }
-        if (o.progress)
-            o.progress(pairs.size() + k + 1, 2 * pairs.size());
     }
 
     std::vector<const ArmQueryRecord *> inRandom, inBlocked;
@@ -222,7 +198,7 @@ ArmVerifyReport verifyArmRoadmap(const Roadmap &g, const CSpace &space, const CS
     {
         Rng rng(o.seed + 1, i);
         std::vector<double> q(d);
-        if (!drawValid(space, rng, q))
+        if (!drawValidState(space, rng, q.data()))
             continue;
         ++rep.coverageSamples;
         for (const Neighbor &nb : nn.withinRadius(g, q.data(), delta))

@@ -8,6 +8,17 @@
 
 namespace bolt
 {
+bool drawValidState(const CSpace &space, Rng &rng, double *q, int tries)
+{
+    for (int t = 0; t < tries; ++t)
+    {
+        space.sampleUniform(rng, q);
+        if (space.isValid(q))
+            return true;
+    }
+    return false;
+}
+
 namespace
 {
 /// Pair i from stream Rng(seed, i): two valid uniform states, kept when `length` is finite.
@@ -24,16 +35,7 @@ std::vector<QueryPair> drawQueries(const CSpace &space, const Length &length, st
         QueryPair p;
         p.start.resize(d);
         p.goal.resize(d);
-        auto draw = [&](std::vector<double> &q) {
-            for (int t = 0; t < 10000; ++t)
-            {
-                space.sampleUniform(rng, q.data());
-                if (space.isValid(q.data()))
-                    return true;
-            }
-            return false;
-        };
-        if (!draw(p.start) || !draw(p.goal))
+        if (!drawValidState(space, rng, p.start.data()) || !drawValidState(space, rng, p.goal.data()))
             continue;
         p.optimal = length(p.start.data(), p.goal.data());
         if (!std::isfinite(p.optimal) || p.optimal <= 0)

@@ -94,7 +94,7 @@ struct BoltPlanner::Impl
     bool trusted = false;  // the stored vertices and edges are marked valid (trustRoadmap)
     void trustStored()
     {
-        for (VertexId v = 0; v < roadmap.numVertices(); ++v)
+        for (VertexId v = 0; v < static_cast<VertexId>(frozen->numBaseVertices()); ++v)
             frozen->setVertexCheck(v, Check::Valid);
         for (EdgeId e = 0; e < static_cast<EdgeId>(frozen->numBaseEdges()); ++e)
             frozen->setEdgeCheck(e, Check::Valid);

@@ -5,7 +5,6 @@
 #include <cstdlib>
 #include <functional>
 
-
 namespace bolt
 {
 double l1BallVolume(int d, double r)

@@ -22,7 +22,6 @@
 //   that see (a valid straight motion) a roadmap vertex within Delta.
 #include <cstddef>
 #include <cstdint>
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -46,8 +45,6 @@ struct ArmVerifyOptions
     /// clear() the planner before each query, so that every query sees the stored roadmap alone
     /// (no repair samples or lazy checks of earlier queries). Default true.
     bool clearBetweenQueries = true;
-    /// Called after each query with (done, total) for progress; may be empty.
-    std::function<void(std::size_t, std::size_t)> progress;
 };
 
 /// One query of the verification.
@@ -92,7 +89,7 @@ struct ArmVerifyReport
 {
     ArmVerifyGroup random, blocked;
     std::size_t pairsDrawn = 0;       ///< streams used in all
-    std::size_t invalidDraws = 0;     ///< streams with no valid state in 10000 draws (skipped)
+    std::size_t invalidDraws = 0;     ///< streams with no valid state (drawValidState's draws; skipped)
     double coverage = 0;              ///< fraction of coverage samples seeing a vertex within Delta
     std::size_t coverageSamples = 0;
     std::size_t vertices = 0, edges = 0, components = 0, largestComponent = 0;

@@ -14,6 +14,12 @@
 
 namespace bolt
 {
+class Rng;
+
+/// Draws uniform states from rng into q until one is valid, at most `tries` draws (q then holds
+/// the valid state); false when none was. The query sets of makeQueries and verifyArmRoadmap.
+bool drawValidState(const CSpace &space, Rng &rng, double *q, int tries = 10000);
+
 struct QueryPair
 {
     std::vector<double> start, goal;
