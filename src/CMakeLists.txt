@@ -33,7 +33,7 @@ bolt_module(omplbridge SOURCES omplbridge/ompl_space.cpp omplbridge/spars2_ompl.
 # export is in omplbridge).
 bolt_module(export SOURCES export/graphml.cpp export/csv.cpp PUBLIC_DEPS bolt::storage)
 bolt_module(run SOURCES run/job.cpp run/commands.cpp run/bench.cpp run/progress.cpp run/signals.cpp run/export_command.cpp
-  run/query_command.cpp run/verify_command.cpp run/build_setup.cpp run/estimate_command.cpp run/spars2_command.cpp run/arm_render_command.cpp
+  run/query_command.cpp run/verify_command.cpp run/build_setup.cpp run/estimate_command.cpp run/spars2_command.cpp run/arm_render_command.cpp run/command_support.cpp
   PUBLIC_DEPS bolt::eval bolt::storage bolt::export bolt::render bolt::omplbridge bolt::collision bolt::parallel
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json TBB::tbb)
 

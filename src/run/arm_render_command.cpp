@@ -12,40 +12,26 @@
 #include "bolt/run/job.hpp"
 #include "bolt/storage/roadmap_file.hpp"
 #include "internal/build_setup.hpp"
-#include "internal/names.hpp"
+#include "internal/command_support.hpp"
 
 namespace bolt
 {
-namespace
+namespace detail
 {
-int badInput(std::ostream &err, const Status &s)
-{
-    err << "bolt: error: " << s.toString() << "\n";
-    return kExitBadInput;
-}
-}  // namespace
-
-int runArmRender(const RenderCommand &c, std::ostream &out, std::ostream &err)
+int runArmRender(const RenderCommand &c, const Job &job, std::ostream &out, std::ostream &err)
 {
     if (c.files.size() != 1)
         return badInput(err, Status::error("", "FILE", "robot jobs draw one roadmap at a time"));
-    if (const Status o = detail::checkOutput(c.out); !o)
+    if (const Status o = checkOutput(c.out); !o)
         return badInput(err, o);
-    auto job = loadJob(c.job);
-    if (!job)
-        return badInput(err, job.status());
-    auto arm = makeArm(*job);
+    auto arm = makeArm(job);
     if (!arm)
         return badInput(err, arm.status());
     auto rf = readRoadmapFile(c.files[0]);
     if (!rf)
         return badInput(err, rf.status());
-    if (rf->meta.jointNames != arm->jointNames)
-        return badInput(err, Status::error(c.files[0], "/roadmap/joint_names",
-                                           (rf->meta.jointNames.empty() ? std::string("missing")
-                                                                        : detail::joinNames(rf->meta.jointNames)) +
-                                               " does not match the planning joints of " + c.job + " " +
-                                               detail::joinNames(arm->jointNames)));
+    if (const Status names = jointNamesMatch(*rf, c.files[0], *arm, c.job); !names)
+        return badInput(err, names);
     const robot::RobotModel &model = *arm->model;
     const std::size_t d = arm->jointNames.size();
     // The pose: an SRDF group_state by name, else the middle of the joint limits.
@@ -55,9 +41,9 @@ int runArmRender(const RenderCommand &c, std::ostream &out, std::ostream &err)
     std::string poseName = "mid-limits";
     if (!c.pose.empty())
     {
-        if (job->robotSpec.srdf.empty())
+        if (job.robotSpec.srdf.empty())
             return badInput(err, Status::error(c.job, "--pose", "needs an SRDF (space.robot.srdf) for its group states"));
-        auto srdf = robot::loadSrdf(job->robotSpec.srdf, model);
+        auto srdf = robot::loadSrdf(job.robotSpec.srdf, model);
         if (!srdf)
             return badInput(err, srdf.status());
         const robot::GroupState *gs = nullptr;
@@ -69,7 +55,7 @@ int runArmRender(const RenderCommand &c, std::ostream &out, std::ostream &err)
                 gs = &s;
         }
         if (!gs)
-            return badInput(err, Status::error(job->robotSpec.srdf, "--pose",
+            return badInput(err, Status::error(job.robotSpec.srdf, "--pose",
                                                "no group_state '" + c.pose + "' (there are: " + known + ")"));
         for (const auto &[joint, value] : gs->values)
             for (std::size_t i = 0; i < d; ++i)
@@ -89,10 +75,10 @@ int runArmRender(const RenderCommand &c, std::ostream &out, std::ostream &err)
             if (model.links()[k].name == c.link)
                 tool = static_cast<int>(k);
         if (tool < 0)
-            return badInput(err, Status::error(job->robotSpec.urdf, "--link", "no link '" + c.link + "'"));
+            return badInput(err, Status::error(job.robotSpec.urdf, "--link", "no link '" + c.link + "'"));
     }
     if (tool < 0)
-        return badInput(err, Status::error(job->robotSpec.urdf, "--link", "no tool link found"));
+        return badInput(err, Status::error(job.robotSpec.urdf, "--link", "no tool link found"));
 
     const Roadmap &g = rf->roadmap;
     WorkspaceDrawing dr;
@@ -128,4 +114,5 @@ int runArmRender(const RenderCommand &c, std::ostream &out, std::ostream &err)
     out << "wrote " << c.out << "\n";
     return kExitOk;
 }
+}  // namespace detail
 }  // namespace bolt

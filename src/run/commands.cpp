@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -26,30 +27,28 @@
 #include "bolt/util/atomic_file.hpp"
 #include "bolt/util/hash.hpp"
 #include "internal/build_setup.hpp"
+#include "internal/command_support.hpp"
 
 namespace bolt
 {
 namespace
 {
-int bad(std::ostream &err, const Status &s)
+constexpr auto bad = detail::badInput;
+
+/// Vertices of each stored type, indexed by VertexType.
+std::array<std::size_t, kNumStoredVertexTypes> countTypes(const Roadmap &g)
 {
-    err << "bolt: error: " << s.toString() << "\n";
-    return kExitBadInput;
+    std::array<std::size_t, kNumStoredVertexTypes> counts{};
+    for (VertexId v = 0; v < g.numVertices(); ++v)
+        ++counts[static_cast<std::size_t>(g.type(v))];
+    return counts;
 }
 
-std::size_t typeCount(const Roadmap &g, VertexType type)
-{
-    std::size_t n = 0;
-    for (VertexId v = 0; v < g.numVertices(); ++v)
-        n += g.type(v) == type;
-    return n;
-}
+std::size_t typeCount(const Roadmap &g, VertexType type) { return countTypes(g)[static_cast<std::size_t>(type)]; }
 
 std::string typeCounts(const Roadmap &g)
 {
-    std::size_t counts[kNumStoredVertexTypes] = {};
-    for (VertexId v = 0; v < g.numVertices(); ++v)
-        ++counts[static_cast<int>(g.type(v))];
+    const auto counts = countTypes(g);
     std::ostringstream s;
     bool first = true;
     for (int t = 0; t < kNumStoredVertexTypes; ++t)
@@ -63,11 +62,10 @@ std::string typeCounts(const Roadmap &g)
 
 nlohmann::json typeCountsJson(const Roadmap &g)
 {
+    const auto counts = countTypes(g);
     nlohmann::json j = nlohmann::json::object();
     for (int t = 0; t < kNumStoredVertexTypes; ++t)
-        j[vertexTypeName(static_cast<VertexType>(t))] = 0;
-    for (VertexId v = 0; v < g.numVertices(); ++v)
-        j[vertexTypeName(g.type(v))] = j[vertexTypeName(g.type(v))].get<int>() + 1;
+        j[vertexTypeName(static_cast<VertexType>(t))] = counts[static_cast<std::size_t>(t)];
     return j;
 }
 
@@ -680,7 +678,7 @@ int runVerify(const VerifyCommand &c, std::ostream &out, std::ostream &err)
         if (!job)
             return bad(err, job.status());
         if (job->robot)
-            return runArmVerify(c, out, err);
+            return detail::runArmVerify(c, *job, out, err);
     }
     for (const auto &[given, flag] : {std::pair{c.blocked.has_value(), "--blocked"},
                                       {c.referenceRuns.has_value(), "--reference-runs"},
@@ -711,7 +709,7 @@ int runRender(const RenderCommand &c, std::ostream &out, std::ostream &err)
     if (!job)
         return bad(err, job.status());
     if (job->robot)
-        return runArmRender(c, out, err);
+        return detail::runArmRender(c, *job, out, err);
     auto space = makeSpace(*job);
     if (!space)
         return bad(err, space.status());

@@ -14,6 +14,7 @@
 #include "bolt/spanner/sizing.hpp"
 #include "bolt/util/rng.hpp"
 #include "internal/build_setup.hpp"
+#include "internal/command_support.hpp"
 
 namespace bolt
 {
@@ -65,16 +66,10 @@ std::string seconds(double s)
 int runEstimate(const EstimateCommand &c, std::ostream &out, std::ostream &err)
 {
     if (c.samples < 100)
-    {
-        err << "bolt: error: --samples: must be at least 100\n";
-        return kExitBadInput;
-    }
+        return detail::badInput(err, Status::error("", "--samples", "must be at least 100"));
     auto b = detail::prepareBuild(c.job, std::nullopt, c.threads);
     if (!b)
-    {
-        err << "bolt: error: " << b.status().toString() << "\n";
-        return kExitBadInput;
-    }
+        return detail::badInput(err, b.status());
     const CSpace &space = *b->cspace;
     const SpannerBuilder &builder = *b->builder;
     const DerivedParams &dp = builder.derived();

@@ -17,17 +17,13 @@
 #include "bolt/run/job.hpp"
 #include "bolt/space/added_obstacles.hpp"
 #include "bolt/storage/roadmap_file.hpp"
-#include "internal/names.hpp"
+#include "internal/command_support.hpp"
 
 namespace bolt
 {
 namespace
 {
-int badInput(std::ostream &err, const Status &s)
-{
-    err << "bolt: error: " << s.toString() << "\n";
-    return kExitBadInput;
-}
+using detail::badInput;
 
 /// Comma-separated coordinates; errors name `file` and `field`.
 Result<std::vector<double>> parseState(const std::string &text, std::size_t dim, const std::string &file,
@@ -132,7 +128,6 @@ struct QuerySpace
     std::string warning;  ///< printed (one line) once every input is checked; empty: none
 };
 
-using detail::joinNames;
 
 /// Map jobs: the map plus the --obstacles boxes.
 Result<QuerySpace> mapQuerySpace(const QueryCommand &c, const Job &job, const RoadmapFile &rf)
@@ -177,21 +172,12 @@ Result<QuerySpace> armQuerySpace(const QueryCommand &c, const Job &job, const Ro
 {
     if (!c.obstacles.empty())
         return Status::error("", "--obstacles", "works on map jobs only; for a robot job use --scene SCENE.xml");
-    Job current = job;
-    if (!c.scene.empty())
-    {
-        if (!std::ifstream(c.scene))
-            return Status::error(c.scene, "--scene", "cannot open");
-        current.robotSpec.scene = c.scene;
-    }
-    auto loaded = makeArm(current);
+    auto loaded = detail::armInScene(job, c.scene);
     if (!loaded)
         return loaded.status();
     auto arm = std::make_shared<const collision::LoadedArm>(std::move(*loaded));
-    if (rf.meta.jointNames != arm->jointNames)
-        return Status::error(c.file, "/roadmap/joint_names",
-                             (rf.meta.jointNames.empty() ? std::string("missing") : joinNames(rf.meta.jointNames)) +
-                                 " does not match the planning joints of " + c.job + " " + joinNames(arm->jointNames));
+    if (const Status names = detail::jointNamesMatch(rf, c.file, *arm, c.job); !names)
+        return names;
 
     QuerySpace qs;
     // robot_model_hash covers the URDF, SRDF and scene bytes of the build; the build's scene may
@@ -221,7 +207,7 @@ Result<QuerySpace> armQuerySpace(const QueryCommand &c, const Job &job, const Ro
                          (unreadable.empty() ? "" : " (" + unreadable + ")") +
                          "; every returned path is checked against the current model";
     }
-    const std::string sceneFile = current.robotSpec.scene;
+    const std::string sceneFile = c.scene.empty() ? job.robotSpec.scene : c.scene;
     qs.space = std::shared_ptr<const CSpace>(arm, arm->space.get());
     qs.whyInvalid = [arm, sceneFile](const std::vector<double> &q) -> std::string {
         const collision::ArmSpace &space = *arm->space;

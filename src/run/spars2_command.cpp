@@ -11,27 +11,19 @@
 #include "bolt/run/commands.hpp"
 #include "bolt/util/hash.hpp"
 #include "internal/build_setup.hpp"
+#include "internal/command_support.hpp"
 
 namespace bolt
 {
 int runSpars2Ompl(const Spars2OmplCommand &c, std::ostream &out, std::ostream &err)
 {
     if (!(c.seconds > 0))
-    {
-        err << "bolt: error: --seconds: must be a positive number of seconds\n";
-        return kExitBadInput;
-    }
+        return detail::badInput(err, Status::error("", "--seconds", "must be a positive number of seconds"));
     if (const Status o = detail::checkOutput(c.out); !o)
-    {
-        err << "bolt: error: " << o.toString() << "\n";
-        return kExitBadInput;
-    }
+        return detail::badInput(err, o);
     auto b = detail::prepareBuild(c.job, std::nullopt, 1);
     if (!b)
-    {
-        err << "bolt: error: " << b.status().toString() << "\n";
-        return kExitBadInput;
-    }
+        return detail::badInput(err, b.status());
     const SpannerParams &p = b->job.params;
     const DerivedParams &dp = b->builder->derived();
     OmplSpars2Options o;

@@ -1,6 +1,5 @@
 // `bolt verify` on robot jobs (issue 13): the arm verification of eval/arm_verify.hpp on a
 // stored roadmap, in the job's scene or --scene, printed as a table or JSON.
-#include <fstream>
 #include <iomanip>
 #include <ostream>
 #include <sstream>
@@ -11,17 +10,14 @@
 #include "bolt/run/commands.hpp"
 #include "bolt/run/job.hpp"
 #include "bolt/storage/roadmap_file.hpp"
-#include "internal/names.hpp"
+#include "internal/command_support.hpp"
 
 namespace bolt
 {
+namespace detail
+{
 namespace
 {
-int badInput(std::ostream &err, const Status &s)
-{
-    err << "bolt: error: " << s.toString() << "\n";
-    return kExitBadInput;
-}
 
 nlohmann::json groupJson(const ArmVerifyGroup &g)
 {
@@ -76,32 +72,22 @@ void printText(const ArmVerifyReport &r, const std::string &file, std::ostream &
 }
 }  // namespace
 
-int runArmVerify(const VerifyCommand &c, std::ostream &out, std::ostream &err)
+int runArmVerify(const VerifyCommand &c, const Job &job, std::ostream &out, std::ostream &err)
 {
-    auto job = loadJob(c.job);
-    if (!job)
-        return badInput(err, job.status());
     if (c.queries && *c.queries == 0)
         return badInput(err, Status::error("", "--queries", "must be at least 1"));
     if (c.referenceRuns && *c.referenceRuns == 0)
         return badInput(err, Status::error("", "--reference-runs", "must be at least 1"));
-    if (job->verify.referenceRuns == 0)
+    if (job.verify.referenceRuns == 0)
         return badInput(err, Status::error(c.job, "verify.reference_runs", "must be at least 1"));
-    if (job->verify.queries == 0 && !c.queries)
+    if (job.verify.queries == 0 && !c.queries)
         return badInput(err, Status::error(c.job, "verify.queries", "must be at least 1"));
     if (!(c.timeLimit > 0))
         return badInput(err, Status::error("", "--time-limit", "must be a positive number of seconds"));
     auto rf = readRoadmapFile(c.file);
     if (!rf)
         return badInput(err, rf.status());
-    Job current = *job;
-    if (!c.scene.empty())
-    {
-        if (!std::ifstream(c.scene))
-            return badInput(err, Status::error(c.scene, "--scene", "cannot open"));
-        current.robotSpec.scene = c.scene;
-    }
-    auto arm = makeArm(current);
+    auto arm = armInScene(job, c.scene);
     if (!arm)
         return badInput(err, arm.status());
     if (rf->roadmap.dimension() != arm->space->dimension())
@@ -109,12 +95,8 @@ int runArmVerify(const VerifyCommand &c, std::ostream &out, std::ostream &err)
                                            std::to_string(rf->roadmap.dimension()) + " does not match the " +
                                                std::to_string(arm->space->dimension()) + " planning joints of " +
                                                c.job));
-    if (rf->meta.jointNames != arm->jointNames)
-        return badInput(err, Status::error(c.file, "/roadmap/joint_names",
-                                           (rf->meta.jointNames.empty() ? std::string("missing")
-                                                                        : detail::joinNames(rf->meta.jointNames)) +
-                                               " does not match the planning joints of " + c.job + " " +
-                                               detail::joinNames(arm->jointNames)));
+    if (const Status names = jointNamesMatch(*rf, c.file, *arm, c.job); !names)
+        return badInput(err, names);
     if (!(rf->meta.delta > 0))
         return badInput(err, Status::error(c.file, "/roadmap@delta", "must be positive"));
 
@@ -124,11 +106,11 @@ int runArmVerify(const VerifyCommand &c, std::ostream &out, std::ostream &err)
     const collision::ArmSpace recheck(arm->world, fine);
 
     ArmVerifyOptions o;
-    o.queries = c.queries.value_or(job->verify.queries);
-    o.seed = c.seed.value_or(job->verify.seed);
-    o.minBlocked = c.blocked.value_or(job->verify.blocked);
-    o.referenceRuns = c.referenceRuns.value_or(job->verify.referenceRuns);
-    o.coverageSamples = c.coverageSamples.value_or(job->verify.coverageSamples);
+    o.queries = c.queries.value_or(job.verify.queries);
+    o.seed = c.seed.value_or(job.verify.seed);
+    o.minBlocked = c.blocked.value_or(job.verify.blocked);
+    o.referenceRuns = c.referenceRuns.value_or(job.verify.referenceRuns);
+    o.coverageSamples = c.coverageSamples.value_or(job.verify.coverageSamples);
     o.querySeconds = c.timeLimit;
     // Built from these very files in this very scene: the stored roadmap is valid as it stands.
     const bool trusted = !rf->meta.robotModelHash.empty() && rf->meta.robotModelHash == arm->modelHash;
@@ -167,4 +149,5 @@ int runArmVerify(const VerifyCommand &c, std::ostream &out, std::ostream &err)
     }
     return kExitOk;
 }
+}  // namespace detail
 }  // namespace bolt

@@ -76,8 +76,6 @@ struct VerifyCommand
 /// verification of eval/arm_verify.hpp (random and blocked queries, RRTConnect reference and
 /// timings, coverage estimate), in the job's scene or `scene`.
 int runVerify(const VerifyCommand &c, std::ostream &out, std::ostream &err);
-/// The robot-job part of runVerify (src/run/verify_command.cpp).
-int runArmVerify(const VerifyCommand &c, std::ostream &out, std::ostream &err);
 
 struct RenderCommand
 {
@@ -88,9 +86,9 @@ struct RenderCommand
     std::string link;                ///< the link whose positions are drawn; empty: the last joint's child
     std::size_t maxEdges = 200000;   ///< edges drawn at most (every k-th)
 };
-/// Map jobs: the roadmaps over their map. Robot jobs: runArmRender.
+/// Map jobs: the roadmaps over their map. Robot jobs (src/run/arm_render_command.cpp): one
+/// roadmap's tool positions and edges in three orthographic views.
 int runRender(const RenderCommand &c, std::ostream &out, std::ostream &err);
-int runArmRender(const RenderCommand &c, std::ostream &out, std::ostream &err);
 
 /// `bolt query` (src/run/query_command.cpp): one query (--from, --via..., --to) or a batch file
 /// (--queries; docs/FORMAT.md "Query files") on a stored roadmap with the Bolt planner. Map jobs:
