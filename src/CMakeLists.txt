@@ -19,7 +19,7 @@ bolt_module(graph SOURCES graph/roadmap.cpp graph/nearest.cpp graph/kd_index.cpp
   PRIVATE_DEPS Boost::graph nanoflann::nanoflann)
 bolt_module(lattice SOURCES lattice/lattice.cpp lattice/tile.cpp lattice/tile_spool.cpp PUBLIC_DEPS bolt::space)
 bolt_module(parallel SOURCES parallel/tbb_executor.cpp PUBLIC_DEPS bolt::util PRIVATE_DEPS TBB::tbb)
-bolt_module(spanner SOURCES spanner/params.cpp spanner/builder.cpp spanner/query.cpp spanner/sizing.cpp
+bolt_module(spanner SOURCES spanner/params.cpp spanner/builder.cpp spanner/query.cpp spanner/sizing.cpp spanner/composite.cpp
   PUBLIC_DEPS bolt::graph bolt::space bolt::lattice)
 bolt_module(eval SOURCES eval/reference.cpp eval/prm_reference.cpp eval/verify.cpp eval/arm_verify.cpp
   PUBLIC_DEPS bolt::spanner bolt::omplbridge
@@ -33,7 +33,7 @@ bolt_module(omplbridge SOURCES omplbridge/ompl_space.cpp omplbridge/spars2_ompl.
 # export is in omplbridge).
 bolt_module(export SOURCES export/graphml.cpp export/csv.cpp PUBLIC_DEPS bolt::storage)
 bolt_module(run SOURCES run/job.cpp run/commands.cpp run/bench.cpp run/progress.cpp run/signals.cpp run/export_command.cpp
-  run/query_command.cpp run/verify_command.cpp run/build_setup.cpp run/estimate_command.cpp run/spars2_command.cpp run/arm_render_command.cpp run/command_support.cpp
+  run/query_command.cpp run/verify_command.cpp run/build_setup.cpp run/estimate_command.cpp run/spars2_command.cpp run/arm_render_command.cpp run/command_support.cpp run/composite_command.cpp
   PUBLIC_DEPS bolt::eval bolt::storage bolt::export bolt::render bolt::omplbridge bolt::collision bolt::parallel
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json TBB::tbb)
 

@@ -13,6 +13,8 @@ add_executable(bolt_unit_tests
   unit/spanner/test_build.cpp
   unit/spanner/test_resume.cpp
   unit/spanner/test_sizing.cpp
+  unit/spanner/test_composite.cpp
+  unit/storage/test_composite_file.cpp
   unit/storage/test_roadmap_file.cpp
   unit/storage/test_checkpoint_file.cpp
   unit/run/test_job.cpp
@@ -64,3 +66,6 @@ set_tests_properties(cli_arm_verify PROPERTIES TIMEOUT 300)
 add_test(NAME cli_estimate
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/estimate.sh $<TARGET_FILE:bolt> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_estimate PROPERTIES TIMEOUT 300)
+add_test(NAME cli_composite
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/composite.sh $<TARGET_FILE:bolt> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_composite PROPERTIES TIMEOUT 600)

@@ -150,6 +150,14 @@ int main(int argc, char **argv)
         code = bolt::runEstimate(estimate, std::cout, std::cerr);
     });
 
+    bolt::ComposeCommand compose;
+    auto *co = app.add_subcommand("compose", "Pack part roadmaps (one per arm) into one composite roadmap file");
+    co->add_option("job", compose.job, "The whole robot's job file")->required();
+    co->add_option("parts", compose.parts, "Part roadmap files (at least two)")->required();
+    co->add_option("--out", compose.out, "Composite roadmap file to write")->required();
+    co->add_flag("--json", compose.json, "JSON output");
+    co->callback([&] { code = bolt::runCompose(compose, std::cout, std::cerr); });
+
     bolt::Spars2OmplCommand spars2;
     auto *sp = app.add_subcommand("spars2-ompl", "OMPL's SPARStwo on a job's space, for comparisons");
     sp->add_option("job", spars2.job, "Job file")->required();

@@ -78,6 +78,8 @@ Result<LoadedArm> loadArm(const ArmSpec &spec)
     WorldOptions wo;
     wo.convexHulls = spec.convexHulls;
     wo.selfCollision = spec.selfCollision;
+    if (spec.ignorePassiveLinks)
+        wo.ignoredLinks = passiveLinks(*arm.model);
     auto world = CollisionWorld::create(arm.model, srdf.disabled, scene, wo);
     if (!world)
         return world.status();
@@ -91,6 +93,34 @@ Result<LoadedArm> loadArm(const ArmSpec &spec)
         return hash.status();
     arm.modelHash = std::move(*hash);
     return arm;
+}
+
+std::vector<int> passiveLinks(const robot::RobotModel &model)
+{
+    const auto &links = model.links();
+    const auto &joints = model.joints();
+    std::vector<char> moved(links.size(), 0);
+    // links() is in depth-first preorder: a parent's flag is known before its children's.
+    for (std::size_t l = 1; l < links.size(); ++l)
+    {
+        const int pj = links[l].parentJoint;
+        bool passive = false;
+        if (pj >= 0 && joints[static_cast<std::size_t>(pj)].isMovable())
+        {
+            int source = pj;
+            const int mimic = model.mimicSources()[static_cast<std::size_t>(pj)].joint;
+            if (mimic >= 0)
+                source = mimic;
+            passive = joints[static_cast<std::size_t>(source)].variable < 0;
+        }
+        const int parent = links[l].parentLink;
+        moved[l] = passive || (parent >= 0 && moved[static_cast<std::size_t>(parent)]);
+    }
+    std::vector<int> out;
+    for (std::size_t l = 0; l < links.size(); ++l)
+        if (moved[l])
+            out.push_back(static_cast<int>(l));
+    return out;
 }
 
 Result<std::string> modelHash(const ArmSpec &spec)

@@ -362,18 +362,28 @@ Result<std::shared_ptr<const CollisionWorld>> CollisionWorld::create(std::shared
         const double r = impl->geoms[static_cast<std::size_t>(a)].radius + impl->geoms[static_cast<std::size_t>(b)].radius;
         return PairEntry{a, b, r * r, {}};
     };
+    std::vector<char> ignored(nl, 0);
+    for (int l : options.ignoredLinks)
+    {
+        if (l < 0 || static_cast<std::size_t>(l) >= nl)
+            throw std::invalid_argument("WorldOptions::ignoredLinks: link index out of range");
+        ignored[static_cast<std::size_t>(l)] = 1;
+    }
+    auto linkOf = [&](int geom) { return impl->geoms[static_cast<std::size_t>(geom)].link; };
     const int nr = static_cast<int>(impl->numRobotGeoms), ng = static_cast<int>(impl->geoms.size());
     if (options.selfCollision)
         for (int a = 0; a < nr; ++a)
             for (int b = a + 1; b < nr; ++b)
             {
-                int la = impl->geoms[static_cast<std::size_t>(a)].link, lb = impl->geoms[static_cast<std::size_t>(b)].link;
-                if (la != lb && !impl->isAllowed(la, lb))
+                const int la = linkOf(a), lb = linkOf(b);
+                if (la != lb && !impl->isAllowed(la, lb) && !ignored[static_cast<std::size_t>(la)] &&
+                    !ignored[static_cast<std::size_t>(lb)])
                     impl->naivePairs.push_back(makePair(a, b));
             }
     for (int a = 0; a < nr; ++a)
-        for (int b = nr; b < ng; ++b)
-            impl->naivePairs.push_back(makePair(a, b));
+        if (!ignored[static_cast<std::size_t>(linkOf(a))])
+            for (int b = nr; b < ng; ++b)
+                impl->naivePairs.push_back(makePair(a, b));
 
     std::shared_ptr<CollisionWorld> world(new CollisionWorld(std::move(impl)));
     Impl &w = *world->impl_;

@@ -88,18 +88,13 @@ double quantile(std::vector<double> values, double q)
     return values[std::min(k, values.size() - 1)];
 }
 
-ArmVerifyReport verifyArmRoadmap(const Roadmap &g, const CSpace &space, const CSpace &recheck, double delta,
-                                 double stretch, const ArmVerifyOptions &o)
+ArmVerifyReport verifyQueries(const QueryEngine &engine, const CSpace &space, const CSpace &recheck, double delta,
+                              double stretch, const ArmVerifyOptions &o)
 {
     ArmVerifyReport rep;
     rep.delta = delta;
     rep.stretch = stretch;
     rep.additive = 4 * delta;
-    rep.vertices = g.numVertices();
-    rep.edges = g.numEdges();
-    const auto sizes = g.componentSizes();
-    rep.components = sizes.size();
-    rep.largestComponent = sizes.empty() ? 0 : sizes.front();
     const std::size_t d = space.dimension();
 
     // The query set: independent of the roadmap (streams of the seed only).
@@ -130,15 +125,14 @@ ArmVerifyReport verifyArmRoadmap(const Roadmap &g, const CSpace &space, const CS
         pairs.emplace_back(std::move(a), std::move(b));
     }
 
-    // Bolt on the roadmap, one planner for the whole set.
-    RoadmapPlanner planner(space, g, delta, o.planner);
+    // The roadmap's planner, one for the whole set.
     for (std::size_t k = 0; k < pairs.size(); ++k)
     {
         ArmQueryRecord &r = rep.records[k];
         const auto &[a, b] = pairs[k];
-        if (o.clearBetweenQueries)
-            planner.clear();
-        const PlanResult res = planner.plan({a, b}, o.querySeconds);
+        if (o.clearBetweenQueries && engine.clear)
+            engine.clear();
+        const PlanResult res = engine.plan(a, b, o.querySeconds);
         r.boltSeconds = res.stats.totalSeconds;
         r.boltStats = res.stats;
         if (res.solved)
@@ -191,8 +185,7 @@ ArmVerifyReport verifyArmRoadmap(const Roadmap &g, const CSpace &space, const CS
     summarize(rep.random, inRandom, stretch, rep.additive);
     summarize(rep.blocked, inBlocked, stretch, rep.additive);
 
-    // Coverage: random valid states that see a vertex within Delta.
-    const NearestNeighbors nn = buildNearest(g, space, delta);
+    // Coverage: random valid states that see the roadmap (a vertex within Delta).
     std::size_t seen = 0;
     for (std::size_t i = 0; i < o.coverageSamples; ++i)
     {
@@ -201,14 +194,80 @@ ArmVerifyReport verifyArmRoadmap(const Roadmap &g, const CSpace &space, const CS
         if (!drawValidState(space, rng, q.data()))
             continue;
         ++rep.coverageSamples;
-        for (const Neighbor &nb : nn.withinRadius(g, q.data(), delta))
-            if (space.checkMotion(q.data(), g.state(nb.id)))
-            {
-                ++seen;
-                break;
-            }
+        seen += engine.sees(q.data());
     }
     rep.coverage = rep.coverageSamples ? static_cast<double>(seen) / rep.coverageSamples : 0.0;
+    return rep;
+}
+
+ArmVerifyReport verifyArmRoadmap(const Roadmap &g, const CSpace &space, const CSpace &recheck, double delta,
+                                 double stretch, const ArmVerifyOptions &o)
+{
+    RoadmapPlanner planner(space, g, delta, o.planner);
+    const NearestNeighbors nn = buildNearest(g, space, delta);
+    QueryEngine engine;
+    engine.clear = [&] { planner.clear(); };
+    engine.plan = [&](const std::vector<double> &a, const std::vector<double> &b, double seconds) {
+        return planner.plan({a, b}, seconds);
+    };
+    engine.sees = [&](const double *q) {
+        for (const Neighbor &nb : nn.withinRadius(g, q, delta))
+            if (space.checkMotion(q, g.state(nb.id)))
+                return true;
+        return false;
+    };
+    ArmVerifyReport rep = verifyQueries(engine, space, recheck, delta, stretch, o);
+    rep.vertices = g.numVertices();
+    rep.edges = g.numEdges();
+    const auto sizes = g.componentSizes();
+    rep.components = sizes.size();
+    rep.largestComponent = sizes.empty() ? 0 : sizes.front();
+    return rep;
+}
+
+ArmVerifyReport verifyCompositeRoadmap(const std::vector<CompositePart> &parts, const CSpace &space,
+                                       const CSpace &recheck, double stretch, const ArmVerifyOptions &o,
+                                       const CompositeOptions &composite)
+{
+    CompositePlanner planner(space, parts, composite);
+    QueryEngine engine;
+    engine.plan = [&](const std::vector<double> &a, const std::vector<double> &b, double seconds) {
+        const CompositeResult c = planner.plan(a.data(), b.data(), seconds);
+        PlanResult r;
+        r.solved = c.solved;
+        r.status = c.solved ? "Exact solution" : "No solution";
+        r.failure = c.failure;
+        r.path = c.path;
+        r.rawPath = c.rawPath;
+        BoltQueryStats &st = r.stats;
+        st.totalSeconds = c.stats.totalSeconds;
+        st.connectSeconds = c.stats.connectSeconds;
+        st.searchSeconds = c.stats.heuristicSeconds + c.stats.searchSeconds - c.stats.checkSeconds;
+        st.validateSeconds = c.stats.checkSeconds;
+        st.simplifySeconds = c.stats.smoothSeconds;
+        st.searches = 1;
+        st.expanded = c.stats.expanded;
+        st.invalidatedEdges = c.stats.invalidEdges;
+        st.rawLength = c.rawLength;
+        st.length = c.length;
+        return r;
+    };
+    engine.sees = [&](const double *q) { return planner.sees(q); };
+    double delta = 0;
+    for (const CompositePart &p : parts)
+        delta += p.delta;
+    ArmVerifyReport rep = verifyQueries(engine, space, recheck, delta, stretch, o);
+    std::size_t components = 1, largest = 1;
+    for (const CompositePart &p : parts)
+    {
+        rep.vertices += p.roadmap->numVertices();
+        rep.edges += p.roadmap->numEdges();
+        const auto sizes = p.roadmap->componentSizes();
+        components *= sizes.size();
+        largest *= sizes.empty() ? 0 : sizes.front();
+    }
+    rep.components = components;
+    rep.largestComponent = largest;
     return rep;
 }
 }  // namespace bolt

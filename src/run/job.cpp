@@ -181,7 +181,7 @@ Result<Job> parseJob(const std::string &text, const std::string &path)
             sp.allow({"robot"});
             const Reader rb = sp.sub("robot");
             rb.allow({"urdf", "srdf", "scene", "group", "chain", "joints", "motion_resolution", "convex_hulls",
-                      "self_collision"});
+                      "self_collision", "ignore_passive_links"});
             job.robot = true;
             auto &r = job.robotSpec;
             if (!rb.has("urdf"))
@@ -201,6 +201,7 @@ Result<Job> parseJob(const std::string &text, const std::string &path)
                 throw JobError{"space.robot.motion_resolution", "must be in (0, 0.5] rad"};
             r.convexHulls = rb.get<bool>("convex_hulls", r.convexHulls, "true or false");
             r.selfCollision = rb.get<bool>("self_collision", r.selfCollision, "true or false");
+            r.ignorePassiveLinks = rb.get<bool>("ignore_passive_links", r.ignorePassiveLinks, "true or false");
         }
         else
         {

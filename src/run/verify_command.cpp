@@ -16,10 +16,7 @@ namespace bolt
 {
 namespace detail
 {
-namespace
-{
-
-nlohmann::json groupJson(const ArmVerifyGroup &g)
+nlohmann::json verifyGroupJson(const ArmVerifyGroup &g)
 {
     return {{"queries", g.queries},
             {"solved", g.solved},
@@ -46,7 +43,7 @@ nlohmann::json groupJson(const ArmVerifyGroup &g)
             {"mean_repair_draws", g.meanRepairDraws}};
 }
 
-void printText(const ArmVerifyReport &r, const std::string &file, std::ostream &out)
+void printVerifyText(const ArmVerifyReport &r, const std::string &file, std::ostream &out)
 {
     out << file << ": " << r.vertices << " vertices, " << r.edges << " edges, " << r.components
         << " component(s) (largest " << r.largestComponent << ")\n";
@@ -70,7 +67,6 @@ void printText(const ArmVerifyReport &r, const std::string &file, std::ostream &
     row("random", r.random);
     row("blocked", r.blocked);
 }
-}  // namespace
 
 int runArmVerify(const VerifyCommand &c, const Job &job, std::ostream &out, std::ostream &err)
 {
@@ -84,6 +80,16 @@ int runArmVerify(const VerifyCommand &c, const Job &job, std::ostream &out, std:
         return badInput(err, Status::error(c.job, "verify.queries", "must be at least 1"));
     if (!(c.timeLimit > 0))
         return badInput(err, Status::error("", "--time-limit", "must be a positive number of seconds"));
+    ArmVerifyOptions o;
+    o.queries = c.queries.value_or(job.verify.queries);
+    o.seed = c.seed.value_or(job.verify.seed);
+    o.minBlocked = c.blocked.value_or(job.verify.blocked);
+    o.referenceRuns = c.referenceRuns.value_or(job.verify.referenceRuns);
+    o.coverageSamples = c.coverageSamples.value_or(job.verify.coverageSamples);
+    o.querySeconds = c.timeLimit;
+    o.referenceSeconds = c.timeLimit;
+    if (isCompositeRoadmapFile(c.file))
+        return runCompositeVerify(c, job, o, out, err);
     auto rf = readRoadmapFile(c.file);
     if (!rf)
         return badInput(err, rf.status());
@@ -105,17 +111,9 @@ int runArmVerify(const VerifyCommand &c, const Job &job, std::ostream &out, std:
     fine.resolution /= 5.0;
     const collision::ArmSpace recheck(arm->world, fine);
 
-    ArmVerifyOptions o;
-    o.queries = c.queries.value_or(job.verify.queries);
-    o.seed = c.seed.value_or(job.verify.seed);
-    o.minBlocked = c.blocked.value_or(job.verify.blocked);
-    o.referenceRuns = c.referenceRuns.value_or(job.verify.referenceRuns);
-    o.coverageSamples = c.coverageSamples.value_or(job.verify.coverageSamples);
-    o.querySeconds = c.timeLimit;
     // Built from these very files in this very scene: the stored roadmap is valid as it stands.
     const bool trusted = !rf->meta.robotModelHash.empty() && rf->meta.robotModelHash == arm->modelHash;
     o.planner.trustRoadmap = trusted;
-    o.referenceSeconds = c.timeLimit;
     silenceOmpl();
     setOmplSeed(o.seed);
     const ArmVerifyReport r =
@@ -137,13 +135,13 @@ int runArmVerify(const VerifyCommand &c, const Job &job, std::ostream &out, std:
                          {"roadmap_trusted", trusted},
                          {"reference", "straight motion (unblocked) or best of " + std::to_string(o.referenceRuns) +
                                            " RRTConnect + PathSimplifier runs (blocked)"},
-                         {"random", groupJson(r.random)},
-                         {"blocked", groupJson(r.blocked)}};
+                         {"random", verifyGroupJson(r.random)},
+                         {"blocked", verifyGroupJson(r.blocked)}};
         out << j.dump(2) << "\n";
     }
     else
     {
-        printText(r, c.file, out);
+        printVerifyText(r, c.file, out);
         out << (trusted ? "  the roadmap's model hash matches the job's URDF, SRDF and scene: its edges are not re-checked\n"
                         : "  the roadmap was built for other model or scene files: its edges are checked lazily\n");
     }

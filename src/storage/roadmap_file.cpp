@@ -55,9 +55,59 @@ namespace h5
 {
 namespace
 {
+/// A 1-D dataset of fixed-length UTF-8 strings (NUL-terminated in a common width).
+bool writeStrings(hid_t grp, const char *name, const std::vector<std::string> &values)
+{
+    std::size_t width = 1;
+    for (const auto &nm : values)
+        width = std::max(width, nm.size() + 1);
+    std::vector<char> buf(width * values.size(), '\0');
+    for (std::size_t i = 0; i < values.size(); ++i)
+        std::copy(values[i].begin(), values[i].end(), buf.begin() + static_cast<long>(i * width));
+    Handle st(H5Tcopy(H5T_C_S1), H5Tclose);
+    H5Tset_size(st.get(), width);
+    H5Tset_strpad(st.get(), H5T_STR_NULLTERM);
+    H5Tset_cset(st.get(), H5T_CSET_UTF8);
+    hsize_t dims[1] = {values.size()};
+    return writeDataset(grp, name, st.get(), 1, dims, buf.data());
+}
+
+/// Reads what writeStrings wrote, expecting `count` strings. Returns why not, or "".
+std::string readStrings(hid_t grp, const char *name, std::size_t count, std::vector<std::string> &out)
+{
+    Handle ds(H5Dopen2(grp, name, H5P_DEFAULT), H5Dclose);
+    Handle ft(ds.ok() ? H5Dget_type(ds.get()) : -1, H5Tclose);
+    Handle sp(ds.ok() ? H5Dget_space(ds.get()) : -1, H5Sclose);
+    hsize_t jd[1] = {0};
+    if (!ft.ok() || !sp.ok() || H5Tget_class(ft.get()) != H5T_STRING || H5Tis_variable_str(ft.get()) > 0 ||
+        H5Sget_simple_extent_ndims(sp.get()) != 1)
+        return "must be a 1-D dataset of fixed-length strings";
+    H5Sget_simple_extent_dims(sp.get(), jd, nullptr);
+    if (jd[0] != count)
+        return "has " + std::to_string(jd[0]) + " names, dimension is " + std::to_string(count);
+    const std::size_t width = H5Tget_size(ft.get());
+    if (width == 0 || width > 4096)
+        return "string width out of range";
+    Handle mt(H5Tcopy(H5T_C_S1), H5Tclose);
+    H5Tset_size(mt.get(), width);
+    H5Tset_strpad(mt.get(), H5T_STR_NULLTERM);
+    H5Tset_cset(mt.get(), H5Tget_cset(ft.get()));
+    std::vector<char> buf(width * count + 1, '\0');
+    if (H5Dread(ds.get(), mt.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()) < 0)
+        return "cannot read";
+    out.clear();
+    for (std::size_t i = 0; i < count; ++i)
+    {
+        const char *b = buf.data() + i * width;
+        out.emplace_back(b, strnlen(b, width));
+    }
+    return "";
+}
+
 /// /roadmap/lower and /roadmap/upper (optional, docs/FORMAT.md). Returns the failed field, or
 /// an empty string.
-std::string writeBounds(hid_t grp, const RoadmapMetadata &meta, std::size_t dim, std::string &why)
+std::string writeBounds(hid_t grp, const RoadmapMetadata &meta, std::size_t dim, std::string &why,
+                        const std::string &root)
 {
     if (meta.lower.empty() && meta.upper.empty())
         return "";
@@ -65,7 +115,7 @@ std::string writeBounds(hid_t grp, const RoadmapMetadata &meta, std::size_t dim,
                                                                           {"upper", &meta.upper}};
     for (const auto &[name, values] : sets)
     {
-        const std::string field = std::string("/roadmap/") + name;
+        const std::string field = root + "/roadmap/" + name;
         if (values->size() != dim)
         {
             why = "has " + std::to_string(values->size()) + " values for dimension " + std::to_string(dim);
@@ -82,7 +132,7 @@ std::string writeBounds(hid_t grp, const RoadmapMetadata &meta, std::size_t dim,
 }
 
 /// Reads the optional bounds; a file without them gives empty vectors.
-Status readBounds(hid_t grp, const std::string &path, std::size_t dim, RoadmapMetadata &m)
+Status readBounds(hid_t grp, const std::string &path, std::size_t dim, RoadmapMetadata &m, const std::string &root)
 {
     const bool hasLower = H5Lexists(grp, "lower", H5P_DEFAULT) > 0, hasUpper = H5Lexists(grp, "upper", H5P_DEFAULT) > 0;
     if (!hasLower && !hasUpper)
@@ -91,7 +141,7 @@ Status readBounds(hid_t grp, const std::string &path, std::size_t dim, RoadmapMe
     const char *names[2] = {"lower", "upper"};
     for (int k = 0; k < 2; ++k)
     {
-        const std::string field = std::string("/roadmap/") + names[k];
+        const std::string field = root + "/roadmap/" + names[k];
         std::vector<hsize_t> dims;
         std::string why;
         if (!readDataset(grp, names[k], H5T_NATIVE_DOUBLE, 1, dims, *outs[k], why))
@@ -102,7 +152,7 @@ Status readBounds(hid_t grp, const std::string &path, std::size_t dim, RoadmapMe
     }
     for (std::size_t i = 0; i < dim; ++i)
         if (!std::isfinite(m.lower[i]) || !std::isfinite(m.upper[i]) || m.lower[i] > m.upper[i])
-            return Status::error(path, "/roadmap/lower", "column " + std::to_string(i) +
+            return Status::error(path, root + "/roadmap/lower", "column " + std::to_string(i) +
                                                              ": bounds not finite or lower > upper");
     return Status::ok();
 }
@@ -118,22 +168,23 @@ void setTempFile(const std::string &tmp)
     g_tempFile[0] = tmp.empty() ? '\0' : tmp[0];
 }
 
-Status writeRoadmapGroup(hid_t file, const Roadmap &g, const RoadmapMetadata &meta, const std::vector<Edge> &sorted)
+Status writeRoadmapGroup(hid_t file, const Roadmap &g, const RoadmapMetadata &meta, const std::vector<Edge> &sorted,
+                         const std::string &root)
 {
     auto fail = [&](const std::string &field, const std::string &msg) { return Status::error("", field, msg); };
     Handle grp(H5Gcreate2(file, "roadmap", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
     if (!grp.ok())
-        return fail("/roadmap", "cannot create group");
+        return fail(root + "/roadmap", "cannot create group");
     const hsize_t n = g.numVertices(), d = g.dimension();
     hsize_t vdims[2] = {n, d};
     if (!writeDataset(grp.get(), "vertices", H5T_IEEE_F64LE, 2, vdims, g.states().data()))
-        return fail("/roadmap/vertices", "write failed");
+        return fail(root + "/roadmap/vertices", "write failed");
     std::vector<std::uint8_t> types(n);
     for (VertexId v = 0; v < n; ++v)
         types[v] = static_cast<std::uint8_t>(g.type(v));
     hsize_t tdims[1] = {n};
     if (!writeDataset(grp.get(), "vertex_types", H5T_STD_U8LE, 1, tdims, types.data()))
-        return fail("/roadmap/vertex_types", "write failed");
+        return fail(root + "/roadmap/vertex_types", "write failed");
     const auto edges = g.edges();
     std::vector<std::uint64_t> ev(edges.size() * 2);
     std::vector<double> ew(edges.size());
@@ -145,9 +196,9 @@ Status writeRoadmapGroup(hid_t file, const Roadmap &g, const RoadmapMetadata &me
     }
     hsize_t edims[2] = {edges.size(), 2}, wdims[1] = {edges.size()};
     if (!writeDataset(grp.get(), "edges", H5T_STD_U64LE, 2, edims, ev.data()))
-        return fail("/roadmap/edges", "write failed");
+        return fail(root + "/roadmap/edges", "write failed");
     if (!writeDataset(grp.get(), "edge_weights", H5T_IEEE_F64LE, 1, wdims, ew.data()))
-        return fail("/roadmap/edge_weights", "write failed");
+        return fail(root + "/roadmap/edge_weights", "write failed");
     std::string typeNames;
     for (int t = 0; t < kNumStoredVertexTypes; ++t)
         typeNames += std::string(t ? "," : "") + vertexTypeName(static_cast<VertexType>(t));
@@ -163,39 +214,28 @@ Status writeRoadmapGroup(hid_t file, const Roadmap &g, const RoadmapMetadata &me
               writeAttr(r, "vertex_type_names", typeNames) &&
               writeAttr(r, "content_hash", contentHash(g, sorted));
     if (!ok)
-        return fail("/roadmap", "cannot write attributes");
+        return fail(root + "/roadmap", "cannot write attributes");
     if (!meta.robotModel.empty() &&
         !(writeAttr(r, "robot_model", meta.robotModel) && writeAttr(r, "robot_model_hash", meta.robotModelHash)))
-        return fail("/roadmap@robot_model", "cannot write attributes");
+        return fail(root + "/roadmap@robot_model", "cannot write attributes");
     if (!meta.jointNames.empty())
     {
         if (meta.jointNames.size() != g.dimension())
-            return fail("/roadmap/joint_names", "has " + std::to_string(meta.jointNames.size()) +
+            return fail(root + "/roadmap/joint_names", "has " + std::to_string(meta.jointNames.size()) +
                                                     " names for dimension " + std::to_string(g.dimension()));
-        std::size_t width = 1;
-        for (const auto &nm : meta.jointNames)
-            width = std::max(width, nm.size() + 1);
-        std::vector<char> buf(width * meta.jointNames.size(), '\0');
-        for (std::size_t i = 0; i < meta.jointNames.size(); ++i)
-            std::copy(meta.jointNames[i].begin(), meta.jointNames[i].end(), buf.begin() + static_cast<long>(i * width));
-        Handle st(H5Tcopy(H5T_C_S1), H5Tclose);
-        H5Tset_size(st.get(), width);
-        H5Tset_strpad(st.get(), H5T_STR_NULLTERM);
-        H5Tset_cset(st.get(), H5T_CSET_UTF8);
-        hsize_t jdims[1] = {meta.jointNames.size()};
-        if (!writeDataset(grp.get(), "joint_names", st.get(), 1, jdims, buf.data()))
-            return fail("/roadmap/joint_names", "write failed");
+        if (!writeStrings(grp.get(), "joint_names", meta.jointNames))
+            return fail(root + "/roadmap/joint_names", "write failed");
     }
     std::string boundsWhy;
-    const std::string boundsField = writeBounds(grp.get(), meta, g.dimension(), boundsWhy);
+    const std::string boundsField = writeBounds(grp.get(), meta, g.dimension(), boundsWhy, root);
     if (!boundsField.empty())
         return fail(boundsField, boundsWhy);
     Handle md(H5Gcreate2(file, "metadata", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
     if (!md.ok() || !writeAttr(md.get(), "job_yaml", meta.jobText))
-        return fail("/metadata", "cannot write");
+        return fail(root + "/metadata", "cannot write");
     for (const auto &[k, v] : meta.extra)
         if (!writeAttr(md.get(), k.c_str(), v))
-            return fail("/metadata/" + k, "cannot write");
+            return fail(root + "/metadata/" + k, "cannot write");
     return Status::ok();
 }
 
@@ -226,62 +266,62 @@ Status atomicWrite(const std::string &path, const std::function<Status(hid_t fil
     return committed;
 }
 
-Result<RawRoadmap> readRoadmapGroup(hid_t file, const std::string &path)
+Result<RawRoadmap> readRoadmapGroup(hid_t file, const std::string &path, const std::string &root)
 {
     if (H5Lexists(file, "roadmap", H5P_DEFAULT) <= 0)
-        return Status::error(path, "/roadmap", "missing group");
+        return Status::error(path, root + "/roadmap", "missing group");
     Handle grp(H5Gopen2(file, "roadmap", H5P_DEFAULT), H5Gclose);
     if (!grp.ok())
-        return Status::error(path, "/roadmap", "cannot open group");
+        return Status::error(path, root + "/roadmap", "cannot open group");
     const hid_t r = grp.get();
     RawRoadmap out;
     if (!readAttr(r, "format_version", H5T_NATIVE_INT, &out.formatVersion))
-        return Status::error(path, "/roadmap@format_version", "missing attribute");
+        return Status::error(path, root + "/roadmap@format_version", "missing attribute");
     if (out.formatVersion != kRoadmapFormatVersion)
-        return Status::error(path, "/roadmap@format_version",
+        return Status::error(path, root + "/roadmap@format_version",
                              "unsupported version " + std::to_string(out.formatVersion) + " (this build reads " +
                                  std::to_string(kRoadmapFormatVersion) + ")");
     std::uint64_t dim = 0;
     if (!readAttr(r, "dimension", H5T_NATIVE_UINT64, &dim) || dim == 0 || dim > 64)
-        return Status::error(path, "/roadmap@dimension", "missing or out of range");
+        return Status::error(path, root + "/roadmap@dimension", "missing or out of range");
     std::vector<hsize_t> dims;
     std::vector<double> states;
     std::string why;
     if (!readDataset(r, "vertices", H5T_NATIVE_DOUBLE, 2, dims, states, why))
-        return Status::error(path, "/roadmap/vertices", why);
+        return Status::error(path, root + "/roadmap/vertices", why);
     if (dims[1] != dim)
-        return Status::error(path, "/roadmap/vertices", "has " + std::to_string(dims[1]) + " columns, dimension is " +
+        return Status::error(path, root + "/roadmap/vertices", "has " + std::to_string(dims[1]) + " columns, dimension is " +
                                                             std::to_string(dim));
     const std::size_t n = dims[0];
     for (double x : states)
         if (!std::isfinite(x))
-            return Status::error(path, "/roadmap/vertices", "contains a non-finite value");
+            return Status::error(path, root + "/roadmap/vertices", "contains a non-finite value");
     std::vector<std::uint8_t> types;
     if (!readDataset(r, "vertex_types", H5T_NATIVE_UINT8, 1, dims, types, why))
-        return Status::error(path, "/roadmap/vertex_types", why);
+        return Status::error(path, root + "/roadmap/vertex_types", why);
     if (dims[0] != n)
-        return Status::error(path, "/roadmap/vertex_types", "length differs from the vertex count");
+        return Status::error(path, root + "/roadmap/vertex_types", "length differs from the vertex count");
     for (auto t : types)
         if (t >= kNumStoredVertexTypes)
-            return Status::error(path, "/roadmap/vertex_types", "unknown type " + std::to_string(t));
+            return Status::error(path, root + "/roadmap/vertex_types", "unknown type " + std::to_string(t));
     std::vector<std::uint64_t> ev;
     if (!readDataset(r, "edges", H5T_NATIVE_UINT64, 2, dims, ev, why))
-        return Status::error(path, "/roadmap/edges", why);
+        return Status::error(path, root + "/roadmap/edges", why);
     if (dims[1] != 2)
-        return Status::error(path, "/roadmap/edges", "must have 2 columns");
+        return Status::error(path, root + "/roadmap/edges", "must have 2 columns");
     const std::size_t e = dims[0];
     std::vector<double> weights;
     if (!readDataset(r, "edge_weights", H5T_NATIVE_DOUBLE, 1, dims, weights, why))
-        return Status::error(path, "/roadmap/edge_weights", why);
+        return Status::error(path, root + "/roadmap/edge_weights", why);
     if (dims[0] != e)
-        return Status::error(path, "/roadmap/edge_weights", "length differs from the edge count");
+        return Status::error(path, root + "/roadmap/edge_weights", "length differs from the edge count");
     for (std::size_t i = 0; i < e; ++i)
     {
         const auto u = ev[2 * i], v = ev[2 * i + 1];
         if (u >= n || v >= n || u >= v)
-            return Status::error(path, "/roadmap/edges", "row " + std::to_string(i) + " is not a pair u < v < N");
+            return Status::error(path, root + "/roadmap/edges", "row " + std::to_string(i) + " is not a pair u < v < N");
         if (i > 0 && (ev[2 * i - 2] > u || (ev[2 * i - 2] == u && ev[2 * i - 1] >= v)))
-            return Status::error(path, "/roadmap/edges", "row " + std::to_string(i) + " repeats an edge or is out of order");
+            return Status::error(path, root + "/roadmap/edges", "row " + std::to_string(i) + " repeats an edge or is out of order");
     }
     out.dimension = dim;
     out.weights = std::move(weights);
@@ -305,38 +345,17 @@ Result<RawRoadmap> readRoadmapGroup(hid_t file, const std::string &path)
     readAttr(r, "robot_model_hash", m.robotModelHash);
     if (H5Lexists(r, "joint_names", H5P_DEFAULT) > 0)
     {
-        Handle ds(H5Dopen2(r, "joint_names", H5P_DEFAULT), H5Dclose);
-        Handle ft(ds.ok() ? H5Dget_type(ds.get()) : -1, H5Tclose);
-        Handle sp(ds.ok() ? H5Dget_space(ds.get()) : -1, H5Sclose);
-        hsize_t jd[1] = {0};
-        if (!ft.ok() || !sp.ok() || H5Tget_class(ft.get()) != H5T_STRING || H5Tis_variable_str(ft.get()) > 0 ||
-            H5Sget_simple_extent_ndims(sp.get()) != 1)
-            return Status::error(path, "/roadmap/joint_names", "must be a 1-D dataset of fixed-length strings");
-        H5Sget_simple_extent_dims(sp.get(), jd, nullptr);
-        if (jd[0] != dim)
-            return Status::error(path, "/roadmap/joint_names", "has " + std::to_string(jd[0]) + " names, dimension is " +
-                                                                    std::to_string(dim));
-        const std::size_t width = H5Tget_size(ft.get());
-        Handle mt(H5Tcopy(H5T_C_S1), H5Tclose);
-        H5Tset_size(mt.get(), width);
-        H5Tset_strpad(mt.get(), H5T_STR_NULLTERM);
-        H5Tset_cset(mt.get(), H5Tget_cset(ft.get()));
-        std::vector<char> buf(width * dim + 1, '\0');
-        if (H5Dread(ds.get(), mt.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()) < 0)
-            return Status::error(path, "/roadmap/joint_names", "cannot read");
-        for (std::size_t i = 0; i < dim; ++i)
-        {
-            const char *b = buf.data() + i * width;
-            m.jointNames.emplace_back(b, strnlen(b, width));
-        }
+        const std::string why = readStrings(r, "joint_names", dim, m.jointNames);
+        if (!why.empty())
+            return Status::error(path, root + "/roadmap/joint_names", why);
     }
-    const Status bounds = readBounds(r, path, dim, m);
+    const Status bounds = readBounds(r, path, dim, m, root);
     if (!bounds)
         return bounds;
     if (!(m.delta > 0))
-        return Status::error(path, "/roadmap@delta", "missing or not positive");
+        return Status::error(path, root + "/roadmap@delta", "missing or not positive");
     if (!readAttr(r, "content_hash", out.contentHash))
-        return Status::error(path, "/roadmap@content_hash", "missing attribute");
+        return Status::error(path, root + "/roadmap@content_hash", "missing attribute");
     if (H5Lexists(file, "metadata", H5P_DEFAULT) > 0)
     {
         Handle md(H5Gopen2(file, "metadata", H5P_DEFAULT), H5Gclose);
@@ -346,7 +365,8 @@ Result<RawRoadmap> readRoadmapGroup(hid_t file, const std::string &path)
     return out;
 }
 
-Result<Roadmap> makeRoadmap(const RawRoadmap &raw, const std::string &path, const std::vector<std::uint64_t> &rowOrder)
+Result<Roadmap> makeRoadmap(const RawRoadmap &raw, const std::string &path, const std::vector<std::uint64_t> &rowOrder,
+                            const std::string &root)
 {
     Roadmap g(raw.dimension);
     const std::size_t n = raw.numVertices(), e = raw.numEdges();
@@ -373,9 +393,9 @@ Result<Roadmap> makeRoadmap(const RawRoadmap &raw, const std::string &path, cons
         h.updateValue<double>(w);
     }
     if (raw.contentHash != h.hex())
-        return Status::error(path, "/roadmap@content_hash", "does not match the data (file corrupt or edited)");
+        return Status::error(path, root + "/roadmap@content_hash", "does not match the data (file corrupt or edited)");
     if (badWeight != e)
-        return Status::error(path, "/roadmap/edge_weights", "row " + std::to_string(badWeight) +
+        return Status::error(path, root + "/roadmap/edge_weights", "row " + std::to_string(badWeight) +
                                                                 " is not the L1 length of its edge (file corrupt or edited)");
     // Rows are unique and u < v < N (checked on reading): add them without look-ups.
     std::vector<std::uint32_t> degree(n, 0);
@@ -426,6 +446,193 @@ Result<RoadmapFile> readRoadmapFile(const std::string &path)
     out.meta = std::move(raw->meta);
     out.contentHash = raw->contentHash;
     out.formatVersion = raw->formatVersion;
+    return out;
+}
+
+// ---- Composite roadmap files ----
+
+std::string compositeContentHash(const std::vector<std::string> &jointNames, const std::vector<std::string> &partHashes)
+{
+    Fnv1a h;
+    h.updateValue<std::uint64_t>(jointNames.size());
+    for (const std::string &n : jointNames)
+        h.updateString(n);
+    h.updateValue<std::uint64_t>(partHashes.size());
+    for (const std::string &p : partHashes)
+        h.updateString(p);
+    return h.hex();
+}
+
+namespace
+{
+/// columns[k][i] from the names; an error message naming what is wrong, or "".
+std::string compositeColumns(const std::vector<std::string> &names, const std::vector<std::vector<std::string>> &partNames,
+                             std::vector<std::vector<std::size_t>> &columns, std::size_t &badPart)
+{
+    std::vector<int> owner(names.size(), -1);
+    columns.assign(partNames.size(), {});
+    for (std::size_t k = 0; k < partNames.size(); ++k)
+    {
+        badPart = k;
+        if (partNames[k].empty())
+            return "has no joint names";
+        for (const std::string &n : partNames[k])
+        {
+            const auto it = std::find(names.begin(), names.end(), n);
+            if (it == names.end())
+                return "joint '" + n + "' is not one of the composite's joints";
+            const std::size_t c = static_cast<std::size_t>(it - names.begin());
+            if (owner[c] >= 0)
+                return "joint '" + n + "' is also in part " + std::to_string(owner[c]);
+            owner[c] = static_cast<int>(k);
+            columns[k].push_back(c);
+        }
+    }
+    for (std::size_t c = 0; c < names.size(); ++c)
+        if (owner[c] < 0)
+        {
+            badPart = partNames.size();
+            return "joint '" + names[c] + "' is in no part";
+        }
+    return "";
+}
+}  // namespace
+
+bool isCompositeRoadmapFile(const std::string &path)
+{
+    auto file = h5::openForRead(path);
+    return file && H5Lexists(file->get(), "composite", H5P_DEFAULT) > 0;
+}
+
+Status writeCompositeRoadmapFile(const std::string &path, const std::vector<std::string> &jointNames,
+                                 const std::vector<const RoadmapFile *> &parts, const RoadmapMetadata &meta)
+{
+    using h5::Handle;
+    if (parts.size() < 2)
+        return Status::error(path, "/composite", "needs at least two parts");
+    std::vector<std::vector<std::string>> partNames;
+    std::vector<std::string> hashes;
+    for (const RoadmapFile *p : parts)
+    {
+        partNames.push_back(p->meta.jointNames);
+        hashes.push_back(roadmapContentHash(p->roadmap));
+    }
+    std::vector<std::vector<std::size_t>> columns;
+    std::size_t bad = 0;
+    const std::string why = compositeColumns(jointNames, partNames, columns, bad);
+    if (!why.empty())
+        return Status::error(path, bad < parts.size() ? "/composite/part_" + std::to_string(bad) + "/roadmap/joint_names"
+                                                      : "/composite/joint_names",
+                             why);
+    return h5::atomicWrite(path, [&](hid_t file) {
+        auto fail = [&](const std::string &field, const std::string &msg) { return Status::error("", field, msg); };
+        Handle grp(H5Gcreate2(file, "composite", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+        if (!grp.ok())
+            return fail("/composite", "cannot create group");
+        const hid_t c = grp.get();
+        if (!(h5::writeAttrI(c, "format_version", kRoadmapFormatVersion) &&
+              h5::writeAttrU64(c, "dimension", jointNames.size()) && h5::writeAttrU64(c, "parts", parts.size()) &&
+              h5::writeAttr(c, "algorithm", std::string("composite")) &&
+              h5::writeAttr(c, "robot_model", meta.robotModel) &&
+              h5::writeAttr(c, "robot_model_hash", meta.robotModelHash) &&
+              h5::writeAttr(c, "content_hash", compositeContentHash(jointNames, hashes))))
+            return fail("/composite", "cannot write attributes");
+        if (!h5::writeStrings(c, "joint_names", jointNames))
+            return fail("/composite/joint_names", "write failed");
+        for (std::size_t k = 0; k < parts.size(); ++k)
+        {
+            const std::string name = "part_" + std::to_string(k);
+            Handle pg(H5Gcreate2(c, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+            if (!pg.ok())
+                return fail("/composite/" + name, "cannot create group");
+            const Status st = h5::writeRoadmapGroup(pg.get(), parts[k]->roadmap, parts[k]->meta,
+                                                    parts[k]->roadmap.edges(), "/composite/" + name);
+            if (!st)
+                return st;
+        }
+        Handle md(H5Gcreate2(file, "metadata", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+        if (!md.ok() || !h5::writeAttr(md.get(), "job_yaml", meta.jobText))
+            return fail("/metadata", "cannot write");
+        return Status::ok();
+    });
+}
+
+Result<CompositeRoadmapFile> readCompositeRoadmapFile(const std::string &path)
+{
+    using h5::Handle;
+    auto file = h5::openForRead(path);
+    if (!file)
+        return file.status();
+    if (H5Lexists(file->get(), "composite", H5P_DEFAULT) <= 0)
+        return Status::error(path, "/composite", "missing group (not a composite roadmap file)");
+    Handle grp(H5Gopen2(file->get(), "composite", H5P_DEFAULT), H5Gclose);
+    if (!grp.ok())
+        return Status::error(path, "/composite", "cannot open group");
+    const hid_t c = grp.get();
+    CompositeRoadmapFile out;
+    if (!h5::readAttr(c, "format_version", H5T_NATIVE_INT, &out.formatVersion))
+        return Status::error(path, "/composite@format_version", "missing attribute");
+    if (out.formatVersion != kRoadmapFormatVersion)
+        return Status::error(path, "/composite@format_version",
+                             "unsupported version " + std::to_string(out.formatVersion) + " (this build reads " +
+                                 std::to_string(kRoadmapFormatVersion) + ")");
+    std::uint64_t dim = 0, count = 0;
+    if (!h5::readAttr(c, "dimension", H5T_NATIVE_UINT64, &dim) || dim == 0 || dim > 64)
+        return Status::error(path, "/composite@dimension", "missing or out of range");
+    if (!h5::readAttr(c, "parts", H5T_NATIVE_UINT64, &count) || count < 2 || count > dim)
+        return Status::error(path, "/composite@parts", "missing or out of range (2 ... dimension)");
+    if (H5Lexists(c, "joint_names", H5P_DEFAULT) <= 0)
+        return Status::error(path, "/composite/joint_names", "missing");
+    const std::string namesWhy = h5::readStrings(c, "joint_names", dim, out.jointNames);
+    if (!namesWhy.empty())
+        return Status::error(path, "/composite/joint_names", namesWhy);
+    std::vector<std::vector<std::string>> partNames;
+    std::vector<std::string> hashes;
+    for (std::uint64_t k = 0; k < count; ++k)
+    {
+        const std::string name = "part_" + std::to_string(k), root = "/composite/" + name;
+        if (H5Lexists(c, name.c_str(), H5P_DEFAULT) <= 0)
+            return Status::error(path, root, "missing group");
+        Handle pg(H5Gopen2(c, name.c_str(), H5P_DEFAULT), H5Gclose);
+        if (!pg.ok())
+            return Status::error(path, root, "cannot open group");
+        auto raw = h5::readRoadmapGroup(pg.get(), path, root);
+        if (!raw)
+            return raw.status();
+        if (raw->meta.jointNames.empty())
+            return Status::error(path, root + "/roadmap/joint_names", "missing (a part needs its joint names)");
+        auto g = h5::makeRoadmap(*raw, path, {}, root);
+        if (!g)
+            return g.status();
+        RoadmapFile part;
+        part.roadmap = std::move(*g);
+        part.meta = std::move(raw->meta);
+        part.contentHash = raw->contentHash;
+        part.formatVersion = raw->formatVersion;
+        partNames.push_back(part.meta.jointNames);
+        hashes.push_back(part.contentHash);
+        out.parts.push_back(std::move(part));
+    }
+    std::size_t bad = 0;
+    const std::string why = compositeColumns(out.jointNames, partNames, out.columns, bad);
+    if (!why.empty())
+        return Status::error(path, bad < count ? "/composite/part_" + std::to_string(bad) + "/roadmap/joint_names"
+                                               : "/composite/joint_names",
+                             why);
+    h5::readAttr(c, "robot_model", out.meta.robotModel);
+    h5::readAttr(c, "robot_model_hash", out.meta.robotModelHash);
+    out.meta.algorithm = "composite";
+    out.meta.jointNames = out.jointNames;
+    if (!h5::readAttr(c, "content_hash", out.contentHash))
+        return Status::error(path, "/composite@content_hash", "missing attribute");
+    if (out.contentHash != compositeContentHash(out.jointNames, hashes))
+        return Status::error(path, "/composite@content_hash", "does not match the parts (file corrupt or edited)");
+    if (H5Lexists(file->get(), "metadata", H5P_DEFAULT) > 0)
+    {
+        Handle md(H5Gopen2(file->get(), "metadata", H5P_DEFAULT), H5Gclose);
+        if (md.ok())
+            h5::readAttr(md.get(), "job_yaml", out.meta.jobText);
+    }
     return out;
 }
 }  // namespace bolt

@@ -16,7 +16,10 @@ namespace bolt::h5
 std::string contentHash(const Roadmap &g, const std::vector<Edge> &sorted);
 
 /// Writes /roadmap and /metadata; `sorted` is g.edges() (callers that have it already pass it).
-Status writeRoadmapGroup(hid_t file, const Roadmap &g, const RoadmapMetadata &meta, const std::vector<Edge> &sorted);
+/// `file` may be a group: the two groups are created inside it, and errors name the fields
+/// under `root` (the group's path, "" for the file's root).
+Status writeRoadmapGroup(hid_t file, const Roadmap &g, const RoadmapMetadata &meta, const std::vector<Edge> &sorted,
+                         const std::string &root = "");
 
 /// /roadmap as stored, checked for shape and range but not yet turned into a Roadmap.
 struct RawRoadmap
@@ -32,10 +35,12 @@ struct RawRoadmap
     std::size_t numVertices() const { return types.size(); }
     std::size_t numEdges() const { return edges.size() / 2; }
 };
-/// Errors name `path` and the dataset or attribute.
-Result<RawRoadmap> readRoadmapGroup(hid_t file, const std::string &path);
+/// Errors name `path` and the dataset or attribute (under `root`, the path of the group `file`
+/// stands for, "" for the file's root).
+Result<RawRoadmap> readRoadmapGroup(hid_t file, const std::string &path, const std::string &root = "");
 
 /// Builds the roadmap, adding the edges in the given order of rows (empty: file order), and
 /// checks the stored content hash.
-Result<Roadmap> makeRoadmap(const RawRoadmap &raw, const std::string &path, const std::vector<std::uint64_t> &rowOrder);
+Result<Roadmap> makeRoadmap(const RawRoadmap &raw, const std::string &path, const std::vector<std::uint64_t> &rowOrder,
+                            const std::string &root = "");
 }  // namespace bolt::h5

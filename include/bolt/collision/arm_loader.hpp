@@ -27,6 +27,11 @@ struct ArmSpec
     double resolution = 0.02;  ///< ArmSpaceOptions::resolution (rad)
     bool convexHulls = false;  ///< WorldOptions::convexHulls
     bool selfCollision = true;
+    /// Leave out of every check the links that a movable joint outside the planning joints
+    /// moves (WorldOptions::ignoredLinks): one arm of a multi-arm robot on its own, a part of a
+    /// composite roadmap; the arm-arm pairs are then the composite's to check. Default false:
+    /// the other joints hold their passive values and their links are checked where they are.
+    bool ignorePassiveLinks = false;
     std::string fieldPrefix = "space.robot";  ///< how errors name the spec's fields
 };
 
@@ -41,6 +46,10 @@ struct LoadedArm
 };
 
 Result<LoadedArm> loadArm(const ArmSpec &spec);
+
+/// The links that a movable joint outside the planning variables moves: every link below such a
+/// joint (a mimic joint counts as its source joint). Sorted link indices.
+std::vector<int> passiveLinks(const robot::RobotModel &model);
 
 /// LoadedArm::modelHash of the spec's files without loading them: FNV-1a over the bytes of the
 /// URDF, SRDF and scene, in that order, skipping empty paths. Lets a caller that plans in another

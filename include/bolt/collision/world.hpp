@@ -66,6 +66,10 @@ struct WorldOptions
     /// Answers are unchanged; only speed differs.
     bool hullPrefilter = true;
     std::uint64_t seed = 1;  ///< seed of the ordering samples (stream 0)
+    /// Links (indices into the model's links) left out of every check, as if they had no
+    /// geometry: no self pair and no obstacle pair involves them. For one arm of a robot with
+    /// several (a composite roadmap's part): the links the other arms move. Default none.
+    std::vector<int> ignoredLinks;
     /// Throws std::invalid_argument when orderingSamples < 0.
     void validate() const;
 };

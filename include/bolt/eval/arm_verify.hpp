@@ -22,12 +22,14 @@
 //   that see (a valid straight motion) a roadmap vertex within Delta.
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "bolt/graph/roadmap.hpp"
 #include "bolt/omplbridge/roadmap_planner.hpp"
 #include "bolt/space/cspace.hpp"
+#include "bolt/spanner/composite.hpp"
 
 namespace bolt
 {
@@ -99,6 +101,31 @@ struct ArmVerifyReport
 
 /// Quantile q in [0, 1] of the values (nearest rank; 0 for none).
 double quantile(std::vector<double> values, double q);
+
+/// What the verification asks of the roadmap under test: a planner on it (`clear` may be empty)
+/// and the coverage test (does a valid state see the roadmap).
+struct QueryEngine
+{
+    std::function<void()> clear;
+    std::function<PlanResult(const std::vector<double> &start, const std::vector<double> &goal, double seconds)> plan;
+    std::function<bool(const double *q)> sees;
+};
+
+/// The verification of any query engine: the query set, the reference and the figures as
+/// described above; `delta` sets the additive term (4 delta) of the stretch bound. The vertex,
+/// edge and component counts are left 0 (the caller knows its roadmap).
+ArmVerifyReport verifyQueries(const QueryEngine &engine, const CSpace &space, const CSpace &recheck, double delta,
+                              double stretch, const ArmVerifyOptions &options);
+
+/// Verification of a composite roadmap (spanner/composite.hpp) in the full space `space`: the
+/// CompositePlanner answers the queries; coverage is CompositePlanner::sees; the additive term
+/// is 4 x the sum of the parts' Deltas; vertices and edges are the parts' sums, components and
+/// the largest component the products of the parts' (the product graph's). `stretch` is
+/// reported against (the parts' stretch: the product has no guarantee of its own where the
+/// parts meet).
+ArmVerifyReport verifyCompositeRoadmap(const std::vector<CompositePart> &parts, const CSpace &space,
+                                       const CSpace &recheck, double stretch, const ArmVerifyOptions &options,
+                                       const CompositeOptions &composite = {});
 
 /// Runs the verification. `space` is the planning checker (the build's scene or another one),
 /// `recheck` the same environment at a finer motion resolution; `delta` and `stretch` are the

@@ -134,6 +134,18 @@ struct EstimateCommand
 };
 int runEstimate(const EstimateCommand &c, std::ostream &out, std::ostream &err);
 
+/// `bolt compose` (src/run/composite_command.cpp): a composite roadmap file (docs/FORMAT.md
+/// "Composite roadmap file") of part roadmaps of the job's robot: each part built for the same
+/// URDF, SRDF and scene (robot_model_hash) over some of its planning joints, together every
+/// joint once. `bolt verify` on the result searches the parts' product (spanner/composite.hpp).
+struct ComposeCommand
+{
+    std::string job, out;
+    std::vector<std::string> parts;
+    bool json = false;
+};
+int runCompose(const ComposeCommand &c, std::ostream &out, std::ostream &err);
+
 /// `bolt spars2-ompl` (src/run/spars2_command.cpp): OMPL's SPARStwo on the job's space with the
 /// job's Delta, delta, t and M, stopped at M failures or after `seconds`, written to `out` as a
 /// roadmap file (algorithm "ompl-spars2"), for comparisons at equal build time.

@@ -54,6 +54,35 @@ Status writeRoadmapFile(const std::string &path, const Roadmap &g, const Roadmap
 /// Errors name the file and the dataset or attribute that is missing or wrong.
 Result<RoadmapFile> readRoadmapFile(const std::string &path);
 
+/// A composite roadmap (docs/FORMAT.md "Composite roadmap file"): the roadmaps of a robot's
+/// parts (one per arm, each over some of its planning joints and built with the other arms'
+/// links left out), searched as their product (spanner/composite.hpp). One file a query loads.
+struct CompositeRoadmapFile
+{
+    /// The robot's planning joints in the composite's column order (/composite/joint_names).
+    std::vector<std::string> jointNames;
+    /// The parts (/composite/part_K); each part's meta.jointNames is a subset of jointNames.
+    std::vector<RoadmapFile> parts;
+    /// columns[k][i]: the composite column of part k's column i (from the joint names).
+    std::vector<std::vector<std::size_t>> columns;
+    /// /composite attributes: robot_model, robot_model_hash; /metadata: job_yaml.
+    RoadmapMetadata meta;
+    std::string contentHash;  ///< FNV-1a over the joint names and the parts' content hashes
+    int formatVersion = 0;
+};
+
+/// True when the file has a /composite group (an HDF5 file that cannot be opened: false).
+bool isCompositeRoadmapFile(const std::string &path);
+/// Writes a composite of `parts` (each with joint names; together they must name every one of
+/// `jointNames` exactly once). meta: robotModel, robotModelHash, jobText are stored. Crash-safe
+/// like writeRoadmapFile. Errors name the part and the field.
+Status writeCompositeRoadmapFile(const std::string &path, const std::vector<std::string> &jointNames,
+                                 const std::vector<const RoadmapFile *> &parts, const RoadmapMetadata &meta);
+/// Errors name the file and the dataset or attribute (/composite/part_K/roadmap/... in a part).
+Result<CompositeRoadmapFile> readCompositeRoadmapFile(const std::string &path);
+/// The content hash of a composite: FNV-1a over the joint names and the parts' content hashes.
+std::string compositeContentHash(const std::vector<std::string> &jointNames, const std::vector<std::string> &partHashes);
+
 /// Removes the temp file of a write in progress, if any: async-signal-safe, for a handler that
 /// exits at once (the target file is never touched before the final rename).
 void removePendingTempFile() noexcept;

@@ -6,7 +6,10 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "bolt/collision/arm_loader.hpp"
+#include "bolt/eval/arm_verify.hpp"
 #include "bolt/run/commands.hpp"
 #include "bolt/run/job.hpp"
 #include "bolt/storage/roadmap_file.hpp"
@@ -32,4 +35,16 @@ Status jointNamesMatch(const RoadmapFile &rf, const std::string &file, const col
 /// The robot-job halves of runVerify and runRender, given the job those loaded.
 int runArmVerify(const VerifyCommand &c, const Job &job, std::ostream &out, std::ostream &err);
 int runArmRender(const RenderCommand &c, const Job &job, std::ostream &out, std::ostream &err);
+
+/// bolt verify on a composite roadmap file (run/composite_command.cpp), with the options the
+/// robot half resolved from the flags and the job.
+int runCompositeVerify(const VerifyCommand &c, const Job &job, const ArmVerifyOptions &options, std::ostream &out,
+                       std::ostream &err);
+/// The arms of a composite's parts: the job's robot with each part's joints as the planning
+/// joints and the other joints' links left out (ArmSpec::ignorePassiveLinks).
+Result<std::vector<collision::LoadedArm>> compositePartArms(const Job &job, const CompositeRoadmapFile &cf);
+
+/// The arm verification's figures of one query set, as bolt verify --json prints them, and its table.
+nlohmann::json verifyGroupJson(const ArmVerifyGroup &g);
+void printVerifyText(const ArmVerifyReport &r, const std::string &file, std::ostream &out);
 }  // namespace bolt::detail
