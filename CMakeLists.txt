@@ -11,6 +11,10 @@ endif()
 
 option(BOLT_BUILD_TESTS "Build the unit and integration tests" ON)
 
+include(GNUInstallDirs)
+# Installed programs keep the folders of the libraries they link outside the system's (Debian's
+# HDF5 lives in /usr/lib/x86_64-linux-gnu/hdf5/serial).
+set(CMAKE_INSTALL_RPATH_USE_LINK_PATH TRUE)
 include(cmake/BoltDependencies.cmake)
 
 # Warnings are set per target (STYLE.md: no global flags that change results).

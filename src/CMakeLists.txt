@@ -10,7 +10,12 @@ function(bolt_module name)
   target_include_directories(bolt_${name} PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
   target_link_libraries(bolt_${name} PUBLIC ${M_PUBLIC_DEPS} PRIVATE ${M_PRIVATE_DEPS} bolt_warnings)
-  set_target_properties(bolt_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  set_target_properties(bolt_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME ${name})
+  # The library modules are installed (README "Using Bolt as a library"); the application layer
+  # (run: the CLI commands) is not.
+  if(NOT name STREQUAL "run")
+    install(TARGETS bolt_${name} EXPORT boltTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  endif()
 endfunction()
 
 bolt_module(util SOURCES util/status.cpp util/rng.cpp util/hash.cpp util/log.cpp util/atomic_file.cpp util/xml.cpp)
@@ -45,3 +50,21 @@ bolt_module(robot SOURCES robot/model.cpp robot/urdf_loader.cpp robot/srdf.cpp r
 bolt_module(collision SOURCES collision/geometry.cpp collision/hull.cpp collision/checker.cpp collision/scene.cpp
   collision/arm_space.cpp collision/arm_loader.cpp collision/acm.cpp collision/robot_info.cpp
   PUBLIC_DEPS bolt::robot bolt::space PRIVATE_DEPS fcl assimp::assimp Qhull::qhull_r tinyxml2::tinyxml2)
+
+# The umbrella target bolt::bolt: every library module.
+add_library(bolt_all INTERFACE)
+add_library(bolt::bolt ALIAS bolt_all)
+set_target_properties(bolt_all PROPERTIES EXPORT_NAME bolt)
+target_link_libraries(bolt_all INTERFACE bolt_util bolt_space bolt_graph bolt_lattice bolt_parallel bolt_spanner
+  bolt_eval bolt_storage bolt_render bolt_omplbridge bolt_export bolt_robot bolt_collision)
+install(TARGETS bolt_all bolt_warnings EXPORT boltTargets)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/bolt DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+  PATTERN "run" EXCLUDE)
+install(EXPORT boltTargets NAMESPACE bolt:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bolt)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/bolt-config.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/bolt-config.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bolt)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/bolt-config-version.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/bolt-config.cmake ${CMAKE_CURRENT_BINARY_DIR}/bolt-config-version.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bolt)

@@ -69,3 +69,6 @@ set_tests_properties(cli_estimate PROPERTIES TIMEOUT 300)
 add_test(NAME cli_composite
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/composite.sh $<TARGET_FILE:bolt> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_composite PROPERTIES TIMEOUT 600)
+add_test(NAME cli_consumer
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/consumer.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_consumer PROPERTIES TIMEOUT 600)

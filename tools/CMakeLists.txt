@@ -2,6 +2,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/robot.cmake)
 
 add_executable(bolt bolt.cpp)
 target_link_libraries(bolt PRIVATE bolt::run bolt_robot_commands CLI11::CLI11 bolt_warnings)
+install(TARGETS bolt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # Heap bytes per roadmap vertex and edge (docs/BENCHMARKS.md "Lattice tiles").
 add_executable(bolt_bench_memory bench_memory.cpp)
