@@ -78,6 +78,25 @@ Status BoltPlannerOptions::validate() const
     return Status::ok();
 }
 
+namespace
+{
+/// OMPL's PathSimplifier with its random numbers reseeded per solve (it draws from an OMPL RNG
+/// seeded from OMPL's process-wide seed sequence, so the same query gave other smoothed paths
+/// run to run: a test failed one run in fifteen because of it).
+class SeededSimplifier : public og::PathSimplifier
+{
+public:
+    using og::PathSimplifier::PathSimplifier;
+    void seed(std::uint64_t seed, std::uint64_t stream)
+    {
+        Rng r(seed, stream);
+        rng_.setLocalSeed(static_cast<std::uint_fast32_t>(r.next() & 0xffffffffu));
+    }
+};
+/// The simplifier's streams: after the repair sampler's (seed, k), a stream of their own.
+constexpr std::uint64_t kSimplifierStreams = 1ull << 40;
+}  // namespace
+
 struct BoltPlanner::Impl
 {
     ob::SpaceInformation *si = nullptr;
@@ -87,7 +106,7 @@ struct BoltPlanner::Impl
     std::unique_ptr<FrozenRoadmap> frozen;
     /// One simplifier for every solve: constructing one seeds an OMPL RNG (a Mersenne twister
     /// state), which was a tenth of a whole solve on the 3-D maps.
-    std::unique_ptr<og::PathSimplifier> simplifier;
+    std::unique_ptr<SeededSimplifier> simplifier;
     ob::State *a = nullptr, *b = nullptr;
     std::uint64_t solves = 0;
     std::size_t invalidEdges = 0, invalidVertices = 0;  // counters for the current solve
@@ -273,7 +292,7 @@ Status BoltPlanner::setRoadmap(Roadmap roadmap, double delta)
     im->frozen->buildLandmarks(options_.landmarks);
     im->a = si_->allocState();
     im->b = si_->allocState();
-    im->simplifier = std::make_unique<og::PathSimplifier>(si_);
+    im->simplifier = std::make_unique<SeededSimplifier>(si_);
     impl_ = std::move(im);
     setup_ = false;
     return Status::ok();
@@ -334,6 +353,7 @@ void BoltPlanner::clear()
         impl_->frozen->reset();
         impl_->trusted = false;
     }
+    impl_->solves = 0;  // a cleared planner answers as a fresh one: solve k uses the streams k again
     stats_ = {};
     failure_.clear();
     rawPath_.clear();
@@ -413,7 +433,8 @@ ob::PlannerStatus BoltPlanner::solve(const ob::PlannerTerminationCondition &ptc)
         for (const TaskPathStep &s : path.steps)
             rawPath_.emplace_back(pointOf(s), pointOf(s) + d);
         auto full = std::make_shared<og::PathGeometric>(si_);
-        og::PathSimplifier &simplifier = *im.simplifier;
+        SeededSimplifier &simplifier = *im.simplifier;
+        simplifier.seed(options_.seed, kSimplifierStreams + solveIndex);
         std::size_t segStart = 0;
         for (std::size_t k = 1; k < path.steps.size(); ++k)
         {

@@ -56,8 +56,9 @@ struct BoltPlannerOptions
     /// connections and the smoothed path are still checked. Applied at the next solve after
     /// the roadmap is set or clear(); turning it off takes effect at clear(). Default false.
     bool trustRoadmap = false;
-    /// Seed of the repair sampler (solve k uses the stream (seed, k)). OMPL's PathSimplifier uses
-    /// OMPL's process-wide RNG, so smoothed paths are reproducible only with ompl::RNG::setSeed.
+    /// Seed of the repair sampler and of the smoothing's random shortcuts: solve k (counted
+    /// from the planner's construction or its last clear()) uses the streams (seed, k) and
+    /// (seed, 2^40 + k), so the same query on a fresh or cleared planner gives the same path.
     std::uint64_t seed = 1;
 
     /// Error naming the field when a value is out of range.

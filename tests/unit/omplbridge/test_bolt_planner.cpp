@@ -460,3 +460,41 @@ TEST(BoltPlanner, ATrustedRoadmapIsNotReCheckedButItsConnectionsAre)
     EXPECT_GT(q.stats.invalidatedEdges + q.stats.invalidatedVertices, 0u);  // the vertex at x = 25 is in the box
     EXPECT_TRUE(fineValid(cut, q.rawPath));
 }
+
+TEST(BoltPlanner, TheSameQueryGivesOnePathFiftyTimes)
+{
+    // The smoothing draws random shortcuts: seeded per solve (seed, solve index), so the same
+    // query on a cleared or a fresh planner gives one path, whatever OMPL's process RNG did.
+    const MapRoadmap &r = paperRoadmap(3);
+    Rng rng(21, 0);
+    GridReference grid(*r.space);
+    std::vector<std::pair<std::vector<double>, std::vector<double>>> queries;
+    while (queries.size() < 3)
+    {
+        auto q = feasibleQuery(*r.space, grid, rng);
+        if (!r.space->checkMotion(q.first.data(), q.second.data()))  // smoothing has work to do
+            queries.push_back(std::move(q));
+    }
+    for (const auto &[a, b] : queries)
+    {
+        RoadmapPlanner planner(*r.space, r.roadmap, r.delta);
+        const PlanResult first = planner.plan({a, b}, 5.0);
+        ASSERT_TRUE(first.solved) << first.failure;
+        ASSERT_GT(first.rawPath.size(), 2u);
+        for (int k = 0; k < 50; ++k)
+        {
+            planner.clear();
+            const PlanResult again = planner.plan({a, b}, 5.0);
+            ASSERT_TRUE(again.solved);
+            EXPECT_EQ(again.path, first.path) << "run " << k;
+            EXPECT_EQ(again.rawPath, first.rawPath) << "run " << k;
+        }
+        RoadmapPlanner fresh(*r.space, r.roadmap, r.delta);
+        EXPECT_EQ(fresh.plan({a, b}, 5.0).path, first.path);
+        // Another seed may smooth otherwise, but the roadmap path is the same.
+        BoltPlannerOptions o;
+        o.seed = 99;
+        RoadmapPlanner other(*r.space, r.roadmap, r.delta, o);
+        EXPECT_EQ(other.plan({a, b}, 5.0).rawPath, first.rawPath);
+    }
+}
