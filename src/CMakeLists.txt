@@ -41,6 +41,9 @@ bolt_module(run SOURCES run/job.cpp run/commands.cpp run/bench.cpp run/progress.
   run/query_command.cpp run/verify_command.cpp run/build_setup.cpp run/estimate_command.cpp run/spars2_command.cpp run/arm_render_command.cpp run/command_support.cpp run/composite_command.cpp
   PUBLIC_DEPS bolt::eval bolt::storage bolt::export bolt::render bolt::omplbridge bolt::collision bolt::parallel
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json TBB::tbb)
+# The application layer's headers (the CLI commands, job files, progress, signals, bench) are
+# not part of the installed API: they live with the module, not under include/.
+target_include_directories(bolt_run PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/run/include>)
 
 # ---- robot and collision modules (branch robot; self-contained block) ----
 # robot: URDF/SRDF model and forward kinematics (urdfdom and tinyxml2 only here).
@@ -58,8 +61,7 @@ set_target_properties(bolt_all PROPERTIES EXPORT_NAME bolt)
 target_link_libraries(bolt_all INTERFACE bolt_util bolt_space bolt_graph bolt_lattice bolt_parallel bolt_spanner
   bolt_eval bolt_storage bolt_render bolt_omplbridge bolt_export bolt_robot bolt_collision)
 install(TARGETS bolt_all bolt_warnings EXPORT boltTargets)
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/bolt DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-  PATTERN "run" EXCLUDE)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/bolt DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT boltTargets NAMESPACE bolt:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bolt)
 include(CMakePackageConfigHelpers)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/bolt-config.cmake.in
