@@ -225,6 +225,42 @@ ArmVerifyReport verifyArmRoadmap(const Roadmap &g, const CSpace &space, const CS
     return rep;
 }
 
+PlanResult planComposite(CompositePlanner &planner, const std::vector<std::vector<double>> &waypoints, double seconds)
+{
+    PlanResult r;
+    r.solved = waypoints.size() >= 2;
+    BoltQueryStats &st = r.stats;
+    for (std::size_t k = 0; r.solved && k + 1 < waypoints.size(); ++k)
+    {
+        const CompositeResult c = planner.plan(waypoints[k].data(), waypoints[k + 1].data(), seconds - st.totalSeconds);
+        st.totalSeconds += c.stats.totalSeconds;
+        st.connectSeconds += c.stats.connectSeconds;
+        st.searchSeconds += c.stats.heuristicSeconds + c.stats.searchSeconds - c.stats.checkSeconds;
+        st.validateSeconds += c.stats.checkSeconds;
+        st.simplifySeconds += c.stats.smoothSeconds;
+        st.searches += 1;
+        st.expanded += c.stats.expanded;
+        st.invalidatedEdges += c.stats.invalidEdges;
+        if (!c.solved)
+        {
+            r.solved = false;
+            r.failure = waypoints.size() > 2 ? "step " + std::to_string(k + 1) + ": " + c.failure : c.failure;
+            break;
+        }
+        st.rawLength += c.rawLength;
+        st.length += c.length;
+        r.path.insert(r.path.end(), c.path.begin() + (r.path.empty() ? 0 : 1), c.path.end());
+        r.rawPath.insert(r.rawPath.end(), c.rawPath.begin() + (r.rawPath.empty() ? 0 : 1), c.rawPath.end());
+    }
+    r.status = r.solved ? "Exact solution" : "No solution";
+    if (!r.solved)
+    {
+        r.path.clear();
+        r.rawPath.clear();
+    }
+    return r;
+}
+
 ArmVerifyReport verifyCompositeRoadmap(const std::vector<CompositePart> &parts, const CSpace &space,
                                        const CSpace &recheck, double stretch, const ArmVerifyOptions &o,
                                        const CompositeOptions &composite)
@@ -232,25 +268,7 @@ ArmVerifyReport verifyCompositeRoadmap(const std::vector<CompositePart> &parts, 
     CompositePlanner planner(space, parts, composite);
     QueryEngine engine;
     engine.plan = [&](const std::vector<double> &a, const std::vector<double> &b, double seconds) {
-        const CompositeResult c = planner.plan(a.data(), b.data(), seconds);
-        PlanResult r;
-        r.solved = c.solved;
-        r.status = c.solved ? "Exact solution" : "No solution";
-        r.failure = c.failure;
-        r.path = c.path;
-        r.rawPath = c.rawPath;
-        BoltQueryStats &st = r.stats;
-        st.totalSeconds = c.stats.totalSeconds;
-        st.connectSeconds = c.stats.connectSeconds;
-        st.searchSeconds = c.stats.heuristicSeconds + c.stats.searchSeconds - c.stats.checkSeconds;
-        st.validateSeconds = c.stats.checkSeconds;
-        st.simplifySeconds = c.stats.smoothSeconds;
-        st.searches = 1;
-        st.expanded = c.stats.expanded;
-        st.invalidatedEdges = c.stats.invalidEdges;
-        st.rawLength = c.rawLength;
-        st.length = c.length;
-        return r;
+        return planComposite(planner, {a, b}, seconds);
     };
     engine.sees = [&](const double *q) { return planner.sees(q); };
     double delta = 0;

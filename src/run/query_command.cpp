@@ -6,12 +6,14 @@
 #include <fstream>
 #include <functional>
 #include <ostream>
+#include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
 #include "bolt/collision/arm_loader.hpp"
+#include "bolt/eval/arm_verify.hpp"
 #include "bolt/omplbridge/roadmap_planner.hpp"
 #include "bolt/run/commands.hpp"
 #include "bolt/run/job.hpp"
@@ -325,15 +327,55 @@ int runQuery(const QueryCommand &c, std::ostream &out, std::ostream &err)
     if (!(c.timeLimit > 0) || !std::isfinite(c.timeLimit))
         return badInput(err, Status::error("", "--time-limit", "must be positive"));
 
-    auto rf = readRoadmapFile(c.file);
-    if (!rf)
-        return badInput(err, rf.status());
     auto job = loadJob(c.job);
     if (!job)
         return badInput(err, job.status());
+    // A composite roadmap (one roadmap per arm, bolt compose): the parts' product is searched.
+    const bool composite = isCompositeRoadmapFile(c.file);
+    std::optional<CompositeRoadmapFile> cf;
+    std::vector<collision::LoadedArm> partArms;
+    std::optional<RoadmapFile> rf;
+    if (composite)
+    {
+        if (!job->robot)
+            return badInput(err, Status::error(c.job, "space.robot", "a composite roadmap is of a robot job (missing)"));
+        if (!c.scene.empty())
+            return badInput(err, Status::error(c.file, "--scene",
+                                               "not supported on a composite roadmap (its parts are trusted in the "
+                                               "scene they were built in)"));
+        auto read = readCompositeRoadmapFile(c.file);
+        if (!read)
+            return badInput(err, read.status());
+        cf = std::move(*read);
+        auto hash = collision::modelHash(job->robotSpec);
+        if (!hash)
+            return badInput(err, hash.status());
+        if (cf->meta.robotModelHash != *hash)
+            return badInput(err, Status::error(c.file, "/composite@robot_model_hash",
+                                               "'" + cf->meta.robotModelHash + "' is not the hash '" + *hash +
+                                                   "' of the URDF, SRDF and scene of " + c.job));
+        auto arms = detail::compositePartArms(*job, *cf);
+        if (!arms)
+            return badInput(err, arms.status());
+        partArms = std::move(*arms);
+        rf.emplace();  // what armQuerySpace checks: the joint names and the model hash
+        rf->meta.jointNames = cf->jointNames;
+        rf->meta.robotModelHash = cf->meta.robotModelHash;
+    }
+    else
+    {
+        auto read = readRoadmapFile(c.file);
+        if (!read)
+            return badInput(err, read.status());
+        rf = std::move(*read);
+    }
     auto env = job->robot ? armQuerySpace(c, *job, *rf) : mapQuerySpace(c, *job, *rf);
     if (!env)
+    {
+        if (composite && env.status().field() == "/roadmap/joint_names")
+            return badInput(err, Status::error(c.file, "/composite/joint_names", env.status().message()));
         return badInput(err, env.status());
+    }
     const CSpace &space = *env->space;
     const std::size_t d = space.dimension();
 
@@ -372,12 +414,23 @@ int runQuery(const QueryCommand &c, std::ostream &out, std::ostream &err)
     BoltPlannerOptions options;
     if (c.repairSamples)
         options.maxRepairSamples = *c.repairSamples;
-    RoadmapPlanner planner(space, rf->roadmap, rf->meta.delta, options);
+    std::unique_ptr<RoadmapPlanner> planner;
+    std::unique_ptr<CompositePlanner> compositePlanner;
+    if (composite)
+    {
+        std::vector<CompositePart> parts;
+        for (std::size_t k = 0; k < cf->parts.size(); ++k)
+            parts.push_back({&cf->parts[k].roadmap, partArms[k].space.get(), cf->columns[k], cf->parts[k].meta.delta});
+        compositePlanner = std::make_unique<CompositePlanner>(space, parts);
+    }
+    else
+        planner = std::make_unique<RoadmapPlanner>(space, rf->roadmap, rf->meta.delta, options);
     std::size_t solved = 0;
     double totalMs = 0;
     for (std::size_t i = 0; i < queries.size(); ++i)
     {
-        const PlanResult r = planner.plan(queries[i].waypoints, c.timeLimit);
+        const PlanResult r = composite ? planComposite(*compositePlanner, queries[i].waypoints, c.timeLimit)
+                                       : planner->plan(queries[i].waypoints, c.timeLimit);
         solved += r.solved;
         totalMs += r.stats.totalSeconds * 1e3;
         if (c.json)

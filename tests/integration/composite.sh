@@ -85,6 +85,27 @@ PY
 "$BOLT" verify "$TMP/both.h5" "$TMP/both.yaml" --queries 10 --blocked 1 --coverage-samples 20 >"$TMP/v.txt" 2>&1 &&
     grep -q "composite of 2 parts" "$TMP/v.txt" && ok || bad "text output: $(cat "$TMP/v.txt")"
 
+# bolt query loads the composite: a query through a via point, solved or reported unsolved
+# (exit 1), the path's ends the query's own states.
+Q0=0,-1.2,1.2,0,0,0,0,-1.2,1.2,0,0,0
+QV=0.6,-1.2,1.2,0,0,0,-0.6,-1.2,1.2,0,0,0
+Q1=1.2,-1.0,1.0,0,0,0,-1.2,-1.0,1.0,0,0,0
+"$BOLT" query "$TMP/both.h5" "$TMP/both.yaml" --from $Q0 --via $QV --to $Q1 --json >"$TMP/q.json" 2>"$TMP/err"
+rc=$?
+python3 - "$TMP/q.json" "$rc" "$Q0" "$Q1" <<'PY' && ok || bad "composite query (exit $rc): $(cat "$TMP/q.json" "$TMP/err")"
+import json, sys
+j = json.loads(open(sys.argv[1]).readline())
+rc, q0, q1 = int(sys.argv[2]), [float(x) for x in sys.argv[3].split(",")], [float(x) for x in sys.argv[4].split(",")]
+assert (rc == 0) == j["solved"] and rc in (0, 1), (rc, j)
+if j["solved"]:
+    assert j["path"][0] == q0 and j["path"][-1] == q1, j
+    assert j["length"] <= j["raw_length"] + 1e-9, j
+PY
+expect_refused "a composite query of 6 values" "--from" \
+    "$BOLT" query "$TMP/both.h5" "$TMP/both.yaml" --from 0,0,0,0,0,0 --to $Q1
+expect_refused "a composite query with --scene" "--scene" \
+    "$BOLT" query "$TMP/both.h5" "$TMP/both.yaml" --from $Q0 --to $Q1 --scene "$SRC/robots/scenes/ur5_cell.xml"
+
 expect_refused "one part" "at least two" "$BOLT" compose "$TMP/both.yaml" "$TMP/left.h5" --out "$TMP/x.h5"
 expect_refused "the same arm twice" "is also in part 0" \
     "$BOLT" compose "$TMP/both.yaml" "$TMP/left.h5" "$TMP/left.h5" --out "$TMP/x.h5"

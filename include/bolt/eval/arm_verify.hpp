@@ -117,6 +117,11 @@ struct QueryEngine
 ArmVerifyReport verifyQueries(const QueryEngine &engine, const CSpace &space, const CSpace &recheck, double delta,
                               double stretch, const ArmVerifyOptions &options);
 
+/// A composite plan as the Bolt planner reports one: through every waypoint in turn (start,
+/// via points, goal), the steps' paths joined, their times and counts summed (validate = the
+/// product edge checks, search = the searches without them, simplify = the smoothing).
+PlanResult planComposite(CompositePlanner &planner, const std::vector<std::vector<double>> &waypoints, double seconds);
+
 /// Verification of a composite roadmap (spanner/composite.hpp) in the full space `space`: the
 /// CompositePlanner answers the queries; coverage is CompositePlanner::sees; the additive term
 /// is 4 x the sum of the parts' Deltas; vertices and edges are the parts' sums, components and
