@@ -72,7 +72,9 @@ int main(int argc, char **argv)
 
     nlohmann::json results = nlohmann::json::array();
     std::vector<char> junk(evictKb * 1024 + 64);
-    std::printf("| roadmap | vertices | edges | heuristic | build s | mean µs | p50 µs | p90 µs | expansions | mean vs L1 | mismatches |\n");
+    std::printf(
+        "| roadmap | vertices | edges | heuristic | build s | mean µs | p50 µs | p90 µs | expansions | mean vs L1 | "
+        "mismatches |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const std::string &file : files)
     {
@@ -143,7 +145,8 @@ int main(int argc, char **argv)
             const double m = mean(v.seconds);
             std::printf("| %s | %zu | %zu | %s | %.3f | %.2f | %.2f | %.2f | %.1f | %.2fx | %zu |\n", file.c_str(), N,
                         g.numEdges(), v.name.c_str(), v.buildSeconds, 1e6 * m, 1e6 * quantile(v.seconds, 0.5),
-                        1e6 * quantile(v.seconds, 0.9), v.expanded / static_cast<double>(queries), m / base, mismatches);
+                        1e6 * quantile(v.seconds, 0.9), v.expanded / static_cast<double>(queries), m / base,
+                        mismatches);
             results.push_back({{"roadmap", file},
                                {"vertices", N},
                                {"edges", g.numEdges()},

@@ -103,8 +103,8 @@ int main(int argc, char **argv)
     results["yumi_configs"] = yumiConfigs;
     results["seed"] = seed;
     results["hardware_threads"] = std::thread::hardware_concurrency();
-    std::printf("%-22s %8s %9s %11s %11s %7s %11s %7s %10s %9s\n", "model", "configs", "FK us", "exact us",
-                "naive us", "speedup", "all-pairs", "speedup", "mismatch", "colliding");
+    std::printf("%-22s %8s %9s %11s %11s %7s %11s %7s %10s %9s\n", "model", "configs", "FK us", "exact us", "naive us",
+                "speedup", "all-pairs", "speedup", "mismatch", "colliding");
     std::printf("%-22s %8s %9s %11s %11s %7s %11s %7s\n", "", "", "", "", "(stop at", "", "naive us", "");
     std::printf("%-22s %8s %9s %11s %11s %7s %11s %7s\n", "", "", "", "", "first hit)", "", "", "");
     struct Row
@@ -200,8 +200,9 @@ int main(int argc, char **argv)
         }
         std::printf("%-22s %8zu %9s %11.2f %11s %7s %10s  false positives %zu (%.1f%% of free), false negatives %zu\n",
                     "yumi (convex hulls)", n, "", tHull, "", "", "", fp, freeCount ? 100.0 * fp / freeCount : 0.0, fn);
-        results["yumi_hulls"] = {{"configs", n},         {"hull_us", tHull},         {"false_positives", fp},
-                                 {"false_negatives", fn}, {"free_configs", freeCount}, {"hull_triangles", (*w)->numMeshTriangles()}};
+        results["yumi_hulls"] = {
+            {"configs", n},          {"hull_us", tHull},          {"false_positives", fp},
+            {"false_negatives", fn}, {"free_configs", freeCount}, {"hull_triangles", (*w)->numMeshTriangles()}};
     }
 
     // Motion check per edge: ArmSpace on ur5, edges from a random configuration to one within 0.5 rad
@@ -226,12 +227,16 @@ int main(int argc, char **argv)
         const double tEdge = microsSince(t0, edges);
         for (std::size_t e = 0; e < edges; ++e)
             states += space.motionSteps(&a[e * d], &b[e * d]);
-        std::printf("\nmotion check, ur5 meshes, resolution %.3f rad: %.1f us per edge (%zu edges, %.1f states per "
-                    "edge at most, %.1f%% valid)\n",
-                    space.options().resolution, tEdge, edges, static_cast<double>(states) / edges, 100.0 * valid / edges);
-        results["motion"] = {{"model", m.label},     {"edges", edges},
-                             {"us_per_edge", tEdge}, {"max_states_per_edge", static_cast<double>(states) / edges},
-                             {"valid_fraction", static_cast<double>(valid) / edges}, {"resolution", space.options().resolution}};
+        std::printf(
+            "\nmotion check, ur5 meshes, resolution %.3f rad: %.1f us per edge (%zu edges, %.1f states per "
+            "edge at most, %.1f%% valid)\n",
+            space.options().resolution, tEdge, edges, static_cast<double>(states) / edges, 100.0 * valid / edges);
+        results["motion"] = {{"model", m.label},
+                             {"edges", edges},
+                             {"us_per_edge", tEdge},
+                             {"max_states_per_edge", static_cast<double>(states) / edges},
+                             {"valid_fraction", static_cast<double>(valid) / edges},
+                             {"resolution", space.options().resolution}};
     }
 
     // Threads: throughput of 1 and 2 threads on the same configurations (exact checker).
@@ -248,7 +253,8 @@ int main(int argc, char **argv)
         std::size_t expectColliding = 0;  // the naive baseline's answers on these configurations
         for (std::size_t i = 0; i < n; ++i)
             expectColliding += row.naiveAnswer[i] != 0;
-        auto run = [&](int threads) {
+        auto run = [&](int threads)
+        {
             // Steady-state throughput: every thread makes its context before the clock starts,
             // then all start together and share `threadRepeats` passes over the n configurations.
             const std::size_t total = n * threadRepeats;
@@ -258,21 +264,25 @@ int main(int argc, char **argv)
             std::atomic<int> ready{0};
             std::atomic<bool> go{false};
             for (int t = 0; t < threads; ++t)
-                pool.emplace_back([&, t] {
-                    auto ctx = row.exact->makeContext();
-                    row.exact->inCollision(&row.qs[0], *ctx);  // touch the context once
-                    ++ready;
-                    while (!go.load(std::memory_order_acquire))
-                        std::this_thread::yield();
-                    timespec c0{}, c1{};
-                    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c0);
-                    std::size_t local = 0;  // no shared cache line in the loop
-                    for (std::size_t s = static_cast<std::size_t>(t); s < total; s += static_cast<std::size_t>(threads))
-                        local += row.exact->inCollision(&row.qs[(s % n) * d], *ctx);
-                    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c1);
-                    counts[static_cast<std::size_t>(t)] = local;
-                    cpu[static_cast<std::size_t>(t)] = (c1.tv_sec - c0.tv_sec) * 1e6 + (c1.tv_nsec - c0.tv_nsec) * 1e-3;
-                });
+                pool.emplace_back(
+                    [&, t]
+                    {
+                        auto ctx = row.exact->makeContext();
+                        row.exact->inCollision(&row.qs[0], *ctx);  // touch the context once
+                        ++ready;
+                        while (!go.load(std::memory_order_acquire))
+                            std::this_thread::yield();
+                        timespec c0{}, c1{};
+                        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c0);
+                        std::size_t local = 0;  // no shared cache line in the loop
+                        for (std::size_t s = static_cast<std::size_t>(t); s < total;
+                             s += static_cast<std::size_t>(threads))
+                            local += row.exact->inCollision(&row.qs[(s % n) * d], *ctx);
+                        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c1);
+                        counts[static_cast<std::size_t>(t)] = local;
+                        cpu[static_cast<std::size_t>(t)] =
+                            (c1.tv_sec - c0.tv_sec) * 1e6 + (c1.tv_nsec - c0.tv_nsec) * 1e-3;
+                    });
             while (ready.load() < threads)
                 std::this_thread::yield();
             const auto t0 = Clock::now();

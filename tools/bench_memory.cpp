@@ -20,7 +20,11 @@ int main(int argc, char **argv)
     const double per = argc > 2 ? std::strtod(argv[2], nullptr) : 10;
     std::vector<double> lo(d, 0.0), hi(d, per - 1.0), spacing(d, 1.0);
     bolt::Lattice lat(lo, hi, spacing);
-    auto heap = [] { const auto m = mallinfo2(); return static_cast<double>(m.uordblks + m.hblkhd); };
+    auto heap = []
+    {
+        const auto m = mallinfo2();
+        return static_cast<double>(m.uordblks + m.hblkhd);
+    };
     const double h0 = heap();
     bolt::Roadmap g(d);
     bolt::NearestNeighbors nn(lo, hi, 1.0);
@@ -48,7 +52,8 @@ int main(int argc, char **argv)
     std::printf("dimension %zu: %.0f vertices, %.0f edges\n", d, nv, ne);
     std::printf("heap bytes per vertex (state, type, adjacency head, components, NN, interface table): %.1f\n",
                 (h1 - h0) / nv);
-    std::printf("heap bytes per edge (Boost edge list node, two adjacency entries, edge index): %.1f\n", (h2 - h1) / ne);
+    std::printf("heap bytes per edge (Boost edge list node, two adjacency entries, edge index): %.1f\n",
+                (h2 - h1) / ne);
     std::printf("file bytes: %zu per vertex (float64 state + type byte), 24 per edge (2 x uint64 + float64)\n",
                 d * 8 + 1);
     return 0;

@@ -121,9 +121,10 @@ struct Tally
             return;
         ++solved;
         ms.push_back(r.stats.totalSeconds * 1e3);
-        const double p[7] = {r.stats.connectSeconds * 1e6,  r.stats.searchSeconds * 1e6,
-                             r.stats.validateSeconds * 1e6, r.stats.repairSeconds * 1e6,
-                             r.stats.simplifySeconds * 1e6, static_cast<double>(r.stats.searches), static_cast<double>(r.stats.expanded)};
+        const double p[7] = {r.stats.connectSeconds * 1e6,         r.stats.searchSeconds * 1e6,
+                             r.stats.validateSeconds * 1e6,        r.stats.repairSeconds * 1e6,
+                             r.stats.simplifySeconds * 1e6,        static_cast<double>(r.stats.searches),
+                             static_cast<double>(r.stats.expanded)};
         for (int k = 0; k < 7; ++k)
             phases[k].push_back(p[k]);
         if (!fineValid(map, r.path))
@@ -158,7 +159,8 @@ int main(int argc, char **argv)
     app.add_option("--box-min", boxMin, "Smallest box side, cells")->check(CLI::Range(1, 40));
     app.add_option("--box-max", boxMax, "Largest box side, cells")->check(CLI::Range(1, 40));
     app.add_flag("--check-around", checkAround, "Bolt: BoltPlannerOptions::checkAround on");
-    app.add_option("--landmarks", boltOptions.landmarks, "Bolt: A* landmarks (BoltPlannerOptions::landmarks; 0: L1 only)");
+    app.add_option("--landmarks", boltOptions.landmarks,
+                   "Bolt: A* landmarks (BoltPlannerOptions::landmarks; 0: L1 only)");
     app.add_option("--time-limit", timeLimit, "Seconds per query, both planners");
     app.add_option("--seed", seed, "Seed of queries and boxes (and OMPL's RNG)");
     app.add_option("--jobs", jobs, "Folder with levelN-Dd.yaml and levelN-Dd-spars2.yaml");
@@ -187,7 +189,8 @@ int main(int argc, char **argv)
         "| map | solved | of RRTConnect's solved | p50 ms | p95 ms | hard p50 ms | hard p95 ms | invalid "
         "paths |\n|---|---|---|---|---|---|---|---|\n";
     std::string phaseTable =
-        "| map | connect | A* | lazy checks | repair | simplify | A* rounds | A* expansions |\n|---|---|---|---|---|---|---|---|\n";
+        "| map | connect | A* | lazy checks | repair | simplify | A* rounds | A* expansions "
+        "|\n|---|---|---|---|---|---|---|---|\n";
     std::string hardPhaseTable =
         "| map | Bolt connect | Bolt A* | Bolt lazy checks | Bolt repair | Bolt simplify | Bolt A* rounds | Bolt A* "
         "expansions | Bolt total | RRTConnect solve | RRTConnect simplify | RRTConnect total "

@@ -50,13 +50,15 @@ int main(int argc, char **argv)
     std::uint64_t buildSeed = 0;
     auto *b = app.add_subcommand("build", "Build a roadmap from a job file");
     b->add_option("job", build.job, "Job file (YAML)")->required();
-    b->add_option("--out", build.out, "Roadmap and checkpoint file (HDF5); an existing checkpoint of the job is resumed")
+    b->add_option("--out", build.out,
+                  "Roadmap and checkpoint file (HDF5); an existing checkpoint of the job is resumed")
         ->required();
     b->add_flag("--fresh", build.fresh, "Start over, replacing whatever --out holds");
     double ckInterval = 0;
-    auto *ckOpt = b->add_option("--checkpoint-interval", ckInterval,
-                                "Seconds between checkpoints (default: the job's checkpoint.interval, 300; 0 = phase ends only)")
-                      ->check(CLI::NonNegativeNumber);
+    auto *ckOpt =
+        b->add_option("--checkpoint-interval", ckInterval,
+                      "Seconds between checkpoints (default: the job's checkpoint.interval, 300; 0 = phase ends only)")
+            ->check(CLI::NonNegativeNumber);
     double ckOverhead = 0;
     auto *ckOverheadOpt =
         b->add_option("--checkpoint-max-overhead", ckOverhead,
@@ -74,21 +76,24 @@ int main(int argc, char **argv)
         ->check(CLI::IsMember({"auto", "bar", "lines", "none"}));
     auto *seedOpt = b->add_option("--seed", buildSeed, "Override the job's seed");
     int buildThreads = 0;
-    auto *threadsOpt = b->add_option("--threads", buildThreads, "Threads (default: the job's parallel.threads; 0 = all)")
-                           ->check(CLI::Range(0, 1024));
+    auto *threadsOpt =
+        b->add_option("--threads", buildThreads, "Threads (default: the job's parallel.threads; 0 = all)")
+            ->check(CLI::Range(0, 1024));
     b->add_flag("--json", build.json, "Print the summary as JSON");
-    b->callback([&] {
-        if (*seedOpt)
-            build.seed = buildSeed;
-        if (*threadsOpt)
-            build.threads = buildThreads;
-        if (*ckOpt)
-            build.checkpointInterval = ckInterval;
-        build.backgroundWrites = backgroundCk;
-        if (*ckOverheadOpt)
-            build.checkpointMaxOverhead = ckOverhead;
-        code = bolt::runBuild(build, std::cout, std::cerr);
-    });
+    b->callback(
+        [&]
+        {
+            if (*seedOpt)
+                build.seed = buildSeed;
+            if (*threadsOpt)
+                build.threads = buildThreads;
+            if (*ckOpt)
+                build.checkpointInterval = ckInterval;
+            build.backgroundWrites = backgroundCk;
+            if (*ckOverheadOpt)
+                build.checkpointMaxOverhead = ckOverhead;
+            code = bolt::runBuild(build, std::cout, std::cerr);
+        });
 
     std::string statusFile;
     bool statusJson = false;
@@ -114,27 +119,30 @@ int main(int argc, char **argv)
     auto *vsOpt = v->add_option("--seed", vseed, "Query seed (default: the job's verify.seed)");
     v->add_flag("--json", verify.json, "JSON output");
     std::size_t vblocked = 0, vruns = 0, vcov = 0;
-    auto *vbOpt = v->add_option("--blocked", vblocked,
-                                "Robot jobs: draw pairs until this many have a blocked straight motion (verify.blocked)");
+    auto *vbOpt =
+        v->add_option("--blocked", vblocked,
+                      "Robot jobs: draw pairs until this many have a blocked straight motion (verify.blocked)");
     auto *vrOpt = v->add_option("--reference-runs", vruns,
                                 "Robot jobs: RRTConnect + simplify runs per blocked pair (verify.reference_runs)");
     auto *vcOpt = v->add_option("--coverage-samples", vcov,
                                 "Robot jobs: states of the coverage estimate (verify.coverage_samples)");
     v->add_option("--time-limit", verify.timeLimit, "Robot jobs: seconds per query and per reference run (2)");
     v->add_option("--scene", verify.scene, "Robot jobs: scene file replacing space.robot.scene");
-    v->callback([&] {
-        if (*nqOpt)
-            verify.queries = nq;
-        if (*vsOpt)
-            verify.seed = vseed;
-        if (*vbOpt)
-            verify.blocked = vblocked;
-        if (*vrOpt)
-            verify.referenceRuns = vruns;
-        if (*vcOpt)
-            verify.coverageSamples = vcov;
-        code = bolt::runVerify(verify, std::cout, std::cerr);
-    });
+    v->callback(
+        [&]
+        {
+            if (*nqOpt)
+                verify.queries = nq;
+            if (*vsOpt)
+                verify.seed = vseed;
+            if (*vbOpt)
+                verify.blocked = vblocked;
+            if (*vrOpt)
+                verify.referenceRuns = vruns;
+            if (*vcOpt)
+                verify.coverageSamples = vcov;
+            code = bolt::runVerify(verify, std::cout, std::cerr);
+        });
 
     bolt::EstimateCommand estimate;
     int estThreads = 0;
@@ -144,11 +152,13 @@ int main(int argc, char **argv)
     es->add_option("--seed", estimate.seed, "Seed of those states (1)");
     auto *etOpt = es->add_option("--threads", estThreads, "Threads the build will use (default: the job's)");
     es->add_flag("--json", estimate.json, "JSON output");
-    es->callback([&] {
-        if (*etOpt)
-            estimate.threads = estThreads;
-        code = bolt::runEstimate(estimate, std::cout, std::cerr);
-    });
+    es->callback(
+        [&]
+        {
+            if (*etOpt)
+                estimate.threads = estThreads;
+            code = bolt::runEstimate(estimate, std::cout, std::cerr);
+        });
 
     bolt::ComposeCommand compose;
     auto *co = app.add_subcommand("compose", "Pack part roadmaps (one per arm) into one composite roadmap file");
@@ -186,18 +196,21 @@ int main(int argc, char **argv)
                   "Start, comma-separated (map: x,y[,z]; arm: joint values in the order of /roadmap/joint_names)");
     q->add_option("--to", query.to, "Goal, comma-separated");
     q->add_option("--via", query.via, "Via point (mode switch), comma-separated; repeat for more, in order");
-    q->add_option("--queries", query.queries, "Batch file: one query per line, \"x1,y1 [via ...] x2,y2\" (docs/FORMAT.md)");
+    q->add_option("--queries", query.queries,
+                  "Batch file: one query per line, \"x1,y1 [via ...] x2,y2\" (docs/FORMAT.md)");
     q->add_option("--obstacles", query.obstacles, "Map jobs: added box obstacles, YAML/JSON (docs/FORMAT.md)");
     q->add_option("--scene", query.scene,
                   "Robot jobs: the current scene (XML, docs/FORMAT.md \"Scene\"), used instead of space.robot.scene");
     q->add_option("--time-limit", query.timeLimit, "Seconds per query (default 5)");
     auto *repairOpt = q->add_option("--repair-samples", repairSamples, "Repair sample budget per query (default 3000)");
     q->add_flag("--json", query.json, "JSON output (one object per line)");
-    q->callback([&] {
-        if (*repairOpt)
-            query.repairSamples = repairSamples;
-        code = bolt::runQuery(query, std::cout, std::cerr);
-    });
+    q->callback(
+        [&]
+        {
+            if (*repairOpt)
+                query.repairSamples = repairSamples;
+            code = bolt::runQuery(query, std::cout, std::cerr);
+        });
 
     bolt::ExportCommand exportCmd;
     auto *ex = app.add_subcommand("export", "Write a roadmap as OMPL PlannerData, GraphML or CSV (docs/FORMAT.md)");
@@ -231,13 +244,15 @@ int main(int argc, char **argv)
     bb->add_option("--json", bench.outJson, "Results file (default bench/results.json)");
     bb->add_option("--markdown", bench.outMarkdown, "Report (default bench/BENCHMARKS.md)");
     bb->add_option("--plots", bench.plotsDir, "Folder for the PNG plots (default bench)");
-    bb->callback([&] {
-        bench.ompl = !noOmpl;
-        bench.ablation = !noAblation;
-        for (int k = 0; k < argc; ++k)
-            bench.command += (k ? " " : "") + std::string(k ? argv[k] : "bolt");
-        code = bolt::runBench(bench, std::cout, std::cerr);
-    });
+    bb->callback(
+        [&]
+        {
+            bench.ompl = !noOmpl;
+            bench.ablation = !noAblation;
+            for (int k = 0; k < argc; ++k)
+                bench.command += (k ? " " : "") + std::string(k ? argv[k] : "bolt");
+            code = bolt::runBench(bench, std::cout, std::cerr);
+        });
 
     bolt::registerRobotCommands(app);  // robot-info, acm
 

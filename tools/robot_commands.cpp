@@ -71,8 +71,11 @@ void runInfo(const InfoArgs &a)
         }
         j["links"] = info.links;
         j["links_with_geometry"] = info.linksWithGeometry;
-        j["geometry"] = {{"box", info.boxes}, {"sphere", info.spheres}, {"cylinder", info.cylinders},
-                         {"mesh", info.meshes}, {"mesh_triangles", info.meshTriangles}};
+        j["geometry"] = {{"box", info.boxes},
+                         {"sphere", info.spheres},
+                         {"cylinder", info.cylinders},
+                         {"mesh", info.meshes},
+                         {"mesh_triangles", info.meshTriangles}};
         j["allowed_pairs"] = info.allowedPairs;
         j["checked_pairs"] = info.checkedPairs;
         j["obstacles"] = info.obstacles;
@@ -149,8 +152,9 @@ void runAcm(const AcmArgs &a)
 void registerRobotCommands(CLI::App &app)
 {
     auto info = std::make_shared<InfoArgs>();
-    CLI::App *ri = app.add_subcommand("robot-info", "Joints, limits, links, collision geometry, allowed pairs and "
-                                                    "the self-collision check time of a URDF robot");
+    CLI::App *ri = app.add_subcommand("robot-info",
+                                      "Joints, limits, links, collision geometry, allowed pairs and "
+                                      "the self-collision check time of a URDF robot");
     ri->add_option("ROBOT", info->urdf, "URDF file")->required();
     ri->add_option("--srdf", info->srdf, "SRDF file (disabled collision pairs, named states)");
     ri->add_flag("--json", info->json, "print JSON");
@@ -163,8 +167,9 @@ void registerRobotCommands(CLI::App &app)
     ri->callback([info] { runInfo(*info); });
 
     auto acm = std::make_shared<AcmArgs>();
-    CLI::App *ac = app.add_subcommand("acm", "Generate the SRDF disable_collisions list (adjacent, default-pose, "
-                                             "always and never colliding pairs), as MoveIt's setup assistant does");
+    CLI::App *ac = app.add_subcommand("acm",
+                                      "Generate the SRDF disable_collisions list (adjacent, default-pose, "
+                                      "always and never colliding pairs), as MoveIt's setup assistant does");
     ac->add_option("ROBOT", acm->urdf, "URDF file")->required();
     ac->add_option("--out", acm->out, "SRDF file to write")->required();
     ac->add_option("--samples", acm->samples, "random configurations (default 10000)")->check(CLI::NonNegativeNumber);

@@ -26,9 +26,9 @@ const CollisionWorld &checkedWorld(const std::shared_ptr<const CollisionWorld> &
 }  // namespace
 
 ArmSpace::ArmSpace(std::shared_ptr<const CollisionWorld> world, ArmSpaceOptions options)
-  : CSpace(checkedWorld(world).model().lowerBounds(), checkedWorld(world).model().upperBounds())
-  , world_(std::move(world))
-  , options_(options)
+    : CSpace(checkedWorld(world).model().lowerBounds(), checkedWorld(world).model().upperBounds()),
+      world_(std::move(world)),
+      options_(options)
 {
     options_.validate();
 }
@@ -114,7 +114,8 @@ bool ArmSpace::checkMotion(const double *a, const double *b) const
     Lease ctx(*this);
     std::vector<double> q(dimension());
     // Endpoints, then bisection order, without materialising the order for long motions.
-    auto check = [&](std::size_t k) {
+    auto check = [&](std::size_t k)
+    {
         const double s = n == 0 ? 0.0 : static_cast<double>(k) / static_cast<double>(n);
         interpolate(a, b, s, q.data());
         return !world_->inCollision(q.data(), *ctx);

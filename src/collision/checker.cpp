@@ -17,9 +17,9 @@ namespace
 {
 struct GeomEntry
 {
-    int link = -1;  ///< -1 for obstacles
+    int link = -1;                                             ///< -1 for obstacles
     Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  ///< in link frame (world pose for obstacles)
-    Eigen::Vector3d sphereCenter = Eigen::Vector3d::Zero();     ///< in link frame (world for obstacles)
+    Eigen::Vector3d sphereCenter = Eigen::Vector3d::Zero();    ///< in link frame (world for obstacles)
     double radius = 0.0;
     std::shared_ptr<fcl::CollisionGeometryd> geometry;
     std::shared_ptr<fcl::CollisionGeometryd> hull;  ///< meshes in exact mode with the prefilter on
@@ -99,7 +99,7 @@ struct CollisionContext::Impl
     std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects, hulls;
     std::vector<Eigen::Vector3d> centers, obbCenters;  ///< world frame
     std::vector<Eigen::Matrix3d> obbAxes;              ///< world frame
-    std::vector<std::uint32_t> stamp;  ///< == current when the object's transform is up to date
+    std::vector<std::uint32_t> stamp;                  ///< == current when the object's transform is up to date
     std::uint32_t current = 1;
 
     void update(const double *q)
@@ -250,7 +250,8 @@ struct CollisionContext::Impl
     bool hullsTouch(int a, int b)
     {
         fcl::CollisionObjectd *oa = object(a), *ob = object(b);
-        fcl::CollisionObjectd *ha = hulls[static_cast<std::size_t>(a)].get(), *hb = hulls[static_cast<std::size_t>(b)].get();
+        fcl::CollisionObjectd *ha = hulls[static_cast<std::size_t>(a)].get(),
+                              *hb = hulls[static_cast<std::size_t>(b)].get();
         if (!ha && !hb)
             return true;
         fcl::CollisionRequestd request;
@@ -358,8 +359,10 @@ Result<std::shared_ptr<const CollisionWorld>> CollisionWorld::create(std::shared
         impl->allowed[static_cast<std::size_t>(b) * nl + static_cast<std::size_t>(a)] = 1;
     }
 
-    auto makePair = [&](int a, int b) {
-        const double r = impl->geoms[static_cast<std::size_t>(a)].radius + impl->geoms[static_cast<std::size_t>(b)].radius;
+    auto makePair = [&](int a, int b)
+    {
+        const double r =
+            impl->geoms[static_cast<std::size_t>(a)].radius + impl->geoms[static_cast<std::size_t>(b)].radius;
         return PairEntry{a, b, r * r, {}};
     };
     std::vector<char> ignored(nl, 0);
@@ -444,19 +447,30 @@ Result<std::shared_ptr<const CollisionWorld>> CollisionWorld::create(std::shared
     }
     std::vector<std::size_t> order(np);
     std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
-        if (hits[x] != hits[y])
-            return hits[x] > hits[y];
-        return overlaps[x] > overlaps[y];
-    });
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t x, std::size_t y)
+                     {
+                         if (hits[x] != hits[y])
+                             return hits[x] > hits[y];
+                         return overlaps[x] > overlaps[y];
+                     });
     for (std::size_t k : order)
         w.pairs.push_back(w.naivePairs[k]);
     return std::shared_ptr<const CollisionWorld>(std::move(world));
 }
 
-const robot::RobotModel &CollisionWorld::model() const { return *impl_->model; }
-const std::shared_ptr<const robot::RobotModel> &CollisionWorld::modelPtr() const { return impl_->model; }
-const WorldOptions &CollisionWorld::options() const { return impl_->options; }
+const robot::RobotModel &CollisionWorld::model() const
+{
+    return *impl_->model;
+}
+const std::shared_ptr<const robot::RobotModel> &CollisionWorld::modelPtr() const
+{
+    return impl_->model;
+}
+const WorldOptions &CollisionWorld::options() const
+{
+    return impl_->options;
+}
 
 std::unique_ptr<CollisionContext> CollisionWorld::makeContext() const
 {
@@ -513,7 +527,10 @@ bool CollisionWorld::inCollisionNaive(const double *q, CollisionContext &context
     return hit;
 }
 
-void CollisionWorld::setConfiguration(const double *q, CollisionContext &ctx) const { ctx.impl().update(q); }
+void CollisionWorld::setConfiguration(const double *q, CollisionContext &ctx) const
+{
+    ctx.impl().update(q);
+}
 
 bool CollisionWorld::linksCollide(int a, int b, CollisionContext &context) const
 {
@@ -521,7 +538,8 @@ bool CollisionWorld::linksCollide(int a, int b, CollisionContext &context) const
     for (int ga : impl_->linkGeoms[static_cast<std::size_t>(a)])
         for (int gb : impl_->linkGeoms[static_cast<std::size_t>(b)])
         {
-            const double r = impl_->geoms[static_cast<std::size_t>(ga)].radius + impl_->geoms[static_cast<std::size_t>(gb)].radius;
+            const double r =
+                impl_->geoms[static_cast<std::size_t>(ga)].radius + impl_->geoms[static_cast<std::size_t>(gb)].radius;
             if (ctx.spheresOverlap(PairEntry{ga, gb, r * r, {}}) && ctx.narrowphase(ga, gb))
                 return true;
         }
@@ -535,7 +553,8 @@ bool CollisionWorld::linkHitsScene(int a, CollisionContext &context) const
         for (std::size_t gb = impl_->numRobotGeoms; gb < impl_->geoms.size(); ++gb)
         {
             const double r = impl_->geoms[static_cast<std::size_t>(ga)].radius + impl_->geoms[gb].radius;
-            if (ctx.spheresOverlap(PairEntry{ga, static_cast<int>(gb), r * r, {}}) && ctx.narrowphase(ga, static_cast<int>(gb)))
+            if (ctx.spheresOverlap(PairEntry{ga, static_cast<int>(gb), r * r, {}}) &&
+                ctx.narrowphase(ga, static_cast<int>(gb)))
                 return true;
         }
     return false;
@@ -548,7 +567,8 @@ std::vector<std::pair<int, int>> CollisionWorld::collidingPairs(const double *q,
     std::vector<std::pair<int, int>> out;
     for (const PairEntry &p : impl_->naivePairs)
     {
-        int la = impl_->geoms[static_cast<std::size_t>(p.a)].link, lb = impl_->geoms[static_cast<std::size_t>(p.b)].link;
+        int la = impl_->geoms[static_cast<std::size_t>(p.a)].link,
+            lb = impl_->geoms[static_cast<std::size_t>(p.b)].link;
         std::pair<int, int> key = lb < 0 ? std::make_pair(la, -1) : std::make_pair(std::min(la, lb), std::max(la, lb));
         if (std::find(out.begin(), out.end(), key) != out.end())
             continue;
@@ -558,12 +578,33 @@ std::vector<std::pair<int, int>> CollisionWorld::collidingPairs(const double *q,
     return out;
 }
 
-std::size_t CollisionWorld::numGeometries() const { return impl_->numRobotGeoms; }
-std::size_t CollisionWorld::numObstacles() const { return impl_->geoms.size() - impl_->numRobotGeoms; }
-std::size_t CollisionWorld::numCheckedPairs() const { return impl_->pairs.size(); }
-std::size_t CollisionWorld::numAllowedLinkPairs() const { return impl_->numAllowed; }
-std::size_t CollisionWorld::numMeshTriangles() const { return impl_->triangles; }
-bool CollisionWorld::isAllowed(int a, int b) const { return impl_->isAllowed(a, b); }
-const std::vector<int> &CollisionWorld::geometryLinks() const { return impl_->geometryLinks; }
+std::size_t CollisionWorld::numGeometries() const
+{
+    return impl_->numRobotGeoms;
+}
+std::size_t CollisionWorld::numObstacles() const
+{
+    return impl_->geoms.size() - impl_->numRobotGeoms;
+}
+std::size_t CollisionWorld::numCheckedPairs() const
+{
+    return impl_->pairs.size();
+}
+std::size_t CollisionWorld::numAllowedLinkPairs() const
+{
+    return impl_->numAllowed;
+}
+std::size_t CollisionWorld::numMeshTriangles() const
+{
+    return impl_->triangles;
+}
+bool CollisionWorld::isAllowed(int a, int b) const
+{
+    return impl_->isAllowed(a, b);
+}
+const std::vector<int> &CollisionWorld::geometryLinks() const
+{
+    return impl_->geometryLinks;
+}
 }  // namespace collision
 }  // namespace bolt

@@ -32,7 +32,8 @@ void collect(const aiScene *scene, const aiNode *node, const aiMatrix4x4 &parent
             const aiFace &face = m->mFaces[f];
             if (face.mNumIndices != 3)
                 continue;  // points and lines carry no volume
-            out.triangles.push_back({base + static_cast<int>(face.mIndices[0]), base + static_cast<int>(face.mIndices[1]),
+            out.triangles.push_back({base + static_cast<int>(face.mIndices[0]),
+                                     base + static_cast<int>(face.mIndices[1]),
                                      base + static_cast<int>(face.mIndices[2])});
         }
     }

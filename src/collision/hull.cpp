@@ -1,5 +1,6 @@
 // Convex hulls with Qhull (reentrant C library), triangulated output.
-extern "C" {
+extern "C"
+{
 #include <libqhull_r/qhull_ra.h>
 }
 

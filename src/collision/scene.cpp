@@ -29,9 +29,11 @@ Result<Scene> loadScene(const std::string &path)
     tinyxml2::XMLDocument doc;
     if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS)
     {
-        if (doc.ErrorID() == tinyxml2::XML_ERROR_FILE_NOT_FOUND || doc.ErrorID() == tinyxml2::XML_ERROR_FILE_COULD_NOT_BE_OPENED)
+        if (doc.ErrorID() == tinyxml2::XML_ERROR_FILE_NOT_FOUND ||
+            doc.ErrorID() == tinyxml2::XML_ERROR_FILE_COULD_NOT_BE_OPENED)
             return Status::error(path, "", "cannot open file");
-        return Status::error(path, "line " + std::to_string(doc.ErrorLineNum()), std::string("malformed XML: ") + doc.ErrorName());
+        return Status::error(path, "line " + std::to_string(doc.ErrorLineNum()),
+                             std::string("malformed XML: ") + doc.ErrorName());
     }
     const tinyxml2::XMLElement *root = doc.FirstChildElement("scene");
     if (!root)

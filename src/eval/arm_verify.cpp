@@ -210,7 +210,8 @@ ArmVerifyReport verifyArmRoadmap(const Roadmap &g, const CSpace &space, const CS
     engine.plan = [&](const std::vector<double> &a, const std::vector<double> &b, double seconds) {
         return planner.plan({a, b}, seconds);
     };
-    engine.sees = [&](const double *q) {
+    engine.sees = [&](const double *q)
+    {
         for (const Neighbor &nb : nn.withinRadius(g, q, delta))
             if (space.checkMotion(q, g.state(nb.id)))
                 return true;

@@ -17,7 +17,8 @@ GridReference::GridReference(const MapSpace &space, double spacing) : space_(spa
     for (int j = 0; j < ny_; ++j)
         for (int i = 0; i < nx_; ++i)
             valid_[node(i, j)] = space.isValidXY(offset_ + i * h_, offset_ + j * h_);
-    auto segment = [&](double ax, double ay, double bx, double by) {
+    auto segment = [&](double ax, double ay, double bx, double by)
+    {
         double a[3] = {ax, ay, 0}, b[3] = {bx, by, 0};
         return space_.checkMotion(a, b);
     };
@@ -85,7 +86,8 @@ double GridReference::planar(double ax, double ay, double bx, double by) const
         if (exitCost[u] < inf)
             best = std::min(best, du + exitCost[u]);
         const int i = static_cast<int>(u % nx_), j = static_cast<int>(u / nx_);
-        auto relax = [&](std::size_t v) {
+        auto relax = [&](std::size_t v)
+        {
             if (du + h_ < dist[v])
             {
                 dist[v] = du + h_;

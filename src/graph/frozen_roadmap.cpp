@@ -279,9 +279,9 @@ TaskPath FrozenRoadmap::search(const std::vector<std::vector<double>> &waypoints
     // min_b (max_active |d(l, v) - d(l, b)| + |b w_{l+1}|): landmarks x attachments operations,
     // so only a few landmarks per search (ALT's "active landmarks").
     const std::size_t L = landmarks_, A = std::min(landmarksPerSearch_, L);
-    auto &targets = s.targets;  // (landmark row, length), all layers
+    auto &targets = s.targets;            // (landmark row, length), all layers
     auto &layerTargets = s.layerTargets;  // layer l's are [layerTargets[l], layerTargets[l + 1])
-    auto &active = s.active;    // layer l's are [l * A, (l + 1) * A)
+    auto &active = s.active;              // layer l's are [l * A, (l + 1) * A)
     targets.clear();
     layerTargets.assign(1, 0);
     active.clear();
@@ -451,8 +451,8 @@ TaskPath FrozenRoadmap::search(const std::vector<std::vector<double>> &waypoints
                 if (usable(att[k]))
                     relax(u, layer, att[k].vertex, du + att[k].length, kNoEdge, static_cast<long>((j << 32) | k));
             if (links[j].next != Check::Invalid)
-                relax(u, waypointLayer(j + 1), N + j + 1,
-                      du + distance(waypoints[j].data(), waypoints[j + 1].data()), kNoEdge, -2);
+                relax(u, waypointLayer(j + 1), N + j + 1, du + distance(waypoints[j].data(), waypoints[j + 1].data()),
+                      kNoEdge, -2);
             continue;
         }
         const auto v = static_cast<VertexId>(local);

@@ -26,12 +26,18 @@ const char *vertexTypeName(VertexType t)
 {
     switch (t)
     {
-        case VertexType::Lattice: return "lattice";
-        case VertexType::Coverage: return "coverage";
-        case VertexType::Connectivity: return "connectivity";
-        case VertexType::Interface: return "interface";
-        case VertexType::Quality: return "quality";
-        case VertexType::Query: return "query";
+        case VertexType::Lattice:
+            return "lattice";
+        case VertexType::Coverage:
+            return "coverage";
+        case VertexType::Connectivity:
+            return "connectivity";
+        case VertexType::Interface:
+            return "interface";
+        case VertexType::Quality:
+            return "quality";
+        case VertexType::Query:
+            return "query";
     }
     return "unknown";
 }
@@ -43,12 +49,12 @@ Roadmap::Roadmap(std::size_t dimension) : dim_(dimension), impl_(std::make_uniqu
 }
 Roadmap::~Roadmap() = default;
 Roadmap::Roadmap(const Roadmap &o)
-  : dim_(o.dim_)
-  , states_(o.states_)
-  , types_(o.types_)
-  , impl_(std::make_unique<Impl>(*o.impl_))
-  , parent_(o.parent_)
-  , componentsDirty_(o.componentsDirty_)
+    : dim_(o.dim_),
+      states_(o.states_),
+      types_(o.types_),
+      impl_(std::make_unique<Impl>(*o.impl_)),
+      parent_(o.parent_),
+      componentsDirty_(o.componentsDirty_)
 {
 }
 Roadmap &Roadmap::operator=(const Roadmap &o)
@@ -63,7 +69,10 @@ Roadmap &Roadmap::operator=(const Roadmap &o)
 Roadmap::Roadmap(Roadmap &&) noexcept = default;
 Roadmap &Roadmap::operator=(Roadmap &&) noexcept = default;
 
-std::size_t Roadmap::numEdges() const { return boost::num_edges(impl_->g); }
+std::size_t Roadmap::numEdges() const
+{
+    return boost::num_edges(impl_->g);
+}
 
 VertexId Roadmap::addVertex(const double *q, VertexType type)
 {
@@ -168,7 +177,10 @@ std::vector<VertexId> Roadmap::neighbors(VertexId v) const
     return out;
 }
 
-std::size_t Roadmap::degree(VertexId v) const { return boost::degree(v, impl_->g); }
+std::size_t Roadmap::degree(VertexId v) const
+{
+    return boost::degree(v, impl_->g);
+}
 
 std::vector<Edge> Roadmap::edgesInInsertionOrder() const
 {
@@ -339,7 +351,8 @@ PathResult Roadmap::shortestPath(VertexId a, VertexId b, double bound) const
     const std::uint32_t gen = s.generation;
     using Entry = std::pair<double, VertexId>;  // (f, vertex); min-heap, ties by id
     std::vector<Entry> heap;
-    auto touch = [&](VertexId v, double d, VertexId p) {
+    auto touch = [&](VertexId v, double d, VertexId p)
+    {
         s.stamp[v] = gen;
         s.dist[v] = d;
         s.pred[v] = p;

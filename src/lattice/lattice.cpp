@@ -13,7 +13,7 @@ constexpr std::uint64_t kMaxPoints = std::uint64_t(1) << 62;
 
 Lattice::Lattice(const std::vector<double> &lower, const std::vector<double> &upper, std::vector<double> spacing,
                  const std::vector<double> &offset)
-  : spacing_(std::move(spacing))
+    : spacing_(std::move(spacing))
 {
     const std::size_t d = lower.size();
     if (upper.size() != d || spacing_.size() != d || (!offset.empty() && offset.size() != d))
@@ -36,7 +36,8 @@ Lattice::Lattice(const std::vector<double> &lower, const std::vector<double> &up
         else
         {
             if (!(offset[i] >= 0.0) || offset[i] > range)
-                throw std::invalid_argument("Lattice: offset of joint " + std::to_string(i) + " outside the joint range");
+                throw std::invalid_argument("Lattice: offset of joint " + std::to_string(i) +
+                                            " outside the joint range");
             n = static_cast<std::uint64_t>(std::floor((range - offset[i]) / spacing_[i] + 1e-9)) + 1;
             o = lower[i] + offset[i];
         }

@@ -20,7 +20,7 @@ constexpr std::uint32_t kVersion = 1;
 constexpr std::uint32_t kRecordMagic = 0x454c4954;  // "TILE" little-endian
 constexpr std::size_t kIdentityBytes = 32;
 constexpr std::size_t kHeaderBytes = 8 + 4 + 4 + kIdentityBytes + 8 + 8;  // 64
-constexpr std::size_t kRecordHead = 4 + 4 + 8 + 8 + 8;                     // magic, n, tile, points, motions
+constexpr std::size_t kRecordHead = 4 + 4 + 8 + 8 + 8;                    // magic, n, tile, points, motions
 
 struct Header
 {
@@ -28,7 +28,10 @@ struct Header
     char identity[kIdentityBytes] = {};
 };
 
-std::string errnoText() { return std::strerror(errno); }
+std::string errnoText()
+{
+    return std::strerror(errno);
+}
 
 /// pwrite or pread of all `bytes` at `offset` (short transfers and EINTR retried); false on an
 /// error or end of file.
@@ -147,9 +150,9 @@ Result<std::unique_ptr<TileSpoolFile>> TileSpoolFile::open(const std::string &pa
     if (get<std::uint32_t>(h + 8) != kVersion)
         return Status::error(path, "header", "unsupported version " + std::to_string(get<std::uint32_t>(h + 8)));
     if (get<std::uint32_t>(h + 12) != dimension)
-        return Status::error(path, "dimension",
-                             std::to_string(get<std::uint32_t>(h + 12)) + " joints, the build has " +
-                                 std::to_string(dimension));
+        return Status::error(
+            path, "dimension",
+            std::to_string(get<std::uint32_t>(h + 12)) + " joints, the build has " + std::to_string(dimension));
     const std::vector<char> expected = headerBytes(identity, dimension);
     if (std::memcmp(h + 16, expected.data() + 16, kIdentityBytes) != 0)
         return Status::error(path, "identity", "belongs to another build (this one is " + identity + ")");
@@ -168,14 +171,15 @@ Result<std::unique_ptr<TileSpoolFile>> TileSpoolFile::open(const std::string &pa
         if (get<std::uint32_t>(head) != kRecordMagic || get<std::uint64_t>(head + 8) != i || at + bytes > fileSize)
             return Status::error(path, field, "damaged or cut short (tile " + std::to_string(i) + " expected)");
         std::vector<char> rec(bytes);
-        if (!readAll(fd, rec.data(), bytes, at) || get<std::uint64_t>(rec.data() + bytes - 8) != checksum(rec.data(), bytes - 8))
+        if (!readAll(fd, rec.data(), bytes, at) ||
+            get<std::uint64_t>(rec.data() + bytes - 8) != checksum(rec.data(), bytes - 8))
             return Status::error(path, field, "checksum mismatch: the record is damaged");
         s->offsets_.push_back(at);
         at += bytes;
     }
     if (at < fileSize && ::ftruncate(fd, static_cast<off_t>(at)) != 0)
-        return Status::error(path, "file", "cannot drop the records after tile " + std::to_string(tiles) + ": " +
-                                               errnoText());
+        return Status::error(path, "file",
+                             "cannot drop the records after tile " + std::to_string(tiles) + ": " + errnoText());
     s->end_ = at;
     return s;
 }
@@ -202,8 +206,8 @@ void TileSpoolFile::append(const TileResult &t)
     b.resize(recordBytes(n) - 8, 0);
     put<std::uint64_t>(b, checksum(b.data(), b.size()));
     if (!writeAll(fd_, b.data(), b.size(), end_))
-        throw std::runtime_error(path_ + ": cannot append tile " + std::to_string(t.tile) + " to the tile spool: " +
-                                 errnoText());
+        throw std::runtime_error(path_ + ": cannot append tile " + std::to_string(t.tile) +
+                                 " to the tile spool: " + errnoText());
     offsets_.push_back(end_);
     end_ += b.size();
 }

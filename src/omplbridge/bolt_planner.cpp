@@ -110,7 +110,7 @@ struct BoltPlanner::Impl
     ob::State *a = nullptr, *b = nullptr;
     std::uint64_t solves = 0;
     std::size_t invalidEdges = 0, invalidVertices = 0;  // counters for the current solve
-    bool trusted = false;  // the stored vertices and edges are marked valid (trustRoadmap)
+    bool trusted = false;                               // the stored vertices and edges are marked valid (trustRoadmap)
     void trustStored()
     {
         for (VertexId v = 0; v < static_cast<VertexId>(frozen->numBaseVertices()); ++v)

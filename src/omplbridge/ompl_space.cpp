@@ -65,8 +65,8 @@ ob::SpaceInformationPtr makeSpaceInformation(const CSpace &space)
     }
     ss->setBounds(bounds);
     auto si = std::make_shared<ob::SpaceInformation>(ss);
-    si->setStateValidityChecker(
-        [&space](const ob::State *s) { return space.isValid(s->as<ob::RealVectorStateSpace::StateType>()->values); });
+    si->setStateValidityChecker([&space](const ob::State *s)
+                                { return space.isValid(s->as<ob::RealVectorStateSpace::StateType>()->values); });
     si->setMotionValidator(std::make_shared<CSpaceMotionValidator>(si.get(), space));
     si->setup();
     return si;

@@ -23,8 +23,8 @@ namespace
 class ProbedSPARStwo : public og::SPARStwo
 {
 public:
-    using og::SPARStwo::SPARStwo;
     using og::SPARStwo::reachedFailureLimit;
+    using og::SPARStwo::SPARStwo;
 };
 }  // namespace
 

@@ -34,12 +34,16 @@ void TbbExecutor::parallelFor(std::size_t n, const std::function<void(std::size_
 {
     if (n == 0)
         return;
-    impl_->arena.execute([&] {
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1), [&](const tbb::blocked_range<std::size_t> &r) {
-            for (std::size_t i = r.begin(); i != r.end(); ++i)
-                body(i);
+    impl_->arena.execute(
+        [&]
+        {
+            tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1),
+                              [&](const tbb::blocked_range<std::size_t> &r)
+                              {
+                                  for (std::size_t i = r.begin(); i != r.end(); ++i)
+                                      body(i);
+                              });
         });
-    });
 }
 
 std::uint64_t TbbExecutor::orderedStream(std::uint64_t n, std::size_t window,
@@ -50,31 +54,37 @@ std::uint64_t TbbExecutor::orderedStream(std::uint64_t n, std::size_t window,
         window = 1;
     std::uint64_t next = 0, finished = 0;
     std::atomic<bool> stopped{false};  // set by the finish filter, read by the input filter
-    impl_->arena.execute([&] {
-        tbb::parallel_pipeline(
-            window,
-            tbb::make_filter<void, std::uint64_t>(tbb::filter_mode::serial_in_order,
-                                                  [&](tbb::flow_control &fc) -> std::uint64_t {
-                                                      if (stopped || next >= n)
+    impl_->arena.execute(
+        [&]
+        {
+            tbb::parallel_pipeline(
+                window,
+                tbb::make_filter<void, std::uint64_t>(tbb::filter_mode::serial_in_order,
+                                                      [&](tbb::flow_control &fc) -> std::uint64_t
                                                       {
-                                                          fc.stop();
-                                                          return 0;
-                                                      }
-                                                      return next++;
-                                                  }) &
-                tbb::make_filter<std::uint64_t, std::uint64_t>(tbb::filter_mode::parallel,
-                                                               [&](std::uint64_t i) {
-                                                                   work(i, static_cast<std::size_t>(i % window));
-                                                                   return i;
-                                                               }) &
-                tbb::make_filter<std::uint64_t, void>(tbb::filter_mode::serial_in_order, [&](std::uint64_t i) {
-                    if (stopped)
-                        return;
-                    ++finished;
-                    if (!finish(i, static_cast<std::size_t>(i % window)))
-                        stopped = true;
-                }));
-    });
+                                                          if (stopped || next >= n)
+                                                          {
+                                                              fc.stop();
+                                                              return 0;
+                                                          }
+                                                          return next++;
+                                                      }) &
+                    tbb::make_filter<std::uint64_t, std::uint64_t>(tbb::filter_mode::parallel,
+                                                                   [&](std::uint64_t i)
+                                                                   {
+                                                                       work(i, static_cast<std::size_t>(i % window));
+                                                                       return i;
+                                                                   }) &
+                    tbb::make_filter<std::uint64_t, void>(tbb::filter_mode::serial_in_order,
+                                                          [&](std::uint64_t i)
+                                                          {
+                                                              if (stopped)
+                                                                  return;
+                                                              ++finished;
+                                                              if (!finish(i, static_cast<std::size_t>(i % window)))
+                                                                  stopped = true;
+                                                          }));
+        });
     return finished;
 }
 }  // namespace bolt

@@ -19,12 +19,24 @@ void typeColor(VertexType t, double &r, double &g, double &b)
 {
     switch (t)
     {
-        case VertexType::Lattice: r = 0.1, g = 0.4, b = 0.9; break;
-        case VertexType::Coverage: r = 0.1, g = 0.7, b = 0.2; break;
-        case VertexType::Connectivity: r = 0.9, g = 0.6, b = 0.0; break;
-        case VertexType::Interface: r = 0.6, g = 0.2, b = 0.8; break;
-        case VertexType::Quality: r = 0.9, g = 0.1, b = 0.1; break;
-        default: r = g = b = 0.3; break;
+        case VertexType::Lattice:
+            r = 0.1, g = 0.4, b = 0.9;
+            break;
+        case VertexType::Coverage:
+            r = 0.1, g = 0.7, b = 0.2;
+            break;
+        case VertexType::Connectivity:
+            r = 0.9, g = 0.6, b = 0.0;
+            break;
+        case VertexType::Interface:
+            r = 0.6, g = 0.2, b = 0.8;
+            break;
+        case VertexType::Quality:
+            r = 0.9, g = 0.1, b = 0.1;
+            break;
+        default:
+            r = g = b = 0.3;
+            break;
     }
 }
 }  // namespace
@@ -148,7 +160,8 @@ Status renderBarChart(const std::string &pngPath, const std::string &title, cons
     }
     cairo_move_to(cr, 8, top - 8);
     cairo_show_text(cr, yLabel.c_str());
-    const double colors[6][3] = {{0.2, 0.4, 0.8}, {0.9, 0.5, 0.1}, {0.2, 0.7, 0.3}, {0.8, 0.2, 0.2}, {0.5, 0.3, 0.7}, {0.4, 0.4, 0.4}};
+    const double colors[6][3] = {{0.2, 0.4, 0.8}, {0.9, 0.5, 0.1}, {0.2, 0.7, 0.3},
+                                 {0.8, 0.2, 0.2}, {0.5, 0.3, 0.7}, {0.4, 0.4, 0.4}};
     const std::size_t nc = categories.size(), ns = series.size();
     const double groupW = plotW / std::max<std::size_t>(1, nc), barW = groupW * 0.8 / std::max<std::size_t>(1, ns);
     for (std::size_t c = 0; c < nc; ++c)
@@ -188,7 +201,8 @@ Status renderWorkspace(const std::string &pngPath, const WorkspaceDrawing &dr, i
     const int views[3][2] = {{0, 1}, {0, 2}, {1, 2}};
     const char *names[3] = {"top (x right, y up)", "front (x right, z up)", "side (y right, z up)"};
     double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
-    auto grow = [&](const std::array<double, 3> &p) {
+    auto grow = [&](const std::array<double, 3> &p)
+    {
         for (int a = 0; a < 3; ++a)
         {
             lo[a] = std::min(lo[a], p[a]);

@@ -5,7 +5,7 @@ namespace bolt
 namespace robot
 {
 KinematicsData::KinematicsData(const RobotModel &model)
-  : jointValue(model.joints().size(), 0.0), linkPose(model.links().size(), Eigen::Isometry3d::Identity())
+    : jointValue(model.joints().size(), 0.0), linkPose(model.links().size(), Eigen::Isometry3d::Identity())
 {
 }
 
@@ -36,11 +36,13 @@ void forwardKinematics(const RobotModel &model, const double *q, KinematicsData 
     for (std::size_t j = 0; j < nj; ++j)
     {
         const Joint &jt = joints[j];
-        data.jointValue[j] = jt.variable >= 0 ? q[jt.variable] : (jt.isMovable() ? model.passiveValue(static_cast<int>(j)) : 0.0);
+        data.jointValue[j] =
+            jt.variable >= 0 ? q[jt.variable] : (jt.isMovable() ? model.passiveValue(static_cast<int>(j)) : 0.0);
     }
     for (std::size_t j = 0; j < nj; ++j)
         if (mimic[j].joint >= 0)
-            data.jointValue[j] = mimic[j].multiplier * data.jointValue[static_cast<std::size_t>(mimic[j].joint)] + mimic[j].offset;
+            data.jointValue[j] =
+                mimic[j].multiplier * data.jointValue[static_cast<std::size_t>(mimic[j].joint)] + mimic[j].offset;
     // Links are in topological order: the parent pose is always ready.
     const std::vector<Link> &links = model.links();
     data.linkPose[0].setIdentity();

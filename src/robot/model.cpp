@@ -105,9 +105,9 @@ Result<RobotModel> RobotModel::build(std::string name, std::string file, std::ve
             static_cast<std::size_t>(jt.childLink) >= nl)
             return Status::error(file, "joint '" + jt.name + "'", "parent or child link missing");
         if (parentJointOf[static_cast<std::size_t>(jt.childLink)] >= 0)
-            return Status::error(file, "joint '" + jt.name + "'",
-                                 "link '" + links[static_cast<std::size_t>(jt.childLink)].name +
-                                     "' has two parent joints");
+            return Status::error(
+                file, "joint '" + jt.name + "'",
+                "link '" + links[static_cast<std::size_t>(jt.childLink)].name + "' has two parent joints");
         parentJointOf[static_cast<std::size_t>(jt.childLink)] = static_cast<int>(j);
     }
     int root = -1;
@@ -115,9 +115,9 @@ Result<RobotModel> RobotModel::build(std::string name, std::string file, std::ve
         if (parentJointOf[l] < 0)
         {
             if (root >= 0)
-                return Status::error(file, "link '" + links[l].name + "'",
-                                     "more than one root link (also '" + links[static_cast<std::size_t>(root)].name +
-                                         "')");
+                return Status::error(
+                    file, "link '" + links[l].name + "'",
+                    "more than one root link (also '" + links[static_cast<std::size_t>(root)].name + "')");
             root = static_cast<int>(l);
         }
     if (root < 0)
@@ -172,7 +172,8 @@ Result<RobotModel> RobotModel::build(std::string name, std::string file, std::ve
         Link lk = links[static_cast<std::size_t>(l)];
         int pj = parentJointOf[static_cast<std::size_t>(l)];
         lk.parentJoint = pj < 0 ? -1 : newJoint[static_cast<std::size_t>(pj)];
-        lk.parentLink = pj < 0 ? -1 : newLink[static_cast<std::size_t>(joints[static_cast<std::size_t>(pj)].parentLink)];
+        lk.parentLink =
+            pj < 0 ? -1 : newLink[static_cast<std::size_t>(joints[static_cast<std::size_t>(pj)].parentLink)];
         m.links_.push_back(std::move(lk));
     }
     for (std::size_t i = 0; i < m.links_.size(); ++i)
@@ -209,7 +210,8 @@ Result<RobotModel> RobotModel::build(std::string name, std::string file, std::ve
 
     // Planning joints.
     std::vector<int> vars;
-    auto eligible = [&](int j) { return m.joints_[static_cast<std::size_t>(j)].isMovable() && m.mimic_[static_cast<std::size_t>(j)].joint < 0; };
+    auto eligible = [&](int j)
+    { return m.joints_[static_cast<std::size_t>(j)].isMovable() && m.mimic_[static_cast<std::size_t>(j)].joint < 0; };
     if (!planning.chainBase.empty() || !planning.chainTip.empty())
     {
         const std::string field = "chain '" + planning.chainBase + "' -> '" + planning.chainTip + "'";

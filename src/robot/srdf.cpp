@@ -19,7 +19,10 @@ namespace robot
 {
 namespace
 {
-std::string lineOf(const tinyxml2::XMLElement *e) { return " (line " + std::to_string(e->GetLineNum()) + ")"; }
+std::string lineOf(const tinyxml2::XMLElement *e)
+{
+    return " (line " + std::to_string(e->GetLineNum()) + ")";
+}
 
 /// The model's name for an SRDF joint name: as is, or without a "namespace/" prefix.
 std::string modelJointName(const std::string &n, const RobotModel &model)
@@ -71,7 +74,8 @@ Result<Srdf> parseSrdf(const std::string &xml, const std::string &file, const Ro
     Srdf out;
     if (const char *n = robot->Attribute("name"))
         out.robotName = n;
-    auto needLink = [&](const tinyxml2::XMLElement *e, const char *attr, std::string &dst) -> Status {
+    auto needLink = [&](const tinyxml2::XMLElement *e, const char *attr, std::string &dst) -> Status
+    {
         const char *v = e->Attribute(attr);
         const std::string field = "<" + std::string(e->Name()) + "> " + attr;
         if (!v)
@@ -81,7 +85,8 @@ Result<Srdf> parseSrdf(const std::string &xml, const std::string &file, const Ro
         dst = v;
         return Status::ok();
     };
-    auto needJoint = [&](const tinyxml2::XMLElement *e, std::string &dst, const std::string &context) -> Status {
+    auto needJoint = [&](const tinyxml2::XMLElement *e, std::string &dst, const std::string &context) -> Status
+    {
         const char *v = e->Attribute("name");
         if (!v)
             return Status::error(file, context + " <joint>", std::string("missing name") + lineOf(e));
@@ -209,7 +214,8 @@ Result<std::vector<std::string>> groupJoints(const Srdf &srdf, const std::string
                 return Status::error(file, "group '" + name + "'", "unknown group");
             if (!visiting.insert(name).second)
                 return Status::error(file, "group '" + name + "'", "group contains itself");
-            auto add = [&](int j) {
+            auto add = [&](int j)
+            {
                 const Joint &jt = model.joints()[static_cast<std::size_t>(j)];
                 if (jt.isMovable() && model.mimicSources()[static_cast<std::size_t>(j)].joint < 0 &&
                     std::find(out.begin(), out.end(), jt.name) == out.end())
@@ -303,8 +309,8 @@ Status writeSrdf(const std::string &path, const Srdf &srdf)
     std::FILE *f = std::fopen(tmp.c_str(), "wb");
     if (!f)
         return Status::error(path, "", "cannot write file");
-    const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0 &&
-                         ::fsync(::fileno(f)) == 0;
+    const bool written =
+        std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0 && ::fsync(::fileno(f)) == 0;
     if (std::fclose(f) != 0 || !written)
     {
         std::remove(tmp.c_str());

@@ -115,7 +115,8 @@ std::string resolveResource(const std::string &uri, const std::string &urdfPath,
                             const std::vector<std::string> &searchPath)
 {
     const fs::path modelDir = fs::absolute(fs::path(urdfPath)).parent_path();
-    auto exists = [](const fs::path &p) {
+    auto exists = [](const fs::path &p)
+    {
         std::error_code ec;
         return fs::is_regular_file(p, ec);
     };
@@ -234,7 +235,8 @@ Result<RobotModel> loadRobotModel(const std::string &urdfPath, const LoadOptions
                     if (g.meshPath.empty())
                     {
                         if (options.requireMeshFiles)
-                            return Status::error(urdfPath, "link '" + lk.name + "' collision mesh '" + m->filename + "'",
+                            return Status::error(urdfPath,
+                                                 "link '" + lk.name + "' collision mesh '" + m->filename + "'",
                                                  "mesh file not found");
                         g.meshPath = m->filename;
                     }

@@ -42,7 +42,8 @@ int runArmRender(const RenderCommand &c, const Job &job, std::ostream &out, std:
     if (!c.pose.empty())
     {
         if (job.robotSpec.srdf.empty())
-            return badInput(err, Status::error(c.job, "--pose", "needs an SRDF (space.robot.srdf) for its group states"));
+            return badInput(err,
+                            Status::error(c.job, "--pose", "needs an SRDF (space.robot.srdf) for its group states"));
         auto srdf = robot::loadSrdf(job.robotSpec.srdf, model);
         if (!srdf)
             return badInput(err, srdf.status());
@@ -83,7 +84,9 @@ int runArmRender(const RenderCommand &c, const Job &job, std::ostream &out, std:
     const Roadmap &g = rf->roadmap;
     WorkspaceDrawing dr;
     robot::KinematicsData kd(model);
-    auto at = [&](const Eigen::Isometry3d &T) { return std::array<double, 3>{T.translation().x(), T.translation().y(), T.translation().z()}; };
+    auto at = [&](const Eigen::Isometry3d &T) {
+        return std::array<double, 3>{T.translation().x(), T.translation().y(), T.translation().z()};
+    };
     dr.points.reserve(g.numVertices());
     for (VertexId v = 0; v < g.numVertices(); ++v)
     {
@@ -92,7 +95,8 @@ int runArmRender(const RenderCommand &c, const Job &job, std::ostream &out, std:
         dr.types.push_back(g.type(v));
     }
     const auto edges = g.edges();
-    const std::size_t step = std::max<std::size_t>(1, (edges.size() + c.maxEdges - 1) / std::max<std::size_t>(1, c.maxEdges));
+    const std::size_t step =
+        std::max<std::size_t>(1, (edges.size() + c.maxEdges - 1) / std::max<std::size_t>(1, c.maxEdges));
     for (std::size_t k = 0; k < edges.size(); k += step)
         dr.edges.emplace_back(edges[k].u, edges[k].v);
     robot::forwardKinematics(model, pose.data(), kd);

@@ -52,7 +52,10 @@ struct RunRecord
     std::string hash;
 };
 
-std::string sceneName(const Scene &s) { return "level" + std::to_string(s.level) + " " + std::to_string(s.dim) + "-D"; }
+std::string sceneName(const Scene &s)
+{
+    return "level" + std::to_string(s.level) + " " + std::to_string(s.dim) + "-D";
+}
 
 double mean(const std::vector<double> &v)
 {
@@ -91,7 +94,8 @@ std::string fmt(double x, int prec = 1)
 int runBench(const BenchOptions &o, std::ostream &out, std::ostream &err)
 {
     namespace fs = std::filesystem;
-    tbb::global_control threads(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(std::max(1, o.threads)));
+    tbb::global_control threads(tbb::global_control::max_allowed_parallelism,
+                                static_cast<std::size_t>(std::max(1, o.threads)));
     // Scenes: map x dimension, each with one query set shared by every roadmap.
     std::vector<Scene> scenes;
     for (int level : o.levels)
@@ -113,15 +117,18 @@ int runBench(const BenchOptions &o, std::ostream &out, std::ostream &err)
             scenes.push_back(std::move(s));
         }
     }
-    tbb::parallel_for(std::size_t(0), scenes.size(), [&](std::size_t i) {
-        GridReference ref(*scenes[i].space);
-        scenes[i].queries = makeQueries(*scenes[i].space, ref, o.queries, 7);
-        SpannerParams p;
-        scenes[i].stretch = deriveParams(p, scenes[i].dim, scenes[i].space->maximumExtent()).stretch;
-    });
+    tbb::parallel_for(std::size_t(0), scenes.size(),
+                      [&](std::size_t i)
+                      {
+                          GridReference ref(*scenes[i].space);
+                          scenes[i].queries = makeQueries(*scenes[i].space, ref, o.queries, 7);
+                          SpannerParams p;
+                          scenes[i].stretch = deriveParams(p, scenes[i].dim, scenes[i].space->maximumExtent()).stretch;
+                      });
     // The runs.
     std::vector<RunSpec> runs;
-    auto base = [&](Algorithm a, int seed) {
+    auto base = [&](Algorithm a, int seed)
+    {
         SpannerParams p;
         p.algorithm = a;
         p.switches = a == Algorithm::Bolt ? BoltSwitches::allOn() : BoltSwitches::allOff();
@@ -161,68 +168,77 @@ int runBench(const BenchOptions &o, std::ostream &out, std::ostream &err)
             }
         }
     // Expensive runs first for load balance: 3-D, then OMPL.
-    std::stable_sort(runs.begin(), runs.end(), [&](const RunSpec &a, const RunSpec &b) {
-        const int ka = scenes[a.scene].dim * 2 + a.ompl, kb = scenes[b.scene].dim * 2 + b.ompl;
-        return ka > kb;
-    });
+    std::stable_sort(runs.begin(), runs.end(),
+                     [&](const RunSpec &a, const RunSpec &b)
+                     {
+                         const int ka = scenes[a.scene].dim * 2 + a.ompl, kb = scenes[b.scene].dim * 2 + b.ompl;
+                         return ka > kb;
+                     });
     std::vector<RunRecord> records(runs.size());
     std::mutex io;
     std::size_t done = 0;
     const auto t0 = std::chrono::steady_clock::now();
-    tbb::parallel_for(std::size_t(0), runs.size(), std::size_t(1), [&](std::size_t i) {
-        const RunSpec &r = runs[i];
-        const Scene &sc = scenes[r.scene];
-        RunRecord rec;
-        rec.spec = r;
-        Roadmap g(sc.dim);
-        double delta = 0, stretch = 0;
-        if (r.ompl)
-        {
-            OmplSpars2Options oo;
-            oo.sparseDeltaFraction = r.params.deltaFraction;
-            oo.denseDeltaFraction = r.params.deltaFraction * r.params.denseDeltaFraction;
-            oo.stretch = r.params.stretch;
-            oo.maxFailures = static_cast<unsigned>(r.params.maxFailures);
-            oo.timeCapSeconds = o.omplCapSeconds;
-            auto res = runOmplSpars2(*sc.space, oo);
-            g = std::move(res.roadmap);
-            rec.seconds = res.seconds;
-            rec.status = res.terminated ? "complete" : "time cap";
-            delta = r.params.deltaFraction * sc.space->maximumExtent();
-            stretch = r.params.stretch;
-        }
-        else
-        {
-            SpannerBuilder b(*sc.space, r.params);
-            const BuildStats st = b.build();
-            g = b.roadmap();
-            rec.seconds = st.latticeSeconds + st.samplingSeconds;
-            rec.status = buildStatusName(st.status);
-            rec.samples = st.samples;
-            delta = b.derived().delta;
-            stretch = b.derived().stretch;
-            rec.hash = roadmapContentHash(g);
-        }
-        rec.vertices = g.numVertices();
-        rec.edges = g.numEdges();
-        rec.components = g.numComponents();
-        auto nn = buildNearest(g, *sc.space, delta);
-        rec.verify = verifyRoadmap(g, nn, *sc.space, delta, stretch, sc.queries);
-        records[i] = std::move(rec);
-        std::lock_guard<std::mutex> lock(io);
-        ++done;
-        const auto &x = records[i];
-        out << "[" << done << "/" << runs.size() << "] " << sceneName(sc) << " " << r.variant << " seed " << r.seed << ": "
-            << x.vertices << " V, " << x.edges << " E, " << fmt(x.seconds, 2) << " s, " << x.status << ", solved "
-            << x.verify.solved << "/" << x.verify.queries << ", within bound " << x.verify.withinBound << std::endl;
-    });
+    tbb::parallel_for(std::size_t(0), runs.size(), std::size_t(1),
+                      [&](std::size_t i)
+                      {
+                          const RunSpec &r = runs[i];
+                          const Scene &sc = scenes[r.scene];
+                          RunRecord rec;
+                          rec.spec = r;
+                          Roadmap g(sc.dim);
+                          double delta = 0, stretch = 0;
+                          if (r.ompl)
+                          {
+                              OmplSpars2Options oo;
+                              oo.sparseDeltaFraction = r.params.deltaFraction;
+                              oo.denseDeltaFraction = r.params.deltaFraction * r.params.denseDeltaFraction;
+                              oo.stretch = r.params.stretch;
+                              oo.maxFailures = static_cast<unsigned>(r.params.maxFailures);
+                              oo.timeCapSeconds = o.omplCapSeconds;
+                              auto res = runOmplSpars2(*sc.space, oo);
+                              g = std::move(res.roadmap);
+                              rec.seconds = res.seconds;
+                              rec.status = res.terminated ? "complete" : "time cap";
+                              delta = r.params.deltaFraction * sc.space->maximumExtent();
+                              stretch = r.params.stretch;
+                          }
+                          else
+                          {
+                              SpannerBuilder b(*sc.space, r.params);
+                              const BuildStats st = b.build();
+                              g = b.roadmap();
+                              rec.seconds = st.latticeSeconds + st.samplingSeconds;
+                              rec.status = buildStatusName(st.status);
+                              rec.samples = st.samples;
+                              delta = b.derived().delta;
+                              stretch = b.derived().stretch;
+                              rec.hash = roadmapContentHash(g);
+                          }
+                          rec.vertices = g.numVertices();
+                          rec.edges = g.numEdges();
+                          rec.components = g.numComponents();
+                          auto nn = buildNearest(g, *sc.space, delta);
+                          rec.verify = verifyRoadmap(g, nn, *sc.space, delta, stretch, sc.queries);
+                          records[i] = std::move(rec);
+                          std::lock_guard<std::mutex> lock(io);
+                          ++done;
+                          const auto &x = records[i];
+                          out << "[" << done << "/" << runs.size() << "] " << sceneName(sc) << " " << r.variant
+                              << " seed " << r.seed << ": " << x.vertices << " V, " << x.edges << " E, "
+                              << fmt(x.seconds, 2) << " s, " << x.status << ", solved " << x.verify.solved << "/"
+                              << x.verify.queries << ", within bound " << x.verify.withinBound << std::endl;
+                      });
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
     // JSON results.
     nlohmann::json j;
     j["command"] = o.command;
-    j["options"] = {{"seeds", o.seeds}, {"queries", o.queries}, {"max_failures", o.maxFailures},
-                    {"coverage_failures", o.coverageFailures}, {"ompl_cap_seconds", o.omplCapSeconds}, {"threads", o.threads}};
+    j["options"] = {{"seeds", o.seeds},
+                    {"queries", o.queries},
+                    {"max_failures", o.maxFailures},
+                    {"coverage_failures", o.coverageFailures},
+                    {"ompl_cap_seconds", o.omplCapSeconds},
+                    {"threads", o.threads}};
     j["wall_seconds"] = wall;
     for (const auto &r : records)
     {
@@ -263,11 +279,14 @@ int runBench(const BenchOptions &o, std::ostream &out, std::ostream &err)
     std::ostringstream md;
     md << "## Spanner: Bolt vs SPARS2 vs OMPL SPARStwo on the paper's maps\n\n";
     md << "Reproduce: `" << o.command << "`\n\n";
-    md << "Settings: " << o.seeds << " seeds per map and algorithm, M = " << o.maxFailures << ", M_coverage = " << o.coverageFailures
-       << ", Delta = 0.1 x extent, delta = 0.1 Delta, clearance 1 cell, " << o.queries
-       << " queries per map (the same set for every roadmap), optimal lengths from a 0.25-cell grid Dijkstra; OMPL SPARStwo capped at "
+    md << "Settings: " << o.seeds << " seeds per map and algorithm, M = " << o.maxFailures
+       << ", M_coverage = " << o.coverageFailures << ", Delta = 0.1 x extent, delta = 0.1 Delta, clearance 1 cell, "
+       << o.queries
+       << " queries per map (the same set for every roadmap), optimal lengths from a 0.25-cell grid Dijkstra; OMPL "
+          "SPARStwo capped at "
        << o.omplCapSeconds << " s wall time. Whole run: " << fmt(wall, 0) << " s on " << o.threads << " threads.\n\n";
-    md << "| map | algorithm | vertices | edges | build s | terminated | success | within t·opt+4Δ | raw/opt | smoothed/opt | worst raw/opt | A* µs |\n";
+    md << "| map | algorithm | vertices | edges | build s | terminated | success | within t·opt+4Δ | raw/opt | "
+          "smoothed/opt | worst raw/opt | A* µs |\n";
     md << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     std::vector<std::string> cats2, cats3;
     std::vector<double> e2, v2, e3, v3, eo2, eo3, vo2, vo3;
@@ -282,11 +301,15 @@ int runBench(const BenchOptions &o, std::ostream &out, std::ostream &err)
             if (it == agg.end())
                 continue;
             const Agg &a = it->second;
-            md << "| " << sceneName(scenes[si]) << " | " << (std::string(variant) == "ompl" ? "OMPL SPARStwo" : std::string(variant) == "bolt" ? "**Bolt**" : "SPARS2 (ours)")
+            md << "| " << sceneName(scenes[si]) << " | "
+               << (std::string(variant) == "ompl"   ? "OMPL SPARStwo"
+                   : std::string(variant) == "bolt" ? "**Bolt**"
+                                                    : "SPARS2 (ours)")
                << " | " << fmt(mean(a.v)) << " | " << fmt(mean(a.e)) << " | " << fmt(mean(a.sec), 2) << " | "
-               << fmt(100 * mean(a.terminated), 0) << " % | " << fmt(100 * mean(a.succ), 2) << " % | " << fmt(100 * mean(a.within), 2)
-               << " % | " << fmt(mean(a.raw), 4) << " | " << fmt(mean(a.smooth), 4) << " | " << fmt(*std::max_element(a.worst.begin(), a.worst.end()), 3)
-               << " | " << fmt(mean(a.astar), 2) << " |\n";
+               << fmt(100 * mean(a.terminated), 0) << " % | " << fmt(100 * mean(a.succ), 2) << " % | "
+               << fmt(100 * mean(a.within), 2) << " % | " << fmt(mean(a.raw), 4) << " | " << fmt(mean(a.smooth), 4)
+               << " | " << fmt(*std::max_element(a.worst.begin(), a.worst.end()), 3) << " | " << fmt(mean(a.astar), 2)
+               << " |\n";
             if (std::string(variant) == "bolt")
             {
                 minSucc = std::min(minSucc, *std::min_element(a.succ.begin(), a.succ.end()));
@@ -323,16 +346,17 @@ int runBench(const BenchOptions &o, std::ostream &out, std::ostream &err)
         auto s = agg.find({si, "spars2"}), b = agg.find({si, "bolt"});
         if (s == agg.end() || b == agg.end())
             continue;
-        md << "| " << sceneName(scenes[si]) << " | " << fmt(100 * (1 - mean(b->second.e) / mean(s->second.e))) << " % | "
-           << fmt(100 * (1 - mean(b->second.v) / mean(s->second.v))) << " % | "
+        md << "| " << sceneName(scenes[si]) << " | " << fmt(100 * (1 - mean(b->second.e) / mean(s->second.e)))
+           << " % | " << fmt(100 * (1 - mean(b->second.v) / mean(s->second.v))) << " % | "
            << fmt(100 * (mean(b->second.smooth) / mean(s->second.smooth) - 1), 2) << " % | "
            << fmt(100 * (mean(b->second.astar) / mean(s->second.astar) - 1)) << " % |\n";
     }
     if (nScenes)
-        md << "| **average** | **" << fmt(sumE / nScenes) << " %** | **" << fmt(sumV / nScenes) << " %** | **" << fmt(sumQ / nScenes, 2)
-           << " %** | **" << fmt(-sumA / nScenes) << " %** |\n\n"
-           << "Bolt, all maps and seeds: lowest success rate " << fmt(100 * minSucc, 2) << " %, lowest share within the stretch bound "
-           << fmt(100 * minWithin, 2) << " %. Quality change > 0 means Bolt's smoothed paths are longer; A* change < 0 means faster.\n\n";
+        md << "| **average** | **" << fmt(sumE / nScenes) << " %** | **" << fmt(sumV / nScenes) << " %** | **"
+           << fmt(sumQ / nScenes, 2) << " %** | **" << fmt(-sumA / nScenes) << " %** |\n\n"
+           << "Bolt, all maps and seeds: lowest success rate " << fmt(100 * minSucc, 2)
+           << " %, lowest share within the stretch bound " << fmt(100 * minWithin, 2)
+           << " %. Quality change > 0 means Bolt's smoothed paths are longer; A* change < 0 means faster.\n\n";
     // Ablation.
     bool anyAbl = false;
     for (const auto &kv : agg)
@@ -340,7 +364,8 @@ int runBench(const BenchOptions &o, std::ostream &out, std::ostream &err)
     if (anyAbl)
     {
         md << "### Ablation on level3 2-D: Bolt with one change switched off\n\n";
-        md << "| variant | vertices | edges | edges vs Bolt | terminated | success | within bound | smoothed/opt |\n|---|---|---|---|---|---|---|---|\n";
+        md << "| variant | vertices | edges | edges vs Bolt | terminated | success | within bound | smoothed/opt "
+              "|\n|---|---|---|---|---|---|---|---|\n";
         std::size_t l3 = 0;
         for (std::size_t si = 0; si < scenes.size(); ++si)
             if (scenes[si].level == 3 && scenes[si].dim == 2)
@@ -356,11 +381,13 @@ int runBench(const BenchOptions &o, std::ostream &out, std::ostream &err)
             if (it == agg.end())
                 continue;
             const Agg &a = it->second;
-            md << "| " << n << " | " << fmt(mean(a.v)) << " | " << fmt(mean(a.e)) << " | " << fmt(100 * (mean(a.e) / boltE - 1)) << " % | "
-               << fmt(100 * mean(a.terminated), 0) << " % | " << fmt(100 * mean(a.succ), 2) << " % | " << fmt(100 * mean(a.within), 2)
-               << " % | " << fmt(mean(a.smooth), 4) << " |\n";
+            md << "| " << n << " | " << fmt(mean(a.v)) << " | " << fmt(mean(a.e)) << " | "
+               << fmt(100 * (mean(a.e) / boltE - 1)) << " % | " << fmt(100 * mean(a.terminated), 0) << " % | "
+               << fmt(100 * mean(a.succ), 2) << " % | " << fmt(100 * mean(a.within), 2) << " % | "
+               << fmt(mean(a.smooth), 4) << " |\n";
         }
-        md << "\n\"edges vs Bolt\" > 0: switching that change off costs that many more edges (the paper's per-change contribution).\n\n";
+        md << "\n\"edges vs Bolt\" > 0: switching that change off costs that many more edges (the paper's per-change "
+              "contribution).\n\n";
     }
     md << "Plots:";
     if (!cats2.empty())
@@ -373,12 +400,17 @@ int runBench(const BenchOptions &o, std::ostream &out, std::ostream &err)
         f << md.str();
     }
     if (!cats2.empty())
-        renderBarChart((fs::path(o.plotsDir) / "reduction_2d.png").string(), "2-D: Bolt's reduction against SPARS2 (ours) and OMPL SPARStwo", "% fewer",
-                       cats2, {{"edges vs SPARS2", e2}, {"vertices vs SPARS2", v2}, {"edges vs OMPL", eo2}, {"vertices vs OMPL", vo2}});
+        renderBarChart(
+            (fs::path(o.plotsDir) / "reduction_2d.png").string(),
+            "2-D: Bolt's reduction against SPARS2 (ours) and OMPL SPARStwo", "% fewer", cats2,
+            {{"edges vs SPARS2", e2}, {"vertices vs SPARS2", v2}, {"edges vs OMPL", eo2}, {"vertices vs OMPL", vo2}});
     if (!cats3.empty())
-        renderBarChart((fs::path(o.plotsDir) / "reduction_3d.png").string(), "3-D: Bolt's reduction against SPARS2 (ours) and OMPL SPARStwo", "% fewer",
-                       cats3, {{"edges vs SPARS2", e3}, {"vertices vs SPARS2", v3}, {"edges vs OMPL", eo3}, {"vertices vs OMPL", vo3}});
-    out << "wrote " << o.outJson << ", " << o.outMarkdown << " and plots in " << o.plotsDir << " (" << fmt(wall, 0) << " s)\n";
+        renderBarChart(
+            (fs::path(o.plotsDir) / "reduction_3d.png").string(),
+            "3-D: Bolt's reduction against SPARS2 (ours) and OMPL SPARStwo", "% fewer", cats3,
+            {{"edges vs SPARS2", e3}, {"vertices vs SPARS2", v3}, {"edges vs OMPL", eo3}, {"vertices vs OMPL", vo3}});
+    out << "wrote " << o.outJson << ", " << o.outMarkdown << " and plots in " << o.plotsDir << " (" << fmt(wall, 0)
+        << " s)\n";
     return 0;
 }
 }  // namespace bolt

@@ -42,8 +42,8 @@ Result<Built> prepareBuild(const std::string &jobPath, std::optional<std::uint64
     {
         std::string msg = e.what();
         const std::string key = msg.find("tile_size") != std::string::npos ? "lattice.tile_size"
-                                : msg.find("offset") != std::string::npos ? "lattice.offset"
-                                                                          : "lattice.spacing";
+                                : msg.find("offset") != std::string::npos  ? "lattice.offset"
+                                                                           : "lattice.spacing";
         return Status::error(b.job.path, key, msg);
     }
     b.executor = std::make_unique<TbbExecutor>(b.job.parallel.threads);

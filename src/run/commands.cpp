@@ -44,7 +44,10 @@ std::array<std::size_t, kNumStoredVertexTypes> countTypes(const Roadmap &g)
     return counts;
 }
 
-std::size_t typeCount(const Roadmap &g, VertexType type) { return countTypes(g)[static_cast<std::size_t>(type)]; }
+std::size_t typeCount(const Roadmap &g, VertexType type)
+{
+    return countTypes(g)[static_cast<std::size_t>(type)];
+}
 
 std::string typeCounts(const Roadmap &g)
 {
@@ -69,8 +72,8 @@ nlohmann::json typeCountsJson(const Roadmap &g)
     return j;
 }
 
-using detail::checkOutput;
 using detail::Built;
+using detail::checkOutput;
 using detail::prepareBuild;
 
 Result<Built> buildFromJob(const std::string &jobPath, std::optional<std::uint64_t> seed,
@@ -148,8 +151,9 @@ void printVerify(const VerifyStats &s, bool json, std::ostream &out)
         return;
     }
     out << std::fixed << std::setprecision(4);
-    out << "queries " << s.queries << ", solved " << s.solved << " (" << 100.0 * s.solved / std::max<std::size_t>(1, s.queries)
-        << " %), within t*opt+4*Delta " << s.withinBound << "\n";
+    out << "queries " << s.queries << ", solved " << s.solved << " ("
+        << 100.0 * s.solved / std::max<std::size_t>(1, s.queries) << " %), within t*opt+4*Delta " << s.withinBound
+        << "\n";
     out << "path length / optimal: raw mean " << s.meanRawRatio << ", smoothed mean " << s.meanSmoothedRatio
         << ", worst raw " << s.worstRawRatio << " (t = " << s.stretch << ")\n";
     out << "A* mean " << std::setprecision(2) << s.meanSearchSeconds * 1e6 << " us\n";
@@ -173,15 +177,16 @@ void printBuild(const Built &b, const std::string &outPath, const std::string &h
                          {"components", g.numComponents()},
                          {"vertex_types", typeCountsJson(g)},
                          {"samples", b.stats.samples},
-                         {"lattice", {{"points", b.stats.latticePoints},
-                                      {"valid", b.stats.latticeVertices},
-                                      {"vertices", typeCount(g, VertexType::Lattice)},
-                                      {"thin", d.latticeThin},
-                                      {"edges", b.stats.latticeEdges},
-                                      {"motions", b.stats.latticeMotions},
-                                      {"tiles_done", b.stats.tilesDone},
-                                      {"tiles_total", b.stats.tilesTotal},
-                                      {"seconds", b.stats.latticeSeconds}}},
+                         {"lattice",
+                          {{"points", b.stats.latticePoints},
+                           {"valid", b.stats.latticeVertices},
+                           {"vertices", typeCount(g, VertexType::Lattice)},
+                           {"thin", d.latticeThin},
+                           {"edges", b.stats.latticeEdges},
+                           {"motions", b.stats.latticeMotions},
+                           {"tiles_done", b.stats.tilesDone},
+                           {"tiles_total", b.stats.tilesTotal},
+                           {"seconds", b.stats.latticeSeconds}}},
                          {"sampling_seconds", b.stats.samplingSeconds},
                          {"threads", b.executor->concurrency()},
                          {"outcomes", outcomes},
@@ -196,8 +201,9 @@ void printBuild(const Built &b, const std::string &outPath, const std::string &h
         return;
     }
     out << std::fixed << std::setprecision(3);
-    out << b.job.name << ": " << algorithmName(b.job.params.algorithm) << ", " << buildStatusName(b.stats.status) << " after "
-        << b.stats.samples << " samples in " << (b.stats.latticeSeconds + b.stats.samplingSeconds) << " s\n";
+    out << b.job.name << ": " << algorithmName(b.job.params.algorithm) << ", " << buildStatusName(b.stats.status)
+        << " after " << b.stats.samples << " samples in " << (b.stats.latticeSeconds + b.stats.samplingSeconds)
+        << " s\n";
     out << "  " << g.numVertices() << " vertices (" << typeCounts(g) << "), " << g.numEdges() << " edges, "
         << g.numComponents() << " component(s)\n";
     out << "  Delta " << d.delta << ", delta " << d.denseDelta << ", beta " << d.latticeStep << ", t " << d.stretch
@@ -208,9 +214,8 @@ void printBuild(const Built &b, const std::string &outPath, const std::string &h
             << (d.latticeThin > 0 ? std::to_string(typeCount(g, VertexType::Lattice)) + " kept (thin " +
                                         std::to_string(d.latticeThin) + " Delta), "
                                   : std::string())
-            << b.stats.latticeEdges << " edges in "
-            << b.stats.latticeSeconds << " s; sampling " << b.stats.samplingSeconds << " s; "
-            << b.executor->concurrency() << " thread(s)\n";
+            << b.stats.latticeEdges << " edges in " << b.stats.latticeSeconds << " s; sampling "
+            << b.stats.samplingSeconds << " s; " << b.executor->concurrency() << " thread(s)\n";
     out << "  wrote " << outPath << " (content hash " << hash << ")\n";
 }
 }  // namespace
@@ -236,7 +241,10 @@ double checkpointBytes(std::size_t dimension, std::size_t vertices, std::size_t 
 namespace
 {
 /// Where the tile spool of a checkpoint `out` lives (docs/FORMAT.md "Tile spool").
-std::string tileSpoolPath(const std::string &out) { return out + ".tiles"; }
+std::string tileSpoolPath(const std::string &out)
+{
+    return out + ".tiles";
+}
 
 /// The tile spool of a build writing `out` (lattice.spool; docs/FORMAT.md "Tile spool"): the one a
 /// restored spooled tile phase counts on (verified and cut back to its tiles), a new one for a tile
@@ -252,12 +260,13 @@ Result<std::unique_ptr<TileSpoolFile>> setUpSpool(const Built &b, SpannerBuilder
     {
         auto sp = TileSpoolFile::open(path, identity, b.cspace->dimension(), n);
         if (!sp)
-            return Status::error(sp.status().file(), sp.status().field(),
-                                 sp.status().message() + "; " + out +
-                                     " needs it to resume and is left as it is (--fresh starts over)");
+            return Status::error(
+                sp.status().file(), sp.status().field(),
+                sp.status().message() + "; " + out + " needs it to resume and is left as it is (--fresh starts over)");
         spool = std::move(*sp);
         if (!b.job.run.spoolTiles)
-            err << "bolt: warning: continuing the tile phase through " << path << " (lattice.spool was on when it began)\n";
+            err << "bolt: warning: continuing the tile phase through " << path
+                << " (lattice.spool was on when it began)\n";
     }
     else if (jobSpools && builder.stats().tilesDone > 0)
         err << "bolt: warning: lattice.spool ignored: the tile phase of " << out << " began without a spool\n";
@@ -290,11 +299,13 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
     const double interval = c.checkpointInterval ? *c.checkpointInterval : b.job.run.checkpointInterval;
     const double maxOverhead = c.checkpointMaxOverhead ? *c.checkpointMaxOverhead : b.job.run.checkpointMaxOverhead;
     double lastWriteSeconds = 0, lastWriteBytes = 0;  // the last checkpoint (stretches the interval)
-    auto currentBytes = [&] {
+    auto currentBytes = [&]
+    {
         const Roadmap &g = builder.roadmap();
         return checkpointBytes(g.dimension(), g.numVertices(), g.numEdges());
     };
-    auto nextDelay = [&] {
+    auto nextDelay = [&]
+    {
         return checkpointDelay(interval, predictWriteSeconds(currentBytes(), lastWriteBytes, lastWriteSeconds),
                                maxOverhead);
     };
@@ -321,12 +332,14 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
         const double tRead = monotonicNow();
         auto ck = readCheckpointFile(c.out);
         if (!ck)
-            return bad(err, Status::error(ck.status().file(), ck.status().field(),
-                                          ck.status().message() + "; not resumed and left as it is (--fresh starts over)"));
+            return bad(err,
+                       Status::error(ck.status().file(), ck.status().field(),
+                                     ck.status().message() + "; not resumed and left as it is (--fresh starts over)"));
         if (ck->info.buildHash != info.buildHash)
             return bad(err, Status::error(c.out, "/checkpoint@build_hash",
                                           "belongs to another build (" + ck->info.buildHash + ", this job is " +
-                                              info.buildHash + "); left as it is (--fresh starts over, or pick another --out)"));
+                                              info.buildHash +
+                                              "); left as it is (--fresh starts over, or pick another --out)"));
         info.writes = ck->info.writes;
         samplesBefore = ck->state.stats.samples;
         tilesBefore = ck->state.stats.tilesDone;
@@ -343,12 +356,17 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
         const double tDone = monotonicNow();
         char secs[96];
         std::snprintf(secs, sizeof secs, "read %.2f s, restored %.2f s", tRestore - tRead, tDone - tRestore);
-        resumeEvent = {{"event", "resume"}, {"path", c.out}, {"phase", phase}, {"tiles_done", tilesBefore},
-                       {"samples", samplesBefore}, {"vertices", builder.roadmap().numVertices()},
-                       {"read_s", tRestore - tRead}, {"restore_s", tDone - tRestore}};
+        resumeEvent = {{"event", "resume"},
+                       {"path", c.out},
+                       {"phase", phase},
+                       {"tiles_done", tilesBefore},
+                       {"samples", samplesBefore},
+                       {"vertices", builder.roadmap().numVertices()},
+                       {"read_s", tRestore - tRead},
+                       {"restore_s", tDone - tRestore}};
         resumeLine = "bolt: resuming " + c.out + " (" + phase + ", " + std::to_string(tilesBefore) + " tiles, " +
-                     std::to_string(samplesBefore) + " samples, " +
-                     std::to_string(builder.roadmap().numVertices()) + " vertices; " + secs + ")";
+                     std::to_string(samplesBefore) + " samples, " + std::to_string(builder.roadmap().numVertices()) +
+                     " vertices; " + secs + ")";
     }
     auto spooled = setUpSpool(b, builder, c.out, info.buildHash, err);
     if (!spooled)
@@ -356,7 +374,8 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
     std::unique_ptr<TileSpoolFile> spool = std::move(*spooled);
     if (!resumeLine.empty())
         progress.event(resumeEvent, resumeLine, true);
-    auto dropSpoolIfMerged = [&] {
+    auto dropSpoolIfMerged = [&]
+    {
         if (spool && builder.spooledTiles() == 0)
         {
             const std::string path = spool->path();
@@ -370,7 +389,8 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
     Status writeError = Status::ok();
     double lastWrite = monotonicNow();
     auto runningPhase = [&] { return builder.latticeDone() ? "sampling" : "tiles"; };
-    auto snapshot = [&] {
+    auto snapshot = [&]
+    {
         const BuildStats &st = builder.stats();
         ProgressSnapshot p;
         p.phase = runningPhase();
@@ -386,7 +406,8 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
         return p;
     };
     // Writes the builder as it is now, counting the write in `inf` (the child's copy, or info).
-    auto writeNow = [&](const std::string &status, CheckpointInfo &inf) {
+    auto writeNow = [&](const std::string &status, CheckpointInfo &inf)
+    {
         if (spool && builder.spooledTiles() > 0)
             if (const Status st = spool->sync(); !st)
                 return st;  // the checkpoint must not count tiles that are not on disk
@@ -398,22 +419,24 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
         inf.writtenAt = unixNow();
         return writeCheckpointFile(c.out, builder.roadmap(), meta, inf, state);
     };
-    auto reportCheckpoint = [&](double seconds, double bytesEstimate, const std::string &status, bool background) {
+    auto reportCheckpoint = [&](double seconds, double bytesEstimate, const std::string &status, bool background)
+    {
         lastWriteSeconds = seconds;
         lastWriteBytes = bytesEstimate;
         std::error_code ec;
         const auto bytes = std::filesystem::file_size(c.out, ec);
         char human[192];
         std::snprintf(human, sizeof human, "bolt: checkpoint %llu written to %s%s (%.2f s, %.1f MB)",
-                      static_cast<unsigned long long>(info.writes), c.out.c_str(), background ? " in the background" : "",
-                      seconds, static_cast<double>(bytes) / 1e6);
-        nlohmann::json e{{"event", "checkpoint"}, {"path", c.out}, {"writes", info.writes}, {"seconds", seconds},
-                         {"bytes", bytes}, {"phase", info.phase}, {"status", status}};
+                      static_cast<unsigned long long>(info.writes), c.out.c_str(),
+                      background ? " in the background" : "", seconds, static_cast<double>(bytes) / 1e6);
+        nlohmann::json e{{"event", "checkpoint"}, {"path", c.out},       {"writes", info.writes}, {"seconds", seconds},
+                         {"bytes", bytes},        {"phase", info.phase}, {"status", status}};
         if (background)
             e["background"] = true;
         progress.event(e, human);
     };
-    auto writeCheckpoint = [&](const std::string &status) {
+    auto writeCheckpoint = [&](const std::string &status)
+    {
         const double t0 = monotonicNow();
         const Status st = writeNow(status, info);
         lastWrite = monotonicNow();
@@ -433,7 +456,8 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
     // before any other write.
     pid_t writer = -1;
     double writerStart = 0, writerBytes = 0;
-    auto reapWriter = [&](bool block) {
+    auto reapWriter = [&](bool block)
+    {
         if (writer < 0)
             return;
         int status = 0;
@@ -451,7 +475,8 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
         ++info.writes;
         reportCheckpoint(monotonicNow() - writerStart, writerBytes, "in progress", true);
     };
-    auto startWriter = [&] {
+    auto startWriter = [&]
+    {
         const pid_t parent = ::getpid();
         const pid_t pid = ::fork();
         if (pid < 0)
@@ -476,15 +501,15 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
         return Status::ok();
     };
     // Polled between units of work (a merged tile, every 64 samples): the state is consistent.
-    auto atBoundary = [&] {
+    auto atBoundary = [&]
+    {
         progress.update(snapshot(), monotonicNow());
         reapWriter(false);
         if (!writeError)
             return true;  // stop cleanly: the previous checkpoint is intact
         if (signals.requested())
             return true;
-        if (interval > 0 && writer < 0 &&
-            monotonicNow() - lastWrite >= nextDelay())
+        if (interval > 0 && writer < 0 && monotonicNow() - lastWrite >= nextDelay())
         {
             lastWrite = monotonicNow();
             writeError = c.backgroundWrites ? startWriter() : writeCheckpoint("in progress");
@@ -515,7 +540,7 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
         }
     }
     b.stats = builder.stats();
-    reapWriter(true);  // its rename must come before ours
+    reapWriter(true);             // its rename must come before ours
     removeStaleTempFiles(c.out);  // e.g. of a writer killed with an earlier run
     progress.update(snapshot(), monotonicNow(), true);
     progress.finish();
@@ -539,13 +564,14 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
     dropSpoolIfMerged();
     if (b.stats.status == BuildStatus::Interrupted)
     {
-        err << "bolt: stopped by " << StopSignals::name(signals.signal()) << " after "
-            << b.stats.tilesDone << " tiles and " << b.stats.samples << " samples; checkpoint " << c.out
+        err << "bolt: stopped by " << StopSignals::name(signals.signal()) << " after " << b.stats.tilesDone
+            << " tiles and " << b.stats.samples << " samples; checkpoint " << c.out
             << " written: run the same command to resume\n";
         return kExitInterrupted;
     }
     if (unchanged)
-        err << "bolt: " << c.out << " is already " << buildStatusName(b.stats.status) << " for this job; nothing to do\n";
+        err << "bolt: " << c.out << " is already " << buildStatusName(b.stats.status)
+            << " for this job; nothing to do\n";
     printBuild(b, c.out, roadmapContentHash(builder.roadmap()), c.json, out);
     return kExitOk;
 }
@@ -600,8 +626,8 @@ int runStatus(const std::string &file, bool json, std::ostream &out, std::ostrea
             out << "  tile spool " << tileSpoolPath(file) << ": " << s->spooledTiles << " tiles, " << st.latticeVertices
                 << " vertices and " << st.latticeEdges << " edges, merged when the last tile is in\n";
         out << "  build time " << formatDuration(st.latticeSeconds + st.samplingSeconds) << " (tiles "
-            << formatDuration(st.latticeSeconds) << ", sampling " << formatDuration(st.samplingSeconds) << "); checkpoint "
-            << s->info.writes << " written " << when << "\n";
+            << formatDuration(st.latticeSeconds) << ", sampling " << formatDuration(st.samplingSeconds)
+            << "); checkpoint " << s->info.writes << " written " << when << "\n";
     }
     return kExitOk;
 }
@@ -645,7 +671,8 @@ int runInfo(const std::string &file, bool json, std::ostream &out, std::ostream 
         out << j.dump(2) << "\n";
         return kExitOk;
     }
-    out << file << ": format " << rf->formatVersion << ", " << m.algorithm << " roadmap, dimension " << g.dimension() << "\n";
+    out << file << ": format " << rf->formatVersion << ", " << m.algorithm << " roadmap, dimension " << g.dimension()
+        << "\n";
     out << "  " << g.numVertices() << " vertices (" << typeCounts(g) << "), " << g.numEdges() << " edges, "
         << g.numComponents() << " component(s)\n";
     out << "  Delta " << m.delta << ", delta " << m.denseDelta << ", t " << m.stretch << ", beta " << m.latticeStep
@@ -727,7 +754,9 @@ int runRender(const RenderCommand &c, std::ostream &out, std::ostream &err)
     for (const auto &rf : files)
     {
         std::ostringstream t;
-        t << (rf.meta.algorithm == "bolt" ? "Bolt" : rf.meta.algorithm == "spars2" ? "SPARS2" : rf.meta.algorithm)
+        t << (rf.meta.algorithm == "bolt"     ? "Bolt"
+              : rf.meta.algorithm == "spars2" ? "SPARS2"
+                                              : rf.meta.algorithm)
           << ": " << rf.roadmap.numVertices() << " vertices, " << rf.roadmap.numEdges() << " edges";
         panels.push_back({&rf.roadmap, t.str()});
     }
@@ -768,8 +797,8 @@ int runJob(const std::string &jobPath, const std::string &outDir, std::ostream &
     const auto s = verifyRoadmap(g, nn, *b->space, b->builder->derived().delta, b->builder->derived().stretch, queries);
     printVerify(s, false, out);
     std::ostringstream title;
-    title << (b->job.params.algorithm == Algorithm::Bolt ? "Bolt" : "SPARS2") << ": " << g.numVertices() << " vertices, "
-          << g.numEdges() << " edges";
+    title << (b->job.params.algorithm == Algorithm::Bolt ? "Bolt" : "SPARS2") << ": " << g.numVertices()
+          << " vertices, " << g.numEdges() << " edges";
     const Status r = renderRoadmaps(png, b->space->map(), {{&g, title.str()}});
     if (!r)
     {

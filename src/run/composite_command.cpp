@@ -93,9 +93,9 @@ int runCompose(const ComposeCommand &c, std::ostream &out, std::ostream &err)
     }
     else
     {
-        out << "bolt: wrote " << c.out << ": composite of " << parts.size() << " parts over "
-            << back->jointNames.size() << " joints, " << vertices << " vertices, " << edges
-            << " edges, content hash " << back->contentHash << "\n";
+        out << "bolt: wrote " << c.out << ": composite of " << parts.size() << " parts over " << back->jointNames.size()
+            << " joints, " << vertices << " vertices, " << edges << " edges, content hash " << back->contentHash
+            << "\n";
         for (std::size_t k = 0; k < parts.size(); ++k)
             out << "  part " << k << ": " << c.parts[k] << " " << detail::joinNames(parts[k].meta.jointNames) << "\n";
     }
@@ -122,8 +122,8 @@ Result<std::vector<collision::LoadedArm>> compositePartArms(const Job &job, cons
     return arms;
 }
 
-int runCompositeVerify(const VerifyCommand &c, const Job &job, const ArmVerifyOptions &base,
-                       std::ostream &out, std::ostream &err)
+int runCompositeVerify(const VerifyCommand &c, const Job &job, const ArmVerifyOptions &base, std::ostream &out,
+                       std::ostream &err)
 {
     if (!c.scene.empty())
         return badInput(err, Status::error(c.file, "--scene",

@@ -21,15 +21,24 @@ namespace bolt
 namespace
 {
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double since(Clock::time_point t)
+{
+    return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 /// In-memory roadmap bytes per vertex and per edge (bolt_bench_memory, docs/BENCHMARKS.md
 /// "Memory": 209 B per vertex at 6-D, 576 at 12-D, 114 and 110 B per edge), interpolated
 /// linearly in d and never below the 6-D figure's state-free part.
-double bytesPerVertex(std::size_t d) { return std::max(161.0 + 8.0 * d, 209.0 + (576.0 - 209.0) / 6.0 * (double(d) - 6.0)); }
+double bytesPerVertex(std::size_t d)
+{
+    return std::max(161.0 + 8.0 * d, 209.0 + (576.0 - 209.0) / 6.0 * (double(d) - 6.0));
+}
 constexpr double kBytesPerEdge = 114.0;
 /// Roadmap file: 8 d + 1 bytes per vertex, 24 per edge (docs/FORMAT.md).
-double fileBytes(std::size_t d, double vertices, double edges) { return vertices * (8.0 * d + 1) + 24.0 * edges; }
+double fileBytes(std::size_t d, double vertices, double edges)
+{
+    return vertices * (8.0 * d + 1) + 24.0 * edges;
+}
 
 std::string human(double bytes)
 {
@@ -129,8 +138,9 @@ int runEstimate(const EstimateCommand &c, std::ostream &out, std::ostream &err)
     const double file = fileBytes(d, tileVertices, latticeEdges);
     // The random phase ends after M consecutive samples that added nothing; each costs at least
     // one valid draw and one visibility check.
-    const double terminationFloor =
-        static_cast<double>(p.maxFailures) * (stateSeconds / std::max(validFraction, 1e-9) + motionSeconds) / std::max(1u, threads);
+    const double terminationFloor = static_cast<double>(p.maxFailures) *
+                                    (stateSeconds / std::max(validFraction, 1e-9) + motionSeconds) /
+                                    std::max(1u, threads);
     const double ballsVertexMemory = balls * bytesPerVertex(d);
 
     if (c.json)
@@ -166,10 +176,10 @@ int runEstimate(const EstimateCommand &c, std::ostream &out, std::ostream &err)
     out << std::setprecision(4);
     out << c.job << ": " << d << " joints, Delta " << dp.delta << ", beta " << dp.latticeStep << ", t " << dp.stretch
         << ", lattice.thin " << dp.latticeThin << ", " << threads << " thread(s)\n";
-    auto row = [&](const std::string &what, const std::string &value) {
-        out << "  " << std::left << std::setw(52) << what << std::right << value << "\n";
-    };
-    auto num = [](double v) {
+    auto row = [&](const std::string &what, const std::string &value)
+    { out << "  " << std::left << std::setw(52) << what << std::right << value << "\n"; };
+    auto num = [](double v)
+    {
         std::ostringstream s;
         s << std::setprecision(4) << v;
         return s.str();
@@ -180,7 +190,7 @@ int runEstimate(const EstimateCommand &c, std::ostream &out, std::ostream &err)
     row("lattice points", num(points));
     row("  valid (predicted)", num(validPoints));
     row("  kept by lattice.thin (predicted)", kept >= 0 ? num(kept) + " (" + num(100 * thinFraction) + " %)"
-                                                      : std::string("not simulated at this dimension"));
+                                                        : std::string("not simulated at this dimension"));
     row("  lattice edges (predicted)", num(latticeEdges));
     row("tile phase", seconds(tileWall) + " (" + seconds(tileCpu) + " of checks)");
     row("roadmap after the tile phase: memory", human(memory));

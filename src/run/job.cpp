@@ -173,9 +173,8 @@ Result<Job> parseJob(const std::string &text, const std::string &path)
             throw JobError{"space", "missing"};
         const Reader sp = top.sub("space");
         const auto base = std::filesystem::path(path).parent_path();
-        auto resolve = [&](const std::string &rel) {
-            return std::filesystem::path(rel).is_absolute() ? rel : (base / rel).lexically_normal().string();
-        };
+        auto resolve = [&](const std::string &rel)
+        { return std::filesystem::path(rel).is_absolute() ? rel : (base / rel).lexically_normal().string(); };
         if (sp.has("robot"))
         {
             sp.allow({"robot"});
@@ -297,7 +296,8 @@ Result<Job> parseJob(const std::string &text, const std::string &path)
                 }
             }
             // A number (every joint) or a list (one per joint).
-            auto numbers = [&](const char *k, const char *what) {
+            auto numbers = [&](const char *k, const char *what)
+            {
                 std::vector<double> v;
                 if (!la.has(k))
                     return v;

@@ -40,7 +40,7 @@ std::string formatCount(double n)
 }
 
 ProgressReporter::ProgressReporter(std::ostream &out, ProgressMode mode, double interval)
-  : out_(out), mode_(mode), interval_(interval)
+    : out_(out), mode_(mode), interval_(interval)
 {
 }
 
@@ -53,8 +53,8 @@ std::string ProgressReporter::barLine(const ProgressSnapshot &s, double rate, do
         constexpr int kWidth = 20;
         const int full = static_cast<int>(f * kWidth);
         line += "tiles " + std::to_string(s.tilesDone) + "/" + std::to_string(s.tilesTotal) + " |" +
-                std::string(static_cast<std::size_t>(full), '#') + std::string(static_cast<std::size_t>(kWidth - full), '.') +
-                "| ";
+                std::string(static_cast<std::size_t>(full), '#') +
+                std::string(static_cast<std::size_t>(kWidth - full), '.') + "| ";
         char pct[16];
         std::snprintf(pct, sizeof pct, "%.1f%% ", 100.0 * f);
         line += pct;

@@ -130,7 +130,6 @@ struct QuerySpace
     std::string warning;  ///< printed (one line) once every input is checked; empty: none
 };
 
-
 /// Map jobs: the map plus the --obstacles boxes.
 Result<QuerySpace> mapQuerySpace(const QueryCommand &c, const Job &job, const RoadmapFile &rf)
 {
@@ -158,7 +157,8 @@ Result<QuerySpace> mapQuerySpace(const QueryCommand &c, const Job &job, const Ro
     }
     QuerySpace qs;
     qs.space = space;
-    qs.whyInvalid = [space, env](const std::vector<double> &q) -> std::string {
+    qs.whyInvalid = [space, env](const std::vector<double> &q) -> std::string
+    {
         if (!space->inBounds(q.data()))
             return "outside the bounds of the space";
         if (!space->isValid(q.data()))
@@ -211,7 +211,8 @@ Result<QuerySpace> armQuerySpace(const QueryCommand &c, const Job &job, const Ro
     }
     const std::string sceneFile = c.scene.empty() ? job.robotSpec.scene : c.scene;
     qs.space = std::shared_ptr<const CSpace>(arm, arm->space.get());
-    qs.whyInvalid = [arm, sceneFile](const std::vector<double> &q) -> std::string {
+    qs.whyInvalid = [arm, sceneFile](const std::vector<double> &q) -> std::string
+    {
         const collision::ArmSpace &space = *arm->space;
         for (std::size_t i = 0; i < q.size(); ++i)
             if (!(q[i] >= space.lower()[i] && q[i] <= space.upper()[i]))
@@ -338,7 +339,8 @@ int runQuery(const QueryCommand &c, std::ostream &out, std::ostream &err)
     if (composite)
     {
         if (!job->robot)
-            return badInput(err, Status::error(c.job, "space.robot", "a composite roadmap is of a robot job (missing)"));
+            return badInput(err,
+                            Status::error(c.job, "space.robot", "a composite roadmap is of a robot job (missing)"));
         if (!c.scene.empty())
             return badInput(err, Status::error(c.file, "--scene",
                                                "not supported on a composite roadmap (its parts are trusted in the "

@@ -70,17 +70,27 @@ StopSignals::~StopSignals()
     g_installed = false;
 }
 
-bool StopSignals::requested() const { return g_signal.load() != 0; }
-int StopSignals::signal() const { return g_signal.load(); }
+bool StopSignals::requested() const
+{
+    return g_signal.load() != 0;
+}
+int StopSignals::signal() const
+{
+    return g_signal.load();
+}
 
 const char *StopSignals::name(int sig)
 {
     switch (sig)
     {
-        case SIGTERM: return "SIGTERM";
-        case SIGINT: return "SIGINT";
-        case SIGUSR1: return "SIGUSR1";
-        default: return "a signal";
+        case SIGTERM:
+            return "SIGTERM";
+        case SIGINT:
+            return "SIGINT";
+        case SIGUSR1:
+            return "SIGUSR1";
+        default:
+            return "a signal";
     }
 }
 }  // namespace bolt

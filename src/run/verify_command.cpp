@@ -34,11 +34,12 @@ nlohmann::json verifyGroupJson(const ArmVerifyGroup &g)
             {"bolt_p95_ms", g.boltP95 * 1e3},
             {"rrt_p50_ms", g.rrtP50 * 1e3},
             {"rrt_p95_ms", g.rrtP95 * 1e3},
-            {"bolt_mean_ms", {{"connect", g.meanConnect * 1e3},
-                              {"search", g.meanSearch * 1e3},
-                              {"validate", g.meanValidate * 1e3},
-                              {"repair", g.meanRepair * 1e3},
-                              {"simplify", g.meanSimplify * 1e3}}},
+            {"bolt_mean_ms",
+             {{"connect", g.meanConnect * 1e3},
+              {"search", g.meanSearch * 1e3},
+              {"validate", g.meanValidate * 1e3},
+              {"repair", g.meanRepair * 1e3},
+              {"simplify", g.meanSimplify * 1e3}}},
             {"mean_invalidated_edges", g.meanInvalidatedEdges},
             {"mean_repair_draws", g.meanRepairDraws}};
 }
@@ -54,15 +55,15 @@ void printVerifyText(const ArmVerifyReport &r, const std::string &file, std::ost
         << " pairs drawn); stretch bound t " << r.stretch << " x reference + " << r.additive << "\n";
     out << "  set      queries  solved   success  of-solvable  recheck-fail  within-bound  raw/ref  smoothed/ref  "
            "bolt p50/p95 ms     rrt p50/p95 ms\n";
-    auto row = [&](const char *name, const ArmVerifyGroup &g) {
+    auto row = [&](const char *name, const ArmVerifyGroup &g)
+    {
         out << "  " << std::left << std::setw(8) << name << std::right << std::setw(8) << g.queries << std::setw(8)
             << g.solved << std::setw(9) << std::setprecision(2) << 100.0 * g.successRate() << " %" << std::setw(11)
-            << 100.0 * g.solvableSuccessRate() << " %" << std::setw(13)
-            << g.recheckFailed << std::setw(8) << g.withinBound << "/" << std::left << std::setw(5) << g.withReference
-            << std::right << std::setprecision(4) << std::setw(9) << g.meanRawRatio << std::setw(14)
-            << g.meanSmoothedRatio << std::setprecision(3) << std::setw(10) << g.boltP50 * 1e3 << "/" << std::left
-            << std::setw(9) << g.boltP95 * 1e3 << std::right << std::setw(9) << g.rrtP50 * 1e3 << "/" << g.rrtP95 * 1e3
-            << "\n";
+            << 100.0 * g.solvableSuccessRate() << " %" << std::setw(13) << g.recheckFailed << std::setw(8)
+            << g.withinBound << "/" << std::left << std::setw(5) << g.withReference << std::right
+            << std::setprecision(4) << std::setw(9) << g.meanRawRatio << std::setw(14) << g.meanSmoothedRatio
+            << std::setprecision(3) << std::setw(10) << g.boltP50 * 1e3 << "/" << std::left << std::setw(9)
+            << g.boltP95 * 1e3 << std::right << std::setw(9) << g.rrtP50 * 1e3 << "/" << g.rrtP95 * 1e3 << "\n";
     };
     row("random", r.random);
     row("blocked", r.blocked);
@@ -97,10 +98,10 @@ int runArmVerify(const VerifyCommand &c, const Job &job, std::ostream &out, std:
     if (!arm)
         return badInput(err, arm.status());
     if (rf->roadmap.dimension() != arm->space->dimension())
-        return badInput(err, Status::error(c.file, "/roadmap@dimension",
-                                           std::to_string(rf->roadmap.dimension()) + " does not match the " +
-                                               std::to_string(arm->space->dimension()) + " planning joints of " +
-                                               c.job));
+        return badInput(err,
+                        Status::error(c.file, "/roadmap@dimension",
+                                      std::to_string(rf->roadmap.dimension()) + " does not match the " +
+                                          std::to_string(arm->space->dimension()) + " planning joints of " + c.job));
     if (const Status names = jointNamesMatch(*rf, c.file, *arm, c.job); !names)
         return badInput(err, names);
     if (!(rf->meta.delta > 0))
@@ -116,8 +117,7 @@ int runArmVerify(const VerifyCommand &c, const Job &job, std::ostream &out, std:
     o.planner.trustRoadmap = trusted;
     silenceOmpl();
     setOmplSeed(o.seed);
-    const ArmVerifyReport r =
-        verifyArmRoadmap(rf->roadmap, *arm->space, recheck, rf->meta.delta, rf->meta.stretch, o);
+    const ArmVerifyReport r = verifyArmRoadmap(rf->roadmap, *arm->space, recheck, rf->meta.delta, rf->meta.stretch, o);
     if (c.json)
     {
         nlohmann::json j{{"file", c.file},
@@ -142,7 +142,8 @@ int runArmVerify(const VerifyCommand &c, const Job &job, std::ostream &out, std:
     else
     {
         printVerifyText(r, c.file, out);
-        out << (trusted ? "  the roadmap's model hash matches the job's URDF, SRDF and scene: its edges are not re-checked\n"
+        out << (trusted ? "  the roadmap's model hash matches the job's URDF, SRDF and scene: its edges are not "
+                          "re-checked\n"
                         : "  the roadmap was built for other model or scene files: its edges are checked lazily\n");
     }
     return kExitOk;

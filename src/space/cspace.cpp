@@ -7,7 +7,8 @@
 
 namespace bolt
 {
-CSpace::CSpace(std::vector<double> lower, std::vector<double> upper) : lower_(std::move(lower)), upper_(std::move(upper))
+CSpace::CSpace(std::vector<double> lower, std::vector<double> upper)
+    : lower_(std::move(lower)), upper_(std::move(upper))
 {
     if (lower_.empty() || lower_.size() != upper_.size())
         throw std::invalid_argument("CSpace: bounds must be non-empty and of equal size");

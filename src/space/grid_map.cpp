@@ -97,8 +97,9 @@ Result<GridMap> loadGridMap(const std::string &path)
             return Status::error(path, "maxval", "no whitespace before the pixel data");
         const std::size_t bytesPer = maxval > 255 ? 2 : 1;
         if (data.size() < start + n * bytesPer)
-            return Status::error(path, "pixel data", "truncated: expected " + std::to_string(n * bytesPer) +
-                                                         " bytes, found " + std::to_string(data.size() - start));
+            return Status::error(path, "pixel data",
+                                 "truncated: expected " + std::to_string(n * bytesPer) + " bytes, found " +
+                                     std::to_string(data.size() - start));
         for (std::size_t i = 0; i < n; ++i)
         {
             const auto *p = reinterpret_cast<const unsigned char *>(data.data() + start + i * bytesPer);
@@ -109,8 +110,8 @@ Result<GridMap> loadGridMap(const std::string &path)
     {
         for (std::size_t i = 0; i < n; ++i)
             if (!tok.next(samples[i]))
-                return Status::error(path, "pixel data", "expected " + std::to_string(n) + " samples, found " +
-                                                             std::to_string(i));
+                return Status::error(path, "pixel data",
+                                     "expected " + std::to_string(n) + " samples, found " + std::to_string(i));
     }
     for (std::size_t i = 0; i < n; ++i)
         if (samples[i] > maxval)

@@ -18,10 +18,10 @@ std::vector<double> MapSpace::upperBounds(const GridMap &m, int dimension)
 }
 
 MapSpace::MapSpace(std::shared_ptr<const GridMap> map, int dimension, double clearance, double motionResolution)
-  : CSpace(std::vector<double>(static_cast<std::size_t>(dimension == 3 ? 3 : 2), 0.0), upperBounds(*map, dimension))
-  , map_(std::move(map))
-  , clearance_(clearance)
-  , resolution_(motionResolution)
+    : CSpace(std::vector<double>(static_cast<std::size_t>(dimension == 3 ? 3 : 2), 0.0), upperBounds(*map, dimension)),
+      map_(std::move(map)),
+      clearance_(clearance),
+      resolution_(motionResolution)
 {
     if (!(clearance_ > 0.0))
         throw std::invalid_argument("MapSpace: clearance must be positive");
@@ -75,7 +75,10 @@ bool MapSpace::isValidXY(double x, double y) const
     return true;
 }
 
-bool MapSpace::isValid(const double *q) const { return inBounds(q) && isValidXY(q[0], q[1]); }
+bool MapSpace::isValid(const double *q) const
+{
+    return inBounds(q) && isValidXY(q[0], q[1]);
+}
 
 bool MapSpace::checkMotion(const double *a, const double *b) const
 {

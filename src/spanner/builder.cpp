@@ -32,8 +32,14 @@ std::uint64_t pairKey(VertexId a, VertexId b)
         std::swap(a, b);
     return (static_cast<std::uint64_t>(a) << 32) | b;
 }
-VertexId keyFirst(std::uint64_t k) { return static_cast<VertexId>(k >> 32); }
-VertexId keySecond(std::uint64_t k) { return static_cast<VertexId>(k & 0xffffffffu); }
+VertexId keyFirst(std::uint64_t k)
+{
+    return static_cast<VertexId>(k >> 32);
+}
+VertexId keySecond(std::uint64_t k)
+{
+    return static_cast<VertexId>(k & 0xffffffffu);
+}
 
 std::string stateKey(const double *a, std::size_t d)
 {
@@ -103,16 +109,26 @@ const char *sampleOutcomeName(SampleOutcome o)
 {
     switch (o)
     {
-        case SampleOutcome::Nothing: return "nothing";
-        case SampleOutcome::CoverageVertex: return "coverage_vertex";
-        case SampleOutcome::ConnectivityVertex: return "connectivity_vertex";
-        case SampleOutcome::ConnectivityDirectEdge: return "connectivity_direct_edge";
-        case SampleOutcome::InterfaceEdge: return "interface_edge";
-        case SampleOutcome::InterfaceVertex: return "interface_vertex";
-        case SampleOutcome::QualityEdge: return "quality_edge";
-        case SampleOutcome::QualityPath: return "quality_path";
-        case SampleOutcome::RepresentativeCoverage: return "representative_coverage";
-        case SampleOutcome::Count: break;
+        case SampleOutcome::Nothing:
+            return "nothing";
+        case SampleOutcome::CoverageVertex:
+            return "coverage_vertex";
+        case SampleOutcome::ConnectivityVertex:
+            return "connectivity_vertex";
+        case SampleOutcome::ConnectivityDirectEdge:
+            return "connectivity_direct_edge";
+        case SampleOutcome::InterfaceEdge:
+            return "interface_edge";
+        case SampleOutcome::InterfaceVertex:
+            return "interface_vertex";
+        case SampleOutcome::QualityEdge:
+            return "quality_edge";
+        case SampleOutcome::QualityPath:
+            return "quality_path";
+        case SampleOutcome::RepresentativeCoverage:
+            return "representative_coverage";
+        case SampleOutcome::Count:
+            break;
     }
     return "unknown";
 }
@@ -121,19 +137,22 @@ const char *buildStatusName(BuildStatus s)
 {
     switch (s)
     {
-        case BuildStatus::Complete: return "complete";
-        case BuildStatus::BudgetReached: return "budget reached";
-        case BuildStatus::Interrupted: return "interrupted";
+        case BuildStatus::Complete:
+            return "complete";
+        case BuildStatus::BudgetReached:
+            return "budget reached";
+        case BuildStatus::Interrupted:
+            return "interrupted";
     }
     return "unknown";
 }
 
 SpannerBuilder::SpannerBuilder(const CSpace &space, SpannerParams params)
-  : space_(space)
-  , params_(std::move(params))
-  , derived_(deriveParams(params_, static_cast<int>(space.dimension()), space.maximumExtent()))
-  , g_(space.dimension())
-  , nn_(space.lower(), space.upper(), derived_.delta)
+    : space_(space),
+      params_(std::move(params)),
+      derived_(deriveParams(params_, static_cast<int>(space.dimension()), space.maximumExtent())),
+      g_(space.dimension()),
+      nn_(space.lower(), space.upper(), derived_.delta)
 {
     checks_ = std::make_unique<MemoSpace>(space);
     const Status st = params_.validate("");
@@ -162,16 +181,23 @@ const InterfaceData *SpannerBuilder::interfaceData(VertexId v, VertexId r, Verte
     return it == iface_[v].end() ? nullptr : &it->second;
 }
 
-InterfaceData &SpannerBuilder::data(VertexId v, VertexId r, VertexId rp) { return iface_[v][pairKey(r, rp)]; }
+InterfaceData &SpannerBuilder::data(VertexId v, VertexId r, VertexId rp)
+{
+    return iface_[v][pairKey(r, rp)];
+}
 
-bool SpannerBuilder::bridged(VertexId a, VertexId b) const { return !bridged_.empty() && bridged_.count(pairKey(a, b)) != 0; }
+bool SpannerBuilder::bridged(VertexId a, VertexId b) const
+{
+    return !bridged_.empty() && bridged_.count(pairKey(a, b)) != 0;
+}
 
 Lattice SpannerBuilder::lattice() const
 {
     const std::size_t d = space_.dimension();
     std::vector<double> spacing(d, derived_.latticeStep);
     // One entry: every joint; else one per joint.
-    auto perJoint = [&](const std::vector<double> &v, const char *key) {
+    auto perJoint = [&](const std::vector<double> &v, const char *key)
+    {
         if (v.size() == 1)
             return std::vector<double>(d, v[0]);
         if (!v.empty() && v.size() != d)
@@ -214,7 +240,10 @@ std::vector<std::size_t> SpannerBuilder::latticeCounts() const
     return std::vector<std::size_t>(lat.counts().begin(), lat.counts().end());
 }
 
-std::vector<double> SpannerBuilder::latticeOrigin() const { return lattice().origin(); }
+std::vector<double> SpannerBuilder::latticeOrigin() const
+{
+    return lattice().origin();
+}
 
 SpannerState SpannerBuilder::state() const
 {
@@ -230,7 +259,8 @@ SpannerState SpannerBuilder::state() const
         for (const auto &[key, d] : iface_[v])
             s.interfaces.push_back({v, keyFirst(key), keySecond(key), d});
         std::sort(s.interfaces.begin() + static_cast<long>(first), s.interfaces.end(),
-                  [](const InterfaceRecord &a, const InterfaceRecord &b) { return a.r < b.r || (a.r == b.r && a.rp < b.rp); });
+                  [](const InterfaceRecord &a, const InterfaceRecord &b)
+                  { return a.r < b.r || (a.r == b.r && a.rp < b.rp); });
     }
     s.bridged.assign(bridged_.begin(), bridged_.end());
     std::sort(s.bridged.begin(), s.bridged.end());
@@ -246,8 +276,8 @@ void SpannerBuilder::restore(Roadmap g, SpannerState s)
     if (g_.numVertices() != 0 || nextSample_ != 0 || stats_.tilesDone != 0)
         throw std::invalid_argument("SpannerBuilder::restore: the builder is not fresh");
     if (g.dimension() != d)
-        throw std::invalid_argument("SpannerBuilder::restore: the roadmap has dimension " + std::to_string(g.dimension()) +
-                                    ", the space " + std::to_string(d));
+        throw std::invalid_argument("SpannerBuilder::restore: the roadmap has dimension " +
+                                    std::to_string(g.dimension()) + ", the space " + std::to_string(d));
     const std::size_t n = g.numVertices();
     for (const InterfaceRecord &rec : s.interfaces)
     {
@@ -351,7 +381,8 @@ void SpannerBuilder::runLattice(const std::function<bool()> &shouldStop)
     }
     const auto t0 = std::chrono::steady_clock::now();
     const double alreadySpent = stats_.latticeSeconds;
-    auto elapsed = [&] { return alreadySpent + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+    auto elapsed = [&]
+    { return alreadySpent + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
     const TileGrid &grid = tileGrid();
     stats_.tilesTotal = grid.numTiles();
     const SerialExecutor serial;
@@ -365,7 +396,8 @@ void SpannerBuilder::runLattice(const std::function<bool()> &shouldStop)
     ex.orderedStream(
         last > first ? last - first : 0, window,
         [&](std::uint64_t i, std::size_t slot) { slots[slot] = computeTile(space_, grid, first + i, edges); },
-        [&](std::uint64_t, std::size_t slot) {
+        [&](std::uint64_t, std::size_t slot)
+        {
             if (spool_)
             {
                 spool_->append(slots[slot]);
@@ -374,7 +406,7 @@ void SpannerBuilder::runLattice(const std::function<bool()> &shouldStop)
             }
             else
                 mergeTile(slots[slot]);
-            slots[slot] = TileResult{};  // release its memory now
+            slots[slot] = TileResult{};         // release its memory now
             stats_.latticeSeconds = elapsed();  // current for the callback (progress, checkpoints)
             if (params_.maxSeconds > 0 && stats_.latticeSeconds >= params_.maxSeconds)
                 return false;
@@ -470,7 +502,8 @@ void SpannerBuilder::runSampling(const std::function<bool()> &shouldStop)
     const std::size_t d = space_.dimension();
     std::vector<double> q(d);
     const double alreadySpent = stats_.samplingSeconds;
-    auto elapsed = [&] { return alreadySpent + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+    auto elapsed = [&]
+    { return alreadySpent + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
     const bool parallel = executor_ && executor_->concurrency() > 1;
     std::vector<Prefetched> batch;
     std::size_t next = 0;  // next entry of batch to commit
@@ -583,9 +616,8 @@ SpannerBuilder::Neighborhood SpannerBuilder::findNeighborhood(const double *q, c
 {
     Neighborhood n;
     n.graph = within(q, memo);
-    auto same = [&](VertexId a, VertexId b) {
-        return concurrent ? g_.sameComponentReadOnly(a, b) : g_.sameComponent(a, b);
-    };
+    auto same = [&](VertexId a, VertexId b)
+    { return concurrent ? g_.sameComponentReadOnly(a, b) : g_.sameComponent(a, b); };
     bool oneComponent = true;
     for (std::size_t i = 1; i < n.graph.size() && oneComponent; ++i)
         oneComponent = same(n.graph[0].id, n.graph[i].id);
@@ -755,7 +787,8 @@ void SpannerBuilder::distanceCheck(VertexId rep, const double *q, VertexId r, co
 {
     const std::size_t dim = space_.dimension();
     InterfaceData &d = data(rep, r, rp);
-    auto set = [&](bool first) {
+    auto set = [&](bool first)
+    {
         auto &point = first ? d.pointA : d.pointB;
         auto &sigma = first ? d.sigmaA : d.sigmaB;
         point.assign(q, q + dim);
@@ -817,7 +850,8 @@ bool SpannerBuilder::checkAddPath(VertexId v, SampleOutcome &out)
     // pairs v has interface data for, in that same order: the same decisions, far fewer
     // look-ups on dense graphs.
     const std::vector<VertexId> rs = g_.neighbors(v);
-    auto position = [&](VertexId x) -> long {
+    auto position = [&](VertexId x) -> long
+    {
         for (std::size_t i = 0; i < rs.size(); ++i)
             if (rs[i] == x)
                 return static_cast<long>(i);
@@ -930,9 +964,9 @@ void SpannerBuilder::clearEdgesNear(VertexId q)
             if (u < w && inside(w))
                 candidates.emplace_back(u, w);
     // Longest first: long edges are the ones a new vertex in between makes redundant.
-    std::stable_sort(candidates.begin(), candidates.end(), [&](const auto &a, const auto &b) {
-        return g_.distance(a.first, a.second) > g_.distance(b.first, b.second);
-    });
+    std::stable_sort(candidates.begin(), candidates.end(),
+                     [&](const auto &a, const auto &b)
+                     { return g_.distance(a.first, a.second) > g_.distance(b.first, b.second); });
     for (const auto &[u, w] : candidates)
     {
         const double len = g_.distance(u, w);

@@ -20,7 +20,10 @@ namespace bolt
 namespace
 {
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double since(Clock::time_point t0)
+{
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /// A part-graph neighbour: node id (vertex, or n for the start, n + 1 for the goal) and length.
@@ -57,13 +60,15 @@ struct CompositePlanner::Impl
         NearestNeighbors nn;
         std::uint32_t n = 0;  ///< roadmap vertices; n = start, n + 1 = goal
         // Per query:
-        std::vector<double> start, goal;   ///< the part's share of the query
-        std::vector<Step> startLinks, goalLinks;  ///< S's and G's neighbours
+        std::vector<double> start, goal;                             ///< the part's share of the query
+        std::vector<Step> startLinks, goalLinks;                     ///< S's and G's neighbours
         std::unordered_map<std::uint32_t, std::vector<Step>> extra;  ///< vertex -> S / G
-        bool stays = false;        ///< start == goal: one node, h = 0
+        bool stays = false;                                          ///< start == goal: one node, h = 0
 
         Part(const CompositePart &p)
-            : spec(p), frozen(*p.roadmap), nn(p.space->lower(), p.space->upper(), p.delta),
+            : spec(p),
+              frozen(*p.roadmap),
+              nn(p.space->lower(), p.space->upper(), p.delta),
               n(static_cast<std::uint32_t>(p.roadmap->numVertices()))
         {
             nn.addAll(*p.roadmap);
@@ -124,8 +129,8 @@ struct CompositePlanner::Impl
         // from the goal towards the start (L1 to the start as its heuristic), resumed whenever
         // a distance is asked for a node it has not closed yet (Silver's Reverse Resumable
         // A*, "Cooperative pathfinding", AIIDE 2005). Exact, so consistent.
-        std::vector<double> dist;      ///< backward g (exact once closed)
-        std::vector<char> settled;     ///< closed by the backward search
+        std::vector<double> dist;                       ///< backward g (exact once closed)
+        std::vector<char> settled;                      ///< closed by the backward search
         using Item = std::pair<double, std::uint32_t>;  ///< (g + L1 to the start, node)
         std::priority_queue<Item, std::vector<Item>, std::greater<Item>> back;
         std::size_t backExpanded = 0;
@@ -155,14 +160,16 @@ struct CompositePlanner::Impl
                 settled[y] = 1;
                 ++backExpanded;
                 const double gy = dist[y];
-                forEachStep(y, [&](const Step &st) {
-                    const double nd = gy + st.length;
-                    if (nd < dist[st.node])
-                    {
-                        dist[st.node] = nd;
-                        back.push({nd + toStart(st.node), st.node});
-                    }
-                });
+                forEachStep(y,
+                            [&](const Step &st)
+                            {
+                                const double nd = gy + st.length;
+                                if (nd < dist[st.node])
+                                {
+                                    dist[st.node] = nd;
+                                    back.push({nd + toStart(st.node), st.node});
+                                }
+                            });
             }
             return settled[x] ? dist[x] : kInf;
         }
@@ -276,7 +283,8 @@ struct CompositePlanner::Impl
     {
         const auto t0 = Clock::now();
         CompositeResult res;
-        auto finish = [&](const std::string &why) {
+        auto finish = [&](const std::string &why)
+        {
             res.failure = why;
             res.stats.totalSeconds = since(t0);
             for (Part &p : parts)
@@ -375,7 +383,8 @@ struct CompositePlanner::Impl
         std::unordered_set<std::pair<std::uint64_t, std::uint64_t>, PairHash> invalid;
         std::vector<std::vector<Step>> lists;
         std::vector<double> a(dim), b(dim);
-        auto push = [&](std::uint64_t key, std::uint64_t parent, double g) {
+        auto push = [&](std::uint64_t key, std::uint64_t parent, double g)
+        {
             if (closed.count(key))
                 return;
             const double h = heuristic(key);
@@ -416,11 +425,13 @@ struct CompositePlanner::Impl
                     invalid.insert({e.parent, e.key});
                     queued.erase(q);
                     // The best other way in: from every closed neighbour over an edge not known invalid.
-                    forEachNeighbour(e.key, lists, [&](std::uint64_t nk, double len) {
-                        const auto c = closed.find(nk);
-                        if (c != closed.end() && !invalid.count({nk, e.key}))
-                            push(e.key, nk, c->second.g + len);
-                    });
+                    forEachNeighbour(e.key, lists,
+                                     [&](std::uint64_t nk, double len)
+                                     {
+                                         const auto c = closed.find(nk);
+                                         if (c != closed.end() && !invalid.count({nk, e.key}))
+                                             push(e.key, nk, c->second.g + len);
+                                     });
                     continue;
                 }
             }
@@ -434,10 +445,12 @@ struct CompositePlanner::Impl
             }
             if (res.stats.expanded >= options.maxExpansions)
                 break;
-            forEachNeighbour(e.key, lists, [&](std::uint64_t nk, double len) {
-                if (!invalid.count({e.key, nk}))
-                    push(nk, e.key, e.g + len);
-            });
+            forEachNeighbour(e.key, lists,
+                             [&](std::uint64_t nk, double len)
+                             {
+                                 if (!invalid.count({e.key, nk}))
+                                     push(nk, e.key, e.g + len);
+                             });
         }
         res.stats.searchSeconds = since(ts);
         if (!found)
@@ -525,7 +538,13 @@ CompositeResult CompositePlanner::plan(const double *start, const double *goal, 
     return impl_->plan(start, goal, seconds);
 }
 
-bool CompositePlanner::sees(const double *q, std::size_t tries) const { return impl_->sees(q, tries); }
+bool CompositePlanner::sees(const double *q, std::size_t tries) const
+{
+    return impl_->sees(q, tries);
+}
 
-std::size_t CompositePlanner::numParts() const { return impl_->parts.size(); }
+std::size_t CompositePlanner::numParts() const
+{
+    return impl_->parts.size();
+}
 }  // namespace bolt

@@ -4,7 +4,10 @@
 
 namespace bolt
 {
-const char *algorithmName(Algorithm a) { return a == Algorithm::Bolt ? "bolt" : "spars2"; }
+const char *algorithmName(Algorithm a)
+{
+    return a == Algorithm::Bolt ? "bolt" : "spars2";
+}
 
 BoltSwitches BoltSwitches::allOff()
 {
@@ -56,11 +59,15 @@ Status SpannerParams::validate(const std::string &file) const
     if (!std::isfinite(latticeThin) || latticeThin > 2.0)
         return bad("lattice.thin", "must be auto or a fraction of Delta in [0, 2]");
     if (latticeThin > 0.0 && switches.latticeEdges)
-        return bad("lattice.thin", "needs algorithm.switches.lattice_edges off (thinned points have no lattice neighbours)");
+        return bad("lattice.thin",
+                   "needs algorithm.switches.lattice_edges off (thinned points have no lattice neighbours)");
     return Status::ok();
 }
 
-double latticeStep(double delta, int d, double penetration) { return 2.0 * delta / d - penetration; }
+double latticeStep(double delta, int d, double penetration)
+{
+    return 2.0 * delta / d - penetration;
+}
 
 double computedStretch(int d, double beta, double denseDelta, double *clampedDenseDelta)
 {

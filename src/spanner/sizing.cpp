@@ -15,11 +15,15 @@ double l1BallVolume(int d, double r)
     return v;
 }
 
-double coverBalls(double freeVolume, int d, double delta) { return freeVolume / l1BallVolume(d, delta); }
+double coverBalls(double freeVolume, int d, double delta)
+{
+    return freeVolume / l1BallVolume(d, delta);
+}
 
 double latticeBallCount(int d, int r)
 {
-    auto choose = [](int n, int k) {
+    auto choose = [](int n, int k)
+    {
         double c = 1.0;
         for (int i = 1; i <= k; ++i)
             c = c * (n - k + i) / i;
@@ -49,7 +53,8 @@ double thinnedFraction(const std::vector<double> &spacing, double radius, double
     const double minPoints = std::pow(static_cast<double>(minSide), static_cast<double>(d));
     if (minPoints > maxWork)
         return -1.0;
-    std::function<bool(std::size_t, double)> enumerate = [&](std::size_t a, double left) {
+    std::function<bool(std::size_t, double)> enumerate = [&](std::size_t a, double left)
+    {
         if (a == d)
         {
             for (std::size_t i = 0; i < d; ++i)
@@ -74,7 +79,8 @@ double thinnedFraction(const std::vector<double> &spacing, double radius, double
     if (!enumerate(0, radius))
         return -1.0;
     // As large a torus as the work allows (the wrap-around disturbs only its last points),
-    // at most 4 million points (the early exit at the first kept neighbour makes the real work far less than the bound).
+    // at most 4 million points (the early exit at the first kept neighbour makes the real work far less than the
+    // bound).
     const double perPoint = static_cast<double>(std::max<std::size_t>(1, offsets.size()));
     const double budget = std::min(4e6, maxWork / perPoint);
     auto side = static_cast<long>(std::floor(std::pow(budget, 1.0 / static_cast<double>(d)) + 1e-9));

@@ -24,15 +24,15 @@ struct Counter
     std::uint64_t BuildStats::*member;
 };
 const std::array<Counter, 10> kCounters{{{"samples", &BuildStats::samples},
-                                          {"lattice_points", &BuildStats::latticePoints},
-                                          {"lattice_vertices", &BuildStats::latticeVertices},
-                                          {"lattice_edges", &BuildStats::latticeEdges},
-                                          {"lattice_motions", &BuildStats::latticeMotions},
-                                          {"tiles_total", &BuildStats::tilesTotal},
-                                          {"tiles_done", &BuildStats::tilesDone},
-                                          {"quality_enabled_at", &BuildStats::qualityEnabledAt},
-                                          {"consecutive_failures", &BuildStats::consecutiveFailures},
-                                          {"cleared_edges", &BuildStats::clearedEdges}}};
+                                         {"lattice_points", &BuildStats::latticePoints},
+                                         {"lattice_vertices", &BuildStats::latticeVertices},
+                                         {"lattice_edges", &BuildStats::latticeEdges},
+                                         {"lattice_motions", &BuildStats::latticeMotions},
+                                         {"tiles_total", &BuildStats::tilesTotal},
+                                         {"tiles_done", &BuildStats::tilesDone},
+                                         {"quality_enabled_at", &BuildStats::qualityEnabledAt},
+                                         {"consecutive_failures", &BuildStats::consecutiveFailures},
+                                         {"cleared_edges", &BuildStats::clearedEdges}}};
 
 /// The checkpoint as stored: scalar attributes and flat arrays. The state hash is computed over
 /// this one representation on both sides, so writer and reader cannot disagree about it.
@@ -125,7 +125,8 @@ Flat flatten(const CheckpointInfo &info, const SpannerState &s, std::vector<std:
         f.interfaceFlags.push_back(static_cast<std::uint8_t>((r.data.hasA ? 1 : 0) | (r.data.hasB ? 2 : 0)));
         const std::vector<double> *parts[4] = {&r.data.pointA, &r.data.sigmaA, &r.data.pointB, &r.data.sigmaB};
         for (std::size_t p = 0; p < 4; ++p)
-            std::copy(parts[p]->begin(), parts[p]->end(), f.interfacePoints.begin() + static_cast<long>((4 * i + p) * d));
+            std::copy(parts[p]->begin(), parts[p]->end(),
+                      f.interfacePoints.begin() + static_cast<long>((4 * i + p) * d));
         f.interfaceD.push_back(r.data.d);
     }
     f.bridged = s.bridged;
@@ -207,7 +208,8 @@ Status writeCheckpointGroup(hid_t file, const Flat &f, std::size_t d)
         {"interface_ids", [&] { return writeArray(c, "interface_ids", H5T_STD_U32LE, f.interfaceIds, 3); }},
         {"interface_flags", [&] { return writeArray(c, "interface_flags", H5T_STD_U8LE, f.interfaceFlags); }},
         {"interface_points",
-         [&] {
+         [&]
+         {
              const hsize_t dims[3] = {f.interfaceD.size(), 4, d};
              return writeDataset(c, "interface_points", H5T_IEEE_F64LE, 3, dims, f.interfacePoints.data());
          }},
@@ -234,7 +236,8 @@ Status readCheckpointAttrs(hid_t file, const std::string &path, Flat &f, std::st
     if (!grp.ok())
         return Status::error(path, "/checkpoint", "cannot open group");
     const hid_t c = grp.get();
-    auto missing = [&](const std::string &a) { return Status::error(path, "/checkpoint@" + a, "missing or unreadable"); };
+    auto missing = [&](const std::string &a)
+    { return Status::error(path, "/checkpoint@" + a, "missing or unreadable"); };
     if (!readAttr(c, "format_version", H5T_NATIVE_INT, &f.formatVersion))
         return missing("format_version");
     if (f.formatVersion != kCheckpointFormatVersion)
@@ -312,10 +315,12 @@ Status writeCheckpointFile(const std::string &path, const Roadmap &g, const Road
     for (std::size_t i = 0; i < order.size(); ++i)
         sorted[i] = inserted[order[i]];
     const Flat f = flatten(info, state, std::move(order), g.dimension());
-    return atomicWrite(path, [&](hid_t file) {
-        const Status r = writeRoadmapGroup(file, g, meta, sorted);
-        return r ? writeCheckpointGroup(file, f, g.dimension()) : r;
-    });
+    return atomicWrite(path,
+                       [&](hid_t file)
+                       {
+                           const Status r = writeRoadmapGroup(file, g, meta, sorted);
+                           return r ? writeCheckpointGroup(file, f, g.dimension()) : r;
+                       });
 }
 
 Result<Checkpoint> readCheckpointFile(const std::string &path)
@@ -366,9 +371,8 @@ Result<Checkpoint> readCheckpointFile(const std::string &path)
 
     // Shapes and ranges (a matching hash does not make a hand-made file sane).
     const std::size_t n = raw->numVertices(), e = raw->numEdges(), ni = f.interfaceD.size();
-    auto wrong = [&](const char *name, const std::string &msg) {
-        return Status::error(path, std::string("/checkpoint/") + name, msg);
-    };
+    auto wrong = [&](const char *name, const std::string &msg)
+    { return Status::error(path, std::string("/checkpoint/") + name, msg); };
     if (f.outcomes.size() != kOutcomes)
         return wrong("outcomes", "expected " + std::to_string(kOutcomes) + " entries");
     if (f.edgeRank.size() != e)
@@ -455,7 +459,8 @@ Result<CheckpointSummary> readCheckpointSummary(const std::string &path)
         Handle r(H5Gopen2(file->get(), "roadmap", H5P_DEFAULT), H5Gclose);
         if (!r.ok())
             return Status::error(path, "/roadmap", "cannot open group");
-        auto rows = [&](const char *name, std::uint64_t &outRows) {
+        auto rows = [&](const char *name, std::uint64_t &outRows)
+        {
             if (H5Lexists(r.get(), name, H5P_DEFAULT) <= 0)
                 return false;
             Handle ds(H5Dopen2(r.get(), name, H5P_DEFAULT), H5Dclose);

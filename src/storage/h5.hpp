@@ -120,9 +120,18 @@ inline bool writeAttr(hid_t loc, const char *name, hid_t type, const void *value
     Handle a(H5Acreate2(loc, name, type, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
     return a.ok() && H5Awrite(a.get(), type, value) >= 0;
 }
-inline bool writeAttr(hid_t loc, const char *name, double v) { return writeAttr(loc, name, H5T_NATIVE_DOUBLE, &v); }
-inline bool writeAttrU64(hid_t loc, const char *name, std::uint64_t v) { return writeAttr(loc, name, H5T_NATIVE_UINT64, &v); }
-inline bool writeAttrI(hid_t loc, const char *name, int v) { return writeAttr(loc, name, H5T_NATIVE_INT, &v); }
+inline bool writeAttr(hid_t loc, const char *name, double v)
+{
+    return writeAttr(loc, name, H5T_NATIVE_DOUBLE, &v);
+}
+inline bool writeAttrU64(hid_t loc, const char *name, std::uint64_t v)
+{
+    return writeAttr(loc, name, H5T_NATIVE_UINT64, &v);
+}
+inline bool writeAttrI(hid_t loc, const char *name, int v)
+{
+    return writeAttr(loc, name, H5T_NATIVE_INT, &v);
+}
 inline bool writeAttr(hid_t loc, const char *name, const std::string &s)
 {
     Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
@@ -219,8 +228,8 @@ inline bool checkDataset(hid_t loc, const char *name, int rank, std::vector<hsiz
 
 /// Reads a dataset of the given rank straight into `out` (resized to its element count).
 template <typename T>
-bool readDataset(hid_t loc, const char *name, hid_t memType, int rank, std::vector<hsize_t> &dims,
-                 std::vector<T> &out, std::string &why)
+bool readDataset(hid_t loc, const char *name, hid_t memType, int rank, std::vector<hsize_t> &dims, std::vector<T> &out,
+                 std::string &why)
 {
     hid_t id = -1;
     if (!checkDataset(loc, name, rank, dims, why, &id))

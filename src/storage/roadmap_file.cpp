@@ -37,7 +37,10 @@ std::string contentHash(const Roadmap &g, const std::vector<Edge> &sorted)
 }
 }  // namespace h5
 
-std::string roadmapContentHash(const Roadmap &g) { return h5::contentHash(g, g.edges()); }
+std::string roadmapContentHash(const Roadmap &g)
+{
+    return h5::contentHash(g, g.edges());
+}
 
 namespace
 {
@@ -147,13 +150,13 @@ Status readBounds(hid_t grp, const std::string &path, std::size_t dim, RoadmapMe
         if (!readDataset(grp, names[k], H5T_NATIVE_DOUBLE, 1, dims, *outs[k], why))
             return Status::error(path, field, why + (why == "missing" ? " (the other bound is present)" : ""));
         if (dims[0] != dim)
-            return Status::error(path, field, "has " + std::to_string(dims[0]) + " values, dimension is " +
-                                                  std::to_string(dim));
+            return Status::error(path, field,
+                                 "has " + std::to_string(dims[0]) + " values, dimension is " + std::to_string(dim));
     }
     for (std::size_t i = 0; i < dim; ++i)
         if (!std::isfinite(m.lower[i]) || !std::isfinite(m.upper[i]) || m.lower[i] > m.upper[i])
-            return Status::error(path, root + "/roadmap/lower", "column " + std::to_string(i) +
-                                                             ": bounds not finite or lower > upper");
+            return Status::error(path, root + "/roadmap/lower",
+                                 "column " + std::to_string(i) + ": bounds not finite or lower > upper");
     return Status::ok();
 }
 
@@ -203,16 +206,14 @@ Status writeRoadmapGroup(hid_t file, const Roadmap &g, const RoadmapMetadata &me
     for (int t = 0; t < kNumStoredVertexTypes; ++t)
         typeNames += std::string(t ? "," : "") + vertexTypeName(static_cast<VertexType>(t));
     const hid_t r = grp.get();
-    bool ok = writeAttrI(r, "format_version", kRoadmapFormatVersion) &&
-              writeAttrU64(r, "dimension", g.dimension()) && writeAttr(r, "delta", meta.delta) &&
-              writeAttr(r, "dense_delta", meta.denseDelta) && writeAttr(r, "stretch", meta.stretch) &&
-              writeAttr(r, "lattice_step", meta.latticeStep) && writeAttrU64(r, "seed", meta.seed) &&
-              writeAttr(r, "algorithm", meta.algorithm) && writeAttr(r, "space", meta.spaceKind) &&
-              writeAttr(r, "job_hash", meta.jobHash) && writeAttr(r, "map_hash", meta.mapHash) &&
-              writeAttr(r, "build_status", meta.buildStatus) && writeAttrU64(r, "samples", meta.samples) &&
-              writeAttr(r, "build_seconds", meta.buildSeconds) &&
-              writeAttr(r, "vertex_type_names", typeNames) &&
-              writeAttr(r, "content_hash", contentHash(g, sorted));
+    bool ok = writeAttrI(r, "format_version", kRoadmapFormatVersion) && writeAttrU64(r, "dimension", g.dimension()) &&
+              writeAttr(r, "delta", meta.delta) && writeAttr(r, "dense_delta", meta.denseDelta) &&
+              writeAttr(r, "stretch", meta.stretch) && writeAttr(r, "lattice_step", meta.latticeStep) &&
+              writeAttrU64(r, "seed", meta.seed) && writeAttr(r, "algorithm", meta.algorithm) &&
+              writeAttr(r, "space", meta.spaceKind) && writeAttr(r, "job_hash", meta.jobHash) &&
+              writeAttr(r, "map_hash", meta.mapHash) && writeAttr(r, "build_status", meta.buildStatus) &&
+              writeAttrU64(r, "samples", meta.samples) && writeAttr(r, "build_seconds", meta.buildSeconds) &&
+              writeAttr(r, "vertex_type_names", typeNames) && writeAttr(r, "content_hash", contentHash(g, sorted));
     if (!ok)
         return fail(root + "/roadmap", "cannot write attributes");
     if (!meta.robotModel.empty() &&
@@ -222,7 +223,7 @@ Status writeRoadmapGroup(hid_t file, const Roadmap &g, const RoadmapMetadata &me
     {
         if (meta.jointNames.size() != g.dimension())
             return fail(root + "/roadmap/joint_names", "has " + std::to_string(meta.jointNames.size()) +
-                                                    " names for dimension " + std::to_string(g.dimension()));
+                                                           " names for dimension " + std::to_string(g.dimension()));
         if (!writeStrings(grp.get(), "joint_names", meta.jointNames))
             return fail(root + "/roadmap/joint_names", "write failed");
     }
@@ -244,7 +245,8 @@ Status atomicWrite(const std::string &path, const std::function<Status(hid_t fil
     quiet();
     const std::string tmp = tempFileFor(path);
     setTempFile(tmp);
-    auto fail = [&](const std::string &field, const std::string &msg) {
+    auto fail = [&](const std::string &field, const std::string &msg)
+    {
         std::remove(tmp.c_str());
         setTempFile("");
         return Status::error(path, field, msg);
@@ -290,8 +292,8 @@ Result<RawRoadmap> readRoadmapGroup(hid_t file, const std::string &path, const s
     if (!readDataset(r, "vertices", H5T_NATIVE_DOUBLE, 2, dims, states, why))
         return Status::error(path, root + "/roadmap/vertices", why);
     if (dims[1] != dim)
-        return Status::error(path, root + "/roadmap/vertices", "has " + std::to_string(dims[1]) + " columns, dimension is " +
-                                                            std::to_string(dim));
+        return Status::error(path, root + "/roadmap/vertices",
+                             "has " + std::to_string(dims[1]) + " columns, dimension is " + std::to_string(dim));
     const std::size_t n = dims[0];
     for (double x : states)
         if (!std::isfinite(x))
@@ -319,9 +321,11 @@ Result<RawRoadmap> readRoadmapGroup(hid_t file, const std::string &path, const s
     {
         const auto u = ev[2 * i], v = ev[2 * i + 1];
         if (u >= n || v >= n || u >= v)
-            return Status::error(path, root + "/roadmap/edges", "row " + std::to_string(i) + " is not a pair u < v < N");
+            return Status::error(path, root + "/roadmap/edges",
+                                 "row " + std::to_string(i) + " is not a pair u < v < N");
         if (i > 0 && (ev[2 * i - 2] > u || (ev[2 * i - 2] == u && ev[2 * i - 1] >= v)))
-            return Status::error(path, root + "/roadmap/edges", "row " + std::to_string(i) + " repeats an edge or is out of order");
+            return Status::error(path, root + "/roadmap/edges",
+                                 "row " + std::to_string(i) + " repeats an edge or is out of order");
     }
     out.dimension = dim;
     out.weights = std::move(weights);
@@ -395,8 +399,9 @@ Result<Roadmap> makeRoadmap(const RawRoadmap &raw, const std::string &path, cons
     if (raw.contentHash != h.hex())
         return Status::error(path, root + "/roadmap@content_hash", "does not match the data (file corrupt or edited)");
     if (badWeight != e)
-        return Status::error(path, root + "/roadmap/edge_weights", "row " + std::to_string(badWeight) +
-                                                                " is not the L1 length of its edge (file corrupt or edited)");
+        return Status::error(
+            path, root + "/roadmap/edge_weights",
+            "row " + std::to_string(badWeight) + " is not the L1 length of its edge (file corrupt or edited)");
     // Rows are unique and u < v < N (checked on reading): add them without look-ups.
     std::vector<std::uint32_t> degree(n, 0);
     for (std::size_t i = 0; i < 2 * e; ++i)
@@ -466,7 +471,8 @@ std::string compositeContentHash(const std::vector<std::string> &jointNames, con
 namespace
 {
 /// columns[k][i] from the names; an error message naming what is wrong, or "".
-std::string compositeColumns(const std::vector<std::string> &names, const std::vector<std::vector<std::string>> &partNames,
+std::string compositeColumns(const std::vector<std::string> &names,
+                             const std::vector<std::vector<std::string>> &partNames,
                              std::vector<std::vector<std::size_t>> &columns, std::size_t &badPart)
 {
     std::vector<int> owner(names.size(), -1);
@@ -521,40 +527,44 @@ Status writeCompositeRoadmapFile(const std::string &path, const std::vector<std:
     std::size_t bad = 0;
     const std::string why = compositeColumns(jointNames, partNames, columns, bad);
     if (!why.empty())
-        return Status::error(path, bad < parts.size() ? "/composite/part_" + std::to_string(bad) + "/roadmap/joint_names"
-                                                      : "/composite/joint_names",
+        return Status::error(path,
+                             bad < parts.size() ? "/composite/part_" + std::to_string(bad) + "/roadmap/joint_names"
+                                                : "/composite/joint_names",
                              why);
-    return h5::atomicWrite(path, [&](hid_t file) {
-        auto fail = [&](const std::string &field, const std::string &msg) { return Status::error("", field, msg); };
-        Handle grp(H5Gcreate2(file, "composite", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
-        if (!grp.ok())
-            return fail("/composite", "cannot create group");
-        const hid_t c = grp.get();
-        if (!(h5::writeAttrI(c, "format_version", kRoadmapFormatVersion) &&
-              h5::writeAttrU64(c, "dimension", jointNames.size()) && h5::writeAttrU64(c, "parts", parts.size()) &&
-              h5::writeAttr(c, "algorithm", std::string("composite")) &&
-              h5::writeAttr(c, "robot_model", meta.robotModel) &&
-              h5::writeAttr(c, "robot_model_hash", meta.robotModelHash) &&
-              h5::writeAttr(c, "content_hash", compositeContentHash(jointNames, hashes))))
-            return fail("/composite", "cannot write attributes");
-        if (!h5::writeStrings(c, "joint_names", jointNames))
-            return fail("/composite/joint_names", "write failed");
-        for (std::size_t k = 0; k < parts.size(); ++k)
+    return h5::atomicWrite(
+        path,
+        [&](hid_t file)
         {
-            const std::string name = "part_" + std::to_string(k);
-            Handle pg(H5Gcreate2(c, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
-            if (!pg.ok())
-                return fail("/composite/" + name, "cannot create group");
-            const Status st = h5::writeRoadmapGroup(pg.get(), parts[k]->roadmap, parts[k]->meta,
-                                                    parts[k]->roadmap.edges(), "/composite/" + name);
-            if (!st)
-                return st;
-        }
-        Handle md(H5Gcreate2(file, "metadata", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
-        if (!md.ok() || !h5::writeAttr(md.get(), "job_yaml", meta.jobText))
-            return fail("/metadata", "cannot write");
-        return Status::ok();
-    });
+            auto fail = [&](const std::string &field, const std::string &msg) { return Status::error("", field, msg); };
+            Handle grp(H5Gcreate2(file, "composite", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+            if (!grp.ok())
+                return fail("/composite", "cannot create group");
+            const hid_t c = grp.get();
+            if (!(h5::writeAttrI(c, "format_version", kRoadmapFormatVersion) &&
+                  h5::writeAttrU64(c, "dimension", jointNames.size()) && h5::writeAttrU64(c, "parts", parts.size()) &&
+                  h5::writeAttr(c, "algorithm", std::string("composite")) &&
+                  h5::writeAttr(c, "robot_model", meta.robotModel) &&
+                  h5::writeAttr(c, "robot_model_hash", meta.robotModelHash) &&
+                  h5::writeAttr(c, "content_hash", compositeContentHash(jointNames, hashes))))
+                return fail("/composite", "cannot write attributes");
+            if (!h5::writeStrings(c, "joint_names", jointNames))
+                return fail("/composite/joint_names", "write failed");
+            for (std::size_t k = 0; k < parts.size(); ++k)
+            {
+                const std::string name = "part_" + std::to_string(k);
+                Handle pg(H5Gcreate2(c, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+                if (!pg.ok())
+                    return fail("/composite/" + name, "cannot create group");
+                const Status st = h5::writeRoadmapGroup(pg.get(), parts[k]->roadmap, parts[k]->meta,
+                                                        parts[k]->roadmap.edges(), "/composite/" + name);
+                if (!st)
+                    return st;
+            }
+            Handle md(H5Gcreate2(file, "metadata", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+            if (!md.ok() || !h5::writeAttr(md.get(), "job_yaml", meta.jobText))
+                return fail("/metadata", "cannot write");
+            return Status::ok();
+        });
 }
 
 Result<CompositeRoadmapFile> readCompositeRoadmapFile(const std::string &path)
@@ -616,9 +626,10 @@ Result<CompositeRoadmapFile> readCompositeRoadmapFile(const std::string &path)
     std::size_t bad = 0;
     const std::string why = compositeColumns(out.jointNames, partNames, out.columns, bad);
     if (!why.empty())
-        return Status::error(path, bad < count ? "/composite/part_" + std::to_string(bad) + "/roadmap/joint_names"
-                                               : "/composite/joint_names",
-                             why);
+        return Status::error(
+            path,
+            bad < count ? "/composite/part_" + std::to_string(bad) + "/roadmap/joint_names" : "/composite/joint_names",
+            why);
     h5::readAttr(c, "robot_model", out.meta.robotModel);
     h5::readAttr(c, "robot_model_hash", out.meta.robotModelHash);
     out.meta.algorithm = "composite";

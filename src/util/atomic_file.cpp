@@ -17,7 +17,10 @@ std::filesystem::path folderOf(const std::filesystem::path &p)
 {
     return p.has_parent_path() ? p.parent_path() : std::filesystem::path(".");
 }
-std::string tempPrefixFor(const std::filesystem::path &target) { return "." + target.filename().string() + ".tmp."; }
+std::string tempPrefixFor(const std::filesystem::path &target)
+{
+    return "." + target.filename().string() + ".tmp.";
+}
 }  // namespace
 
 bool fsyncPath(const std::string &path, bool directory)

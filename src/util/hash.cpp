@@ -23,7 +23,10 @@ std::string toHex64(std::uint64_t v)
     return buf;
 }
 
-std::string Fnv1a::hex() const { return toHex64(h_); }
+std::string Fnv1a::hex() const
+{
+    return toHex64(h_);
+}
 
 std::string hashFile(const std::string &path)
 {

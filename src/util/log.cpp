@@ -27,10 +27,14 @@ const char *name(LogLevel l)
 {
     switch (l)
     {
-        case LogLevel::Debug: return "debug";
-        case LogLevel::Info: return "info";
-        case LogLevel::Warn: return "warning";
-        case LogLevel::Error: return "error";
+        case LogLevel::Debug:
+            return "debug";
+        case LogLevel::Info:
+            return "info";
+        case LogLevel::Warn:
+            return "warning";
+        case LogLevel::Error:
+            return "error";
     }
     return "?";
 }
@@ -42,7 +46,10 @@ void setLogSink(LogSink sink)
     sinkRef() = std::move(sink);
 }
 
-void setLogLevel(LogLevel minimum) { levelRef() = static_cast<int>(minimum); }
+void setLogLevel(LogLevel minimum)
+{
+    levelRef() = static_cast<int>(minimum);
+}
 
 void log(LogLevel level, const std::string &message)
 {

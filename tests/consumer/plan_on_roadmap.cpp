@@ -32,7 +32,8 @@ int main(int argc, char **argv)
     const bolt::MapSpace space(std::make_shared<const bolt::GridMap>(std::move(*map)), 2, 1.0);
     bolt::silenceOmpl();
     bolt::RoadmapPlanner planner(space, file->roadmap, file->meta.delta);
-    const std::vector<double> start{std::atof(argv[3]), std::atof(argv[4])}, goal{std::atof(argv[5]), std::atof(argv[6])};
+    const std::vector<double> start{std::atof(argv[3]), std::atof(argv[4])},
+        goal{std::atof(argv[5]), std::atof(argv[6])};
     const bolt::PlanResult r = planner.plan({start, goal}, 5.0);
     if (!r.solved)
     {

@@ -45,11 +45,11 @@ Result<AcmResult> generateAcm(std::shared_ptr<const robot::RobotModel> model, co
 
 struct RobotInfoOptions
 {
-    std::string srdfPath;       ///< optional; its disabled pairs and named states are used
+    std::string srdfPath;            ///< optional; its disabled pairs and named states are used
     robot::PlanningJoints planning;  ///< default: every movable non-mimic joint
     std::string scenePath;           ///< optional scene file (static obstacles, docs/FORMAT.md)
-    int timingSamples = 1000;   ///< random configurations timed (default 1000; negative counts as 0)
-    std::uint64_t seed = 1;     ///< stream 2 of this seed draws them
+    int timingSamples = 1000;        ///< random configurations timed (default 1000; negative counts as 0)
+    std::uint64_t seed = 1;          ///< stream 2 of this seed draws them
     bool convexHulls = false;
 };
 

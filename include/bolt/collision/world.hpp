@@ -79,7 +79,7 @@ class CollisionContext;
 /// Counters a caller may ask for (no cost when not asked).
 struct CheckStats
 {
-    std::uint64_t pairsTested = 0;     ///< pairs looked at
+    std::uint64_t pairsTested = 0;       ///< pairs looked at
     std::uint64_t narrowphaseCalls = 0;  ///< pairs that passed the bounding-sphere test
     std::uint64_t meshCalls = 0;         ///< pairs that also passed the hull test (exact test run)
 };
@@ -92,7 +92,8 @@ public:
     /// Throws std::invalid_argument when model is null or options.validate() throws.
     static Result<std::shared_ptr<const CollisionWorld>> create(std::shared_ptr<const robot::RobotModel> model,
                                                                 const std::vector<robot::DisabledPair> &allowed,
-                                                                const Scene &scene = {}, const WorldOptions &options = {});
+                                                                const Scene &scene = {},
+                                                                const WorldOptions &options = {});
     ~CollisionWorld();
     CollisionWorld(const CollisionWorld &) = delete;
     CollisionWorld &operator=(const CollisionWorld &) = delete;
@@ -121,11 +122,11 @@ public:
     /// Every colliding (link a < link b) pair that is not allowed; obstacles reported as b = -1.
     std::vector<std::pair<int, int>> collidingPairs(const double *q, CollisionContext &ctx) const;
 
-    std::size_t numGeometries() const;           ///< robot collision geometries
+    std::size_t numGeometries() const;  ///< robot collision geometries
     std::size_t numObstacles() const;
-    std::size_t numCheckedPairs() const;         ///< geometry pairs tested per configuration at most
-    std::size_t numAllowedLinkPairs() const;     ///< distinct allowed link pairs
-    std::size_t numMeshTriangles() const;        ///< triangles in all robot meshes (hulls when convexHulls)
+    std::size_t numCheckedPairs() const;      ///< geometry pairs tested per configuration at most
+    std::size_t numAllowedLinkPairs() const;  ///< distinct allowed link pairs
+    std::size_t numMeshTriangles() const;     ///< triangles in all robot meshes (hulls when convexHulls)
     bool isAllowed(int linkA, int linkB) const;
     /// Links that carry collision geometry.
     const std::vector<int> &geometryLinks() const;

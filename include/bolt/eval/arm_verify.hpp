@@ -35,15 +35,15 @@ namespace bolt
 {
 struct ArmVerifyOptions
 {
-    std::size_t queries = 1000;        ///< random valid pairs. Default 1000.
-    std::size_t minBlocked = 200;      ///< blocked pairs wanted at least. Default 200.
-    std::size_t maxPairs = 0;          ///< pairs drawn at most (0: 100 x (queries + minBlocked)).
-    std::uint64_t seed = 7;            ///< query streams Rng(seed, i); coverage uses seed + 1.
-    std::size_t referenceRuns = 3;     ///< RRTConnect + simplify runs per blocked pair. Default 3.
-    double referenceSeconds = 2.0;     ///< time limit of one reference run. Default 2 s.
-    double querySeconds = 2.0;         ///< Bolt planner time limit per query. Default 2 s.
+    std::size_t queries = 1000;          ///< random valid pairs. Default 1000.
+    std::size_t minBlocked = 200;        ///< blocked pairs wanted at least. Default 200.
+    std::size_t maxPairs = 0;            ///< pairs drawn at most (0: 100 x (queries + minBlocked)).
+    std::uint64_t seed = 7;              ///< query streams Rng(seed, i); coverage uses seed + 1.
+    std::size_t referenceRuns = 3;       ///< RRTConnect + simplify runs per blocked pair. Default 3.
+    double referenceSeconds = 2.0;       ///< time limit of one reference run. Default 2 s.
+    double querySeconds = 2.0;           ///< Bolt planner time limit per query. Default 2 s.
     std::size_t coverageSamples = 1000;  ///< states of the coverage estimate. Default 1000.
-    BoltPlannerOptions planner;        ///< the Bolt planner's options (connection radius = Delta)
+    BoltPlannerOptions planner;          ///< the Bolt planner's options (connection radius = Delta)
     /// clear() the planner before each query, so that every query sees the stored roadmap alone
     /// (no repair samples or lazy checks of earlier queries). Default true.
     bool clearBetweenQueries = true;
@@ -52,13 +52,13 @@ struct ArmVerifyOptions
 /// One query of the verification.
 struct ArmQueryRecord
 {
-    std::uint64_t stream = 0;   ///< the pair's stream index i
-    bool inRandomSet = false;   ///< one of the first `queries` pairs
-    bool blocked = false;       ///< straight start-goal motion invalid
-    bool solved = false;        ///< Bolt returned a path that passed the re-check
+    std::uint64_t stream = 0;    ///< the pair's stream index i
+    bool inRandomSet = false;    ///< one of the first `queries` pairs
+    bool blocked = false;        ///< straight start-goal motion invalid
+    bool solved = false;         ///< Bolt returned a path that passed the re-check
     bool recheckFailed = false;  ///< Bolt returned a path that failed the re-check
     bool referenceFound = false;
-    double reference = 0;       ///< reference length (L1), when found
+    double reference = 0;                      ///< reference length (L1), when found
     double rawLength = 0, smoothedLength = 0;  ///< Bolt's, when solved
     double boltSeconds = 0;
     BoltQueryStats boltStats;        ///< the Bolt planner's phases and counts
@@ -69,13 +69,13 @@ struct ArmQueryRecord
 struct ArmVerifyGroup
 {
     std::size_t queries = 0, solved = 0, recheckFailed = 0;
-    std::size_t withReference = 0;   ///< queries with a reference length (known to be solvable)
+    std::size_t withReference = 0;        ///< queries with a reference length (known to be solvable)
     std::size_t solvedWithReference = 0;  ///< of those, solved by Bolt
-    std::size_t withinBound = 0;     ///< solved with a reference, raw <= t ref + 4 Delta
-    std::size_t rrtSolved = 0;       ///< queries at least one reference run solved (blocked only)
+    std::size_t withinBound = 0;          ///< solved with a reference, raw <= t ref + 4 Delta
+    std::size_t rrtSolved = 0;            ///< queries at least one reference run solved (blocked only)
     double meanRawRatio = 0, meanSmoothedRatio = 0, worstRawRatio = 0;  ///< Bolt / reference
-    double boltP50 = 0, boltP95 = 0;  ///< seconds, solved queries
-    double rrtP50 = 0, rrtP95 = 0;    ///< seconds, solved reference runs (0 when none ran)
+    double boltP50 = 0, boltP95 = 0;                                    ///< seconds, solved queries
+    double rrtP50 = 0, rrtP95 = 0;  ///< seconds, solved reference runs (0 when none ran)
     /// Mean seconds of the Bolt planner's phases over all queries of the set (BoltQueryStats).
     double meanConnect = 0, meanSearch = 0, meanValidate = 0, meanRepair = 0, meanSimplify = 0;
     double meanInvalidatedEdges = 0, meanRepairDraws = 0;
@@ -90,9 +90,9 @@ struct ArmVerifyGroup
 struct ArmVerifyReport
 {
     ArmVerifyGroup random, blocked;
-    std::size_t pairsDrawn = 0;       ///< streams used in all
-    std::size_t invalidDraws = 0;     ///< streams with no valid state (drawValidState's draws; skipped)
-    double coverage = 0;              ///< fraction of coverage samples seeing a vertex within Delta
+    std::size_t pairsDrawn = 0;    ///< streams used in all
+    std::size_t invalidDraws = 0;  ///< streams with no valid state (drawValidState's draws; skipped)
+    double coverage = 0;           ///< fraction of coverage samples seeing a vertex within Delta
     std::size_t coverageSamples = 0;
     std::size_t vertices = 0, edges = 0, components = 0, largestComponent = 0;
     double delta = 0, stretch = 0, additive = 0;

@@ -181,11 +181,11 @@ private:
     {
         struct Node
         {
-            double dist;         ///< g
-            double h;            ///< heuristic, computed when the node is first reached
-            std::size_t pred;    ///< predecessor node
-            long predLink;       ///< -1 none, -2 direct, else waypoint * 2^32 + attachment index
-            EdgeId predEdge;     ///< edge from pred, or kNoEdge
+            double dist;              ///< g
+            double h;                 ///< heuristic, computed when the node is first reached
+            std::size_t pred;         ///< predecessor node
+            long predLink;            ///< -1 none, -2 direct, else waypoint * 2^32 + attachment index
+            EdgeId predEdge;          ///< edge from pred, or kNoEdge
             std::uint32_t stamp = 0;  ///< == generation: the fields are of this search
             bool closed;
         };

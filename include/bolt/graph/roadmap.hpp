@@ -111,8 +111,7 @@ public:
     /// When the shortest path is longer than `bound` the search may stop early and report
     /// not found.
     PathResult shortestPath(VertexId a, VertexId b, double bound = std::numeric_limits<double>::infinity()) const;
-    double shortestPathLength(VertexId a, VertexId b,
-                              double bound = std::numeric_limits<double>::infinity()) const
+    double shortestPathLength(VertexId a, VertexId b, double bound = std::numeric_limits<double>::infinity()) const
     {
         return shortestPath(a, b, bound).length;
     }

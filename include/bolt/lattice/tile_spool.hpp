@@ -61,7 +61,7 @@ private:
     std::string path_;
     int fd_ = -1;
     std::size_t dimension_ = 0;
-    std::uint64_t end_ = 0;                ///< file size: the next record starts here
+    std::uint64_t end_ = 0;               ///< file size: the next record starts here
     std::vector<std::uint64_t> offsets_;  ///< where each record starts (8 bytes per tile)
 };
 }  // namespace bolt

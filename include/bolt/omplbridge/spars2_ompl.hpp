@@ -12,18 +12,18 @@ namespace bolt
 {
 struct OmplSpars2Options
 {
-    double sparseDeltaFraction = 0.1;   ///< Delta / maximum extent
-    double denseDeltaFraction = 0.01;   ///< delta / maximum extent
+    double sparseDeltaFraction = 0.1;  ///< Delta / maximum extent
+    double denseDeltaFraction = 0.01;  ///< delta / maximum extent
     double stretch = 3.0;
     unsigned maxFailures = 15000;
-    double timeCapSeconds = 60.0;       ///< wall time cap
+    double timeCapSeconds = 60.0;  ///< wall time cap
 };
 
 struct OmplSpars2Result
 {
     bool terminated = false;  ///< reached M consecutive failures before the cap
     double seconds = 0;
-    Roadmap roadmap{1};       ///< its guards and edges (undirected, each once)
+    Roadmap roadmap{1};  ///< its guards and edges (undirected, each once)
 };
 
 OmplSpars2Result runOmplSpars2(const CSpace &space, const OmplSpars2Options &options);

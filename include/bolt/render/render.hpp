@@ -50,8 +50,8 @@ namespace bolt
 struct WorkspaceDrawing
 {
     std::string title;
-    std::vector<std::array<double, 3>> points;  ///< one per vertex
-    std::vector<VertexType> types;              ///< one per vertex
+    std::vector<std::array<double, 3>> points;         ///< one per vertex
+    std::vector<VertexType> types;                     ///< one per vertex
     std::vector<std::pair<VertexId, VertexId>> edges;  ///< the ones to draw
     std::vector<std::pair<std::array<double, 3>, std::array<double, 3>>> skeleton;
 };

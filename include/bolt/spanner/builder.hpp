@@ -198,7 +198,7 @@ public:
 private:
     struct Neighborhood
     {
-        std::vector<Neighbor> graph;     ///< within Delta, sorted
+        std::vector<Neighbor> graph;  ///< within Delta, sorted
         /// Of those, visible from q, same order; lazily computed: complete when the neighbours
         /// span two or more components, else only the nearest visible one and, when it is
         /// graph[0], graph[1] if visible (all the criteria can use then).

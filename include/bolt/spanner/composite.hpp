@@ -68,15 +68,15 @@ struct CompositeStats
     double searchSeconds = 0;     ///< the product A*, its edge checks included
     double checkSeconds = 0;      ///< of which: product edge checks
     double smoothSeconds = 0;
-    std::size_t expanded = 0;        ///< product vertices closed
-    std::size_t checkedEdges = 0;    ///< product edges checked
-    std::size_t invalidEdges = 0;    ///< of which invalid (the parts met)
+    std::size_t expanded = 0;      ///< product vertices closed
+    std::size_t checkedEdges = 0;  ///< product edges checked
+    std::size_t invalidEdges = 0;  ///< of which invalid (the parts met)
 };
 
 struct CompositeResult
 {
     bool solved = false;
-    std::string failure;  ///< why not, when !solved
+    std::string failure;                       ///< why not, when !solved
     std::vector<std::vector<double>> rawPath;  ///< start, product vertices, goal
     std::vector<std::vector<double>> path;     ///< smoothed (rawPath when smoothing is off)
     double rawLength = 0, length = 0;

@@ -95,12 +95,12 @@ double latticeThin(const SpannerParams &p, int d);
 /// Derived quantities of the paper's formulas for a space of dimension d and extent.
 struct DerivedParams
 {
-    double delta = 0;          ///< Delta, the visibility (sparse) radius
-    double denseDelta = 0;     ///< delta used for the interface samples (clamped, see stretch)
-    double penetration = 0;    ///< Psi
-    double latticeStep = 0;    ///< beta = 2 Delta / d - Psi
-    double stretch = 0;        ///< t in use
-    double latticeThin = 0;    ///< thinning radius in use, as a fraction of Delta (0: none)
+    double delta = 0;        ///< Delta, the visibility (sparse) radius
+    double denseDelta = 0;   ///< delta used for the interface samples (clamped, see stretch)
+    double penetration = 0;  ///< Psi
+    double latticeStep = 0;  ///< beta = 2 Delta / d - Psi
+    double stretch = 0;      ///< t in use
+    double latticeThin = 0;  ///< thinning radius in use, as a fraction of Delta (0: none)
     bool denseDeltaClamped = false;
     bool stretchFromDimension = false;  ///< t came from the high-dimension rule (d >= kHighDimension)
 };

@@ -13,9 +13,9 @@ namespace bolt
 {
 struct QueryOptions
 {
-    double connectRadius = 0;      ///< usually Delta
-    std::size_t fallbackK = 20;    ///< nearest vertices tried when none is visible within the radius
-    bool smooth = true;            ///< also compute the shortcut-smoothed path
+    double connectRadius = 0;    ///< usually Delta
+    std::size_t fallbackK = 20;  ///< nearest vertices tried when none is visible within the radius
+    bool smooth = true;          ///< also compute the shortcut-smoothed path
 };
 
 struct QueryResult

@@ -18,11 +18,11 @@ constexpr int kCheckpointFormatVersion = 2;
 /// What a checkpoint says about itself (attributes of /checkpoint).
 struct CheckpointInfo
 {
-    std::string buildHash;           ///< identity of the build: a checkpoint only resumes the same build
-    std::string phase;               ///< "tiles", "sampling" or "done"
-    std::uint64_t writes = 0;        ///< checkpoints this build has written, this one included
-    double writtenAt = 0;            ///< Unix time of this write
-    std::uint64_t maxFailures = 0;   ///< M, for progress displays
+    std::string buildHash;          ///< identity of the build: a checkpoint only resumes the same build
+    std::string phase;              ///< "tiles", "sampling" or "done"
+    std::uint64_t writes = 0;       ///< checkpoints this build has written, this one included
+    double writtenAt = 0;           ///< Unix time of this write
+    std::uint64_t maxFailures = 0;  ///< M, for progress displays
     std::uint64_t coverageFailures = 0;
 };
 

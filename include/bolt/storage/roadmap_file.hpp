@@ -17,12 +17,12 @@ constexpr int kRoadmapFormatVersion = 1;
 
 struct RoadmapMetadata
 {
-    std::string algorithm;   ///< "bolt" or "spars2"
-    std::string spaceKind;   ///< "map"
+    std::string algorithm;  ///< "bolt" or "spars2"
+    std::string spaceKind;  ///< "map"
     double delta = 0, denseDelta = 0, stretch = 0, latticeStep = 0;
     std::uint64_t seed = 0;
-    std::string jobHash;     ///< FNV-1a of the job file bytes
-    std::string jobText;     ///< the job file itself, for reproducibility
+    std::string jobHash;  ///< FNV-1a of the job file bytes
+    std::string jobText;  ///< the job file itself, for reproducibility
     std::string mapHash;
     std::string buildStatus;
     std::uint64_t samples = 0;
@@ -81,7 +81,8 @@ Status writeCompositeRoadmapFile(const std::string &path, const std::vector<std:
 /// Errors name the file and the dataset or attribute (/composite/part_K/roadmap/... in a part).
 Result<CompositeRoadmapFile> readCompositeRoadmapFile(const std::string &path);
 /// The content hash of a composite: FNV-1a over the joint names and the parts' content hashes.
-std::string compositeContentHash(const std::vector<std::string> &jointNames, const std::vector<std::string> &partHashes);
+std::string compositeContentHash(const std::vector<std::string> &jointNames,
+                                 const std::vector<std::string> &partHashes);
 
 /// Removes the temp file of a write in progress, if any: async-signal-safe, for a handler that
 /// exits at once (the target file is never touched before the final rename).

@@ -23,9 +23,9 @@ public:
     /// caller owns: no two live items share a slot. When finish returns false no further item is
     /// started and the ones already started are dropped without a finish call.
     /// Returns the number of items finished.
-    virtual std::uint64_t orderedStream(std::uint64_t n, std::size_t window,
-                                        const std::function<void(std::uint64_t item, std::size_t slot)> &work,
-                                        const std::function<bool(std::uint64_t item, std::size_t slot)> &finish) const = 0;
+    virtual std::uint64_t orderedStream(
+        std::uint64_t n, std::size_t window, const std::function<void(std::uint64_t item, std::size_t slot)> &work,
+        const std::function<bool(std::uint64_t item, std::size_t slot)> &finish) const = 0;
 };
 
 /// Runs everything on the calling thread, in order.

@@ -13,8 +13,15 @@ class Fnv1a
 public:
     void update(const void *data, std::size_t bytes);
     template <typename T>
-    void updateValue(const T &v) { update(&v, sizeof(T)); }
-    void updateString(const std::string &s) { updateValue<std::uint64_t>(s.size()); update(s.data(), s.size()); }
+    void updateValue(const T &v)
+    {
+        update(&v, sizeof(T));
+    }
+    void updateString(const std::string &s)
+    {
+        updateValue<std::uint64_t>(s.size());
+        update(s.data(), s.size());
+    }
     std::uint64_t digest() const { return h_; }
     /// 16 lower-case hex digits.
     std::string hex() const;

@@ -210,7 +210,8 @@ TEST(Lattice, OneAndTwoThreadsGiveTheSameRoadmapInBothPhases)
 TEST(Lattice, TileSizeDoesNotChangeTheLatticeResult)
 {
     BallSpace space(3, 2.5);
-    auto latticeOf = [&](std::vector<std::uint64_t> tile) {
+    auto latticeOf = [&](std::vector<std::uint64_t> tile)
+    {
         SpannerParams p = latticeParams();
         p.tileSize = tile;
         SpannerBuilder b(space, p);
@@ -263,7 +264,8 @@ TEST(Lattice, ThinningKeepsAPackingThatStillCoversEveryValidPoint)
     edges.switches.latticeEdges = true;
     EXPECT_DOUBLE_EQ(latticeThin(edges, 6), 0.0);  // auto never thins a lattice with edges
 
-    auto build = [&](const SpannerParams &q, int threads) {
+    auto build = [&](const SpannerParams &q, int threads)
+    {
         auto b = std::make_unique<SpannerBuilder>(space, q);
         TbbExecutor ex(threads);
         b->setExecutor(&ex);
@@ -271,7 +273,8 @@ TEST(Lattice, ThinningKeepsAPackingThatStillCoversEveryValidPoint)
         EXPECT_TRUE(b->latticeDone());
         return b;
     };
-    const auto full = [&] {
+    const auto full = [&]
+    {
         SpannerParams q = p;
         q.latticeThin = 0.0;
         return build(q, 1);

@@ -450,7 +450,7 @@ TEST(BoltPlanner, ATrustedRoadmapIsNotReCheckedButItsConnectionsAre)
     ASSERT_TRUE(p.solved) << p.failure;
     EXPECT_EQ(p.stats.invalidatedEdges + p.stats.invalidatedVertices, 0u);
     EXPECT_EQ(p.stats.repairDraws, 0u);
-    EXPECT_FALSE(fineValid(cut, p.rawPath));  // through the box: the stored edges were believed
+    EXPECT_FALSE(fineValid(cut, p.rawPath));                       // through the box: the stored edges were believed
     EXPECT_FALSE(trusted.plan({{25, 25}, {45, 26}}, 1.0).solved);  // start in the box: still refused
     BoltPlannerOptions lazy = trust;
     lazy.trustRoadmap = false;

@@ -32,9 +32,12 @@ TEST(Acm, FindsAdjacentPairsOfOurArm)
     auto r = generateAcm(m, o);
     ASSERT_TRUE(r.isOk()) << r.status().toString();
     const std::set<std::pair<std::string, std::string>> expected = {
-        std::minmax<std::string>("base_link", "shoulder_link"),       std::minmax<std::string>("shoulder_link", "upper_arm_link"),
-        std::minmax<std::string>("upper_arm_link", "forearm_link"),   std::minmax<std::string>("forearm_link", "wrist_1_link"),
-        std::minmax<std::string>("wrist_1_link", "wrist_2_link"),     std::minmax<std::string>("wrist_2_link", "wrist_3_link")};
+        std::minmax<std::string>("base_link", "shoulder_link"),
+        std::minmax<std::string>("shoulder_link", "upper_arm_link"),
+        std::minmax<std::string>("upper_arm_link", "forearm_link"),
+        std::minmax<std::string>("forearm_link", "wrist_1_link"),
+        std::minmax<std::string>("wrist_1_link", "wrist_2_link"),
+        std::minmax<std::string>("wrist_2_link", "wrist_3_link")};
     EXPECT_EQ(withReason(*r, "Adjacent"), expected);
     EXPECT_EQ(r->adjacent, 6u);
     EXPECT_EQ(r->linkPairs, 21u);

@@ -78,8 +78,9 @@ TEST(ArmQuery, PathsInAnAddedSceneAreCollisionFreeAtFineResolution)
     auto current = loadArm(arm6Spec(scene, 0.01));
     ASSERT_TRUE(current.isOk()) << current.status().toString();
     // the same post 1.5 cm thinner on every side (and lower at the top), checked every 0.002 rad
-    const std::string thinner = tmp.file(
-        "post-thin.xml", "<scene><box name=\"post\" size=\"0.07 0.07 0.485\"><origin xyz=\"-0.6 0 0.2425\"/></box></scene>\n");
+    const std::string thinner =
+        tmp.file("post-thin.xml",
+                 "<scene><box name=\"post\" size=\"0.07 0.07 0.485\"><origin xyz=\"-0.6 0 0.2425\"/></box></scene>\n");
     auto thin = loadArm(arm6Spec(thinner, 0.002));
     ASSERT_TRUE(thin.isOk()) << thin.status().toString();
     ArmSpaceOptions fineOptions;
@@ -128,9 +129,10 @@ TEST(ArmQuery, PathsInAnAddedSceneAreCollisionFreeAtFineResolution)
         EXPECT_EQ(firstInvalidSegment(fine, r.path), -1) << "query " << queries;
         EXPECT_EQ(firstInvalidSegment(fine, r.rawPath), -1) << "query " << queries;
     }
-    std::printf("roadmap %zu vertices, Delta %.3f; swing: %zu edges and %zu vertices invalidated, length %.3f; "
-                "random: %d of %d solved, %d segments checked at 0.002 rad\n",
-                g.numVertices(), delta, swing.stats.invalidatedEdges, swing.stats.invalidatedVertices,
-                swing.stats.length, solved, queries, segments);
+    std::printf(
+        "roadmap %zu vertices, Delta %.3f; swing: %zu edges and %zu vertices invalidated, length %.3f; "
+        "random: %d of %d solved, %d segments checked at 0.002 rad\n",
+        g.numVertices(), delta, swing.stats.invalidatedEdges, swing.stats.invalidatedVertices, swing.stats.length,
+        solved, queries, segments);
     EXPECT_GE(solved, 10);
 }

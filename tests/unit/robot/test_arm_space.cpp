@@ -118,13 +118,15 @@ TEST(ArmSpace, ManyThreadsAgreeWithOne)
     }
     std::vector<std::thread> threads;
     for (int t = 0; t < 3; ++t)
-        threads.emplace_back([&, t] {
-            for (std::size_t s = static_cast<std::size_t>(t); s < count; s += 3)
+        threads.emplace_back(
+            [&, t]
             {
-                many[s] = space->isValid(&qs[s * 6]);
-                motionMany[s] = s + 1 < count && space->checkMotion(&qs[s * 6], &qs[(s + 1) * 6]);
-            }
-        });
+                for (std::size_t s = static_cast<std::size_t>(t); s < count; s += 3)
+                {
+                    many[s] = space->isValid(&qs[s * 6]);
+                    motionMany[s] = s + 1 < count && space->checkMotion(&qs[s * 6], &qs[(s + 1) * 6]);
+                }
+            });
     for (auto &t : threads)
         t.join();
     EXPECT_EQ(one, many);

@@ -156,7 +156,8 @@ TEST(Collision, TwoThreadsGiveTheSameAnswersAsOne)
         for (std::size_t s = 0; s < count; ++s)
             one[s] = l.world->inCollision(&qs[s * n], *ctx);
     }
-    auto worker = [&](std::size_t begin) {
+    auto worker = [&](std::size_t begin)
+    {
         auto ctx = l.world->makeContext();
         for (std::size_t s = begin; s < count; s += 2)
             two[s] = l.world->inCollision(&qs[s * n], *ctx);

@@ -75,12 +75,14 @@ std::string dae()
 <COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
   <asset><unit name="meter" meter="1"/><up_axis>Z_UP</up_axis></asset>
   <library_geometries><geometry id="cube" name="cube"><mesh>
-    <source id="cube-pos"><float_array id="cube-pos-array" count="24">)" + pos + R"(</float_array>
+    <source id="cube-pos"><float_array id="cube-pos-array" count="24">)" +
+           pos + R"(</float_array>
       <technique_common><accessor source="#cube-pos-array" count="8" stride="3">
         <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/>
       </accessor></technique_common></source>
     <vertices id="cube-vtx"><input semantic="POSITION" source="#cube-pos"/></vertices>
-    <triangles count="12"><input semantic="VERTEX" source="#cube-vtx" offset="0"/><p>)" + idx + R"(</p></triangles>
+    <triangles count="12"><input semantic="VERTEX" source="#cube-vtx" offset="0"/><p>)" +
+           idx + R"(</p></triangles>
   </mesh></geometry></library_geometries>
   <library_visual_scenes><visual_scene id="scene"><node id="n" name="n">
     <instance_geometry url="#cube"/></node></visual_scene></library_visual_scenes>
@@ -92,7 +94,8 @@ std::string dae()
 std::string robotWithMesh(const std::string &file, const std::string &scale = "1 1 1")
 {
     return "<robot name=\"m\"><link name=\"base\"/><link name=\"body\"><collision><geometry><mesh filename=\"" + file +
-           "\" scale=\"" + scale + "\"/></geometry></collision></link>"
+           "\" scale=\"" + scale +
+           "\"/></geometry></collision></link>"
            "<joint name=\"j\" type=\"revolute\"><parent link=\"base\"/><child link=\"body\"/><axis xyz=\"0 0 1\"/>"
            "<limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint></robot>";
 }
@@ -136,7 +139,10 @@ void expectCube(const std::string &name, const std::string &content, double scal
 }
 }  // namespace
 
-TEST(Meshes, AsciiStl) { expectCube("cube.stl", asciiStl()); }
+TEST(Meshes, AsciiStl)
+{
+    expectCube("cube.stl", asciiStl());
+}
 TEST(Meshes, BinaryStlWhoseHeaderStartsWithSolid)
 {
     const std::string bin = binaryStlStartingWithSolid();
@@ -144,9 +150,18 @@ TEST(Meshes, BinaryStlWhoseHeaderStartsWithSolid)
     ASSERT_EQ(bin.compare(0, 5, "solid"), 0);
     expectCube("cube_binary.stl", bin);
 }
-TEST(Meshes, UpperCaseExtensionAndScale) { expectCube("CUBE.STL", binaryStlStartingWithSolid(), 2.0); }
-TEST(Meshes, Obj) { expectCube("cube.obj", obj()); }
-TEST(Meshes, DaeKeepsUrdfCoordinates) { expectCube("cube.dae", dae()); }
+TEST(Meshes, UpperCaseExtensionAndScale)
+{
+    expectCube("CUBE.STL", binaryStlStartingWithSolid(), 2.0);
+}
+TEST(Meshes, Obj)
+{
+    expectCube("cube.obj", obj());
+}
+TEST(Meshes, DaeKeepsUrdfCoordinates)
+{
+    expectCube("cube.dae", dae());
+}
 
 TEST(Meshes, ConvexHullIsConservative)
 {

@@ -180,13 +180,15 @@ TEST(Srdf, UnknownLinkOrJointNamesFileAndElement)
     bolt_test::TempDir dir;
     auto m = loadRobotModel(dir.file("t.urdf", kTwoLinks));
     ASSERT_TRUE(m.isOk());
-    auto bad = parseSrdf("<robot name=\"t\"><disable_collisions link1=\"base\" link2=\"ghost\" reason=\"Never\"/></robot>",
-                         "t.srdf", *m);
+    auto bad =
+        parseSrdf("<robot name=\"t\"><disable_collisions link1=\"base\" link2=\"ghost\" reason=\"Never\"/></robot>",
+                  "t.srdf", *m);
     ASSERT_FALSE(bad.isOk());
     EXPECT_NE(bad.status().toString().find("t.srdf"), std::string::npos);
     EXPECT_NE(bad.status().toString().find("link2='ghost'"), std::string::npos) << bad.status().toString();
     auto badJoint = parseSrdf(
-        "<robot name=\"t\"><group_state name=\"home\" group=\"g\"><joint name=\"j9\" value=\"0\"/></group_state></robot>",
+        "<robot name=\"t\"><group_state name=\"home\" group=\"g\"><joint name=\"j9\" "
+        "value=\"0\"/></group_state></robot>",
         "t.srdf", *m);
     ASSERT_FALSE(badJoint.isOk());
     EXPECT_NE(badJoint.status().toString().find("joint 'j9'"), std::string::npos) << badJoint.status().toString();
@@ -195,7 +197,8 @@ TEST(Srdf, UnknownLinkOrJointNamesFileAndElement)
     EXPECT_NE(malformed.status().toString().find("malformed XML"), std::string::npos);
     // A namespace prefix on joint names is accepted when the plain name exists.
     auto prefixed = parseSrdf(
-        "<robot name=\"t\"><group_state name=\"s\" group=\"g\"><joint name=\"ns/j1\" value=\"0.5\"/></group_state></robot>",
+        "<robot name=\"t\"><group_state name=\"s\" group=\"g\"><joint name=\"ns/j1\" "
+        "value=\"0.5\"/></group_state></robot>",
         "t.srdf", *m);
     ASSERT_TRUE(prefixed.isOk()) << prefixed.status().toString();
     EXPECT_EQ(prefixed->groupStates[0].values[0].first, "j1");

@@ -26,7 +26,7 @@ const std::vector<Case> &cases()
         {"ur5/ur5_joint_limited_robot.urdf", "ur5/ur5_joint_limited_robot.srdf", 6},
         {"panda/panda.urdf", "panda/panda.srdf", 8},  // 7 arm + 1 finger (the other mimics it)
         {"panda/erd_primitive/panda_collision.urdf", "panda/erd_primitive/panda.srdf", 8},
-        {"yumi/yumi.urdf", "yumi/yumi.srdf", 16},  // 14 arm + 2 grippers (2 mimics)
+        {"yumi/yumi.urdf", "yumi/yumi.srdf", 16},                       // 14 arm + 2 grippers (2 mimics)
         {"baxter/baxter.urdf", "baxter/baxter_manipulation.srdf", 17},  // 14 arm + head + 2 grippers
         {"baxter/baxter_stl.urdf", "baxter/baxter_manipulation.srdf", 17},
         {"dual_ur5/dual_ur5.urdf", "dual_ur5/dual_ur5.srdf", 12},
@@ -220,7 +220,8 @@ TEST(SharedModels, DualUr5TwoThreadsMatchOneOn10000Configurations)
     auto ctx = w->makeContext();
     for (std::size_t i = 0; i < count; ++i)
         one[i] = w->inCollision(&qs[i * n], *ctx);
-    auto worker = [&](std::size_t first) {
+    auto worker = [&](std::size_t first)
+    {
         auto c = w->makeContext();
         for (std::size_t i = first; i < count; i += 2)
             two[i] = w->inCollision(&qs[i * n], *c);

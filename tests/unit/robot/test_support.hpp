@@ -12,15 +12,24 @@
 
 namespace bolt_test
 {
-inline std::string sharedRobots() { return std::string(BOLT_SHARED_DIR) + "/robots"; }
-inline std::string sourceDir() { return BOLT_SOURCE_DIR; }
-inline bool haveSharedRobots() { return std::filesystem::is_directory(sharedRobots()); }
+inline std::string sharedRobots()
+{
+    return std::string(BOLT_SHARED_DIR) + "/robots";
+}
+inline std::string sourceDir()
+{
+    return BOLT_SOURCE_DIR;
+}
+inline bool haveSharedRobots()
+{
+    return std::filesystem::is_directory(sharedRobots());
+}
 
-#define BOLT_REQUIRE_SHARED()                                   \
-    do                                                          \
-    {                                                           \
-        if (!bolt_test::haveSharedRobots())                     \
-            GTEST_SKIP() << "../shared/robots not present";     \
+#define BOLT_REQUIRE_SHARED()                               \
+    do                                                      \
+    {                                                       \
+        if (!bolt_test::haveSharedRobots())                 \
+            GTEST_SKIP() << "../shared/robots not present"; \
     } while (0)
 
 /// A fresh folder under the system temp dir, removed at destruction.

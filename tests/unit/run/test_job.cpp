@@ -69,7 +69,8 @@ TEST(Job, BadInputNamesTheKey)
     EXPECT_EQ(field("space:\n  map: a.ppm\nalgorithm:\n  delta_fraction: 0\n"), "algorithm.delta_fraction");
     EXPECT_EQ(field("space:\n  map: a.ppm\nalgorithm:\n  delta_fraction: -0.1\n"), "algorithm.delta_fraction");
     EXPECT_EQ(field("space:\n  map: a.ppm\nalgorithm:\n  max_failures: -3\n"), "algorithm.max_failures");
-    EXPECT_EQ(field("space:\n  map: a.ppm\nalgorithm:\n  switches:\n    lattice: maybe\n"), "algorithm.switches.lattice");
+    EXPECT_EQ(field("space:\n  map: a.ppm\nalgorithm:\n  switches:\n    lattice: maybe\n"),
+              "algorithm.switches.lattice");
     EXPECT_EQ(field("space:\n  map: a.ppm\nalgorithm:\n  switches:\n    warp: true\n"), "algorithm.switches.warp");
     EXPECT_EQ(field("space:\n  map: a.ppm\nseed: x\n"), "seed");
     EXPECT_EQ(field("space: [1, 2\n").rfind("line ", 0), 0u);
@@ -111,14 +112,14 @@ TEST(Job, CheckpointAndProgressKeys)
 
 TEST(Job, CheckpointIntervalStretchesToBoundTheOverhead)
 {
-    EXPECT_DOUBLE_EQ(checkpointDelay(300, 0.5, 0.01), 300);   // small roadmap: the interval
+    EXPECT_DOUBLE_EQ(checkpointDelay(300, 0.5, 0.01), 300);    // small roadmap: the interval
     EXPECT_DOUBLE_EQ(checkpointDelay(300, 12.0, 0.01), 1200);  // 12 s writes: 1 % of 1200 s
     EXPECT_DOUBLE_EQ(checkpointDelay(300, 0.0, 0.01), 300);    // nothing written yet
     EXPECT_DOUBLE_EQ(checkpointDelay(0.3, 0.05, 1.0), 0.3);
     // The write is predicted from the roadmap's size, at the last write's rate: the first
     // periodic checkpoint of a fast-growing build is stretched too.
-    EXPECT_DOUBLE_EQ(predictWriteSeconds(400e6, 0, 0), 4.0);            // 100 MB/s before any write
-    EXPECT_DOUBLE_EQ(predictWriteSeconds(400e6, 100e6, 0.5), 2.0);      // 200 MB/s measured
+    EXPECT_DOUBLE_EQ(predictWriteSeconds(400e6, 0, 0), 4.0);        // 100 MB/s before any write
+    EXPECT_DOUBLE_EQ(predictWriteSeconds(400e6, 100e6, 0.5), 2.0);  // 200 MB/s measured
     EXPECT_DOUBLE_EQ(checkpointBytes(6, 1000, 5000), 1000 * 49.0 + 5000 * 32.0);
     EXPECT_DOUBLE_EQ(checkpointDelay(300, predictWriteSeconds(checkpointBytes(6, 3400000, 18000000), 0, 0), 0.01),
                      (3400000 * 49.0 + 18000000 * 32.0) / 100e6 / 0.01);
@@ -129,9 +130,11 @@ TEST(Job, IdentityHoldsWhatDecidesTheRoadmapOnly)
     // A checkpoint resumes only a build of the same identity. Budgets, threads, tiles in
     // flight, intervals, verify settings, the name, key order and comments do not change it;
     // any key that changes the roadmap does.
-    const std::string a = "space:\n  map: a.ppm\nalgorithm:\n  name: bolt\n  max_failures: 100\nseed: 3\n"
-                          "lattice:\n  spacing: 1.5\n";
-    auto identity = [](const std::string &text) {
+    const std::string a =
+        "space:\n  map: a.ppm\nalgorithm:\n  name: bolt\n  max_failures: 100\nseed: 3\n"
+        "lattice:\n  spacing: 1.5\n";
+    auto identity = [](const std::string &text)
+    {
         auto j = parseJob(text, "/jobs/x.yaml");
         EXPECT_TRUE(j.isOk()) << j.status().toString();
         return j.isOk() ? j->identity : std::string();
@@ -140,9 +143,10 @@ TEST(Job, IdentityHoldsWhatDecidesTheRoadmapOnly)
     EXPECT_FALSE(id.empty());
     EXPECT_EQ(identity(a + "budget:\n  max_samples: 10\nparallel:\n  threads: 2\nname: other\n"), id);
     EXPECT_EQ(identity(a + "checkpoint:\n  interval: 5\nprogress:\n  interval: 1\nverify:\n  queries: 3\n"), id);
-    EXPECT_EQ(identity("# comment\nseed: 3\nlattice:\n  tiles_in_flight: 9\n  spacing: 1.5\nalgorithm:\n  max_failures: 100\n"
-                       "  name: bolt\nspace:\n  map: a.ppm\n"),
-              id);
+    EXPECT_EQ(
+        identity("# comment\nseed: 3\nlattice:\n  tiles_in_flight: 9\n  spacing: 1.5\nalgorithm:\n  max_failures: 100\n"
+                 "  name: bolt\nspace:\n  map: a.ppm\n"),
+        id);
     // lattice.spool: how the tile phase keeps its results, not what they are
     EXPECT_EQ(identity(a + "  spool: true\n"), id);
     auto spooled = parseJob(a + "  spool: true\n", "/jobs/x.yaml");

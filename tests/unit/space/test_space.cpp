@@ -91,7 +91,8 @@ TEST(GridMap, ReadsAllFourNetpbmKinds)
     std::string p6 = "P6\n3 2\n255\n";
     const unsigned char px[18] = {255, 255, 255, 0, 0, 0, 255, 255, 255, 0, 0, 0, 255, 255, 255, 255, 255, 255};
     p6.append(reinterpret_cast<const char *>(px), 18);
-    for (const auto &[name, bytes] : std::vector<std::pair<std::string, std::string>>{{"a.pgm", p2}, {"b.ppm", p3}, {"c.pgm", p5}, {"d.ppm", p6}})
+    for (const auto &[name, bytes] :
+         std::vector<std::pair<std::string, std::string>>{{"a.pgm", p2}, {"b.ppm", p3}, {"c.pgm", p5}, {"d.ppm", p6}})
     {
         auto m = loadGridMap(bolt::test::writeFile(dir.file(name), bytes));
         ASSERT_TRUE(m.isOk()) << name << ": " << m.status().toString();
@@ -107,7 +108,8 @@ TEST(GridMap, ReadsAllFourNetpbmKinds)
 TEST(GridMap, MalformedFilesNameTheField)
 {
     bolt::test::TempDir dir;
-    auto err = [&](const std::string &bytes) {
+    auto err = [&](const std::string &bytes)
+    {
         auto m = loadGridMap(bolt::test::writeFile(dir.file("bad.ppm"), bytes));
         EXPECT_FALSE(m.isOk());
         return m.status().field();

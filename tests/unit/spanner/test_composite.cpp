@@ -17,7 +17,8 @@ namespace
 class FnSpace : public CSpace
 {
 public:
-    FnSpace(std::vector<double> lo, std::vector<double> hi, std::function<bool(const double *)> valid, double step = 0.02)
+    FnSpace(std::vector<double> lo, std::vector<double> hi, std::function<bool(const double *)> valid,
+            double step = 0.02)
         : CSpace(std::move(lo), std::move(hi)), valid_(std::move(valid)), step_(step)
     {
     }
@@ -69,8 +70,9 @@ struct Discs
 {
     FnSpace part{{0, 0}, {10, 10}, [](const double *) { return true; }};
     // Full state (x1, y1, x2, y2): the discs (squares of side 1) must not overlap.
-    FnSpace full{{0, 0, 0, 0}, {10, 10, 10, 10},
-                 [](const double *q) { return std::max(std::abs(q[0] - q[2]), std::abs(q[1] - q[3])) >= 1.0; }};
+    FnSpace full{{0, 0, 0, 0}, {10, 10, 10, 10}, [](const double *q) {
+                     return std::max(std::abs(q[0] - q[2]), std::abs(q[1] - q[3])) >= 1.0;
+                 }};
     Roadmap a = grid(), b = grid();
     std::vector<CompositePart> parts() { return {{&a, &part, {0, 1}, 1.5}, {&b, &part, {2, 3}, 1.5}}; }
 };

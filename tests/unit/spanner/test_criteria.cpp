@@ -11,7 +11,10 @@ using bolt::test::mapFromArt;
 
 namespace
 {
-std::vector<std::string> openArt() { return std::vector<std::string>(50, std::string(50, '.')); }
+std::vector<std::string> openArt()
+{
+    return std::vector<std::string>(50, std::string(50, '.'));
+}
 
 SpannerParams mode(Algorithm a)
 {

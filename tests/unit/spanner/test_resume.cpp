@@ -83,13 +83,13 @@ TEST(Resume, StoppedAndRestoredBuildsEndWithTheUninterruptedRoadmap)
         const std::string want = roadmapContentHash(whole.roadmap());
         // Serial and two threads, stops at different places.
         for (const auto &[every, ex] : {std::pair<unsigned, const Executor *>{7u, nullptr}, {23u, &two}})
-            {
-                int legs = 0;
-                const auto [hash, samples] = buildInLegs(*space, p, every, ex, legs);
-                EXPECT_EQ(hash, want) << algorithmName(a) << ", stop every " << every << " calls";
-                EXPECT_EQ(samples, whole.stats().samples);
-                EXPECT_GT(legs, 5);
-            }
+        {
+            int legs = 0;
+            const auto [hash, samples] = buildInLegs(*space, p, every, ex, legs);
+            EXPECT_EQ(hash, want) << algorithmName(a) << ", stop every " << every << " calls";
+            EXPECT_EQ(samples, whole.stats().samples);
+            EXPECT_GT(legs, 5);
+        }
     }
 }
 
@@ -234,6 +234,6 @@ TEST(Resume, SpooledTilePhaseEndsWithTheRoadmapOfMergingInMemory)
     SpannerState spooled;
     spooled.stats.tilesDone = spooled.spooledTiles = 4;
     restored.restore(Roadmap(3), spooled);
-    EXPECT_THROW(restored.setTileSpool(nullptr), std::logic_error);     // its tiles are in a spool
+    EXPECT_THROW(restored.setTileSpool(nullptr), std::logic_error);       // its tiles are in a spool
     EXPECT_THROW(restored.setTileSpool(other->get()), std::logic_error);  // holding 0 tiles, not 4
 }

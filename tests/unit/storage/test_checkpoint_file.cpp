@@ -58,7 +58,10 @@ std::string bytesOf(const std::string &p)
     std::ifstream in(p, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(in), {});
 }
-void writeBytes(const std::string &p, const std::string &b) { std::ofstream(p, std::ios::binary) << b; }
+void writeBytes(const std::string &p, const std::string &b)
+{
+    std::ofstream(p, std::ios::binary) << b;
+}
 }  // namespace
 
 TEST(CheckpointFile, RoundTripRestoresTheBuildExactly)
@@ -151,7 +154,8 @@ TEST(CheckpointFile, DamagedFilesAreRefusedWithTheFileAndField)
         EXPECT_FALSE(r.status().field().empty());
     }
     // Flipped bytes in the roadmap data and in the state data: found through the hashes.
-    auto flipAt = [&](const double *pattern, std::size_t n, const char *expectField) {
+    auto flipAt = [&](const double *pattern, std::size_t n, const char *expectField)
+    {
         const std::string needle(reinterpret_cast<const char *>(pattern), n * sizeof(double));
         const auto at = bytes.find(needle);
         ASSERT_NE(at, std::string::npos);

@@ -13,7 +13,7 @@ namespace bolt
 {
 struct BenchOptions
 {
-    std::string mapsDir;                  ///< folder with level1..5.ppm
+    std::string mapsDir;  ///< folder with level1..5.ppm
     std::vector<int> levels{1, 2, 3, 4, 5};
     std::vector<int> dims{2, 3};
     int seeds = 10;
@@ -27,7 +27,7 @@ struct BenchOptions
     std::string outJson = "bench/results.json";
     std::string outMarkdown = "bench/BENCHMARKS.md";
     std::string plotsDir = "bench";
-    std::string command;                  ///< the command line, printed in the report
+    std::string command;  ///< the command line, printed in the report
 };
 
 int runBench(const BenchOptions &o, std::ostream &out, std::ostream &err);

@@ -38,10 +38,10 @@ struct BuildCommand
     std::optional<std::uint64_t> seed;
     std::optional<int> threads;  ///< overrides parallel.threads
     bool json = false;
-    bool fresh = false;          ///< start over even when `out` holds a checkpoint
-    std::optional<double> checkpointInterval;  ///< overrides checkpoint.interval (s)
+    bool fresh = false;                           ///< start over even when `out` holds a checkpoint
+    std::optional<double> checkpointInterval;     ///< overrides checkpoint.interval (s)
     std::optional<double> checkpointMaxOverhead;  ///< overrides checkpoint.max_overhead
-    std::string progress = "auto";             ///< auto, bar, lines or none
+    std::string progress = "auto";                ///< auto, bar, lines or none
     /// Periodic checkpoints from a forked child (the build goes on meanwhile); false (default):
     /// on the build's thread. Off by default: after each fork the build ran slower for minutes
     /// (likely its transparent huge pages split on copy-on-write): +15.4 % over a 30-minute arm6
@@ -66,11 +66,11 @@ struct VerifyCommand
     std::optional<std::uint64_t> seed;
     bool json = false;
     // Robot jobs only (bolt/eval/arm_verify.hpp):
-    std::optional<std::size_t> blocked;        ///< blocked pairs wanted at least (verify.blocked)
-    std::optional<std::size_t> referenceRuns;  ///< RRTConnect runs per blocked pair (verify.reference_runs)
+    std::optional<std::size_t> blocked;          ///< blocked pairs wanted at least (verify.blocked)
+    std::optional<std::size_t> referenceRuns;    ///< RRTConnect runs per blocked pair (verify.reference_runs)
     std::optional<std::size_t> coverageSamples;  ///< states of the coverage estimate (verify.coverage_samples)
-    double timeLimit = 2.0;                    ///< seconds per Bolt query and per reference run
-    std::string scene;                         ///< scene replacing space.robot.scene, empty = the job's
+    double timeLimit = 2.0;                      ///< seconds per Bolt query and per reference run
+    std::string scene;                           ///< scene replacing space.robot.scene, empty = the job's
 };
 /// Map jobs: queries against the grid reference (eval/verify.hpp). Robot jobs: the arm
 /// verification of eval/arm_verify.hpp (random and blocked queries, RRTConnect reference and
@@ -82,9 +82,9 @@ struct RenderCommand
     std::vector<std::string> files;  ///< one panel per roadmap, side by side
     std::string job, out;
     // Robot jobs (src/run/arm_render_command.cpp): one roadmap, three orthographic views.
-    std::string pose;                ///< SRDF group_state the links are drawn at; empty: mid-limits
-    std::string link;                ///< the link whose positions are drawn; empty: the last joint's child
-    std::size_t maxEdges = 200000;   ///< edges drawn at most (every k-th)
+    std::string pose;               ///< SRDF group_state the links are drawn at; empty: mid-limits
+    std::string link;               ///< the link whose positions are drawn; empty: the last joint's child
+    std::size_t maxEdges = 200000;  ///< edges drawn at most (every k-th)
 };
 /// Map jobs: the roadmaps over their map. Robot jobs (src/run/arm_render_command.cpp): one
 /// roadmap's tool positions and edges in three orthographic views.
@@ -100,11 +100,11 @@ struct QueryCommand
 {
     std::string file, job, from, to;  ///< from/to: comma-separated coordinates
     bool json = false;
-    std::vector<std::string> via;     ///< via points (mode switches), in order
-    std::string queries;              ///< batch file; exclusive with from/to/via
-    std::string obstacles;            ///< added obstacles file (YAML/JSON), empty = none; map jobs only
-    std::string scene;                ///< scene file replacing space.robot.scene, empty = the job's; robot jobs only
-    double timeLimit = 5.0;           ///< seconds per query
+    std::vector<std::string> via;  ///< via points (mode switches), in order
+    std::string queries;           ///< batch file; exclusive with from/to/via
+    std::string obstacles;         ///< added obstacles file (YAML/JSON), empty = none; map jobs only
+    std::string scene;             ///< scene file replacing space.robot.scene, empty = the job's; robot jobs only
+    double timeLimit = 5.0;        ///< seconds per query
     std::optional<std::size_t> repairSamples;  ///< overrides BoltPlannerOptions::maxRepairSamples
 };
 int runQuery(const QueryCommand &c, std::ostream &out, std::ostream &err);

@@ -15,9 +15,9 @@ namespace bolt
 {
 struct SpaceSpec
 {
-    std::string map;           ///< resolved path of the PGM/PPM map
-    int dimension = 2;         ///< 2 or 3
-    double clearance = 1.0;    ///< cells
+    std::string map;         ///< resolved path of the PGM/PPM map
+    int dimension = 2;       ///< 2 or 3
+    double clearance = 1.0;  ///< cells
     double motionResolution = 0.25;
 };
 
@@ -33,7 +33,7 @@ struct RunSpec
     /// The interval is stretched so that writing takes at most this fraction of build time
     /// (a checkpoint's cost grows with the roadmap; see checkpointDelay in commands.hpp).
     double checkpointMaxOverhead = 0.01;
-    double progressInterval = 30;     ///< s between progress lines when not on a terminal
+    double progressInterval = 30;  ///< s between progress lines when not on a terminal
     /// lattice.spool: tile results go to OUT.tiles during the tile phase and are merged when
     /// the last tile is in (flat memory in the tile phase; the same roadmap).
     bool spoolTiles = false;
@@ -44,17 +44,17 @@ struct VerifySpec
     std::size_t queries = 1000;
     std::uint64_t seed = 7;
     // robot jobs (bolt verify, eval/arm_verify.hpp)
-    std::size_t blocked = 200;          ///< blocked pairs wanted at least
-    std::size_t referenceRuns = 3;      ///< RRTConnect + simplify runs per blocked pair
+    std::size_t blocked = 200;           ///< blocked pairs wanted at least
+    std::size_t referenceRuns = 3;       ///< RRTConnect + simplify runs per blocked pair
     std::size_t coverageSamples = 1000;  ///< states of the coverage estimate
 };
 
 struct Job
 {
-    std::string path;      ///< the job file
-    std::string text;      ///< its bytes
-    std::string hash;      ///< FNV-1a of its bytes
-    std::string name;      ///< optional `name:`; defaults to the file stem
+    std::string path;  ///< the job file
+    std::string text;  ///< its bytes
+    std::string hash;  ///< FNV-1a of its bytes
+    std::string name;  ///< optional `name:`; defaults to the file stem
     SpaceSpec space;
     bool robot = false;            ///< space.robot: an arm (robot, below), else a map (space)
     collision::ArmSpec robotSpec;  ///< paths resolved against the job's folder
