@@ -10,6 +10,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(BOLT_BUILD_TESTS "Build the unit and integration tests" ON)
+option(BOLT_WERROR "Treat compiler warnings as errors (tools/bootstrap.sh test and CI turn it on)" OFF)
 
 include(GNUInstallDirs)
 # Installed programs keep the folders of the libraries they link outside the system's (Debian's
@@ -19,7 +20,8 @@ include(cmake/BoltDependencies.cmake)
 
 # Warnings are set per target (STYLE.md: no global flags that change results).
 add_library(bolt_warnings INTERFACE)
-target_compile_options(bolt_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-unused-parameter)
+target_compile_options(bolt_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-unused-parameter
+  $<$<BOOL:${BOLT_WERROR}>:-Werror>)
 
 add_subdirectory(src)
 add_subdirectory(tools)

@@ -22,7 +22,10 @@ if [ ${#missing[@]} -gt 0 ]; then
     DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo
+# The test set-up (CI) builds with warnings as errors; the run set-up does not insist.
+WERROR=OFF
+[ "$mode" = test ] && WERROR=ON
+cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBOLT_WERROR=$WERROR
 cmake --build "$BUILD" -j "$JOBS"
 
 case "$mode" in

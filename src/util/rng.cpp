@@ -27,7 +27,10 @@ Rng::Rng(std::uint64_t seed, std::uint64_t stream)
         w = splitmix64(s);
 }
 
-static inline std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+static inline std::uint64_t rotl(std::uint64_t x, int k)
+{
+    return (x << k) | (x >> (64 - k));
+}
 
 std::uint64_t Rng::next()
 {
@@ -42,7 +45,10 @@ std::uint64_t Rng::next()
     return result;
 }
 
-double Rng::uniform01() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+double Rng::uniform01()
+{
+    return static_cast<double>(next() >> 11) * 0x1.0p-53;
+}
 
 double Rng::exponential()
 {
@@ -50,12 +56,17 @@ double Rng::exponential()
     return -std::log(1.0 - uniform01());
 }
 
+namespace
+{
+__extension__ typedef unsigned __int128 U128;  // a GCC/Clang extension; __extension__ keeps -Wpedantic quiet
+}  // namespace
+
 std::uint64_t Rng::below(std::uint64_t n)
 {
     // Lemire's multiply-shift with rejection: unbiased.
     while (true)
     {
-        const unsigned __int128 m = static_cast<unsigned __int128>(next()) * n;
+        const U128 m = static_cast<U128>(next()) * n;
         const std::uint64_t low = static_cast<std::uint64_t>(m);
         if (low >= n || low >= (0 - n) % n)
             return static_cast<std::uint64_t>(m >> 64);
