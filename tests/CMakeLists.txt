@@ -73,3 +73,6 @@ add_test(NAME cli_consumer
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/consumer.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_consumer PROPERTIES TIMEOUT 600)
 add_test(NAME format_check COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_format.sh)
+add_test(NAME cli_lock
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/lock.sh $<TARGET_FILE:bolt> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_lock PROPERTIES TIMEOUT 300)

@@ -25,6 +25,7 @@
 #include "bolt/storage/checkpoint_file.hpp"
 #include "bolt/storage/roadmap_file.hpp"
 #include "bolt/util/atomic_file.hpp"
+#include "bolt/util/file_lock.hpp"
 #include "bolt/util/hash.hpp"
 #include "internal/build_setup.hpp"
 #include "internal/command_support.hpp"
@@ -291,6 +292,10 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
     const Status outOk = checkOutput(c.out);
     if (!outOk)
         return bad(err, outOk);
+    // One writer per file (a job submitted twice, two ranks misconfigured): held until we exit.
+    auto lock = OutputLock::acquire(c.out, "bolt build " + c.job);
+    if (!lock)
+        return bad(err, lock.status());
     auto prepared = prepareBuild(c.job, c.seed, c.threads);
     if (!prepared)
         return bad(err, prepared.status());

@@ -8,6 +8,9 @@
 
 #include "../test_support.hpp"
 #include "bolt/util/atomic_file.hpp"
+#include "bolt/util/file_lock.hpp"
+
+#include <unistd.h>
 
 using namespace bolt;
 
@@ -40,4 +43,33 @@ TEST(AtomicFile, NothingAppearsUntilCommitAndAnAbandonedFileLeavesNoTrace)
     AtomicFile h(dir.file("missing/a.txt"));
     EXPECT_FALSE(h.status().isOk());
     EXPECT_FALSE(h.commit().isOk());
+}
+
+TEST(OutputLock, OneHolderAtATimeAndTheRefusalNamesIt)
+{
+    bolt::test::TempDir dir;
+    const std::string target = dir.file("out.h5");
+    auto first = bolt::OutputLock::acquire(target, "bolt build job-a.yaml");
+    ASSERT_TRUE(first.isOk()) << first.status().toString();
+    EXPECT_TRUE(std::filesystem::exists(bolt::OutputLock::lockFileFor(target)));
+    EXPECT_FALSE(std::filesystem::exists(target));  // the lock never creates the target
+    auto second = bolt::OutputLock::acquire(target, "bolt build job-b.yaml");
+    ASSERT_FALSE(second.isOk());
+    EXPECT_EQ(second.status().file(), target);
+    EXPECT_EQ(second.status().field(), "--out");
+    EXPECT_NE(second.status().message().find("pid " + std::to_string(::getpid())), std::string::npos)
+        << second.status().message();
+    EXPECT_NE(second.status().message().find("job-a.yaml"), std::string::npos) << second.status().message();
+    // Another target is not affected.
+    EXPECT_TRUE(bolt::OutputLock::acquire(dir.file("other.h5"), "x").isOk());
+    // Released with its holder: the next writer gets it.
+    {
+        auto gone = std::move(*first);
+    }
+    auto third = bolt::OutputLock::acquire(target, "bolt build job-c.yaml");
+    EXPECT_TRUE(third.isOk()) << third.status().toString();
+    // A folder that does not exist: a one-line error naming the target.
+    auto nowhere = bolt::OutputLock::acquire(dir.file("missing/out.h5"), "x");
+    ASSERT_FALSE(nowhere.isOk());
+    EXPECT_EQ(nowhere.status().file(), dir.file("missing/out.h5"));
 }
