@@ -488,6 +488,7 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
             return writeCheckpoint("in progress");  // no fork: write here
         if (pid == 0)
         {
+            lock->closeInChild();  // the build's lock is the parent's alone
             if (!StopSignals::becomeWriterChild(parent))
                 ::_exit(1);
             CheckpointInfo mine = info;

@@ -77,6 +77,13 @@ OutputLock &OutputLock::operator=(OutputLock &&o) noexcept
     return *this;
 }
 
+void OutputLock::closeInChild()
+{
+    if (fd_ >= 0)
+        ::close(fd_);  // the parent's descriptor still holds the flock of the shared description
+    fd_ = -1;
+}
+
 OutputLock::~OutputLock()
 {
     if (fd_ >= 0)

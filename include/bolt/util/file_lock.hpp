@@ -5,8 +5,9 @@
 // a free-form label, so a refused second writer can say who has the file. The lock file itself
 // is left in place (removing it would race with a writer about to take it).
 //
-// A forked child inherits the lock (the open file description is shared): a checkpoint writer
-// running in a child keeps the file locked until it exits too.
+// A forked child shares the lock (the open file description is shared) until it closes its copy
+// with closeInChild(): a checkpoint writer child does at once, so that a build killed with -9
+// frees its file as soon as it is gone, not when its writer has finished.
 #include <string>
 
 #include "bolt/util/status.hpp"
@@ -25,6 +26,9 @@ public:
     OutputLock(const OutputLock &) = delete;
     OutputLock &operator=(const OutputLock &) = delete;
     ~OutputLock();
+
+    /// In a forked child: drops the child's copy of the descriptor (the parent keeps the lock).
+    void closeInChild();
 
     /// `.NAME.lock` in the target's folder.
     static std::string lockFileFor(const std::string &target);

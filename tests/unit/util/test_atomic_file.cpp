@@ -10,6 +10,7 @@
 #include "bolt/util/atomic_file.hpp"
 #include "bolt/util/file_lock.hpp"
 
+#include <sys/wait.h>
 #include <unistd.h>
 
 using namespace bolt;
@@ -68,6 +69,17 @@ TEST(OutputLock, OneHolderAtATimeAndTheRefusalNamesIt)
     }
     auto third = bolt::OutputLock::acquire(target, "bolt build job-c.yaml");
     EXPECT_TRUE(third.isOk()) << third.status().toString();
+    // A forked child that closes its copy does not release the parent's lock.
+    const pid_t child = ::fork();
+    if (child == 0)
+    {
+        third->closeInChild();
+        ::_exit(0);
+    }
+    ASSERT_GT(child, 0);
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    EXPECT_FALSE(bolt::OutputLock::acquire(target, "after the child").isOk());
     // A folder that does not exist: a one-line error naming the target.
     auto nowhere = bolt::OutputLock::acquire(dir.file("missing/out.h5"), "x");
     ASSERT_FALSE(nowhere.isOk());
