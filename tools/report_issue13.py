@@ -57,14 +57,14 @@ def composite_rows(d):
     for v in glob.glob(os.path.join(d, "composite", "*-composite-*min.verify.json")):
         m = re.match(r"(.*)-composite-(\d+)min\.verify\.json$", os.path.basename(v))
         c = v.replace(".verify.json", ".compose.json")
-        if not m or not os.path.exists(c):
-            continue
+        if not m or not os.path.exists(c) or os.path.getsize(v) == 0 or os.path.getsize(c) == 0:
+            continue  # a stop still running
         cj = load(c)
         builds = []
         for part in cj["parts"]:
             pname = re.sub(r"-\d+min\.h5$", "", os.path.basename(part["file"]))
             pb = os.path.join(d, "composite", f"{pname}-{m.group(2)}min.build.json")
-            builds.append((pname, load(pb) if os.path.exists(pb) else None))
+            builds.append((pname, load(pb) if os.path.exists(pb) and os.path.getsize(pb) else None))
         rows.append((m.group(1), int(m.group(2)), cj, builds, load(v)))
     return sorted(rows, key=lambda r: (r[0], r[1]))
 
@@ -166,34 +166,6 @@ def report(d):
         parts.append("#### bolt estimate against the real tile phase (predicted / real (ratio))\n\n" + table(
             "job | lattice points | valid | kept (lattice.thin) | tile phase s | Delta balls | state check us | "
             "motion check us", est))
-    comp = composite_rows(d)
-    direct = [os.path.join(d, "dual_ur5-30min" + x) for x in (".build.json", ".verify.json")]
-    if comp:
-        fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
-        t = [sum(b["seconds"] for _, b in r[3] if b) / 60 for r in comp]
-        for key, style in (("random", "o-"), ("blocked", "s-")):
-            ax[0].plot(t, [100 * r[4][key]["success_rate"] for r in comp], style, label=f"composite, {key}")
-        if all(os.path.exists(f) for f in direct):
-            db, dv = load(direct[0]), load(direct[1])
-            for key, mk in (("random", "o"), ("blocked", "s")):
-                ax[0].plot([db["seconds"] / 60], [100 * dv[key]["success_rate"]], mk, color="red",
-                           label=f"direct 12-D, {key}")
-        ax[0].set_xlabel("build time in all (min)")
-        ax[0].set_ylabel("% solved")
-        ax[0].set_ylim(0, 100)
-        ax[0].legend(fontsize=8)
-        ax[0].set_title("dual UR5: success")
-        ax[1].plot(t, [r[4]["blocked"]["bolt_p50_ms"] for r in comp], "o-", label="composite p50 (blocked)")
-        ax[1].plot(t, [r[4]["blocked"]["rrt_p50_ms"] for r in comp], "s-", label="RRTConnect p50 (blocked)")
-        ax[1].set_xlabel("build time in all (min)")
-        ax[1].set_ylabel("ms")
-        ax[1].set_ylim(bottom=0)
-        ax[1].legend(fontsize=8)
-        ax[1].set_title("query time")
-        fig.tight_layout()
-        out = os.path.join(d, "anytime-dual_ur5-composite.png")
-        fig.savefig(out, dpi=90)
-        print("report_issue13: wrote", out)
     sf = os.path.join(d, "stretch.json")
     if os.path.exists(sf):
         rows = []
