@@ -246,18 +246,36 @@ struct CompositePlanner::Impl
         }
         return h;
     }
-    /// f(key of the neighbour, length) for every product neighbour of key (not key itself).
+    /// A part's move in a product edge: to `node` (itself: waiting), its length and the part's
+    /// heuristic there.
+    struct Move
+    {
+        std::uint32_t node;
+        double length, h;
+    };
+    /// f(key of the neighbour, length, heuristic) for every product neighbour of key (not key
+    /// itself) from which the goal is reachable. Each part's heuristic is looked up once per part
+    /// move, not once per combination.
     template <typename F>
-    void forEachNeighbour(std::uint64_t key, std::vector<std::vector<Step>> &lists, F &&f) const
+    void forEachNeighbour(std::uint64_t key, std::vector<std::vector<Move>> &lists, F &&f)
     {
         const std::size_t K = parts.size();
         lists.resize(K);
         for (std::size_t k = 0; k < K; ++k)
         {
+            Part &p = parts[k];
             const std::uint32_t x = partId(key, k);
             lists[k].clear();
-            lists[k].push_back({x, 0.0});  // wait
-            parts[k].forEachStep(x, [&](const Step &s) { lists[k].push_back(s); });
+            auto add = [&](std::uint32_t node, double length)
+            {
+                const double h = p.stays ? 0.0 : p.distanceToGoal(node);
+                if (std::isfinite(h))
+                    lists[k].push_back({node, length, h});
+            };
+            add(x, 0.0);  // wait
+            p.forEachStep(x, [&](const Step &s) { add(s.node, s.length); });
+            if (lists[k].empty() || lists[k][0].node != x)
+                return;  // x itself cannot reach the goal: no neighbour can lead there through it
         }
         std::vector<std::size_t> at(K, 0);
         while (true)
@@ -268,14 +286,15 @@ struct CompositePlanner::Impl
             if (k == K)
                 break;
             std::uint64_t nk = 0;
-            double len = 0;
+            double len = 0, h = 0;
             for (std::size_t j = 0; j < K; ++j)
             {
-                const Step &s = lists[j][at[j]];
-                nk += static_cast<std::uint64_t>(s.node) * radix[j];
-                len += s.length;
+                const Move &m = lists[j][at[j]];
+                nk += static_cast<std::uint64_t>(m.node) * radix[j];
+                len += m.length;
+                h += m.h;
             }
-            f(nk, len);
+            f(nk, len, h);
         }
     }
 
@@ -291,6 +310,23 @@ struct CompositePlanner::Impl
                 p.extra.clear();
             return res;
         };
+        // The straight motion first: when valid it is the L1 optimum (as the Bolt planner does).
+        {
+            const auto tc = Clock::now();
+            const bool direct = full.checkMotion(start, goal);
+            res.stats.checkSeconds += since(tc);
+            ++res.stats.checkedEdges;
+            if (direct)
+            {
+                res.rawPath = {std::vector<double>(start, start + dim), std::vector<double>(goal, goal + dim)};
+                res.path = res.rawPath;
+                res.rawLength = res.length = full.distance(start, goal);
+                res.solved = true;
+                res.stats.totalSeconds = since(t0);
+                return res;
+            }
+            ++res.stats.invalidEdges;
+        }
         // Attachments of the start and goal in every part.
         for (Part &p : parts)
         {
@@ -381,14 +417,11 @@ struct CompositePlanner::Impl
         std::unordered_map<std::uint64_t, Queued> queued;
         std::unordered_map<std::uint64_t, Closed> closed;
         std::unordered_set<std::pair<std::uint64_t, std::uint64_t>, PairHash> invalid;
-        std::vector<std::vector<Step>> lists;
+        std::vector<std::vector<Move>> lists;
         std::vector<double> a(dim), b(dim);
-        auto push = [&](std::uint64_t key, std::uint64_t parent, double g)
+        auto push = [&](std::uint64_t key, std::uint64_t parent, double g, double h)
         {
-            if (closed.count(key))
-                return;
-            const double h = heuristic(key);
-            if (!std::isfinite(h))
+            if (!std::isfinite(h) || closed.count(key))
                 return;
             auto it = queued.find(key);
             if (it != queued.end() && !(g < it->second.g))
@@ -396,7 +429,7 @@ struct CompositePlanner::Impl
             queued[key] = {g, parent};
             open.push({g + h, g, key, parent});
         };
-        push(startKey, kNone, 0.0);
+        push(startKey, kNone, 0.0, heuristic(startKey));
         bool found = false;
         std::size_t pops = 0;
         while (!open.empty())
@@ -425,12 +458,13 @@ struct CompositePlanner::Impl
                     invalid.insert({e.parent, e.key});
                     queued.erase(q);
                     // The best other way in: from every closed neighbour over an edge not known invalid.
+                    const double h = e.f - e.g;
                     forEachNeighbour(e.key, lists,
-                                     [&](std::uint64_t nk, double len)
+                                     [&](std::uint64_t nk, double len, double)
                                      {
                                          const auto c = closed.find(nk);
                                          if (c != closed.end() && !invalid.count({nk, e.key}))
-                                             push(e.key, nk, c->second.g + len);
+                                             push(e.key, nk, c->second.g + len, h);
                                      });
                     continue;
                 }
@@ -446,10 +480,10 @@ struct CompositePlanner::Impl
             if (res.stats.expanded >= options.maxExpansions)
                 break;
             forEachNeighbour(e.key, lists,
-                             [&](std::uint64_t nk, double len)
+                             [&](std::uint64_t nk, double len, double h)
                              {
-                                 if (!invalid.count({e.key, nk}))
-                                     push(nk, e.key, e.g + len);
+                                 if (invalid.empty() || !invalid.count({e.key, nk}))
+                                     push(nk, e.key, e.g + len, h);
                              });
         }
         res.stats.searchSeconds = since(ts);

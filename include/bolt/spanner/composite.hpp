@@ -20,7 +20,8 @@
 // Resumable A*, Silver, "Cooperative pathfinding", AIIDE 2005): consistent, and perfect while
 // the parts do not meet.
 //
-// The part roadmaps are trusted: their vertices and edges are valid in their parts' spaces (the
+// The straight start-goal motion is checked first (in the full space): when valid it is the
+// answer, the L1 optimum. The part roadmaps are trusted: their vertices and edges are valid in their parts' spaces (the
 // spaces they were built in). Start and goal join each part's roadmap through the visible
 // vertices within the part's Delta (nearest first, at most `attachments`; when none is visible
 // there, the visible ones among the `connectionK` nearest).

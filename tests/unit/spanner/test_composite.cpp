@@ -96,6 +96,7 @@ TEST(Composite, PartsThatNeverMeetFollowTheirOwnShortestPaths)
     ASSERT_TRUE(r.solved) << r.failure;
     EXPECT_DOUBLE_EQ(r.rawLength, 16.0);  // each disc 8 along its row
     EXPECT_EQ(r.stats.invalidEdges, 0u);
+    EXPECT_EQ(r.rawPath.size(), 2u);  // the straight motion: checked first, valid
     EXPECT_TRUE(pathValid(d.full, r.rawPath));
     EXPECT_TRUE(pathValid(d.full, r.path));
     EXPECT_EQ(r.path.front(), std::vector<double>(start, start + 4));
@@ -126,7 +127,10 @@ TEST(Composite, StartAndGoalOffTheRoadmapJoinItsVisibleVertices)
 {
     Discs d;
     CompositePlanner planner(d.full, d.parts());
-    const double start[4] = {0.4, 0.3, 9.6, 9.2}, goal[4] = {5.5, 0.2, 4.7, 9.9};
+    // The discs swap ends of the bottom row, off the grid: their straight motions meet, so the
+    // roadmaps are used.
+    const double start[4] = {0.4, 0.3, 5.6, 0.4}, goal[4] = {5.5, 0.2, 0.3, 0.2};
+    ASSERT_FALSE(d.full.checkMotion(start, goal));
     const CompositeResult r = planner.plan(start, goal, 5.0);
     ASSERT_TRUE(r.solved) << r.failure;
     EXPECT_TRUE(pathValid(d.full, r.path));
@@ -138,9 +142,11 @@ TEST(Composite, APartWhoseEndsAreInDifferentComponentsFails)
     Discs d;
     d.a = grid(4);  // no edge between x = 4 and x = 5: a wall there in disc 1's own space
     const FnSpace walled({0, 0}, {10, 10}, [](const double *q) { return q[0] < 4.2 || q[0] > 4.8; });
+    const FnSpace fullWalled({0, 0, 0, 0}, {10, 10, 10, 10},
+                             [&](const double *q) { return walled.isValid(q) && d.full.isValid(q); });
     auto parts = d.parts();
     parts[0].space = &walled;
-    CompositePlanner planner(d.full, parts);
+    CompositePlanner planner(fullWalled, parts);
     const double start[4] = {1, 9, 9, 1}, goal[4] = {9, 9, 1, 1};
     const CompositeResult r = planner.plan(start, goal, 5.0);
     EXPECT_FALSE(r.solved);
