@@ -104,6 +104,25 @@ int runCompose(const ComposeCommand &c, std::ostream &out, std::ostream &err)
 
 namespace detail
 {
+Status compositeRefusesScene(const std::string &file, const std::string &scene)
+{
+    if (scene.empty())
+        return Status::ok();
+    return Status::error(
+        file, "--scene",
+        "not supported on a composite roadmap (its parts are trusted in the scene they were built in)");
+}
+
+Status compositeModelMatches(const CompositeRoadmapFile &cf, const std::string &file, const std::string &hash,
+                             const std::string &jobPath)
+{
+    if (cf.meta.robotModelHash == hash)
+        return Status::ok();
+    return Status::error(
+        file, "/composite@robot_model_hash",
+        "'" + cf.meta.robotModelHash + "' is not the hash '" + hash + "' of the URDF, SRDF and scene of " + jobPath);
+}
+
 Result<std::vector<collision::LoadedArm>> compositePartArms(const Job &job, const CompositeRoadmapFile &cf)
 {
     std::vector<collision::LoadedArm> arms;
@@ -125,10 +144,8 @@ Result<std::vector<collision::LoadedArm>> compositePartArms(const Job &job, cons
 int runCompositeVerify(const VerifyCommand &c, const Job &job, const ArmVerifyOptions &base, std::ostream &out,
                        std::ostream &err)
 {
-    if (!c.scene.empty())
-        return badInput(err, Status::error(c.file, "--scene",
-                                           "not supported on a composite roadmap (its parts are trusted in the "
-                                           "scene they were built in)"));
+    if (const Status st = compositeRefusesScene(c.file, c.scene); !st)
+        return badInput(err, st);
     auto cf = readCompositeRoadmapFile(c.file);
     if (!cf)
         return badInput(err, cf.status());
@@ -139,10 +156,8 @@ int runCompositeVerify(const VerifyCommand &c, const Job &job, const ArmVerifyOp
         return badInput(err, Status::error(c.file, "/composite/joint_names",
                                            joinNames(cf->jointNames) + " are not the planning joints " +
                                                joinNames(arm->jointNames) + " of " + c.job));
-    if (cf->meta.robotModelHash != arm->modelHash)
-        return badInput(err, Status::error(c.file, "/composite@robot_model_hash",
-                                           "'" + cf->meta.robotModelHash + "' is not the hash '" + arm->modelHash +
-                                               "' of the URDF, SRDF and scene of " + c.job));
+    if (const Status st = compositeModelMatches(*cf, c.file, arm->modelHash, c.job); !st)
+        return badInput(err, st);
     auto partArms = compositePartArms(job, *cf);
     if (!partArms)
         return badInput(err, partArms.status());

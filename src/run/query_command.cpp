@@ -341,10 +341,8 @@ int runQuery(const QueryCommand &c, std::ostream &out, std::ostream &err)
         if (!job->robot)
             return badInput(err,
                             Status::error(c.job, "space.robot", "a composite roadmap is of a robot job (missing)"));
-        if (!c.scene.empty())
-            return badInput(err, Status::error(c.file, "--scene",
-                                               "not supported on a composite roadmap (its parts are trusted in the "
-                                               "scene they were built in)"));
+        if (const Status st = detail::compositeRefusesScene(c.file, c.scene); !st)
+            return badInput(err, st);
         auto read = readCompositeRoadmapFile(c.file);
         if (!read)
             return badInput(err, read.status());
@@ -352,10 +350,8 @@ int runQuery(const QueryCommand &c, std::ostream &out, std::ostream &err)
         auto hash = collision::modelHash(job->robotSpec);
         if (!hash)
             return badInput(err, hash.status());
-        if (cf->meta.robotModelHash != *hash)
-            return badInput(err, Status::error(c.file, "/composite@robot_model_hash",
-                                               "'" + cf->meta.robotModelHash + "' is not the hash '" + *hash +
-                                                   "' of the URDF, SRDF and scene of " + c.job));
+        if (const Status st = detail::compositeModelMatches(*cf, c.file, *hash, c.job); !st)
+            return badInput(err, st);
         auto arms = detail::compositePartArms(*job, *cf);
         if (!arms)
             return badInput(err, arms.status());

@@ -40,6 +40,12 @@ int runArmRender(const RenderCommand &c, const Job &job, std::ostream &out, std:
 /// robot half resolved from the flags and the job.
 int runCompositeVerify(const VerifyCommand &c, const Job &job, const ArmVerifyOptions &options, std::ostream &out,
                        std::ostream &err);
+/// Composite roadmaps are planned in the scene their parts were built in: an error for --scene.
+Status compositeRefusesScene(const std::string &file, const std::string &scene);
+/// The composite (read from `file`) was built for the model files whose hash is `hash` (the
+/// job's URDF, SRDF and scene): else an error naming /composite@robot_model_hash.
+Status compositeModelMatches(const CompositeRoadmapFile &cf, const std::string &file, const std::string &hash,
+                             const std::string &jobPath);
 /// The arms of a composite's parts: the job's robot with each part's joints as the planning
 /// joints and the other joints' links left out (ArmSpec::ignorePassiveLinks).
 Result<std::vector<collision::LoadedArm>> compositePartArms(const Job &job, const CompositeRoadmapFile &cf);
