@@ -300,21 +300,25 @@ def plots(d):
     direct = [os.path.join(d, "dual_ur5-30min" + x) for x in (".build.json", ".verify.json")]
     if comp:
         fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
-        t = [sum(b["seconds"] for _, b in r[3] if b) / 60 for r in comp]
-        for key, style in (("random", "o-"), ("blocked", "s-")):
-            ax[0].plot(t, [100 * r[4][key]["success_rate"] for r in comp], style, label=f"composite, {key}")
+        series = {}
+        for r in comp:
+            series.setdefault(r[0], []).append(r)
+        for name, rs in sorted(series.items()):
+            t = [sum(b["seconds"] for _, b in r[3] if b) / 60 for r in rs]
+            for key, style in (("random", "o-"), ("blocked", "s-")):
+                ax[0].plot(t, [100 * r[4][key]["success_rate"] for r in rs], style, label=f"{name} composite, {key}")
+            ax[1].plot(t, [r[4]["blocked"]["bolt_p50_ms"] for r in rs], "o-", label=f"{name} composite p50 (blocked)")
+            ax[1].plot(t, [r[4]["blocked"]["rrt_p50_ms"] for r in rs], "s--", label=f"RRTConnect p50 ({name} checker)")
         if all(os.path.exists(f) for f in direct):
             db, dv = load(direct[0]), load(direct[1])
             for key, mk in (("random", "o"), ("blocked", "s")):
-                ax[0].plot([db["seconds"] / 60], [100 * dv[key]["success_rate"]], mk, color="red",
+                ax[0].plot([db["seconds"] / 60], [100 * dv[key]["success_rate"]], mk, color="black",
                            label=f"direct 12-D, {key}")
         ax[0].set_xlabel("build time in all (min)")
         ax[0].set_ylabel("% solved")
         ax[0].set_ylim(0, 100)
         ax[0].legend(fontsize=8)
         ax[0].set_title("dual UR5: success")
-        ax[1].plot(t, [r[4]["blocked"]["bolt_p50_ms"] for r in comp], "o-", label="composite p50 (blocked)")
-        ax[1].plot(t, [r[4]["blocked"]["rrt_p50_ms"] for r in comp], "s-", label="RRTConnect p50 (blocked)")
         ax[1].set_xlabel("build time in all (min)")
         ax[1].set_ylabel("ms")
         ax[1].set_ylim(bottom=0)
