@@ -58,6 +58,8 @@ baxter/baxter.urdf baxter/baxter_manipulation.srdf
 baxter/baxter_stl.urdf baxter/baxter_manipulation.srdf
 dual_ur5/dual_ur5.urdf dual_ur5/dual_ur5.srdf
 LIST
+elif [ "${BOLT_REQUIRE_SHARED:-}" = 1 ]; then
+    bad "../shared/robots not present, and BOLT_REQUIRE_SHARED=1 (CI): the third-party models must be tested"
 else
     echo "../shared/robots not present: third-party models skipped"
 fi

@@ -2,6 +2,7 @@
 // Helpers for the robot/collision tests: data folders and temporary files.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -25,11 +26,22 @@ inline bool haveSharedRobots()
     return std::filesystem::is_directory(sharedRobots());
 }
 
-#define BOLT_REQUIRE_SHARED()                               \
-    do                                                      \
-    {                                                       \
-        if (!bolt_test::haveSharedRobots())                 \
-            GTEST_SKIP() << "../shared/robots not present"; \
+/// Skips a test that needs ../shared/robots when it is absent (a user's clone), but fails it
+/// when BOLT_REQUIRE_SHARED=1 (set by .ci/run: in CI the folder is there, and its tests must run).
+inline bool sharedRequired()
+{
+    const char *v = std::getenv("BOLT_REQUIRE_SHARED");
+    return v && std::string(v) == "1";
+}
+#define BOLT_REQUIRE_SHARED()                                                                   \
+    do                                                                                          \
+    {                                                                                           \
+        if (!bolt_test::haveSharedRobots())                                                     \
+        {                                                                                       \
+            if (bolt_test::sharedRequired())                                                    \
+                GTEST_FAIL() << "../shared/robots not present, and BOLT_REQUIRE_SHARED=1 (CI)"; \
+            GTEST_SKIP() << "../shared/robots not present";                                     \
+        }                                                                                       \
     } while (0)
 
 /// A fresh folder under the system temp dir, removed at destruction.
