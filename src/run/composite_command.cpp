@@ -165,40 +165,19 @@ int runCompositeVerify(const VerifyCommand &c, const Job &job, const ArmVerifyOp
     double stretch = 0;
     for (std::size_t k = 0; k < cf->parts.size(); ++k)
     {
-        const RoadmapFile &p = cf->parts[k];
-        if (!(p.meta.delta > 0))
-            return badInput(err, Status::error(c.file, "/composite/part_" + std::to_string(k) + "/roadmap@delta",
-                                               "must be positive"));
+        const RoadmapFile &p = cf->parts[k];  // its delta is positive: the reader refuses others
         parts.push_back({&p.roadmap, (*partArms)[k].space.get(), cf->columns[k], p.meta.delta});
         stretch = std::max(stretch, p.meta.stretch);
     }
-    collision::ArmSpaceOptions fine = arm->space->options();
-    fine.resolution /= 5.0;
-    const collision::ArmSpace recheck(arm->world, fine);
+    const auto recheck = fineRecheck(*arm);
     silenceOmpl();
     setOmplSeed(base.seed);
-    const ArmVerifyReport r = verifyCompositeRoadmap(parts, *arm->space, recheck, stretch, base);
+    const ArmVerifyReport r = verifyCompositeRoadmap(parts, *arm->space, *recheck, stretch, base);
     if (c.json)
     {
-        nlohmann::json j{{"file", c.file},
-                         {"job", c.job},
-                         {"composite", true},
-                         {"content_hash", cf->contentHash},
-                         {"vertices", r.vertices},
-                         {"edges", r.edges},
-                         {"components", r.components},
-                         {"largest_component", r.largestComponent},
-                         {"coverage", r.coverage},
-                         {"coverage_samples", r.coverageSamples},
-                         {"pairs_drawn", r.pairsDrawn},
-                         {"delta", r.delta},
-                         {"stretch", r.stretch},
-                         {"additive", r.additive},
-                         {"roadmap_trusted", true},
-                         {"reference", "straight motion (unblocked) or best of " + std::to_string(base.referenceRuns) +
-                                           " RRTConnect + PathSimplifier runs (blocked)"},
-                         {"random", verifyGroupJson(r.random)},
-                         {"blocked", verifyGroupJson(r.blocked)}};
+        nlohmann::json j = verifyReportJson(r, c, true, base.referenceRuns);
+        j["composite"] = true;
+        j["content_hash"] = cf->contentHash;
         for (std::size_t k = 0; k < cf->parts.size(); ++k)
         {
             const auto sizes = cf->parts[k].roadmap.componentSizes();

@@ -16,6 +16,8 @@ namespace bolt
 {
 namespace detail
 {
+namespace
+{
 nlohmann::json verifyGroupJson(const ArmVerifyGroup &g)
 {
     return {{"queries", g.queries},
@@ -42,6 +44,37 @@ nlohmann::json verifyGroupJson(const ArmVerifyGroup &g)
               {"simplify", g.meanSimplify * 1e3}}},
             {"mean_invalidated_edges", g.meanInvalidatedEdges},
             {"mean_repair_draws", g.meanRepairDraws}};
+}
+
+}  // namespace
+
+nlohmann::json verifyReportJson(const ArmVerifyReport &r, const VerifyCommand &c, bool trusted,
+                                std::size_t referenceRuns)
+{
+    return {{"file", c.file},
+            {"job", c.job},
+            {"vertices", r.vertices},
+            {"edges", r.edges},
+            {"components", r.components},
+            {"largest_component", r.largestComponent},
+            {"coverage", r.coverage},
+            {"coverage_samples", r.coverageSamples},
+            {"pairs_drawn", r.pairsDrawn},
+            {"delta", r.delta},
+            {"stretch", r.stretch},
+            {"additive", r.additive},
+            {"roadmap_trusted", trusted},
+            {"reference", "straight motion (unblocked) or best of " + std::to_string(referenceRuns) +
+                              " RRTConnect + PathSimplifier runs (blocked)"},
+            {"random", verifyGroupJson(r.random)},
+            {"blocked", verifyGroupJson(r.blocked)}};
+}
+
+std::unique_ptr<collision::ArmSpace> fineRecheck(const collision::LoadedArm &arm)
+{
+    collision::ArmSpaceOptions fine = arm.space->options();
+    fine.resolution /= 5.0;
+    return std::make_unique<collision::ArmSpace>(arm.world, fine);
 }
 
 void printVerifyText(const ArmVerifyReport &r, const std::string &file, std::ostream &out)
@@ -107,36 +140,17 @@ int runArmVerify(const VerifyCommand &c, const Job &job, std::ostream &out, std:
     if (!(rf->meta.delta > 0))
         return badInput(err, Status::error(c.file, "/roadmap@delta", "must be positive"));
 
-    // The re-check: the same world at a fifth of the motion resolution.
-    collision::ArmSpaceOptions fine = arm->space->options();
-    fine.resolution /= 5.0;
-    const collision::ArmSpace recheck(arm->world, fine);
+    const auto recheck = fineRecheck(*arm);
 
     // Built from these very files in this very scene: the stored roadmap is valid as it stands.
     const bool trusted = !rf->meta.robotModelHash.empty() && rf->meta.robotModelHash == arm->modelHash;
     o.planner.trustRoadmap = trusted;
     silenceOmpl();
     setOmplSeed(o.seed);
-    const ArmVerifyReport r = verifyArmRoadmap(rf->roadmap, *arm->space, recheck, rf->meta.delta, rf->meta.stretch, o);
+    const ArmVerifyReport r = verifyArmRoadmap(rf->roadmap, *arm->space, *recheck, rf->meta.delta, rf->meta.stretch, o);
     if (c.json)
     {
-        nlohmann::json j{{"file", c.file},
-                         {"job", c.job},
-                         {"vertices", r.vertices},
-                         {"edges", r.edges},
-                         {"components", r.components},
-                         {"largest_component", r.largestComponent},
-                         {"coverage", r.coverage},
-                         {"coverage_samples", r.coverageSamples},
-                         {"pairs_drawn", r.pairsDrawn},
-                         {"delta", r.delta},
-                         {"stretch", r.stretch},
-                         {"additive", r.additive},
-                         {"roadmap_trusted", trusted},
-                         {"reference", "straight motion (unblocked) or best of " + std::to_string(o.referenceRuns) +
-                                           " RRTConnect + PathSimplifier runs (blocked)"},
-                         {"random", verifyGroupJson(r.random)},
-                         {"blocked", verifyGroupJson(r.blocked)}};
+        const nlohmann::json j = verifyReportJson(r, c, trusted, o.referenceRuns);
         out << j.dump(2) << "\n";
     }
     else

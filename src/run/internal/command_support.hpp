@@ -3,6 +3,7 @@
 // arm a robot command plans on, the check that a roadmap was built for that arm's joints, and the
 // robot-job halves of bolt verify and bolt render.
 #include <iosfwd>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -50,7 +51,11 @@ Status compositeModelMatches(const CompositeRoadmapFile &cf, const std::string &
 /// joints and the other joints' links left out (ArmSpec::ignorePassiveLinks).
 Result<std::vector<collision::LoadedArm>> compositePartArms(const Job &job, const CompositeRoadmapFile &cf);
 
-/// The arm verification's figures of one query set, as bolt verify --json prints them, and its table.
-nlohmann::json verifyGroupJson(const ArmVerifyGroup &g);
+/// The arm verification's figures as bolt verify --json prints them (`trusted` is
+/// roadmap_trusted), and as its table.
+nlohmann::json verifyReportJson(const ArmVerifyReport &r, const VerifyCommand &c, bool trusted,
+                                std::size_t referenceRuns);
 void printVerifyText(const ArmVerifyReport &r, const std::string &file, std::ostream &out);
+/// The verification's re-check: the arm's world at a fifth of its motion resolution.
+std::unique_ptr<collision::ArmSpace> fineRecheck(const collision::LoadedArm &arm);
 }  // namespace bolt::detail
