@@ -427,6 +427,21 @@ Result<FileHandle> openForRead(const std::string &path)
         return Status::error(path, "file", "cannot open as HDF5");
     return FileHandle(id);
 }
+Result<RoadmapFile> readRoadmapAt(hid_t loc, const std::string &path, const std::string &root)
+{
+    auto raw = readRoadmapGroup(loc, path, root);
+    if (!raw)
+        return raw.status();
+    auto g = makeRoadmap(*raw, path, {}, root);
+    if (!g)
+        return g.status();
+    RoadmapFile out;
+    out.roadmap = std::move(*g);
+    out.meta = std::move(raw->meta);
+    out.contentHash = raw->contentHash;
+    out.formatVersion = raw->formatVersion;
+    return out;
+}
 }  // namespace h5
 
 Status writeRoadmapFile(const std::string &path, const Roadmap &g, const RoadmapMetadata &meta)
@@ -440,18 +455,7 @@ Result<RoadmapFile> readRoadmapFile(const std::string &path)
     auto file = h5::openForRead(path);
     if (!file)
         return file.status();
-    auto raw = h5::readRoadmapGroup(file->get(), path);
-    if (!raw)
-        return raw.status();
-    auto g = h5::makeRoadmap(*raw, path, {});
-    if (!g)
-        return g.status();
-    RoadmapFile out;
-    out.roadmap = std::move(*g);
-    out.meta = std::move(raw->meta);
-    out.contentHash = raw->contentHash;
-    out.formatVersion = raw->formatVersion;
-    return out;
+    return h5::readRoadmapAt(file->get(), path, "");
 }
 
 // ---- Composite roadmap files ----
@@ -606,19 +610,12 @@ Result<CompositeRoadmapFile> readCompositeRoadmapFile(const std::string &path)
         Handle pg(H5Gopen2(c, name.c_str(), H5P_DEFAULT), H5Gclose);
         if (!pg.ok())
             return Status::error(path, root, "cannot open group");
-        auto raw = h5::readRoadmapGroup(pg.get(), path, root);
-        if (!raw)
-            return raw.status();
-        if (raw->meta.jointNames.empty())
+        auto read = h5::readRoadmapAt(pg.get(), path, root);
+        if (!read)
+            return read.status();
+        RoadmapFile &part = *read;
+        if (part.meta.jointNames.empty())
             return Status::error(path, root + "/roadmap/joint_names", "missing (a part needs its joint names)");
-        auto g = h5::makeRoadmap(*raw, path, {}, root);
-        if (!g)
-            return g.status();
-        RoadmapFile part;
-        part.roadmap = std::move(*g);
-        part.meta = std::move(raw->meta);
-        part.contentHash = raw->contentHash;
-        part.formatVersion = raw->formatVersion;
         partNames.push_back(part.meta.jointNames);
         hashes.push_back(part.contentHash);
         out.parts.push_back(std::move(part));

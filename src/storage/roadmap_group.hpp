@@ -41,6 +41,9 @@ Result<RawRoadmap> readRoadmapGroup(hid_t file, const std::string &path, const s
 
 /// Builds the roadmap, adding the edges in the given order of rows (empty: file order), and
 /// checks the stored content hash.
+/// readRoadmapGroup then makeRoadmap (file order): the roadmap file in the group `loc`.
+Result<RoadmapFile> readRoadmapAt(hid_t loc, const std::string &path, const std::string &root);
+
 Result<Roadmap> makeRoadmap(const RawRoadmap &raw, const std::string &path, const std::vector<std::uint64_t> &rowOrder,
                             const std::string &root = "");
 }  // namespace bolt::h5
