@@ -148,6 +148,8 @@ struct CompositePlanner::Impl
             back.push({toStart(n + 1), n + 1});
             return std::isfinite(distanceToGoal(n));
         }
+        /// The part's heuristic at x: 0 for a part that stays, else its distance to the goal.
+        double h(std::uint32_t x) { return stays ? 0.0 : distanceToGoal(x); }
         /// The roadmap distance from x to the goal (infinity: not connected).
         double distanceToGoal(std::uint32_t x)
         {
@@ -241,8 +243,7 @@ struct CompositePlanner::Impl
         double h = 0;
         for (std::size_t k = 0; k < parts.size(); ++k)
         {
-            Part &p = parts[k];
-            h += p.stays ? 0.0 : p.distanceToGoal(partId(key, k));
+            h += parts[k].h(partId(key, k));
         }
         return h;
     }
@@ -268,7 +269,7 @@ struct CompositePlanner::Impl
             lists[k].clear();
             auto add = [&](std::uint32_t node, double length)
             {
-                const double h = p.stays ? 0.0 : p.distanceToGoal(node);
+                const double h = p.h(node);
                 if (std::isfinite(h))
                     lists[k].push_back({node, length, h});
             };
@@ -342,8 +343,8 @@ struct CompositePlanner::Impl
             p.startLinks = p.visible(p.start.data(), options.attachments, options.connectionK);
             p.goalLinks = p.visible(p.goal.data(), options.attachments, options.connectionK);
             const double direct = p.spec.space->distance(p.start.data(), p.goal.data());
-            const bool same = direct == 0.0;
-            if (!same && p.spec.space->checkMotion(p.start.data(), p.goal.data()))
+            p.stays = direct == 0.0;
+            if (!p.stays && p.spec.space->checkMotion(p.start.data(), p.goal.data()))
             {
                 p.startLinks.push_back({p.n + 1, direct});
                 p.goalLinks.push_back({p.n, direct});
@@ -354,7 +355,7 @@ struct CompositePlanner::Impl
             for (const Step &s : p.goalLinks)
                 if (s.node < p.n)
                     p.extra[s.node].push_back({p.n + 1, s.length});
-            if (!same && (p.startLinks.empty() || p.goalLinks.empty()))
+            if (!p.stays && (p.startLinks.empty() || p.goalLinks.empty()))
             {
                 res.stats.connectSeconds = since(t0);
                 return finish(p.startLinks.empty() ? "a part's start sees no roadmap vertex"
@@ -366,9 +367,7 @@ struct CompositePlanner::Impl
         for (std::size_t k = 0; k < parts.size(); ++k)
         {
             Part &p = parts[k];
-            const bool same = p.spec.space->distance(p.start.data(), p.goal.data()) == 0.0;
-            p.stays = same;
-            if (same)
+            if (p.stays)
                 continue;  // the part stays where it is: its start and goal are one node (h = 0)
             if (!p.startBackward())
             {
@@ -383,9 +382,8 @@ struct CompositePlanner::Impl
         std::uint64_t startKey = 0, goalKey = 0;
         for (std::size_t k = 0; k < parts.size(); ++k)
         {
-            const bool same = parts[k].spec.space->distance(parts[k].start.data(), parts[k].goal.data()) == 0.0;
             startKey += static_cast<std::uint64_t>(parts[k].n) * radix[k];
-            goalKey += static_cast<std::uint64_t>(same ? parts[k].n : parts[k].n + 1) * radix[k];
+            goalKey += static_cast<std::uint64_t>(parts[k].stays ? parts[k].n : parts[k].n + 1) * radix[k];
         }
         constexpr std::uint64_t kNone = std::numeric_limits<std::uint64_t>::max();
         struct Entry
