@@ -11,20 +11,15 @@ BOLT="$1"; JOB="$2"; OUT="$3"; MINUTES="$4"; shift 4
 mkdir -p "$OUT"
 name="$(basename "$JOB" .yaml)"
 ck="$OUT/$name.h5"
-jobdir="$(cd "$(dirname "$JOB")" && pwd)"
-staged="$jobdir/.anytime-$name-$$.yaml"   # beside the job: its relative paths stay valid
+source "$(dirname "$0")/anytime_lib.sh"
+staged="$(stage_job "$JOB" "max_samples: 1")"
 trap 'rm -f "$staged"' EXIT
-with_budget() {  # the job with its budget replaced
-    grep -v -e '^budget:' -e '^  max_samples:' -e '^  max_seconds:' -e '^  max_tiles:' "$JOB" > "$staged"
-    printf 'budget:\n  %s\n' "$1" >> "$staged"
-}
-with_budget "max_samples: 1"
 "$BOLT" build "$staged" --out "$ck" --progress none --json > "$OUT/$name-tiles.build.json"
 lattice_s=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['lattice']['seconds'])" "$OUT/$name-tiles.build.json")
 echo "anytime: tile phase $lattice_s s"
 for T in $MINUTES; do
     budget=$(python3 -c "import sys; print(max(1.0, float(sys.argv[1]) * 60 - float(sys.argv[2])))" "$T" "$lattice_s")
-    with_budget "max_seconds: $budget"
+    stage_job "$JOB" "max_seconds: $budget" > /dev/null
     set +e
     "$BOLT" build "$staged" --out "$ck" --progress none --json > "$OUT/$name-${T}min.build.json"
     rc=$?

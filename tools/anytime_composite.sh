@@ -18,15 +18,7 @@ name="$(basename "$JOB" .yaml)-composite"
 staged=()
 trap 'rm -f "${staged[@]}"' EXIT
 declare -A tiles_s
-stage_job() {  # stage_job PART_JOB BUDGET_LINE -> prints the staged job's path
-    local job="$1" dir base st
-    dir="$(cd "$(dirname "$job")" && pwd)"
-    base="$(basename "$job" .yaml)"
-    st="$dir/.anytime-$base-$$.yaml"   # beside the job: its relative paths stay valid
-    grep -v -e '^budget:' -e '^  max_samples:' -e '^  max_seconds:' -e '^  max_tiles:' "$job" > "$st"
-    printf 'budget:\n  %s\n' "$2" >> "$st"
-    echo "$st"
-}
+source "$(dirname "$0")/anytime_lib.sh"
 for part in "${PARTS[@]}"; do
     p="$(basename "$part" .yaml)"
     st="$(stage_job "$part" "max_samples: 1")"; staged+=("$st")
@@ -53,7 +45,7 @@ for T in $MINUTES; do
     python3 - "$OUT/$name-${T}min.verify.json" "$T" "${#PARTS[@]}" <<'PY'
 import json, sys
 v = json.load(open(sys.argv[1]))
-print(f"anytime_composite: {sys.argv[2]} min per part ({int(sys.argv[2]) * int(sys.argv[3])} min in all): "
+print(f"anytime_composite: {sys.argv[2]} min per part ({float(sys.argv[2]) * int(sys.argv[3]):g} min in all): "
       f"{v['vertices']} vertices, {v['edges']} edges, coverage {v['coverage']:.3f}, "
       f"random {v['random']['success_rate']:.4f}, blocked {v['blocked']['success_rate']:.4f} "
       f"({v['blocked']['queries']}), blocked p50 {v['blocked']['bolt_p50_ms']:.2f} ms vs rrt "
