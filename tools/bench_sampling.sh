@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Sampling-phase throughput at 1 and 2 threads (issue 13): the same checkpoint continued by SAMPLES
 # random samples at each thread count (and each parallel.sample_batch in BATCHES), in this one
-# script; prints samples per second, the 2-thread speedup and whether the roadmaps are identical.
+# script; prints the 2-thread speedup of the sampling phase (its own seconds, as the build reports
+# them: loading and writing the file are not part of it; wall times are recorded beside them) and
+# whether the roadmaps are identical.
 #   tools/bench_sampling.sh BOLT JOB SAMPLES OUT.json [START.h5] [BATCHES]
 # START.h5: a checkpoint of JOB to continue (default: JOB's tile phase, built first).
 set -euo pipefail
@@ -20,7 +22,8 @@ if [ -z "$START" ]; then
     "$BOLT" build "$staged" --out "$TMP/start.h5" --progress none >/dev/null
     START="$TMP/start.h5"
 fi
-start_samples=$("$BOLT" status "$START" --json | python3 -c "import json,sys; print(json.load(sys.stdin)['samples'])")
+"$BOLT" status "$START" --json >"$TMP/start.json"
+start_samples=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['samples'])" "$TMP/start.json")
 : >"$TMP/rows.jsonl"
 for batch in $BATCHES; do
     for t in 1 2; do
@@ -29,12 +32,14 @@ for batch in $BATCHES; do
         s0=$(date +%s.%N)
         "$BOLT" build "$staged" --out "$TMP/run.h5" --threads "$t" --progress none --json >"$TMP/b.json" 2>/dev/null
         s1=$(date +%s.%N)
-        python3 - "$TMP/b.json" "$t" "$batch" "$s0" "$s1" "$SAMPLES" >>"$TMP/rows.jsonl" <<'PY'
+        python3 - "$TMP/b.json" "$t" "$batch" "$s0" "$s1" "$SAMPLES" "$TMP/start.json" >>"$TMP/rows.jsonl" <<'PY'
 import json, sys
 b = json.load(open(sys.argv[1])); t, batch = int(sys.argv[2]), int(sys.argv[3])
 wall = float(sys.argv[5]) - float(sys.argv[4])
+sampling = b["sampling_seconds"] - json.load(open(sys.argv[7]))["sampling_seconds"]
 print(json.dumps({"threads": t, "sample_batch": batch, "samples": int(sys.argv[6]), "wall_seconds": wall,
-                  "vertices": b["vertices"], "edges": b["edges"], "content_hash": b["content_hash"]}))
+                  "sampling_seconds": sampling, "vertices": b["vertices"], "edges": b["edges"],
+                  "content_hash": b["content_hash"]}))
 PY
         echo "bench_sampling: batch $batch, $t thread(s): $(tail -1 "$TMP/rows.jsonl")"
     done
@@ -46,8 +51,10 @@ res = {"job": sys.argv[3], "start": sys.argv[4], "start_samples": int(sys.argv[5
 for b in sorted({r["sample_batch"] for r in rows}):
     one = next(r for r in rows if r["sample_batch"] == b and r["threads"] == 1)
     two = next(r for r in rows if r["sample_batch"] == b and r["threads"] == 2)
-    s = one["wall_seconds"] / two["wall_seconds"]
-    res["speedups"].append({"sample_batch": b, "speedup": s, "same_hash": one["content_hash"] == two["content_hash"]})
-    print(f"bench_sampling: batch {b}: 2 threads {s:.2f}x faster than 1, same roadmap: {one['content_hash'] == two['content_hash']}")
+    s = one["sampling_seconds"] / two["sampling_seconds"]
+    w = one["wall_seconds"] / two["wall_seconds"]
+    same = one["content_hash"] == two["content_hash"]
+    res["speedups"].append({"sample_batch": b, "speedup": s, "wall_speedup": w, "same_hash": same})
+    print(f"bench_sampling: batch {b}: sampling phase 2 threads {s:.2f}x faster than 1 (wall {w:.2f}x), same roadmap: {same}")
 json.dump(res, open(sys.argv[2], "w"), indent=1)
 PY

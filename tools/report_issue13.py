@@ -191,12 +191,15 @@ def report(d):
         for sp_ in s["speedups"]:
             one = next(r for r in s["runs"] if r["sample_batch"] == sp_["sample_batch"] and r["threads"] == 1)
             two = next(r for r in s["runs"] if r["sample_batch"] == sp_["sample_batch"] and r["threads"] == 2)
+            key = "sampling_seconds" if "sampling_seconds" in one else "wall_seconds"
             srows.append([os.path.basename(f)[9:-5], f'{s["start_samples"]:,}', f'{one["samples"]:,}',
-                          sp_["sample_batch"], f'{one["wall_seconds"]:.1f}', f'{two["wall_seconds"]:.1f}',
-                          f'{sp_["speedup"]:.2f}x', "yes" if sp_["same_hash"] else "NO"])
+                          sp_["sample_batch"], "sampling phase" if key == "sampling_seconds" else "wall",
+                          f'{one[key]:.1f}', f'{two[key]:.1f}', f'{sp_["speedup"]:.2f}x',
+                          "yes" if sp_["same_hash"] else "NO"])
     if srows:
         parts.append("#### Sampling phase, 1 against 2 threads (tools/bench_sampling.sh)\n\n" + table(
-            "run | from sample | samples | sample_batch | 1 thread s | 2 threads s | speedup | same roadmap", srows))
+            "run | from sample | samples | sample_batch | timed | 1 thread s | 2 threads s | speedup | same roadmap",
+            srows))
     ob, ot = (os.path.join(d, "sampling-ur5-at-30min-old-binary" + x) for x in (".build.json", ".time.json"))
     nf = os.path.join(d, "sampling-ur5-at-30min.json")
     if os.path.exists(ob) and os.path.exists(ot) and os.path.exists(nf):

@@ -192,6 +192,7 @@ void printBuild(const Built &b, const std::string &outPath, const std::string &h
                          {"threads", b.executor->concurrency()},
                          {"outcomes", outcomes},
                          {"cleared_edges", b.stats.clearedEdges},
+                         {"commit_checks", b.stats.commitChecks},
                          {"delta", d.delta},
                          {"dense_delta", d.denseDelta},
                          {"stretch", d.stretch},

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -41,23 +42,87 @@ VertexId keySecond(std::uint64_t k)
     return static_cast<VertexId>(k & 0xffffffffu);
 }
 
-std::string stateKey(const double *a, std::size_t d)
+/// Answers of a pure check keyed by the exact bytes of its states: an open-addressing table over
+/// keys stored flat, so that a sample's memo allocates nothing once grown (clear() keeps the
+/// capacity; a map of string keys cost about 6 % of the sampling phase on the UR5).
+class AnswerTable
 {
-    return std::string(reinterpret_cast<const char *>(a), d * sizeof(double));
-}
-std::string motionKey(const double *a, const double *b, std::size_t d)
-{
-    std::string k(reinterpret_cast<const char *>(a), d * sizeof(double));
-    k.append(reinterpret_cast<const char *>(b), d * sizeof(double));
-    return k;
-}
+public:
+    /// The answer stored for the key a (and b, when not null; d doubles each), or else compute()'s,
+    /// stored.
+    template <class Compute>
+    bool lookup(const double *a, const double *b, std::size_t d, Compute compute)
+    {
+        const std::size_t width = b ? 2 * d : d;
+        std::uint64_t h = 0x9e3779b97f4a7c15ull;
+        auto mix = [&h](const double *x, std::size_t n)
+        {
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                std::uint64_t bits;
+                std::memcpy(&bits, x + i, sizeof bits);
+                h = (h ^ bits) * 0xff51afd7ed558ccdull;
+                h ^= h >> 32;
+            }
+        };
+        mix(a, d);
+        if (b)
+            mix(b, d);
+        auto same = [&](std::size_t e)
+        {
+            const double *k = keys_.data() + e * width;
+            return std::memcmp(k, a, d * sizeof(double)) == 0 && (!b || std::memcmp(k + d, b, d * sizeof(double)) == 0);
+        };
+        if (slots_.empty())
+            slots_.assign(16, kEmpty);
+        std::size_t i = h & (slots_.size() - 1);
+        for (; slots_[i] != kEmpty; i = (i + 1) & (slots_.size() - 1))
+            if (hashes_[slots_[i]] == h && same(slots_[i]))
+                return answers_[slots_[i]] != 0;
+        const bool answer = compute();
+        slots_[i] = static_cast<std::uint32_t>(hashes_.size());
+        hashes_.push_back(h);
+        answers_.push_back(answer ? 1 : 0);
+        keys_.insert(keys_.end(), a, a + d);
+        if (b)
+            keys_.insert(keys_.end(), b, b + d);
+        if (2 * hashes_.size() > slots_.size())
+            grow();
+        return answer;
+    }
+    void clear()
+    {
+        keys_.clear();
+        hashes_.clear();
+        answers_.clear();
+        std::fill(slots_.begin(), slots_.end(), kEmpty);
+    }
+
+private:
+    static constexpr std::uint32_t kEmpty = 0xffffffffu;
+    void grow()
+    {
+        slots_.assign(2 * slots_.size(), kEmpty);
+        for (std::uint32_t e = 0; e < hashes_.size(); ++e)
+        {
+            std::size_t i = hashes_[e] & (slots_.size() - 1);
+            while (slots_[i] != kEmpty)
+                i = (i + 1) & (slots_.size() - 1);
+            slots_[i] = e;
+        }
+    }
+    std::vector<double> keys_;  ///< entry e's key at [e * width, (e + 1) * width)
+    std::vector<std::uint64_t> hashes_;
+    std::vector<char> answers_;
+    std::vector<std::uint32_t> slots_;  ///< entry indices, kEmpty for free slots
+};
 }  // namespace
 
 /// Answers of one sample's checks, keyed by the exact bytes of the states (checks are pure
 /// functions of them), and its neighbour searches with the roadmap size they saw.
 struct SpannerBuilder::Memo
 {
-    std::unordered_map<std::string, bool> valid, motion;
+    AnswerTable valid, motion;
     struct Near
     {
         std::vector<double> p;
@@ -65,6 +130,12 @@ struct SpannerBuilder::Memo
         std::vector<Neighbor> list;
     };
     std::vector<Near> near;
+    void clear()
+    {
+        valid.clear();
+        motion.clear();
+        near.clear();
+    }
 };
 
 /// The space's checks through a memo (when one is set).
@@ -77,24 +148,31 @@ public:
     {
         if (!memo_)
             return inner_.isValid(q);
-        auto [it, fresh] = memo_->valid.try_emplace(stateKey(q, dimension()), false);
-        if (fresh)
-            it->second = inner_.isValid(q);
-        return it->second;
+        return memo_->valid.lookup(q, nullptr, dimension(),
+                                   [&]
+                                   {
+                                       ++misses_;
+                                       return inner_.isValid(q);
+                                   });
     }
     bool checkMotion(const double *a, const double *b) const override
     {
         if (!memo_)
             return inner_.checkMotion(a, b);
-        auto [it, fresh] = memo_->motion.try_emplace(motionKey(a, b, dimension()), false);
-        if (fresh)
-            it->second = inner_.checkMotion(a, b);
-        return it->second;
+        return memo_->motion.lookup(a, b, dimension(),
+                                    [&]
+                                    {
+                                        ++misses_;
+                                        return inner_.checkMotion(a, b);
+                                    });
     }
+    /// Checks made through a memo that did not hold their answer.
+    std::uint64_t misses() const { return misses_; }
 
 private:
     const CSpace &inner_;
     Memo *memo_ = nullptr;
+    mutable std::uint64_t misses_ = 0;  // one MemoSpace per thread: the commit's, or one prefetch's
 };
 
 struct SpannerBuilder::Prefetched
@@ -457,14 +535,16 @@ void SpannerBuilder::prefetch(std::uint64_t k, Prefetched &out) const
 {
     const std::size_t d = space_.dimension();
     out.q.assign(d, 0.0);
-    out.memo = Memo{};
+    out.memo.clear();
     out.rng = Rng(params_.seed, k);
     MemoSpace checks(space_);
     checks.setMemo(&out.memo);
-    out.valid = drawSample(out.rng, out.q.data(), checks);
+    // The commit never asks whether q itself is valid: its draws need no memo.
+    out.valid = drawSample(out.rng, out.q.data(), space_);
     if (!out.valid)
         return;
     const Neighborhood n = findNeighborhood(out.q.data(), checks, &out.memo, true);
+    prefetchEdgeChecks(n, checks);
     if (n.visible.empty() || !qualityOn_)
         return;
     // The quality criterion's near samples and their representatives, as checkQuality asks.
@@ -476,6 +556,51 @@ void SpannerBuilder::prefetch(std::uint64_t k, Prefetched &out) const
         if (drawNearSample(rng, out.q.data(), s.data(), checks))
             findRepresentative(s.data(), r, checks, &out.memo);
     }
+}
+
+void SpannerBuilder::prefetchEdgeChecks(const Neighborhood &n, const CSpace &checks) const
+{
+    // The motions between roadmap vertices that the commit's connectivity or interface criterion
+    // checks when nothing near q changes before it: the same ones, in the same order (most of a
+    // sample's sequential cost on an arm, where interface edges are the commonest addition).
+    const std::vector<VertexId> &vis = n.visible;
+    if (vis.size() < 2)
+        return;
+    // The visible vertices' components as the roadmap has them now, as a small union-find over
+    // their positions in vis.
+    std::vector<std::size_t> root(vis.size());
+    bool split = false;
+    for (std::size_t i = 0; i < vis.size(); ++i)
+    {
+        root[i] = i;
+        for (std::size_t j = 0; j < i; ++j)
+            if (g_.sameComponentReadOnly(vis[j], vis[i]))
+            {
+                root[i] = root[j];
+                break;
+            }
+        split = split || root[i] != root[0];
+    }
+    if (split)
+    {
+        // checkConnectivity's direct-edge loop, its edges joining components here too.
+        if (!params_.switches.directConnectivity)
+            return;
+        auto find = [&](std::size_t i)
+        {
+            while (root[i] != i)
+                i = root[i];
+            return i;
+        };
+        for (std::size_t i = 0; i < vis.size(); ++i)
+            for (std::size_t j = i + 1; j < vis.size(); ++j)
+                if (find(i) != find(j) && checks.checkMotion(g_.state(vis[i]), g_.state(vis[j])))
+                    root[find(j)] = find(i);
+        return;
+    }
+    // checkInterface's motion between the two nearest vertices.
+    if (n.graph[0].id == vis[0] && n.graph[1].id == vis[1] && !g_.hasEdge(vis[0], vis[1]))
+        checks.checkMotion(g_.state(vis[0]), g_.state(vis[1]));
 }
 
 bool SpannerBuilder::drawNearSample(Rng &rng, const double *q, double *s, const CSpace &checks) const
@@ -572,6 +697,7 @@ void SpannerBuilder::runSampling(const std::function<bool()> &shouldStop)
         }
         countOutcome(o);
     }
+    stats_.commitChecks = checks_->misses();
     stats_.samplingSeconds = elapsed();
 }
 

@@ -87,6 +87,10 @@ struct BuildStats
     std::uint64_t qualityEnabledAt = 0;  ///< sample index at which quality started (0 = from start)
     std::uint64_t consecutiveFailures = 0;
     std::uint64_t clearedEdges = 0;
+    /// Checks the sequential commit of a parallel sampling phase made itself because its sample's
+    /// pre-check (run against the roadmap before the batch) had not: this process only, not
+    /// checkpointed.
+    std::uint64_t commitChecks = 0;
     std::array<std::uint64_t, static_cast<std::size_t>(SampleOutcome::Count)> outcomes{};
     double latticeSeconds = 0, samplingSeconds = 0;
 };
@@ -214,6 +218,9 @@ private:
     std::vector<Neighbor> within(const double *p, Memo *memo) const;
     /// Pre-checks sample k against the roadmap as it is (const; runs concurrently).
     void prefetch(std::uint64_t k, Prefetched &out) const;
+    /// Into the memo: the motions between q's visible vertices that the connectivity or the
+    /// interface criterion will check if the roadmap near q does not change first.
+    void prefetchEdgeChecks(const Neighborhood &n, const CSpace &checks) const;
     /// One near sample of the quality criterion: a valid state within delta of q that q sees,
     /// or false when every try failed (s then holds the last draw, not to be used).
     bool drawNearSample(Rng &rng, const double *q, double *s, const CSpace &checks) const;

@@ -126,3 +126,34 @@ TEST(Build, TwoThreadsGiveTheSameRoadmapAsOne)
                   0u);
     }
 }
+
+TEST(Build, TheParallelCommitRedoesNoCheckItsPreCheckMade)
+{
+    // With one sample per batch nothing changes between a sample's pre-check and its commit, so
+    // the commit must find every motion it asks for (the visible neighbours, the connectivity
+    // criterion's direct edges, the interface criterion's edge) in the pre-check's memo. Quality
+    // stays off (it draws near samples whose later checks depend on the commit).
+    auto space = paperSpace(3, 3);
+    for (unsigned batch : {1u, 24u})
+    {
+        SpannerParams p;
+        p.algorithm = Algorithm::Bolt;
+        p.switches = BoltSwitches::allOn();
+        p.coverageFailures = 1000000;
+        p.maxSamples = 3000;
+        p.sampleBatch = batch;
+        SpannerBuilder serial(*space, p), parallel(*space, p);
+        TbbExecutor two(2);
+        parallel.setExecutor(&two);
+        serial.build();
+        parallel.build();
+        EXPECT_EQ(roadmapContentHash(parallel.roadmap()), roadmapContentHash(serial.roadmap())) << batch;
+        const auto &o = parallel.stats().outcomes;
+        EXPECT_GT(o[static_cast<std::size_t>(SampleOutcome::InterfaceEdge)], 0u);
+        EXPECT_GT(o[static_cast<std::size_t>(SampleOutcome::ConnectivityDirectEdge)], 0u);
+        if (batch == 1)
+            EXPECT_EQ(parallel.stats().commitChecks, 0u);
+        else  // later samples of a batch see the roadmap change: some checks are redone
+            EXPECT_LT(parallel.stats().commitChecks, parallel.stats().samples);
+    }
+}
