@@ -30,7 +30,7 @@ bolt_module(spanner SOURCES spanner/params.cpp spanner/builder.cpp spanner/query
 bolt_module(eval SOURCES eval/reference.cpp eval/prm_reference.cpp eval/verify.cpp eval/arm_verify.cpp
   PUBLIC_DEPS bolt::spanner bolt::omplbridge
   PRIVATE_DEPS Threads::Threads)
-bolt_module(storage SOURCES storage/roadmap_file.cpp storage/checkpoint_file.cpp PUBLIC_DEPS bolt::spanner PRIVATE_DEPS hdf5::hdf5)
+bolt_module(storage SOURCES storage/roadmap_file.cpp storage/checkpoint_file.cpp PUBLIC_DEPS bolt::graph PRIVATE_DEPS hdf5::hdf5)
 bolt_module(render SOURCES render/render.cpp PUBLIC_DEPS bolt::graph bolt::space PRIVATE_DEPS PkgConfig::CAIRO)
 bolt_module(omplbridge SOURCES omplbridge/ompl_space.cpp omplbridge/spars2_ompl.cpp omplbridge/gnat_index.cpp
   omplbridge/planner_data_file.cpp omplbridge/bolt_planner.cpp PUBLIC_DEPS bolt::spanner

@@ -28,6 +28,7 @@ add_executable(bolt_unit_tests
   unit/omplbridge/test_bolt_planner.cpp
   unit/export/test_text_export.cpp
   unit/util/test_atomic_file.cpp
+  unit/util/test_executor.cpp
   unit/storage/test_roadmap_bounds.cpp)
 # bolt::ompl and hdf5: the OMPL export test loads the file with OMPL itself; the bounds test
 # writes broken files with the HDF5 C API.

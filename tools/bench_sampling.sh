@@ -4,10 +4,12 @@
 # script; prints the 2-thread speedup of the sampling phase (its own seconds, as the build reports
 # them: loading and writing the file are not part of it; wall times are recorded beside them) and
 # whether the roadmaps are identical.
-#   tools/bench_sampling.sh BOLT JOB SAMPLES OUT.json [START.h5] [BATCHES]
+#   tools/bench_sampling.sh BOLT JOB SAMPLES OUT.json [START.h5] [BATCHES] [REPEATS]
 # START.h5: a checkpoint of JOB to continue (default: JOB's tile phase, built first).
+# REPEATS (default 3): 1- and 2-thread runs alternate this many times and each thread count's
+# fastest run counts (this VM's speed drifts by up to 25 % over minutes; a slowdown only adds time).
 set -euo pipefail
-BOLT="$1"; JOB="$2"; SAMPLES="$3"; OUT="$4"; START="${5:-}"; BATCHES="${6:-64}"
+BOLT="$1"; JOB="$2"; SAMPLES="$3"; OUT="$4"; START="${5:-}"; BATCHES="${6:-64}"; REPEATS="${7:-3}"
 TMP=$(mktemp -d)
 jobdir="$(cd "$(dirname "$JOB")" && pwd)"
 staged="$jobdir/.bench-sampling-$$.yaml"   # beside the job: its relative paths stay valid
@@ -26,6 +28,7 @@ fi
 start_samples=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['samples'])" "$TMP/start.json")
 : >"$TMP/rows.jsonl"
 for batch in $BATCHES; do
+  for rep in $(seq "$REPEATS"); do
     for t in 1 2; do
         cp "$START" "$TMP/run.h5"
         budget $((start_samples + SAMPLES)) "$batch"
@@ -41,20 +44,24 @@ print(json.dumps({"threads": t, "sample_batch": batch, "samples": int(sys.argv[6
                   "sampling_seconds": sampling, "vertices": b["vertices"], "edges": b["edges"],
                   "content_hash": b["content_hash"]}))
 PY
-        echo "bench_sampling: batch $batch, $t thread(s): $(tail -1 "$TMP/rows.jsonl")"
+        echo "bench_sampling: batch $batch, run $rep, $t thread(s): $(tail -1 "$TMP/rows.jsonl")"
     done
+  done
 done
 python3 - "$TMP/rows.jsonl" "$OUT" "$JOB" "$START" "$start_samples" <<'PY'
 import json, sys
 rows = [json.loads(l) for l in open(sys.argv[1])]
 res = {"job": sys.argv[3], "start": sys.argv[4], "start_samples": int(sys.argv[5]), "runs": rows, "speedups": []}
 for b in sorted({r["sample_batch"] for r in rows}):
-    one = next(r for r in rows if r["sample_batch"] == b and r["threads"] == 1)
-    two = next(r for r in rows if r["sample_batch"] == b and r["threads"] == 2)
+    runs = [r for r in rows if r["sample_batch"] == b]
+    one = min((r for r in runs if r["threads"] == 1), key=lambda r: r["sampling_seconds"])
+    two = min((r for r in runs if r["threads"] == 2), key=lambda r: r["sampling_seconds"])
     s = one["sampling_seconds"] / two["sampling_seconds"]
-    w = one["wall_seconds"] / two["wall_seconds"]
-    same = one["content_hash"] == two["content_hash"]
-    res["speedups"].append({"sample_batch": b, "speedup": s, "wall_speedup": w, "same_hash": same})
+    w = min(r["wall_seconds"] for r in runs if r["threads"] == 1) / min(r["wall_seconds"] for r in runs if r["threads"] == 2)
+    same = len({r["content_hash"] for r in runs}) == 1
+    res["speedups"].append({"sample_batch": b, "speedup": s, "wall_speedup": w, "same_hash": same,
+                            "repeats": sum(1 for r in runs if r["threads"] == 1),
+                            "one_thread_seconds": one["sampling_seconds"], "two_threads_seconds": two["sampling_seconds"]})
     print(f"bench_sampling: batch {b}: sampling phase 2 threads {s:.2f}x faster than 1 (wall {w:.2f}x), same roadmap: {same}")
 json.dump(res, open(sys.argv[2], "w"), indent=1)
 PY

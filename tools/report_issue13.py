@@ -192,9 +192,12 @@ def report(d):
             one = next(r for r in s["runs"] if r["sample_batch"] == sp_["sample_batch"] and r["threads"] == 1)
             two = next(r for r in s["runs"] if r["sample_batch"] == sp_["sample_batch"] and r["threads"] == 2)
             key = "sampling_seconds" if "sampling_seconds" in one else "wall_seconds"
+            t1 = sp_.get("one_thread_seconds", one[key])
+            t2 = sp_.get("two_threads_seconds", two[key])
+            timed = ("sampling phase" if key == "sampling_seconds" else "wall") + \
+                (f', fastest of {sp_["repeats"]}' if "repeats" in sp_ else ", one run")
             srows.append([os.path.basename(f)[9:-5], f'{s["start_samples"]:,}', f'{one["samples"]:,}',
-                          sp_["sample_batch"], "sampling phase" if key == "sampling_seconds" else "wall",
-                          f'{one[key]:.1f}', f'{two[key]:.1f}', f'{sp_["speedup"]:.2f}x',
+                          sp_["sample_batch"], timed, f'{t1:.1f}', f'{t2:.1f}', f'{sp_["speedup"]:.2f}x',
                           "yes" if sp_["same_hash"] else "NO"])
     if srows:
         parts.append("#### Sampling phase, 1 against 2 threads (tools/bench_sampling.sh)\n\n" + table(

@@ -6,6 +6,7 @@
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_pipeline.h>
+#include <tbb/task_group.h>
 #include <tbb/task_arena.h>
 
 namespace bolt
@@ -43,6 +44,36 @@ void TbbExecutor::parallelFor(std::size_t n, const std::function<void(std::size_
                                   for (std::size_t i = r.begin(); i != r.end(); ++i)
                                       body(i);
                               });
+        });
+}
+
+void TbbExecutor::overlap(const std::function<void()> &fg, std::size_t n,
+                          const std::function<void(std::size_t)> &body) const
+{
+    impl_->arena.execute(
+        [&]
+        {
+            tbb::task_group background;
+            background.run(
+                [&]
+                {
+                    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1),
+                                      [&](const tbb::blocked_range<std::size_t> &r)
+                                      {
+                                          for (std::size_t i = r.begin(); i != r.end(); ++i)
+                                              body(i);
+                                      });
+                });
+            try
+            {
+                fg();
+            }
+            catch (...)
+            {
+                background.wait();
+                throw;
+            }
+            background.wait();
         });
 }
 

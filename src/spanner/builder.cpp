@@ -183,48 +183,6 @@ struct SpannerBuilder::Prefetched
     Memo memo;
 };
 
-const char *sampleOutcomeName(SampleOutcome o)
-{
-    switch (o)
-    {
-        case SampleOutcome::Nothing:
-            return "nothing";
-        case SampleOutcome::CoverageVertex:
-            return "coverage_vertex";
-        case SampleOutcome::ConnectivityVertex:
-            return "connectivity_vertex";
-        case SampleOutcome::ConnectivityDirectEdge:
-            return "connectivity_direct_edge";
-        case SampleOutcome::InterfaceEdge:
-            return "interface_edge";
-        case SampleOutcome::InterfaceVertex:
-            return "interface_vertex";
-        case SampleOutcome::QualityEdge:
-            return "quality_edge";
-        case SampleOutcome::QualityPath:
-            return "quality_path";
-        case SampleOutcome::RepresentativeCoverage:
-            return "representative_coverage";
-        case SampleOutcome::Count:
-            break;
-    }
-    return "unknown";
-}
-
-const char *buildStatusName(BuildStatus s)
-{
-    switch (s)
-    {
-        case BuildStatus::Complete:
-            return "complete";
-        case BuildStatus::BudgetReached:
-            return "budget reached";
-        case BuildStatus::Interrupted:
-            return "interrupted";
-    }
-    return "unknown";
-}
-
 SpannerBuilder::SpannerBuilder(const CSpace &space, SpannerParams params)
     : space_(space),
       params_(std::move(params)),
@@ -531,18 +489,22 @@ bool SpannerBuilder::drawSample(Rng &rng, double *q, const CSpace &checks) const
     return false;
 }
 
-void SpannerBuilder::prefetch(std::uint64_t k, Prefetched &out) const
+void SpannerBuilder::draw(std::uint64_t k, Prefetched &out) const
 {
-    const std::size_t d = space_.dimension();
-    out.q.assign(d, 0.0);
-    out.memo.clear();
+    out.q.assign(space_.dimension(), 0.0);
     out.rng = Rng(params_.seed, k);
-    MemoSpace checks(space_);
-    checks.setMemo(&out.memo);
     // The commit never asks whether q itself is valid: its draws need no memo.
     out.valid = drawSample(out.rng, out.q.data(), space_);
+}
+
+void SpannerBuilder::prefetch(Prefetched &out) const
+{
+    const std::size_t d = space_.dimension();
+    out.memo.clear();
     if (!out.valid)
         return;
+    MemoSpace checks(space_);
+    checks.setMemo(&out.memo);
     const Neighborhood n = findNeighborhood(out.q.data(), checks, &out.memo, true);
     prefetchEdgeChecks(n, checks);
     if (n.visible.empty() || !qualityOn_)
@@ -624,15 +586,12 @@ void SpannerBuilder::countOutcome(SampleOutcome o)
 void SpannerBuilder::runSampling(const std::function<bool()> &shouldStop)
 {
     const auto t0 = std::chrono::steady_clock::now();
-    const std::size_t d = space_.dimension();
-    std::vector<double> q(d);
     const double alreadySpent = stats_.samplingSeconds;
     auto elapsed = [&]
     { return alreadySpent + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
-    const bool parallel = executor_ && executor_->concurrency() > 1;
-    std::vector<Prefetched> batch;
-    std::size_t next = 0;  // next entry of batch to commit
-    while (true)
+    // Called once before every sample: switches the quality criterion on, and says whether the
+    // phase ends here (setting the status).
+    auto stopHere = [&]
     {
         if (!qualityOn_ && stats_.consecutiveFailures >= params_.coverageFailures)
         {
@@ -644,12 +603,12 @@ void SpannerBuilder::runSampling(const std::function<bool()> &shouldStop)
         {
             stats_.status = BuildStatus::Complete;
             complete_ = true;
-            break;
+            return true;
         }
         if (params_.maxSamples && stats_.samples >= params_.maxSamples)
         {
             stats_.status = BuildStatus::BudgetReached;
-            break;
+            return true;
         }
         if ((stats_.samples & 63) == 0)
         {
@@ -657,48 +616,84 @@ void SpannerBuilder::runSampling(const std::function<bool()> &shouldStop)
             if (params_.maxSeconds > 0 && stats_.samplingSeconds >= params_.maxSeconds)
             {
                 stats_.status = BuildStatus::BudgetReached;
-                break;
+                return true;
             }
             if (shouldStop && shouldStop())
             {
                 stats_.status = BuildStatus::Interrupted;
-                break;
+                return true;
             }
         }
-        SampleOutcome o = SampleOutcome::Nothing;
-        if (!parallel)
+        return false;
+    };
+    if (executor_ && executor_->concurrency() > 1)
+        runSamplingBatches(stopHere);
+    else
+    {
+        std::vector<double> q(space_.dimension());
+        while (!stopHere())
         {
+            SampleOutcome o = SampleOutcome::Nothing;
             Rng rng(params_.seed, nextSample_++);
             if (drawSample(rng, q.data(), *checks_))
                 o = processSample(q.data(), rng);
+            countOutcome(o);
         }
-        else
-        {
-            if (next == batch.size())
-            {
-                // Pre-check the next batch against the roadmap as it is now; nothing writes
-                // while the batch runs.
-                g_.settleComponents();
-                batch.resize(params_.sampleBatch);
-                const std::uint64_t base = nextSample_;
-                executor_->parallelFor(batch.size(), [&](std::size_t i) { prefetch(base + i, batch[i]); });
-                next = 0;
-            }
-            Prefetched &p = batch[next++];
-            ++nextSample_;
-            if (p.valid)
-            {
-                memo_ = &p.memo;
-                checks_->setMemo(memo_);
-                o = processSample(p.q.data(), p.rng);
-                checks_->setMemo(nullptr);
-                memo_ = nullptr;
-            }
-        }
-        countOutcome(o);
     }
     stats_.commitChecks = checks_->misses();
     stats_.samplingSeconds = elapsed();
+}
+
+void SpannerBuilder::runSamplingBatches(const std::function<bool()> &stopHere)
+{
+    // Batch k is pre-checked in parallel against the roadmap as it is (nothing writes meanwhile),
+    // then committed in sample order on this thread while the other threads draw batch k + 1's
+    // samples (draws do not read the roadmap). The same decisions as one thread, in the same order.
+    const std::size_t size = params_.sampleBatch;
+    std::vector<Prefetched> batch(size), drawn(size);
+    std::uint64_t drawnBase = 0;
+    bool haveDrawn = false, stop = false;
+    while (!stop && !stopHere())
+    {
+        const std::uint64_t base = nextSample_;
+        const bool reuse = haveDrawn && drawnBase == base;
+        if (reuse)
+            std::swap(batch, drawn);
+        g_.settleComponents();
+        executor_->parallelFor(size,
+                               [&](std::size_t i)
+                               {
+                                   if (!reuse)
+                                       draw(base + i, batch[i]);
+                                   prefetch(batch[i]);
+                               });
+        drawnBase = base + size;
+        haveDrawn = true;
+        auto commit = [&]
+        {
+            for (std::size_t i = 0; i < size; ++i)
+            {
+                if (i > 0 && stopHere())
+                {
+                    stop = true;
+                    return;
+                }
+                Prefetched &p = batch[i];
+                ++nextSample_;
+                SampleOutcome o = SampleOutcome::Nothing;
+                if (p.valid)
+                {
+                    memo_ = &p.memo;
+                    checks_->setMemo(memo_);
+                    o = processSample(p.q.data(), p.rng);
+                    checks_->setMemo(nullptr);
+                    memo_ = nullptr;
+                }
+                countOutcome(o);
+            }
+        };
+        executor_->overlap(commit, size, [&](std::size_t i) { draw(drawnBase + i, drawn[i]); });
+    }
 }
 
 std::vector<Neighbor> SpannerBuilder::within(const double *p, Memo *memo) const

@@ -16,6 +16,9 @@ public:
 
     unsigned concurrency() const override;
     void parallelFor(std::size_t n, const std::function<void(std::size_t)> &body) const override;
+    /// A tbb::task_group runs body's parallel_for while the caller runs fg, then joins it.
+    void overlap(const std::function<void()> &fg, std::size_t n,
+                 const std::function<void(std::size_t)> &body) const override;
     /// tbb::parallel_pipeline: a serial input filter, a parallel work filter and a serial
     /// in-order finish filter, with at most `window` live tokens.
     std::uint64_t orderedStream(std::uint64_t n, std::size_t window,

@@ -45,91 +45,11 @@
 #include "bolt/lattice/tile.hpp"
 #include "bolt/space/cspace.hpp"
 #include "bolt/spanner/params.hpp"
+#include "bolt/spanner/state.hpp"
 
 namespace bolt
 {
 class Rng;
-
-/// What one sample did to the roadmap.
-enum class SampleOutcome : std::uint8_t
-{
-    Nothing = 0,
-    CoverageVertex,
-    ConnectivityVertex,
-    ConnectivityDirectEdge,  ///< Bolt: components joined without a new vertex
-    InterfaceEdge,
-    InterfaceVertex,
-    QualityEdge,
-    QualityPath,
-    RepresentativeCoverage,  ///< a near sample nobody sees became a coverage vertex
-    Count
-};
-const char *sampleOutcomeName(SampleOutcome o);
-
-enum class BuildStatus
-{
-    Complete,       ///< M consecutive failures reached
-    BudgetReached,  ///< stopped on max_samples or max_seconds
-    Interrupted     ///< the stop callback asked to stop
-};
-const char *buildStatusName(BuildStatus s);
-
-struct BuildStats
-{
-    BuildStatus status = BuildStatus::Complete;
-    std::uint64_t samples = 0;           ///< random samples processed
-    std::uint64_t latticePoints = 0;     ///< lattice points examined
-    std::uint64_t latticeVertices = 0;   ///< valid ones (added unless lattice.thin drops them)
-    std::uint64_t latticeEdges = 0;      ///< lattice-neighbour edges added
-    std::uint64_t latticeMotions = 0;    ///< motion checks of the tile phase
-    std::uint64_t tilesTotal = 0;        ///< tiles of the lattice
-    std::uint64_t tilesDone = 0;         ///< tiles merged
-    std::uint64_t qualityEnabledAt = 0;  ///< sample index at which quality started (0 = from start)
-    std::uint64_t consecutiveFailures = 0;
-    std::uint64_t clearedEdges = 0;
-    /// Checks the sequential commit of a parallel sampling phase made itself because its sample's
-    /// pre-check (run against the roadmap before the batch) had not: this process only, not
-    /// checkpointed.
-    std::uint64_t commitChecks = 0;
-    std::array<std::uint64_t, static_cast<std::size_t>(SampleOutcome::Count)> outcomes{};
-    double latticeSeconds = 0, samplingSeconds = 0;
-};
-
-/// Interface data of vertex v for its neighbour pair (r, r'), r < r' (SPARS2's "pair points"):
-/// pointA near v on the interface with r and sigmaA on r's side, likewise B for r'.
-struct InterfaceData
-{
-    bool hasA = false, hasB = false;
-    std::vector<double> pointA, sigmaA, pointB, sigmaB;
-    double d = 0;  ///< |sigmaA - sigmaB| when both are set
-};
-
-/// One vertex's interface data for one neighbour pair, as a checkpoint stores it.
-struct InterfaceRecord
-{
-    VertexId v = 0, r = 0, rp = 0;  ///< r < rp
-    InterfaceData data;
-};
-
-/// Everything a builder holds besides its roadmap, so that a build can stop anywhere between two
-/// units of work (a merged tile, a committed sample) and continue to exactly the roadmap an
-/// uninterrupted build gives (checkpoints, bolt/storage/checkpoint_file.hpp). Random samples
-/// come from per-sample streams, so the next sample index is the whole RNG position.
-struct SpannerState
-{
-    BuildStats stats;
-    bool qualityOn = true;
-    bool latticeDone = false;
-    bool complete = false;  ///< sampling reached M consecutive failures: nothing left to do
-    std::uint64_t nextSample = 0;
-    std::vector<InterfaceRecord> interfaces;  ///< sorted by (v, r, rp)
-    std::vector<std::uint64_t> bridged;       ///< pairs joined by a quality path, (r << 32) | r', r < r', sorted
-    /// Tile phase only: lattice index -> vertex of the lattice points merged so far, sorted.
-    std::vector<std::pair<std::uint64_t, VertexId>> latticeIds;
-    /// A spooled tile phase (SpannerBuilder::setTileSpool): the tiles done so far are in the
-    /// spool, not in the roadmap (then equal to stats.tilesDone; 0 otherwise).
-    std::uint64_t spooledTiles = 0;
-};
 
 class Executor;
 class TileSpool;
@@ -216,8 +136,12 @@ private:
     /// Vertices within Delta of p; a memo that searched p before only extends its list with
     /// the vertices added since.
     std::vector<Neighbor> within(const double *p, Memo *memo) const;
-    /// Pre-checks sample k against the roadmap as it is (const; runs concurrently).
-    void prefetch(std::uint64_t k, Prefetched &out) const;
+    /// Draws sample k into out (reads nothing of the roadmap; runs concurrently).
+    void draw(std::uint64_t k, Prefetched &out) const;
+    /// Pre-checks the drawn sample against the roadmap as it is (const; runs concurrently).
+    void prefetch(Prefetched &out) const;
+    /// The sampling phase on more than one thread (runSampling's loop); stopHere as there.
+    void runSamplingBatches(const std::function<bool()> &stopHere);
     /// Into the memo: the motions between q's visible vertices that the connectivity or the
     /// interface criterion will check if the roadmap near q does not change first.
     void prefetchEdgeChecks(const Neighborhood &n, const CSpace &checks) const;

@@ -1,12 +1,12 @@
 #pragma once
 // Checkpoints (layout in docs/FORMAT.md): a roadmap file (bolt/storage/roadmap_file.hpp) plus a
-// /checkpoint group holding the builder state (bolt/spanner/builder.hpp SpannerState), the
+// /checkpoint group holding the builder state (bolt/spanner/state.hpp SpannerState), the
 // insertion order of the edges, and the identity of the build. Any roadmap reader can read a
 // checkpoint as the roadmap built so far. Written crash-safely like roadmap files.
 #include <cstdint>
 #include <string>
 
-#include "bolt/spanner/builder.hpp"
+#include "bolt/spanner/state.hpp"
 #include "bolt/storage/roadmap_file.hpp"
 #include "bolt/util/status.hpp"
 

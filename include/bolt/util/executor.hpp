@@ -18,6 +18,10 @@ public:
     virtual unsigned concurrency() const = 0;
     /// Calls body(i) for every i in [0, n), possibly concurrently; returns when all are done.
     virtual void parallelFor(std::size_t n, const std::function<void(std::size_t)> &body) const = 0;
+    /// Runs fg() on the calling thread while body(i), i in [0, n), runs on the other threads (and
+    /// on this one once fg has returned); returns when both are done.
+    virtual void overlap(const std::function<void()> &fg, std::size_t n,
+                         const std::function<void(std::size_t)> &body) const = 0;
     /// Streams n items through work, at most `window` at a time, and hands them to finish in
     /// item order 0, 1, ... on one thread at a time. Item i uses slot i % window of buffers the
     /// caller owns: no two live items share a slot. When finish returns false no further item is
@@ -37,6 +41,12 @@ public:
     {
         for (std::size_t i = 0; i < n; ++i)
             body(i);
+    }
+    void overlap(const std::function<void()> &fg, std::size_t n,
+                 const std::function<void(std::size_t)> &body) const override
+    {
+        fg();
+        parallelFor(n, body);
     }
     std::uint64_t orderedStream(std::uint64_t n, std::size_t window,
                                 const std::function<void(std::uint64_t, std::size_t)> &work,
