@@ -1,7 +1,9 @@
 # One static library per module; dependencies point one way:
 #   util <- space <- lattice, graph <- spanner <- eval <- run
+#   graph <- storage (HDF5 only here: roadmap files, and checkpoints of the spanner's state as data)
+#   spanner, storage <- checkpoint (the checkpointed build) <- run
 #   parallel (TBB only here: the Executor of util/executor.hpp)
-#   storage (HDF5 only here), render (cairo only here), omplbridge (OMPL only here)
+#   render (cairo only here), omplbridge (OMPL only here)
 #   export (GraphML, CSV) <- storage
 function(bolt_module name)
   cmake_parse_arguments(M "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
@@ -35,12 +37,15 @@ bolt_module(render SOURCES render/render.cpp PUBLIC_DEPS bolt::graph bolt::space
 bolt_module(omplbridge SOURCES omplbridge/ompl_space.cpp omplbridge/spars2_ompl.cpp omplbridge/gnat_index.cpp
   omplbridge/planner_data_file.cpp omplbridge/bolt_planner.cpp PUBLIC_DEPS bolt::spanner
   PRIVATE_DEPS bolt::ompl bolt::storage)
+# checkpoint: a build that checkpoints itself (resume or refuse, the tile spool, the checkpoint
+# schedule and its forked writer, stop requests): the spanner's state written through storage.
+bolt_module(checkpoint SOURCES checkpoint/checkpointed_build.cpp PUBLIC_DEPS bolt::spanner bolt::storage)
 # export: GraphML and CSV text exports of a stored roadmap (no third-party library; the OMPL
 # export is in omplbridge).
 bolt_module(export SOURCES export/graphml.cpp export/csv.cpp PUBLIC_DEPS bolt::storage)
 bolt_module(run SOURCES run/job.cpp run/commands.cpp run/bench.cpp run/progress.cpp run/signals.cpp run/export_command.cpp
   run/query_command.cpp run/verify_command.cpp run/build_setup.cpp run/estimate_command.cpp run/spars2_command.cpp run/arm_render_command.cpp run/command_support.cpp run/composite_command.cpp
-  PUBLIC_DEPS bolt::eval bolt::storage bolt::export bolt::render bolt::omplbridge bolt::collision bolt::parallel
+  PUBLIC_DEPS bolt::eval bolt::checkpoint bolt::storage bolt::export bolt::render bolt::omplbridge bolt::collision bolt::parallel
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json TBB::tbb)
 # The application layer's headers (the CLI commands, job files, progress, signals, bench) are
 # not part of the installed API: they live with the module, not under include/.
@@ -60,7 +65,7 @@ add_library(bolt_all INTERFACE)
 add_library(bolt::bolt ALIAS bolt_all)
 set_target_properties(bolt_all PROPERTIES EXPORT_NAME bolt)
 target_link_libraries(bolt_all INTERFACE bolt_util bolt_space bolt_graph bolt_lattice bolt_parallel bolt_spanner
-  bolt_eval bolt_storage bolt_render bolt_omplbridge bolt_export bolt_robot bolt_collision)
+  bolt_eval bolt_storage bolt_checkpoint bolt_render bolt_omplbridge bolt_export bolt_robot bolt_collision)
 install(TARGETS bolt_all bolt_warnings EXPORT boltTargets)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/bolt DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT boltTargets NAMESPACE bolt:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bolt)

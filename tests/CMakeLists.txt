@@ -17,6 +17,7 @@ add_executable(bolt_unit_tests
   unit/storage/test_composite_file.cpp
   unit/storage/test_roadmap_file.cpp
   unit/storage/test_checkpoint_file.cpp
+  unit/checkpoint/test_checkpointed_build.cpp
   unit/run/test_job.cpp
   unit/run/test_progress.cpp
   unit/eval/test_reference.cpp

@@ -33,7 +33,7 @@ for batch in $BATCHES; do
         cp "$START" "$TMP/run.h5"
         budget $((start_samples + SAMPLES)) "$batch"
         s0=$(date +%s.%N)
-        "$BOLT" build "$staged" --out "$TMP/run.h5" --threads "$t" --progress none --json >"$TMP/b.json" 2>/dev/null
+        "$BOLT" build "$staged" --out "$TMP/run.h5" --threads "$t" --progress none --json >"$TMP/b.json" 2>"$TMP/b.err" || { echo "bench_sampling: the build failed:"; cat "$TMP/b.err"; exit 1; }
         s1=$(date +%s.%N)
         python3 - "$TMP/b.json" "$t" "$batch" "$s0" "$s1" "$SAMPLES" "$TMP/start.json" >>"$TMP/rows.jsonl" <<'PY'
 import json, sys

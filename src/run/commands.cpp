@@ -2,7 +2,6 @@
 
 #include "bolt/parallel/tbb_executor.hpp"
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <array>
@@ -21,7 +20,7 @@
 #include "bolt/run/progress.hpp"
 #include "bolt/run/signals.hpp"
 #include "bolt/spanner/builder.hpp"
-#include "bolt/lattice/tile_spool.hpp"
+#include "bolt/checkpoint/checkpointed_build.hpp"
 #include "bolt/storage/checkpoint_file.hpp"
 #include "bolt/storage/roadmap_file.hpp"
 #include "bolt/util/atomic_file.hpp"
@@ -98,16 +97,30 @@ std::string buildIdentity(const Built &b)
     return h.hex();
 }
 
-double unixNow()
-{
-    return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
 double monotonicNow()
 {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 using detail::metadataOf;
+
+/// What the progress display shows of a build now.
+ProgressSnapshot progressSnapshot(const SpannerBuilder &builder, std::uint64_t maxFailures)
+{
+    const BuildStats &st = builder.stats();
+    ProgressSnapshot p;
+    p.phase = builder.latticeDone() ? "sampling" : "tiles";
+    p.tilesDone = st.tilesDone;
+    p.tilesTotal = st.tilesTotal;
+    // a spooled tile phase holds its vertices and edges in the spool, not the roadmap
+    p.vertices = std::max<std::uint64_t>(builder.roadmap().numVertices(), st.latticeVertices);
+    p.edges = std::max<std::uint64_t>(builder.roadmap().numEdges(), st.latticeEdges);
+    p.samples = st.samples;
+    p.failures = st.consecutiveFailures;
+    p.maxFailures = maxFailures;
+    p.elapsed = st.latticeSeconds + st.samplingSeconds;
+    return p;
+}
 
 /// Loads a roadmap and the job's space, and checks they belong together.
 struct Loaded
@@ -222,77 +235,89 @@ void printBuild(const Built &b, const std::string &outPath, const std::string &h
 }
 }  // namespace
 
-double checkpointDelay(double interval, double writeSeconds, double maxOverhead)
-{
-    if (!(maxOverhead > 0))
-        return interval;
-    return std::max(interval, writeSeconds / maxOverhead);
-}
-
-double predictWriteSeconds(double bytes, double lastBytes, double lastSeconds)
-{
-    const double rate = lastBytes > 0 && lastSeconds > 0 ? lastBytes / lastSeconds : 100e6;
-    return bytes / rate;
-}
-
-double checkpointBytes(std::size_t dimension, std::size_t vertices, std::size_t edges)
-{
-    return static_cast<double>(vertices) * static_cast<double>(8 * dimension + 1) + 32.0 * static_cast<double>(edges);
-}
-
 namespace
 {
-/// Where the tile spool of a checkpoint `out` lives (docs/FORMAT.md "Tile spool").
-std::string tileSpoolPath(const std::string &out)
+Result<ProgressMode> progressMode(const std::string &flag)
 {
-    return out + ".tiles";
+    if (flag == "bar" || (flag == "auto" && ::isatty(STDERR_FILENO)))
+        return ProgressMode::Bar;
+    if (flag == "lines" || flag == "auto")
+        return ProgressMode::Lines;
+    if (flag == "none")
+        return ProgressMode::None;
+    return Status::error("--progress", "value", "must be auto, bar, lines or none");
 }
 
-/// The tile spool of a build writing `out` (lattice.spool; docs/FORMAT.md "Tile spool"): the one a
-/// restored spooled tile phase counts on (verified and cut back to its tiles), a new one for a tile
-/// phase the job spools and that has not begun, or none (a stale OUT.tiles is removed). Set on the
-/// builder. Errors name OUT.tiles and the field.
-Result<std::unique_ptr<TileSpoolFile>> setUpSpool(const Built &b, SpannerBuilder &builder, const std::string &out,
-                                                  const std::string &identity, std::ostream &err)
+CheckpointedBuildOptions buildOptions(const BuildCommand &c, const Built &b)
 {
-    const std::string path = tileSpoolPath(out);
-    std::unique_ptr<TileSpoolFile> spool;
-    const bool jobSpools = b.job.run.spoolTiles && b.job.params.switches.lattice && !builder.latticeDone();
-    if (const std::uint64_t n = builder.spooledTiles(); n > 0)
-    {
-        auto sp = TileSpoolFile::open(path, identity, b.cspace->dimension(), n);
-        if (!sp)
-            return Status::error(
-                sp.status().file(), sp.status().field(),
-                sp.status().message() + "; " + out + " needs it to resume and is left as it is (--fresh starts over)");
-        spool = std::move(*sp);
-        if (!b.job.run.spoolTiles)
-            err << "bolt: warning: continuing the tile phase through " << path
-                << " (lattice.spool was on when it began)\n";
-    }
-    else if (jobSpools && builder.stats().tilesDone > 0)
-        err << "bolt: warning: lattice.spool ignored: the tile phase of " << out << " began without a spool\n";
-    else if (jobSpools)
-    {
-        auto sp = TileSpoolFile::create(path, identity, b.cspace->dimension());
-        if (!sp)
-            return sp.status();
-        spool = std::move(*sp);
-    }
-    std::error_code ec;
-    if (!spool && std::filesystem::exists(path, ec))
-        std::filesystem::remove(path, ec);  // of an earlier build of this file: nobody counts on it
-    builder.setTileSpool(spool.get());
-    return spool;
+    CheckpointedBuildOptions o;
+    o.out = c.out;
+    o.identity = buildIdentity(b);
+    o.metadata = metadataOf(b);
+    o.maxFailures = b.job.params.maxFailures;
+    o.coverageFailures = b.job.params.coverageFailures;
+    o.fresh = c.fresh;
+    o.interval = c.checkpointInterval ? *c.checkpointInterval : b.job.run.checkpointInterval;
+    o.maxOverhead = c.checkpointMaxOverhead ? *c.checkpointMaxOverhead : b.job.run.checkpointMaxOverhead;
+    o.backgroundWrites = c.backgroundWrites;
+    o.spoolTiles = b.job.run.spoolTiles;
+    return o;
 }
 
+/// What the build shows on the way: progress, resume and checkpoint events, warnings; and what
+/// stops it (signals) and what a forked writer must do first (drop the lock, die with the build).
+CheckpointedBuildHooks buildHooks(const Built &b, ProgressReporter &progress, const StopSignals &signals,
+                                  OutputLock &lock, std::ostream &err)
+{
+    CheckpointedBuildHooks h;
+    const SpannerBuilder &builder = *b.builder;
+    const std::uint64_t maxFailures = b.job.params.maxFailures;
+    h.atBoundary = [&builder, &progress, maxFailures]
+    { progress.update(progressSnapshot(builder, maxFailures), monotonicNow()); };
+    h.stopRequested = [&signals] { return signals.requested(); };
+    h.onWarning = [&err](const std::string &line) { err << "bolt: warning: " << line << "\n"; };
+    h.onResume = [&progress](const ResumeEvent &e)
+    {
+        char secs[96];
+        std::snprintf(secs, sizeof secs, "read %.2f s, restored %.2f s", e.readSeconds, e.restoreSeconds);
+        progress.event({{"event", "resume"},
+                        {"path", e.path},
+                        {"phase", e.phase},
+                        {"tiles_done", e.tilesDone},
+                        {"samples", e.samples},
+                        {"vertices", e.vertices},
+                        {"read_s", e.readSeconds},
+                        {"restore_s", e.restoreSeconds}},
+                       "bolt: resuming " + e.path + " (" + e.phase + ", " + std::to_string(e.tilesDone) + " tiles, " +
+                           std::to_string(e.samples) + " samples, " + std::to_string(e.vertices) + " vertices; " +
+                           secs + ")",
+                       true);
+    };
+    h.onCheckpoint = [&progress](const CheckpointEvent &e)
+    {
+        char human[192];
+        std::snprintf(human, sizeof human, "bolt: checkpoint %llu written to %s%s (%.2f s, %.1f MB)",
+                      static_cast<unsigned long long>(e.writes), e.path.c_str(),
+                      e.background ? " in the background" : "", e.seconds, static_cast<double>(e.bytes) / 1e6);
+        nlohmann::json j{{"event", "checkpoint"}, {"path", e.path},   {"writes", e.writes}, {"seconds", e.seconds},
+                         {"bytes", e.bytes},      {"phase", e.phase}, {"status", e.status}};
+        if (e.background)
+            j["background"] = true;
+        progress.event(j, human);
+    };
+    h.inWriterChild = [&lock](int parent)
+    {
+        lock.closeInChild();  // the build's lock is the parent's alone
+        return StopSignals::becomeWriterChild(parent);
+    };
+    return h;
+}
 }  // namespace
 
 int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
 {
-    const Status outOk = checkOutput(c.out);
-    if (!outOk)
-        return bad(err, outOk);
+    if (const Status st = checkOutput(c.out); !st)
+        return bad(err, st);
     // One writer per file (a job submitted twice, two ranks misconfigured): held until we exit.
     auto lock = OutputLock::acquire(c.out, "bolt build " + c.job);
     if (!lock)
@@ -301,285 +326,34 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
     if (!prepared)
         return bad(err, prepared.status());
     Built &b = *prepared;
-    SpannerBuilder &builder = *b.builder;
-    const double interval = c.checkpointInterval ? *c.checkpointInterval : b.job.run.checkpointInterval;
-    const double maxOverhead = c.checkpointMaxOverhead ? *c.checkpointMaxOverhead : b.job.run.checkpointMaxOverhead;
-    double lastWriteSeconds = 0, lastWriteBytes = 0;  // the last checkpoint (stretches the interval)
-    auto currentBytes = [&]
-    {
-        const Roadmap &g = builder.roadmap();
-        return checkpointBytes(g.dimension(), g.numVertices(), g.numEdges());
-    };
-    auto nextDelay = [&]
-    {
-        return checkpointDelay(interval, predictWriteSeconds(currentBytes(), lastWriteBytes, lastWriteSeconds),
-                               maxOverhead);
-    };
-    ProgressMode mode = ProgressMode::None;
-    if (c.progress == "bar" || (c.progress == "auto" && ::isatty(STDERR_FILENO)))
-        mode = ProgressMode::Bar;
-    else if (c.progress == "lines" || c.progress == "auto")
-        mode = ProgressMode::Lines;
-    else if (c.progress != "none")
-        return bad(err, Status::error("--progress", "value", "must be auto, bar, lines or none"));
-    ProgressReporter progress(err, mode, mode == ProgressMode::Bar ? 0.5 : b.job.run.progressInterval);
-
-    CheckpointInfo info;
-    info.buildHash = buildIdentity(b);
-    info.maxFailures = b.job.params.maxFailures;
-    info.coverageFailures = b.job.params.coverageFailures;
-    removeStaleTempFiles(c.out);
-    std::uint64_t samplesBefore = 0, tilesBefore = 0;
-    nlohmann::json resumeEvent;
-    std::string resumeLine;
-    if (!c.fresh && std::filesystem::exists(c.out))
-    {
-        // Resume, or refuse: a file we cannot resume is never overwritten without --fresh.
-        const double tRead = monotonicNow();
-        auto ck = readCheckpointFile(c.out);
-        if (!ck)
-            return bad(err,
-                       Status::error(ck.status().file(), ck.status().field(),
-                                     ck.status().message() + "; not resumed and left as it is (--fresh starts over)"));
-        if (ck->info.buildHash != info.buildHash)
-            return bad(err, Status::error(c.out, "/checkpoint@build_hash",
-                                          "belongs to another build (" + ck->info.buildHash + ", this job is " +
-                                              info.buildHash +
-                                              "); left as it is (--fresh starts over, or pick another --out)"));
-        info.writes = ck->info.writes;
-        samplesBefore = ck->state.stats.samples;
-        tilesBefore = ck->state.stats.tilesDone;
-        const std::string phase = ck->info.phase;
-        const double tRestore = monotonicNow();
-        try
-        {
-            builder.restore(std::move(ck->file.roadmap), std::move(ck->state));
-        }
-        catch (const std::invalid_argument &e)
-        {
-            return bad(err, Status::error(c.out, "/checkpoint", e.what()));
-        }
-        const double tDone = monotonicNow();
-        char secs[96];
-        std::snprintf(secs, sizeof secs, "read %.2f s, restored %.2f s", tRestore - tRead, tDone - tRestore);
-        resumeEvent = {{"event", "resume"},
-                       {"path", c.out},
-                       {"phase", phase},
-                       {"tiles_done", tilesBefore},
-                       {"samples", samplesBefore},
-                       {"vertices", builder.roadmap().numVertices()},
-                       {"read_s", tRestore - tRead},
-                       {"restore_s", tDone - tRestore}};
-        resumeLine = "bolt: resuming " + c.out + " (" + phase + ", " + std::to_string(tilesBefore) + " tiles, " +
-                     std::to_string(samplesBefore) + " samples, " + std::to_string(builder.roadmap().numVertices()) +
-                     " vertices; " + secs + ")";
-    }
-    auto spooled = setUpSpool(b, builder, c.out, info.buildHash, err);
-    if (!spooled)
-        return bad(err, spooled.status());  // before the resume notice: a refusal is one line
-    std::unique_ptr<TileSpoolFile> spool = std::move(*spooled);
-    if (!resumeLine.empty())
-        progress.event(resumeEvent, resumeLine, true);
-    auto dropSpoolIfMerged = [&]
-    {
-        if (spool && builder.spooledTiles() == 0)
-        {
-            const std::string path = spool->path();
-            spool.reset();
-            std::error_code ec;
-            std::filesystem::remove(path, ec);
-        }
-    };
-
+    const auto mode = progressMode(c.progress);
+    if (!mode)
+        return bad(err, mode.status());
+    ProgressReporter progress(err, *mode, *mode == ProgressMode::Bar ? 0.5 : b.job.run.progressInterval);
     StopSignals signals;
-    Status writeError = Status::ok();
-    double lastWrite = monotonicNow();
-    auto runningPhase = [&] { return builder.latticeDone() ? "sampling" : "tiles"; };
-    auto snapshot = [&]
-    {
-        const BuildStats &st = builder.stats();
-        ProgressSnapshot p;
-        p.phase = runningPhase();
-        p.tilesDone = st.tilesDone;
-        p.tilesTotal = st.tilesTotal;
-        // a spooled tile phase holds its vertices and edges in the spool, not the roadmap
-        p.vertices = std::max<std::uint64_t>(builder.roadmap().numVertices(), st.latticeVertices);
-        p.edges = std::max<std::uint64_t>(builder.roadmap().numEdges(), st.latticeEdges);
-        p.samples = st.samples;
-        p.failures = st.consecutiveFailures;
-        p.maxFailures = b.job.params.maxFailures;
-        p.elapsed = st.latticeSeconds + st.samplingSeconds;
-        return p;
-    };
-    // Writes the builder as it is now, counting the write in `inf` (the child's copy, or info).
-    auto writeNow = [&](const std::string &status, CheckpointInfo &inf)
-    {
-        if (spool && builder.spooledTiles() > 0)
-            if (const Status st = spool->sync(); !st)
-                return st;  // the checkpoint must not count tiles that are not on disk
-        RoadmapMetadata meta = metadataOf(b);
-        meta.buildStatus = status;
-        const SpannerState state = builder.state();
-        inf.phase = checkpointPhase(state);
-        ++inf.writes;
-        inf.writtenAt = unixNow();
-        return writeCheckpointFile(c.out, builder.roadmap(), meta, inf, state);
-    };
-    auto reportCheckpoint = [&](double seconds, double bytesEstimate, const std::string &status, bool background)
-    {
-        lastWriteSeconds = seconds;
-        lastWriteBytes = bytesEstimate;
-        std::error_code ec;
-        const auto bytes = std::filesystem::file_size(c.out, ec);
-        char human[192];
-        std::snprintf(human, sizeof human, "bolt: checkpoint %llu written to %s%s (%.2f s, %.1f MB)",
-                      static_cast<unsigned long long>(info.writes), c.out.c_str(),
-                      background ? " in the background" : "", seconds, static_cast<double>(bytes) / 1e6);
-        nlohmann::json e{{"event", "checkpoint"}, {"path", c.out},       {"writes", info.writes}, {"seconds", seconds},
-                         {"bytes", bytes},        {"phase", info.phase}, {"status", status}};
-        if (background)
-            e["background"] = true;
-        progress.event(e, human);
-    };
-    auto writeCheckpoint = [&](const std::string &status)
-    {
-        const double t0 = monotonicNow();
-        const Status st = writeNow(status, info);
-        lastWrite = monotonicNow();
-        if (!st)
-        {
-            --info.writes;
-            return st;
-        }
-        reportCheckpoint(lastWrite - t0, currentBytes(), status, false);
-        return st;
-    };
-    // Periodic checkpoints are written by a forked child from its copy-on-write snapshot of
-    // the builder, so the build does not stall for the write (the tile pipeline would drain:
-    // +21 % wall time at a 30 s interval on a 1.6M-vertex build, docs/BENCHMARKS.md). The child
-    // dies with the parent, cleaning its temp file (StopSignals::becomeWriterChild), uses no
-    // threads, and reports through its exit code; at most one is in flight, and it is reaped
-    // before any other write.
-    pid_t writer = -1;
-    double writerStart = 0, writerBytes = 0;
-    auto reapWriter = [&](bool block)
-    {
-        if (writer < 0)
-            return;
-        int status = 0;
-        const pid_t r = ::waitpid(writer, &status, block ? 0 : WNOHANG);
-        if (r == 0)
-            return;  // still writing
-        writer = -1;
-        if (r > 0 && WIFEXITED(status) && WEXITSTATUS(status) == StopSignals::kWriterStopped)
-            return;  // stopped by a signal with the build: nothing written, the build writes its own
-        if (r < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
-        {
-            writeError = Status::error(c.out, "file", "the checkpoint write failed (see above)");
-            return;
-        }
-        ++info.writes;
-        reportCheckpoint(monotonicNow() - writerStart, writerBytes, "in progress", true);
-    };
-    auto startWriter = [&]
-    {
-        const pid_t parent = ::getpid();
-        const pid_t pid = ::fork();
-        if (pid < 0)
-            return writeCheckpoint("in progress");  // no fork: write here
-        if (pid == 0)
-        {
-            lock->closeInChild();  // the build's lock is the parent's alone
-            if (!StopSignals::becomeWriterChild(parent))
-                ::_exit(1);
-            CheckpointInfo mine = info;
-            const Status st = writeNow("in progress", mine);
-            if (!st)
-            {
-                const std::string line = "bolt: error: " + st.toString() + "\n";
-                [[maybe_unused]] const auto n = ::write(STDERR_FILENO, line.data(), line.size());
-            }
-            ::_exit(st ? 0 : 1);
-        }
-        writer = pid;
-        writerStart = monotonicNow();
-        writerBytes = currentBytes();
-        info.phase = runningPhase();
-        return Status::ok();
-    };
-    // Polled between units of work (a merged tile, every 64 samples): the state is consistent.
-    auto atBoundary = [&]
-    {
-        progress.update(snapshot(), monotonicNow());
-        reapWriter(false);
-        if (!writeError)
-            return true;  // stop cleanly: the previous checkpoint is intact
-        if (signals.requested())
-            return true;
-        if (interval > 0 && writer < 0 && monotonicNow() - lastWrite >= nextDelay())
-        {
-            lastWrite = monotonicNow();
-            writeError = c.backgroundWrites ? startWriter() : writeCheckpoint("in progress");
-            if (!writeError)
-                return true;
-        }
-        return false;
-    };
-
-    const bool wasLatticeDone = builder.latticeDone();
-    try
-    {
-        builder.runLattice(atBoundary);
-    }
-    catch (const std::runtime_error &e)  // the spool's reads and writes
-    {
-        writeError = Status::error(tileSpoolPath(c.out), "file", e.what());
-    }
-    if (writeError.isOk() && builder.latticeDone() && !signals.requested())
-    {
-        reapWriter(true);
-        if (writeError.isOk() && !wasLatticeDone && builder.stats().tilesDone > 0)
-            writeError = writeCheckpoint("in progress");  // end of the tile phase
-        if (writeError.isOk())
-        {
-            dropSpoolIfMerged();  // that checkpoint holds the merged roadmap
-            builder.runSampling(atBoundary);
-        }
-    }
-    b.stats = builder.stats();
-    reapWriter(true);             // its rename must come before ours
-    removeStaleTempFiles(c.out);  // e.g. of a writer killed with an earlier run
-    progress.update(snapshot(), monotonicNow(), true);
+    CheckpointedBuild build(*b.builder, buildOptions(c, b), buildHooks(b, progress, signals, *lock, err));
+    const BuildReport r = build.run();
+    if (r.outcome == BuildReport::Outcome::Refused)
+        return bad(err, r.error);
+    b.stats = r.stats;
+    progress.update(progressSnapshot(*b.builder, b.job.params.maxFailures), monotonicNow(), true);
     progress.finish();
-    if (!writeError)
+    if (r.outcome == BuildReport::Outcome::Failed)
     {
-        err << "bolt: error: " << writeError.toString() << "; the build stopped, "
-            << (info.writes ? "the last checkpoint " + c.out + " is intact" : "no checkpoint was written") << "\n";
+        err << "bolt: error: " << r.error.toString() << "\n";
         return kExitFailure;
     }
-    const bool unchanged = b.stats.samples == samplesBefore && b.stats.tilesDone == tilesBefore && info.writes > 0;
-    if (!unchanged || b.stats.status == BuildStatus::Interrupted)
+    if (r.outcome == BuildReport::Outcome::Interrupted)
     {
-        const Status w = writeCheckpoint(buildStatusName(b.stats.status));
-        if (!w)
-        {
-            err << "bolt: error: " << w.toString() << "; "
-                << (info.writes ? "the last checkpoint " + c.out + " is intact" : "no checkpoint was written") << "\n";
-            return kExitFailure;
-        }
-    }
-    dropSpoolIfMerged();
-    if (b.stats.status == BuildStatus::Interrupted)
-    {
-        err << "bolt: stopped by " << StopSignals::name(signals.signal()) << " after " << b.stats.tilesDone
-            << " tiles and " << b.stats.samples << " samples; checkpoint " << c.out
+        err << "bolt: stopped by " << StopSignals::name(signals.signal()) << " after " << r.stats.tilesDone
+            << " tiles and " << r.stats.samples << " samples; checkpoint " << c.out
             << " written: run the same command to resume\n";
         return kExitInterrupted;
     }
-    if (unchanged)
-        err << "bolt: " << c.out << " is already " << buildStatusName(b.stats.status)
+    if (r.outcome == BuildReport::Outcome::AlreadyDone)
+        err << "bolt: " << c.out << " is already " << buildStatusName(r.stats.status)
             << " for this job; nothing to do\n";
-    printBuild(b, c.out, roadmapContentHash(builder.roadmap()), c.json, out);
+    printBuild(b, c.out, r.contentHash, c.json, out);
     return kExitOk;
 }
 

@@ -62,6 +62,7 @@ public:
     ~SpannerBuilder();
 
     const SpannerParams &params() const { return params_; }
+    const CSpace &space() const { return space_; }
     const DerivedParams &derived() const { return derived_; }
     const Roadmap &roadmap() const { return g_; }
     const NearestNeighbors &nearest() const { return nn_; }

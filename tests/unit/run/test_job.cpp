@@ -110,21 +110,6 @@ TEST(Job, CheckpointAndProgressKeys)
     EXPECT_EQ(field(base + "progress:\n  interval: 0\n"), "progress.interval");
 }
 
-TEST(Job, CheckpointIntervalStretchesToBoundTheOverhead)
-{
-    EXPECT_DOUBLE_EQ(checkpointDelay(300, 0.5, 0.01), 300);    // small roadmap: the interval
-    EXPECT_DOUBLE_EQ(checkpointDelay(300, 12.0, 0.01), 1200);  // 12 s writes: 1 % of 1200 s
-    EXPECT_DOUBLE_EQ(checkpointDelay(300, 0.0, 0.01), 300);    // nothing written yet
-    EXPECT_DOUBLE_EQ(checkpointDelay(0.3, 0.05, 1.0), 0.3);
-    // The write is predicted from the roadmap's size, at the last write's rate: the first
-    // periodic checkpoint of a fast-growing build is stretched too.
-    EXPECT_DOUBLE_EQ(predictWriteSeconds(400e6, 0, 0), 4.0);        // 100 MB/s before any write
-    EXPECT_DOUBLE_EQ(predictWriteSeconds(400e6, 100e6, 0.5), 2.0);  // 200 MB/s measured
-    EXPECT_DOUBLE_EQ(checkpointBytes(6, 1000, 5000), 1000 * 49.0 + 5000 * 32.0);
-    EXPECT_DOUBLE_EQ(checkpointDelay(300, predictWriteSeconds(checkpointBytes(6, 3400000, 18000000), 0, 0), 0.01),
-                     (3400000 * 49.0 + 18000000 * 32.0) / 100e6 / 0.01);
-}
-
 TEST(Job, IdentityHoldsWhatDecidesTheRoadmapOnly)
 {
     // A checkpoint resumes only a build of the same identity. Budgets, threads, tiles in

@@ -17,21 +17,6 @@ constexpr int kExitBadInput = 2;
 /// same command again to resume (EX_TEMPFAIL of sysexits.h; a job script can requeue on it).
 constexpr int kExitInterrupted = 75;
 
-/// Seconds from one periodic checkpoint to the next: the configured interval, stretched so that
-/// writing (a write predicted to take `writeSeconds`) stays within `maxOverhead` of build time.
-/// A checkpoint's cost grows with the roadmap (about 2-3 s per million vertices of a 6-DOF
-/// lattice roadmap here) while the interval is fixed, so without the stretch a days-long build
-/// would spend ever more of its time writing.
-double checkpointDelay(double interval, double writeSeconds, double maxOverhead);
-
-/// How long writing `bytes` will take: at the rate the last write achieved (`lastBytes` in
-/// `lastSeconds`), or at a conservative 100 MB/s before any write (measured here: ~100 MB/s,
-/// hashing and fsync included).
-double predictWriteSeconds(double bytes, double lastBytes, double lastSeconds);
-
-/// A checkpoint's size for a roadmap (docs/FORMAT.md: 8 d + 1 bytes per vertex, 32 per edge).
-double checkpointBytes(std::size_t dimension, std::size_t vertices, std::size_t edges);
-
 struct BuildCommand
 {
     std::string job, out;

@@ -5,6 +5,8 @@
 // checkpoint being written, so the last complete checkpoint stays as it was. SIGXFSZ is
 // ignored, so that a file-size limit shows up as a failed write (reported) rather than a kill.
 // One instance at a time; POSIX only.
+#include "bolt/checkpoint/checkpointed_build.hpp"
+
 namespace bolt
 {
 class StopSignals
@@ -24,7 +26,7 @@ public:
 
     /// Exit code of a checkpoint writer stopped by a signal (not a failed write: a scheduler's
     /// SIGTERM reaches every process of the job; the build then writes its own checkpoint).
-    static constexpr int kWriterStopped = 3;
+    static constexpr int kWriterStopped = kCheckpointWriterStopped;
 
     /// In a forked checkpoint writer: SIGTERM, SIGINT, SIGUSR1 and SIGHUP remove the temp file
     /// being written and exit(kWriterStopped) at once, and the child gets SIGTERM when its parent dies
