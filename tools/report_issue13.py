@@ -200,7 +200,10 @@ def report(d):
                           sp_["sample_batch"], timed, f'{t1:.1f}', f'{t2:.1f}', f'{sp_["speedup"]:.2f}x',
                           "yes" if sp_["same_hash"] else "NO"])
     if srows:
-        parts.append("#### Sampling phase, 1 against 2 threads (tools/bench_sampling.sh)\n\n" + table(
+        parts.append("#### Sampling phase, 1 against 2 threads (tools/bench_sampling.sh)\n\n"
+                     "The `prefetch-` rows are the current binary: the pre-check also makes the commit's "
+                     "connectivity and interface motion checks, and the next batch is drawn while the commit runs. "
+                     "The other rows are the binaries before it (timed by wall clock, one pair each).\n\n" + table(
             "run | from sample | samples | sample_batch | timed | 1 thread s | 2 threads s | speedup | same roadmap",
             srows))
     ob, ot = (os.path.join(d, "sampling-ur5-at-30min-old-binary" + x) for x in (".build.json", ".time.json"))
@@ -211,7 +214,8 @@ def report(d):
         same = load(ob)["content_hash"] == new["content_hash"]
         parts.append("The same 150,000 samples from the 30-minute checkpoint at 2 threads (sample_batch 64) with the "
                      f"binary from before edge clearing stopped dirtying the union-find: {old_s:.1f} s, against "
-                     f"{new['wall_seconds']:.1f} s now ({old_s / new['wall_seconds']:.2f}x); same roadmap: "
+                     f"{new['wall_seconds']:.1f} s after it (row ur5-at-30min, batch 64; {old_s / new['wall_seconds']:.2f}x); "
+                     "same roadmap: "
                      f"{'yes' if same else 'NO'}.")
     fi = os.path.join(d, "interface-arm6-small.json")
     if os.path.exists(fi):

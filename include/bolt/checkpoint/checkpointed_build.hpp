@@ -41,8 +41,8 @@ std::string tileSpoolPath(const std::string &out);
 
 struct CheckpointedBuildOptions
 {
-    std::string out;           ///< the checkpoint; the finished roadmap file at the end
-    std::string identity;      ///< the build's identity: a checkpoint only resumes the same build
+    std::string out;       ///< the checkpoint; the finished roadmap file at the end
+    std::string identity;  ///< the build's identity: a checkpoint only resumes the same build
     /// Written with every checkpoint: what the builder does not know (space kind, job, map or
     /// robot identity, joint names, extra attributes). The algorithm, Delta, dense Delta, the
     /// stretch, the lattice step, the seed, the bounds, the counters and the build status are

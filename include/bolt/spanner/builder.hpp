@@ -20,11 +20,12 @@
 //    (Executor::orderedStream, a bounded number in flight) and merged one by one in tile order.
 //  - Sampling: a batch of `sampleBatch` samples is drawn and pre-checked in parallel against
 //    the roadmap as it was at the start of the batch (validity, neighbours within Delta and
-//    their visibility, the near samples of the quality criterion and their representatives);
+//    their visibility, the motions between visible vertices that the connectivity and interface
+//    criteria check, the near samples of the quality criterion and their representatives);
 //    then the samples are committed one by one in sample order with the criteria applied to the
-//    current roadmap. Checks are pure functions of the states, so a commit reuses every
-//    pre-computed answer it asks for again and computes the rest (e.g. against a vertex added
-//    earlier in the batch): the decisions are exactly those of a sequential build.
+//    current roadmap, while the other threads draw the next batch (Executor::overlap). Checks are pure functions of the
+//    states, so a commit reuses every pre-computed answer it asks for again and computes the rest (e.g. against a
+//    vertex added earlier in the batch): the decisions are exactly those of a sequential build.
 //  - Visibility is computed lazily, with the same decisions as checking every neighbour: when
 //    all neighbours within Delta are in one component, only the nearest visible one (and
 //    whether the two nearest are visible) can matter.

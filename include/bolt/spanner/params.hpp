@@ -77,7 +77,7 @@ struct SpannerParams
     std::size_t tilesInFlight = 0;
     /// Random samples drawn and pre-checked in parallel per batch before they are committed
     /// one by one in order. Affects speed only, never the roadmap. Default 64.
-    unsigned sampleBatch = 64;
+    unsigned sampleBatch = 256;
     std::uint64_t seed = 1;
 
     /// Checks ranges; the error names the job key (e.g. "algorithm.delta_fraction").
