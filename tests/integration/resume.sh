@@ -103,10 +103,40 @@ kill -INT $pid
 kill -INT $pid
 wait $pid
 rc=$?
+# Back to back, the two may merge into one (then a normal stop, 75) or land during the stop (130):
+# either way the file must be intact. 3b checks the second one's own effect.
 [ $rc -eq 130 ] || [ $rc -eq 75 ] && ok || bad "double SIGINT: exit $rc"
 sleep 0.5  # a background checkpoint writer removes its temp file as its parent goes
 "$BOLT" info "$f" >/dev/null 2>&1 && ok || bad "double SIGINT: the checkpoint is not readable"
 ls -a "$T" | grep -q '\.tmp\.' && bad "double SIGINT left a temp file" || ok
+
+# 3b. A stop that takes long (the first SIGINT is honoured at the next unit boundary: here the end
+# of a one-tile lattice of 531,441 points, about 30 s of checks): a second SIGINT ends the build at
+# once, exit 130 within 1 s, leaving no file behind (no checkpoint existed yet).
+arm6_job long-tile | sed -e 's/^  spacing: .*/  spacing: 0.7/' -e 's/^  tile_size: .*/  tile_size: 1000/' >"$T/long.yaml"
+echo "seed: 1" >>"$T/long.yaml"
+f="$T/long.h5"
+"$BOLT" build "$T/long.yaml" --out "$f" --threads 1 --progress none >/dev/null 2>"$T/long.err" &
+pid=$!
+sleep 1.5
+kill -INT $pid
+sleep 0.5
+if kill -0 $pid 2>/dev/null; then
+    ok
+    t0=$(now)
+    kill -INT $pid
+    wait $pid
+    rc=$?
+    t1=$(now)
+    [ $rc -eq 130 ] && ok || bad "second SIGINT: exit $rc (not 130): $(cat "$T/long.err")"
+    python3 -c "import sys; sys.exit(0 if $t1 - $t0 < 1.0 else 1)" && ok ||
+        bad "second SIGINT: the build took $(python3 -c "print(round($t1 - $t0, 2))") s to exit (at most 1 s)"
+else
+    wait $pid
+    bad "the first SIGINT ended the one-tile build within 0.5 s (exit $?): the test needs a longer tile"
+fi
+[ -e "$f" ] && bad "second SIGINT left $f (no checkpoint existed)" || ok
+ls -a "$T" | grep -q '\.tmp\.' && bad "second SIGINT left a temp file" || ok
 
 # 4. bolt status on a checkpoint, and the JSON progress lines off a terminal.
 "$BOLT" status "$T/sTERM.h5" >"$T/status.txt" 2>&1 && ok || bad "bolt status failed"
