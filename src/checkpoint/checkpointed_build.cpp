@@ -68,10 +68,10 @@ struct CheckpointedBuild::Impl
     {
     }
 
-    void warn(const std::string &line) const
+    void warn(BuildWarning w, const std::string &path) const
     {
         if (hooks.onWarning)
-            hooks.onWarning(line);
+            hooks.onWarning(w, path);
     }
     double currentBytes() const
     {
@@ -134,10 +134,10 @@ struct CheckpointedBuild::Impl
                                          " needs it to resume and is left as it is (--fresh starts over)");
             spool = std::move(*sp);
             if (!opt.spoolTiles)
-                warn("continuing the tile phase through " + path + " (lattice.spool was on when it began)");
+                warn(BuildWarning::SpoolContinued, path);
         }
         else if (spools && builder.stats().tilesDone > 0)
-            warn("lattice.spool ignored: the tile phase of " + opt.out + " began without a spool");
+            warn(BuildWarning::SpoolIgnored, opt.out);
         else if (spools)
         {
             auto sp = TileSpoolFile::create(path, info.buildHash, dim);

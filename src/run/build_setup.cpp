@@ -33,18 +33,16 @@ Result<Built> prepareBuild(const std::string &jobPath, std::optional<std::uint64
         b.cspace = b.space.get();
     }
     b.job = std::move(*job);
+    if (const Status st = b.job.params.checkDimension(b.cspace->dimension(), b.job.path); !st)
+        return Status::error(st.file(), jobKeyOf(st.field()), st.message());
+    b.builder = std::make_unique<SpannerBuilder>(*b.cspace, b.job.params);
     try
     {
-        b.builder = std::make_unique<SpannerBuilder>(*b.cspace, b.job.params);
-        b.builder->tiles();  // checks lattice.spacing / offset / tile_size against the space
+        b.builder->tiles();  // the lattice and its tiles for this space (checked above; the rest here)
     }
     catch (const std::invalid_argument &e)
     {
-        std::string msg = e.what();
-        const std::string key = msg.find("tile_size") != std::string::npos ? "lattice.tile_size"
-                                : msg.find("offset") != std::string::npos  ? "lattice.offset"
-                                                                           : "lattice.spacing";
-        return Status::error(b.job.path, key, msg);
+        return Status::error(b.job.path, "lattice", e.what());
     }
     b.executor = std::make_unique<TbbExecutor>(b.job.parallel.threads);
     b.builder->setExecutor(b.executor.get());

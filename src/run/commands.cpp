@@ -275,7 +275,14 @@ CheckpointedBuildHooks buildHooks(const Built &b, ProgressReporter &progress, co
     h.atBoundary = [&builder, &progress, maxFailures]
     { progress.update(progressSnapshot(builder, maxFailures), monotonicNow()); };
     h.stopRequested = [&signals] { return signals.requested(); };
-    h.onWarning = [&err](const std::string &line) { err << "bolt: warning: " << line << "\n"; };
+    h.onWarning = [&err](BuildWarning w, const std::string &path)
+    {
+        if (w == BuildWarning::SpoolContinued)
+            err << "bolt: warning: continuing the tile phase through " << path
+                << " (lattice.spool was on when it began)\n";
+        else
+            err << "bolt: warning: lattice.spool ignored: the tile phase of " << path << " began without a spool\n";
+    };
     h.onResume = [&progress](const ResumeEvent &e)
     {
         char secs[96];

@@ -376,8 +376,29 @@ Result<Job> parseJob(const std::string &text, const std::string &path)
     }
     const Status st = job.params.validate(path);
     if (!st)
-        return st;
+        return Status::error(st.file(), jobKeyOf(st.field()), st.message());
     return job;
+}
+
+std::string jobKeyOf(const std::string &parameter)
+{
+    static const std::map<std::string, std::string> keys = {
+        {"deltaFraction", "algorithm.delta_fraction"},
+        {"denseDeltaFraction", "algorithm.dense_delta_fraction"},
+        {"penetrationFraction", "algorithm.penetration_fraction"},
+        {"stretch", "algorithm.stretch"},
+        {"maxFailures", "algorithm.max_failures"},
+        {"coverageFailures", "algorithm.coverage_failures"},
+        {"nearSampleTries", "algorithm.near_sample_tries"},
+        {"maxSeconds", "budget.max_seconds"},
+        {"latticeSpacing", "lattice.spacing"},
+        {"latticeOffset", "lattice.offset"},
+        {"tileSize", "lattice.tile_size"},
+        {"sampleBatch", "parallel.sample_batch"},
+        {"switches.latticeEdges", "algorithm.switches.lattice_edges"},
+        {"latticeThin", "lattice.thin"}};
+    const auto it = keys.find(parameter);
+    return it == keys.end() ? parameter : it->second;
 }
 
 Result<collision::LoadedArm> makeArm(const Job &job)

@@ -241,11 +241,11 @@ Lattice SpannerBuilder::lattice() const
                                         std::to_string(d) + ")");
         return v;
     };
-    const std::vector<double> given = perJoint(params_.latticeSpacing, "lattice.spacing");
+    const std::vector<double> given = perJoint(params_.latticeSpacing, "latticeSpacing");
     for (std::size_t i = 0; i < given.size(); ++i)
         if (given[i] > 0.0)
             spacing[i] = given[i];
-    return Lattice(space_.lower(), space_.upper(), spacing, perJoint(params_.latticeOffset, "lattice.offset"));
+    return Lattice(space_.lower(), space_.upper(), spacing, perJoint(params_.latticeOffset, "latticeOffset"));
 }
 
 TileGrid SpannerBuilder::tiles() const
@@ -258,8 +258,8 @@ TileGrid SpannerBuilder::tiles() const
         size.assign(1, std::max<std::uint64_t>(2, s));
     }
     if (size.size() != 1 && size.size() != d)
-        throw std::invalid_argument("SpannerBuilder: lattice.tile_size needs one entry or one per joint (" +
-                                    std::to_string(d) + ")");
+        throw std::invalid_argument("SpannerBuilder: tileSize needs one entry or one per joint (" + std::to_string(d) +
+                                    ")");
     return TileGrid(lattice(), size);
 }
 

@@ -28,39 +28,51 @@ Status SpannerParams::validate(const std::string &file) const
 {
     auto bad = [&](const char *key, const char *msg) { return Status::error(file, key, msg); };
     if (!(deltaFraction > 0.0 && deltaFraction <= 1.0))
-        return bad("algorithm.delta_fraction", "must be in (0, 1]");
+        return bad("deltaFraction", "must be in (0, 1]");
     if (!(denseDeltaFraction > 0.0 && denseDeltaFraction < 1.0))
-        return bad("algorithm.dense_delta_fraction", "must be in (0, 1)");
+        return bad("denseDeltaFraction", "must be in (0, 1)");
     if (!(penetrationFraction >= 0.0 && penetrationFraction < 0.5))
-        return bad("algorithm.penetration_fraction", "must be in [0, 0.5)");
+        return bad("penetrationFraction", "must be in [0, 0.5)");
     if (!(stretch > 1.0) || !std::isfinite(stretch))
-        return bad("algorithm.stretch", "must be a number greater than 1");
+        return bad("stretch", "must be a number greater than 1");
     if (maxFailures == 0)
-        return bad("algorithm.max_failures", "must be positive");
+        return bad("maxFailures", "must be positive");
     if (switches.delayedQuality && coverageFailures == 0)
-        return bad("algorithm.coverage_failures", "must be positive when delayed_quality is on");
+        return bad("coverageFailures", "must be positive when the quality checks are delayed");
     if (nearSampleTries == 0)
-        return bad("algorithm.near_sample_tries", "must be positive");
+        return bad("nearSampleTries", "must be positive");
     if (maxSeconds < 0.0 || !std::isfinite(maxSeconds))
-        return bad("budget.max_seconds", "must be zero (none) or positive");
+        return bad("maxSeconds", "must be zero (none) or positive");
     for (double v : latticeSpacing)
         if (!(v >= 0.0) || !std::isfinite(v))
-            return bad("lattice.spacing", "must be zero (beta) or positive");
+            return bad("latticeSpacing", "must be zero (beta) or positive");
     for (double v : latticeOffset)
         if (!(v >= 0.0) || !std::isfinite(v))
-            return bad("lattice.offset", "must be zero or positive");
+            return bad("latticeOffset", "must be zero or positive");
     for (std::uint64_t v : tileSize)
         if (v == 0)
-            return bad("lattice.tile_size", "must be at least 1");
+            return bad("tileSize", "must be at least 1");
     if (sampleBatch == 0)
-        return bad("parallel.sample_batch", "must be at least 1");
+        return bad("sampleBatch", "must be at least 1");
     if (switches.latticeEdges && !switches.lattice)
-        return bad("algorithm.switches.lattice_edges", "needs lattice on");
+        return bad("switches.latticeEdges", "needs lattice on");
     if (!std::isfinite(latticeThin) || latticeThin > 2.0)
-        return bad("lattice.thin", "must be auto or a fraction of Delta in [0, 2]");
+        return bad("latticeThin", "must be auto or a fraction of Delta in [0, 2]");
     if (latticeThin > 0.0 && switches.latticeEdges)
-        return bad("lattice.thin",
-                   "needs algorithm.switches.lattice_edges off (thinned points have no lattice neighbours)");
+        return bad("latticeThin", "needs lattice edges off (thinned points have no lattice neighbours)");
+    return Status::ok();
+}
+
+Status SpannerParams::checkDimension(std::size_t d, const std::string &file) const
+{
+    auto fits = [d](std::size_t n) { return n == 0 || n == 1 || n == d; };
+    const std::string what = "needs one entry or one per joint (" + std::to_string(d) + ")";
+    if (!fits(latticeSpacing.size()))
+        return Status::error(file, "latticeSpacing", what);
+    if (!fits(latticeOffset.size()))
+        return Status::error(file, "latticeOffset", what);
+    if (!fits(tileSize.size()))
+        return Status::error(file, "tileSize", what);
     return Status::ok();
 }
 

@@ -78,6 +78,13 @@ struct CheckpointEvent
     bool background = false;  ///< written by the forked child
 };
 
+/// What a build goes on despite (the caller words it; `path` is the file it is about).
+enum class BuildWarning
+{
+    SpoolContinued,  ///< a spooled tile phase continues through its spool (path) though options.spoolTiles is off
+    SpoolIgnored     ///< options.spoolTiles is on but the tile phase of path began without a spool
+};
+
 /// The caller's side of a build; every hook is optional.
 struct CheckpointedBuildHooks
 {
@@ -88,7 +95,7 @@ struct CheckpointedBuildHooks
     std::function<void()> atBoundary;
     std::function<void(const ResumeEvent &)> onResume;
     std::function<void(const CheckpointEvent &)> onCheckpoint;
-    std::function<void(const std::string &)> onWarning;  ///< one line, without "warning:"
+    std::function<void(BuildWarning, const std::string &path)> onWarning;
     /// First thing in a forked writer (parentPid: the build): release what the child must not hold,
     /// arrange for it to die with the build. false: the child exits without writing.
     std::function<bool(int parentPid)> inWriterChild;

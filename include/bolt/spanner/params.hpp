@@ -76,12 +76,16 @@ struct SpannerParams
     /// Tiles being checked at once (bounds the memory of the tile phase); 0 = 4 x threads.
     std::size_t tilesInFlight = 0;
     /// Random samples drawn and pre-checked in parallel per batch before they are committed
-    /// one by one in order. Affects speed only, never the roadmap. Default 64.
+    /// one by one in order. Affects speed only, never the roadmap. Default 256.
     unsigned sampleBatch = 256;
     std::uint64_t seed = 1;
 
-    /// Checks ranges; the error names the job key (e.g. "algorithm.delta_fraction").
+    /// Checks ranges; the error's field is the member's name (e.g. "deltaFraction",
+    /// "switches.latticeEdges"): the job layer names its own key (bolt/run/job.hpp jobKeyOf).
     Status validate(const std::string &file) const;
+    /// Checks the per-joint lists (latticeSpacing, latticeOffset, tileSize: one entry or one per
+    /// joint) against a space of dimension d; fields as validate's.
+    Status checkDimension(std::size_t d, const std::string &file) const;
 };
 
 /// From this dimension on, the paper's lattice oversamples coverage (d^d / d! beta-cells per

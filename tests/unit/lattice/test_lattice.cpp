@@ -309,9 +309,9 @@ TEST(Lattice, ThinningNeedsLatticeEdgesOff)
     SpannerParams p;
     p.latticeThin = 1.0;
     p.switches.latticeEdges = true;
-    EXPECT_EQ(p.validate("j.yaml").field(), "lattice.thin");
+    EXPECT_EQ(p.validate("j.yaml").field(), "latticeThin");
     p.switches.latticeEdges = false;
     EXPECT_TRUE(p.validate("j.yaml").isOk());
     p.latticeThin = 3.0;
-    EXPECT_EQ(p.validate("j.yaml").field(), "lattice.thin");
+    EXPECT_EQ(p.validate("j.yaml").field(), "latticeThin");
 }

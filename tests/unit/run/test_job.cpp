@@ -182,3 +182,34 @@ TEST(Job, LatticeThinAndArmVerifyKeys)
     ASSERT_TRUE(a.isOk() && b.isOk());
     EXPECT_NE(a->identity, b->identity);
 }
+
+TEST(Job, EveryParameterTheSpannerChecksHasAJobKey)
+{
+    // Each failure SpannerParams::validate / checkDimension can report names a member; the job
+    // layer must turn every one into a job key (a dotted path), or users would see C++ names.
+    std::vector<SpannerParams> bad(15);
+    bad[0].deltaFraction = 0;
+    bad[1].denseDeltaFraction = 1;
+    bad[2].penetrationFraction = 0.5;
+    bad[3].stretch = 1;
+    bad[4].maxFailures = 0;
+    bad[5].coverageFailures = 0;
+    bad[6].nearSampleTries = 0;
+    bad[7].maxSeconds = -1;
+    bad[8].latticeSpacing = {-1};
+    bad[9].latticeOffset = {-1};
+    bad[10].tileSize = {0};
+    bad[11].sampleBatch = 0;
+    bad[12].switches.lattice = false;
+    bad[12].switches.latticeEdges = true;
+    bad[13].latticeThin = 3;
+    bad[14].tileSize = {2, 2, 2};
+    for (std::size_t i = 0; i < bad.size(); ++i)
+    {
+        const Status st = i == 14 ? bad[i].checkDimension(2, "j.yaml") : bad[i].validate("j.yaml");
+        ASSERT_FALSE(st.isOk()) << i;
+        const std::string key = jobKeyOf(st.field());
+        EXPECT_NE(key.find('.'), std::string::npos) << st.field();
+        EXPECT_NE(key, st.field()) << st.field();
+    }
+}

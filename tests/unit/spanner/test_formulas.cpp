@@ -78,16 +78,24 @@ TEST(Formulas, ComputedStretchCanBeSwitchedOff)
     EXPECT_DOUBLE_EQ(deriveParams(p, 2, 69.3).stretch, 3.0);
 }
 
-TEST(Params, ValidateNamesTheKey)
+TEST(Params, ValidateNamesTheParameter)
 {
+    // The spanner names its own parameters; the job layer turns them into job keys (Job tests).
     SpannerParams p;
     EXPECT_TRUE(p.validate("j.yaml").isOk());
     p.deltaFraction = 0;
-    EXPECT_EQ(p.validate("j.yaml").field(), "algorithm.delta_fraction");
+    EXPECT_EQ(p.validate("j.yaml").field(), "deltaFraction");
+    EXPECT_EQ(p.validate("j.yaml").file(), "j.yaml");
     p = SpannerParams{};
     p.stretch = 0.5;
-    EXPECT_EQ(p.validate("j.yaml").field(), "algorithm.stretch");
+    EXPECT_EQ(p.validate("j.yaml").field(), "stretch");
     p = SpannerParams{};
     p.maxFailures = 0;
-    EXPECT_EQ(p.validate("j.yaml").field(), "algorithm.max_failures");
+    EXPECT_EQ(p.validate("j.yaml").field(), "maxFailures");
+    p = SpannerParams{};
+    p.tileSize = {2, 2};
+    EXPECT_TRUE(p.checkDimension(2, "j.yaml").isOk());
+    EXPECT_EQ(p.checkDimension(3, "j.yaml").field(), "tileSize");
+    p.latticeSpacing = {0.1, 0.2, 0.3};
+    EXPECT_EQ(p.checkDimension(2, "j.yaml").field(), "latticeSpacing");
 }

@@ -78,4 +78,7 @@ Result<Job> parseJob(const std::string &text, const std::string &path);
 Result<std::shared_ptr<MapSpace>> makeSpace(const Job &job);
 /// Loads the job's arm (robot jobs only); errors name the model file or the job key.
 Result<collision::LoadedArm> makeArm(const Job &job);
+/// The job-file key of a SpannerParams member as its checks name it (validate, checkDimension):
+/// "deltaFraction" -> "algorithm.delta_fraction"; other names are returned as they are.
+std::string jobKeyOf(const std::string &parameter);
 }  // namespace bolt
