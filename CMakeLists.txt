@@ -11,6 +11,14 @@ endif()
 
 option(BOLT_BUILD_TESTS "Build the unit and integration tests" ON)
 option(BOLT_WERROR "Treat compiler warnings as errors (tools/bootstrap.sh test and CI turn it on)" OFF)
+# Sanitizer builds (tools/sanitize.sh, run by .ci/run): "address,undefined" or "thread". Every
+# finding is fatal (no recovery), so a test that triggers one fails. They check, they do not
+# change results.
+set(BOLT_SANITIZE "" CACHE STRING "Sanitizers to build with: address,undefined or thread (empty: none)")
+if(BOLT_SANITIZE)
+  add_compile_options(-fsanitize=${BOLT_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${BOLT_SANITIZE})
+endif()
 
 include(GNUInstallDirs)
 # Installed programs keep the folders of the libraries they link outside the system's (Debian's

@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Sanitizer runs (issue 17), called by .ci/run after the test suite:
+#   tools/sanitize.sh asan   the unit tests (bolt_unit_tests, bolt_robot_tests) under
+#                            AddressSanitizer + UndefinedBehaviorSanitizer
+#   tools/sanitize.sh tsan   the parallel tests (tiles, sampling, executor, checker, planner)
+#                            under ThreadSanitizer
+# Each builds its own folder (BOLT_SANITIZE_BUILD_DIR, default build-asan / build-tsan) with
+# -DBOLT_SANITIZE; every finding is fatal, so a finding fails the run. Suppressions, each with
+# its reason, are in tools/sanitizers/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+mode="${1:-}"
+JOBS="${BOLT_JOBS:-$(nproc)}"
+case "$mode" in
+    asan) flags="address,undefined" ;;
+    tsan) flags="thread" ;;
+    *) echo "usage: tools/sanitize.sh asan|tsan" >&2; exit 2 ;;
+esac
+BUILD="${BOLT_SANITIZE_BUILD_DIR:-build-$mode}"
+supp="$(pwd)/tools/sanitizers"
+cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBOLT_WERROR=ON -DBOLT_SANITIZE="$flags" >/dev/null
+cmake --build "$BUILD" -j "$JOBS" --target bolt_unit_tests bolt_robot_tests
+# The tests find the tools they run (none of these do) and the data relative to the source tree.
+case "$mode" in
+    asan)
+        export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1:detect_stack_use_after_return=0"
+        export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
+        export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$supp/ubsan.supp"
+        "$BUILD/tests/bolt_unit_tests" --gtest_brief=1
+        "$BUILD/tests/bolt_robot_tests" --gtest_brief=1
+        ;;
+    tsan)
+        export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$supp/tsan.supp"
+        # The tests that run work on more than one thread.
+        "$BUILD/tests/bolt_unit_tests" --gtest_brief=1 \
+            --gtest_filter='Executor.*:Build.TwoThreads*:Build.TheParallel*:Resume.*:Lattice*:TileSpool*:CheckpointedBuild.*:BoltPlanner.*'
+        "$BUILD/tests/bolt_robot_tests" --gtest_brief=1 \
+            --gtest_filter='ArmSpace.ManyThreadsAgreeWithOne:Collision.TwoThreadsGiveTheSameAnswersAsOne:ArmSpanner.*'
+        ;;
+esac
+echo "sanitize: $mode clean"
