@@ -1,6 +1,7 @@
 # One static library per module; dependencies point one way:
 #   util <- space <- lattice, graph <- spanner <- eval <- run
-#   graph <- storage (HDF5 only here: roadmap files, and checkpoints of the spanner's state as data)
+#   graph, lattice <- storage (HDF5 only here: roadmap files, checkpoints of the spanner's state as
+#     data; and the tile spool file)
 #   spanner, storage <- checkpoint (the checkpointed build) <- run
 #   parallel (TBB only here: the Executor of util/executor.hpp)
 #   render (cairo only here), omplbridge (OMPL only here)
@@ -25,14 +26,15 @@ bolt_module(util SOURCES util/status.cpp util/rng.cpp util/hash.cpp util/log.cpp
 bolt_module(space SOURCES space/cspace.cpp space/grid_map.cpp space/map_space.cpp space/added_obstacles.cpp PUBLIC_DEPS bolt::util)
 bolt_module(graph SOURCES graph/roadmap.cpp graph/nearest.cpp graph/kd_index.cpp graph/frozen_roadmap.cpp PUBLIC_DEPS bolt::util
   PRIVATE_DEPS Boost::graph nanoflann::nanoflann)
-bolt_module(lattice SOURCES lattice/lattice.cpp lattice/tile.cpp lattice/tile_spool.cpp PUBLIC_DEPS bolt::space)
+bolt_module(lattice SOURCES lattice/lattice.cpp lattice/tile.cpp PUBLIC_DEPS bolt::space)
 bolt_module(parallel SOURCES parallel/tbb_executor.cpp PUBLIC_DEPS bolt::util PRIVATE_DEPS TBB::tbb)
 bolt_module(spanner SOURCES spanner/params.cpp spanner/builder.cpp spanner/query.cpp spanner/sizing.cpp spanner/composite.cpp
   PUBLIC_DEPS bolt::graph bolt::space bolt::lattice)
 bolt_module(eval SOURCES eval/reference.cpp eval/prm_reference.cpp eval/verify.cpp eval/arm_verify.cpp
   PUBLIC_DEPS bolt::spanner bolt::omplbridge
   PRIVATE_DEPS Threads::Threads)
-bolt_module(storage SOURCES storage/roadmap_file.cpp storage/checkpoint_file.cpp PUBLIC_DEPS bolt::graph PRIVATE_DEPS hdf5::hdf5)
+bolt_module(storage SOURCES storage/roadmap_file.cpp storage/checkpoint_file.cpp storage/tile_spool_file.cpp
+  PUBLIC_DEPS bolt::graph bolt::lattice PRIVATE_DEPS hdf5::hdf5)
 bolt_module(render SOURCES render/render.cpp PUBLIC_DEPS bolt::graph bolt::space PRIVATE_DEPS PkgConfig::CAIRO)
 bolt_module(omplbridge SOURCES omplbridge/ompl_space.cpp omplbridge/spars2_ompl.cpp omplbridge/gnat_index.cpp
   omplbridge/planner_data_file.cpp omplbridge/bolt_planner.cpp PUBLIC_DEPS bolt::spanner

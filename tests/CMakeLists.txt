@@ -22,7 +22,7 @@ add_executable(bolt_unit_tests
   unit/run/test_progress.cpp
   unit/eval/test_reference.cpp
   unit/lattice/test_lattice.cpp
-  unit/lattice/test_tile_spool.cpp
+  unit/storage/test_tile_spool_file.cpp
   unit/eval/test_prm_reference.cpp
   unit/omplbridge/test_gnat_index.cpp
   unit/omplbridge/test_planner_data_file.cpp

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "bolt/lattice/tile_spool.hpp"
+#include "bolt/storage/tile_spool_file.hpp"
 #include "bolt/storage/checkpoint_file.hpp"
 #include "bolt/util/atomic_file.hpp"
 
@@ -311,14 +311,8 @@ struct CheckpointedBuild::Impl
     {
         auto boundary = [this] { return atBoundary(); };
         const bool wasLatticeDone = builder.latticeDone();
-        try
-        {
-            builder.runLattice(boundary);
-        }
-        catch (const std::runtime_error &e)  // the spool's reads and writes
-        {
-            writeError = Status::error(tileSpoolPath(opt.out), "file", e.what());
-        }
+        if (const Status st = builder.runLattice(boundary); !st)
+            writeError = st;  // the spool's appends and reads
         if (writeError.isOk() && builder.latticeDone() && !stopped)
         {
             reapWriter(true);

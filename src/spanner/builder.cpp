@@ -1,6 +1,7 @@
 #include "bolt/spanner/builder.hpp"
 
 #include "bolt/lattice/tile_spool.hpp"
+#include "bolt/util/status.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -408,12 +409,12 @@ void SpannerBuilder::mergeTile(const TileResult &tile, bool count)
         countTile(tile);
 }
 
-void SpannerBuilder::runLattice(const std::function<bool()> &shouldStop)
+Status SpannerBuilder::runLattice(const std::function<bool()> &shouldStop)
 {
     if (latticeDone_ || !params_.switches.lattice)
     {
         latticeDone_ = true;
-        return;
+        return Status::ok();
     }
     const auto t0 = std::chrono::steady_clock::now();
     const double alreadySpent = stats_.latticeSeconds;
@@ -429,6 +430,7 @@ void SpannerBuilder::runLattice(const std::function<bool()> &shouldStop)
     const std::uint64_t first = stats_.tilesDone;
     const std::uint64_t last = params_.maxTiles ? std::min(params_.maxTiles, grid.numTiles()) : grid.numTiles();
     const bool edges = params_.switches.latticeEdges;
+    Status spoolError = Status::ok();
     ex.orderedStream(
         last > first ? last - first : 0, window,
         [&](std::uint64_t i, std::size_t slot) { slots[slot] = computeTile(space_, grid, first + i, edges); },
@@ -436,7 +438,9 @@ void SpannerBuilder::runLattice(const std::function<bool()> &shouldStop)
         {
             if (spool_)
             {
-                spool_->append(slots[slot]);
+                spoolError = spool_->append(slots[slot]);
+                if (!spoolError)
+                    return false;  // the tile is not counted: the spool ends at the one before
                 countTile(slots[slot]);
                 ++spooledTiles_;
             }
@@ -449,29 +453,40 @@ void SpannerBuilder::runLattice(const std::function<bool()> &shouldStop)
             return !(shouldStop && shouldStop());
         });
     stats_.latticeSeconds = elapsed();
+    if (!spoolError)
+        return spoolError;
     if (stats_.tilesDone < grid.numTiles())
     {
         const bool budget = (params_.maxTiles && stats_.tilesDone >= params_.maxTiles) ||
                             (params_.maxSeconds > 0 && elapsed() >= params_.maxSeconds);
         stats_.status = budget ? BuildStatus::BudgetReached : BuildStatus::Interrupted;
-        return;
+        return Status::ok();
     }
     if (spool_)
     {
         // Every tile is in: merge them, in tile order, as the direct path would have (not
         // interruptible: a stop request waits for the end of the merge).
+        // A tile that cannot be read back leaves the roadmap half merged: the build must stop
+        // without writing it (its last checkpoint and the spool are as they were).
         for (std::uint64_t t = 0; t < spooledTiles_; ++t)
-            mergeTile(spool_->read(t), false);
+        {
+            Result<TileResult> tile = spool_->read(t);
+            if (!tile)
+                return tile.status();
+            mergeTile(*tile, false);
+        }
         spooledTiles_ = 0;
         spool_ = nullptr;
     }
     latticeDone_ = true;
     latticeIds_ = {};
+    return Status::ok();
 }
 
 BuildStats SpannerBuilder::build(const std::function<bool()> &shouldStop)
 {
-    runLattice(shouldStop);
+    if (const Status st = runLattice(shouldStop); !st)
+        throw std::runtime_error("SpannerBuilder::build: " + st.toString());
     if (!latticeDone_)
         return stats_;  // a budget or a stop request ended the tile phase
     runSampling(shouldStop);

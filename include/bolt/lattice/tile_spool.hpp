@@ -3,16 +3,8 @@
 // merging it into the in-memory roadmap (SpannerBuilder::setTileSpool), so the phase's memory
 // does not grow with the tiles done; the spool is merged in tile order when the last tile is in.
 //
-// TileSpoolFile is an append-only file, one record per tile in tile order, each with its own
-// checksum (format in docs/FORMAT.md, "Tile spool"). A record is complete and verified or it is
-// not used: a crash can leave at most a torn last record, and the checkpoint that resumes the
-// build says how many records it counts on (the records after those are dropped and their tiles
-// checked again). Not HDF5: an HDF5 file that is being appended to when its writer is killed can
-// be left unreadable as a whole, while a torn record here loses one tile.
+// The file that holds them is storage's TileSpoolFile (bolt/storage/tile_spool_file.hpp).
 #include <cstdint>
-#include <memory>
-#include <string>
-#include <vector>
 
 #include "bolt/lattice/tile.hpp"
 #include "bolt/util/status.hpp"
@@ -23,45 +15,15 @@ class TileSpool
 {
 public:
     virtual ~TileSpool() = default;
-    /// Appends the result of the next tile. Throws std::runtime_error when the write fails.
-    virtual void append(const TileResult &t) = 0;
+    /// Appends the result of the next tile (tiles come in order: a tile out of order or a
+    /// malformed result is a broken precondition, std::logic_error). A failed write is an error
+    /// naming the file and the field.
+    virtual Status append(const TileResult &t) = 0;
     /// Tiles held.
     virtual std::uint64_t size() const = 0;
-    /// The i-th tile appended (i < size()). Throws std::runtime_error when it cannot be read back.
-    virtual TileResult read(std::uint64_t i) const = 0;
+    /// The i-th tile appended (i < size(), else std::out_of_range), or the error that kept it
+    /// from being read back (naming the file and the record).
+    virtual Result<TileResult> read(std::uint64_t i) const = 0;
 };
 
-class TileSpoolFile final : public TileSpool
-{
-public:
-    /// Creates `path` (replacing any file there) for the build `identity` in `dimension` joints.
-    static Result<std::unique_ptr<TileSpoolFile>> create(const std::string &path, const std::string &identity,
-                                                         std::size_t dimension);
-    /// Opens the spool of build `identity`, verifies its first `tiles` records (record i must be
-    /// tile i) and drops whatever follows them. Errors name the file and the field: "header",
-    /// "identity", "dimension", "record N".
-    static Result<std::unique_ptr<TileSpoolFile>> open(const std::string &path, const std::string &identity,
-                                                       std::size_t dimension, std::uint64_t tiles);
-    ~TileSpoolFile() override;
-    TileSpoolFile(const TileSpoolFile &) = delete;
-    TileSpoolFile &operator=(const TileSpoolFile &) = delete;
-
-    void append(const TileResult &t) override;
-    std::uint64_t size() const override { return offsets_.size(); }
-    TileResult read(std::uint64_t i) const override;
-    /// Every tile appended so far is on disk when this returns (fdatasync; the file is written
-    /// with plain write(2) calls, no user-space buffer, so a forked child may call it too).
-    Status sync() const;
-    const std::string &path() const { return path_; }
-    /// Bytes on disk.
-    std::uint64_t bytes() const { return end_; }
-
-private:
-    TileSpoolFile(std::string path, int fd, std::size_t dimension);
-    std::string path_;
-    int fd_ = -1;
-    std::size_t dimension_ = 0;
-    std::uint64_t end_ = 0;               ///< file size: the next record starts here
-    std::vector<std::uint64_t> offsets_;  ///< where each record starts (8 bytes per tile)
-};
 }  // namespace bolt

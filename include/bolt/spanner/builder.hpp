@@ -82,10 +82,13 @@ public:
     std::uint64_t spooledTiles() const { return spooledTiles_; }
 
     /// Both phases to the end (or a budget). `shouldStop` is polled between tiles and samples.
+    /// A tile spool that fails throws std::runtime_error (runLattice reports it as a value).
     BuildStats build(const std::function<bool()> &shouldStop = {});
     /// Lattice pre-sampling through tiles (no-op unless the lattice switch is on). Stops early on
-    /// max_tiles, max_seconds or shouldStop (status budget reached / interrupted).
-    void runLattice(const std::function<bool()> &shouldStop = {});
+    /// max_tiles, max_seconds or shouldStop (status budget reached / interrupted). An error is the
+    /// tile spool's (a failed append or read back, naming the file and the record); the builder
+    /// must then not be written or continued.
+    Status runLattice(const std::function<bool()> &shouldStop = {});
     /// The lattice of this build (spacing, offset and counts from the parameters).
     Lattice lattice() const;
     /// Its tiles (tile size from the parameters, or automatic).

@@ -188,7 +188,7 @@ TEST(Lattice, OneAndTwoThreadsGiveTheSameRoadmapInBothPhases)
     {
         SpannerBuilder b(space, p);
         b.setExecutor(ex[i]);
-        b.runLattice();
+        EXPECT_TRUE(b.runLattice().isOk());
         const std::string latticeHash = roadmapContentHash(b.roadmap());
         if (i > 0)
         {
@@ -217,7 +217,7 @@ TEST(Lattice, TileSizeDoesNotChangeTheLatticeResult)
         SpannerBuilder b(space, p);
         TbbExecutor two(2);
         b.setExecutor(&two);
-        b.runLattice();
+        EXPECT_TRUE(b.runLattice().isOk());
         // The lattice as a set of states and of edges between states (ids depend on tile order).
         std::set<std::vector<double>> vertices;
         std::set<std::pair<std::vector<double>, std::vector<double>>> edges;
@@ -269,7 +269,7 @@ TEST(Lattice, ThinningKeepsAPackingThatStillCoversEveryValidPoint)
         auto b = std::make_unique<SpannerBuilder>(space, q);
         TbbExecutor ex(threads);
         b->setExecutor(&ex);
-        b->runLattice();
+        EXPECT_TRUE(b->runLattice().isOk());
         EXPECT_TRUE(b->latticeDone());
         return b;
     };

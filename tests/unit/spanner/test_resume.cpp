@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "../test_support.hpp"
-#include "bolt/lattice/tile_spool.hpp"
+#include "bolt/storage/tile_spool_file.hpp"
 #include "bolt/parallel/tbb_executor.hpp"
 #include "bolt/spanner/builder.hpp"
 #include "bolt/storage/roadmap_file.hpp"
@@ -173,7 +173,7 @@ TEST(Resume, SpooledTilePhaseEndsWithTheRoadmapOfMergingInMemory)
         SpannerBuilder b(*space, p);
         b.setExecutor(ex);
         b.setTileSpool(spool->get());
-        b.runLattice();
+        ASSERT_TRUE(b.runLattice().isOk());
         ASSERT_TRUE(b.latticeDone());
         EXPECT_EQ(b.spooledTiles(), 0u);
         EXPECT_EQ((*spool)->size(), whole.stats().tilesDone);
@@ -225,7 +225,7 @@ TEST(Resume, SpooledTilePhaseEndsWithTheRoadmapOfMergingInMemory)
     EXPECT_EQ(roadmapContentHash(b->roadmap()), want);
     // A spooled state needs its spool, and a spool comes before the first tile.
     SpannerBuilder late(*space, p);
-    late.runLattice([] { return true; });
+    ASSERT_TRUE(late.runLattice([] { return true; }).isOk());
     ASSERT_GT(late.stats().tilesDone, 0u);
     auto other = TileSpoolFile::create(dir.file("late.tiles"), "id", 3);
     ASSERT_TRUE(other.isOk());
@@ -236,4 +236,47 @@ TEST(Resume, SpooledTilePhaseEndsWithTheRoadmapOfMergingInMemory)
     restored.restore(Roadmap(3), spooled);
     EXPECT_THROW(restored.setTileSpool(nullptr), std::logic_error);       // its tiles are in a spool
     EXPECT_THROW(restored.setTileSpool(other->get()), std::logic_error);  // holding 0 tiles, not 4
+}
+
+TEST(Resume, AFailingSpoolEndsTheTilePhaseWithItsError)
+{
+    // A spool whose disk fills at its fourth tile, and one whose records cannot be read back:
+    // runLattice returns the spool's error (file and record) instead of going on.
+    struct FailingSpool final : TileSpool
+    {
+        bool failRead = false;
+        std::vector<TileResult> held;
+        Status append(const TileResult &t) override
+        {
+            if (!failRead && held.size() == 3)
+                return Status::error("s.tiles", "record 3", "no space left on device");
+            held.push_back(t);
+            return Status::ok();
+        }
+        std::uint64_t size() const override { return held.size(); }
+        Result<TileResult> read(std::uint64_t i) const override
+        {
+            if (failRead)
+                return Status::error("s.tiles", "record " + std::to_string(i), "damaged (checksum mismatch)");
+            return held.at(i);
+        }
+    };
+    auto space = paperSpace(3, 3);
+    SpannerParams p = paramsFor(Algorithm::Bolt);
+    for (bool failRead : {false, true})
+    {
+        FailingSpool spool;
+        spool.failRead = failRead;
+        SpannerBuilder b(*space, p);
+        b.setTileSpool(&spool);
+        const Status st = b.runLattice();
+        ASSERT_FALSE(st.isOk()) << failRead;
+        EXPECT_EQ(st.file(), "s.tiles");
+        EXPECT_EQ(st.field(), failRead ? "record 0" : "record 3");
+        EXPECT_FALSE(b.latticeDone());
+        if (!failRead)
+        {
+            EXPECT_EQ(b.stats().tilesDone, 3u);  // the tile that failed is not counted
+        }
+    }
 }

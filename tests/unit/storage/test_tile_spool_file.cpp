@@ -1,4 +1,4 @@
-// The tile spool file (lattice/tile_spool.hpp): records round-trip bit for bit; a reopened spool
+// The tile spool file (storage/tile_spool_file.hpp): records round-trip bit for bit; a reopened spool
 // keeps exactly the records the checkpoint counts and drops a torn tail; a missing, cut,
 // damaged, foreign or non-spool file is refused with the file and the field named.
 #include <gtest/gtest.h>
@@ -7,7 +7,7 @@
 #include <fstream>
 
 #include "../test_support.hpp"
-#include "bolt/lattice/tile_spool.hpp"
+#include "bolt/storage/tile_spool_file.hpp"
 #include "bolt/util/rng.hpp"
 
 using namespace bolt;
@@ -40,7 +40,7 @@ std::vector<TileResult> writeSpool(const std::string &path, std::size_t tiles)
     for (std::size_t i = 0; i < tiles; ++i)
     {
         all.push_back(randomTile(i, rng));
-        (*s)->append(all.back());
+        EXPECT_TRUE((*s)->append(all.back()).isOk());
     }
     EXPECT_TRUE((*s)->sync());
     return all;
@@ -69,7 +69,7 @@ TEST(TileSpool, RecordsRoundTripAndReopenKeepsTheCountedOnes)
         ASSERT_EQ((*s)->size(), 60u);
         for (std::size_t i = 0; i < all.size(); ++i)
         {
-            const TileResult t = (*s)->read(i);
+            const TileResult t = *(*s)->read(i);
             EXPECT_EQ(t, all[i]) << "tile " << i;
             EXPECT_EQ(t.pointsChecked, all[i].pointsChecked);
             EXPECT_EQ(t.motionsChecked, all[i].motionsChecked);
@@ -83,12 +83,12 @@ TEST(TileSpool, RecordsRoundTripAndReopenKeepsTheCountedOnes)
         EXPECT_EQ((*s)->size(), 25u);
         EXPECT_LT(std::filesystem::file_size(path), full);
         EXPECT_THROW((*s)->append(all[30]), std::logic_error);  // out of order
-        (*s)->append(all[25]);
-        EXPECT_EQ((*s)->read(25), all[25]);
+        ASSERT_TRUE((*s)->append(all[25]).isOk());
+        EXPECT_EQ(*(*s)->read(25), all[25]);
     }
     auto s = TileSpoolFile::open(path, "0123456789abcdef", 6, 26);
     ASSERT_TRUE(s.isOk()) << s.status().toString();
-    EXPECT_EQ((*s)->read(24), all[24]);
+    EXPECT_EQ(*(*s)->read(24), all[24]);
 }
 
 TEST(TileSpool, ATornTailIsDroppedButMissingRecordsAreRefused)

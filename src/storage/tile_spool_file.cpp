@@ -1,4 +1,4 @@
-#include "bolt/lattice/tile_spool.hpp"
+#include "bolt/storage/tile_spool_file.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -184,7 +184,7 @@ Result<std::unique_ptr<TileSpoolFile>> TileSpoolFile::open(const std::string &pa
     return s;
 }
 
-void TileSpoolFile::append(const TileResult &t)
+Status TileSpoolFile::append(const TileResult &t)
 {
     if (t.tile != offsets_.size())
         throw std::logic_error("TileSpoolFile::append: tile " + std::to_string(t.tile) + " after " +
@@ -206,13 +206,14 @@ void TileSpoolFile::append(const TileResult &t)
     b.resize(recordBytes(n) - 8, 0);
     put<std::uint64_t>(b, checksum(b.data(), b.size()));
     if (!writeAll(fd_, b.data(), b.size(), end_))
-        throw std::runtime_error(path_ + ": cannot append tile " + std::to_string(t.tile) +
-                                 " to the tile spool: " + errnoText());
+        return Status::error(path_, "record " + std::to_string(t.tile),
+                             "cannot append the tile to the tile spool: " + errnoText());
     offsets_.push_back(end_);
     end_ += b.size();
+    return Status::ok();
 }
 
-TileResult TileSpoolFile::read(std::uint64_t i) const
+Result<TileResult> TileSpoolFile::read(std::uint64_t i) const
 {
     if (i >= offsets_.size())
         throw std::out_of_range("TileSpoolFile::read: tile " + std::to_string(i) + " of " +
@@ -220,13 +221,13 @@ TileResult TileSpoolFile::read(std::uint64_t i) const
     const std::uint64_t at = offsets_[i];
     char head[kRecordHead];
     if (!readAll(fd_, head, kRecordHead, at))
-        throw std::runtime_error(path_ + ": cannot read tile " + std::to_string(i) + " back: " + errnoText());
+        return Status::error(path_, "record " + std::to_string(i), "cannot read the tile back: " + errnoText());
     const auto n = get<std::uint32_t>(head + 4);
     const std::size_t bytes = recordBytes(n);
     std::vector<char> rec(bytes);
     if (!readAll(fd_, rec.data(), bytes, at) || get<std::uint32_t>(rec.data()) != kRecordMagic ||
         get<std::uint64_t>(rec.data() + bytes - 8) != checksum(rec.data(), bytes - 8))
-        throw std::runtime_error(path_ + ": record " + std::to_string(i) + " is damaged (checksum mismatch)");
+        return Status::error(path_, "record " + std::to_string(i), "damaged (checksum mismatch)");
     TileResult t;
     t.tile = get<std::uint64_t>(rec.data() + 8);
     t.pointsChecked = get<std::uint64_t>(rec.data() + 16);
