@@ -42,6 +42,9 @@ bolt_module(omplbridge SOURCES omplbridge/ompl_space.cpp omplbridge/spars2_ompl.
 # checkpoint: a build that checkpoints itself (resume or refuse, the tile spool, the checkpoint
 # schedule and its forked writer, stop requests): the spanner's state written through storage.
 bolt_module(checkpoint SOURCES checkpoint/checkpointed_build.cpp PUBLIC_DEPS bolt::spanner bolt::storage)
+# Benchmark baselines kept beside the module that owns their library (OMPL's GNAT) but not part of
+# the installed API: their headers are visible to the build tree's tools and tests only.
+target_include_directories(bolt_omplbridge PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/omplbridge/bench_include>)
 # export: GraphML and CSV text exports of a stored roadmap (no third-party library; the OMPL
 # export is in omplbridge).
 bolt_module(export SOURCES export/graphml.cpp export/csv.cpp PUBLIC_DEPS bolt::storage)
