@@ -21,7 +21,7 @@ function(bolt_module name)
   endif()
 endfunction()
 
-bolt_module(util SOURCES util/status.cpp util/rng.cpp util/hash.cpp util/log.cpp util/atomic_file.cpp util/xml.cpp
+bolt_module(util SOURCES util/status.cpp util/rng.cpp util/hash.cpp util/atomic_file.cpp util/xml.cpp
   util/file_lock.cpp)
 bolt_module(space SOURCES space/cspace.cpp space/grid_map.cpp space/map_space.cpp space/added_obstacles.cpp PUBLIC_DEPS bolt::util)
 bolt_module(graph SOURCES graph/roadmap.cpp graph/nearest.cpp graph/kd_index.cpp graph/frozen_roadmap.cpp PUBLIC_DEPS bolt::util
