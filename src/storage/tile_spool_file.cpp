@@ -234,8 +234,11 @@ Result<TileResult> TileSpoolFile::read(std::uint64_t i) const
     t.motionsChecked = get<std::uint64_t>(rec.data() + 24);
     t.points.resize(n);
     t.lowerEdges.resize(n);
-    std::memcpy(t.points.data(), rec.data() + kRecordHead, 8 * std::size_t{n});
-    std::memcpy(t.lowerEdges.data(), rec.data() + kRecordHead + 8 * std::size_t{n}, 4 * std::size_t{n});
+    if (n > 0)  // an empty tile's vectors have no storage: memcpy from or to null is undefined
+    {
+        std::memcpy(t.points.data(), rec.data() + kRecordHead, 8 * std::size_t{n});
+        std::memcpy(t.lowerEdges.data(), rec.data() + kRecordHead + 8 * std::size_t{n}, 4 * std::size_t{n});
+    }
     return t;
 }
 
