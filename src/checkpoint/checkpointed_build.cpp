@@ -4,13 +4,13 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <filesystem>
 #include <stdexcept>
 
 #include "bolt/storage/tile_spool_file.hpp"
 #include "bolt/storage/checkpoint_file.hpp"
 #include "bolt/util/atomic_file.hpp"
+#include "bolt/util/clock.hpp"
 
 namespace bolt
 {
@@ -31,18 +31,6 @@ double checkpointBytes(std::size_t dimension, std::size_t vertices, std::size_t 
 {
     return static_cast<double>(vertices) * static_cast<double>(8 * dimension + 1) + 32.0 * static_cast<double>(edges);
 }
-
-namespace
-{
-double unixNow()
-{
-    return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
-double monotonicNow()
-{
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-}  // namespace
 
 std::string tileSpoolPath(const std::string &out)
 {
@@ -87,7 +75,7 @@ struct CheckpointedBuild::Impl
         resumed = false;
         if (opt.fresh || !std::filesystem::exists(opt.out))
             return Status::ok();
-        const double tRead = monotonicNow();
+        const double tRead = monotonicSeconds();
         auto ck = readCheckpointFile(opt.out);
         if (!ck)
             return Status::error(ck.status().file(), ck.status().field(),
@@ -101,7 +89,7 @@ struct CheckpointedBuild::Impl
         event.phase = ck->info.phase;
         event.samples = ck->state.stats.samples;
         event.tilesDone = ck->state.stats.tilesDone;
-        const double tRestore = monotonicNow();
+        const double tRestore = monotonicSeconds();
         try
         {
             builder.restore(std::move(ck->file.roadmap), std::move(ck->state));
@@ -112,7 +100,7 @@ struct CheckpointedBuild::Impl
         }
         event.vertices = builder.roadmap().numVertices();
         event.readSeconds = tRestore - tRead;
-        event.restoreSeconds = monotonicNow() - tRestore;
+        event.restoreSeconds = monotonicSeconds() - tRestore;
         resumed = true;
         return Status::ok();
     }
@@ -193,7 +181,7 @@ struct CheckpointedBuild::Impl
         const SpannerState state = builder.state();
         inf.phase = checkpointPhase(state);
         ++inf.writes;
-        inf.writtenAt = unixNow();
+        inf.writtenAt = unixSeconds();
         return writeCheckpointFile(opt.out, builder.roadmap(), meta, inf, state);
     }
 
@@ -218,9 +206,9 @@ struct CheckpointedBuild::Impl
 
     Status writeCheckpoint(const std::string &status)
     {
-        const double t0 = monotonicNow();
+        const double t0 = monotonicSeconds();
         const Status st = writeNow(status, info);
-        lastWrite = monotonicNow();
+        lastWrite = monotonicSeconds();
         if (!st)
         {
             --info.writes;
@@ -252,7 +240,7 @@ struct CheckpointedBuild::Impl
             return;
         }
         ++info.writes;
-        reportCheckpoint(monotonicNow() - writerStart, writerBytes, "in progress", true);
+        reportCheckpoint(monotonicSeconds() - writerStart, writerBytes, "in progress", true);
     }
 
     Status startWriter()
@@ -275,7 +263,7 @@ struct CheckpointedBuild::Impl
             ::_exit(st ? 0 : 1);
         }
         writer = pid;
-        writerStart = monotonicNow();
+        writerStart = monotonicSeconds();
         writerBytes = currentBytes();
         info.phase = runningPhase();
         return Status::ok();
@@ -296,9 +284,9 @@ struct CheckpointedBuild::Impl
         }
         const double delay = checkpointDelay(
             opt.interval, predictWriteSeconds(currentBytes(), lastWriteBytes, lastWriteSeconds), opt.maxOverhead);
-        if (opt.interval > 0 && writer < 0 && monotonicNow() - lastWrite >= delay)
+        if (opt.interval > 0 && writer < 0 && monotonicSeconds() - lastWrite >= delay)
         {
-            lastWrite = monotonicNow();
+            lastWrite = monotonicSeconds();
             writeError = opt.backgroundWrites ? startWriter() : writeCheckpoint("in progress");
             if (!writeError)
                 return true;
@@ -349,7 +337,7 @@ struct CheckpointedBuild::Impl
         if (didResume && hooks.onResume)
             hooks.onResume(resumed);
         const std::uint64_t samplesBefore = builder.stats().samples, tilesBefore = builder.stats().tilesDone;
-        lastWrite = monotonicNow();
+        lastWrite = monotonicSeconds();
         work();
         r.stats = builder.stats();
         if (!writeError)

@@ -5,7 +5,6 @@
 #include <unistd.h>
 
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -24,6 +23,7 @@
 #include "bolt/storage/checkpoint_file.hpp"
 #include "bolt/storage/roadmap_file.hpp"
 #include "bolt/util/atomic_file.hpp"
+#include "bolt/util/clock.hpp"
 #include "bolt/util/file_lock.hpp"
 #include "bolt/util/hash.hpp"
 #include "internal/build_setup.hpp"
@@ -95,11 +95,6 @@ std::string buildIdentity(const Built &b)
     h.updateValue<std::uint64_t>(b.job.params.seed);
     h.updateString(b.arm ? b.arm->modelHash : b.space->map().contentHash);
     return h.hex();
-}
-
-double monotonicNow()
-{
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 using detail::metadataOf;
@@ -273,7 +268,7 @@ CheckpointedBuildHooks buildHooks(const Built &b, ProgressReporter &progress, co
     const SpannerBuilder &builder = *b.builder;
     const std::uint64_t maxFailures = b.job.params.maxFailures;
     h.atBoundary = [&builder, &progress, maxFailures]
-    { progress.update(progressSnapshot(builder, maxFailures), monotonicNow()); };
+    { progress.update(progressSnapshot(builder, maxFailures), monotonicSeconds()); };
     h.stopRequested = [&signals] { return signals.requested(); };
     h.onWarning = [&err](BuildWarning w, const std::string &path)
     {
@@ -343,7 +338,7 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
     if (r.outcome == BuildReport::Outcome::Refused)
         return bad(err, r.error);
     b.stats = r.stats;
-    progress.update(progressSnapshot(*b.builder, b.job.params.maxFailures), monotonicNow(), true);
+    progress.update(progressSnapshot(*b.builder, b.job.params.maxFailures), monotonicSeconds(), true);
     progress.finish();
     if (r.outcome == BuildReport::Outcome::Failed)
     {

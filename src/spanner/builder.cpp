@@ -543,36 +543,35 @@ void SpannerBuilder::prefetchEdgeChecks(const Neighborhood &n, const CSpace &che
     const std::vector<VertexId> &vis = n.visible;
     if (vis.size() < 2)
         return;
-    // The visible vertices' components as the roadmap has them now, as a small union-find over
-    // their positions in vis.
-    std::vector<std::size_t> root(vis.size());
+    // The visible vertices' components as the roadmap has them now: label[i] is the position in
+    // vis of the first visible vertex in vis[i]'s component.
+    std::vector<std::size_t> label(vis.size());
     bool split = false;
     for (std::size_t i = 0; i < vis.size(); ++i)
     {
-        root[i] = i;
+        label[i] = i;
         for (std::size_t j = 0; j < i; ++j)
             if (g_.sameComponentReadOnly(vis[j], vis[i]))
             {
-                root[i] = root[j];
+                label[i] = label[j];
                 break;
             }
-        split = split || root[i] != root[0];
+        split = split || label[i] != label[0];
     }
     if (split)
     {
-        // checkConnectivity's direct-edge loop, its edges joining components here too.
+        // checkConnectivity's direct-edge loop; an edge it adds merges the two labels.
         if (!params_.switches.directConnectivity)
             return;
-        auto find = [&](std::size_t i)
-        {
-            while (root[i] != i)
-                i = root[i];
-            return i;
-        };
         for (std::size_t i = 0; i < vis.size(); ++i)
             for (std::size_t j = i + 1; j < vis.size(); ++j)
-                if (find(i) != find(j) && checks.checkMotion(g_.state(vis[i]), g_.state(vis[j])))
-                    root[find(j)] = find(i);
+                if (label[i] != label[j] && checks.checkMotion(g_.state(vis[i]), g_.state(vis[j])))
+                {
+                    const std::size_t merged = label[j];
+                    for (std::size_t &l : label)
+                        if (l == merged)
+                            l = label[i];
+                }
         return;
     }
     // checkInterface's motion between the two nearest vertices.
@@ -665,25 +664,20 @@ void SpannerBuilder::runSamplingBatches(const std::function<bool()> &stopHere)
     // then committed in sample order on this thread while the other threads draw batch k + 1's
     // samples (draws do not read the roadmap). The same decisions as one thread, in the same order.
     const std::size_t size = params_.sampleBatch;
-    std::vector<Prefetched> batch(size), drawn(size);
-    std::uint64_t drawnBase = 0;
-    bool haveDrawn = false, stop = false;
+    std::vector<Prefetched> batch(size), drawn(size);  // drawn: the next batch, once a batch ran
+    bool first = true, stop = false;
     while (!stop && !stopHere())
     {
         const std::uint64_t base = nextSample_;
-        const bool reuse = haveDrawn && drawnBase == base;
-        if (reuse)
-            std::swap(batch, drawn);
         g_.settleComponents();
         executor_->parallelFor(size,
                                [&](std::size_t i)
                                {
-                                   if (!reuse)
+                                   if (first)
                                        draw(base + i, batch[i]);
                                    prefetch(batch[i]);
                                });
-        drawnBase = base + size;
-        haveDrawn = true;
+        first = false;
         auto commit = [&]
         {
             for (std::size_t i = 0; i < size; ++i)
@@ -707,7 +701,8 @@ void SpannerBuilder::runSamplingBatches(const std::function<bool()> &stopHere)
                 countOutcome(o);
             }
         };
-        executor_->overlap(commit, size, [&](std::size_t i) { draw(drawnBase + i, drawn[i]); });
+        executor_->overlap(commit, size, [&](std::size_t i) { draw(base + size + i, drawn[i]); });
+        std::swap(batch, drawn);  // a stop ends the loop; otherwise the whole batch was committed
     }
 }
 
