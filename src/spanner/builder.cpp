@@ -431,6 +431,7 @@ Status SpannerBuilder::runLattice(const std::function<bool()> &shouldStop)
     const std::uint64_t last = params_.maxTiles ? std::min(params_.maxTiles, grid.numTiles()) : grid.numTiles();
     const bool edges = params_.switches.latticeEdges;
     Status spoolError = Status::ok();
+    bool stopAsked = false;
     ex.orderedStream(
         last > first ? last - first : 0, window,
         [&](std::uint64_t i, std::size_t slot) { slots[slot] = computeTile(space_, grid, first + i, edges); },
@@ -450,7 +451,8 @@ Status SpannerBuilder::runLattice(const std::function<bool()> &shouldStop)
             stats_.latticeSeconds = elapsed();  // current for the callback (progress, checkpoints)
             if (params_.maxSeconds > 0 && stats_.latticeSeconds >= params_.maxSeconds)
                 return false;
-            return !(shouldStop && shouldStop());
+            stopAsked = shouldStop && shouldStop();
+            return !stopAsked;
         });
     stats_.latticeSeconds = elapsed();
     if (!spoolError)
@@ -480,6 +482,8 @@ Status SpannerBuilder::runLattice(const std::function<bool()> &shouldStop)
     }
     latticeDone_ = true;
     latticeIds_ = {};
+    if (stopAsked)  // after the last tile: the phase is done, but the build stops before sampling
+        stats_.status = BuildStatus::Interrupted;
     return Status::ok();
 }
 

@@ -85,7 +85,8 @@ public:
     /// A tile spool that fails throws std::runtime_error (runLattice reports it as a value).
     BuildStats build(const std::function<bool()> &shouldStop = {});
     /// Lattice pre-sampling through tiles (no-op unless the lattice switch is on). Stops early on
-    /// max_tiles, max_seconds or shouldStop (status budget reached / interrupted). An error is the
+    /// max_tiles, max_seconds or shouldStop (status budget reached / interrupted; a stop asked for
+    /// after the last tile leaves the phase done and the status interrupted). An error is the
     /// tile spool's (a failed append or read back, naming the file and the record); the builder
     /// must then not be written or continued.
     Status runLattice(const std::function<bool()> &shouldStop = {});

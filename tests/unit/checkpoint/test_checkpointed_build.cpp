@@ -189,3 +189,27 @@ TEST(CheckpointedBuild, RefusesAnotherBuildsFileAndLeavesItAsItIs)
     SpannerBuilder fourth(*space, smallParams());
     EXPECT_EQ(CheckpointedBuild(fourth, other).run().outcome, BuildReport::Outcome::Finished);
 }
+
+TEST(CheckpointedBuild, AStopAtTheLastTileIsAStopNotTheEnd)
+{
+    // A stop request polled after the last tile merged ends the build before its sampling phase:
+    // that is an interrupted build (a job script requeues on it), not a finished one.
+    auto space = paperSpace(3);
+    bolt::test::TempDir dir;
+    const std::string out = dir.file("r.h5");
+    SpannerBuilder b(*space, smallParams());
+    CheckpointedBuildHooks hooks;
+    hooks.stopRequested = [&] { return b.stats().tilesTotal > 0 && b.stats().tilesDone == b.stats().tilesTotal; };
+    const BuildReport r = CheckpointedBuild(b, optionsFor(out), hooks).run();
+    ASSERT_EQ(r.outcome, BuildReport::Outcome::Interrupted) << r.error.toString();
+    EXPECT_EQ(r.stats.status, BuildStatus::Interrupted);
+    EXPECT_EQ(r.stats.samples, 0u);
+    auto ck = readCheckpointFile(out);
+    ASSERT_TRUE(ck.isOk()) << ck.status().toString();
+    EXPECT_TRUE(ck->state.latticeDone);
+    EXPECT_EQ(ck->file.meta.buildStatus, "interrupted");
+    SpannerBuilder last(*space, smallParams());
+    const BuildReport done = CheckpointedBuild(last, optionsFor(out)).run();
+    ASSERT_EQ(done.outcome, BuildReport::Outcome::Finished) << done.error.toString();
+    EXPECT_EQ(done.contentHash, uninterruptedHash(*space));
+}
