@@ -8,6 +8,8 @@ find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(nlohmann_json 3 REQUIRED)
+# xxHash (Debian libxxhash-dev): the XXH3 hash of the file guard of HDF5 files (storage only).
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 # nanoflann (Debian libnanoflann-dev 1.4.3, whose CMake config calls itself 1.4.2): header only,
 # target nanoflann::nanoflann; used only inside the graph module (src/graph/kd_index.cpp).
 find_package(nanoflann 1.4 REQUIRED)

@@ -34,7 +34,7 @@ bolt_module(eval SOURCES eval/reference.cpp eval/prm_reference.cpp eval/verify.c
   PUBLIC_DEPS bolt::spanner bolt::omplbridge
   PRIVATE_DEPS Threads::Threads)
 bolt_module(storage SOURCES storage/roadmap_file.cpp storage/checkpoint_file.cpp storage/tile_spool_file.cpp
-  PUBLIC_DEPS bolt::graph bolt::lattice PRIVATE_DEPS hdf5::hdf5)
+  storage/file_guard.cpp PUBLIC_DEPS bolt::graph bolt::lattice PRIVATE_DEPS hdf5::hdf5 PkgConfig::XXHASH)
 bolt_module(render SOURCES render/render.cpp PUBLIC_DEPS bolt::graph bolt::space PRIVATE_DEPS PkgConfig::CAIRO)
 bolt_module(omplbridge SOURCES omplbridge/ompl_space.cpp omplbridge/spars2_ompl.cpp omplbridge/gnat_index.cpp
   omplbridge/planner_data_file.cpp omplbridge/bolt_planner.cpp PUBLIC_DEPS bolt::spanner

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "bolt/storage/file_guard.hpp"
 #include "bolt/util/atomic_file.hpp"
 #include "bolt/util/hash.hpp"
 #include "h5.hpp"
@@ -252,7 +253,11 @@ Status atomicWrite(const std::string &path, const std::function<Status(hid_t fil
         return Status::error(path, field, msg);
     };
     {
-        Handle file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
+        // The user block holds the file guard (file_guard.hpp), written once HDF5 has closed the file.
+        Handle fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
+        if (!fcpl.ok() || H5Pset_userblock(fcpl.get(), kFileGuardBlock) < 0)
+            return fail("file", "cannot set the user block");
+        Handle file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, fcpl.get(), H5P_DEFAULT), H5Fclose);
         if (!file.ok())
             return fail("file", "cannot create " + tmp + " (folder missing or not writable?)");
         const Status st = fill(file.get());
@@ -263,6 +268,9 @@ Status atomicWrite(const std::string &path, const std::function<Status(hid_t fil
         if (H5Fclose(file.release()) < 0)
             return fail("file", "close failed (disk full?)");
     }
+    const Status sealed = sealFile(tmp);
+    if (!sealed)
+        return fail(sealed.field(), sealed.message());
     const Status committed = commitTempFile(tmp, path);
     setTempFile("");
     return committed;
@@ -418,8 +426,10 @@ Result<Roadmap> makeRoadmap(const RawRoadmap &raw, const std::string &path, cons
 Result<FileHandle> openForRead(const std::string &path)
 {
     quiet();
-    if (!std::filesystem::exists(path))
-        return Status::error(path, "file", "does not exist");
+    // HDF5 sees only bytes that match the guard Bolt wrote (HDF5 does not survive hostile files).
+    const Status guard = checkFileGuard(path);
+    if (!guard)
+        return guard;
     if (H5Fis_hdf5(path.c_str()) <= 0)
         return Status::error(path, "file", "not an HDF5 file (or truncated)");
     const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);

@@ -101,7 +101,9 @@ shutil.copy(sys.argv[1], sys.argv[2])
 with h5py.File(sys.argv[2], "r+") as f:
     f["/roadmap/vertices"][0, 0] += 1.0  # edited data: the content hash no longer matches
 PYEOF
-expect_bad "edited roadmap" "content_hash" "$BOLT" export "$T/flip.h5" --format graphml --out "$T/o/x.graphml"
+expect_bad "edited roadmap" "file_guard" "$BOLT" export "$T/flip.h5" --format graphml --out "$T/o/x.graphml"
+"$PY" "$SRC/tools/h5seal.py" "$T/flip.h5"  # sealed by hand (trusted): the content hash inside still finds it
+expect_bad "edited and sealed roadmap" "content_hash" "$BOLT" export "$T/flip.h5" --format graphml --out "$T/o/x.graphml"
 expect_bad "unknown format" "--format" "$BOLT" export "$T/r.h5" --format xml --out "$T/o/x.xml"
 expect_bad "output folder missing" "--out" "$BOLT" export "$T/r.h5" --format ompl --out "$T/o/no/such/x.ompl"
 expect_bad "output is a folder" "--out" "$BOLT" export "$T/r.h5" --format graphml --out "$T/o"

@@ -188,13 +188,16 @@ assert at >= 0
 data[at + 5] ^= 0x40
 open(dst, "wb").write(data)
 PYEOF
-refuse "flipped bytes" "content_hash" "$T/flip.h5"
+refuse "flipped bytes" "file_guard" "$T/flip.h5"
+"$PY" "$SRC/tools/h5seal.py" "$T/flip.h5"  # made to pass the guard: the roadmap's own hash finds it
+refuse "flipped bytes, sealed again" "content_hash" "$T/flip.h5"
 sed 's/seed: 3/seed: 4/' "$JOB" >"$T/other.yaml"
 "$BOLT" build "$T/other.yaml" --out "$T/other.h5" --progress none >/dev/null 2>&1 || bad "other job build"
 refuse "another job's checkpoint" "another build" "$T/other.h5"
 for attr in /checkpoint /roadmap; do
     cp "$CK" "$T/future.h5"
-    "$PY" -c "import h5py, numpy; f = h5py.File('$T/future.h5', 'r+'); f['$attr'].attrs['format_version'] = numpy.int32(99)"
+    "$PY" -c "import h5py, numpy; f = h5py.File('$T/future.h5', 'r+'); f['$attr'].attrs['format_version'] = numpy.int32(99)" &&
+        "$PY" "$SRC/tools/h5seal.py" "$T/future.h5"  # as a newer Bolt would write it
     refuse "future format ($attr)" "unsupported version 99" "$T/future.h5"
 done
 "$BOLT" build "$JOB" --out "$T/other.h5" --fresh --progress none >/dev/null 2>&1 && ok || bad "--fresh did not start over"

@@ -10,6 +10,7 @@
 #include "../test_support.hpp"
 #include "bolt/spanner/builder.hpp"
 #include "bolt/storage/checkpoint_file.hpp"
+#include "bolt/storage/file_guard.hpp"
 
 using namespace bolt;
 
@@ -153,7 +154,8 @@ TEST(CheckpointFile, DamagedFilesAreRefusedWithTheFileAndField)
         EXPECT_EQ(r.status().file(), bad);
         EXPECT_FALSE(r.status().field().empty());
     }
-    // Flipped bytes in the roadmap data and in the state data: found through the hashes.
+    // Flipped bytes in the roadmap data and in the state data: found by the file guard, and by the
+    // hashes inside the file when the guard is made to match.
     auto flipAt = [&](const double *pattern, std::size_t n, const char *expectField)
     {
         const std::string needle(reinterpret_cast<const char *>(pattern), n * sizeof(double));
@@ -162,7 +164,12 @@ TEST(CheckpointFile, DamagedFilesAreRefusedWithTheFileAndField)
         std::string damaged = bytes;
         damaged[at + 3] = static_cast<char>(damaged[at + 3] ^ 0x5a);
         writeBytes(bad, damaged);
-        auto r = readCheckpointFile(bad);
+        auto r = readCheckpointFile(bad);  // the file guard sees it first
+        ASSERT_FALSE(r.isOk());
+        EXPECT_EQ(r.status().field(), "file_guard") << r.status().toString();
+        // Sealed again (a file crafted to pass the guard): the hashes inside still find it.
+        ASSERT_TRUE(sealFile(bad).isOk());
+        r = readCheckpointFile(bad);
         ASSERT_FALSE(r.isOk());
         EXPECT_EQ(r.status().field(), expectField) << r.status().toString();
     };

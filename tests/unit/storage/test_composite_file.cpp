@@ -6,6 +6,7 @@
 #include <hdf5.h>
 
 #include "../test_support.hpp"
+#include "bolt/storage/file_guard.hpp"
 #include "bolt/storage/roadmap_file.hpp"
 
 using namespace bolt;
@@ -107,6 +108,10 @@ TEST(CompositeFile, AnEditedPartIsRefusedNamingThePart)
         H5Fclose(f);
     }
     auto c = readCompositeRoadmapFile(path);
+    ASSERT_FALSE(c.isOk());
+    EXPECT_EQ(c.status().field(), "file_guard");  // edited since Bolt wrote it
+    ASSERT_TRUE(sealFile(path).isOk());           // accepted as if trusted: the part's own hash
+    c = readCompositeRoadmapFile(path);
     ASSERT_FALSE(c.isOk());
     EXPECT_EQ(c.status().field(), "/composite/part_1/roadmap@content_hash");
     EXPECT_EQ(c.status().file(), path);

@@ -6,6 +6,7 @@
 #include <hdf5.h>
 
 #include "../test_support.hpp"
+#include "bolt/storage/file_guard.hpp"
 #include "bolt/storage/roadmap_file.hpp"
 
 using namespace bolt;
@@ -43,6 +44,7 @@ void rewriteUpper(const std::string &path, hsize_t n)
     H5Dclose(ds);
     H5Sclose(sp);
     H5Fclose(f);
+    ASSERT_TRUE(bolt::sealFile(path).isOk());  // past the file guard: the reader's own checks
 }
 }  // namespace
 
