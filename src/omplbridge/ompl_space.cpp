@@ -15,6 +15,14 @@ double L1RealVectorStateSpace::distance(const ob::State *a, const ob::State *b) 
     return s;
 }
 
+double L1RealVectorStateSpace::getMaximumExtent() const
+{
+    double s = 0;
+    for (unsigned i = 0; i < dimension_; ++i)
+        s += bounds_.high[i] - bounds_.low[i];
+    return s;
+}
+
 bool CSpaceMotionValidator::checkMotion(const ob::State *s1, const ob::State *s2) const
 {
     const bool ok = space_.checkMotion(s1->as<ob::RealVectorStateSpace::StateType>()->values,

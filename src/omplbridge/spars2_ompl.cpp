@@ -34,8 +34,11 @@ OmplSpars2Result runOmplSpars2(const CSpace &space, const OmplSpars2Options &o)
     auto si = makeSpaceInformation(space);
     auto pdef = std::make_shared<ob::ProblemDefinition>(si);
     ProbedSPARStwo planner(si);
-    planner.setSparseDeltaFraction(o.sparseDeltaFraction);
-    planner.setDenseDeltaFraction(o.denseDeltaFraction);
+    // OMPL scales the fractions by its space's maximum extent (the L1 one); Bolt's Delta and delta
+    // are fractions of CSpace::maximumExtent (the L2 diagonal, as in the paper): the same radii.
+    const double scale = space.maximumExtent() / si->getMaximumExtent();
+    planner.setSparseDeltaFraction(o.sparseDeltaFraction * scale);
+    planner.setDenseDeltaFraction(o.denseDeltaFraction * scale);
     planner.setStretchFactor(o.stretch);
     planner.setMaxFailures(o.maxFailures);
     planner.setProblemDefinition(pdef);

@@ -17,6 +17,10 @@ class L1RealVectorStateSpace : public ompl::base::RealVectorStateSpace
 public:
     explicit L1RealVectorStateSpace(unsigned dim) : RealVectorStateSpace(dim) {}
     double distance(const ompl::base::State *a, const ompl::base::State *b) const override;
+    /// The largest L1 distance: the sum of the bounds' extents (RealVectorStateSpace's is the L2
+    /// diagonal, which is smaller, so OMPL's sanity checks failed and planners scaled their
+    /// default ranges from it).
+    double getMaximumExtent() const override;
 };
 
 class CSpaceMotionValidator : public ompl::base::MotionValidator

@@ -12,8 +12,8 @@ namespace bolt
 {
 struct OmplSpars2Options
 {
-    double sparseDeltaFraction = 0.1;  ///< Delta / maximum extent
-    double denseDeltaFraction = 0.01;  ///< delta / maximum extent
+    double sparseDeltaFraction = 0.1;  ///< Delta / CSpace::maximumExtent (as Bolt's)
+    double denseDeltaFraction = 0.01;  ///< delta / CSpace::maximumExtent
     double stretch = 3.0;
     unsigned maxFailures = 15000;
     double timeCapSeconds = 60.0;  ///< wall time cap

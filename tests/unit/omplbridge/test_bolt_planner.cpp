@@ -320,6 +320,21 @@ TEST(BoltPlanner, BadInputIsAStatusNotAnExit)
     EXPECT_THROW(BoltPlanner(si, r.roadmap, r.delta, o), std::invalid_argument);
 }
 
+TEST(OmplSpace, PassesOmplsOwnSanityChecks)
+{
+    // OMPL planners (and ompl::tools::Benchmark, through printProperties) run these checks; a
+    // maximum extent smaller than the largest L1 distance fails them (found by LeakSanitizer:
+    // the failed check leaks its states inside OMPL).
+    const MapRoadmap &r = paperRoadmap(3);
+    auto si = makeSpaceInformation(*r.space);
+    EXPECT_NO_THROW(si->getStateSpace()->sanityChecks());
+    const auto &b = si->getStateSpace()->as<ob::RealVectorStateSpace>()->getBounds();
+    double l1 = 0;
+    for (std::size_t i = 0; i < b.low.size(); ++i)
+        l1 += b.high[i] - b.low[i];
+    EXPECT_DOUBLE_EQ(si->getMaximumExtent(), l1);
+}
+
 TEST(BoltPlanner, RunsInsideOmplBenchmarkNextToRrtConnect)
 {
     const MapRoadmap &r = paperRoadmap(3);
