@@ -29,7 +29,8 @@ public:
     const std::string &file() const { return file_; }
     const std::string &field() const { return field_; }
     const std::string &message() const { return message_; }
-    /// One line: "FILE: FIELD: MESSAGE" (parts that are empty are left out).
+    /// One line: "FILE: FIELD: MESSAGE" (parts that are empty are left out; control characters
+    /// written as escapes, at most 2000 characters).
     std::string toString() const;
 
 private:

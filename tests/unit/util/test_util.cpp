@@ -65,3 +65,13 @@ TEST(Status, OneLineNamesFileAndField)
     EXPECT_EQ(s.toString(), "job.yaml: space.clearance: must be positive");
     EXPECT_TRUE(Status::ok().isOk());
 }
+
+TEST(Status, StaysOneLineWhateverTheInputHeld)
+{
+    // A YAML key with a newline, a tab and a NUL-like control byte quoted back from a file.
+    const auto s = Status::error("a\nb.yaml", std::string("key\nnext\x01"), "bad\r\tvalue");
+    EXPECT_EQ(s.toString(), "a\\nb.yaml: key\\nnext\\x01: bad\\r value");
+    const auto big = Status::error("f", "k", std::string(100000, 'x'));
+    EXPECT_EQ(big.toString().size(), 2000u);
+    EXPECT_EQ(big.toString().substr(1997), "...");
+}
