@@ -102,6 +102,9 @@ void solveOnTheRoadmap(const char *name)
     ob::PlannerDataStorage().load(e.ompl.c_str(), pd);
     ASSERT_EQ(pd.numVertices(), g.numVertices());
     auto planner = std::make_shared<Planner>(pd);
+    // OMPL 1.5's LazyPRM frees its graph's states in clear(), not in its destructor (LeakSanitizer
+    // found the 3.5 kB); clear it however the test ends.
+    const std::shared_ptr<void> clearAtEnd(nullptr, [&](void *) { planner->clear(); });
     const auto pairs = farPairs(g, 6);
     ASSERT_GE(pairs.size(), 4u);
     for (const auto &[a, b] : pairs)
