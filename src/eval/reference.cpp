@@ -77,7 +77,8 @@ double GridReference::planar(double ax, double ay, double bx, double by) const
     double best = inf;
     while (!heap.empty())
     {
-        const auto [du, u] = heap.top();
+        const double du = heap.top().first;  // not a structured binding: lambdas capture it (C++17)
+        const std::size_t u = heap.top().second;
         heap.pop();
         if (du > dist[u])
             continue;

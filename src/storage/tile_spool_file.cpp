@@ -105,10 +105,7 @@ std::size_t recordBytes(std::uint32_t n)
 }
 }  // namespace
 
-TileSpoolFile::TileSpoolFile(std::string path, int fd, std::size_t dimension)
-    : path_(std::move(path)), fd_(fd), dimension_(dimension)
-{
-}
+TileSpoolFile::TileSpoolFile(std::string path, int fd) : path_(std::move(path)), fd_(fd) {}
 
 TileSpoolFile::~TileSpoolFile()
 {
@@ -124,7 +121,7 @@ Result<std::unique_ptr<TileSpoolFile>> TileSpoolFile::create(const std::string &
     const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
     if (fd < 0)
         return Status::error(path, "file", "cannot create the tile spool: " + errnoText());
-    std::unique_ptr<TileSpoolFile> s(new TileSpoolFile(path, fd, dimension));
+    std::unique_ptr<TileSpoolFile> s(new TileSpoolFile(path, fd));
     const std::vector<char> h = headerBytes(identity, dimension);
     if (!writeAll(fd, h.data(), h.size(), 0))
         return Status::error(path, "header", "cannot write: " + errnoText());
@@ -138,7 +135,7 @@ Result<std::unique_ptr<TileSpoolFile>> TileSpoolFile::open(const std::string &pa
     const int fd = ::open(path.c_str(), O_RDWR | O_CLOEXEC);
     if (fd < 0)
         return Status::error(path, "file", "cannot open the tile spool: " + errnoText());
-    std::unique_ptr<TileSpoolFile> s(new TileSpoolFile(path, fd, dimension));
+    std::unique_ptr<TileSpoolFile> s(new TileSpoolFile(path, fd));
     const off_t size = ::lseek(fd, 0, SEEK_END);
     char h[kHeaderBytes];
     if (size < static_cast<off_t>(kHeaderBytes) || !readAll(fd, h, kHeaderBytes, 0))

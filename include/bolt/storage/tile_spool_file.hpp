@@ -41,10 +41,9 @@ public:
     std::uint64_t bytes() const { return end_; }
 
 private:
-    TileSpoolFile(std::string path, int fd, std::size_t dimension);
+    TileSpoolFile(std::string path, int fd);
     std::string path_;
     int fd_ = -1;
-    std::size_t dimension_ = 0;
     std::uint64_t end_ = 0;               ///< file size: the next record starts here
     std::vector<std::uint64_t> offsets_;  ///< where each record starts (8 bytes per tile)
 };

@@ -53,7 +53,6 @@ private:
     ProgressMode mode_;
     double interval_;
     double lastPrint_ = -1e300;
-    bool started_ = false;
     // rate over this run: units (tiles or samples) and time at the first update of the phase
     std::string ratePhase_;
     double rateT0_ = 0;
