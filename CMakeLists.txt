@@ -15,6 +15,21 @@ option(BOLT_WERROR "Treat compiler warnings as errors (tools/bootstrap.sh test a
 # finding is fatal (no recovery), so a test that triggers one fails. They check, they do not
 # change results.
 set(BOLT_SANITIZE "" CACHE STRING "Sanitizers to build with: address,undefined or thread (empty: none)")
+# Fuzz targets (tests/fuzz, tools/fuzz.sh): clang only; instruments the whole build for
+# coverage and turns on ASan + UBSan unless BOLT_SANITIZE says otherwise.
+option(BOLT_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
+if(BOLT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "BOLT_FUZZ=ON needs clang (cmake -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  if(NOT BOLT_BUILD_TESTS)
+    message(FATAL_ERROR "BOLT_FUZZ=ON needs BOLT_BUILD_TESTS=ON (the targets live in tests/fuzz)")
+  endif()
+  if(NOT BOLT_SANITIZE)
+    set(BOLT_SANITIZE "address,undefined")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 if(BOLT_SANITIZE)
   add_compile_options(-fsanitize=${BOLT_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${BOLT_SANITIZE})

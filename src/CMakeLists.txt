@@ -49,7 +49,7 @@ target_include_directories(bolt_omplbridge PUBLIC $<BUILD_INTERFACE:${CMAKE_CURR
 # export is in omplbridge).
 bolt_module(export SOURCES export/graphml.cpp export/csv.cpp PUBLIC_DEPS bolt::storage)
 bolt_module(run SOURCES run/job.cpp run/commands.cpp run/bench.cpp run/progress.cpp run/signals.cpp run/export_command.cpp
-  run/query_command.cpp run/verify_command.cpp run/build_setup.cpp run/estimate_command.cpp run/spars2_command.cpp run/arm_render_command.cpp run/command_support.cpp run/composite_command.cpp
+  run/query_command.cpp run/query_files.cpp run/verify_command.cpp run/build_setup.cpp run/estimate_command.cpp run/spars2_command.cpp run/arm_render_command.cpp run/command_support.cpp run/composite_command.cpp
   PUBLIC_DEPS bolt::eval bolt::checkpoint bolt::storage bolt::export bolt::render bolt::omplbridge bolt::collision bolt::parallel
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json TBB::tbb)
 # The application layer's headers (the CLI commands, job files, progress, signals, bench) are
@@ -61,7 +61,7 @@ target_include_directories(bolt_run PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOU
 bolt_module(robot SOURCES robot/model.cpp robot/urdf_loader.cpp robot/srdf.cpp robot/kinematics.cpp
   PUBLIC_DEPS bolt::util Eigen3::Eigen PRIVATE_DEPS urdfdom::urdfdom_model tinyxml2::tinyxml2)
 # collision: FCL world, per-thread contexts, ArmSpace, ACM generation (FCL, assimp, Qhull only here).
-bolt_module(collision SOURCES collision/geometry.cpp collision/hull.cpp collision/checker.cpp collision/scene.cpp
+bolt_module(collision SOURCES collision/geometry.cpp collision/mesh_check.cpp collision/hull.cpp collision/checker.cpp collision/scene.cpp
   collision/arm_space.cpp collision/arm_loader.cpp collision/acm.cpp collision/robot_info.cpp
   PUBLIC_DEPS bolt::robot bolt::space PRIVATE_DEPS fcl assimp::assimp Qhull::qhull_r tinyxml2::tinyxml2)
 

@@ -6,7 +6,8 @@
 #                            under ThreadSanitizer
 # Each builds its own folder (BOLT_SANITIZE_BUILD_DIR, default build-asan / build-tsan) with
 # -DBOLT_SANITIZE; every finding is fatal, so a finding fails the run. Suppressions, each with
-# its reason, are in tools/sanitizers/.
+# its reason, are in tools/sanitizers/. The asan folder is tools/fuzz.sh's: clang with
+# -DBOLT_FUZZ=ON (ASan + UBSan plus the fuzzer's coverage counters), one build for both.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mode="${1:-}"
@@ -18,7 +19,13 @@ case "$mode" in
 esac
 BUILD="${BOLT_SANITIZE_BUILD_DIR:-build-$mode}"
 supp="$(pwd)/tools/sanitizers"
-cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBOLT_WERROR=ON -DBOLT_SANITIZE="$flags" >/dev/null
+if [ "$mode" = asan ]; then
+    command -v clang++ >/dev/null || { echo "sanitize: needs clang (tools/bootstrap.sh test installs it)" >&2; exit 2; }
+    cmake -S . -B "$BUILD" -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+        -DBOLT_WERROR=ON -DBOLT_FUZZ=ON >/dev/null
+else
+    cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBOLT_WERROR=ON -DBOLT_SANITIZE="$flags" >/dev/null
+fi
 cmake --build "$BUILD" -j "$JOBS" --target bolt_unit_tests bolt_robot_tests
 # The tests find the tools they run (none of these do) and the data relative to the source tree.
 case "$mode" in

@@ -2,7 +2,10 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <fstream>
 
 #include "internal/fcl_geometry.hpp"
 
@@ -67,22 +70,42 @@ void boundingBox(const std::vector<Eigen::Vector3d> &pts, FclGeometry &out)
     out.obbAxes.setIdentity();
     out.obbHalf = 0.5 * (hi - lo);
 }
+/// A .dae file, or any file whose first 4 kB name a COLLADA root (Assimp also picks its reader
+/// by content).
+bool looksLikeCollada(const std::string &path)
+{
+    std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : "";
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    if (ext == ".dae")
+        return true;
+    std::ifstream in(path, std::ios::binary);
+    std::string head(4096, '\0');
+    in.read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<std::size_t>(in.gcount()));
+    return head.find("<COLLADA") != std::string::npos;
+}
 }  // namespace
 
 Result<MeshData> loadMesh(const std::string &path, const Eigen::Vector3d &scale)
 {
+    if (looksLikeCollada(path))
+        if (Status st = checkColladaFile(path); !st)
+            return st;
     Assimp::Importer importer;
     // Keep URDF coordinates: ROS tools ignore a COLLADA file's up axis.
     importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
     importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-    const aiScene *scene =
-        importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
+    const aiScene *scene = importer.ReadFile(path, aiProcess_ValidateDataStructure | aiProcess_Triangulate |
+                                                       aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
     if (!scene || !scene->mRootNode)
         return Status::error(path, "mesh", std::string("cannot load mesh: ") + importer.GetErrorString());
     MeshData out;
     collect(scene, scene->mRootNode, aiMatrix4x4(), scale, out);
     if (out.triangles.empty())
         return Status::error(path, "mesh", "mesh has no triangles");
+    for (std::size_t v = 0; v < out.vertices.size(); ++v)
+        if (!out.vertices[v].allFinite())
+            return Status::error(path, "mesh", "vertex " + std::to_string(v) + " is not finite (NaN or infinite)");
     return out;
 }
 
@@ -115,7 +138,12 @@ Result<FclGeometry> GeometryFactory::make(const robot::Geometry &g, const std::s
                 return it->second;
             Result<MeshData> mesh = loadMesh(g.meshPath, g.meshScale);
             if (!mesh)
-                return Status::error(file, context + " mesh '" + g.meshPath + "'", mesh.status().message());
+            {
+                const std::string &where = mesh.status().field();  // inside the mesh file, if more than "mesh"
+                return Status::error(file,
+                                     context + " mesh '" + g.meshPath + "'" + (where == "mesh" ? "" : " " + where),
+                                     mesh.status().message());
+            }
             std::shared_ptr<fcl::Convexd> convex;
             if (hulls_ || prefilter_)
             {

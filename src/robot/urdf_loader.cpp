@@ -107,6 +107,51 @@ Status prevalidate(const tinyxml2::XMLDocument &doc, const std::string &file)
                 return Status::error(file, field, std::string("no <") + tag + " link=...>" + line);
         }
     }
+    // The links must form a tree. urdfdom finds most of this itself, but on some of these
+    // refusals (a link that is its own child, a loop) its half-built tree holds itself in a
+    // ring of shared pointers and is never freed (found by tools/fuzz.sh), so they are caught here.
+    std::map<std::string, int> linkLines;
+    for (const tinyxml2::XMLElement *l = robot->FirstChildElement("link"); l; l = l->NextSiblingElement("link"))
+    {
+        const char *n = l->Attribute("name");
+        const std::string line = " (line " + std::to_string(l->GetLineNum()) + ")";
+        if (!n)
+            return Status::error(file, "link" + line, "link without a name");
+        if (!linkLines.emplace(n, l->GetLineNum()).second)
+            return Status::error(file, "link '" + std::string(n) + "'",
+                                 "defined twice (lines " + std::to_string(linkLines[n]) + " and " +
+                                     std::to_string(l->GetLineNum()) + ")");
+    }
+    std::map<std::string, std::string> parentOf;  // child link -> parent link
+    std::map<std::string, int> seenJoint;
+    for (const tinyxml2::XMLElement *j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint"))
+    {
+        const std::string n = j->Attribute("name");
+        const std::string field = "joint '" + n + "'";
+        const std::string line = " (line " + std::to_string(j->GetLineNum()) + ")";
+        if (!seenJoint.emplace(n, j->GetLineNum()).second)
+            return Status::error(file, field, "defined twice" + line);
+        const std::string parent = j->FirstChildElement("parent")->Attribute("link");
+        const std::string child = j->FirstChildElement("child")->Attribute("link");
+        for (const std::string *l : {&parent, &child})
+            if (!linkLines.count(*l))
+                return Status::error(file, field, "names the unknown link '" + *l + "'" + line);
+        if (parent == child)
+            return Status::error(file, field, "link '" + child + "' is its own parent" + line);
+        if (parentOf.count(child))
+            return Status::error(file, field, "link '" + child + "' has two parent joints" + line);
+        parentOf[child] = parent;
+    }
+    for (const auto &entry : parentOf)
+    {
+        std::string l = entry.first;
+        for (std::size_t steps = 0; parentOf.count(l); ++steps)
+        {
+            if (steps > parentOf.size())
+                return Status::error(file, "link '" + entry.first + "'", "the joints form a loop through this link");
+            l = parentOf[l];
+        }
+    }
     return Status::ok();
 }
 }  // namespace

@@ -32,7 +32,7 @@ public:
             throw JobError{prefix_.empty() ? "(top level)" : prefix_, "must be a mapping"};
         for (const auto &kv : node_)
         {
-            const auto key = kv.first.as<std::string>();
+            const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "(a non-scalar key)";
             if (!allowed.count(key))
                 throw JobError{key_(key), "unknown key"};
         }
@@ -70,7 +70,11 @@ public:
             throw JobError{key_(k), "out of range"};
         }
     }
-    std::string key_(const std::string &k) const { return prefix_.empty() ? k : prefix_ + "." + k; }
+    std::string key_(const std::string &k) const
+    {
+        const std::string name = k.empty() ? "''" : k;  // an empty key still names a field
+        return prefix_.empty() ? name : prefix_ + "." + name;
+    }
     const YAML::Node &node() const { return node_; }
 
 private:

@@ -79,27 +79,37 @@ Result<GridMap> loadGridMap(const std::string &path)
         return Status::error(path, "width", "missing or not a positive integer");
     if (!tok.next(h) || h <= 0)
         return Status::error(path, "height", "missing or not a positive integer");
-    if (w * h > 64L * 1024 * 1024)
-        return Status::error(path, "width", "image too large");
+    constexpr long kMaxSide = 1L << 20, kMaxPixels = 64L * 1024 * 1024;
+    if (w > kMaxSide || h > kMaxSide || w * h > kMaxPixels)
+        return Status::error(path, "width", "image too large (at most 64 Mi pixels, sides up to 2^20)");
     if (!tok.next(maxval) || maxval <= 0 || maxval > 65535)
         return Status::error(path, "maxval", "missing or outside 1..65535");
+    const std::size_t n = static_cast<std::size_t>(w * h) * channels;
+    // The header's size is checked against the bytes there before anything that size is made
+    // (a short file must not cost gigabytes: tools/fuzz.sh).
+    std::size_t start = 0;
+    const std::size_t bytesPer = maxval > 255 ? 2 : 1;
+    if (binary)
+    {
+        if (!tok.binaryStart(start))
+            return Status::error(path, "maxval", "no whitespace before the pixel data");
+        if (data.size() < start + n * bytesPer)
+            return Status::error(path, "pixel data",
+                                 "truncated: expected " + std::to_string(n * bytesPer) + " bytes, found " +
+                                     std::to_string(data.size() - start));
+    }
+    else if (data.size() < tok.pos() + 2 * n - 1)  // n numbers need n digits and n - 1 separators
+        return Status::error(path, "pixel data",
+                             "truncated: " + std::to_string(n) + " samples cannot fit in the " +
+                                 std::to_string(data.size() - tok.pos()) + " bytes left");
     GridMap map;
     map.width = static_cast<int>(w);
     map.height = static_cast<int>(h);
     map.path = path;
     map.obstacle.assign(static_cast<std::size_t>(w * h), 0);
-    const std::size_t n = static_cast<std::size_t>(w * h) * channels;
     std::vector<long> samples(n);
     if (binary)
     {
-        std::size_t start = 0;
-        if (!tok.binaryStart(start))
-            return Status::error(path, "maxval", "no whitespace before the pixel data");
-        const std::size_t bytesPer = maxval > 255 ? 2 : 1;
-        if (data.size() < start + n * bytesPer)
-            return Status::error(path, "pixel data",
-                                 "truncated: expected " + std::to_string(n * bytesPer) + " bytes, found " +
-                                     std::to_string(data.size() - start));
         for (std::size_t i = 0; i < n; ++i)
         {
             const auto *p = reinterpret_cast<const unsigned char *>(data.data() + start + i * bytesPer);

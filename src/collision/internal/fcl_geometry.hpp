@@ -39,8 +39,13 @@ struct MeshData
     std::vector<std::array<int, 3>> triangles;
 };
 
-/// Loads a mesh with assimp (STL ASCII/binary, DAE with URDF axes, OBJ, ...).
+/// Loads a mesh with assimp (STL ASCII/binary, DAE with URDF axes, OBJ, ...). A COLLADA file is
+/// first checked by checkColladaFile; a mesh with a vertex that is not finite is refused.
 Result<MeshData> loadMesh(const std::string &path, const Eigen::Vector3d &scale);
+
+/// The counts, offsets and indices of a COLLADA file against what the file holds (Assimp trusts
+/// them; mesh_check.cpp). Errors name the file and the element with its line.
+Status checkColladaFile(const std::string &path);
 
 /// Convex hull of a point set (quickhull); triangles oriented outwards.
 MeshData convexHull(const std::vector<Eigen::Vector3d> &points);

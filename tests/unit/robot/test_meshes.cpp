@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 
 #include "bolt/collision/world.hpp"
 #include "test_support.hpp"
@@ -204,4 +205,82 @@ TEST(Meshes, MalformedMeshIsAnErrorNamingTheMesh)
     ASSERT_FALSE(w.isOk());
     EXPECT_NE(w.status().toString().find("broken.stl"), std::string::npos) << w.status().toString();
     EXPECT_NE(w.status().toString().find("link 'body'"), std::string::npos) << w.status().toString();
+}
+
+namespace
+{
+/// The collision world's error for a robot whose mesh is `content` saved as `name` (or, with
+/// no content, the file `name` itself); "accepted" when it loads.
+std::string meshError(const std::string &name, const std::string &content)
+{
+    bolt_test::TempDir dir;
+    if (!content.empty())
+        dir.file(name, content);
+    auto m = bolt_test::loadOrDie(dir.file("m.urdf", robotWithMesh(name)));
+    if (!m)
+        return "model did not load";
+    auto w = CollisionWorld::create(m, {});
+    return w.isOk() ? std::string("accepted") : w.status().toString();
+}
+}  // namespace
+
+TEST(Meshes, ColladaWhoseCountsDisagreeWithItsContentIsRefusedBeforeAssimp)
+{
+    // Assimp trusts these counts (an index list shorter than its element says made it allocate
+    // 1.3 GB from a 5 kB file: tools/fuzz.sh); the check compares them with the file's content.
+    const std::string good = dae();
+    auto edit = [&](const std::string &from, const std::string &to)
+    {
+        std::string s = good;
+        const auto at = s.find(from);
+        EXPECT_NE(at, std::string::npos) << from;
+        return at == std::string::npos ? s : s.replace(at, from.size(), to);
+    };
+    const struct
+    {
+        std::string content, want;
+    } cases[] = {
+        {edit("<p>", "<p>0 1 2 "), "holds 39 indices, its counts say 36"},
+        {edit("<triangles count=\"12\">", "<triangles count=\"13\">"),
+         "<triangles> (line 10): holds 36 indices, its counts say 39"},
+        {edit("<triangles count=\"12\">", "<triangles count=\"99999\">"), "no larger than the file"},
+        {edit("count=\"24\"", "count=\"25\""), "count=\"25\" but it holds 24 values"},
+        {edit("<accessor source=\"#cube-pos-array\" count=\"8\"", "<accessor source=\"#cube-pos-array\" count=\"9\""),
+         "reads 27 values of 'cube-pos-array', which holds 24"},
+        {edit("<p>", "<p>7 8 9 "), "is past every source"},
+        {edit("offset=\"0\"", "offset=\"1000000\""), "offset must be"},
+        {edit("</COLLADA>", ""), "malformed COLLADA"},
+    };
+    for (const auto &c : cases)
+    {
+        const std::string e = meshError("cube.dae", c.content);
+        EXPECT_NE(e.find("cube.dae"), std::string::npos) << e;
+        EXPECT_NE(e.find(c.want), std::string::npos) << c.want << " / " << e;
+        EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+    }
+    // COLLADA content behind another extension is checked too (Assimp also reads by content).
+    EXPECT_NE(meshError("cube.mesh", cases[0].content).find("holds 39 indices"), std::string::npos);
+}
+
+TEST(Meshes, MeshWithANonFiniteVertexIsRefused)
+{
+    const std::string e = meshError("cube.obj", obj() + "v inf 0 0\nf 1 2 9\n");
+    EXPECT_NE(e.find("not finite"), std::string::npos) << e;
+}
+
+TEST(Meshes, TheRealColladaMeshesPassTheCheck)
+{
+    BOLT_REQUIRE_SHARED();
+    int n = 0;
+    for (const auto &e : std::filesystem::recursive_directory_iterator(bolt_test::sharedRobots()))
+    {
+        std::string ext = e.path().extension().string();
+        for (char &c : ext)
+            c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        if (ext != ".dae")
+            continue;
+        ++n;
+        EXPECT_EQ(meshError(e.path().string(), ""), "accepted") << e.path();
+    }
+    EXPECT_GT(n, 0) << "no .dae file under " << bolt_test::sharedRobots();
 }

@@ -121,6 +121,36 @@ TEST(RobotModel, MimicCycleIsAnError)
     EXPECT_NE(e.find("joint 'j"), std::string::npos) << e;
 }
 
+TEST(RobotModel, LinksThatAreNotATreeAreRefusedBeforeUrdfdom)
+{
+    // urdfdom leaks its half-built tree on some of these (tools/fuzz.sh found the first).
+    const std::string lim = R"(<limit lower="-1" upper="1" effort="1" velocity="1"/>)";
+    auto joint = [&](const std::string &n, const std::string &p, const std::string &c)
+    {
+        return "<joint name=\"" + n + "\" type=\"revolute\"><parent link=\"" + p + "\"/><child link=\"" + c + "\"/>" +
+               lim + "</joint>";
+    };
+    const std::string links = R"(<link name="a"/><link name="b"/><link name="c"/>)";
+    const struct
+    {
+        std::string body, want;
+    } cases[] = {
+        {links + joint("j1", "a", "b") + joint("j2", "b", "b"), "joint 'j2': link 'b' is its own parent"},
+        {links + joint("j1", "a", "b") + joint("j2", "c", "b"), "joint 'j2': link 'b' has two parent joints"},
+        {links + joint("j1", "b", "c") + joint("j2", "c", "b"), "the joints form a loop"},
+        {links + joint("j1", "a", "z"), "joint 'j1': names the unknown link 'z'"},
+        {links + R"(<link name="a"/>)", "link 'a': defined twice"},
+        {links + joint("j1", "a", "b") + joint("j1", "b", "c"), "joint 'j1': defined twice"},
+    };
+    bolt_test::TempDir dir;
+    for (const auto &c : cases)
+    {
+        const std::string e = errorOf(dir.file("tree.urdf", "<robot name=\"t\">" + c.body + "</robot>"));
+        EXPECT_NE(e.find("tree.urdf"), std::string::npos) << e;
+        EXPECT_NE(e.find(c.want), std::string::npos) << c.want << " / " << e;
+    }
+}
+
 TEST(RobotModel, MissingMeshNamesLinkAndUri)
 {
     bolt_test::TempDir dir;

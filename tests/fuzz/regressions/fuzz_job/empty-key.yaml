@@ -1,0 +1,7 @@
+#0000
+seed: 1
+ de
+budget:
+ 6-Dles00
+seed: 1
+!0000

@@ -1,0 +1,1 @@
+<scene><box size="nan 1 1"><origin xyz="1e999 0 0"/></box><sphere radius="-1"/><mesh filename="/dev/zero"/></scene>

@@ -1,0 +1,1 @@
+<robot name="r"><link name="a"/><joint name="j" type="revolute"><parent link="a"/><child link="a"/><limit lower="nan" upper="inf" effort="1" velocity="1"/></joint></robot>
