@@ -65,8 +65,12 @@ StopSignals::StopSignals()
 
 StopSignals::~StopSignals()
 {
-    for (int i = 0; i < 4; ++i)
-        sigaction(kSignals[i], &g_old[i], nullptr);
+    // After a stop the program is on its way out with the checkpoint written: the handlers stay,
+    // so that a later SIGTERM of the same storm (a scheduler may send several) cannot turn its
+    // exit 75 into death by SIGTERM (found by tools/soak.sh). Without a stop, they are restored.
+    if (g_signal.load() == 0)
+        for (int i = 0; i < 4; ++i)
+            sigaction(kSignals[i], &g_old[i], nullptr);
     g_installed = false;
 }
 

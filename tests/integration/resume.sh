@@ -77,6 +77,19 @@ for sig in TERM USR1; do
     [ "$(hash_of "$f")" = "$REF" ] && ok || bad "SIG$sig: resumed roadmap differs"
 done
 echo "signal exit: last SIGTERM/SIGUSR1 took $dt s"
+# A SIGTERM storm (a scheduler may send several) lasting until the process is gone: still exit
+# 75 with the checkpoint, not death by a later SIGTERM (tools/soak.sh found that).
+f="$T/storm.h5"
+"$BOLT" build "$JOB" --out "$f" --progress none >/dev/null 2>"$T/storm.err" &
+pid=$!
+sleep 2
+while kill -TERM $pid 2>/dev/null; do sleep 0.002; done
+wait $pid
+rc=$?
+[ $rc -eq 75 ] && ok || bad "SIGTERM storm: exit $rc, want 75: $(cat "$T/storm.err")"
+grep -q "stopped by SIGTERM" "$T/storm.err" && ok || bad "SIGTERM storm: no message: $(cat "$T/storm.err")"
+"$BOLT" build "$JOB" --out "$f" --progress none >/dev/null 2>&1 || bad "SIGTERM storm: resume failed"
+[ "$(hash_of "$f")" = "$REF" ] && ok || bad "SIGTERM storm: resumed roadmap differs"
 
 # SIGTERM to the whole process group, as a scheduler sends it, while a background checkpoint
 # writer may be running: the writer stops, the build still writes its checkpoint and exits 75.

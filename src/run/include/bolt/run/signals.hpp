@@ -4,7 +4,8 @@
 // kExitInterrupted); a second SIGINT exits at once (exit code 130), removing the temp file of a
 // checkpoint being written, so the last complete checkpoint stays as it was. SIGXFSZ is
 // ignored, so that a file-size limit shows up as a failed write (reported) rather than a kill.
-// One instance at a time; POSIX only.
+// Once a stop was requested the handlers outlive the instance (the process is exiting; more
+// SIGTERMs must not change its exit status). One instance at a time; POSIX only.
 #include "bolt/checkpoint/checkpointed_build.hpp"
 
 namespace bolt
