@@ -27,7 +27,7 @@ bolt_module(space SOURCES space/cspace.cpp space/grid_map.cpp space/map_space.cp
 bolt_module(graph SOURCES graph/roadmap.cpp graph/nearest.cpp graph/kd_index.cpp graph/frozen_roadmap.cpp PUBLIC_DEPS bolt::util
   PRIVATE_DEPS Boost::graph nanoflann::nanoflann)
 bolt_module(lattice SOURCES lattice/lattice.cpp lattice/tile.cpp PUBLIC_DEPS bolt::space)
-bolt_module(parallel SOURCES parallel/tbb_executor.cpp PUBLIC_DEPS bolt::util PRIVATE_DEPS TBB::tbb)
+bolt_module(parallel SOURCES parallel/tbb_executor.cpp parallel/thread_executor.cpp PUBLIC_DEPS bolt::util PRIVATE_DEPS TBB::tbb)
 bolt_module(spanner SOURCES spanner/params.cpp spanner/builder.cpp spanner/query.cpp spanner/sizing.cpp spanner/composite.cpp
   PUBLIC_DEPS bolt::graph bolt::space bolt::lattice)
 bolt_module(eval SOURCES eval/reference.cpp eval/prm_reference.cpp eval/verify.cpp eval/arm_verify.cpp

@@ -1,5 +1,63 @@
 #include "bolt/parallel/tbb_executor.hpp"
 
+// Under ThreadSanitizer the executor runs on std::threads (bolt/parallel/thread_executor.hpp):
+// TSan cannot see inside libtbb.so, so TBB's own hand-overs would read as races and bury any
+// of Bolt's.
+#if defined(__SANITIZE_THREAD__)
+#define BOLT_TSAN 1
+#elif defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#define BOLT_TSAN 1
+#endif
+#endif
+
+#ifdef BOLT_TSAN
+#include <stdexcept>
+
+#include "bolt/parallel/thread_executor.hpp"
+
+namespace bolt
+{
+struct TbbExecutor::Impl
+{
+    explicit Impl(int threads) : ex(threads) {}
+    ThreadExecutor ex;
+};
+
+TbbExecutor::TbbExecutor(int threads)
+{
+    if (threads < 0)
+        throw std::invalid_argument("TbbExecutor: negative thread count");
+    impl_ = std::make_unique<Impl>(threads);
+}
+
+TbbExecutor::~TbbExecutor() = default;
+
+unsigned TbbExecutor::concurrency() const
+{
+    return impl_->ex.concurrency();
+}
+
+void TbbExecutor::parallelFor(std::size_t n, const std::function<void(std::size_t)> &body) const
+{
+    impl_->ex.parallelFor(n, body);
+}
+
+void TbbExecutor::overlap(const std::function<void()> &fg, std::size_t n,
+                          const std::function<void(std::size_t)> &body) const
+{
+    impl_->ex.overlap(fg, n, body);
+}
+
+std::uint64_t TbbExecutor::orderedStream(std::uint64_t n, std::size_t window,
+                                         const std::function<void(std::uint64_t, std::size_t)> &work,
+                                         const std::function<bool(std::uint64_t, std::size_t)> &finish) const
+{
+    return impl_->ex.orderedStream(n, window, work, finish);
+}
+}  // namespace bolt
+#else
+
 #include <atomic>
 #include <stdexcept>
 
@@ -119,3 +177,4 @@ std::uint64_t TbbExecutor::orderedStream(std::uint64_t n, std::size_t window,
     return finished;
 }
 }  // namespace bolt
+#endif  // BOLT_TSAN

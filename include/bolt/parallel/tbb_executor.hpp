@@ -1,6 +1,7 @@
 #pragma once
 // The oneTBB executor (TBB stays behind this module). Each executor owns a task arena of the
-// requested size, so a build's thread count is its own and not a process-wide setting.
+// requested size, so a build's thread count is its own and not a process-wide setting. In a
+// ThreadSanitizer build it runs on ThreadExecutor instead (bolt/parallel/thread_executor.hpp).
 #include <memory>
 
 #include "bolt/util/executor.hpp"
