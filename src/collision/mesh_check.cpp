@@ -93,11 +93,29 @@ struct Check
         return false;
     }
 
-    // Pass 1: arrays and every count attribute.
+    std::map<std::string, int> ids;  // every id="..." of the file
+
+    // Pass 0: the ids.
+    void collectIds(const tinyxml2::XMLElement *e)
+    {
+        for (; e; e = e->NextSiblingElement())
+        {
+            if (const char *id = e->Attribute("id"))
+                ids.emplace(id, e->GetLineNum());
+            collectIds(e->FirstChildElement());
+        }
+    }
+
+    // Pass 1: arrays, every count attribute, and every local reference (source="#id",
+    // url="#id", as inputs, accessors and instances use them) names an element of the file:
+    // Assimp follows some of them without looking.
     bool arrays(const tinyxml2::XMLElement *e)
     {
         for (; e; e = e->NextSiblingElement())
         {
+            for (const char *attr : {"source", "url"})
+                if (const char *ref = e->Attribute(attr); ref && ref[0] == '#' && !ids.count(ref + 1))
+                    return fail(e, std::string(attr) + "=\"" + ref + "\" names no element of the file");
             std::uint64_t count = 0;
             if (!uintAttr(e, "count", 0, fileBytes, count))
                 return fail(e, "count must be a whole number no larger than the file");
@@ -105,7 +123,9 @@ struct Check
             if (name.size() > 6 && name.compare(name.size() - 6, 6, "_array") == 0)
             {
                 const std::size_t n = tokens(e).size();
-                if (e->Attribute("count") && n != count)
+                if (!e->Attribute("count"))  // required by the schema; Assimp dereferences null without it
+                    return fail(e, "has no count attribute");
+                if (n != count)
                     return fail(
                         e, "count=\"" + std::to_string(count) + "\" but it holds " + std::to_string(n) + " values");
                 if (const char *id = e->Attribute("id"))
@@ -138,6 +158,8 @@ struct Check
     bool accessor(const tinyxml2::XMLElement *e)
     {
         std::uint64_t count = 0, stride = 1, offset = 0;
+        if (!e->Attribute("count"))
+            return fail(e, "has no count attribute");
         if (!uintAttr(e, "count", 0, fileBytes, count) || !uintAttr(e, "stride", 1, fileBytes, stride) ||
             !uintAttr(e, "offset", 0, fileBytes, offset) || stride == 0)
             return fail(e, "count, stride and offset must be whole numbers (stride at least 1)");
@@ -154,6 +176,8 @@ struct Check
     bool primitive(const tinyxml2::XMLElement *e, const std::string &name)
     {
         std::uint64_t count = 0, offsets = 0;
+        if (!e->Attribute("count"))
+            return fail(e, "has no count attribute");
         if (!uintAttr(e, "count", 0, fileBytes, count))
             return fail(e, "count must be a whole number");
         for (const auto *in = e->FirstChildElement("input"); in; in = in->NextSiblingElement("input"))
@@ -222,7 +246,8 @@ Status checkColladaFile(const std::string &path)
     const tinyxml2::XMLElement *root = doc.FirstChildElement("COLLADA");
     if (!root)
         return Status::error(path, "COLLADA", "no <COLLADA> root element");
-    Check c{path, xml.size(), {}, 0, Status::ok()};
+    Check c{path, xml.size(), {}, 0, Status::ok(), {}};
+    c.collectIds(root);
     if (!c.arrays(root) || !c.uses(root))
         return c.status;
     return Status::ok();

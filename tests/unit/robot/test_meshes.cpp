@@ -250,6 +250,8 @@ TEST(Meshes, ColladaWhoseCountsDisagreeWithItsContentIsRefusedBeforeAssimp)
         {edit("<p>", "<p>7 8 9 "), "is past every source"},
         {edit("offset=\"0\"", "offset=\"1000000\""), "offset must be"},
         {edit("</COLLADA>", ""), "malformed COLLADA"},
+        {edit("id=\"cube-pos-array\" count=\"24\"", "id=\"cube-pos-array\""), "<float_array> (line 5): has no count"},
+        {edit("url=\"#cube\"", "url=\"#nothing\""), "url=\"#nothing\" names no element of the file"},
     };
     for (const auto &c : cases)
     {
