@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Fuzzing (issue 17): every reader of outside input under libFuzzer, ASan and UBSan.
 #
-#   tools/fuzz.sh SECONDS [TARGET...]     each target (default: all of tests/fuzz) for SECONDS
+#   tools/fuzz.sh SECONDS [TARGET...] [--json FILE]
+#                     each target (default: all of tests/fuzz) for SECONDS; --json merges each
+#                     target's figures into FILE (tools/fuzz_results.py; docs/bench/issue17)
 #
 # Builds the fuzz targets with clang (-DBOLT_FUZZ=ON, in BOLT_FUZZ_BUILD_DIR, default build-asan,
 # the folder tools/sanitize.sh asan also uses), makes the seed corpora from the repository's own
@@ -18,7 +20,7 @@ set -euo pipefail
 SRC=$(cd "$(dirname "$0")/.." && pwd)
 cd "$SRC"
 usage() {
-    echo "usage: tools/fuzz.sh SECONDS [TARGET...]" >&2
+    echo "usage: tools/fuzz.sh SECONDS [TARGET...] [--json FILE]" >&2
     exit 2
 }
 [ $# -ge 1 ] || usage
@@ -27,7 +29,16 @@ shift
 if ! [[ $SECS =~ ^[0-9]+$ ]] || [ "$SECS" -lt 1 ]; then usage; fi
 ALL=(fuzz_job fuzz_map fuzz_urdf fuzz_srdf fuzz_scene fuzz_queries fuzz_obstacles fuzz_mesh
     fuzz_roadmap_h5 fuzz_checkpoint_h5 fuzz_tile_spool)
-TARGETS=("$@")
+CMDLINE="tools/fuzz.sh $SECS $*"
+TARGETS=()
+JSON=""
+while [ $# -gt 0 ]; do
+    case $1 in
+    --json) [ $# -ge 2 ] || usage; JSON=$(realpath -m "$2"); shift 2 ;;
+    -*) usage ;;
+    *) TARGETS+=("$1"); shift ;;
+    esac
+done
 [ ${#TARGETS[@]} -gt 0 ] || TARGETS=("${ALL[@]}")
 for t in "${TARGETS[@]}"; do
     [[ " ${ALL[*]} " == *" $t "* ]] || { echo "fuzz: no target '$t' (one of: ${ALL[*]})" >&2; exit 2; }
@@ -267,5 +278,6 @@ export SECS SRC BUILD WORK FIND SEEDS LOGS T
 echo "fuzz: ${#TARGETS[@]} targets, $SECS s each, $PAR at a time"
 status=0
 printf '%s\n' "${TARGETS[@]}" | xargs -P "$PAR" -I{} bash -c 'run_one {}' || status=1
+[ -n "$JSON" ] && /usr/bin/env python3 "$SRC/tools/fuzz_results.py" "$JSON" "$SECS" "$CMDLINE" "$BUILD/fuzz" "${TARGETS[@]}"
 [ $status -eq 0 ] && echo "fuzz: ${#TARGETS[@]} targets, no finding"
 exit $status
