@@ -91,7 +91,8 @@ double layeredDijkstra(const FrozenRoadmap &f, const std::vector<std::vector<dou
     push(K * N, 0.0);
     while (!pq.empty())
     {
-        const auto [d, u] = pq.top();
+        const auto d = pq.top().first;  // not a structured binding: a lambda below captures it (C++17)
+        const auto u = pq.top().second;
         pq.pop();
         if (d > dist[u])
             continue;
