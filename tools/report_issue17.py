@@ -57,7 +57,7 @@ def fuzz(d):
            f"**Open findings: {sum(t['findings_open'] for t in ts.values())}; "
            f"shortest run {min(t['seconds'] for t in ts.values())} s.** Inputs found and fixed are kept in "
            "tests/fuzz/regressions (replayed by the plain suite).", "",
-           "| target | seconds | inputs run | inputs/s | corpus | peak RSS | open findings | kept regression inputs | date |",
+           "| target | seconds | inputs run | inputs/s | corpus | peak RSS | open findings | kept regression inputs | ended |",
            "|---|---|---|---|---|---|---|---|---|"]
     for name in sorted(ts):
         t = ts[name]
