@@ -28,21 +28,47 @@ else
 fi
 cmake --build "$BUILD" -j "$JOBS" --target bolt_unit_tests bolt_robot_tests
 # The tests find the tools they run (none of these do) and the data relative to the source tree.
+# Each test binary runs as JOBS gtest shards at once (GTEST_TOTAL_SHARDS), all binaries together,
+# so that both cores work (most tests use one thread); a shard's output is shown when it fails.
+LOGS="$BUILD/sanitize-logs"
+rm -rf "$LOGS"
+mkdir -p "$LOGS"
+pids=()
+names=()
+sharded() {  # NAME BINARY [gtest args...]
+    local name=$1 bin=$2 k
+    shift 2
+    for ((k = 0; k < JOBS; k++)); do
+        GTEST_TOTAL_SHARDS=$JOBS GTEST_SHARD_INDEX=$k "$bin" --gtest_brief=1 "$@" >"$LOGS/$name.$k.log" 2>&1 &
+        pids+=($!)
+        names+=("$name.$k")
+    done
+}
 case "$mode" in
     asan)
         export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1:detect_stack_use_after_return=0"
         export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
         export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$supp/ubsan.supp"
-        "$BUILD/tests/bolt_unit_tests" --gtest_brief=1
-        "$BUILD/tests/bolt_robot_tests" --gtest_brief=1
+        sharded unit "$BUILD/tests/bolt_unit_tests"
+        sharded robot "$BUILD/tests/bolt_robot_tests"
         ;;
     tsan)
         export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$supp/tsan.supp"
         # The tests that run work on more than one thread.
-        "$BUILD/tests/bolt_unit_tests" --gtest_brief=1 \
+        sharded unit "$BUILD/tests/bolt_unit_tests" \
             --gtest_filter='Executor.*:Build.TwoThreads*:Build.TheParallel*:Resume.*:Lattice*:TileSpool*:CheckpointedBuild.*:BoltPlanner.*'
-        "$BUILD/tests/bolt_robot_tests" --gtest_brief=1 \
+        sharded robot "$BUILD/tests/bolt_robot_tests" \
             --gtest_filter='ArmSpace.ManyThreadsAgreeWithOne:Collision.TwoThreadsGiveTheSameAnswersAsOne:ArmSpanner.*'
         ;;
 esac
+failed=0
+for i in "${!pids[@]}"; do
+    if ! wait "${pids[$i]}"; then
+        echo "sanitize: $mode: ${names[$i]} FAILED:" >&2
+        tail -n 60 "$LOGS/${names[$i]}.log" >&2
+        failed=1
+    fi
+done
+[ $failed -eq 0 ] || exit 1
+grep -h "tests from .* ran\|PASSED" "$LOGS"/*.log
 echo "sanitize: $mode clean"
