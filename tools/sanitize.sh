@@ -28,20 +28,23 @@ else
 fi
 cmake --build "$BUILD" -j "$JOBS" --target bolt_unit_tests bolt_robot_tests
 # The tests find the tools they run (none of these do) and the data relative to the source tree.
-# Each test binary runs as JOBS gtest shards at once (GTEST_TOTAL_SHARDS), all binaries together,
-# so that both cores work (most tests use one thread); a shard's output is shown when it fails.
+# Each test binary runs as 4 x JOBS gtest shards (GTEST_TOTAL_SHARDS), JOBS at a time over both
+# binaries, so that both cores stay busy although most tests use one thread and a few take
+# minutes here; a shard's output is shown when it fails.
 LOGS="$BUILD/sanitize-logs"
 rm -rf "$LOGS"
 mkdir -p "$LOGS"
-pids=()
-names=()
+SHARDS=$((4 * JOBS))
 sharded() {  # NAME BINARY [gtest args...]
     local name=$1 bin=$2 k
     shift 2
-    for ((k = 0; k < JOBS; k++)); do
-        GTEST_TOTAL_SHARDS=$JOBS GTEST_SHARD_INDEX=$k "$bin" --gtest_brief=1 "$@" >"$LOGS/$name.$k.log" 2>&1 &
-        pids+=($!)
-        names+=("$name.$k")
+    for ((k = 0; k < SHARDS; k++)); do
+        while [ "$(jobs -rp | wc -l)" -ge "$JOBS" ]; do wait -n || true; done
+        (
+            rc=0
+            GTEST_TOTAL_SHARDS=$SHARDS GTEST_SHARD_INDEX=$k "$bin" --gtest_brief=1 "$@" >"$LOGS/$name.$k.log" 2>&1 || rc=$?
+            echo $rc >"$LOGS/$name.$k.rc"
+        ) &
     done
 }
 case "$mode" in
@@ -50,7 +53,10 @@ case "$mode" in
         export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
         export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$supp/ubsan.supp"
         sharded unit "$BUILD/tests/bolt_unit_tests"
-        sharded robot "$BUILD/tests/bolt_robot_tests"
+        # Not under ASan: ArmSpanner.Bolt3DofArmIsASpannerOfADensePrmStar (a dense PRM* reference,
+        # 15 s in the plain build, over 15 minutes in this instrumented one). Its code (collision
+        # checks, the PRM reference, the spanner) runs in the other tests here; TSan runs it.
+        sharded robot "$BUILD/tests/bolt_robot_tests" --gtest_filter='-ArmSpanner.Bolt3DofArmIsASpannerOfADensePrmStar'
         ;;
     tsan)
         export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$supp/tsan.supp"
@@ -61,11 +67,13 @@ case "$mode" in
             --gtest_filter='ArmSpace.ManyThreadsAgreeWithOne:Collision.TwoThreadsGiveTheSameAnswersAsOne:ArmSpanner.*'
         ;;
 esac
+wait
 failed=0
-for i in "${!pids[@]}"; do
-    if ! wait "${pids[$i]}"; then
-        echo "sanitize: $mode: ${names[$i]} FAILED:" >&2
-        tail -n 60 "$LOGS/${names[$i]}.log" >&2
+for f in "$LOGS"/*.rc; do
+    if [ "$(cat "$f")" != 0 ]; then
+        log=${f%.rc}.log
+        echo "sanitize: $mode: $(basename "${f%.rc}") FAILED (exit $(cat "$f")):" >&2
+        tail -n 60 "$log" >&2
         failed=1
     fi
 done
