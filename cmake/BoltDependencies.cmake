@@ -35,3 +35,5 @@ find_package(tinyxml2 REQUIRED)
 find_package(Qhull REQUIRED)
 # std::thread (eval: the PRM* reference checks its edges on several threads).
 find_package(Threads REQUIRED)
+# OpenMPI (Debian libopenmpi-dev): the cluster module only (bolt build over MPI ranks).
+find_package(MPI REQUIRED COMPONENTS C)

@@ -4,6 +4,7 @@
 #     data; and the tile spool file)
 #   spanner, storage <- checkpoint (the checkpointed build) <- run
 #   parallel (TBB only here: the Executor of util/executor.hpp)
+#   cluster (MPI only here: the Peers of util/peers.hpp) <- run
 #   render (cairo only here), omplbridge (OMPL only here)
 #   export (GraphML, CSV) <- storage
 function(bolt_module name)
@@ -22,14 +23,14 @@ function(bolt_module name)
 endfunction()
 
 bolt_module(util SOURCES util/status.cpp util/rng.cpp util/hash.cpp util/atomic_file.cpp util/xml.cpp
-  util/file_lock.cpp)
+  util/file_lock.cpp util/local_peers.cpp PRIVATE_DEPS Threads::Threads)
 bolt_module(space SOURCES space/cspace.cpp space/grid_map.cpp space/map_space.cpp space/added_obstacles.cpp PUBLIC_DEPS bolt::util)
 bolt_module(graph SOURCES graph/roadmap.cpp graph/nearest.cpp graph/kd_index.cpp graph/frozen_roadmap.cpp PUBLIC_DEPS bolt::util
   PRIVATE_DEPS Boost::graph nanoflann::nanoflann)
 bolt_module(lattice SOURCES lattice/lattice.cpp lattice/tile.cpp PUBLIC_DEPS bolt::space)
 bolt_module(parallel SOURCES parallel/tbb_executor.cpp parallel/thread_executor.cpp PUBLIC_DEPS bolt::util PRIVATE_DEPS TBB::tbb)
 bolt_module(spanner SOURCES spanner/params.cpp spanner/builder.cpp spanner/query.cpp spanner/sizing.cpp spanner/composite.cpp
-  PUBLIC_DEPS bolt::graph bolt::space bolt::lattice)
+  spanner/cluster.cpp PUBLIC_DEPS bolt::graph bolt::space bolt::lattice)
 bolt_module(eval SOURCES eval/reference.cpp eval/prm_reference.cpp eval/verify.cpp eval/arm_verify.cpp
   PUBLIC_DEPS bolt::spanner bolt::omplbridge
   PRIVATE_DEPS Threads::Threads)
@@ -42,6 +43,8 @@ bolt_module(omplbridge SOURCES omplbridge/ompl_space.cpp omplbridge/spars2_ompl.
 # checkpoint: a build that checkpoints itself (resume or refuse, the tile spool, the checkpoint
 # schedule and its forked writer, stop requests): the spanner's state written through storage.
 bolt_module(checkpoint SOURCES checkpoint/checkpointed_build.cpp PUBLIC_DEPS bolt::spanner bolt::storage)
+# cluster: the ranks of one build under mpirun or srun (MPI only here: the Peers of util/peers.hpp).
+bolt_module(cluster SOURCES cluster/mpi_session.cpp PUBLIC_DEPS bolt::util PRIVATE_DEPS MPI::MPI_C)
 # Benchmark baselines kept beside the module that owns their library (OMPL's GNAT) but not part of
 # the installed API: their headers are visible to the build tree's tools and tests only.
 target_include_directories(bolt_omplbridge PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/omplbridge/bench_include>)
@@ -49,8 +52,8 @@ target_include_directories(bolt_omplbridge PUBLIC $<BUILD_INTERFACE:${CMAKE_CURR
 # export is in omplbridge).
 bolt_module(export SOURCES export/graphml.cpp export/csv.cpp PUBLIC_DEPS bolt::storage)
 bolt_module(run SOURCES run/job.cpp run/commands.cpp run/bench.cpp run/progress.cpp run/signals.cpp run/export_command.cpp
-  run/query_command.cpp run/query_files.cpp run/verify_command.cpp run/build_setup.cpp run/estimate_command.cpp run/spars2_command.cpp run/arm_render_command.cpp run/command_support.cpp run/composite_command.cpp
-  PUBLIC_DEPS bolt::eval bolt::checkpoint bolt::storage bolt::export bolt::render bolt::omplbridge bolt::collision bolt::parallel
+  run/query_command.cpp run/query_files.cpp run/verify_command.cpp run/build_setup.cpp run/estimate_command.cpp run/spars2_command.cpp run/arm_render_command.cpp run/command_support.cpp run/composite_command.cpp run/cluster_command.cpp
+  PUBLIC_DEPS bolt::eval bolt::checkpoint bolt::storage bolt::export bolt::render bolt::omplbridge bolt::collision bolt::parallel bolt::cluster
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json TBB::tbb)
 # The application layer's headers (the CLI commands, job files, progress, signals, bench) are
 # not part of the installed API: they live with the module, not under include/.
@@ -70,7 +73,7 @@ add_library(bolt_all INTERFACE)
 add_library(bolt::bolt ALIAS bolt_all)
 set_target_properties(bolt_all PROPERTIES EXPORT_NAME bolt)
 target_link_libraries(bolt_all INTERFACE bolt_util bolt_space bolt_graph bolt_lattice bolt_parallel bolt_spanner
-  bolt_eval bolt_storage bolt_checkpoint bolt_render bolt_omplbridge bolt_export bolt_robot bolt_collision)
+  bolt_eval bolt_storage bolt_checkpoint bolt_cluster bolt_render bolt_omplbridge bolt_export bolt_robot bolt_collision)
 install(TARGETS bolt_all bolt_warnings EXPORT boltTargets)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/bolt DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT boltTargets NAMESPACE bolt:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bolt)

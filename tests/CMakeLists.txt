@@ -11,6 +11,7 @@ add_executable(bolt_unit_tests
   unit/spanner/test_formulas.cpp
   unit/spanner/test_criteria.cpp
   unit/spanner/test_build.cpp
+  unit/spanner/test_cluster.cpp
   unit/spanner/test_resume.cpp
   unit/spanner/test_sizing.cpp
   unit/spanner/test_composite.cpp
@@ -81,3 +82,8 @@ set_tests_properties(cli_lock PROPERTIES TIMEOUT 300)
 
 # The fuzz targets (libFuzzer with -DBOLT_FUZZ=ON; else replaying their kept inputs).
 add_subdirectory(fuzz)
+# Builds over MPI ranks through mpirun (issue 15): needs OpenMPI's mpirun (skips without it, fails
+# in CI).
+add_test(NAME cli_mpi
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/mpi.sh $<TARGET_FILE:bolt> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_mpi PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)

@@ -1,5 +1,7 @@
 #include "internal/build_setup.hpp"
 
+#include "bolt/util/hash.hpp"
+
 #include <filesystem>
 #include <stdexcept>
 
@@ -94,6 +96,18 @@ Status checkOutput(const std::string &path)
     if (fs::is_directory(p, ec))
         return Status::error(path, "--out", "is a folder");
     return Status::ok();
+}
+
+/// The identity a checkpoint must match to be resumed: the job's roadmap-deciding keys, the
+/// seed in force (--seed included), and the content of the map or robot model files.
+std::string buildIdentity(const Built &b)
+{
+    Fnv1a h;
+    h.updateString("bolt-build-identity-1");
+    h.updateString(b.job.identity);
+    h.updateValue<std::uint64_t>(b.job.params.seed);
+    h.updateString(b.arm ? b.arm->modelHash : b.space->map().contentHash);
+    return h.hex();
 }
 
 }  // namespace bolt::detail

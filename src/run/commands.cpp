@@ -1,5 +1,8 @@
 #include "bolt/run/commands.hpp"
 
+#include "bolt/cluster/mpi_session.hpp"
+#include "internal/cluster_command.hpp"
+
 #include "bolt/parallel/tbb_executor.hpp"
 
 #include <unistd.h>
@@ -83,18 +86,6 @@ Result<Built> buildFromJob(const std::string &jobPath, std::optional<std::uint64
     if (b)
         b->stats = b->builder->build();
     return b;
-}
-
-/// The identity a checkpoint must match to be resumed: the job's roadmap-deciding keys, the
-/// seed in force (--seed included), and the content of the map or robot model files.
-std::string buildIdentity(const Built &b)
-{
-    Fnv1a h;
-    h.updateString("bolt-build-identity-1");
-    h.updateString(b.job.identity);
-    h.updateValue<std::uint64_t>(b.job.params.seed);
-    h.updateString(b.arm ? b.arm->modelHash : b.space->map().contentHash);
-    return h.hex();
 }
 
 using detail::metadataOf;
@@ -207,6 +198,8 @@ void printBuild(const Built &b, const std::string &outPath, const std::string &h
                          {"lattice_step", d.latticeStep},
                          {"seconds", b.stats.latticeSeconds + b.stats.samplingSeconds},
                          {"content_hash", hash}};
+        if (const ClusterStats &cs = b.builder->clusterStats(); cs.ranks > 1)
+            j["cluster"] = detail::clusterJson(cs);
         out << j.dump(2) << "\n";
         return;
     }
@@ -316,7 +309,16 @@ CheckpointedBuildHooks buildHooks(const Built &b, ProgressReporter &progress, co
 }
 }  // namespace
 
-int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
+namespace
+{
+/// rank 0 of a build over ranks (null: this process alone), and how the build ended for them.
+struct Ranks
+{
+    MpiSession *mpi = nullptr;
+    bool lost = false;  ///< a worker was lost: end every rank at once (it may never answer)
+};
+
+int leadBuild(const BuildCommand &c, Ranks &ranks, std::ostream &out, std::ostream &err)
 {
     if (const Status st = checkOutput(c.out); !st)
         return bad(err, st);
@@ -331,10 +333,25 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
     const auto mode = progressMode(c.progress);
     if (!mode)
         return bad(err, mode.status());
+    if (ranks.mpi)
+    {
+        ClusterOptions co;
+        co.workerTimeout = b.job.parallel.workerTimeout;
+        if (const Status st = detail::collectHellos(ranks.mpi->peers(), buildIdentity(b), b.job.parallel.leaderTimeout,
+                                                    co.workerThreads);
+            !st)
+            return bad(err, st);
+        b.builder->setCluster(&ranks.mpi->peers(), co);
+    }
     ProgressReporter progress(err, *mode, *mode == ProgressMode::Bar ? 0.5 : b.job.run.progressInterval);
     StopSignals signals;
-    CheckpointedBuild build(*b.builder, buildOptions(c, b), buildHooks(b, progress, signals, *lock, err));
+    CheckpointedBuildHooks hooks = buildHooks(b, progress, signals, *lock, err);
+    const SpannerBuilder &builder = *b.builder;
+    hooks.stopRequested = [&signals, &builder]
+    { return signals.requested() || builder.clusterStopRequested() || !builder.clusterFault(); };
+    CheckpointedBuild build(*b.builder, buildOptions(c, b), std::move(hooks));
     const BuildReport r = build.run();
+    ranks.lost = !builder.clusterFault();
     if (r.outcome == BuildReport::Outcome::Refused)
         return bad(err, r.error);
     b.stats = r.stats;
@@ -347,9 +364,13 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
     }
     if (r.outcome == BuildReport::Outcome::Interrupted)
     {
-        err << "bolt: stopped by " << StopSignals::name(signals.signal()) << " after " << r.stats.tilesDone
-            << " tiles and " << r.stats.samples << " samples; checkpoint " << c.out
-            << " written: run the same command to resume\n";
+        std::string why = "stopped by " + std::string(StopSignals::name(signals.signal()));
+        if (!builder.clusterFault())
+            why = "stopped: " + builder.clusterFault().toString();
+        else if (!signals.requested() && builder.clusterStopRequested())
+            why = "stopped: a worker rank got a stop signal";
+        err << "bolt: " << why << " after " << r.stats.tilesDone << " tiles and " << r.stats.samples
+            << " samples; checkpoint " << c.out << " written: run the same command to resume\n";
         return kExitInterrupted;
     }
     if (r.outcome == BuildReport::Outcome::AlreadyDone)
@@ -357,6 +378,30 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
             << " for this job; nothing to do\n";
     printBuild(b, c.out, r.contentHash, c.json, out);
     return kExitOk;
+}
+}  // namespace
+
+int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
+{
+    auto session = MpiSession::fromEnvironment();
+    if (!session)
+        return bad(err, session.status());
+    Ranks ranks;
+    ranks.mpi = session->get();
+    if (ranks.mpi && ranks.mpi->peers().rank() != 0)
+        return detail::serveBuild(c, ranks.mpi->peers(), err);
+    const int code = leadBuild(c, ranks, out, err);
+    if (ranks.mpi)
+    {
+        sendFinish(ranks.mpi->peers(), code);
+        if (ranks.lost)
+        {
+            out.flush();
+            err.flush();
+            ranks.mpi->abort(code);  // a lost rank would hold up MPI_Finalize forever
+        }
+    }
+    return code;
 }
 
 int runStatus(const std::string &file, bool json, std::ostream &out, std::ostream &err)

@@ -332,10 +332,17 @@ Result<Job> parseJob(const std::string &text, const std::string &path)
         if (top.has("parallel"))
         {
             const Reader pa = top.sub("parallel");
-            pa.allow({"threads", "sample_batch"});
+            pa.allow({"threads", "sample_batch", "worker_timeout", "leader_timeout"});
             job.parallel.threads = static_cast<int>(pa.getCount("threads", 0));
             if (job.parallel.threads > 1024)
                 throw JobError{"parallel.threads", "must be at most 1024"};
+            for (auto [key, value] : {std::pair{"worker_timeout", &job.parallel.workerTimeout},
+                                      std::pair{"leader_timeout", &job.parallel.leaderTimeout}})
+            {
+                *value = pa.get<double>(key, *value, "a number of seconds");
+                if (!(*value > 0) || !std::isfinite(*value))
+                    throw JobError{std::string("parallel.") + key, "must be a number of seconds > 0"};
+            }
             p.sampleBatch = static_cast<unsigned>(pa.getCount("sample_batch", p.sampleBatch));
         }
         p.seed = top.getCount("seed", 1);

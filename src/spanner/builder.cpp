@@ -13,6 +13,8 @@
 #include "bolt/spanner/query.hpp"
 #include "bolt/util/executor.hpp"
 #include "bolt/util/rng.hpp"
+#include "internal/cluster_link.hpp"
+#include "internal/memo.hpp"
 
 namespace bolt
 {
@@ -43,146 +45,7 @@ VertexId keySecond(std::uint64_t k)
     return static_cast<VertexId>(k & 0xffffffffu);
 }
 
-/// Answers of a pure check keyed by the exact bytes of its states: an open-addressing table over
-/// keys stored flat, so that a sample's memo allocates nothing once grown (clear() keeps the
-/// capacity; a map of string keys cost about 6 % of the sampling phase on the UR5).
-class AnswerTable
-{
-public:
-    /// The answer stored for the key a (and b, when not null; d doubles each), or else compute()'s,
-    /// stored.
-    template <class Compute>
-    bool lookup(const double *a, const double *b, std::size_t d, Compute compute)
-    {
-        const std::size_t width = b ? 2 * d : d;
-        std::uint64_t h = 0x9e3779b97f4a7c15ull;
-        auto mix = [&h](const double *x, std::size_t n)
-        {
-            for (std::size_t i = 0; i < n; ++i)
-            {
-                std::uint64_t bits;
-                std::memcpy(&bits, x + i, sizeof bits);
-                h = (h ^ bits) * 0xff51afd7ed558ccdull;
-                h ^= h >> 32;
-            }
-        };
-        mix(a, d);
-        if (b)
-            mix(b, d);
-        auto same = [&](std::size_t e)
-        {
-            const double *k = keys_.data() + e * width;
-            return std::memcmp(k, a, d * sizeof(double)) == 0 && (!b || std::memcmp(k + d, b, d * sizeof(double)) == 0);
-        };
-        if (slots_.empty())
-            slots_.assign(16, kEmpty);
-        std::size_t i = h & (slots_.size() - 1);
-        for (; slots_[i] != kEmpty; i = (i + 1) & (slots_.size() - 1))
-            if (hashes_[slots_[i]] == h && same(slots_[i]))
-                return answers_[slots_[i]] != 0;
-        const bool answer = compute();
-        slots_[i] = static_cast<std::uint32_t>(hashes_.size());
-        hashes_.push_back(h);
-        answers_.push_back(answer ? 1 : 0);
-        keys_.insert(keys_.end(), a, a + d);
-        if (b)
-            keys_.insert(keys_.end(), b, b + d);
-        if (2 * hashes_.size() > slots_.size())
-            grow();
-        return answer;
-    }
-    void clear()
-    {
-        keys_.clear();
-        hashes_.clear();
-        answers_.clear();
-        std::fill(slots_.begin(), slots_.end(), kEmpty);
-    }
-
-private:
-    static constexpr std::uint32_t kEmpty = 0xffffffffu;
-    void grow()
-    {
-        slots_.assign(2 * slots_.size(), kEmpty);
-        for (std::uint32_t e = 0; e < hashes_.size(); ++e)
-        {
-            std::size_t i = hashes_[e] & (slots_.size() - 1);
-            while (slots_[i] != kEmpty)
-                i = (i + 1) & (slots_.size() - 1);
-            slots_[i] = e;
-        }
-    }
-    std::vector<double> keys_;  ///< entry e's key at [e * width, (e + 1) * width)
-    std::vector<std::uint64_t> hashes_;
-    std::vector<char> answers_;
-    std::vector<std::uint32_t> slots_;  ///< entry indices, kEmpty for free slots
-};
 }  // namespace
-
-/// Answers of one sample's checks, keyed by the exact bytes of the states (checks are pure
-/// functions of them), and its neighbour searches with the roadmap size they saw.
-struct SpannerBuilder::Memo
-{
-    AnswerTable valid, motion;
-    struct Near
-    {
-        std::vector<double> p;
-        std::size_t graphSize = 0;
-        std::vector<Neighbor> list;
-    };
-    std::vector<Near> near;
-    void clear()
-    {
-        valid.clear();
-        motion.clear();
-        near.clear();
-    }
-};
-
-/// The space's checks through a memo (when one is set).
-class SpannerBuilder::MemoSpace final : public CSpace
-{
-public:
-    explicit MemoSpace(const CSpace &inner) : CSpace(inner.lower(), inner.upper()), inner_(inner) {}
-    void setMemo(Memo *m) { memo_ = m; }
-    bool isValid(const double *q) const override
-    {
-        if (!memo_)
-            return inner_.isValid(q);
-        return memo_->valid.lookup(q, nullptr, dimension(),
-                                   [&]
-                                   {
-                                       ++misses_;
-                                       return inner_.isValid(q);
-                                   });
-    }
-    bool checkMotion(const double *a, const double *b) const override
-    {
-        if (!memo_)
-            return inner_.checkMotion(a, b);
-        return memo_->motion.lookup(a, b, dimension(),
-                                    [&]
-                                    {
-                                        ++misses_;
-                                        return inner_.checkMotion(a, b);
-                                    });
-    }
-    /// Checks made through a memo that did not hold their answer.
-    std::uint64_t misses() const { return misses_; }
-
-private:
-    const CSpace &inner_;
-    Memo *memo_ = nullptr;
-    mutable std::uint64_t misses_ = 0;  // one MemoSpace per thread: the commit's, or one prefetch's
-};
-
-struct SpannerBuilder::Prefetched
-{
-    std::vector<double> q;
-    bool valid = false;
-    Rng rng{0, 0};  ///< the sample's stream after its draw
-    Memo memo;
-};
 
 SpannerBuilder::SpannerBuilder(const CSpace &space, SpannerParams params)
     : space_(space),
@@ -424,36 +287,41 @@ Status SpannerBuilder::runLattice(const std::function<bool()> &shouldStop)
     stats_.tilesTotal = grid.numTiles();
     const SerialExecutor serial;
     const Executor &ex = executor_ ? *executor_ : serial;
-    const std::size_t window =
+    std::size_t window =
         params_.tilesInFlight ? params_.tilesInFlight : static_cast<std::size_t>(4 * std::max(1u, ex.concurrency()));
+    if (cluster_)  // room for every rank's tiles in flight, and for a straggler to fall behind
+        window = std::max<std::size_t>(window, 8 * clusterThreads());
     std::vector<TileResult> slots(window);
     const std::uint64_t first = stats_.tilesDone;
     const std::uint64_t last = params_.maxTiles ? std::min(params_.maxTiles, grid.numTiles()) : grid.numTiles();
     const bool edges = params_.switches.latticeEdges;
     Status spoolError = Status::ok();
     bool stopAsked = false;
-    ex.orderedStream(
-        last > first ? last - first : 0, window,
-        [&](std::uint64_t i, std::size_t slot) { slots[slot] = computeTile(space_, grid, first + i, edges); },
-        [&](std::uint64_t, std::size_t slot)
+    auto work = [&](std::uint64_t i, std::size_t slot) { slots[slot] = computeTile(space_, grid, first + i, edges); };
+    auto finish = [&](std::uint64_t, std::size_t slot)
+    {
+        if (spool_)
         {
-            if (spool_)
-            {
-                spoolError = spool_->append(slots[slot]);
-                if (!spoolError)
-                    return false;  // the tile is not counted: the spool ends at the one before
-                countTile(slots[slot]);
-                ++spooledTiles_;
-            }
-            else
-                mergeTile(slots[slot]);
-            slots[slot] = TileResult{};         // release its memory now
-            stats_.latticeSeconds = elapsed();  // current for the callback (progress, checkpoints)
-            if (params_.maxSeconds > 0 && stats_.latticeSeconds >= params_.maxSeconds)
-                return false;
-            stopAsked = shouldStop && shouldStop();
-            return !stopAsked;
-        });
+            spoolError = spool_->append(slots[slot]);
+            if (!spoolError)
+                return false;  // the tile is not counted: the spool ends at the one before
+            countTile(slots[slot]);
+            ++spooledTiles_;
+        }
+        else
+            mergeTile(slots[slot]);
+        slots[slot] = TileResult{};         // release its memory now
+        stats_.latticeSeconds = elapsed();  // current for the callback (progress, checkpoints)
+        if (params_.maxSeconds > 0 && stats_.latticeSeconds >= params_.maxSeconds)
+            return false;
+        stopAsked = shouldStop && shouldStop();
+        return !stopAsked;
+    };
+    const std::uint64_t count = last > first ? last - first : 0;
+    if (cluster_)
+        clusterTiles(first, count, window, slots, work, finish);
+    else
+        ex.orderedStream(count, window, work, finish);
     stats_.latticeSeconds = elapsed();
     if (!spoolError)
         return spoolError;
@@ -644,7 +512,9 @@ void SpannerBuilder::runSampling(const std::function<bool()> &shouldStop)
         }
         return false;
     };
-    if (executor_ && executor_->concurrency() > 1)
+    if (cluster_)
+        clusterSampling(stopHere);
+    else if (executor_ && executor_->concurrency() > 1)
         runSamplingBatches(stopHere);
     else
     {
@@ -821,7 +691,7 @@ bool SpannerBuilder::checkConnectivity(const double *q, const Neighborhood &n, S
         for (std::size_t i = 0; i < vis.size(); ++i)
             for (std::size_t j = i + 1; j < vis.size(); ++j)
                 if (!g_.sameComponent(vis[i], vis[j]) && checks_->checkMotion(g_.state(vis[i]), g_.state(vis[j])))
-                    g_.addEdge(vis[i], vis[j]);
+                    linkEdge(vis[i], vis[j]);
         bool joined = true;
         for (std::size_t i = 1; i < vis.size() && joined; ++i)
             joined = g_.sameComponent(vis[0], vis[i]);
@@ -834,7 +704,7 @@ bool SpannerBuilder::checkConnectivity(const double *q, const Neighborhood &n, S
     const VertexId v = addVertex(q, VertexType::Connectivity);
     for (VertexId link : links)
         if (!g_.hasEdge(v, link) && !g_.sameComponent(link, v))
-            g_.addEdge(v, link);
+            linkEdge(v, link);
     if (params_.switches.clearEdges)
         clearEdgesNear(v);
     out = SampleOutcome::ConnectivityVertex;
@@ -853,7 +723,7 @@ bool SpannerBuilder::checkInterface(const double *q, const Neighborhood &n, Samp
     {
         if (relax && graphPathNoLonger(v0, v1, g_.distance(v0, v1)))
             return false;
-        g_.addEdge(v0, v1);
+        linkEdge(v0, v1);
         out = SampleOutcome::InterfaceEdge;
         return true;
     }
@@ -861,8 +731,8 @@ bool SpannerBuilder::checkInterface(const double *q, const Neighborhood &n, Samp
     if (relax && graphPathNoLonger(v0, v1, l1(g_.state(v0), q, d) + l1(q, g_.state(v1), d)))
         return false;
     const VertexId v = addVertex(q, VertexType::Interface);
-    g_.addEdge(v, v0);
-    g_.addEdge(v, v1);
+    linkEdge(v, v0);
+    linkEdge(v, v1);
     if (params_.switches.clearEdges)
         clearEdgesNear(v);
     out = SampleOutcome::InterfaceVertex;
@@ -1033,7 +903,7 @@ bool SpannerBuilder::checkAddPath(VertexId v, SampleOutcome &out)
         {
             if (params_.switches.l1Relaxation && graphPathNoLonger(r, rp, g_.distance(r, rp)))
                 continue;
-            g_.addEdge(r, rp);
+            linkEdge(r, rp);
             out = SampleOutcome::QualityEdge;
             violated = true;
         }
@@ -1068,10 +938,10 @@ bool SpannerBuilder::addQualityPath(VertexId v, VertexId r, VertexId rp, const I
     for (std::size_t i = 1; i + 1 < path.size(); ++i)
     {
         const VertexId next = path[i] == vState ? v : addVertex(path[i].data(), VertexType::Quality);
-        g_.addEdge(prior, next);
+        linkEdge(prior, next);
         prior = next;
     }
-    g_.addEdge(prior, rp);
+    linkEdge(prior, rp);
     bridged_.insert(pairKey(r, rp));
     return true;
 }
@@ -1107,14 +977,14 @@ void SpannerBuilder::clearEdgesNear(VertexId q)
         const double len = g_.distance(u, w);
         // Either the search below finds another u-w path, or the edge goes back: the components
         // stay as they are.
-        g_.removeEdgeKeepingComponents(u, w);
+        unlinkEdge(u, w);
         if (g_.shortestPath(u, w, derived_.stretch * len * (1.0 + 1e-9)).found)
         {
             ++stats_.clearedEdges;
             bridged_.erase(pairKey(u, w));
         }
         else
-            g_.addEdge(u, w);
+            linkEdge(u, w);
     }
 }
 

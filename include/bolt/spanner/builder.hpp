@@ -26,6 +26,8 @@
 //    current roadmap, while the other threads draw the next batch (Executor::overlap). Checks are pure functions of the
 //    states, so a commit reuses every pre-computed answer it asks for again and computes the rest (e.g. against a
 //    vertex added earlier in the batch): the decisions are exactly those of a sequential build.
+//  - Ranks (bolt/spanner/cluster.hpp): the same two pipelines with other processes as well as
+//    threads doing the checks; the merge and the commits stay on rank 0, in the same order.
 //  - Visibility is computed lazily, with the same decisions as checking every neighbour: when
 //    all neighbours within Delta are in one component, only the nearest visible one (and
 //    whether the two nearest are visible) can matter.
@@ -45,6 +47,7 @@
 #include "bolt/lattice/lattice.hpp"
 #include "bolt/lattice/tile.hpp"
 #include "bolt/space/cspace.hpp"
+#include "bolt/spanner/cluster.hpp"
 #include "bolt/spanner/params.hpp"
 #include "bolt/spanner/state.hpp"
 
@@ -52,6 +55,7 @@ namespace bolt
 {
 class Rng;
 
+class ByteReader;
 class Executor;
 class TileSpool;
 
@@ -112,6 +116,26 @@ public:
     /// fresh or the two do not fit together.
     void restore(Roadmap g, SpannerState s);
 
+    /// A build over ranks (bolt/spanner/cluster.hpp), set on rank 0 before it runs (not owned;
+    /// must outlive the builder's calls); the other ranks call serve(). Null: this process alone.
+    void setCluster(Peers *peers, ClusterOptions options);
+    const ClusterStats &clusterStats() const { return cstats_; }
+    /// A worker asked to stop (a stop signal reached it): the caller's stop callback should say
+    /// so, and the build stops at the next boundary as for a signal to this process.
+    bool clusterStopRequested() const { return remoteStop_; }
+    /// Not ok once a worker was lost (its rank and why): the caller should stop at the next
+    /// boundary, checkpoint, and end the job (the lost rank may never answer again).
+    const Status &clusterFault() const { return fault_; }
+    struct ServeResult
+    {
+        int exitCode = 0;  ///< rank 0's kTagFinish code
+        Status error;      ///< not ok: rank 0 fell silent for leaderTimeout seconds, or a garbled message
+    };
+    /// A worker rank's whole part in a build (on a builder made like rank 0's, never run): checks
+    /// the tiles and pre-checks the samples rank 0 hands out until rank 0's kTagFinish.
+    /// stopRequested is polled between units; when it says so, rank 0 is asked to stop (once).
+    ServeResult serve(Peers &peers, const std::function<bool()> &stopRequested, double leaderTimeout);
+
     /// Applies the criteria to one valid sample; rng supplies its near samples.
     SampleOutcome processSample(const double *q, Rng &rng);
     bool qualityEnabled() const { return qualityOn_; }
@@ -119,7 +143,7 @@ public:
 
     // Building blocks, public for tests on hand-built graphs.
     VertexId addVertex(const double *q, VertexType type);
-    bool connect(VertexId a, VertexId b) { return g_.addEdge(a, b); }
+    bool connect(VertexId a, VertexId b) { return linkEdge(a, b); }
     const InterfaceData *interfaceData(VertexId v, VertexId r, VertexId rp) const;
     /// Lattice geometry: points per axis and the first point.
     std::vector<std::size_t> latticeCounts() const;
@@ -148,6 +172,31 @@ private:
     void prefetch(Prefetched &out) const;
     /// The sampling phase on more than one thread (runSampling's loop); stopHere as there.
     void runSamplingBatches(const std::function<bool()> &stopHere);
+    struct ClusterLink;
+    struct ChunkOut;
+    /// The tile phase over ranks (runLattice's pipeline): items [0, count) are tiles first + i;
+    /// work and finish as for Executor::orderedStream; results of other ranks land in slots.
+    void clusterTiles(std::uint64_t first, std::uint64_t count, std::size_t window, std::vector<TileResult> &slots,
+                      const std::function<void(std::uint64_t, std::size_t)> &work,
+                      const std::function<bool(std::uint64_t, std::size_t)> &finish);
+    /// The sampling phase over ranks (runSampling's loop); stopHere as there.
+    void clusterSampling(const std::function<bool()> &stopHere);
+    /// Tells the live workers the phase ends (tag) and waits for each one's kTagEndAck.
+    void clusterEndPhase(int tag);
+    /// Handles a message rank 0 got that is not a result (stop requests); false: unexpected.
+    bool clusterOtherMessage(const PeerMessage &m);
+    /// Marks workers lost that hold work and have been silent too long (what: the unit they owe,
+    /// e.g. "tile(s)"; null: the answer to the end of a phase).
+    void clusterCheckLost(double now, const char *what);
+    /// Threads of all ranks together.
+    unsigned clusterThreads() const;
+    Bytes encodeReplica() const;
+    Bytes encodeDelta();
+    void applyReplica(ByteReader &r);
+    void applyDelta(ByteReader &r);
+    /// Adds / removes an edge of the roadmap, journaled for the workers' replicas when on.
+    bool linkEdge(VertexId a, VertexId b);
+    void unlinkEdge(VertexId a, VertexId b);
     /// Into the memo: the motions between q's visible vertices that the connectivity or the
     /// interface criterion will check if the roadmap near q does not change first.
     void prefetchEdgeChecks(const Neighborhood &n, const CSpace &checks) const;
@@ -206,6 +255,18 @@ private:
     BuildStats stats_;
     bool qualityOn_ = true;
     bool latticeDone_ = false;
+    std::unique_ptr<ClusterLink> cluster_;  ///< rank 0 of a build over ranks
+    ClusterStats cstats_;
+    bool remoteStop_ = false;
+    Status fault_;
+    struct EdgeChange
+    {
+        VertexId a, b;
+        std::uint8_t added;
+    };
+    bool journaling_ = false;
+    std::vector<EdgeChange> journal_;  ///< edge changes since the last delta
+    std::size_t replicaVertices_ = 0;  ///< vertices the workers' replicas hold
     bool complete_ = false;
     std::uint64_t nextSample_ = 0;
     unsigned nearSamples_ = 0;

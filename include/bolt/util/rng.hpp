@@ -4,6 +4,7 @@
 // The generator is xoshiro256** seeded by splitmix64; uniform doubles use the top 53 bits,
 // so results are identical on every platform (no std:: distributions, whose output is
 // implementation-defined).
+#include <array>
 #include <cstdint>
 
 namespace bolt
@@ -27,6 +28,17 @@ public:
     double exponential();
     /// Uniform integer in [0, n), n > 0.
     std::uint64_t below(std::uint64_t n);
+
+    /// The generator's state, to continue the stream elsewhere (another rank): fromState(state())
+    /// draws what this one would.
+    std::array<std::uint64_t, 4> state() const { return {s_[0], s_[1], s_[2], s_[3]}; }
+    static Rng fromState(const std::array<std::uint64_t, 4> &s)
+    {
+        Rng r(0, 0);
+        for (int i = 0; i < 4; ++i)
+            r.s_[i] = s[static_cast<std::size_t>(i)];
+        return r;
+    }
 
 private:
     std::uint64_t s_[4];

@@ -33,6 +33,10 @@ Result<Built> prepareBuild(const std::string &jobPath, std::optional<std::uint64
 /// long computation whose result goes there.
 Status checkOutput(const std::string &path);
 
+/// The identity a checkpoint must match to be resumed (and every rank of a build must share):
+/// the job's roadmap-deciding keys, the seed in force, the content of the map or robot model files.
+std::string buildIdentity(const Built &b);
+
 /// The roadmap file's metadata of a build (algorithm, parameters, job, model or map, bounds,
 /// status and time from b.stats).
 RoadmapMetadata metadataOf(const Built &b);

@@ -24,6 +24,12 @@ struct SpaceSpec
 struct ParallelSpec
 {
     int threads = 0;  ///< 0 = all hardware threads; the roadmap does not depend on it
+    /// Builds over MPI ranks (README "Running on a cluster"): seconds a worker rank may hold work
+    /// without a word before rank 0 counts it lost and stops the build (exit 75).
+    double workerTimeout = 30;
+    /// Seconds a worker rank waits for a word from rank 0 (which may be writing a long
+    /// checkpoint) before it gives up (exit 75).
+    double leaderTimeout = 1800;
 };
 
 /// Checkpoints and progress of `bolt build` (none of it changes the roadmap).

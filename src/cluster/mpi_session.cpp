@@ -1,0 +1,219 @@
+#include "bolt/cluster/mpi_session.hpp"
+
+// The C API only (OpenMPI would pull its deprecated C++ bindings, a library we do not link).
+#define OMPI_SKIP_MPICXX 1
+#define MPICH_SKIP_MPICXX 1
+#include <mpi.h>
+
+#include <chrono>
+#include <cstring>
+#include <cstdlib>
+#include <list>
+#include <thread>
+
+namespace bolt
+{
+namespace
+{
+long envCount(const char *name)
+{
+    const char *v = std::getenv(name);
+    if (!v || !*v)
+        return -1;
+    char *end = nullptr;
+    const long n = std::strtol(v, &end, 10);
+    return end && *end == '\0' ? n : -1;
+}
+
+class MpiPeers final : public Peers
+{
+public:
+    MpiPeers()
+    {
+        MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+        MPI_Comm_size(MPI_COMM_WORLD, &size_);
+    }
+    ~MpiPeers() override
+    {
+        // Sends still in flight complete before MPI_Finalize (a rank waiting for them reads them).
+        for (Pending &p : pending_)
+            MPI_Wait(&p.request, MPI_STATUS_IGNORE);
+    }
+    int rank() const override { return rank_; }
+    int size() const override { return size_; }
+    void send(int dest, int tag, Bytes bytes) override
+    {
+        // A message over 2 GiB (MPI counts are int) goes as a header and parts of at most 1 GiB.
+        constexpr std::size_t kPart = std::size_t(1) << 30;
+        sent_ += bytes.size();
+        if (bytes.size() <= kPart)
+        {
+            post(dest, tag, std::move(bytes));
+            return;
+        }
+        const std::uint64_t total = bytes.size();
+        Bytes header(sizeof total);
+        std::memcpy(header.data(), &total, sizeof total);
+        post(dest, kPartsTag, std::move(header));
+        post(dest, tag, Bytes{});  // the real tag, then the parts
+        for (std::size_t off = 0; off < bytes.size(); off += kPart)
+            post(dest, kPartsTag,
+                 Bytes(bytes.begin() + static_cast<std::ptrdiff_t>(off),
+                       bytes.begin() + static_cast<std::ptrdiff_t>(std::min(bytes.size(), off + kPart))));
+    }
+    std::optional<PeerMessage> receive(double timeoutSeconds) override
+    {
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeoutSeconds);
+        auto pause = std::chrono::microseconds(0);
+        for (;;)
+        {
+            progressSends();
+            int flag = 0;
+            MPI_Status st;
+            MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
+            if (flag)
+                return take(st);
+            if (std::chrono::steady_clock::now() >= deadline)
+                return std::nullopt;
+            // Poll with a growing pause (to 1 ms): MPI's own blocking waits spin a core, which an
+            // oversubscribed node (more ranks than cores) cannot spare. But while a send of ours is
+            // in flight, only yield: a large message moves in fragments, each needing a call here
+            // (with the pause, a 10 kB result took milliseconds to leave).
+            if (!pending_.empty())
+            {
+                std::this_thread::yield();
+                continue;
+            }
+            std::this_thread::sleep_for(pause);
+            pause = std::min(std::chrono::microseconds(1000), pause + std::chrono::microseconds(20));
+        }
+    }
+    std::uint64_t bytesSent() const override { return sent_; }
+    std::uint64_t bytesReceived() const override { return received_; }
+
+private:
+    static constexpr int kPartsTag = 32000;
+    struct Pending
+    {
+        Bytes bytes;
+        MPI_Request request;
+    };
+    void post(int dest, int tag, Bytes bytes)
+    {
+        pending_.push_back(Pending{std::move(bytes), MPI_REQUEST_NULL});
+        Pending &p = pending_.back();
+        MPI_Isend(p.bytes.data(), static_cast<int>(p.bytes.size()), MPI_BYTE, dest, tag, MPI_COMM_WORLD, &p.request);
+    }
+    void progressSends()
+    {
+        for (auto it = pending_.begin(); it != pending_.end();)
+        {
+            int done = 0;
+            MPI_Test(&it->request, &done, MPI_STATUS_IGNORE);
+            it = done ? pending_.erase(it) : std::next(it);
+        }
+    }
+    Bytes recvOne(const MPI_Status &probed)
+    {
+        int count = 0;
+        MPI_Get_count(&probed, MPI_BYTE, &count);
+        Bytes b(static_cast<std::size_t>(count));
+        MPI_Recv(b.data(), count, MPI_BYTE, probed.MPI_SOURCE, probed.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+        return b;
+    }
+    /// The probed message, and for a split one the rest of it from the same rank.
+    PeerMessage take(const MPI_Status &st)
+    {
+        PeerMessage m;
+        m.source = st.MPI_SOURCE;
+        m.tag = st.MPI_TAG;
+        m.bytes = recvOne(st);
+        if (m.tag == kPartsTag)
+        {
+            std::uint64_t total = 0;
+            std::memcpy(&total, m.bytes.data(), std::min(m.bytes.size(), sizeof total));
+            MPI_Status s2;
+            MPI_Probe(m.source, MPI_ANY_TAG, MPI_COMM_WORLD, &s2);
+            m.tag = s2.MPI_TAG;
+            recvOne(s2);
+            m.bytes.clear();
+            m.bytes.reserve(static_cast<std::size_t>(total));
+            while (m.bytes.size() < total)
+            {
+                MPI_Probe(m.source, kPartsTag, MPI_COMM_WORLD, &s2);
+                const Bytes part = recvOne(s2);
+                m.bytes.insert(m.bytes.end(), part.begin(), part.end());
+            }
+        }
+        received_ += m.bytes.size();
+        return m;
+    }
+
+    int rank_ = 0, size_ = 1;
+    std::list<Pending> pending_;
+    std::uint64_t sent_ = 0, received_ = 0;
+};
+}  // namespace
+
+bool launchedByMpi()
+{
+    if (envCount("OMPI_COMM_WORLD_SIZE") > 1 || envCount("PMI_SIZE") > 1)
+        return true;
+    // srun --mpi=pmix sets PMIX_RANK; SLURM_NTASKS gives the size.
+    return std::getenv("PMIX_RANK") && envCount("SLURM_NTASKS") > 1;
+}
+
+struct MpiSession::Impl
+{
+    std::unique_ptr<MpiPeers> peers;
+};
+
+MpiSession::MpiSession() : impl_(std::make_unique<Impl>()) {}
+
+Result<std::unique_ptr<MpiSession>> MpiSession::fromEnvironment()
+{
+    if (!launchedByMpi())
+    {
+        // srun without an MPI plugin starts N independent copies that would each build the same
+        // file: refuse (the output lock would also stop all but one).
+        if (envCount("SLURM_NTASKS") > 1 && envCount("SLURM_STEP_NUM_TASKS") > 1 && !std::getenv("PMIX_RANK"))
+            return Status::error("SLURM_NTASKS", "",
+                                 "srun started " + std::to_string(envCount("SLURM_NTASKS")) +
+                                     " tasks without MPI: run srun --mpi=pmix (or one task)");
+        return std::unique_ptr<MpiSession>();
+    }
+    int provided = 0;
+    if (MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided) != MPI_SUCCESS)
+        return Status::error("MPI", "", "MPI_Init_thread failed");
+    std::unique_ptr<MpiSession> s(new MpiSession());
+    s->impl_->peers = std::make_unique<MpiPeers>();
+    if (s->impl_->peers->size() < 2)
+        return std::unique_ptr<MpiSession>();  // finalised by s
+    return s;
+}
+
+MpiSession::~MpiSession()
+{
+    impl_->peers.reset();
+    MPI_Finalize();
+}
+
+Peers &MpiSession::peers()
+{
+    return *impl_->peers;
+}
+
+void MpiSession::abort(int code)
+{
+    MPI_Abort(MPI_COMM_WORLD, code);
+    std::_Exit(code);
+}
+
+std::string MpiSession::host() const
+{
+    char name[MPI_MAX_PROCESSOR_NAME];
+    int n = 0;
+    MPI_Get_processor_name(name, &n);
+    return std::string(name, static_cast<std::size_t>(n));
+}
+}  // namespace bolt
