@@ -62,7 +62,7 @@ case "$mode" in
         export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$supp/tsan.supp"
         # The tests that run work on more than one thread.
         sharded unit "$BUILD/tests/bolt_unit_tests" \
-            --gtest_filter='Executor.*:Build.TwoThreads*:Build.TheParallel*:Resume.*:Lattice*:TileSpool*:CheckpointedBuild.*:BoltPlanner.*'
+            --gtest_filter='Executor.*:Build.TwoThreads*:Build.TheParallel*:Resume.*:Lattice*:TileSpool*:CheckpointedBuild.*:BoltPlanner.*:Cluster.*'
         sharded robot "$BUILD/tests/bolt_robot_tests" \
             --gtest_filter='ArmSpace.ManyThreadsAgreeWithOne:Collision.TwoThreadsGiveTheSameAnswersAsOne:ArmSpanner.*'
         ;;
