@@ -1,0 +1,136 @@
+#!/usr/bin/env bash
+#SBATCH --job-name=bolt-build
+#SBATCH --ntasks=1
+#SBATCH --signal=B:USR1@120
+#SBATCH --requeue
+#SBATCH --open-mode=append
+#SBATCH --output=bolt-build-%j.log
+#
+# A resumable Bolt build as a Slurm batch job: `bolt build JOB --out OUT` over MPI ranks, which
+# checkpoints to OUT and requeues itself when it is signalled (time limit, preemption, requeue)
+# and resumes from OUT in the next run, until the build finishes.
+#
+#   sbatch --ntasks=4 --export=ALL,JOB=jobs/arm.yaml,OUT=arm.h5 tools/slurm/bolt-build.sbatch
+#
+# Environment (read at run time, so --export=ALL,... or exported before sbatch):
+#   JOB           the job file (required)
+#   OUT           the roadmap / checkpoint file (required)
+#   BOLT          the bolt binary (default: bolt on PATH)
+#   MAX_REQUEUES  requeue at most this many times (SLURM_RESTART_COUNT, default 20)
+#   SRUN_OPTS     extra srun options (default none; README.md says what --kill-on-bad-exit does)
+# Command-line options of sbatch override the #SBATCH lines above (--ntasks, --time,
+# --output, --signal=B:USR1@SECONDS: leave enough seconds to write a checkpoint).
+#
+# What it does: `srun --mpi=pmix $SRUN_OPTS "$BOLT" build "$JOB" --out "$OUT" --progress lines`
+# in the background. SIGUSR1 or SIGTERM to this script (--signal=B:USR1, scancel, preemption,
+# scontrol requeue) is forwarded once to the ranks as SIGUSR1 by `kill -USR1 <srun>`, which
+# srun passes on to every task (SIGTERM to srun would make it SIGKILL the step at once). Bolt
+# then writes a checkpoint and every rank exits 75. Step exit status:
+#   75     requeue the job (scontrol requeue), which runs again under the same job id, appends
+#          to the same log and resumes from OUT; after MAX_REQUEUES requeues the job fails (75).
+#          Not when Slurm is ending the job already: requeued by Slurm (scontrol requeue,
+#          preemption in requeue mode) it runs again anyway; cancelled (scancel, time limit,
+#          preemption in cancel mode) it stays so, and the same sbatch resumes it from OUT.
+#   0      the build finished: log its content hash, exit 0
+#   other  log it and fail the job with that status (2 = bad input; 137 = a rank was killed)
+# One line per event on stdout: "bolt-build: TIME job ID run N: EVENT".
+set -euo pipefail
+
+BOLT=${BOLT:-bolt}
+MAX_REQUEUES=${MAX_REQUEUES:-20}
+SRUN_OPTS=${SRUN_OPTS:-}
+restarts=${SLURM_RESTART_COUNT:-0}
+job_id=${SLURM_JOB_ID:-none}
+
+# printf's own clock, not date: Slurm's SIGTERM to this run would kill a date process.
+log() { printf 'bolt-build: %(%Y-%m-%dT%H:%M:%S)T job %s run %s: %s\n' -1 "$job_id" "$((restarts + 1))" "$*"; }
+fail() {
+    log "$2"
+    exit "$1"
+}
+
+[[ -n ${JOB:-} && -n ${OUT:-} ]] || fail 2 "JOB and OUT must be set (sbatch --export=ALL,JOB=...,OUT=...)"
+[[ -r $JOB ]] || fail 2 "cannot read JOB=$JOB"
+command -v "$BOLT" >/dev/null || fail 2 "BOLT=$BOLT is not an executable"
+[[ $MAX_REQUEUES =~ ^[0-9]+$ ]] || fail 2 "MAX_REQUEUES=$MAX_REQUEUES is not a number"
+
+if [[ -e $OUT ]]; then
+    log "resumed from $OUT (restart $restarts of at most $MAX_REQUEUES, ${SLURM_NTASKS:-1} tasks)"
+else
+    log "started: $BOLT build $JOB --out $OUT (${SLURM_NTASKS:-1} tasks)"
+fi
+
+srun_pid=""
+forwarded=0
+got_signal=0
+on_signal() {
+    got_signal=1
+    if [[ -z $srun_pid ]] || ! kill -0 "$srun_pid" 2>/dev/null; then
+        log "got SIG$1 (no job step running)"
+    elif ((forwarded)); then
+        log "got SIG$1 (SIGUSR1 already forwarded to the job step)"
+    else
+        forwarded=1
+        kill -USR1 "$srun_pid" 2>/dev/null || true
+        log "got SIG$1: forwarded SIGUSR1 to the job step (srun pid $srun_pid)"
+    fi
+}
+trap 'on_signal USR1' USR1
+trap 'on_signal TERM' TERM
+
+# shellcheck disable=SC2086 # SRUN_OPTS is a list of options
+srun --mpi=pmix $SRUN_OPTS "$BOLT" build "$JOB" --out "$OUT" --progress lines &
+srun_pid=$!
+
+# A trapped signal cuts `wait` short (status 128 + signal): wait again. Bash keeps a finished
+# child's status for the next `wait`; 127 means that status was already collected.
+rc=127
+while :; do
+    got_signal=0
+    if wait "$srun_pid"; then status=0; else status=$?; fi
+    ((status == 127)) && break
+    rc=$status
+    ((got_signal)) || break
+done
+srun_pid=""
+
+case $rc in
+0)
+    summary=$("$BOLT" status "$OUT" --json 2>&1 | tr -d '\n' || true)
+    hash=$(sed -n 's/.*"content_hash" *: *"\([^"]*\)".*/\1/p' <<<"$summary")
+    build_status=$(sed -n 's/.*"build_status" *: *"\([^"]*\)".*/\1/p' <<<"$summary")
+    [[ -n $hash ]] || fail 1 "build exited 0 but '$BOLT status $OUT --json' gave no content_hash: $summary"
+    log "finished: build_status ${build_status:-unknown}, content_hash $hash"
+    exit 0
+    ;;
+75)
+    # Who ends this run? Slurm counts a requeue (its own or ours) in Restarts at once; a job
+    # that scancel, its time limit or preemption without requeue ends is COMPLETING instead.
+    info=$(scontrol show job -o "$job_id" 2>/dev/null || true)
+    state=$(sed -n 's/.*JobState=\([^ ]*\).*/\1/p' <<<"$info")
+    now_restarts=$(sed -n 's/.* Restarts=\([0-9]*\).*/\1/p' <<<"$info")
+    if ((${now_restarts:-0} > restarts)); then
+        log "checkpoint written (exit 75): Slurm requeues the job itself (scontrol requeue, preemption); the next run resumes from $OUT"
+        exit 0
+    fi
+    if [[ $state != RUNNING ]]; then
+        fail 75 "checkpoint written (exit 75): the job is being ended by Slurm (JobState=${state:-unknown}: scancel, time limit or preemption), not requeued; submit it again to resume from $OUT"
+    fi
+    if ((restarts >= MAX_REQUEUES)); then
+        fail 75 "checkpoint written (exit 75) but the job was requeued $restarts times already (MAX_REQUEUES=$MAX_REQUEUES): giving up"
+    fi
+    # Slurm answers a requeue by sending SIGTERM to every process of this run, scontrol
+    # included, which would then die before it reports success: it runs with SIGTERM ignored.
+    if out=$(
+        trap '' TERM
+        exec scontrol requeue "$job_id" 2>&1
+    ); then
+        log "checkpoint written (exit 75): requeued, the next run resumes from $OUT"
+        exit 0 # Slurm now ends this run (SIGCONT, SIGTERM)
+    fi
+    fail 75 "checkpoint written (exit 75); requeue refused: ${out//$'\n'/ }"
+    ;;
+*)
+    fail "$rc" "job step failed with exit status $rc: not requeued"
+    ;;
+esac
