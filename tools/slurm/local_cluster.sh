@@ -7,8 +7,9 @@
 #
 # Usage:  eval "$(tools/slurm/local_cluster.sh start /tmp/c1)"; sbatch ...; tools/slurm/local_cluster.sh stop /tmp/c1
 #
-# DIR holds everything: etc/slurm.conf, state/ (StateSaveLocation), spool/ (SlurmdSpoolDir),
-# log/slurmctld.log, log/slurmd.log, run/*.pid. Nothing outside DIR is written and no system
+# DIR holds everything: etc/slurm.conf, etc/mpi.conf, state/ (StateSaveLocation), spool/
+# (SlurmdSpoolDir), tmp/ (the pmix plugin's directories), log/slurmctld.log, log/slurmd.log,
+# run/*.pid. Nothing outside DIR is written and no system
 # service is used: no munge (AuthType=auth/none, CredType=cred/none), no systemd, no cgroups
 # (ProctrackType=proctrack/linuxproc, TaskPlugin=task/none), no accounting database.
 # The node has the machine's real CPU topology (from `slurmd -C`); JobRequeue=1, KillWait=5,
@@ -58,15 +59,23 @@ live_pid() {
     fi
 }
 
-# Processes started by this cluster's slurmd: the slurmstepd daemons (they inherit the marker
-# LOCAL_CLUSTER_DIR=$DIR from slurmd, which is started with it) and all their descendants (job
-# tasks). They can outlive a slurmd that was killed. The list is taken before anything is killed,
-# so tasks are found while still children of their slurmstepd.
+# Processes started by this cluster's slurmd: the slurmstepd daemons, recognised by their
+# working directory or an open file inside DIR (they inherit slurmd's cwd, DIR/log, and its log
+# file; they overwrite their environment with their process title, so no marker survives
+# there), and all their descendants (job tasks). They can outlive a slurmd that was killed.
+# The list is taken before anything is killed, so tasks are found while still children of their
+# slurmstepd.
+uses_dir() {
+    local link
+    for link in "$1"/cwd "$1"/fd/*; do
+        [[ $(readlink "$link" 2>/dev/null) == "$DIR"/* ]] && return 0
+    done
+    return 1
+}
 cluster_pids() {
     local p roots="" all
     for p in /proc/[0-9]*; do
-        if [[ $(cat "$p/comm" 2>/dev/null) == slurmstepd ]] &&
-            tr '\0' '\n' <"$p/environ" 2>/dev/null | grep -qxF "LOCAL_CLUSTER_DIR=$DIR"; then
+        if [[ $(cat "$p/comm" 2>/dev/null) == slurmstepd ]] && uses_dir "$p"; then
             roots+=" ${p#/proc/}"
         fi
     done
@@ -170,6 +179,10 @@ write_conf() {
     plugdir=$(dirname "$(dpkg -L slurm-wlm-basic-plugins 2>/dev/null | grep -m1 '/mpi_pmix.so$' || echo /nonexistent/x)")
     [[ -f $plugdir/mpi_pmix.so ]] && mpi=pmix
     : >"$DIR/etc/plugstack.conf" # no SPANK plugins (the system's plugstack.conf is not ours)
+    # The pmix plugin makes /tmp/spmix_appdir_UID_JOB.STEP by default: job ids restart at 1 in
+    # every new cluster, and a directory left by a killed step makes the next step with that
+    # id fail to launch (srun: "task 0 launch failed", yet exit status 0).
+    echo "PMIxCliTmpDirBase=$DIR/tmp" >"$DIR/etc/mpi.conf"
     cat >"$CONF" <<EOF
 # Written by tools/slurm/local_cluster.sh start $DIR; rewritten on every start.
 ClusterName=bolt$(printf '%s' "$DIR" | cksum | cut -c1-6)
@@ -220,15 +233,15 @@ EOF
 start_cluster() {
     command -v slurmctld >/dev/null && command -v slurmd >/dev/null || die "slurmctld/slurmd not installed"
     stop_cluster # leftovers of an earlier start in this DIR, live or killed
-    mkdir -p "$DIR"/etc "$DIR"/state "$DIR"/spool "$DIR"/log "$DIR"/run
-    rm -rf "${DIR:?}"/state/* "${DIR:?}"/spool/* "${DIR:?}"/log/*
+    mkdir -p "$DIR"/etc "$DIR"/state "$DIR"/spool "$DIR"/log "$DIR"/run "$DIR"/tmp
+    rm -rf "${DIR:?}"/state/* "${DIR:?}"/spool/* "${DIR:?}"/log/* "${DIR:?}"/tmp/*
     local ports node state
     read -r -a ports <<<"$(pick_ports)"
     write_conf "${ports[0]}" "${ports[1]}"
     node=$(hostname -s)
     say "starting in $DIR (slurmctld port ${ports[0]}, slurmd port ${ports[1]})"
     slurmctld -c -f "$CONF" || { log_tails; die "slurmctld did not start"; }
-    LOCAL_CLUSTER_DIR=$DIR slurmd -c -f "$CONF" -N "$node" || { log_tails; die "slurmd did not start"; }
+    slurmd -c -f "$CONF" -N "$node" || { log_tails; die "slurmd did not start"; }
     local deadline=$((SECONDS + TIMEOUT))
     while :; do
         state=$(timeout 5 sinfo -h -N -n "$node" -o %T 2>/dev/null || true)
