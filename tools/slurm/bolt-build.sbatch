@@ -31,7 +31,8 @@
 #          Not when Slurm is ending the job already: requeued by Slurm (scontrol requeue,
 #          preemption in requeue mode) it runs again anyway; cancelled (scancel, time limit,
 #          preemption in cancel mode) it stays so, and the same sbatch resumes it from OUT.
-#   0      the build finished: log its content hash, exit 0
+#   0      the build finished: log its content hash, exit 0 (exit 1 unless `bolt status OUT
+#          --json` says "complete" or "budget reached": srun exits 0 after a failed launch)
 #   other  log it and fail the job with that status (2 = bad input; 137 = a rank was killed)
 # One line per event on stdout: "bolt-build: TIME job ID run N: EVENT".
 set -euo pipefail
@@ -99,8 +100,13 @@ case $rc in
     summary=$("$BOLT" status "$OUT" --json 2>&1 | tr -d '\n' || true)
     hash=$(sed -n 's/.*"content_hash" *: *"\([^"]*\)".*/\1/p' <<<"$summary")
     build_status=$(sed -n 's/.*"build_status" *: *"\([^"]*\)".*/\1/p' <<<"$summary")
-    [[ -n $hash ]] || fail 1 "build exited 0 but '$BOLT status $OUT --json' gave no content_hash: $summary"
-    log "finished: build_status ${build_status:-unknown}, content_hash $hash"
+    # srun also exits 0 when the step failed to launch ("task 0 launch failed"): trust OUT only.
+    [[ -n $hash ]] || fail 1 "job step exited 0 but '$BOLT status $OUT --json' gave no content_hash: $summary"
+    case $build_status in
+    complete | "budget reached") ;;
+    *) fail 1 "job step exited 0 but $OUT says build_status '${build_status}' (content_hash $hash)" ;;
+    esac
+    log "finished: build_status $build_status, content_hash $hash"
     exit 0
     ;;
 75)
