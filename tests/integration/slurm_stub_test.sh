@@ -48,11 +48,13 @@ show_logs() {
     done
 }
 cleanup() {
-    ((status == 0)) || show_logs
+    trap '' PIPE # a reader that went away must not stop the cleanup
     "$CLUSTER" stop "$T/cluster" >/dev/null 2>&1 || true
+    ((status == 0)) || show_logs
     rm -rf "$T"
 }
 trap cleanup EXIT
+trap 'exit 130' INT TERM HUP # through the EXIT trap
 
 fail() {
     echo "FAIL: $*"

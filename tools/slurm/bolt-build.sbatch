@@ -64,6 +64,7 @@ fi
 srun_pid=""
 forwarded=0
 got_signal=0
+# shellcheck disable=SC2317 # called by the traps below
 on_signal() {
     got_signal=1
     if [[ -z $srun_pid ]] || ! kill -0 "$srun_pid" 2>/dev/null; then

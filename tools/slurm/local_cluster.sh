@@ -40,6 +40,7 @@ DIR=$(cd "$2" && pwd)
 CONF=$DIR/etc/slurm.conf
 export SLURM_CONF=$CONF # every client command below talks to this cluster only
 TIMEOUT=${LOCAL_CLUSTER_TIMEOUT:-30}
+export PATH=$PATH:/usr/sbin # slurmctld, slurmd
 CRED_EXPIRE=${LOCAL_CLUSTER_CRED_EXPIRE:-10}
 
 say() { echo "local_cluster: $*" >&2; }
@@ -121,9 +122,11 @@ wait_gone() {
 }
 
 stop_cluster() {
-    local ctld slurmd rest
+    local ctld slurmd daemons=() rest=() pid
     ctld=$(live_pid slurmctld)
     slurmd=$(live_pid slurmd)
+    [[ -z $slurmd ]] || daemons+=("$slurmd")
+    [[ -z $ctld ]] || daemons+=("$ctld")
     # Cancel jobs while the controller still runs, so their steps are ended the normal way.
     if [[ -n $ctld ]] && timeout 10 squeue -h -o %i 2>/dev/null | grep -q .; then
         timeout 10 scancel --full --user="$(id -un)" 2>/dev/null || true
@@ -132,18 +135,18 @@ stop_cluster() {
             sleep 0.2
         done
     fi
-    for pid in $slurmd $ctld; do kill -TERM "$pid" 2>/dev/null || true; done
-    if ! wait_gone 100 $slurmd $ctld; then
+    for pid in "${daemons[@]}"; do kill -TERM "$pid" 2>/dev/null || true; done
+    if ! wait_gone 100 "${daemons[@]}"; then
         say "daemons did not stop within 10 s of SIGTERM: SIGKILL"
-        for pid in $slurmd $ctld; do kill -KILL "$pid" 2>/dev/null || true; done
-        wait_gone 20 $slurmd $ctld || true
+        for pid in "${daemons[@]}"; do kill -KILL "$pid" 2>/dev/null || true; done
+        wait_gone 20 "${daemons[@]}" || true
     fi
     # Leftovers of a cluster whose slurmd died (slurmstepd, tasks): end them one by one.
-    rest=$(cluster_pids)
-    if [[ -n $rest ]]; then
-        say "ending leftover job processes: $(echo $rest)"
-        for pid in $rest; do kill -TERM "$pid" 2>/dev/null || true; done
-        wait_gone 30 $rest || for pid in $rest; do kill -KILL "$pid" 2>/dev/null || true; done
+    mapfile -t rest < <(cluster_pids)
+    if ((${#rest[@]})); then
+        say "ending leftover job processes: ${rest[*]}"
+        for pid in "${rest[@]}"; do kill -TERM "$pid" 2>/dev/null || true; done
+        wait_gone 30 "${rest[@]}" || for pid in "${rest[@]}"; do kill -KILL "$pid" 2>/dev/null || true; done
     fi
     rm -f "$DIR"/run/slurmctld.pid "$DIR"/run/slurmd.pid
 }
@@ -231,7 +234,9 @@ EOF
 }
 
 start_cluster() {
-    command -v slurmctld >/dev/null && command -v slurmd >/dev/null || die "slurmctld/slurmd not installed"
+    if ! command -v slurmctld >/dev/null || ! command -v slurmd >/dev/null; then
+        die "slurmctld/slurmd not installed"
+    fi
     stop_cluster # leftovers of an earlier start in this DIR, live or killed
     mkdir -p "$DIR"/etc "$DIR"/state "$DIR"/spool "$DIR"/log "$DIR"/run "$DIR"/tmp
     rm -rf "${DIR:?}"/state/* "${DIR:?}"/spool/* "${DIR:?}"/log/* "${DIR:?}"/tmp/*
