@@ -115,6 +115,9 @@ nlohmann::json clusterJson(const ClusterStats &s)
                           {"commit_seconds", s.commitSeconds},
                           {"local_chunk_seconds", s.localChunkSeconds},
                           {"remote_chunk_seconds", s.remoteChunkSeconds},
-                          {"wait_seconds", s.waitSeconds}};
+                          {"wait_seconds", s.waitSeconds},
+                          {"tile_receive_seconds", s.tileReceiveSeconds},
+                          {"chunk_receive_seconds", s.chunkReceiveSeconds},
+                          {"delta_seconds", s.deltaSeconds}};
 }
 }  // namespace bolt::detail

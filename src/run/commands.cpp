@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <array>
+#include <csignal>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -381,6 +382,17 @@ int leadBuild(const BuildCommand &c, Ranks &ranks, std::ostream &out, std::ostre
 }
 }  // namespace
 
+namespace
+{
+/// Once a rank's exit code is decided: a launcher's SIGTERM to the ranks still exiting (srun
+/// --kill-on-bad-exit sends one when the first rank exits 75) must not turn 75 into 143.
+void ignoreLateStopSignals()
+{
+    for (int sig : {SIGTERM, SIGINT, SIGUSR1, SIGHUP})
+        std::signal(sig, SIG_IGN);
+}
+}  // namespace
+
 int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
 {
     auto session = MpiSession::fromEnvironment();
@@ -389,10 +401,15 @@ int runBuild(const BuildCommand &c, std::ostream &out, std::ostream &err)
     Ranks ranks;
     ranks.mpi = session->get();
     if (ranks.mpi && ranks.mpi->peers().rank() != 0)
-        return detail::serveBuild(c, ranks.mpi->peers(), err);
+    {
+        const int code = detail::serveBuild(c, ranks.mpi->peers(), err);
+        ignoreLateStopSignals();
+        return code;
+    }
     const int code = leadBuild(c, ranks, out, err);
     if (ranks.mpi)
     {
+        ignoreLateStopSignals();
         sendFinish(ranks.mpi->peers(), code);
         if (ranks.lost)
         {

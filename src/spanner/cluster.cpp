@@ -138,6 +138,7 @@ struct Unit
     bool ready = false;
     int holder = -1;  ///< the rank it was handed to (0: rank 0 itself), -1: not yet
     double sentAt = 0;
+    bool stolen = false;  ///< handed to a worker, then also done by rank 0
 };
 }  // namespace
 
@@ -156,7 +157,7 @@ void SpannerBuilder::clusterTiles(std::uint64_t first, std::uint64_t count, std:
     auto unitOf = [&](std::uint64_t item) -> Unit & { return units[static_cast<std::size_t>(item % window)]; };
     auto slotOf = [&](std::uint64_t item) { return static_cast<std::size_t>(item % window); };
 
-    auto handle = [&](PeerMessage &m)
+    auto decodeOne = [&](PeerMessage &m)
     {
         if (m.tag != kTagTileResult)
         {
@@ -196,6 +197,12 @@ void SpannerBuilder::clusterTiles(std::uint64_t first, std::uint64_t count, std:
         slots[slotOf(t.tile - first)] = std::move(t);
         u.ready = true;
     };
+    auto handle = [&](PeerMessage &m)
+    {
+        const double t0 = now();
+        decodeOne(m);
+        cstats_.tileReceiveSeconds += now() - t0;
+    };
     auto drain = [&]
     {
         while (auto m = peers.receive(0))
@@ -219,7 +226,7 @@ void SpannerBuilder::clusterTiles(std::uint64_t first, std::uint64_t count, std:
                 if (w.holding == 0 && n == 0)
                     w.lastHeard = now();  // an idle worker's silence does not count
                 Unit &u = unitOf(next);
-                u = Unit{false, r, now()};
+                u = Unit{false, r, now(), false};
                 msg.put<std::uint64_t>(first + next);
                 ++next;
                 ++n;
@@ -255,7 +262,7 @@ void SpannerBuilder::clusterTiles(std::uint64_t first, std::uint64_t count, std:
             mine.push_back(merged);
         while (mine.size() < localThreads && next < count && next < merged + window)
         {
-            unitOf(next) = Unit{false, 0, now()};
+            unitOf(next) = Unit{false, 0, now(), false};
             mine.push_back(next++);
         }
         if (mine.empty())
@@ -446,12 +453,16 @@ void SpannerBuilder::clusterSampling(const std::function<bool()> &stopHere)
     const Executor &ex = executor_ ? *executor_ : serial;
     const std::size_t d = space_.dimension();
     const std::size_t size = params_.sampleBatch;
-    // Chunks small enough that every thread of every rank gets about two per batch.
+    // Chunks small enough that every thread of every rank gets about two per batch: the batch
+    // ends when its last chunk is in, so a rank that is slower than the rest (it applies the
+    // roadmap's changes first, or shares its node) costs at most about one chunk of waiting.
+    // (Eight per thread, which should balance better, ran slower on the UR5: 1.41x against 1.63x.)
     const std::size_t chunk = std::max<std::size_t>(1, size / (2 * clusterThreads()));
     const std::size_t nChunks = (size + chunk - 1) / chunk;
     std::vector<Prefetched> batch(size);
 
     {
+        const double t0 = now();
         const Bytes replica = encodeReplica();
         for (int r = 1; r < peers.size(); ++r)
             if (c.workers[static_cast<std::size_t>(r)].alive)
@@ -463,6 +474,7 @@ void SpannerBuilder::clusterSampling(const std::function<bool()> &stopHere)
         replicaVertices_ = g_.numVertices();
         journal_.clear();
         journaling_ = true;
+        cstats_.deltaSeconds += now() - t0;
     }
     bool firstBatch = true, stop = false;
     while (!stop && !stopHere())
@@ -470,6 +482,7 @@ void SpannerBuilder::clusterSampling(const std::function<bool()> &stopHere)
         const std::uint64_t base = nextSample_;
         if (!firstBatch)
         {
+            const double t0 = now();
             const Bytes delta = encodeDelta();
             for (int r = 1; r < peers.size(); ++r)
                 if (c.workers[static_cast<std::size_t>(r)].alive)
@@ -477,13 +490,20 @@ void SpannerBuilder::clusterSampling(const std::function<bool()> &stopHere)
                     cstats_.sampleBytesOut += delta.size();
                     peers.send(r, kTagDelta, delta);
                 }
+            cstats_.deltaSeconds += now() - t0;
         }
         firstBatch = false;
+        // The delta told the workers to drop chunks of the last batch they had not started; the
+        // ones they were checking come back and are dropped here. A worker silent too long while it
+        // owed chunks is lost (its chunks may all have been done here meanwhile).
+        clusterCheckLost(now(), "sample chunk(s)");
+        for (auto &w : c.workers)
+            w.holding = 0;
         g_.settleComponents();
         std::vector<Unit> units(nChunks);
         std::size_t next = 0, done = 0;
         auto chunkRange = [&](std::size_t j) { return std::make_pair(j * chunk, std::min(size, (j + 1) * chunk)); };
-        auto handle = [&](PeerMessage &m)
+        auto decodeOne = [&](PeerMessage &m)
         {
             if (m.tag != kTagChunkResult)
             {
@@ -492,8 +512,6 @@ void SpannerBuilder::clusterSampling(const std::function<bool()> &stopHere)
             }
             auto &w = c.workers[static_cast<std::size_t>(m.source)];
             w.lastHeard = now();
-            if (w.holding > 0)
-                --w.holding;
             try
             {
                 ByteReader r(m.bytes);
@@ -507,6 +525,8 @@ void SpannerBuilder::clusterSampling(const std::function<bool()> &stopHere)
                 if (firstSample < base || firstSample >= base + size || (firstSample - base) % chunk != 0)
                     return;  // of an earlier batch (a duplicate answered late)
                 const std::size_t j = static_cast<std::size_t>((firstSample - base) / chunk);
+                if (units[j].holder == m.source && w.holding > 0)
+                    --w.holding;
                 const auto [lo, hi] = chunkRange(j);
                 if (n != hi - lo)
                     throw std::runtime_error("message: a chunk result has the wrong number of samples");
@@ -528,6 +548,12 @@ void SpannerBuilder::clusterSampling(const std::function<bool()> &stopHere)
                     fault_ = Status::error("rank " + std::to_string(m.source), "chunk result", e.what());
             }
         };
+        auto handle = [&](PeerMessage &m)
+        {
+            const double t0 = now();
+            decodeOne(m);
+            cstats_.chunkReceiveSeconds += now() - t0;
+        };
         auto drain = [&]
         {
             while (auto m = peers.receive(0))
@@ -543,7 +569,7 @@ void SpannerBuilder::clusterSampling(const std::function<bool()> &stopHere)
                 {
                     if (w.holding == 0)
                         w.lastHeard = now();
-                    units[next] = Unit{false, r, now()};
+                    units[next] = Unit{false, r, now(), false};
                     ByteWriter msg;
                     msg.put<std::uint64_t>(base + chunkRange(next).first);
                     msg.put<std::uint64_t>(chunkRange(next).second - chunkRange(next).first);
@@ -554,21 +580,32 @@ void SpannerBuilder::clusterSampling(const std::function<bool()> &stopHere)
             }
             if (done == nChunks)
                 break;  // the last results came in with the drain
-            // A chunk here: the next one not handed out, else one overdue at a worker.
+            // A chunk here: the next one not handed out, else one overdue at a worker (a slow or
+            // lost rank; the worker is told, and skips it if it has not begun it). Doing a
+            // worker's queued chunk at once instead of waiting for it was tried: on the UR5 it
+            // duplicated about one chunk in six and left the worker idle (1.26-1.44x against
+            // 1.63x).
             std::size_t j = nChunks;
             if (next < nChunks)
             {
                 j = next++;
-                units[j] = Unit{false, 0, now()};
+                units[j] = Unit{false, 0, now(), false};
             }
             else
                 for (std::size_t k = 0; k < nChunks; ++k)
-                    if (!units[k].ready && units[k].holder > 0 && now() - units[k].sentAt > c.straggleAfter())
+                    if (!units[k].ready && units[k].holder > 0 && !units[k].stolen &&
+                        now() - units[k].sentAt > c.straggleAfter())
                     {
                         j = k;
-                        units[k].holder = 0;
                         break;
                     }
+            if (j < nChunks && units[j].holder > 0)
+            {
+                units[j].stolen = true;
+                ByteWriter msg;  // so that the worker skips it if it has not begun it
+                msg.put<std::uint64_t>(base + chunkRange(j).first);
+                peers.send(units[j].holder, kTagChunkCancel, msg.take());
+            }
             if (j == nChunks)
             {
                 const double t0 = now();
@@ -686,8 +723,19 @@ SpannerBuilder::ServeResult SpannerBuilder::serve(Peers &peers, const std::funct
                         applyReplica(r);
                         break;
                     case kTagDelta:
+                    {
+                        chunks.clear();  // of the batch rank 0 has committed: it has them all
                         applyDelta(r);
                         break;
+                    }
+                    case kTagChunkCancel:
+                    {
+                        const auto first = r.get<std::uint64_t>("chunk first sample");
+                        chunks.erase(std::remove_if(chunks.begin(), chunks.end(),
+                                                    [&](const ChunkOut &c) { return c.first == first; }),
+                                     chunks.end());
+                        break;
+                    }
                     case kTagChunk:
                     {
                         ChunkOut c;
@@ -701,8 +749,8 @@ SpannerBuilder::ServeResult SpannerBuilder::serve(Peers &peers, const std::funct
                     default:
                         throw std::runtime_error("message: unknown tag " + std::to_string(m->tag) + " from rank 0");
                 }
-                if (!tiles.empty() || !chunks.empty())
-                    break;  // work first; the rest of the queue is read after it
+                if (!busy && (!tiles.empty() || !chunks.empty()))
+                    break;  // work came: read what else is there without waiting, then work
             }
             if (!tiles.empty())
             {

@@ -3,7 +3,7 @@
 // roadmap one process gives (SpannerBuilder, "Parallelism"). Rank 0 leads: it owns the roadmap,
 // merges tiles and commits samples in order, and writes the checkpoints; every rank, rank 0
 // included, checks tiles and pre-checks samples.
-//  - Tile phase: rank 0 hands out tile numbers in order, a few per worker thread ahead, and
+//  - Tile phase: rank 0 hands out tile numbers in order, 2 per worker thread ahead, and
 //    merges the results in tile order; a result is the tile's valid points and edges (TileResult,
 //    about 9 bytes per valid point). A tile that holds up the merge for longer than
 //    straggleFactor times the mean tile time is also checked by rank 0 itself (same answer: the
@@ -41,6 +41,7 @@ enum ClusterTag : int
     kTagChunk = 22,        ///< 0 -> worker: samples to pre-check
     kTagChunkResult = 23,  ///< worker -> 0: pre-checked samples
     kTagSamplingEnd = 24,  ///< 0 -> worker: the sampling phase stops here; answer with kTagEndAck
+    kTagChunkCancel = 25,  ///< 0 -> worker: rank 0 does this chunk itself; skip it if not begun
     kTagEndAck = 30
 };
 
@@ -71,7 +72,10 @@ struct ClusterStats
     double remoteTileSeconds = 0;                  ///< checking tiles on the workers (as they report it)
     double commitSeconds = 0;                      ///< committing batches, on rank 0
     double localChunkSeconds = 0, remoteChunkSeconds = 0;
-    double waitSeconds = 0;  ///< rank 0 waiting for a result with nothing else to do
+    double waitSeconds = 0;          ///< rank 0 waiting for a result with nothing else to do
+    double tileReceiveSeconds = 0;   ///< rank 0 decoding tile results
+    double chunkReceiveSeconds = 0;  ///< rank 0 decoding chunk results
+    double deltaSeconds = 0;         ///< rank 0 encoding and sending replicas and deltas
 };
 
 /// The leader's last word to every worker (kTagFinish): their exit code.
