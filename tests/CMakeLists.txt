@@ -87,3 +87,9 @@ add_subdirectory(fuzz)
 add_test(NAME cli_mpi
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/mpi.sh $<TARGET_FILE:bolt> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_mpi PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
+# The Slurm template on a one-node Slurm cluster the scripts start and stop themselves (issue 15):
+# with a stand-in for bolt, and with the real one. Skip without Slurm (fail in CI).
+add_test(NAME slurm_template_stub COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/slurm_stub_test.sh)
+add_test(NAME cli_slurm
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/slurm.sh $<TARGET_FILE:bolt> ${PROJECT_SOURCE_DIR})
+set_tests_properties(slurm_template_stub cli_slurm PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)

@@ -48,12 +48,25 @@ def model(res):
         # Sampling: a batch is the commit (rank 0 alone, the workers idle) plus the pre-check spread
         # over R ranks, plus rank 0 decoding all results and sending R - 1 deltas.
         frac_remote = (r - 1) / r
-        t_batch = commit + prefetch / r + (chunk_recv * 2 * frac_remote if r > 1 else 0) \
-            + (delta_secs + (r - 1) * delta_bytes / LINK if r > 1 else 0)
+        serial_batch = commit + (chunk_recv * 2 * frac_remote + delta_secs + (r - 1) * delta_bytes / LINK if r > 1 else 0)
+        # As built: batch-synchronous, so every batch also pays the measured wait for its last
+        # chunks (taken as constant in R: fewer samples per chunk, but more ranks to wait for).
+        wait = sc["wait_seconds"] / batches if r > 1 else 0
+        t_batch = serial_batch + prefetch / r + wait
+        # With the design change below (batch k + 1 pre-checked while batch k commits): the
+        # serial part and the spread pre-checks overlap, and nobody waits for a batch's tail.
+        t_piped = max(serial_batch, (prefetch + serial_batch) / r)  # rank 0 pre-checks in its spare time
         samples_s = batch / t_batch if r > 1 else batch / one_batch
+        piped_s = batch / t_piped if r > 1 else batch / one_batch
         out["rows"].append({"ranks": r, "tiles_per_s": tiles_s, "tile_speedup": tiles_s * one_tile,
                             "samples_per_s": samples_s, "sample_speedup": samples_s * one_batch / batch,
+                            "piped_per_s": piped_s, "piped_speedup": piped_s * one_batch / batch,
                             "batch_seconds": t_batch})
+    chunk = s["units"] / (sc["chunks_local"] + sc["chunks_remote"] - sc["chunks_duplicated"])
+    out["alone_us"] = s["seconds_1x1"] / s["units"] * 1e6
+    out["rank0_us"] = sc["local_chunk_seconds"] / sc["chunks_local"] / chunk * 1e6
+    out["worker_us"] = sc["remote_chunk_seconds"] / sc["chunks_remote"] / chunk * 1e6
+    out["wait_batch"] = sc["wait_seconds"] / batches
     out["tile_bound_ranks"] = check / (merge + recv)
     out["sample_bound_ranks"] = prefetch / (commit + 2 * chunk_recv + delta_secs)
     return out
@@ -89,21 +102,37 @@ def block(results):
                   f"| rank 0 decoding one batch's worker results | {m['chunk_recv'] * 1e3:.3f} ms |",
                   f"| rank 0 encoding and sending one batch's delta | {m['delta_secs'] * 1e3:.3f} ms |",
                   f"| bytes per batch: results in (the worker's half) / delta out (per worker) | {m['bytes_in']:,.0f} / {m['delta_bytes']:,.0f} |",
-                  f"| replica sent to each worker when sampling starts | {m['replica_bytes'] / 1e6:.1f} MB |", "",
+                  f"| replica sent to each worker when sampling starts | {m['replica_bytes'] / 1e6:.1f} MB |",
+                  f"| pre-check per sample: one process (its whole sampling phase / samples) | {m['alone_us']:.1f} us |",
+                  f"| pre-check per sample: rank 0 / the worker, in the 2-rank run | {m['rank0_us']:.1f} / {m['worker_us']:.1f} us |",
+                  f"| rank 0 waiting for the worker's last chunks of a batch | {m['wait_batch'] * 1e3:.2f} ms per batch |", "",
                   "Scaling model (R ranks of one thread each; from the unit costs above; the network is taken as one "
                   f"10 Gb/s link into rank 0, {LINK / 1e9:.2f} GB/s, an assumption; predicted, not measured beyond 2 ranks):", "",
-                  "| ranks | tiles/s | tile-phase speedup | samples/s | sampling speedup |", "|---|---|---|---|---|"]
+                  "| ranks | tiles/s | tile-phase speedup | samples/s as built | sampling speedup as built | samples/s pipelined | sampling speedup pipelined |",
+                  "|---|---|---|---|---|---|---|"]
         for row in m["rows"]:
             lines.append(f"| {row['ranks']} | {row['tiles_per_s']:,.0f} | {row['tile_speedup']:.1f}x | "
-                         f"{row['samples_per_s']:,.0f} | {row['sample_speedup']:.1f}x |")
+                         f"{row['samples_per_s']:,.0f} | {row['sample_speedup']:.1f}x | {row['piped_per_s']:,.0f} | "
+                         f"{row['piped_speedup']:.1f}x |")
         lines += ["",
                   f"- Tile phase: rank 0 merges and decodes every tile ({(m['merge'] + m['recv']) * 1e3:.3f} ms per tile) while a "
                   f"check costs {m['check'] * 1e3:.1f} ms, so the merge becomes the bound at about "
                   f"{m['tile_bound_ranks']:.0f} ranks; the network carries {m['tile_bytes']:,.0f} bytes per tile, far below the link.",
-                  f"- Sampling phase: the sequential commit ({m['commit'] * 1e3:.2f} ms per batch) plus rank 0's decoding and delta "
-                  f"({(2 * m['chunk_recv'] + m['delta_secs']) * 1e3:.2f} ms) against {m['prefetch'] * 1e3:.1f} ms of pre-checks per batch: "
-                  f"the serial part is the bound from about {m['sample_bound_ranks']:.0f} ranks on, and the workers idle during "
-                  "every commit.", ""]
+                  f"- Sampling phase, as built: a batch is pre-checked by all ranks, then committed by rank 0 while the workers "
+                  f"idle, and it ends with its slowest chunk; rank 0 waited {m['wait_batch'] * 1e3:.2f} ms per batch for the "
+                  f"worker's last chunks, more than the commit itself ({m['commit'] * 1e3:.2f} ms). That wait is what keeps 2 ranks at "
+                  f"{s['speedup']:.2f}x (the model with the measured wait gives {m['rows'][1]['sample_speedup']:.2f}x), and it does not "
+                  "shrink with more ranks: the model flattens out well before 32 ranks.",
+                  f"- The bound: rank 0's serial part per batch (commit {m['commit'] * 1e3:.2f} ms, decoding and delta "
+                  f"{(2 * m['chunk_recv'] + m['delta_secs']) * 1e3:.2f} ms) against {m['prefetch'] * 1e3:.1f} ms of pre-checks: even without "
+                  f"the wait, the serial part bounds the phase from about {m['sample_bound_ranks']:.0f} ranks, before 32.",
+                  "- The design change that moves it (not built this issue): pipeline the batches. Batch k + 1 is handed out as soon "
+                  "as batch k's chunks are all handed out, pre-checked against the replica as it stands (one delta behind); the memo is "
+                  "only a cache of pure answers, so a stale pre-check costs misses at the commit (`commit_checks`), never a different "
+                  "roadmap. Then rank 0 commits while the workers pre-check and nobody waits for a batch's tail (the 'pipelined' "
+                  "columns: the bound becomes rank 0's serial part alone). Past that, the commit itself must be split: commit the "
+                  "samples of disjoint regions of the joint space on several ranks (as tile regions could be merged on several "
+                  "ranks), with a sequential pass only for samples whose Delta-neighbourhoods cross a region boundary.", ""]
     lines += ["<!-- issue15 end -->"]
     return "\n".join(lines) + "\n"
 

@@ -552,32 +552,32 @@ void SpannerBuilder::runSamplingBatches(const std::function<bool()> &stopHere)
                                    prefetch(batch[i]);
                                });
         first = false;
-        auto commit = [&]
-        {
-            for (std::size_t i = 0; i < size; ++i)
-            {
-                if (i > 0 && stopHere())
-                {
-                    stop = true;
-                    return;
-                }
-                Prefetched &p = batch[i];
-                ++nextSample_;
-                SampleOutcome o = SampleOutcome::Nothing;
-                if (p.valid)
-                {
-                    memo_ = &p.memo;
-                    checks_->setMemo(memo_);
-                    o = processSample(p.q.data(), p.rng);
-                    checks_->setMemo(nullptr);
-                    memo_ = nullptr;
-                }
-                countOutcome(o);
-            }
-        };
+        auto commit = [&] { stop = !commitBatch(batch, stopHere); };
         executor_->overlap(commit, size, [&](std::size_t i) { draw(base + size + i, drawn[i]); });
         std::swap(batch, drawn);  // a stop ends the loop; otherwise the whole batch was committed
     }
+}
+
+bool SpannerBuilder::commitBatch(std::vector<Prefetched> &batch, const std::function<bool()> &stopHere)
+{
+    for (std::size_t i = 0; i < batch.size(); ++i)
+    {
+        if (i > 0 && stopHere())
+            return false;
+        Prefetched &p = batch[i];
+        ++nextSample_;
+        SampleOutcome o = SampleOutcome::Nothing;
+        if (p.valid)
+        {
+            memo_ = &p.memo;
+            checks_->setMemo(memo_);
+            o = processSample(p.q.data(), p.rng);
+            checks_->setMemo(nullptr);
+            memo_ = nullptr;
+        }
+        countOutcome(o);
+    }
+    return true;
 }
 
 std::vector<Neighbor> SpannerBuilder::within(const double *p, Memo *memo) const

@@ -187,7 +187,10 @@ void SpannerBuilder::clusterTiles(std::uint64_t first, std::uint64_t count, std:
         cstats_.remoteTileSeconds += seconds;
         c.sawUnit(seconds);
         if (t.tile < first + merged || t.tile >= first + next)
-            return;  // a duplicate of a tile merged already
+        {
+            ++cstats_.tilesDuplicated;  // a tile done here meanwhile, and merged already
+            return;
+        }
         Unit &u = unitOf(t.tile - first);
         if (u.ready)
         {
@@ -289,10 +292,13 @@ void SpannerBuilder::clusterTiles(std::uint64_t first, std::uint64_t count, std:
             c.sawUnit(spent * static_cast<double>(localThreads) / static_cast<double>(mine.size()));
         }
     }
-    clusterEndPhase(kTagTilesEnd);
+    // Wait for the workers' answers only when the build goes on to sampling: a stopping build
+    // must reach its checkpoint without waiting (a dead rank never answers, and the launcher
+    // gives the others only its kill-wait).
+    clusterEndPhase(kTagTilesEnd, merged >= count && go);
 }
 
-void SpannerBuilder::clusterEndPhase(int tag)
+void SpannerBuilder::clusterEndPhase(int tag, bool waitForAcks)
 {
     ClusterLink &c = *cluster_;
     Peers &peers = *c.peers;
@@ -305,6 +311,14 @@ void SpannerBuilder::clusterEndPhase(int tag)
             c.workers[static_cast<std::size_t>(r)].lastHeard = now();
             c.workers[static_cast<std::size_t>(r)].holding = 1;  // the answer
         }
+    if (!waitForAcks)
+    {
+        // Results and answers still in flight are dropped by whoever reads them next (messages
+        // of another phase are ignored).
+        for (auto &w : c.workers)
+            w.holding = 0;
+        return;
+    }
     for (;;)
     {
         bool any = false;
@@ -523,7 +537,10 @@ void SpannerBuilder::clusterSampling(const std::function<bool()> &stopHere)
                 cstats_.remoteChunkSeconds += seconds;
                 c.sawUnit(seconds / w.threads);  // its wall time
                 if (firstSample < base || firstSample >= base + size || (firstSample - base) % chunk != 0)
-                    return;  // of an earlier batch (a duplicate answered late)
+                {
+                    ++cstats_.chunksDuplicated;  // of an earlier batch, done here meanwhile
+                    return;
+                }
                 const std::size_t j = static_cast<std::size_t>((firstSample - base) / chunk);
                 if (units[j].holder == m.source && w.holding > 0)
                     --w.holding;
@@ -638,31 +655,12 @@ void SpannerBuilder::clusterSampling(const std::function<bool()> &stopHere)
         }
         ++cstats_.batches;
         const double t0 = now();
-        for (std::size_t i = 0; i < size; ++i)
-        {
-            if (i > 0 && stopHere())
-            {
-                stop = true;
-                break;
-            }
-            Prefetched &p = batch[i];
-            ++nextSample_;
-            SampleOutcome o = SampleOutcome::Nothing;
-            if (p.valid)
-            {
-                memo_ = &p.memo;
-                checks_->setMemo(memo_);
-                o = processSample(p.q.data(), p.rng);
-                checks_->setMemo(nullptr);
-                memo_ = nullptr;
-            }
-            countOutcome(o);
-        }
+        stop = !commitBatch(batch, stopHere);
         cstats_.commitSeconds += now() - t0;
     }
     journaling_ = false;
     journal_.clear();
-    clusterEndPhase(kTagSamplingEnd);
+    clusterEndPhase(kTagSamplingEnd, false);  // the last phase: nothing follows that could see stale answers
 }
 
 struct SpannerBuilder::ChunkOut

@@ -28,6 +28,18 @@ bg_ranks() { # bg_ranks N ARGS... &: as run_ranks, mpirun itself in the backgrou
 }
 now() { date +%s.%N; }
 ranks_of() { pgrep -f "$BOLT build $1" | sort -n; } # the rank processes of a build, by pid
+wait_checkpoint() { # wait_checkpoint FILE: until FILE holds a checkpoint (every rank is set up), at most 60 s
+    for _ in $(seq 600); do
+        "$BOLT" status "$1" >/dev/null 2>&1 && return 0
+        sleep 0.1
+    done
+}
+wait_gone() { # wait_gone PID: at most 60 s
+    for _ in $(seq 600); do
+        kill -0 "$1" 2>/dev/null || return 0
+        sleep 0.1
+    done
+}
 
 {
     arm6_job mpi-arm
@@ -90,7 +102,7 @@ REF=$(hash_of "$T/arm-ref.h5")
 out="$T/cross.h5"
 bg_ranks 2 build "$T/arm.yaml" --out "$out" --threads 1 --progress none >/dev/null 2>"$T/c1.err" &
 pid=$!
-sleep 2
+wait_checkpoint "$out"
 kill -USR1 $pid
 wait $pid
 rc=$?
@@ -98,7 +110,7 @@ rc=$?
 grep -q 'checkpoint .* written' "$T/c1.err" && ok || bad "SIGUSR1: no checkpoint line: $(cat "$T/c1.err")"
 "$BOLT" build "$T/arm.yaml" --out "$out" --threads 2 --progress none >/dev/null 2>"$T/c2.err" &
 pid=$!
-sleep 0.7
+for _ in $(seq 600); do grep -q resuming "$T/c2.err" && break; sleep 0.05; done
 kill -TERM $pid
 wait $pid
 rc=$?
@@ -112,7 +124,7 @@ got=$(hash_of "$out")
 out="$T/term.h5"
 bg_ranks 3 build "$T/arm.yaml" --out "$out" --threads 1 --progress none >/dev/null 2>"$T/t1.err" &
 pid=$!
-sleep 2
+wait_checkpoint "$out"
 worker=$(ranks_of "$T/arm.yaml --out $out" | tail -1)
 t0=$(now)
 kill -TERM "$worker"
@@ -134,14 +146,12 @@ got=$(hash_of "$out")
 out="$T/kill.h5"
 bg_ranks 2 build "$T/arm.yaml" --out "$out" --threads 1 --progress none >/dev/null 2>"$T/k1.err" &
 pid=$!
-sleep 2.5
+wait_checkpoint "$out"
+sleep 0.5
 worker=$(ranks_of "$T/arm.yaml --out $out" | tail -1)
 t0=$(now)
 kill -9 "$worker"
-for _ in $(seq 600); do
-    kill -0 $pid 2>/dev/null || break
-    sleep 0.1
-done
+wait_gone $pid
 secs=$(echo "$(now) - $t0" | bc)
 kill -0 $pid 2>/dev/null && {
     bad "kill -9 of a worker: still running after 60 s"
@@ -157,20 +167,34 @@ run_ranks 2 build "$T/arm.yaml" --out "$out" --threads 1 --progress none >/dev/n
 got=$(hash_of "$out")
 [ "$got" = "$REF" ] && ok || bad "killed worker and resume: hash $got, uninterrupted $REF"
 
+# 4a. A slow worker rank (stopped for 3 s, then continued, less than parallel.worker_timeout): the
+#     build goes on (rank 0 does what holds it up) and ends with the same roadmap.
+out="$T/slow.h5"
+bg_ranks 2 build "$T/arm.yaml" --out "$out" --threads 1 --progress none --json >"$T/s.json" 2>"$T/s1.err" &
+pid=$!
+wait_checkpoint "$out"
+worker=$(ranks_of "$T/arm.yaml --out $out" | tail -1)
+kill -STOP "$worker"
+sleep 3
+kill -CONT "$worker"
+wait $pid
+rc=$?
+[ $rc -eq 0 ] && [ "$(hash_of "$out")" = "$REF" ] && ok || bad "a slow worker: exit $rc, hash $(hash_of "$out"), uninterrupted $REF"
+# (Whether rank 0 took over some of its work depends on where the stop fell, e.g. not while it
+# held nothing: reported, not checked.)
+echo "mpi: a worker stopped for 3 s: exit $rc; $(/usr/bin/python3 -c 'import json,sys; c=json.load(open(sys.argv[1]))["cluster"]; print("tiles done twice", c["tiles_duplicated"], "chunks done twice", c["chunks_duplicated"])' "$T/s.json" 2>&1)"
+
 # 4b. A hung worker rank (SIGSTOP): rank 0 counts it lost after parallel.worker_timeout, writes a
 #     checkpoint, and ends every rank with exit 75; the resumed build gives the uninterrupted hash.
 sed 's/^parallel:$/parallel:\n  worker_timeout: 3/' "$T/arm.yaml" >"$T/hang.yaml"
 out="$T/hang.h5"
 bg_ranks 2 build "$T/hang.yaml" --out "$out" --threads 1 --progress none >/dev/null 2>"$T/h1.err" &
 pid=$!
-sleep 2
+wait_checkpoint "$out"
 worker=$(ranks_of "$T/hang.yaml --out $out" | tail -1)
 t0=$(now)
 kill -STOP "$worker"
-for _ in $(seq 600); do
-    kill -0 $pid 2>/dev/null || break
-    sleep 0.1
-done
+wait_gone $pid
 secs=$(echo "$(now) - $t0" | bc)
 kill -0 $pid 2>/dev/null && {
     bad "a hung worker: still running after 60 s"

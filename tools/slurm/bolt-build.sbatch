@@ -17,7 +17,9 @@
 #   OUT           the roadmap / checkpoint file (required)
 #   BOLT          the bolt binary (default: bolt on PATH)
 #   MAX_REQUEUES  requeue at most this many times (SLURM_RESTART_COUNT, default 20)
-#   SRUN_OPTS     extra srun options (default none; README.md says what --kill-on-bad-exit does)
+#   SRUN_OPTS     srun options (default --kill-on-bad-exit=1: when a rank dies, Slurm sends the
+#                 others SIGTERM and gives them KillWait seconds, so rank 0 can write a
+#                 checkpoint; without it the PMIx plugin SIGKILLs them 1 s later; README.md)
 # Command-line options of sbatch override the #SBATCH lines above (--ntasks, --time,
 # --output, --signal=B:USR1@SECONDS: leave enough seconds to write a checkpoint).
 #
@@ -33,13 +35,16 @@
 #          preemption in cancel mode) it stays so, and the same sbatch resumes it from OUT.
 #   0      the build finished: log its content hash, exit 0 (exit 1 unless `bolt status OUT
 #          --json` says "complete" or "budget reached": srun exits 0 after a failed launch)
-#   other  log it and fail the job with that status (2 = bad input; 137 = a rank was killed)
+#   other  a rank died (137) and rank 0 wrote a checkpoint in this run (bolt status OUT says
+#          "interrupted", written after the run began): as 75, the job is requeued and resumes.
+#          Otherwise: log it and fail the job with that status (2 = bad input)
 # One line per event on stdout: "bolt-build: TIME job ID run N: EVENT".
 set -euo pipefail
 
 BOLT=${BOLT:-bolt}
 MAX_REQUEUES=${MAX_REQUEUES:-20}
-SRUN_OPTS=${SRUN_OPTS:-}
+SRUN_OPTS=${SRUN_OPTS---kill-on-bad-exit=1}
+run_started=$(printf '%(%s)T' -1)
 restarts=${SLURM_RESTART_COUNT:-0}
 job_id=${SLURM_JOB_ID:-none}
 
@@ -96,13 +101,25 @@ while :; do
 done
 srun_pid=""
 
+# A rank that died ends the step with its signal's status (137), but rank 0 may have written a
+# checkpoint on the SIGTERM that --kill-on-bad-exit=1 sends: then the run ended like a stop.
+if ((rc != 0 && rc != 75)); then
+    summary=$("$BOLT" status "$OUT" --json 2>/dev/null | tr -d '\n' || true)
+    build_status=$(sed -n 's/.*"build_status" *: *"\([^"]*\)".*/\1/p' <<<"$summary")
+    written=$(sed -n 's/.*"written_at" *: *\([0-9]*\).*/\1/p' <<<"$summary")
+    if [[ $build_status == interrupted && -n $written ]] && ((written >= run_started)); then
+        log "job step exit status $rc (a rank died), but rank 0 wrote a checkpoint in this run: treated as exit 75"
+        rc=75
+    fi
+fi
+
 case $rc in
 0)
-    summary=$("$BOLT" status "$OUT" --json 2>&1 | tr -d '\n' || true)
+    summary=$("$BOLT" info "$OUT" --json 2>&1 | tr -d '\n' || true)
     hash=$(sed -n 's/.*"content_hash" *: *"\([^"]*\)".*/\1/p' <<<"$summary")
     build_status=$(sed -n 's/.*"build_status" *: *"\([^"]*\)".*/\1/p' <<<"$summary")
     # srun also exits 0 when the step failed to launch ("task 0 launch failed"): trust OUT only.
-    [[ -n $hash ]] || fail 1 "job step exited 0 but '$BOLT status $OUT --json' gave no content_hash: $summary"
+    [[ -n $hash ]] || fail 1 "job step exited 0 but '$BOLT info $OUT --json' gave no content_hash: $summary"
     case $build_status in
     complete | "budget reached") ;;
     *) fail 1 "job step exited 0 but $OUT says build_status '${build_status}' (content_hash $hash)" ;;

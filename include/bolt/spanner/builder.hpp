@@ -170,6 +170,9 @@ private:
     void draw(std::uint64_t k, Prefetched &out) const;
     /// Pre-checks the drawn sample against the roadmap as it is (const; runs concurrently).
     void prefetch(Prefetched &out) const;
+    /// Commits a pre-checked batch in sample order with its memos; false when stopHere said so
+    /// (before a sample other than the first: the rest of the batch is not committed).
+    bool commitBatch(std::vector<Prefetched> &batch, const std::function<bool()> &stopHere);
     /// The sampling phase on more than one thread (runSampling's loop); stopHere as there.
     void runSamplingBatches(const std::function<bool()> &stopHere);
     struct ClusterLink;
@@ -181,8 +184,9 @@ private:
                       const std::function<bool(std::uint64_t, std::size_t)> &finish);
     /// The sampling phase over ranks (runSampling's loop); stopHere as there.
     void clusterSampling(const std::function<bool()> &stopHere);
-    /// Tells the live workers the phase ends (tag) and waits for each one's kTagEndAck.
-    void clusterEndPhase(int tag);
+    /// Tells the live workers the phase ends (tag) and, when asked, waits for each one's
+    /// kTagEndAck (so that the next phase starts with nothing of this one in flight).
+    void clusterEndPhase(int tag, bool waitForAcks);
     /// Handles a message rank 0 got that is not a result (stop requests); false: unexpected.
     bool clusterOtherMessage(const PeerMessage &m);
     /// Marks workers lost that hold work and have been silent too long (what: the unit they owe,

@@ -33,8 +33,8 @@ struct SpannerBuilder::ClusterLink
     }
     double lostAfter() const { return std::max(options.workerTimeout, 10 * maxUnit); }
     double straggleAfter() const { return std::max(0.5, options.straggleFactor * meanUnit); }
-    /// Units a worker may hold: enough that it never waits for rank 0 (which reads results only
-    /// between its own units) to hand it the next one.
+    /// Units a worker may hold: one to check and one queued (rank 0 reads results and hands out
+    /// more between its own units).
     std::size_t credit(int rank) const { return 2 * std::max(1u, workers[static_cast<std::size_t>(rank)].threads); }
 };
 

@@ -10,7 +10,7 @@
 #       same command resumes from OUT. Bad arguments or JOB: one line on stderr, exit 2.
 #       Every rank runs the same command line (rank from SLURM_PROCID / PMIX_RANK /
 #       OMPI_COMM_WORLD_RANK, default 0); only rank 0 writes OUT and prints progress.
-#   fake_bolt.sh status OUT --json
+#   fake_bolt.sh status OUT --json   (and info OUT --json, the same)
 #       {"content_hash": "...", "build_status": "complete"|"interrupted", "step": k, "steps": N}
 #       The hash depends only on N and the step reached, so an interrupted and resumed build
 #       ends with the same hash as an uninterrupted one.
@@ -95,6 +95,6 @@ sub=$1
 shift
 case $sub in
 build) cmd_build "$@" ;;
-status) cmd_status "$@" ;;
+status | info) cmd_status "$@" ;; # (bolt info OUT --json also has content_hash and build_status)
 *) die2 "unknown command $sub" ;;
 esac
