@@ -9,6 +9,8 @@
 #include <cstring>
 #include <cstdlib>
 #include <list>
+#include <memory>
+#include <vector>
 #include <thread>
 
 namespace bolt
@@ -90,9 +92,12 @@ public:
     }
     std::uint64_t bytesSent() const override { return sent_; }
     std::uint64_t bytesReceived() const override { return received_; }
+    void setInterrupt(std::function<bool()> interrupt) override { interrupt_ = std::move(interrupt); }
 
 private:
     static constexpr int kPartsTag = 32000;
+    std::function<bool()> interrupt_;
+    std::vector<std::unique_ptr<Bytes>> abandoned_;
     struct Pending
     {
         Bytes bytes;
@@ -113,13 +118,34 @@ private:
             it = done ? pending_.erase(it) : std::next(it);
         }
     }
-    Bytes recvOne(const MPI_Status &probed)
+    /// The probed message. Not a blocking MPI_Recv: a large message moves in fragments, and when
+    /// its sender dies half-way (kill -9 of a rank) the rest never comes; a blocked rank 0 would
+    /// then never write its checkpoint. `lost` is set when it broke off.
+    Bytes recvOne(const MPI_Status &probed, bool &lost)
     {
         int count = 0;
         MPI_Get_count(&probed, MPI_BYTE, &count);
-        Bytes b(static_cast<std::size_t>(count));
-        MPI_Recv(b.data(), count, MPI_BYTE, probed.MPI_SOURCE, probed.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-        return b;
+        auto b = std::make_unique<Bytes>(static_cast<std::size_t>(count));
+        MPI_Request req;
+        MPI_Irecv(b->data(), count, MPI_BYTE, probed.MPI_SOURCE, probed.MPI_TAG, MPI_COMM_WORLD, &req);
+        const auto start = std::chrono::steady_clock::now();
+        for (;;)
+        {
+            int done = 0;
+            MPI_Test(&req, &done, MPI_STATUS_IGNORE);
+            if (done)
+                return std::move(*b);
+            progressSends();
+            const double stalled = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            if (stalled > 30 || (stalled > 1 && interrupt_ && interrupt_()))
+            {
+                MPI_Cancel(&req);
+                abandoned_.push_back(std::move(b));  // MPI may still write into it
+                lost = true;
+                return Bytes{};
+            }
+            std::this_thread::yield();
+        }
     }
     /// The probed message, and for a split one the rest of it from the same rank.
     PeerMessage take(const MPI_Status &st)
@@ -127,23 +153,29 @@ private:
         PeerMessage m;
         m.source = st.MPI_SOURCE;
         m.tag = st.MPI_TAG;
-        m.bytes = recvOne(st);
-        if (m.tag == kPartsTag)
+        bool lost = false;
+        m.bytes = recvOne(st, lost);
+        if (!lost && m.tag == kPartsTag)
         {
             std::uint64_t total = 0;
             std::memcpy(&total, m.bytes.data(), std::min(m.bytes.size(), sizeof total));
             MPI_Status s2;
             MPI_Probe(m.source, MPI_ANY_TAG, MPI_COMM_WORLD, &s2);
             m.tag = s2.MPI_TAG;
-            recvOne(s2);
+            recvOne(s2, lost);
             m.bytes.clear();
             m.bytes.reserve(static_cast<std::size_t>(total));
-            while (m.bytes.size() < total)
+            while (!lost && m.bytes.size() < total)
             {
                 MPI_Probe(m.source, kPartsTag, MPI_COMM_WORLD, &s2);
-                const Bytes part = recvOne(s2);
+                const Bytes part = recvOne(s2, lost);
                 m.bytes.insert(m.bytes.end(), part.begin(), part.end());
             }
+        }
+        if (lost)
+        {
+            m.tag = kTagPeerLost;
+            m.bytes.clear();
         }
         received_ += m.bytes.size();
         return m;

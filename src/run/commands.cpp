@@ -346,6 +346,8 @@ int leadBuild(const BuildCommand &c, Ranks &ranks, std::ostream &out, std::ostre
     }
     ProgressReporter progress(err, *mode, *mode == ProgressMode::Bar ? 0.5 : b.job.run.progressInterval);
     StopSignals signals;
+    if (ranks.mpi)  // a stop signal may mean a rank died: do not wait for its half-sent message
+        ranks.mpi->peers().setInterrupt([&signals] { return signals.requested(); });
     CheckpointedBuildHooks hooks = buildHooks(b, progress, signals, *lock, err);
     const SpannerBuilder &builder = *b.builder;
     hooks.stopRequested = [&signals, &builder]
@@ -353,6 +355,8 @@ int leadBuild(const BuildCommand &c, Ranks &ranks, std::ostream &out, std::ostre
     CheckpointedBuild build(*b.builder, buildOptions(c, b), std::move(hooks));
     const BuildReport r = build.run();
     ranks.lost = !builder.clusterFault();
+    if (ranks.mpi)
+        ranks.mpi->peers().setInterrupt({});  // (it refers to `signals`, which ends here)
     if (r.outcome == BuildReport::Outcome::Refused)
         return bad(err, r.error);
     b.stats = r.stats;

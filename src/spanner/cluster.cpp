@@ -110,6 +110,14 @@ bool SpannerBuilder::clusterOtherMessage(const PeerMessage &m)
         remoteStop_ = true;
         return true;
     }
+    if (m.tag == kTagPeerLost && m.source > 0 && static_cast<std::size_t>(m.source) < cluster_->workers.size())
+    {
+        cluster_->workers[static_cast<std::size_t>(m.source)].alive = false;
+        if (fault_)
+            fault_ = Status::error("rank " + std::to_string(m.source), "",
+                                   "lost: a message from it broke off half-way (the process died?)");
+        return true;
+    }
     return false;
 }
 

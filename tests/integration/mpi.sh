@@ -120,6 +120,19 @@ run_ranks 4 build "$T/arm.yaml" --out "$out" --threads 1 --progress none >/dev/n
 got=$(hash_of "$out")
 [ "$got" = "$REF" ] && ok || bad "2x1 -> 1x2 -> 4x1 resumed: hash $got, uninterrupted $REF"
 
+# 2b. SIGTERM to mpirun: it reaches the ranks, rank 0 writes its checkpoint (mpirun exits 1
+#     whatever its ranks do: not checked), and the build resumes to the uninterrupted hash.
+out="$T/mterm.h5"
+bg_ranks 2 build "$T/arm.yaml" --out "$out" --threads 1 --progress none >/dev/null 2>"$T/m1.err" &
+pid=$!
+wait_checkpoint "$out"
+kill -TERM $pid
+wait $pid
+grep -q 'stopped by SIGTERM .* checkpoint .* written' "$T/m1.err" && ok || bad "SIGTERM to mpirun: $(cat "$T/m1.err")"
+run_ranks 2 build "$T/arm.yaml" --out "$out" --threads 1 --progress none >/dev/null 2>"$T/m2.err" ||
+    bad "resume after SIGTERM to mpirun: $(tail -3 "$T/m2.err")"
+[ "$(hash_of "$out")" = "$REF" ] && ok || bad "SIGTERM to mpirun and resume: hash $(hash_of "$out"), uninterrupted $REF"
+
 # 3. SIGTERM to one worker rank: rank 0 stops with a checkpoint, every rank exits 75; resume.
 out="$T/term.h5"
 bg_ranks 3 build "$T/arm.yaml" --out "$out" --threads 1 --progress none >/dev/null 2>"$T/t1.err" &

@@ -107,7 +107,7 @@ progress() { # tiles done + samples of the checkpoint in OUT
 running_past() { log_has "run $1: " && [[ $(state) == RUNNING ]] && (($(progress) > $2)); }
 rank_pid() { # the pid of rank $1 of this job's step
     local p
-    for p in $(pgrep -f "$BOLT build $T/work/job.yaml"); do
+    for p in $(pgrep -f "build $T/work/job.yaml"); do
         if tr '\0' '\n' <"/proc/$p/environ" 2>/dev/null | grep -qx "SLURM_PROCID=$1" &&
             tr '\0' '\n' <"/proc/$p/environ" 2>/dev/null | grep -qx "SLURM_JOB_ID=$job_id"; then
             echo "$p"
@@ -129,7 +129,12 @@ wait_until 90 "run 2 resumed and past its start (progress $p)" running_past 2 "$
 # 2. A worker rank killed: the step ends (137), rank 0 checkpoints on the SIGTERM that
 #    --kill-on-bad-exit=1 sends, the template requeues.
 p=$(progress)
-worker=$(rank_pid 1) || fail "no rank 1 process found"
+worker=""
+for _ in $(seq 50); do
+    worker=$(rank_pid 1) && break
+    sleep 0.2
+done
+[[ -n $worker ]] || fail "no rank 1 process found among: $(pgrep -af "$BOLT build" | head -5)"
 killed_at=$(date +%s)
 kill -9 "$worker"
 echo "kill -9 of rank 1 (pid $worker) at progress $p"

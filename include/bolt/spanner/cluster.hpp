@@ -17,7 +17,9 @@
 //  - Faults: a worker that holds work and sends nothing for workerTimeout seconds (or 10 times
 //    the longest unit seen, if longer) is lost: rank 0 does its work itself, and the build stops
 //    at the next unit boundary (clusterFault) so that its caller can checkpoint and end the job.
-//    A worker that gets a stop signal asks rank 0 to stop (clusterStopRequested).
+//    So is a worker whose message broke off half-way (kTagPeerLost: it died while sending; the
+//    transport gives up on it once a stop signal came). A worker that gets a stop signal asks
+//    rank 0 to stop (clusterStopRequested).
 // Messages use util/peers.hpp; their layouts are in docs/FORMAT.md "Cluster messages".
 #include <cstdint>
 #include <vector>

@@ -8,6 +8,7 @@
 // a tag and bytes (no size limit beyond memory); send never waits for the receiver. Not thread
 // safe: one thread of each rank makes every call (the ranks' worker threads never do).
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -15,6 +16,10 @@
 namespace bolt
 {
 using Bytes = std::vector<std::uint8_t>;
+
+/// The tag of a message receive() makes up when a message from `source` broke off half-way (the
+/// rank died while sending it): the source is to be treated as lost.
+constexpr int kTagPeerLost = -1;
 
 struct PeerMessage
 {
@@ -35,6 +40,9 @@ public:
     /// The next message from any rank, waiting at most timeoutSeconds for one (0: only looks);
     /// nullopt when none came in time.
     virtual std::optional<PeerMessage> receive(double timeoutSeconds) = 0;
+    /// Asked while a message is arriving: true gives up on one that has stalled for a second (a
+    /// stop signal came, and the sender may be dead), as receive() does after 30 s anyway.
+    virtual void setInterrupt(std::function<bool()> interrupt) { (void)interrupt; }
     /// Bytes of the messages sent and received so far.
     virtual std::uint64_t bytesSent() const = 0;
     virtual std::uint64_t bytesReceived() const = 0;
