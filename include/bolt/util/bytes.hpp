@@ -71,6 +71,8 @@ public:
     {
         if (n > remaining() / sizeof(T))
             fail(what);
+        if (n == 0)
+            return;  // (v may be null: an empty vector's data)
         std::memcpy(v, p_, n * sizeof(T));
         p_ += n * sizeof(T);
     }
