@@ -87,6 +87,12 @@ add_subdirectory(fuzz)
 add_test(NAME cli_mpi
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/mpi.sh $<TARGET_FILE:bolt> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_mpi PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
+# MPI ranks that end with messages unread between them end cleanly (no hang in MPI_Finalize).
+add_executable(bolt_mpi_session_end mpi/session_end.cpp)
+target_link_libraries(bolt_mpi_session_end PRIVATE bolt::cluster bolt_warnings)
+add_test(NAME mpi_session_end
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/mpi_session_end.sh $<TARGET_FILE:bolt_mpi_session_end>)
+set_tests_properties(mpi_session_end PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
 # The Slurm template on a one-node Slurm cluster the scripts start and stop themselves (issue 15):
 # with a stand-in for bolt, and with the real one. Skip without Slurm (fail in CI).
 add_test(NAME slurm_template_stub COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/slurm_stub_test.sh)

@@ -17,6 +17,9 @@ namespace bolt
 {
 namespace
 {
+/// How long a rank waits at the end for its partners' goodbyes (MpiSession::~MpiSession).
+constexpr double kCloseSeconds = 20;
+
 long envCount(const char *name)
 {
     const char *v = std::getenv(name);
@@ -37,9 +40,50 @@ public:
     }
     ~MpiPeers() override
     {
-        // Sends still in flight complete before MPI_Finalize (a rank waiting for them reads them).
-        for (Pending &p : pending_)
-            MPI_Wait(&p.request, MPI_STATUS_IGNORE);
+        // After a close that timed out, MPI may still read the buffers of sends in flight: they
+        // are left to the end of the process.
+        if (!pending_.empty())
+            new std::list<Pending>(std::move(pending_));  // NOLINT: deliberately never freed
+    }
+    /// Ends the conversation with `partners`: tells each that nothing more comes from here, then
+    /// reads (and drops) what they still send until each has said the same and every send of ours
+    /// has gone. Both sides must keep reading to the end: a large message moves only while its
+    /// receiver reads, so a rank that went into MPI_Finalize with a worker's result unread left
+    /// that worker waiting in MPI_Wait, and itself waiting for the worker, forever. False when
+    /// that took over `seconds` (a partner dead or hung): then MPI_Finalize would hang too.
+    bool close(const std::vector<int> &partners, double seconds)
+    {
+        std::vector<char> waiting(static_cast<std::size_t>(size_), 0);
+        std::size_t missing = 0;
+        for (int r : partners)
+        {
+            post(r, kByeTag, Bytes{});
+            waiting[static_cast<std::size_t>(r)] = 1;
+            ++missing;
+        }
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+        while (missing > 0 || !pending_.empty())
+        {
+            progressSends();
+            int flag = 0;
+            MPI_Status st;
+            MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
+            if (flag)
+            {
+                const PeerMessage m = take(st);
+                auto &w = waiting[static_cast<std::size_t>(m.source)];
+                if ((m.tag == kByeTag || m.tag == kTagPeerLost) && w)
+                {
+                    w = 0;
+                    --missing;
+                }
+                continue;
+            }
+            if (std::chrono::steady_clock::now() >= deadline)
+                return false;
+            std::this_thread::yield();
+        }
+        return true;
     }
     int rank() const override { return rank_; }
     int size() const override { return size_; }
@@ -96,6 +140,7 @@ public:
 
 private:
     static constexpr int kPartsTag = 32000;
+    static constexpr int kByeTag = 32001;
     std::function<bool()> interrupt_;
     std::vector<std::unique_ptr<Bytes>> abandoned_;
     struct Pending
@@ -226,8 +271,20 @@ Result<std::unique_ptr<MpiSession>> MpiSession::fromEnvironment()
 
 MpiSession::~MpiSession()
 {
+    // A build talks in a star, rank 0 with each worker: the goodbyes go along it. A partner that
+    // does not say goodbye in time (dead, or stopped) leaves this rank ending without
+    // MPI_Finalize, which would wait for it forever; the launcher reports that as a failure.
+    MpiPeers &p = *impl_->peers;
+    std::vector<int> partners;
+    if (p.rank() == 0)
+        for (int r = 1; r < p.size(); ++r)
+            partners.push_back(r);
+    else
+        partners.push_back(0);
+    const bool clean = p.close(partners, kCloseSeconds);
     impl_->peers.reset();
-    MPI_Finalize();
+    if (clean)
+        MPI_Finalize();
 }
 
 Peers &MpiSession::peers()

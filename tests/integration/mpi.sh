@@ -245,6 +245,7 @@ bad_ranks "bad checkpoint" junk.h5 build "$T/arm.yaml" --out "$T/junk.h5" --prog
 cmp -s "$T/junk.h5" "$T/junk.copy" && ok || bad "bad checkpoint: the file was changed"
 bad_ranks "foreign checkpoint" "another build" build "$T/map.yaml" --out "$T/arm-ref.h5" --progress none
 [ "$(hash_of "$T/arm-ref.h5")" = "$REF" ] && ok || bad "foreign checkpoint: the file was changed"
-pgrep -f "$BOLT build" >/dev/null && bad "ranks left running: $(pgrep -af "$BOLT build")" || ok
+# (This test's builds only: under ctest -j2 other tests run the same bolt.)
+pgrep -f "$BOLT build $T/" >/dev/null && bad "ranks left running: $(pgrep -af "$BOLT build $T/")" || ok
 
 finish mpi
