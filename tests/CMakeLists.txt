@@ -79,6 +79,9 @@ add_test(NAME format_check COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_format
 add_test(NAME cli_lock
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/lock.sh $<TARGET_FILE:bolt> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_lock PROPERTIES TIMEOUT 300)
+add_test(NAME cli_budget
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/budget.sh $<TARGET_FILE:bolt> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_budget PROPERTIES TIMEOUT 400)
 
 # The fuzz targets (libFuzzer with -DBOLT_FUZZ=ON; else replaying their kept inputs).
 add_subdirectory(fuzz)

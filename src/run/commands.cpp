@@ -5,6 +5,7 @@
 
 #include "bolt/parallel/tbb_executor.hpp"
 
+#include <chrono>
 #include <unistd.h>
 
 #include <array>
@@ -321,6 +322,7 @@ struct Ranks
 
 int leadBuild(const BuildCommand &c, Ranks &ranks, std::ostream &out, std::ostream &err)
 {
+    const auto runStart = std::chrono::steady_clock::now();  // budget.max_seconds counts from here
     if (const Status st = checkOutput(c.out); !st)
         return bad(err, st);
     // One writer per file (a job submitted twice, two ranks misconfigured): held until we exit.
@@ -331,6 +333,7 @@ int leadBuild(const BuildCommand &c, Ranks &ranks, std::ostream &out, std::ostre
     if (!prepared)
         return bad(err, prepared.status());
     Built &b = *prepared;
+    b.builder->setRunStart(runStart);
     const auto mode = progressMode(c.progress);
     if (!mode)
         return bad(err, mode.status());

@@ -279,9 +279,10 @@ Result<Job> parseJob(const std::string &text, const std::string &path)
         if (top.has("budget"))
         {
             const Reader b = top.sub("budget");
-            b.allow({"max_samples", "max_seconds", "max_tiles"});
+            b.allow({"max_samples", "max_seconds", "max_total_seconds", "max_tiles"});
             p.maxSamples = b.getCount("max_samples", 0);
             p.maxSeconds = b.get<double>("max_seconds", 0.0, "a number of seconds");
+            p.maxTotalSeconds = b.get<double>("max_total_seconds", 0.0, "a number of seconds");
             p.maxTiles = b.getCount("max_tiles", 0);
         }
         if (top.has("lattice"))
@@ -402,6 +403,7 @@ std::string jobKeyOf(const std::string &parameter)
         {"coverageFailures", "algorithm.coverage_failures"},
         {"nearSampleTries", "algorithm.near_sample_tries"},
         {"maxSeconds", "budget.max_seconds"},
+        {"maxTotalSeconds", "budget.max_total_seconds"},
         {"latticeSpacing", "lattice.spacing"},
         {"latticeOffset", "lattice.offset"},
         {"tileSize", "lattice.tile_size"},

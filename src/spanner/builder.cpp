@@ -272,6 +272,14 @@ void SpannerBuilder::mergeTile(const TileResult &tile, bool count)
         countTile(tile);
 }
 
+bool SpannerBuilder::timeBudgetSpent() const
+{
+    if (params_.maxSeconds > 0 &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - runStart_).count() >= params_.maxSeconds)
+        return true;
+    return params_.maxTotalSeconds > 0 && stats_.latticeSeconds + stats_.samplingSeconds >= params_.maxTotalSeconds;
+}
+
 Status SpannerBuilder::runLattice(const std::function<bool()> &shouldStop)
 {
     if (latticeDone_ || !params_.switches.lattice)
@@ -312,7 +320,7 @@ Status SpannerBuilder::runLattice(const std::function<bool()> &shouldStop)
             mergeTile(slots[slot]);
         slots[slot] = TileResult{};         // release its memory now
         stats_.latticeSeconds = elapsed();  // current for the callback (progress, checkpoints)
-        if (params_.maxSeconds > 0 && stats_.latticeSeconds >= params_.maxSeconds)
+        if (timeBudgetSpent())
             return false;
         stopAsked = shouldStop && shouldStop();
         return !stopAsked;
@@ -327,8 +335,7 @@ Status SpannerBuilder::runLattice(const std::function<bool()> &shouldStop)
         return spoolError;
     if (stats_.tilesDone < grid.numTiles())
     {
-        const bool budget = (params_.maxTiles && stats_.tilesDone >= params_.maxTiles) ||
-                            (params_.maxSeconds > 0 && elapsed() >= params_.maxSeconds);
+        const bool budget = (params_.maxTiles && stats_.tilesDone >= params_.maxTiles) || timeBudgetSpent();
         stats_.status = budget ? BuildStatus::BudgetReached : BuildStatus::Interrupted;
         return Status::ok();
     }
@@ -499,7 +506,7 @@ void SpannerBuilder::runSampling(const std::function<bool()> &shouldStop)
         if ((stats_.samples & 63) == 0)
         {
             stats_.samplingSeconds = elapsed();  // current for the callback (progress, checkpoints)
-            if (params_.maxSeconds > 0 && stats_.samplingSeconds >= params_.maxSeconds)
+            if (timeBudgetSpent())
             {
                 stats_.status = BuildStatus::BudgetReached;
                 return true;

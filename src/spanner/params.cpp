@@ -43,6 +43,8 @@ Status SpannerParams::validate(const std::string &file) const
         return bad("nearSampleTries", "must be positive");
     if (maxSeconds < 0.0 || !std::isfinite(maxSeconds))
         return bad("maxSeconds", "must be zero (none) or positive");
+    if (maxTotalSeconds < 0.0 || !std::isfinite(maxTotalSeconds))
+        return bad("maxTotalSeconds", "must be zero (none) or positive");
     for (double v : latticeSpacing)
         if (!(v >= 0.0) || !std::isfinite(v))
             return bad("latticeSpacing", "must be zero (beta) or positive");

@@ -76,6 +76,9 @@ public:
     /// Where the parallel parts run (not owned; must outlive the builder's calls). Null or
     /// never set: on the calling thread. The roadmap does not depend on it.
     void setExecutor(const Executor *executor) { executor_ = executor; }
+    /// When this run began, for params.maxSeconds (a command sets its own start, so that loading
+    /// the robot and the checkpoint counts too).
+    void setRunStart(std::chrono::steady_clock::time_point start) { runStart_ = start; }
     /// Out-of-core tile phase (not owned; must outlive the builder's calls): tile results are
     /// appended to `spool` as they come in order, not merged, so the phase's memory stays flat;
     /// when the last tile is in, the spool is merged in tile order, giving the same roadmap as
@@ -241,6 +244,10 @@ private:
     std::unique_ptr<MemoSpace> checks_;  ///< space_ seen through the memo of the sample in commit
     Memo *memo_ = nullptr;               ///< that memo, or null
     const Executor *executor_ = nullptr;
+    std::chrono::steady_clock::time_point runStart_ = std::chrono::steady_clock::now();
+    /// A time budget is spent: this run's wall clock (maxSeconds), or both phases over all runs
+    /// (maxTotalSeconds, from the stats).
+    bool timeBudgetSpent() const;
     std::unordered_map<std::uint64_t, VertexId> latticeIds_;  ///< lattice index -> vertex, tile phase only
     TileSpool *spool_ = nullptr;
     std::uint64_t spooledTiles_ = 0;

@@ -56,7 +56,12 @@ struct SpannerParams
     unsigned nearSampleTries = 100;
     /// Budgets: 0 means none. A build that stops on a budget reports "budget reached".
     std::uint64_t maxSamples = 0;
+    /// Wall-clock seconds of this run, both phases together, counted from the builder's run start
+    /// (SpannerBuilder::setRunStart; by default its construction): a resumed build gets the whole
+    /// allowance again, as a scheduler's allocation does.
     double maxSeconds = 0.0;
+    /// Seconds of both phases over every run of the build (resumes add up).
+    double maxTotalSeconds = 0.0;
     /// Lattice tiles merged at most (0 = all); the sampling phase is then skipped.
     std::uint64_t maxTiles = 0;
 

@@ -187,7 +187,7 @@ TEST(Job, EveryParameterTheSpannerChecksHasAJobKey)
 {
     // Each failure SpannerParams::validate / checkDimension can report names a member; the job
     // layer must turn every one into a job key (a dotted path), or users would see C++ names.
-    std::vector<SpannerParams> bad(15);
+    std::vector<SpannerParams> bad(16);
     bad[0].deltaFraction = 0;
     bad[1].denseDeltaFraction = 1;
     bad[2].penetrationFraction = 0.5;
@@ -204,6 +204,7 @@ TEST(Job, EveryParameterTheSpannerChecksHasAJobKey)
     bad[12].switches.latticeEdges = true;
     bad[13].latticeThin = 3;
     bad[14].tileSize = {2, 2, 2};
+    bad[15].maxTotalSeconds = -1;
     for (std::size_t i = 0; i < bad.size(); ++i)
     {
         const Status st = i == 14 ? bad[i].checkDimension(2, "j.yaml") : bad[i].validate("j.yaml");

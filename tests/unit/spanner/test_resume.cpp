@@ -4,6 +4,8 @@
 // tests/unit/storage/test_checkpoint_file.cpp, the CLI half in tests/integration/resume.sh).
 #include <gtest/gtest.h>
 
+#include <chrono>
+
 #include "../test_support.hpp"
 #include "bolt/storage/tile_spool_file.hpp"
 #include "bolt/parallel/tbb_executor.hpp"
@@ -279,4 +281,44 @@ TEST(Resume, AFailingSpoolEndsTheTilePhaseWithItsError)
             EXPECT_EQ(b.stats().tilesDone, 3u);  // the tile that failed is not counted
         }
     }
+}
+
+TEST(Resume, TimeBudgetIsEachRunsWallClockAndTheTotalAddsUp)
+{
+    // budget.max_seconds is this run's wall clock from its start (a scheduler's allocation): a
+    // resumed run gets it afresh; budget.max_total_seconds caps both phases over all runs.
+    auto space = paperSpace(3, 3);
+    SpannerParams p = paramsFor(Algorithm::Bolt);
+    p.maxFailures = 1000000000;  // never complete: only a budget ends these builds
+    p.coverageFailures = 1000000000;
+    p.maxSeconds = 0.3;
+    SpannerBuilder a(*space, p);
+    const auto t0 = std::chrono::steady_clock::now();
+    a.setRunStart(t0);
+    EXPECT_EQ(a.build().status, BuildStatus::BudgetReached);
+    EXPECT_GE(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 0.3);
+    const std::uint64_t progressA = a.stats().tilesDone + a.stats().samples;
+
+    SpannerBuilder b(*space, p);
+    b.restore(replay(a.roadmap()), a.state());
+    EXPECT_EQ(b.build().status, BuildStatus::BudgetReached);
+    EXPECT_GT(b.stats().tilesDone + b.stats().samples, progressA) << "a resumed run got no fresh allowance";
+    EXPECT_GT(b.stats().latticeSeconds + b.stats().samplingSeconds, 0.45);  // about 0.3 s a run
+
+    // A run whose start was a second ago has spent its 0.3 s: it stops at the first check (the
+    // sampling phase checks the clock every 64 samples).
+    SpannerBuilder c(*space, p);
+    c.restore(replay(b.roadmap()), b.state());
+    c.setRunStart(std::chrono::steady_clock::now() - std::chrono::seconds(1));
+    EXPECT_EQ(c.build().status, BuildStatus::BudgetReached);
+    EXPECT_LE(c.stats().samples, b.stats().samples + 64);
+
+    // Both phases have taken over 0.45 s over the two runs: a total of 0.4 s is spent.
+    SpannerParams q = p;
+    q.maxSeconds = 0;
+    q.maxTotalSeconds = 0.4;
+    SpannerBuilder d(*space, q);
+    d.restore(replay(b.roadmap()), b.state());
+    EXPECT_EQ(d.build().status, BuildStatus::BudgetReached);
+    EXPECT_LE(d.stats().samples, b.stats().samples + 64);
 }
