@@ -39,29 +39,27 @@ def model(res):
            "bytes_in": bytes_in, "batch": batch, "replica_bytes": sc["replica_bytes"],
            "vertices": s["cluster"] and res["runs"][-1]["vertices"], "rows": []}
     one_tile = check + merge                   # one process, per tile
-    one_batch = prefetch + commit              # one process, per batch
+    one_batch = s["seconds_1x1"] / batches     # one process (no pre-check, no memo), per batch
     for r in (1, 2, 8, 32, 128):
         # Tiles: every rank checks; rank 0 also merges and decodes each tile, so it is the bound once
         # it spends all its time on that: tiles/s = min(R / check-ish, 1 / (merge + recv)).
         serial = merge + recv
         tiles_s = min(r / (check + serial / r) if r > 1 else 1 / one_tile, 1 / serial, LINK / tile_bytes)
-        # Sampling: a batch is the commit (rank 0 alone, the workers idle) plus the pre-check spread
-        # over R ranks, plus rank 0 decoding all results and sending R - 1 deltas.
+        # Sampling, pipelined as built: rank 0's serial part per batch (commit, decoding the results,
+        # sending R - 1 deltas) overlaps the pre-checks of the next batch, which all ranks share
+        # (rank 0 in its spare time). A batch takes the larger of the serial part and the whole
+        # batch's work spread over R ranks.
         frac_remote = (r - 1) / r
-        serial_batch = commit + (chunk_recv * 2 * frac_remote + delta_secs + (r - 1) * delta_bytes / LINK if r > 1 else 0)
-        # As built: batch-synchronous, so every batch also pays the measured wait for its last
-        # chunks (taken as constant in R: fewer samples per chunk, but more ranks to wait for).
-        wait = sc["wait_seconds"] / batches if r > 1 else 0
-        t_batch = serial_batch + prefetch / r + wait
-        # With the design change below (batch k + 1 pre-checked while batch k commits): the
-        # serial part and the spread pre-checks overlap, and nobody waits for a batch's tail.
-        t_piped = max(serial_batch, (prefetch + serial_batch) / r)  # rank 0 pre-checks in its spare time
-        samples_s = batch / t_batch if r > 1 else batch / one_batch
-        piped_s = batch / t_piped if r > 1 else batch / one_batch
+        serial_batch = commit + chunk_recv * 2 * frac_remote + delta_secs + (r - 1) * delta_bytes / LINK
+        t_batch = max(serial_batch, (prefetch + serial_batch) / r) if r > 1 else one_batch
+        samples_s = batch / t_batch
         out["rows"].append({"ranks": r, "tiles_per_s": tiles_s, "tile_speedup": tiles_s * one_tile,
                             "samples_per_s": samples_s, "sample_speedup": samples_s * one_batch / batch,
-                            "piped_per_s": piped_s, "piped_speedup": piped_s * one_batch / batch,
                             "batch_seconds": t_batch})
+    # The work of a batch in the ranked build against the one-process build of the same samples:
+    # the pre-check (memo keys and answers, neighbour lists kept) plus the commit with its misses.
+    out["work_ratio"] = (prefetch + commit) / one_batch
+    out["two_rank_bound"] = 2 / out["work_ratio"]
     chunk = s["units"] / (sc["chunks_local"] + sc["chunks_remote"] - sc["chunks_duplicated"])
     out["alone_us"] = s["seconds_1x1"] / s["units"] * 1e6
     out["rank0_us"] = sc["local_chunk_seconds"] / sc["chunks_local"] / chunk * 1e6
@@ -103,36 +101,37 @@ def block(results):
                   f"| rank 0 encoding and sending one batch's delta | {m['delta_secs'] * 1e3:.3f} ms |",
                   f"| bytes per batch: results in (the worker's half) / delta out (per worker) | {m['bytes_in']:,.0f} / {m['delta_bytes']:,.0f} |",
                   f"| replica sent to each worker when sampling starts | {m['replica_bytes'] / 1e6:.1f} MB |",
-                  f"| pre-check per sample: one process (its whole sampling phase / samples) | {m['alone_us']:.1f} us |",
+                  f"| one process, per sample (its whole sampling phase / samples; no pre-check, no memo) | {m['alone_us']:.1f} us |",
                   f"| pre-check per sample: rank 0 / the worker, in the 2-rank run | {m['rank0_us']:.1f} / {m['worker_us']:.1f} us |",
-                  f"| rank 0 waiting for the worker's last chunks of a batch | {m['wait_batch'] * 1e3:.2f} ms per batch |", "",
+                  f"| rank 0 waiting with nothing it may take | {m['wait_batch'] * 1e3:.2f} ms per batch |", "",
                   "Scaling model (R ranks of one thread each; from the unit costs above; the network is taken as one "
                   f"10 Gb/s link into rank 0, {LINK / 1e9:.2f} GB/s, an assumption; predicted, not measured beyond 2 ranks):", "",
-                  "| ranks | tiles/s | tile-phase speedup | samples/s as built | sampling speedup as built | samples/s pipelined | sampling speedup pipelined |",
-                  "|---|---|---|---|---|---|---|"]
+                  "| ranks | tiles/s | tile-phase speedup | samples/s | sampling speedup |",
+                  "|---|---|---|---|---|"]
         for row in m["rows"]:
             lines.append(f"| {row['ranks']} | {row['tiles_per_s']:,.0f} | {row['tile_speedup']:.1f}x | "
-                         f"{row['samples_per_s']:,.0f} | {row['sample_speedup']:.1f}x | {row['piped_per_s']:,.0f} | "
-                         f"{row['piped_speedup']:.1f}x |")
+                         f"{row['samples_per_s']:,.0f} | {row['sample_speedup']:.1f}x |")
         lines += ["",
                   f"- Tile phase: rank 0 merges and decodes every tile ({(m['merge'] + m['recv']) * 1e3:.3f} ms per tile) while a "
                   f"check costs {m['check'] * 1e3:.1f} ms, so the merge becomes the bound at about "
                   f"{m['tile_bound_ranks']:.0f} ranks; the network carries {m['tile_bytes']:,.0f} bytes per tile, far below the link.",
-                  f"- Sampling phase, as built: a batch is pre-checked by all ranks, then committed by rank 0 while the workers "
-                  f"idle, and it ends with its slowest chunk; rank 0 waited {m['wait_batch'] * 1e3:.2f} ms per batch for the "
-                  f"worker's last chunks, more than the commit itself ({m['commit'] * 1e3:.2f} ms). That wait is what keeps 2 ranks at "
-                  f"{s['speedup']:.2f}x (the model with the measured wait gives {m['rows'][1]['sample_speedup']:.2f}x), and it does not "
-                  "shrink with more ranks: the model flattens out well before 32 ranks.",
-                  f"- The bound: rank 0's serial part per batch (commit {m['commit'] * 1e3:.2f} ms, decoding and delta "
-                  f"{(2 * m['chunk_recv'] + m['delta_secs']) * 1e3:.2f} ms) against {m['prefetch'] * 1e3:.1f} ms of pre-checks: even without "
-                  f"the wait, the serial part bounds the phase from about {m['sample_bound_ranks']:.0f} ranks, before 32.",
-                  "- The design change that moves it (not built this issue): pipeline the batches. Batch k + 1 is handed out as soon "
-                  "as batch k's chunks are all handed out, pre-checked against the replica as it stands (one delta behind); the memo is "
-                  "only a cache of pure answers, so a stale pre-check costs misses at the commit (`commit_checks`), never a different "
-                  "roadmap. Then rank 0 commits while the workers pre-check and nobody waits for a batch's tail (the 'pipelined' "
-                  "columns: the bound becomes rank 0's serial part alone). Past that, the commit itself must be split: commit the "
-                  "samples of disjoint regions of the joint space on several ranks (as tile regions could be merged on several "
-                  "ranks), with a sequential pass only for samples whose Delta-neighbourhoods cross a region boundary.", ""]
+                  "- Sampling phase, pipelined: while rank 0 commits batch k, the workers pre-check batch k + 1 against a replica "
+                  "one delta old, and rank 0 takes chunks of batch k + 1 while it waits for batch k's last ones (but leaves the "
+                  "workers one chunk per thread of theirs). The memo is only a cache of pure answers, so a stale pre-check costs misses at the "
+                  "commit, never a different roadmap (the same content hash in every run).",
+                  f"- Why 2 ranks stop short of 1.8x: a batch's work in the ranked build (pre-check {m['prefetch'] * 1e3:.1f} ms + "
+                  f"commit {m['commit'] * 1e3:.2f} ms) is {m['work_ratio']:.2f}x the one-process build's "
+                  f"({m['alone_us'] * m['batch'] / 1e3:.1f} ms a batch, no memo), so even a perfect split over 2 ranks gives at "
+                  f"most {m['two_rank_bound']:.2f}x; rank 0 also waited {m['wait_batch'] * 1e3:.2f} ms a batch (it leaves the worker "
+                  f"its share, and the two cores of this VM do not run at the same speed: pre-check per sample {m['rank0_us']:.1f} us "
+                  f"on rank 0 against {m['worker_us']:.1f} us on the worker). The model's 2-rank row assumes that perfect split; "
+                  f"the measured {s['speedup']:.2f}x is what this VM gave.",
+                  f"- The bound at scale: rank 0's serial part per batch (commit {m['commit'] * 1e3:.2f} ms, decoding and delta "
+                  f"{(2 * m['chunk_recv'] + m['delta_secs']) * 1e3:.2f} ms) against {m['prefetch'] * 1e3:.1f} ms of pre-checks: the "
+                  f"pipelined phase is bound by rank 0 from about {m['sample_bound_ranks']:.0f} ranks. The design change that moves "
+                  "it past that (not built): commit the samples of disjoint regions of the joint space on several ranks (as tile "
+                  "regions could be merged on several ranks), with a sequential pass only for samples whose Delta-neighbourhoods "
+                  "cross a region boundary.", ""]
     lines += ["<!-- issue15 end -->"]
     return "\n".join(lines) + "\n"
 

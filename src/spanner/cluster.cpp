@@ -146,7 +146,8 @@ struct Unit
     bool ready = false;
     int holder = -1;  ///< the rank it was handed to (0: rank 0 itself), -1: not yet
     double sentAt = 0;
-    bool stolen = false;  ///< handed to a worker, then also done by rank 0
+    bool stolen = false;    ///< handed to a worker, then also done by rank 0
+    bool answered = false;  ///< its result came from the worker it was handed to
 };
 }  // namespace
 
@@ -371,7 +372,7 @@ Bytes SpannerBuilder::encodeReplica() const
     return w.take();
 }
 
-Bytes SpannerBuilder::encodeDelta()
+Bytes SpannerBuilder::encodeDelta(std::uint64_t keepFrom)
 {
     ByteWriter w;
     const std::size_t d = space_.dimension(), n = g_.numVertices();
@@ -388,6 +389,7 @@ Bytes SpannerBuilder::encodeDelta()
         w.put<std::uint8_t>(e.added);
     }
     w.put<std::uint8_t>(qualityOn_ ? 1 : 0);
+    w.put<std::uint64_t>(keepFrom);
     journal_.clear();
     replicaVertices_ = n;
     return w.take();
@@ -439,7 +441,7 @@ void SpannerBuilder::applyReplica(ByteReader &r)
     g_.settleComponents();
 }
 
-void SpannerBuilder::applyDelta(ByteReader &r)
+std::uint64_t SpannerBuilder::applyDelta(ByteReader &r)
 {
     const auto n0 = static_cast<std::size_t>(r.get<std::uint64_t>("delta first vertex"));
     const auto n1 = static_cast<std::size_t>(r.get<std::uint64_t>("delta vertices"));
@@ -463,8 +465,10 @@ void SpannerBuilder::applyDelta(ByteReader &r)
             g_.removeEdgeKeepingComponents(a, b);
     }
     qualityOn_ = r.get<std::uint8_t>("delta quality switch") != 0;
+    const auto keepFrom = r.get<std::uint64_t>("delta first sample wanted");
     r.expectEnd("a roadmap delta");
     g_.settleComponents();
+    return keepFrom;
 }
 
 void SpannerBuilder::clusterSampling(const std::function<bool()> &stopHere)
@@ -475,13 +479,52 @@ void SpannerBuilder::clusterSampling(const std::function<bool()> &stopHere)
     const Executor &ex = executor_ ? *executor_ : serial;
     const std::size_t d = space_.dimension();
     const std::size_t size = params_.sampleBatch;
-    // Chunks small enough that every thread of every rank gets about two per batch: the batch
-    // ends when its last chunk is in, so a rank that is slower than the rest (it applies the
-    // roadmap's changes first, or shares its node) costs at most about one chunk of waiting.
+    // Chunks small enough that every thread of every rank gets about two per batch: a batch is
+    // committed when its last chunk is in, and a rank that is slower than the rest (it applies the
+    // roadmap's changes first, or shares its node) should cost at most about one chunk.
     // (Eight per thread, which should balance better, ran slower on the UR5: 1.41x against 1.63x.)
     const std::size_t chunk = std::max<std::size_t>(1, size / (2 * clusterThreads()));
     const std::size_t nChunks = (size + chunk - 1) / chunk;
-    std::vector<Prefetched> batch(size);
+    // A pipeline two batches deep: while rank 0 commits batch k, the workers pre-check batch
+    // k + 1 against a replica one delta old, and rank 0 itself takes chunks of batch k + 1 while it
+    // waits for batch k's last ones. A pre-check is a cache of pure answers (a neighbour list
+    // remembers the roadmap size it saw and is brought up to date when read), so a stale one costs
+    // the commit some misses, never a different decision. (Without the overlap rank 0 waited 2.7 ms
+    // a batch for the last chunk and the worker idled through each commit: UR5 1.51x.)
+    struct Slot
+    {
+        std::uint64_t base = 0;
+        std::vector<Prefetched> samples;
+        std::vector<Unit> units;
+        std::size_t next = 0, done = 0;  ///< chunks handed out (to anyone), chunks in
+    };
+    const std::size_t depth = c.options.pipeline ? 2 : 1;
+    std::vector<Slot> slots(depth);
+    auto reset = [&](Slot &s, std::uint64_t base)
+    {
+        s.base = base;
+        s.samples.resize(size);
+        s.units.assign(nChunks, Unit{});
+        s.next = 0;
+        s.done = 0;
+    };
+    for (std::size_t i = 0; i < depth; ++i)
+        reset(slots[i], nextSample_ + i * size);
+    auto firstOpen = [&](std::size_t from) -> Slot *
+    {
+        for (std::size_t i = from; i < depth; ++i)
+            if (slots[i].next < nChunks)
+                return &slots[i];
+        return nullptr;
+    };
+    auto unhanded = [&](std::size_t from)
+    {
+        std::size_t n = 0;
+        for (std::size_t i = from; i < depth; ++i)
+            n += nChunks - slots[i].next;
+        return n;
+    };
+    auto chunkRange = [&](std::size_t j) { return std::make_pair(j * chunk, std::min(size, (j + 1) * chunk)); };
 
     {
         const double t0 = now();
@@ -498,173 +541,204 @@ void SpannerBuilder::clusterSampling(const std::function<bool()> &stopHere)
         journaling_ = true;
         cstats_.deltaSeconds += now() - t0;
     }
-    bool firstBatch = true, stop = false;
+    for (auto &w : c.workers)
+        w.holding = 0;
+    auto decodeOne = [&](PeerMessage &m)
+    {
+        if (m.tag != kTagChunkResult)
+        {
+            clusterOtherMessage(m);
+            return;
+        }
+        auto &w = c.workers[static_cast<std::size_t>(m.source)];
+        w.lastHeard = now();
+        try
+        {
+            ByteReader r(m.bytes);
+            const auto firstSample = r.get<std::uint64_t>("chunk first sample");
+            const auto n = r.get<std::uint64_t>("chunk samples");
+            const double seconds = r.get<double>("chunk seconds");
+            ++cstats_.chunksRemote;
+            cstats_.sampleBytesIn += m.bytes.size();
+            cstats_.remoteChunkSeconds += seconds;
+            c.sawUnit(seconds / w.threads);  // its wall time
+            Slot *s = nullptr;
+            for (Slot &x : slots)
+                if (firstSample >= x.base && firstSample < x.base + size && (firstSample - x.base) % chunk == 0)
+                    s = &x;
+            if (!s)
+            {
+                ++cstats_.chunksDuplicated;  // of a committed batch, done here meanwhile
+                return;
+            }
+            const std::size_t j = static_cast<std::size_t>((firstSample - s->base) / chunk);
+            Unit &u = s->units[j];
+            if (u.holder == m.source && !u.answered)
+            {
+                u.answered = true;
+                if (w.holding > 0)
+                    --w.holding;
+            }
+            const auto [lo, hi] = chunkRange(j);
+            if (n != hi - lo)
+                throw std::runtime_error("message: a chunk result has the wrong number of samples");
+            if (u.ready)
+            {
+                ++cstats_.chunksDuplicated;
+                return;
+            }
+            for (std::size_t i = lo; i < hi; ++i)
+                s->samples[i].decode(r, d, g_.numVertices());
+            r.expectEnd("a chunk result");
+            u.ready = true;
+            ++s->done;
+        }
+        catch (const std::runtime_error &e)
+        {
+            w.alive = false;
+            if (fault_)
+                fault_ = Status::error("rank " + std::to_string(m.source), "chunk result", e.what());
+        }
+    };
+    auto drain = [&]
+    {
+        const double t0 = now();
+        while (auto m = peers.receive(0))
+            decodeOne(*m);
+        cstats_.chunkReceiveSeconds += now() - t0;
+    };
+    auto handOut = [&]
+    {
+        for (int r = 1; r < peers.size(); ++r)
+        {
+            auto &w = c.workers[static_cast<std::size_t>(r)];
+            Slot *open = nullptr;
+            while (w.alive && w.holding < c.credit(r) && (open = firstOpen(0)))
+            {
+                Slot &s = *open;
+                const std::size_t j = s.next++;
+                if (w.holding == 0)
+                    w.lastHeard = now();
+                s.units[j] = Unit{false, r, now(), false};
+                ByteWriter msg;
+                msg.put<std::uint64_t>(s.base + chunkRange(j).first);
+                msg.put<std::uint64_t>(chunkRange(j).second - chunkRange(j).first);
+                peers.send(r, kTagChunk, msg.take());
+                ++w.holding;
+            }
+        }
+    };
+    g_.settleComponents();
+    bool stop = false;
     while (!stop && !stopHere())
     {
-        const std::uint64_t base = nextSample_;
-        if (!firstBatch)
+        drain();
+        if (slots[0].done == nChunks)
         {
+            ++cstats_.batches;
             const double t0 = now();
-            const Bytes delta = encodeDelta();
+            stop = !commitBatch(slots[0].samples, stopHere);
+            cstats_.commitSeconds += now() - t0;
+            // Chunks of this batch a worker still holds are dropped by the delta, or come back and
+            // are dropped here.
+            for (const Unit &u : slots[0].units)
+                if (u.holder > 0 && !u.answered)
+                {
+                    auto &w = c.workers[static_cast<std::size_t>(u.holder)];
+                    if (w.holding > 0)
+                        --w.holding;
+                }
+            const std::uint64_t after = slots.back().base + size;
+            std::rotate(slots.begin(), slots.begin() + 1, slots.end());
+            reset(slots.back(), after);
+            if (stop || stopHere())
+                break;
+            const double t1 = now();
+            const Bytes delta = encodeDelta(slots[0].base);
             for (int r = 1; r < peers.size(); ++r)
                 if (c.workers[static_cast<std::size_t>(r)].alive)
                 {
                     cstats_.sampleBytesOut += delta.size();
                     peers.send(r, kTagDelta, delta);
                 }
-            cstats_.deltaSeconds += now() - t0;
+            cstats_.deltaSeconds += now() - t1;
+            g_.settleComponents();
+            clusterCheckLost(now(), "sample chunk(s)");
+            continue;
         }
-        firstBatch = false;
-        // The delta told the workers to drop chunks of the last batch they had not started; the
-        // ones they were checking come back and are dropped here. A worker silent too long while it
-        // owed chunks is lost (its chunks may all have been done here meanwhile).
-        clusterCheckLost(now(), "sample chunk(s)");
-        for (auto &w : c.workers)
-            w.holding = 0;
-        g_.settleComponents();
-        std::vector<Unit> units(nChunks);
-        std::size_t next = 0, done = 0;
-        auto chunkRange = [&](std::size_t j) { return std::make_pair(j * chunk, std::min(size, (j + 1) * chunk)); };
-        auto decodeOne = [&](PeerMessage &m)
+        handOut();
+        // A chunk here: the current batch's next one not handed out; else one overdue at a worker
+        // (a slow or lost rank; the worker is told, and skips it if it has not begun it); else the
+        // next batch's next one. Doing a worker's queued chunk at once instead of waiting for it
+        // was tried: on the UR5 it duplicated about one chunk in six and left the worker idle
+        // (1.26-1.44x against 1.63x).
+        Slot *s = nullptr;
+        std::size_t j = nChunks;
+        if (slots[0].next < nChunks)
         {
-            if (m.tag != kTagChunkResult)
+            s = &slots[0];
+            j = s->next++;
+            s->units[j] = Unit{false, 0, now(), false};
+        }
+        else
+        {
+            for (std::size_t k = 0; k < nChunks && !s; ++k)
             {
-                clusterOtherMessage(m);
-                return;
-            }
-            auto &w = c.workers[static_cast<std::size_t>(m.source)];
-            w.lastHeard = now();
-            try
-            {
-                ByteReader r(m.bytes);
-                const auto firstSample = r.get<std::uint64_t>("chunk first sample");
-                const auto n = r.get<std::uint64_t>("chunk samples");
-                const double seconds = r.get<double>("chunk seconds");
-                ++cstats_.chunksRemote;
-                cstats_.sampleBytesIn += m.bytes.size();
-                cstats_.remoteChunkSeconds += seconds;
-                c.sawUnit(seconds / w.threads);  // its wall time
-                if (firstSample < base || firstSample >= base + size || (firstSample - base) % chunk != 0)
+                Unit &u = slots[0].units[k];
+                if (!u.ready && u.holder > 0 && !u.stolen && now() - u.sentAt > c.straggleAfter())
                 {
-                    ++cstats_.chunksDuplicated;  // of an earlier batch, done here meanwhile
-                    return;
+                    s = &slots[0];
+                    j = k;
+                    u.stolen = true;
+                    ByteWriter msg;  // so that the worker skips it if it has not begun it
+                    msg.put<std::uint64_t>(s->base + chunkRange(j).first);
+                    peers.send(u.holder, kTagChunkCancel, msg.take());
                 }
-                const std::size_t j = static_cast<std::size_t>((firstSample - base) / chunk);
-                if (units[j].holder == m.source && w.holding > 0)
-                    --w.holding;
-                const auto [lo, hi] = chunkRange(j);
-                if (n != hi - lo)
-                    throw std::runtime_error("message: a chunk result has the wrong number of samples");
-                if (units[j].ready)
-                {
-                    ++cstats_.chunksDuplicated;
-                    return;
-                }
-                for (std::size_t i = lo; i < hi; ++i)
-                    batch[i].decode(r, d, g_.numVertices());
-                r.expectEnd("a chunk result");
-                units[j].ready = true;
-                ++done;
             }
-            catch (const std::runtime_error &e)
-            {
-                w.alive = false;
-                if (fault_)
-                    fault_ = Status::error("rank " + std::to_string(m.source), "chunk result", e.what());
-            }
-        };
-        auto handle = [&](PeerMessage &m)
-        {
-            const double t0 = now();
-            decodeOne(m);
-            cstats_.chunkReceiveSeconds += now() - t0;
-        };
-        auto drain = [&]
-        {
-            while (auto m = peers.receive(0))
-                handle(*m);
-        };
-        while (done < nChunks)
-        {
-            drain();
+            // Of the next batch, only while more is left than one chunk per worker thread: the
+            // last ones stay for the workers, which would otherwise run dry before the next
+            // commit. (On the UR5, keeping one chunk per thread for them: 8.6 s; keeping two, as
+            // many as they may hold: 9.2 s; keeping none: 9.4-9.8 s, the worker idle at the end.)
+            std::size_t reserve = 0;
             for (int r = 1; r < peers.size(); ++r)
+                if (c.workers[static_cast<std::size_t>(r)].alive)
+                    reserve += std::max(1u, c.workers[static_cast<std::size_t>(r)].threads);
+            if (!s && unhanded(1) > reserve && (s = firstOpen(1)))
             {
-                auto &w = c.workers[static_cast<std::size_t>(r)];
-                while (w.alive && w.holding < c.credit(r) && next < nChunks)
-                {
-                    if (w.holding == 0)
-                        w.lastHeard = now();
-                    units[next] = Unit{false, r, now(), false};
-                    ByteWriter msg;
-                    msg.put<std::uint64_t>(base + chunkRange(next).first);
-                    msg.put<std::uint64_t>(chunkRange(next).second - chunkRange(next).first);
-                    peers.send(r, kTagChunk, msg.take());
-                    ++next;
-                    ++w.holding;
-                }
+                j = s->next++;
+                s->units[j] = Unit{false, 0, now(), false};
             }
-            if (done == nChunks)
-                break;  // the last results came in with the drain
-            // A chunk here: the next one not handed out, else one overdue at a worker (a slow or
-            // lost rank; the worker is told, and skips it if it has not begun it). Doing a
-            // worker's queued chunk at once instead of waiting for it was tried: on the UR5 it
-            // duplicated about one chunk in six and left the worker idle (1.26-1.44x against
-            // 1.63x).
-            std::size_t j = nChunks;
-            if (next < nChunks)
-            {
-                j = next++;
-                units[j] = Unit{false, 0, now(), false};
-            }
-            else
-                for (std::size_t k = 0; k < nChunks; ++k)
-                    if (!units[k].ready && units[k].holder > 0 && !units[k].stolen &&
-                        now() - units[k].sentAt > c.straggleAfter())
-                    {
-                        j = k;
-                        break;
-                    }
-            if (j < nChunks && units[j].holder > 0)
-            {
-                units[j].stolen = true;
-                ByteWriter msg;  // so that the worker skips it if it has not begun it
-                msg.put<std::uint64_t>(base + chunkRange(j).first);
-                peers.send(units[j].holder, kTagChunkCancel, msg.take());
-            }
-            if (j == nChunks)
-            {
-                const double t0 = now();
-                if (auto m = peers.receive(0.05))
-                    handle(*m);
-                cstats_.waitSeconds += now() - t0;
-                drain();
-                clusterCheckLost(now(), "sample chunk(s)");
-                continue;
-            }
-            const auto [lo, hi] = chunkRange(j);
-            const double t0 = now();
-            ex.parallelFor(hi - lo,
-                           [&, lo = lo](std::size_t i)
-                           {
-                               draw(base + lo + i, batch[lo + i]);
-                               prefetch(batch[lo + i]);
-                           });
-            const double spent = now() - t0;
-            cstats_.localChunkSeconds += spent;
-            ++cstats_.chunksLocal;
-            c.sawUnit(spent);
-            if (units[j].ready)
-            {
-                ++cstats_.chunksDuplicated;
-                continue;
-            }
-            units[j].ready = true;
-            ++done;
         }
-        ++cstats_.batches;
+        if (!s)
+        {
+            const double t0 = now();
+            if (auto m = peers.receive(0.05))
+                decodeOne(*m);
+            cstats_.waitSeconds += now() - t0;
+            clusterCheckLost(now(), "sample chunk(s)");
+            continue;
+        }
+        const auto [lo, hi] = chunkRange(j);
+        const std::uint64_t base = s->base;
+        std::vector<Prefetched> &batch = s->samples;
         const double t0 = now();
-        stop = !commitBatch(batch, stopHere);
-        cstats_.commitSeconds += now() - t0;
+        ex.parallelFor(hi - lo,
+                       [&, lo = lo](std::size_t i)
+                       {
+                           draw(base + lo + i, batch[lo + i]);
+                           prefetch(batch[lo + i]);
+                       });
+        const double spent = now() - t0;
+        cstats_.localChunkSeconds += spent;
+        ++cstats_.chunksLocal;
+        c.sawUnit(spent);
+        if (s->units[j].ready)
+        {
+            ++cstats_.chunksDuplicated;
+            continue;
+        }
+        s->units[j].ready = true;
+        ++s->done;
     }
     journaling_ = false;
     journal_.clear();
@@ -730,8 +804,12 @@ SpannerBuilder::ServeResult SpannerBuilder::serve(Peers &peers, const std::funct
                         break;
                     case kTagDelta:
                     {
-                        chunks.clear();  // of the batch rank 0 has committed: it has them all
-                        applyDelta(r);
+                        // Chunks of the batch rank 0 has committed are dropped (it has them all);
+                        // those of the next batch stay.
+                        const std::uint64_t keepFrom = applyDelta(r);
+                        chunks.erase(std::remove_if(chunks.begin(), chunks.end(),
+                                                    [&](const ChunkOut &c) { return c.first < keepFrom; }),
+                                     chunks.end());
                         break;
                     }
                     case kTagChunkCancel:

@@ -198,9 +198,12 @@ private:
     /// Threads of all ranks together.
     unsigned clusterThreads() const;
     Bytes encodeReplica() const;
-    Bytes encodeDelta();
+    /// The roadmap's changes since the last replica or delta; keepFrom: the first sample whose
+    /// chunks the workers still want (the next batch's).
+    Bytes encodeDelta(std::uint64_t keepFrom);
     void applyReplica(ByteReader &r);
-    void applyDelta(ByteReader &r);
+    /// Applies a delta; returns its keepFrom.
+    std::uint64_t applyDelta(ByteReader &r);
     /// Adds / removes an edge of the roadmap, journaled for the workers' replicas when on.
     bool linkEdge(VertexId a, VertexId b);
     void unlinkEdge(VertexId a, VertexId b);

@@ -54,6 +54,10 @@ struct ClusterOptions
     double workerTimeout = 30;
     /// A unit that holds up the merge this many times the mean unit time is also done by rank 0.
     double straggleFactor = 4;
+    /// Pre-check the next batch's samples while the current batch commits (against a roadmap one
+    /// batch old: the commit then finds fewer answers in the memo, and decides the same). Off:
+    /// nothing changes between a sample's pre-check and its commit (tests of the memo's trip).
+    bool pipeline = true;
     /// Threads of each worker rank, index r - 1 for rank r (from their Hello messages): a worker
     /// gets 2 units per thread ahead.
     std::vector<unsigned> workerThreads;

@@ -45,7 +45,7 @@ struct RankedBuild
     std::vector<SpannerBuilder::ServeResult> served;
 
     RankedBuild(const CSpace &space, const SpannerParams &p, int ranks, double workerTimeout = 30,
-                std::function<bool(int rank)> workerStop = {})
+                std::function<bool(int rank)> workerStop = {}, bool pipeline = true)
     {
         peers = makeLocalPeers(ranks);
         for (int r = 0; r < ranks; ++r)
@@ -54,6 +54,7 @@ struct RankedBuild
         ClusterOptions o;
         o.workerTimeout = workerTimeout;
         o.workerThreads.assign(static_cast<std::size_t>(ranks - 1), 1);
+        o.pipeline = pipeline;
         builders[0]->setCluster(peers[0].get(), o);
         std::vector<std::thread> workers;
         for (int r = 1; r < ranks; ++r)
@@ -106,9 +107,10 @@ TEST(Cluster, RanksGiveTheSameRoadmapAsOneProcess)
 
 TEST(Cluster, ACommitFindsEveryCheckAWorkerPreChecked)
 {
-    // One sample per batch: nothing changes between the pre-check on a worker (against its
-    // replica) and the commit on rank 0, so the commit must find every answer in the shipped memo.
-    // This holds only if the replica equals rank 0's roadmap and the memo survives the trip.
+    // One sample per batch, no pipeline: nothing changes between the pre-check on a worker
+    // (against its replica) and the commit on rank 0, so the commit must find every answer in the
+    // shipped memo. This holds only if the replica equals rank 0's roadmap and the memo survives
+    // the trip.
     auto space = paperSpace(3, 3);
     SpannerParams p = params(Algorithm::Bolt);
     p.coverageFailures = 1000000;
@@ -116,12 +118,17 @@ TEST(Cluster, ACommitFindsEveryCheckAWorkerPreChecked)
     p.sampleBatch = 1;
     SpannerBuilder alone(*space, p);
     alone.build();
-    RankedBuild rb(*space, p, 2);
+    RankedBuild rb(*space, p, 2, 30, {}, false);
     EXPECT_EQ(roadmapContentHash(rb.lead().roadmap()), roadmapContentHash(alone.roadmap()));
     EXPECT_EQ(rb.lead().stats().commitChecks, 0u);
     EXPECT_GT(rb.lead().clusterStats().chunksRemote, 100u);
     const auto &o = rb.lead().stats().outcomes;
     EXPECT_GT(o[static_cast<std::size_t>(SampleOutcome::InterfaceEdge)], 0u);
+    // Pipelined, sample k + 1 is pre-checked before sample k is committed (against a replica
+    // without sample k's vertex and edges): the same decisions.
+    RankedBuild piped(*space, p, 2);
+    EXPECT_EQ(roadmapContentHash(piped.lead().roadmap()), roadmapContentHash(alone.roadmap()));
+    EXPECT_GT(piped.lead().clusterStats().chunksRemote, 100u);
 }
 
 TEST(Cluster, AWorkerStopSignalStopsTheBuild)
