@@ -526,16 +526,22 @@ void SpannerBuilder::clusterSampling(const std::function<bool()> &stopHere)
     };
     auto chunkRange = [&](std::size_t j) { return std::make_pair(j * chunk, std::min(size, (j + 1) * chunk)); };
 
+    // The roadmap (whole, or a batch's changes) to every live worker; returns the bytes sent.
+    auto toWorkers = [&](int tag, const Bytes &bytes)
     {
-        const double t0 = now();
-        const Bytes replica = encodeReplica();
+        std::uint64_t sent = 0;
         for (int r = 1; r < peers.size(); ++r)
             if (c.workers[static_cast<std::size_t>(r)].alive)
             {
-                cstats_.sampleBytesOut += replica.size();
-                cstats_.replicaBytes += replica.size();
-                peers.send(r, kTagReplica, replica);
+                sent += bytes.size();
+                peers.send(r, tag, bytes);
             }
+        cstats_.sampleBytesOut += sent;
+        return sent;
+    };
+    {
+        const double t0 = now();
+        cstats_.replicaBytes += toWorkers(kTagReplica, encodeReplica());
         replicaVertices_ = g_.numVertices();
         journal_.clear();
         journaling_ = true;
@@ -654,13 +660,7 @@ void SpannerBuilder::clusterSampling(const std::function<bool()> &stopHere)
             if (stop || stopHere())
                 break;
             const double t1 = now();
-            const Bytes delta = encodeDelta(slots[0].base);
-            for (int r = 1; r < peers.size(); ++r)
-                if (c.workers[static_cast<std::size_t>(r)].alive)
-                {
-                    cstats_.sampleBytesOut += delta.size();
-                    peers.send(r, kTagDelta, delta);
-                }
+            toWorkers(kTagDelta, encodeDelta(slots[0].base));
             cstats_.deltaSeconds += now() - t1;
             g_.settleComponents();
             clusterCheckLost(now(), "sample chunk(s)");
