@@ -10,6 +10,9 @@ import json
 import os
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from doc_block import write_block  # noqa: E402
+
 LINK = 1.25e9  # bytes/s into rank 0: one 10 Gb/s link (an assumption of the model, not measured)
 
 
@@ -139,16 +142,8 @@ def block(results):
 def main():
     folder, doc = sys.argv[1], sys.argv[2]
     results = [(p, json.load(open(p))) for p in sorted(glob.glob(os.path.join(folder, "cluster-*.json")))]
-    text = open(doc).read()
     b = block(results)
-    begin, end = "<!-- issue15 begin", "<!-- issue15 end -->"
-    if begin in text:
-        i = text.index(begin)
-        j = text.index(end) + len(end) + 1
-        text = text[:i] + b + text[j:]
-    else:
-        text = text.rstrip("\n") + "\n\n" + b
-    open(doc, "w").write(text)
+    write_block(doc, "<!-- issue15 begin", "<!-- issue15 end -->", b)
     print(b)
 
 

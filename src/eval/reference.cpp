@@ -3,6 +3,8 @@
 #include <cmath>
 #include <queue>
 
+#include "bolt/util/l1.hpp"
+
 namespace bolt
 {
 GridReference::GridReference(const MapSpace &space, double spacing) : space_(space), h_(spacing), offset_(spacing / 2)
@@ -48,7 +50,7 @@ std::vector<std::pair<std::size_t, double>> GridReference::attach(double x, doub
                 continue;
             double b[3] = {offset_ + i * h_, offset_ + j * h_, 0};
             if (space_.checkMotion(a, b))
-                out.emplace_back(node(i, j), std::fabs(a[0] - b[0]) + std::fabs(a[1] - b[1]));
+                out.emplace_back(node(i, j), l1Distance(a, b, 2));
         }
     return out;
 }

@@ -7,6 +7,8 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "bolt/util/l1.hpp"
+
 namespace bolt
 {
 namespace
@@ -58,10 +60,7 @@ FrozenRoadmap::FrozenRoadmap(const Roadmap &g)
 
 double FrozenRoadmap::distance(const double *a, const double *b) const
 {
-    double s = 0;
-    for (std::size_t i = 0; i < dim_; ++i)
-        s += std::fabs(a[i] - b[i]);
-    return s;
+    return l1Distance(a, b, dim_);
 }
 
 VertexId FrozenRoadmap::addVertex(const double *q)

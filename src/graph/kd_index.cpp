@@ -7,18 +7,32 @@
 #include <cstdint>
 #include <limits>
 
+#include "bolt/util/l1.hpp"
+
 namespace bolt::detail
 {
 namespace
 {
-/// nanoflann dataset adaptor over ids [begin, begin + count) of a KdIndex's coordinates. It holds
-/// the vector, not its data pointer, because the vector grows while trees exist.
+/// The coordinates the calling thread's kd-tree work reads: the roadmap's own array (row v is
+/// vertex v), set for the length of each call (ScopedPoints). The trees keep no copy of the
+/// coordinates, and the array may move between calls (the roadmap grows, or is moved).
+thread_local const double *tPoints = nullptr;
+
+struct ScopedPoints
+{
+    const double *saved;
+    explicit ScopedPoints(const double *points) : saved(tPoints) { tPoints = points; }
+    ~ScopedPoints() { tPoints = saved; }
+    ScopedPoints(const ScopedPoints &) = delete;
+    ScopedPoints &operator=(const ScopedPoints &) = delete;
+};
+
+/// nanoflann dataset adaptor over ids [begin, begin + count) of the points in tPoints.
 struct Slice
 {
-    const std::vector<double> *points;
     std::size_t begin, count, dim;
     std::size_t kdtree_get_point_count() const { return count; }
-    double kdtree_get_pt(std::uint32_t i, std::size_t k) const { return (*points)[(begin + i) * dim + k]; }
+    double kdtree_get_pt(std::uint32_t i, std::size_t k) const { return tPoints[(begin + i) * dim + k]; }
     template <class Box>
     bool kdtree_get_bbox(Box &) const
     {
@@ -87,22 +101,12 @@ struct KnnSet
     }
 };
 
-/// The L1 distance when it is below `bound`, else some value >= bound (the scan of a point
-/// stops once a partial sum reaches the bound).
+/// The L1 distance when it is at most `bound`, else infinity (the scan of a point stops once a
+/// partial sum passes the bound).
 double l1Below(const double *a, const double *b, std::size_t d, double bound)
 {
-    double s = 0.0;
-    std::size_t i = 0;
-    for (; i + 4 <= d; i += 4)
-    {
-        s += std::fabs(a[i] - b[i]) + std::fabs(a[i + 1] - b[i + 1]) + std::fabs(a[i + 2] - b[i + 2]) +
-             std::fabs(a[i + 3] - b[i + 3]);
-        if (!(s < bound))
-            return s;
-    }
-    for (; i < d; ++i)
-        s += std::fabs(a[i] - b[i]);
-    return s;
+    double s;
+    return l1DistanceAtMost(a, b, d, bound, s) ? s : std::numeric_limits<double>::infinity();
 }
 }  // namespace
 
@@ -110,9 +114,8 @@ struct KdIndex::Block
 {
     Slice slice;
     StaticTree tree;
-    Block(const std::vector<double> *points, std::size_t begin, std::size_t count, std::size_t dim,
-          std::size_t leafSize)
-        : slice{points, begin, count, dim},
+    Block(std::size_t begin, std::size_t count, std::size_t dim, std::size_t leafSize)
+        : slice{begin, count, dim},
           tree(static_cast<int>(dim), slice, nanoflann::KDTreeSingleIndexAdaptorParams(leafSize))
     {
     }
@@ -122,8 +125,8 @@ struct KdIndex::Dynamic
 {
     Slice all;  // count 0: the adaptor is told of each point by addPoints
     DynamicTree tree;
-    Dynamic(const std::vector<double> *points, std::size_t dim, std::size_t leafSize)
-        : all{points, 0, 0, dim},
+    Dynamic(std::size_t dim, std::size_t leafSize)
+        : all{0, 0, dim},
           tree(static_cast<int>(dim), all, nanoflann::KDTreeSingleIndexAdaptorParams(leafSize),
                std::numeric_limits<std::uint32_t>::max())
     {
@@ -137,30 +140,31 @@ KdIndex::KdIndex(std::size_t dimension, bool dynamic, std::size_t tailSize, std:
       leafSize_(std::max<std::size_t>(leafSize, 1))
 {
     if (dynamic_)
-        dyn_ = std::make_unique<Dynamic>(&points_, dim_, leafSize_);
+        dyn_ = std::make_unique<Dynamic>(dim_, leafSize_);
 }
 
 KdIndex::~KdIndex() = default;
 
-void KdIndex::add(const double *q)
+void KdIndex::add(const double *points)
 {
-    points_.insert(points_.end(), q, q + dim_);
-    const auto id = static_cast<std::uint32_t>(size() - 1);
+    const ScopedPoints scope(points);
+    const auto id = static_cast<std::uint32_t>(count_++);
     if (dynamic_)
         dyn_->tree.addPoints(id, id);
     else if (size() - blocked_ == tailSize_)
         addToBlocks();
 }
 
-void KdIndex::addMany(const double *q, std::size_t n)
+void KdIndex::addMany(const double *points, std::size_t n)
 {
     if (dynamic_)
     {
         for (std::size_t i = 0; i < n; ++i)
-            add(q + i * dim_);
+            add(points);
         return;
     }
-    points_.insert(points_.end(), q, q + n * dim_);
+    const ScopedPoints scope(points);
+    count_ += n;
     // add() keeps a binary counter of full tails: the blocks are the binary digits of their
     // number, largest first. Keep the blocks the new number shares, build the others once.
     const std::size_t tails = size() / tailSize_;
@@ -179,7 +183,7 @@ void KdIndex::addMany(const double *q, std::size_t n)
         ++keep;
     blocks_.resize(keep);
     for (std::size_t i = keep; i < want.size(); ++i)
-        blocks_.push_back(std::make_unique<Block>(&points_, want[i].first, want[i].second, dim_, leafSize_));
+        blocks_.push_back(std::make_unique<Block>(want[i].first, want[i].second, dim_, leafSize_));
     blocked_ = tails * tailSize_;
 }
 
@@ -193,12 +197,13 @@ void KdIndex::addToBlocks()
         count *= 2;
         blocks_.pop_back();
     }
-    blocks_.push_back(std::make_unique<Block>(&points_, begin, count, dim_, leafSize_));
+    blocks_.push_back(std::make_unique<Block>(begin, count, dim_, leafSize_));
     blocked_ += tailSize_;
 }
 
-void KdIndex::within(const double *q, double bound, std::vector<VertexId> &out) const
+void KdIndex::within(const double *points, const double *q, double bound, std::vector<VertexId> &out) const
 {
+    const ScopedPoints scope(points);
     const nanoflann::SearchParams params(32, 0.0f, false);
     if (dynamic_)
     {
@@ -212,13 +217,14 @@ void KdIndex::within(const double *q, double bound, std::vector<VertexId> &out) 
         b->tree.findNeighbors(set, q, params);
     }
     for (std::size_t v = blocked_; v < size(); ++v)
-        if (l1Below(points_.data() + v * dim_, q, dim_, bound) < bound)
+        if (l1Below(points + v * dim_, q, dim_, bound) < bound)
             out.push_back(static_cast<VertexId>(v));
 }
 
-void KdIndex::nearest(const double *q, std::size_t k, double relSlack, double absSlack,
+void KdIndex::nearest(const double *points, const double *q, std::size_t k, double relSlack, double absSlack,
                       std::vector<VertexId> &out) const
 {
+    const ScopedPoints scope(points);
     if (k == 0)
         return;
     if (k >= size())
@@ -235,7 +241,7 @@ void KdIndex::nearest(const double *q, std::size_t k, double relSlack, double ab
     {
         // The tail first: its newest points are often the closest, which tightens the bound.
         for (std::size_t v = blocked_; v < size(); ++v)
-            set.addPoint(l1Below(points_.data() + v * dim_, q, dim_, set.worst), static_cast<std::uint32_t>(v));
+            set.addPoint(l1Below(points + v * dim_, q, dim_, set.worst), static_cast<std::uint32_t>(v));
         for (auto it = blocks_.rbegin(); it != blocks_.rend(); ++it)
         {
             set.base = static_cast<VertexId>((*it)->slice.begin);

@@ -5,40 +5,22 @@
 #include <stdexcept>
 #include <string>
 
+#include "bolt/util/l1.hpp"
 #include "internal/kd_index.hpp"
 
 namespace bolt
 {
 namespace
 {
-// The one L1 sum every backend's answer is computed with (see nearest.hpp).
+// Every backend's answer is computed with bolt/util/l1.hpp's sum (see nearest.hpp).
 double l1(const double *p, const double *q, std::size_t d)
 {
-    double s = 0.0;
-    for (std::size_t i = 0; i < d; ++i)
-        s += std::fabs(p[i] - q[i]);
-    return s;
+    return l1Distance(p, q, d);
 }
 
-// The same sum, abandoned once a partial sum exceeds `bound`: the terms are >= 0, so partial
-// sums never decrease and such a point is beyond `bound` whatever follows. When it returns
-// true, s is the full sum, bit for bit as l1().
 bool l1AtMost(const double *p, const double *q, std::size_t d, double bound, double &s)
 {
-    s = 0.0;
-    std::size_t i = 0;
-    for (; i + 4 <= d; i += 4)
-    {
-        s += std::fabs(p[i] - q[i]);
-        s += std::fabs(p[i + 1] - q[i + 1]);
-        s += std::fabs(p[i + 2] - q[i + 2]);
-        s += std::fabs(p[i + 3] - q[i + 3]);
-        if (s > bound)
-            return false;
-    }
-    for (; i < d; ++i)
-        s += std::fabs(p[i] - q[i]);
-    return s <= bound;
+    return l1DistanceAtMost(p, q, d, bound, s);
 }
 
 // Relative slack of the kd-tree bounds; nanoflann's sums differ from ours by ~d * 1e-16.
@@ -150,8 +132,8 @@ void NearestNeighbors::startKdTree(const Roadmap &g, NearestBackend kind)
 {
     kd_ = std::make_unique<detail::KdIndex>(lower_.size(), kind == NearestBackend::KdTreeDynamic, options_.kdTailSize,
                                             options_.kdLeafSize);
-    for (VertexId v = 0; v < count_; ++v)
-        kd_->add(g.state(v));
+    if (count_)
+        kd_->addMany(g.states().data(), count_);
     active_ = kind;
     buckets_ = {};
 }
@@ -167,7 +149,7 @@ void NearestNeighbors::add(const Roadmap &g, VertexId v)
             break;
         case NearestBackend::KdTree:
         case NearestBackend::KdTreeDynamic:
-            kd_->add(g.state(v));
+            kd_->add(g.states().data());
             break;
         default:
             break;
@@ -191,7 +173,7 @@ void NearestNeighbors::addAll(const Roadmap &g)
     if (count_ < n)
     {
         // Past the last backend switch (the static kd-tree stays): one bulk insertion.
-        kd_->addMany(g.state(static_cast<VertexId>(count_)), n - count_);
+        kd_->addMany(g.states().data(), n - count_);
         count_ = n;
     }
 }
@@ -230,7 +212,7 @@ std::vector<Neighbor> NearestNeighbors::withinRadius(const Roadmap &g, const dou
         case NearestBackend::KdTreeDynamic:
         {
             std::vector<VertexId> candidates;
-            kd_->within(q, slack(radius), candidates);
+            kd_->within(g.states().data(), q, slack(radius), candidates);
             for (VertexId v : candidates)
                 consider(v);
             break;
@@ -251,7 +233,7 @@ std::vector<Neighbor> NearestNeighbors::nearestK(const Roadmap &g, const double 
     if (active_ == NearestBackend::KdTree || active_ == NearestBackend::KdTreeDynamic)
     {
         std::vector<VertexId> candidates;
-        kd_->nearest(q, k, kRelSlack, slackAbs_, candidates);
+        kd_->nearest(g.states().data(), q, k, kRelSlack, slackAbs_, candidates);
         all.reserve(candidates.size());
         for (VertexId v : candidates)
             all.push_back({l1(g.state(v), q, d), v});

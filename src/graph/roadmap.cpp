@@ -5,21 +5,15 @@
 #include <functional>
 #include <stdexcept>
 
-#include <boost/graph/adjacency_list.hpp>
+#include "bolt/util/l1.hpp"
+#include "internal/adjacency.hpp"
 
 namespace bolt
 {
-namespace
-{
-using BoostGraph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property,
-                                         boost::property<boost::edge_weight_t, double>>;
-using BVertex = boost::graph_traits<BoostGraph>::vertex_descriptor;
-
-}  // namespace
-
 struct Roadmap::Impl
 {
-    BoostGraph g;
+    detail::Adjacency adj;
+    std::size_t edges = 0;
 };
 
 const char *vertexTypeName(VertexType t)
@@ -53,7 +47,7 @@ Roadmap::Roadmap(const Roadmap &o)
       states_(o.states_),
       types_(o.types_),
       impl_(std::make_unique<Impl>(*o.impl_)),
-      parent_(o.parent_),
+      components_(o.components_),
       componentsDirty_(o.componentsDirty_)
 {
 }
@@ -71,7 +65,7 @@ Roadmap &Roadmap::operator=(Roadmap &&) noexcept = default;
 
 std::size_t Roadmap::numEdges() const
 {
-    return boost::num_edges(impl_->g);
+    return impl_->edges;
 }
 
 VertexId Roadmap::addVertex(const double *q, VertexType type)
@@ -79,8 +73,8 @@ VertexId Roadmap::addVertex(const double *q, VertexType type)
     const auto id = static_cast<VertexId>(types_.size());
     states_.insert(states_.end(), q, q + dim_);
     types_.push_back(type);
-    boost::add_vertex(impl_->g);
-    parent_.push_back(id);
+    impl_->adj.addVertex();
+    components_.add();
     return id;
 }
 
@@ -88,8 +82,8 @@ void Roadmap::reserve(std::size_t vertices)
 {
     states_.reserve(vertices * dim_);
     types_.reserve(vertices);
-    parent_.reserve(vertices);
-    impl_->g.m_vertices.reserve(vertices);
+    components_.reserve(vertices);
+    impl_->adj.reserveVertices(vertices);
 }
 
 void Roadmap::popVertex()
@@ -97,166 +91,207 @@ void Roadmap::popVertex()
     if (types_.empty())
         return;
     const auto v = static_cast<VertexId>(types_.size() - 1);
-    const bool hadEdges = boost::degree(v, impl_->g) > 0;
-    boost::clear_vertex(v, impl_->g);
-    boost::remove_vertex(v, impl_->g);
+    auto &adj = impl_->adj;
+    const bool hadEdges = adj.degree(v) > 0;
+    const std::uint32_t *nb = adj.neighbors(v);
+    for (std::uint32_t i = 0; i < adj.degree(v); ++i)
+        adj.erase(nb[i], v);
+    impl_->edges -= adj.degree(v);
+    adj.popVertex();
     states_.resize(states_.size() - dim_);
     types_.pop_back();
-    parent_.pop_back();
+    components_.pop();
     if (hadEdges)
         componentsDirty_ = true;
 }
 
 double Roadmap::distance(VertexId a, VertexId b) const
 {
-    const double *p = state(a), *q = state(b);
-    double s = 0.0;
-    for (std::size_t i = 0; i < dim_; ++i)
-        s += std::fabs(p[i] - q[i]);
-    return s;
+    return l1Distance(state(a), state(b), dim_);
 }
 
 bool Roadmap::addEdge(VertexId u, VertexId v)
 {
     if (u == v || hasEdge(u, v))
         return false;
-    boost::add_edge(u, v, distance(u, v), impl_->g);
-    if (!componentsDirty_)
-        unite(u, v);
+    addNewEdge(u, v);
     return true;
 }
 
 void Roadmap::reserveDegrees(const std::vector<std::uint32_t> &degree)
 {
     for (std::size_t v = 0; v < degree.size() && v < numVertices(); ++v)
-        impl_->g.m_vertices[v].m_out_edges.reserve(degree[v]);
+        impl_->adj.reserve(static_cast<std::uint32_t>(v), degree[v]);
 }
 
 void Roadmap::addNewEdge(VertexId u, VertexId v)
 {
-    boost::add_edge(u, v, distance(u, v), impl_->g);
+    impl_->adj.append(u, v);
+    impl_->adj.append(v, u);
+    ++impl_->edges;
     if (!componentsDirty_)
-        unite(u, v);
+        components_.unite(u, v);
 }
 
 bool Roadmap::hasEdge(VertexId u, VertexId v) const
 {
     // Scan the shorter adjacency list: roadmap degrees are small (a lattice vertex has at most
     // 2 d lattice edges), and a separate hash index of edges cost ~45 B per edge.
-    if (boost::out_degree(u, impl_->g) > boost::out_degree(v, impl_->g))
+    const auto &adj = impl_->adj;
+    if (adj.degree(u) > adj.degree(v))
         std::swap(u, v);
-    for (auto [it, end] = boost::adjacent_vertices(u, impl_->g); it != end; ++it)
-        if (static_cast<VertexId>(*it) == v)
-            return true;
-    return false;
+    const std::uint32_t *nb = adj.neighbors(u);
+    return std::find(nb, nb + adj.degree(u), v) != nb + adj.degree(u);
 }
 
 bool Roadmap::removeEdge(VertexId u, VertexId v)
 {
-    if (!hasEdge(u, v))
+    if (!removeEdgeKeepingComponents(u, v))
         return false;
-    boost::remove_edge(u, v, impl_->g);
     componentsDirty_ = true;
     return true;
 }
 
 bool Roadmap::removeEdgeKeepingComponents(VertexId u, VertexId v)
 {
-    if (!hasEdge(u, v))
+    if (u == v || !impl_->adj.erase(u, v))
         return false;
-    boost::remove_edge(u, v, impl_->g);
+    impl_->adj.erase(v, u);
+    --impl_->edges;
     return true;
 }
 
 std::vector<VertexId> Roadmap::neighbors(VertexId v) const
 {
-    std::vector<VertexId> out;
-    out.reserve(boost::degree(v, impl_->g));
-    for (auto [it, end] = boost::adjacent_vertices(v, impl_->g); it != end; ++it)
-        out.push_back(static_cast<VertexId>(*it));
-    return out;
+    const std::uint32_t *nb = impl_->adj.neighbors(v);
+    return std::vector<VertexId>(nb, nb + impl_->adj.degree(v));
 }
 
 std::size_t Roadmap::degree(VertexId v) const
 {
-    return boost::degree(v, impl_->g);
+    return impl_->adj.degree(v);
 }
+
+namespace
+{
+/// Calls emit(u, w) for every edge once, in an order in which every edge comes after the edges
+/// before it in both its ends' lists, so adding the edges in this order rebuilds every list
+/// exactly (the adjacency keeps no global edge order, only each vertex's insertion order). An
+/// edge is emitted when it is first in both lists of what is not emitted yet; the true insertion
+/// order shows such an edge always exists. A vertex is looked at again only when one of its
+/// edges was just emitted: O(V + E) time, 8 bytes per vertex.
+template <class Emit>
+std::size_t forEachInInsertionOrder(const detail::Adjacency &adj, Emit &&emit)
+{
+    const std::size_t n = adj.numVertices();
+    std::vector<std::uint32_t> head(n, 0);
+    std::vector<VertexId> todo;
+    todo.reserve(n);
+    for (std::size_t v = n; v-- > 0;)
+        todo.push_back(static_cast<VertexId>(v));
+    std::size_t emitted = 0;
+    auto firstIs = [&](VertexId w, VertexId v) { return head[w] < adj.degree(w) && adj.neighbors(w)[head[w]] == v; };
+    while (!todo.empty())
+    {
+        const VertexId v = todo.back();
+        todo.pop_back();
+        while (head[v] < adj.degree(v))
+        {
+            const VertexId w = adj.neighbors(v)[head[v]];
+            if (!firstIs(w, v))
+                break;
+            emit(v, w);
+            ++emitted;
+            ++head[v];
+            ++head[w];
+            todo.push_back(w);
+        }
+    }
+    return emitted;
+}
+}  // namespace
 
 std::vector<Edge> Roadmap::edgesInInsertionOrder() const
 {
-    // An undirected Boost adjacency_list keeps its edges in one list, appended on add_edge and
-    // erased in place on remove_edge: iterating it gives the insertion order of the survivors.
     std::vector<Edge> out;
     out.reserve(numEdges());
-    auto weight = boost::get(boost::edge_weight, impl_->g);
-    for (auto [it, end] = boost::edges(impl_->g); it != end; ++it)
-    {
-        auto a = static_cast<VertexId>(boost::source(*it, impl_->g));
-        auto b = static_cast<VertexId>(boost::target(*it, impl_->g));
-        if (a > b)
-            std::swap(a, b);
-        out.push_back({a, b, weight[*it]});
-    }
+    forEachInInsertionOrder(impl_->adj,
+                            [&](VertexId v, VertexId w) {
+                                out.push_back({std::min(v, w), std::max(v, w), distance(v, w)});
+                            });
+    if (out.size() != numEdges())
+        throw std::logic_error("Roadmap::edgesInInsertionOrder: adjacency lists out of order");
     return out;
+}
+
+std::vector<std::uint64_t> Roadmap::insertionRanks() const
+{
+    const auto &adj = impl_->adj;
+    const std::size_t n = numVertices();
+    std::vector<std::uint64_t> rowStart(n + 1, 0);  // first sorted row of each vertex's edges
+    for (VertexId u = 0; u < n; ++u)
+    {
+        const std::uint32_t *nb = adj.neighbors(u);
+        std::uint64_t up = 0;
+        for (std::uint32_t i = 0; i < adj.degree(u); ++i)
+            up += nb[i] > u;
+        rowStart[u + 1] = rowStart[u] + up;
+    }
+    std::vector<std::uint64_t> rank(numEdges());
+    std::uint64_t k = 0;
+    const std::size_t emitted = forEachInInsertionOrder(adj,
+                                                        [&](VertexId v, VertexId w)
+                                                        {
+                                                            const VertexId a = std::min(v, w), b = std::max(v, w);
+                                                            rank[rowStart[a] + upperRank(a, b)] = k++;
+                                                        });
+    if (emitted != numEdges())
+        throw std::logic_error("Roadmap::insertionRanks: adjacency lists out of order");
+    return rank;
 }
 
 std::vector<Edge> Roadmap::edges() const
 {
-    const std::vector<Edge> inserted = edgesInInsertionOrder();
-    std::vector<Edge> out(inserted.size());
-    const std::vector<std::size_t> order = sortedEdgeOrder(inserted, numVertices());
-    for (std::size_t i = 0; i < order.size(); ++i)
-        out[i] = inserted[order[i]];
+    std::vector<Edge> out;
+    out.reserve(numEdges());
+    for (VertexId u = 0; u < numVertices(); ++u)
+        appendSortedEdgesOf(u, out);
     return out;
 }
 
-std::vector<std::size_t> sortedEdgeOrder(const std::vector<Edge> &edges, std::size_t numVertices)
+void Roadmap::appendSortedEdgesOf(VertexId u, std::vector<Edge> &out) const
 {
-    // Bucket by u (linear), then sort each bucket by v: buckets are a vertex's degree, small.
-    std::vector<std::size_t> start(numVertices + 1, 0);
-    for (const Edge &e : edges)
-        ++start[e.u + 1];
-    for (std::size_t v = 0; v < numVertices; ++v)
-        start[v + 1] += start[v];
-    std::vector<std::size_t> order(edges.size());
-    std::vector<std::size_t> next(start.begin(), start.end() - 1);
-    for (std::size_t i = 0; i < edges.size(); ++i)
-        order[next[edges[i].u]++] = i;
-    for (std::size_t v = 0; v < numVertices; ++v)
-        std::sort(order.begin() + static_cast<long>(start[v]), order.begin() + static_cast<long>(start[v + 1]),
-                  [&](std::size_t a, std::size_t b) { return edges[a].v < edges[b].v; });
-    return order;
+    const auto &adj = impl_->adj;
+    const std::uint32_t *nb = adj.neighbors(u);
+    const std::size_t first = out.size();
+    for (std::uint32_t i = 0; i < adj.degree(u); ++i)
+        if (nb[i] > u)
+            out.push_back({u, nb[i], distance(u, nb[i])});
+    std::sort(out.begin() + static_cast<long>(first), out.end(),
+              [](const Edge &a, const Edge &b) { return a.v < b.v; });
 }
 
-VertexId Roadmap::find(VertexId a) const
+std::size_t Roadmap::upperRank(VertexId u, VertexId v) const
 {
-    while (parent_[a] != a)
-    {
-        parent_[a] = parent_[parent_[a]];
-        a = parent_[a];
-    }
-    return a;
-}
-
-void Roadmap::unite(VertexId a, VertexId b) const
-{
-    a = find(a);
-    b = find(b);
-    if (a == b)
-        return;
-    // Deterministic: the smaller id becomes the root.
-    if (a < b)
-        parent_[b] = a;
-    else
-        parent_[a] = b;
+    const auto &adj = impl_->adj;
+    const std::uint32_t *nb = adj.neighbors(u);
+    std::size_t r = 0;
+    for (std::uint32_t i = 0; i < adj.degree(u); ++i)
+        r += nb[i] > u && nb[i] < v;
+    return r;
 }
 
 void Roadmap::recomputeComponents() const
 {
-    for (std::size_t i = 0; i < parent_.size(); ++i)
-        parent_[i] = static_cast<VertexId>(i);
-    for (auto [it, end] = boost::edges(impl_->g); it != end; ++it)
-        unite(static_cast<VertexId>(boost::source(*it, impl_->g)), static_cast<VertexId>(boost::target(*it, impl_->g)));
+    components_.reset();
+    const auto &adj = impl_->adj;
+    for (VertexId v = 0; v < adj.numVertices(); ++v)
+    {
+        const std::uint32_t *nb = adj.neighbors(v);
+        for (std::uint32_t i = 0; i < adj.degree(v); ++i)
+            if (nb[i] > v)
+                components_.unite(v, nb[i]);
+    }
     componentsDirty_ = false;
 }
 
@@ -264,24 +299,19 @@ bool Roadmap::sameComponent(VertexId a, VertexId b) const
 {
     if (componentsDirty_)
         recomputeComponents();
-    return find(a) == find(b);
+    return components_.find(a) == components_.find(b);
 }
 
 void Roadmap::settleComponents() const
 {
     if (componentsDirty_)
         recomputeComponents();
-    for (std::size_t i = 0; i < parent_.size(); ++i)
-        find(static_cast<VertexId>(i));
+    components_.compressAll();
 }
 
 bool Roadmap::sameComponentReadOnly(VertexId a, VertexId b) const
 {
-    while (parent_[a] != a)
-        a = parent_[a];
-    while (parent_[b] != b)
-        b = parent_[b];
-    return a == b;
+    return components_.findReadOnly(a) == components_.findReadOnly(b);
 }
 
 std::size_t Roadmap::numComponents() const
@@ -289,8 +319,8 @@ std::size_t Roadmap::numComponents() const
     if (componentsDirty_)
         recomputeComponents();
     std::size_t n = 0;
-    for (std::size_t i = 0; i < parent_.size(); ++i)
-        if (find(static_cast<VertexId>(i)) == i)
+    for (std::size_t i = 0; i < components_.size(); ++i)
+        if (components_.find(static_cast<VertexId>(i)) == i)
             ++n;
     return n;
 }
@@ -299,9 +329,9 @@ std::vector<std::size_t> Roadmap::componentSizes() const
 {
     if (componentsDirty_)
         recomputeComponents();
-    std::vector<std::size_t> count(parent_.size(), 0);
-    for (std::size_t i = 0; i < parent_.size(); ++i)
-        ++count[find(static_cast<VertexId>(i))];
+    std::vector<std::size_t> count(components_.size(), 0);
+    for (std::size_t i = 0; i < components_.size(); ++i)
+        ++count[components_.find(static_cast<VertexId>(i))];
     std::vector<std::size_t> sizes;
     for (std::size_t c : count)
         if (c)
@@ -360,8 +390,7 @@ PathResult Roadmap::shortestPath(VertexId a, VertexId b, double bound) const
     };
     touch(a, 0.0, a);
     heap.emplace_back(distance(a, b), a);
-    const auto &graph = impl_->g;
-    const auto weight = boost::get(boost::edge_weight, graph);
+    const auto &adj = impl_->adj;
     while (!heap.empty())
     {
         std::pop_heap(heap.begin(), heap.end(), std::greater<>());
@@ -376,10 +405,11 @@ PathResult Roadmap::shortestPath(VertexId a, VertexId b, double bound) const
         if (u == b)
             break;
         s.closed[u] = true;
-        for (auto [it, end] = boost::out_edges(u, graph); it != end; ++it)
+        const std::uint32_t *nb = adj.neighbors(u);
+        for (std::uint32_t i = 0, deg = adj.degree(u); i < deg; ++i)
         {
-            const auto w = static_cast<VertexId>(boost::target(*it, graph));
-            const double nd = s.dist[u] + weight[*it];
+            const VertexId w = nb[i];
+            const double nd = s.dist[u] + distance(u, w);
             if (s.stamp[w] != gen)
                 touch(w, nd, u);
             else if (s.closed[w] || nd >= s.dist[w])

@@ -23,6 +23,7 @@
 #include "bolt/omplbridge/ompl_space.hpp"
 #include "bolt/storage/roadmap_file.hpp"
 #include "bolt/util/rng.hpp"
+#include "bolt/util/union_find.hpp"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -46,23 +47,6 @@ const double *valuesOf(const ob::State *s)
     return s->as<ob::RealVectorStateSpace::StateType>()->values;
 }
 
-/// Union-find over graph vertices, growing with the overlay.
-struct Dsu
-{
-    std::vector<std::size_t> parent;
-    std::size_t find(std::size_t a)
-    {
-        while (parent[a] != a)
-            a = parent[a] = parent[parent[a]];
-        return a;
-    }
-    void unite(std::size_t a, std::size_t b) { parent[find(a)] = find(b); }
-    void grow(std::size_t n)
-    {
-        while (parent.size() < n)
-            parent.push_back(parent.size());
-    }
-};
 }  // namespace
 
 Status BoltPlannerOptions::validate() const
@@ -589,8 +573,7 @@ ob::PlannerStatus BoltPlanner::solve(const ob::PlannerTerminationCondition &ptc)
         // waypoint than w_j and w_{j+1}) tells when every step is connected again.
         auto tr = Clock::now();
         const std::size_t W = wps.size();
-        Dsu dsu;
-        dsu.grow(im.frozen->numVertices());
+        UnionFind dsu(im.frozen->numVertices());  // grows with the overlay
         for (EdgeId e = 0; e < im.frozen->numEdges(); ++e)
         {
             const VertexId u = im.frozen->edgeSource(e), v = im.frozen->edgeTarget(e);
@@ -598,7 +581,7 @@ ob::PlannerStatus BoltPlanner::solve(const ob::PlannerTerminationCondition &ptc)
                 im.frozen->vertexCheck(v) != Check::Invalid)
                 dsu.unite(u, v);
         }
-        std::vector<std::size_t> roots;
+        std::vector<UnionFind::Id> roots;
         auto connected = [&]
         {
             for (std::size_t j = 0; j + 1 < W; ++j)

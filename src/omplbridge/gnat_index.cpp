@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <limits>
 
+#include "bolt/util/l1.hpp"
+
 namespace bolt
 {
 namespace
@@ -22,14 +24,7 @@ struct GnatIndex::Impl
     ompl::NearestNeighborsGNAT<std::uint32_t> gnat;
 
     const double *at(std::uint32_t id) const { return id == kQueryId ? query.data() : points.data() + id * dim; }
-    double distance(std::uint32_t a, std::uint32_t b) const
-    {
-        const double *p = at(a), *q = at(b);
-        double s = 0.0;
-        for (std::size_t i = 0; i < dim; ++i)
-            s += std::fabs(p[i] - q[i]);
-        return s;
-    }
+    double distance(std::uint32_t a, std::uint32_t b) const { return l1Distance(at(a), at(b), dim); }
     std::vector<Neighbor> sorted(const std::vector<std::uint32_t> &ids) const
     {
         std::vector<Neighbor> out;

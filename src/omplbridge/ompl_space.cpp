@@ -2,17 +2,15 @@
 
 #include <cmath>
 
+#include "bolt/util/l1.hpp"
+
 namespace ob = ompl::base;
 
 namespace bolt
 {
 double L1RealVectorStateSpace::distance(const ob::State *a, const ob::State *b) const
 {
-    const double *x = a->as<StateType>()->values, *y = b->as<StateType>()->values;
-    double s = 0;
-    for (unsigned i = 0; i < dimension_; ++i)
-        s += std::fabs(x[i] - y[i]);
-    return s;
+    return l1Distance(a->as<StateType>()->values, b->as<StateType>()->values, dimension_);
 }
 
 double L1RealVectorStateSpace::getMaximumExtent() const

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "bolt/util/l1.hpp"
 #include "bolt/util/rng.hpp"
 
 namespace bolt
@@ -19,10 +20,7 @@ CSpace::CSpace(std::vector<double> lower, std::vector<double> upper)
 
 double CSpace::distance(const double *a, const double *b) const
 {
-    double s = 0.0;
-    for (std::size_t i = 0, d = dimension(); i < d; ++i)
-        s += std::fabs(a[i] - b[i]);
-    return s;
+    return l1Distance(a, b, dimension());
 }
 
 double CSpace::maximumExtent() const

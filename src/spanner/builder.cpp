@@ -12,6 +12,7 @@
 
 #include "bolt/spanner/query.hpp"
 #include "bolt/util/executor.hpp"
+#include "bolt/util/l1.hpp"
 #include "bolt/util/rng.hpp"
 #include "internal/cluster_link.hpp"
 #include "internal/memo.hpp"
@@ -24,10 +25,7 @@ constexpr unsigned kSampleTries = 10000;  // draws for one valid uniform sample
 
 double l1(const double *a, const double *b, std::size_t d)
 {
-    double s = 0;
-    for (std::size_t i = 0; i < d; ++i)
-        s += std::fabs(a[i] - b[i]);
-    return s;
+    return l1Distance(a, b, d);
 }
 
 std::uint64_t pairKey(VertexId a, VertexId b)
@@ -75,15 +73,17 @@ VertexId SpannerBuilder::addVertex(const double *q, VertexType type)
 
 const InterfaceData *SpannerBuilder::interfaceData(VertexId v, VertexId r, VertexId rp) const
 {
-    if (v >= iface_.size())
+    if (v >= iface_.size() || !iface_[v])
         return nullptr;
-    auto it = iface_[v].find(pairKey(r, rp));
-    return it == iface_[v].end() ? nullptr : &it->second;
+    auto it = iface_[v]->find(pairKey(r, rp));
+    return it == iface_[v]->end() ? nullptr : &it->second;
 }
 
 InterfaceData &SpannerBuilder::data(VertexId v, VertexId r, VertexId rp)
 {
-    return iface_[v][pairKey(r, rp)];
+    if (!iface_[v])
+        iface_[v] = std::make_unique<InterfaceTable>();
+    return (*iface_[v])[pairKey(r, rp)];
 }
 
 bool SpannerBuilder::bridged(VertexId a, VertexId b) const
@@ -155,8 +155,10 @@ SpannerState SpannerBuilder::state() const
     s.nextSample = nextSample_;
     for (VertexId v = 0; v < iface_.size(); ++v)
     {
+        if (!iface_[v])
+            continue;
         const std::size_t first = s.interfaces.size();
-        for (const auto &[key, d] : iface_[v])
+        for (const auto &[key, d] : *iface_[v])
             s.interfaces.push_back({v, keyFirst(key), keySecond(key), d});
         std::sort(s.interfaces.begin() + static_cast<long>(first), s.interfaces.end(),
                   [](const InterfaceRecord &a, const InterfaceRecord &b)
@@ -182,9 +184,8 @@ void SpannerBuilder::restore(Roadmap g, SpannerState s)
     for (const InterfaceRecord &rec : s.interfaces)
     {
         const InterfaceData &x = rec.data;
-        auto sized = [&](const std::vector<double> &p, bool has) { return has ? p.size() == d : p.empty(); };
-        if (rec.v >= n || rec.r >= n || rec.rp >= n || rec.r >= rec.rp || !sized(x.pointA, x.hasA) ||
-            !sized(x.sigmaA, x.hasA) || !sized(x.pointB, x.hasB) || !sized(x.sigmaB, x.hasB))
+        const bool sized = (x.hasA || x.hasB) ? x.values.size() == 4 * d : x.values.empty();
+        if (rec.v >= n || rec.r >= n || rec.rp >= n || rec.r >= rec.rp || !sized)
             throw std::invalid_argument("SpannerBuilder::restore: an interface record does not fit the roadmap");
     }
     for (std::uint64_t key : s.bridged)
@@ -198,9 +199,10 @@ void SpannerBuilder::restore(Roadmap g, SpannerState s)
                                     ") do not fit the state");
     g_ = std::move(g);
     nn_.addAll(g_);
-    iface_.assign(n, {});
+    iface_.clear();
+    iface_.resize(n);
     for (InterfaceRecord &rec : s.interfaces)
-        iface_[rec.v].emplace(pairKey(rec.r, rec.rp), std::move(rec.data));
+        data(rec.v, rec.r, rec.rp) = std::move(rec.data);
     bridged_ = std::unordered_set<std::uint64_t>(s.bridged.begin(), s.bridged.end());
     latticeIds_ = std::unordered_map<std::uint64_t, VertexId>(s.latticeIds.begin(), s.latticeIds.end());
     stats_ = s.stats;
@@ -604,9 +606,7 @@ std::vector<Neighbor> SpannerBuilder::within(const double *p, Memo *memo) const
             for (std::size_t v = e.graphSize; v < n; ++v)
             {
                 const double *x = g_.state(static_cast<VertexId>(v));
-                double dist = 0.0;
-                for (std::size_t i = 0; i < d; ++i)
-                    dist += std::fabs(x[i] - p[i]);
+                const double dist = l1Distance(x, p, d);
                 if (dist <= derived_.delta)
                     e.list.push_back({dist, static_cast<VertexId>(v)});
             }
@@ -801,26 +801,22 @@ void SpannerBuilder::distanceCheck(VertexId rep, const double *q, VertexId r, co
     InterfaceData &d = data(rep, r, rp);
     auto set = [&](bool first)
     {
-        auto &point = first ? d.pointA : d.pointB;
-        auto &sigma = first ? d.sigmaA : d.sigmaB;
-        point.assign(q, q + dim);
-        sigma.assign(s, s + dim);
-        (first ? d.hasA : d.hasB) = true;
+        d.set(first, q, s, dim);
         if (d.hasA && d.hasB)
-            d.d = l1(d.sigmaA.data(), d.sigmaB.data(), dim);
+            d.d = l1(d.sigmaA(), d.sigmaB(), dim);
     };
     if (r < rp)  // the A points represent r
     {
         if (!d.hasA)
             set(true);
-        else if (d.hasB && l1(q, d.pointB.data(), dim) < l1(d.pointA.data(), d.pointB.data(), dim))
+        else if (d.hasB && l1(q, d.pointB(), dim) < l1(d.pointA(), d.pointB(), dim))
             set(true);
     }
     else
     {
         if (!d.hasB)
             set(false);
-        else if (d.hasA && l1(q, d.pointA.data(), dim) < l1(d.pointB.data(), d.pointA.data(), dim))
+        else if (d.hasA && l1(q, d.pointA(), dim) < l1(d.pointB(), d.pointA(), dim))
             set(false);
     }
 }
@@ -870,7 +866,8 @@ bool SpannerBuilder::checkAddPath(VertexId v, SampleOutcome &out)
         return -1;
     };
     std::vector<std::pair<long, long>> pairs;  // (index of r, index of r') in rs
-    for (const auto &[key, d] : iface_[v])
+    static const InterfaceTable kNoData;
+    for (const auto &[key, d] : iface_[v] ? *iface_[v] : kNoData)
     {
         if (!d.hasA || !d.hasB)
             continue;
@@ -927,11 +924,12 @@ bool SpannerBuilder::addQualityPath(VertexId v, VertexId r, VertexId rp, const I
 {
     const std::size_t dim = space_.dimension();
     auto st = [&](VertexId x) { return std::vector<double>(g_.state(x), g_.state(x) + dim); };
+    auto row = [&](const double *p) { return std::vector<double>(p, p + dim); };
     std::vector<std::vector<double>> chain;
     if (r < rp)
-        chain = {st(r), d.sigmaA, d.pointA, st(v), d.pointB, d.sigmaB, st(rp)};
+        chain = {st(r), row(d.sigmaA()), row(d.pointA()), st(v), row(d.pointB()), row(d.sigmaB()), st(rp)};
     else
-        chain = {st(r), d.sigmaB, d.pointB, st(v), d.pointA, d.sigmaA, st(rp)};
+        chain = {st(r), row(d.sigmaB()), row(d.pointB()), st(v), row(d.pointA()), row(d.sigmaA()), st(rp)};
     const auto path = shortcutPath(*checks_, chain);
     if (path.size() < 2)
         return false;
@@ -998,6 +996,6 @@ void SpannerBuilder::clearEdgesNear(VertexId q)
 void SpannerBuilder::abandonInterfaceData(const double *q)
 {
     for (const auto &nb : nn_.withinRadius(g_, q, derived_.delta))
-        iface_[nb.id].clear();
+        iface_[nb.id].reset();
 }
 }  // namespace bolt

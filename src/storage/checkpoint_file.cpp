@@ -123,10 +123,7 @@ Flat flatten(const CheckpointInfo &info, const SpannerState &s, std::vector<std:
         const InterfaceRecord &r = s.interfaces[i];
         f.interfaceIds.insert(f.interfaceIds.end(), {r.v, r.r, r.rp});
         f.interfaceFlags.push_back(static_cast<std::uint8_t>((r.data.hasA ? 1 : 0) | (r.data.hasB ? 2 : 0)));
-        const std::vector<double> *parts[4] = {&r.data.pointA, &r.data.sigmaA, &r.data.pointB, &r.data.sigmaB};
-        for (std::size_t p = 0; p < 4; ++p)
-            std::copy(parts[p]->begin(), parts[p]->end(),
-                      f.interfacePoints.begin() + static_cast<long>((4 * i + p) * d));
+        std::copy(r.data.values.begin(), r.data.values.end(), f.interfacePoints.begin() + static_cast<long>(4 * i * d));
         f.interfaceD.push_back(r.data.d);
     }
     f.bridged = s.bridged;
@@ -307,18 +304,13 @@ std::string checkpointPhase(const SpannerState &s)
 Status writeCheckpointFile(const std::string &path, const Roadmap &g, const RoadmapMetadata &meta,
                            const CheckpointInfo &info, const SpannerState &state)
 {
-    // /roadmap/edges is sorted; edge_rank gives each sorted row its place in insertion order.
-    const std::vector<Edge> inserted = g.edgesInInsertionOrder();
-    const std::vector<std::size_t> byEnds = sortedEdgeOrder(inserted, g.numVertices());
-    std::vector<std::uint64_t> order(byEnds.begin(), byEnds.end());
-    std::vector<Edge> sorted(inserted.size());
-    for (std::size_t i = 0; i < order.size(); ++i)
-        sorted[i] = inserted[order[i]];
-    const Flat f = flatten(info, state, std::move(order), g.dimension());
+    // /roadmap/edges is sorted; edge_rank gives each sorted row its place in insertion order
+    // (8 bytes per edge: the only per-edge array a checkpoint write holds).
+    const Flat f = flatten(info, state, g.insertionRanks(), g.dimension());
     return atomicWrite(path,
                        [&](hid_t file)
                        {
-                           const Status r = writeRoadmapGroup(file, g, meta, sorted);
+                           const Status r = writeRoadmapGroup(file, g, meta);
                            return r ? writeCheckpointGroup(file, f, g.dimension()) : r;
                        });
 }
@@ -422,15 +414,14 @@ Result<Checkpoint> readCheckpointFile(const std::string &path)
         r.data.hasA = (f.interfaceFlags[i] & 1) != 0;
         r.data.hasB = (f.interfaceFlags[i] & 2) != 0;
         const double *p = f.interfacePoints.data() + 4 * d * i;
-        if (r.data.hasA)
+        if (r.data.hasA || r.data.hasB)
         {
-            r.data.pointA.assign(p, p + d);
-            r.data.sigmaA.assign(p + d, p + 2 * d);
-        }
-        if (r.data.hasB)
-        {
-            r.data.pointB.assign(p + 2 * d, p + 3 * d);
-            r.data.sigmaB.assign(p + 3 * d, p + 4 * d);
+            // A side not set is zeros, as the builder keeps it (the writer stores zeros there).
+            r.data.values.assign(4 * d, 0.0);
+            if (r.data.hasA)
+                std::copy(p, p + 2 * d, r.data.values.begin());
+            if (r.data.hasB)
+                std::copy(p + 2 * d, p + 4 * d, r.data.values.begin() + static_cast<long>(2 * d));
         }
         r.data.d = f.interfaceD[i];
     }

@@ -114,6 +114,70 @@ inline bool writeDataset(hid_t loc, const char *name, hid_t type, int rank, cons
     return n == 0 || H5Dwrite(ds.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) >= 0;
 }
 
+/// A dataset created with its final shape (chunked as writeDataset's) and written in blocks of
+/// whole rows, in order: a big array need not be in memory at once.
+class RowWriter
+{
+public:
+    RowWriter(hid_t loc, const char *name, hid_t type, int rank, const hsize_t *dims)
+        : rank_(rank), dims_(dims, dims + rank)
+    {
+        Handle space(H5Screate_simple(rank, dims, nullptr), H5Sclose);
+        if (!space.ok())
+            return;
+        std::size_t rowElems = 1;
+        for (int i = 1; i < rank; ++i)
+            rowElems *= dims[i];
+        Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+        if (dims[0] > 0)
+        {
+            const std::size_t rowBytes = rowElems * H5Tget_size(type);
+            const std::size_t wantRows = ((std::size_t(1) << 20) + rowBytes - 1) / rowBytes;
+            std::vector<hsize_t> chunk(dims_);
+            chunk[0] = std::min<hsize_t>(dims[0], wantRows);
+            if (H5Pset_chunk(dcpl.get(), rank, chunk.data()) < 0)
+                return;
+        }
+        ds_ = H5Dcreate2(loc, name, type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT);
+        ok_ = ds_ >= 0;
+    }
+    ~RowWriter()
+    {
+        if (ds_ >= 0)
+            H5Dclose(ds_);
+    }
+    RowWriter(const RowWriter &) = delete;
+    RowWriter &operator=(const RowWriter &) = delete;
+    /// Writes `rows` rows of `memType` from data at the next row; false on any failure (then and
+    /// after), or when it would pass the last row.
+    bool write(hid_t memType, hsize_t rows, const void *data)
+    {
+        if (!ok_ || next_ + rows > dims_[0])
+            return ok_ = false;
+        if (rows == 0)
+            return true;
+        Handle file(H5Dget_space(ds_), H5Sclose);
+        std::vector<hsize_t> start(static_cast<std::size_t>(rank_), 0), count(dims_);
+        start[0] = next_;
+        count[0] = rows;
+        Handle mem(H5Screate_simple(rank_, count.data(), nullptr), H5Sclose);
+        ok_ = file.ok() && mem.ok() &&
+              H5Sselect_hyperslab(file.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr) >= 0 &&
+              H5Dwrite(ds_, memType, mem.get(), file.get(), H5P_DEFAULT, data) >= 0;
+        next_ += rows;
+        return ok_;
+    }
+    /// Every row written and no failure.
+    bool done() const { return ok_ && next_ == dims_[0]; }
+
+private:
+    int rank_;
+    std::vector<hsize_t> dims_;
+    hid_t ds_ = -1;
+    hsize_t next_ = 0;
+    bool ok_ = false;
+};
+
 inline bool writeAttr(hid_t loc, const char *name, hid_t type, const void *value)
 {
     Handle space(H5Screate(H5S_SCALAR), H5Sclose);

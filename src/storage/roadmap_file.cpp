@@ -19,7 +19,7 @@ namespace bolt
 {
 namespace h5
 {
-std::string contentHash(const Roadmap &g, const std::vector<Edge> &sorted)
+std::string contentHash(const Roadmap &g)
 {
     Fnv1a h;
     h.updateValue<std::uint64_t>(g.dimension());
@@ -27,12 +27,18 @@ std::string contentHash(const Roadmap &g, const std::vector<Edge> &sorted)
     h.update(g.states().data(), g.states().size() * sizeof(double));
     for (VertexId v = 0; v < g.numVertices(); ++v)
         h.updateValue<std::uint8_t>(static_cast<std::uint8_t>(g.type(v)));
-    h.updateValue<std::uint64_t>(sorted.size());
-    for (const auto &e : sorted)
+    h.updateValue<std::uint64_t>(g.numEdges());
+    std::vector<Edge> edges;  // one vertex's at a time, in edges() order
+    for (VertexId u = 0; u < g.numVertices(); ++u)
     {
-        h.updateValue<std::uint64_t>(e.u);
-        h.updateValue<std::uint64_t>(e.v);
-        h.updateValue<double>(e.weight);
+        edges.clear();
+        g.appendSortedEdgesOf(u, edges);
+        for (const auto &e : edges)
+        {
+            h.updateValue<std::uint64_t>(e.u);
+            h.updateValue<std::uint64_t>(e.v);
+            h.updateValue<double>(e.weight);
+        }
     }
     return h.hex();
 }
@@ -40,7 +46,7 @@ std::string contentHash(const Roadmap &g, const std::vector<Edge> &sorted)
 
 std::string roadmapContentHash(const Roadmap &g)
 {
-    return h5::contentHash(g, g.edges());
+    return h5::contentHash(g);
 }
 
 namespace
@@ -172,8 +178,7 @@ void setTempFile(const std::string &tmp)
     g_tempFile[0] = tmp.empty() ? '\0' : tmp[0];
 }
 
-Status writeRoadmapGroup(hid_t file, const Roadmap &g, const RoadmapMetadata &meta, const std::vector<Edge> &sorted,
-                         const std::string &root)
+Status writeRoadmapGroup(hid_t file, const Roadmap &g, const RoadmapMetadata &meta, const std::string &root)
 {
     auto fail = [&](const std::string &field, const std::string &msg) { return Status::error("", field, msg); };
     Handle grp(H5Gcreate2(file, "roadmap", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
@@ -189,19 +194,42 @@ Status writeRoadmapGroup(hid_t file, const Roadmap &g, const RoadmapMetadata &me
     hsize_t tdims[1] = {n};
     if (!writeDataset(grp.get(), "vertex_types", H5T_STD_U8LE, 1, tdims, types.data()))
         return fail(root + "/roadmap/vertex_types", "write failed");
-    const auto edges = g.edges();
-    std::vector<std::uint64_t> ev(edges.size() * 2);
-    std::vector<double> ew(edges.size());
-    for (std::size_t i = 0; i < edges.size(); ++i)
+    // The edges in edges() order, streamed a block of vertices at a time (a sorted copy of a big
+    // roadmap's edges would be 40 bytes per edge more at the peak).
+    const hsize_t numEdges = g.numEdges();
+    hsize_t edims[2] = {numEdges, 2}, wdims[1] = {numEdges};
+    RowWriter edgeRows(grp.get(), "edges", H5T_STD_U64LE, 2, edims);
+    RowWriter weightRows(grp.get(), "edge_weights", H5T_IEEE_F64LE, 1, wdims);
     {
-        ev[2 * i] = edges[i].u;
-        ev[2 * i + 1] = edges[i].v;
-        ew[i] = edges[i].weight;
+        constexpr std::size_t kBlock = std::size_t(1) << 16;  // edges per write
+        std::vector<Edge> block;
+        std::vector<std::uint64_t> ev;
+        std::vector<double> ew;
+        auto flush = [&]
+        {
+            ev.resize(2 * block.size());
+            ew.resize(block.size());
+            for (std::size_t i = 0; i < block.size(); ++i)
+            {
+                ev[2 * i] = block[i].u;
+                ev[2 * i + 1] = block[i].v;
+                ew[i] = block[i].weight;
+            }
+            edgeRows.write(H5T_NATIVE_UINT64, block.size(), ev.data());
+            weightRows.write(H5T_NATIVE_DOUBLE, block.size(), ew.data());
+            block.clear();
+        };
+        for (VertexId u = 0; u < n; ++u)
+        {
+            g.appendSortedEdgesOf(u, block);
+            if (block.size() >= kBlock)
+                flush();
+        }
+        flush();
     }
-    hsize_t edims[2] = {edges.size(), 2}, wdims[1] = {edges.size()};
-    if (!writeDataset(grp.get(), "edges", H5T_STD_U64LE, 2, edims, ev.data()))
+    if (!edgeRows.done())
         return fail(root + "/roadmap/edges", "write failed");
-    if (!writeDataset(grp.get(), "edge_weights", H5T_IEEE_F64LE, 1, wdims, ew.data()))
+    if (!weightRows.done())
         return fail(root + "/roadmap/edge_weights", "write failed");
     std::string typeNames;
     for (int t = 0; t < kNumStoredVertexTypes; ++t)
@@ -214,7 +242,7 @@ Status writeRoadmapGroup(hid_t file, const Roadmap &g, const RoadmapMetadata &me
               writeAttr(r, "space", meta.spaceKind) && writeAttr(r, "job_hash", meta.jobHash) &&
               writeAttr(r, "map_hash", meta.mapHash) && writeAttr(r, "build_status", meta.buildStatus) &&
               writeAttrU64(r, "samples", meta.samples) && writeAttr(r, "build_seconds", meta.buildSeconds) &&
-              writeAttr(r, "vertex_type_names", typeNames) && writeAttr(r, "content_hash", contentHash(g, sorted));
+              writeAttr(r, "vertex_type_names", typeNames) && writeAttr(r, "content_hash", contentHash(g));
     if (!ok)
         return fail(root + "/roadmap", "cannot write attributes");
     if (!meta.robotModel.empty() &&
@@ -456,8 +484,7 @@ Result<RoadmapFile> readRoadmapAt(hid_t loc, const std::string &path, const std:
 
 Status writeRoadmapFile(const std::string &path, const Roadmap &g, const RoadmapMetadata &meta)
 {
-    const auto sorted = g.edges();
-    return h5::atomicWrite(path, [&](hid_t file) { return h5::writeRoadmapGroup(file, g, meta, sorted); });
+    return h5::atomicWrite(path, [&](hid_t file) { return h5::writeRoadmapGroup(file, g, meta); });
 }
 
 Result<RoadmapFile> readRoadmapFile(const std::string &path)
@@ -569,8 +596,8 @@ Status writeCompositeRoadmapFile(const std::string &path, const std::vector<std:
                 Handle pg(H5Gcreate2(c, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
                 if (!pg.ok())
                     return fail("/composite/" + name, "cannot create group");
-                const Status st = h5::writeRoadmapGroup(pg.get(), parts[k]->roadmap, parts[k]->meta,
-                                                        parts[k]->roadmap.edges(), "/composite/" + name);
+                const Status st =
+                    h5::writeRoadmapGroup(pg.get(), parts[k]->roadmap, parts[k]->meta, "/composite/" + name);
                 if (!st)
                     return st;
             }

@@ -12,14 +12,13 @@
 
 namespace bolt::h5
 {
-/// The content hash of g given its sorted edges (roadmapContentHash without a second sort).
-std::string contentHash(const Roadmap &g, const std::vector<Edge> &sorted);
+/// The content hash of g (roadmapContentHash), its edges hashed one vertex at a time.
+std::string contentHash(const Roadmap &g);
 
-/// Writes /roadmap and /metadata; `sorted` is g.edges() (callers that have it already pass it).
-/// `file` may be a group: the two groups are created inside it, and errors name the fields
-/// under `root` (the group's path, "" for the file's root).
-Status writeRoadmapGroup(hid_t file, const Roadmap &g, const RoadmapMetadata &meta, const std::vector<Edge> &sorted,
-                         const std::string &root = "");
+/// Writes /roadmap and /metadata, the edges streamed in blocks (no copy of them all). `file`
+/// may be a group: the two groups are created inside it, and errors name the fields under
+/// `root` (the group's path, "" for the file's root).
+Status writeRoadmapGroup(hid_t file, const Roadmap &g, const RoadmapMetadata &meta, const std::string &root = "");
 
 /// /roadmap as stored, checked for shape and range but not yet turned into a Roadmap.
 struct RawRoadmap

@@ -126,8 +126,10 @@ wait_until 60 "run 1's stop checkpoint" log_has "run 1: checkpoint written"
 p=$(progress)
 wait_until 90 "run 2 resumed and past its start (progress $p)" running_past 2 "$p"
 
-# 2. A worker rank killed: the step ends (137), rank 0 checkpoints on the SIGTERM that
-#    --kill-on-bad-exit=1 sends, the template requeues.
+# 2. A worker rank killed: rank 0 checkpoints (it sees the loss, or gets the SIGTERM that
+#    --kill-on-bad-exit=1 sends) and the template requeues. The step's exit status is 137 (the
+#    killed task) or 75 (rank 0's own, when its MPI_Abort(75) ends the step first): a race in
+#    srun, and both are a stop with a checkpoint.
 p=$(progress)
 worker=""
 for _ in $(seq 50); do
@@ -144,7 +146,7 @@ written_after_kill() {
 }
 wait_until 60 "a checkpoint written after the kill" written_after_kill
 echo "checkpoint after the kill: $(($(date +%s) - killed_at)) s"
-wait_until 60 "run 2 requeued after the killed rank" log_has "run 2: job step exit status"
+wait_until 60 "run 2 requeued after the killed rank" log_has "run 2: checkpoint written (exit 75): requeued"
 wait_until 90 "run 3 started" running_past 3 0
 
 job_gone() { [[ -z $(state) ]]; }
@@ -156,7 +158,11 @@ check "2 restarts: $info" grep -q ' Restarts=2 ' <<<"$info"
 check "run 2 resumed" log_has "run 2: resumed from $OUT"
 check "run 3 resumed" log_has "run 3: resumed from $OUT"
 check "the requeue: Slurm's requeue seen" log_has "run 1: checkpoint written (exit 75): Slurm requeues the job itself"
-check "the killed rank: treated as a stop" log_has "rank 0 wrote a checkpoint in this run: treated as exit 75"
+if log_has "run 2: job step exit status"; then
+    echo "the killed rank: the step exited with the killed task's status, taken as a stop (rank 0's checkpoint)"
+else
+    echo "the killed rank: the step exited with rank 0's 75"
+fi
 check "the killed rank: requeued" log_has "run 2: checkpoint written (exit 75): requeued"
 check "finished with the uninterrupted hash $ref_hash" log_has "run 3: finished: build_status budget reached, content_hash $ref_hash"
 check "bolt info agrees" test "$(hash_of "$OUT")" = "$ref_hash"

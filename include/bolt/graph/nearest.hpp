@@ -34,8 +34,8 @@
 // - otherwise (d > 16, or no grid for d <= 3 below autoKdMinSize) BruteForce.
 // All switches happen once, inside add(); answers never depend on the backend.
 //
-// Memory: the kd-tree backends keep their own copy of the coordinates (8 d bytes per vertex)
-// plus about 10 bytes per vertex for the trees.
+// Memory: the kd-tree backends read the roadmap's own coordinates (each call is given g) and
+// keep only ids and splits: about 5 bytes per vertex (bolt_bench_memory).
 //
 // Thread safety: const members may be called from many threads while no thread calls add().
 #include <cstddef>

@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include "bolt/util/union_find.hpp"
+
 namespace bolt
 {
 using VertexId = std::uint32_t;
@@ -41,10 +43,6 @@ struct PathResult
     double length = std::numeric_limits<double>::infinity();
     std::vector<VertexId> vertices;  ///< from start to goal, both included
 };
-
-/// The positions of `edges` (each u < v < numVertices, no repeats) sorted by (u, v), in linear
-/// time plus a sort of each vertex's few edges.
-std::vector<std::size_t> sortedEdgeOrder(const std::vector<Edge> &edges, std::size_t numVertices);
 
 class Roadmap
 {
@@ -91,11 +89,21 @@ public:
     std::size_t degree(VertexId v) const;
     /// Every edge once, u < v, sorted by (u, v).
     std::vector<Edge> edges() const;
-    /// Every edge once, u < v, in the order the surviving edges were added. Adding them in this
-    /// order to a roadmap with the same vertices gives every vertex the same neighbour order
-    /// (neighbors() lists edges in insertion order and removals keep the order of the rest), so
-    /// a restored roadmap makes the same decisions: checkpoints store this order.
+    /// Appends u's edges to vertices above it, (u, w) for w > u sorted by w: edges() one vertex
+    /// at a time, for writers that stream a big roadmap instead of holding a sorted copy.
+    void appendSortedEdgesOf(VertexId u, std::vector<Edge> &out) const;
+    /// Number of u's neighbours w with u < w < v (the rank of edge (u, v) among u's sorted
+    /// edges, as appendSortedEdgesOf lists them).
+    std::size_t upperRank(VertexId u, VertexId v) const;
+    /// Every edge once, u < v, in an insertion order: adding them in this order to a roadmap
+    /// with the same vertices gives every vertex the same neighbour order (neighbors() lists
+    /// edges in insertion order and removals keep the order of the rest), so a restored roadmap
+    /// makes the same decisions. It is the order the surviving edges were added in, or one
+    /// equivalent to it (the roadmap keeps only each vertex's order; see roadmap.cpp).
     std::vector<Edge> edgesInInsertionOrder() const;
+    /// For each edge in edges() order, its position in edgesInInsertionOrder(), without either
+    /// list (8 bytes per edge): what checkpoints store as edge_rank.
+    std::vector<std::uint64_t> insertionRanks() const;
 
     bool sameComponent(VertexId a, VertexId b) const;
     std::size_t numComponents() const;
@@ -117,8 +125,6 @@ public:
     }
 
 private:
-    void unite(VertexId a, VertexId b) const;
-    VertexId find(VertexId a) const;
     void recomputeComponents() const;
 
     struct Impl;
@@ -126,8 +132,8 @@ private:
     std::vector<double> states_;
     std::vector<VertexType> types_;
     std::unique_ptr<Impl> impl_;
-    // union-find over vertices; rebuilt from the graph after an edge removal
-    mutable std::vector<VertexId> parent_;
+    // the components; rebuilt from the graph after an edge removal
+    mutable UnionFind components_;
     mutable bool componentsDirty_ = false;
 };
 }  // namespace bolt

@@ -263,8 +263,10 @@ private:
     DerivedParams derived_;
     Roadmap g_;
     NearestNeighbors nn_;
-    /// Per vertex: its interface data keyed by pairKey(r, r').
-    std::vector<std::unordered_map<std::uint64_t, InterfaceData>> iface_;
+    /// Per vertex: its interface data keyed by pairKey(r, r'), null while it has none (8 bytes
+    /// per vertex then; most vertices have none at any time, as a new vertex nearby drops them).
+    using InterfaceTable = std::unordered_map<std::uint64_t, InterfaceData>;
+    std::vector<std::unique_ptr<InterfaceTable>> iface_;
     std::unordered_set<std::uint64_t> bridged_;
     BuildStats stats_;
     bool qualityOn_ = true;

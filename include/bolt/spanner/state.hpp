@@ -3,6 +3,7 @@
 // data and the position of the build, everything a checkpoint stores beside the roadmap
 // (bolt/storage/checkpoint_file.hpp). Header-only, so that storage reads and writes it without
 // depending on the builder (bolt/spanner/builder.hpp).
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <utility>
@@ -56,12 +57,30 @@ struct BuildStats
 };
 
 /// Interface data of vertex v for its neighbour pair (r, r'), r < r' (SPARS2's "pair points"):
-/// pointA near v on the interface with r and sigmaA on r's side, likewise B for r'.
+/// pointA near v on the interface with r and sigmaA on r's side, likewise B for r'. The four
+/// points are one array of 4 x dim values (pointA, sigmaA, pointB, sigmaB; a side not set is
+/// zeros), empty until a side is set: one allocation per record, not four.
 struct InterfaceData
 {
     bool hasA = false, hasB = false;
-    std::vector<double> pointA, sigmaA, pointB, sigmaB;
     double d = 0;  ///< |sigmaA - sigmaB| when both are set
+    std::vector<double> values;
+
+    std::size_t dim() const { return values.size() / 4; }
+    const double *pointA() const { return values.data(); }
+    const double *sigmaA() const { return values.data() + dim(); }
+    const double *pointB() const { return values.data() + 2 * dim(); }
+    const double *sigmaB() const { return values.data() + 3 * dim(); }
+    /// Sets side A (first) or B to (point, sigma), each of `dimension` values.
+    void set(bool first, const double *point, const double *sigma, std::size_t dimension)
+    {
+        if (values.empty())
+            values.assign(4 * dimension, 0.0);
+        double *p = values.data() + (first ? 0 : 2 * dimension);
+        std::copy(point, point + dimension, p);
+        std::copy(sigma, sigma + dimension, p + dimension);
+        (first ? hasA : hasB) = true;
+    }
 };
 
 /// One vertex's interface data for one neighbour pair, as a checkpoint stores it.

@@ -118,6 +118,93 @@ TEST(Roadmap, InsertionOrderRebuildsEveryNeighbourOrder)
     EXPECT_TRUE(unsorted);
 }
 
+TEST(Roadmap, InsertionRanksPlaceEachSortedEdgeInTheInsertionOrder)
+{
+    Rng rng(11, 0);
+    Roadmap g(3);
+    for (int i = 0; i < 80; ++i)
+    {
+        const double q[3] = {rng.uniform(0, 1), rng.uniform(0, 1), rng.uniform(0, 1)};
+        g.addVertex(q, VertexType::Coverage);
+    }
+    for (int k = 0; k < 900; ++k)
+    {
+        const auto a = static_cast<VertexId>(rng.below(80)), b = static_cast<VertexId>(rng.below(80));
+        if (rng.uniform(0, 1) < 0.25)
+            g.removeEdge(a, b);
+        else
+            g.addEdge(a, b);
+    }
+    const auto sorted = g.edges();
+    const auto inserted = g.edgesInInsertionOrder();
+    const auto ranks = g.insertionRanks();
+    ASSERT_EQ(ranks.size(), sorted.size());
+    ASSERT_EQ(inserted.size(), sorted.size());
+    std::vector<bool> seen(ranks.size(), false);
+    for (std::size_t i = 0; i < sorted.size(); ++i)
+    {
+        ASSERT_LT(ranks[i], inserted.size());
+        EXPECT_FALSE(seen[ranks[i]]);
+        seen[ranks[i]] = true;
+        EXPECT_EQ(inserted[ranks[i]].u, sorted[i].u);
+        EXPECT_EQ(inserted[ranks[i]].v, sorted[i].v);
+        if (i > 0)
+        {
+            EXPECT_TRUE(sorted[i - 1].u < sorted[i].u ||
+                        (sorted[i - 1].u == sorted[i].u && sorted[i - 1].v < sorted[i].v));
+        }
+    }
+}
+
+TEST(Roadmap, CompactAdjacencyGrowsShrinksAndPopsVertices)
+{
+    // One hub with 5000 neighbours (its slot moves through every size class up to 8192 ids),
+    // removals from the middle, and temporary vertices popped again.
+    Roadmap g(1);
+    const double hub = 0;
+    g.addVertex(&hub, VertexType::Coverage);
+    for (int i = 1; i <= 5000; ++i)
+    {
+        const double x = i;
+        g.addVertex(&x, VertexType::Coverage);
+        ASSERT_TRUE(g.addEdge(0, static_cast<VertexId>(i)));
+        if (i > 1)
+        {
+            ASSERT_TRUE(g.addEdge(static_cast<VertexId>(i - 1), static_cast<VertexId>(i)));
+        }
+    }
+    EXPECT_EQ(g.degree(0), 5000u);
+    EXPECT_EQ(g.numEdges(), 5000u + 4999u);
+    for (VertexId v = 2; v <= 5000; v += 2)
+        ASSERT_TRUE(g.removeEdge(0, v));
+    EXPECT_FALSE(g.removeEdge(0, 2));
+    const auto n0 = g.neighbors(0);
+    ASSERT_EQ(n0.size(), 2500u);
+    for (std::size_t i = 0; i < n0.size(); ++i)
+        EXPECT_EQ(n0[i], static_cast<VertexId>(2 * i + 1));  // insertion order kept
+    EXPECT_TRUE(g.hasEdge(3, 0));
+    EXPECT_FALSE(g.hasEdge(4, 0));
+    EXPECT_EQ(g.numComponents(), 1u);
+    const std::size_t edges = g.numEdges();
+    for (int k = 0; k < 50; ++k)
+    {
+        const double x = -1 - k;
+        const VertexId q = g.addVertex(&x, VertexType::Query);
+        g.addEdge(q, 0);
+        g.addEdge(q, 7);
+        g.popVertex();
+    }
+    EXPECT_EQ(g.numVertices(), 5001u);
+    EXPECT_EQ(g.numEdges(), edges);
+    EXPECT_EQ(g.neighbors(0), n0);
+    EXPECT_EQ(g.neighbors(7), (std::vector<VertexId>{0, 6, 8}));
+    // A copy is independent of the original.
+    Roadmap c = g;
+    c.removeEdge(0, 1);
+    EXPECT_TRUE(g.hasEdge(0, 1));
+    EXPECT_FALSE(c.hasEdge(0, 1));
+}
+
 TEST(Roadmap, AStarMatchesDijkstraOnRandomGraphs)
 {
     Rng rng(5, 0);

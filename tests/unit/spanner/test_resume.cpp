@@ -116,8 +116,7 @@ TEST(Resume, StateRoundTripsInterfaceDataBridgesAndLatticeIds)
     for (std::size_t i = 0; i < s.interfaces.size(); ++i)
     {
         EXPECT_EQ(t.interfaces[i].v, s.interfaces[i].v);
-        EXPECT_EQ(t.interfaces[i].data.pointA, s.interfaces[i].data.pointA);
-        EXPECT_EQ(t.interfaces[i].data.sigmaB, s.interfaces[i].data.sigmaB);
+        EXPECT_EQ(t.interfaces[i].data.values, s.interfaces[i].data.values);
     }
     EXPECT_EQ(t.bridged, s.bridged);
     EXPECT_EQ(t.nextSample, s.nextSample);

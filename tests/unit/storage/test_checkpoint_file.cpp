@@ -114,8 +114,7 @@ TEST(CheckpointFile, RoundTripRestoresTheBuildExactly)
                 EXPECT_EQ(x.v, y.v);
                 EXPECT_EQ(x.rp, y.rp);
                 EXPECT_EQ(x.data.hasA, y.data.hasA);
-                EXPECT_EQ(x.data.pointA, y.data.pointA);
-                EXPECT_EQ(x.data.sigmaB, y.data.sigmaB);
+                EXPECT_EQ(x.data.values, y.data.values);
                 EXPECT_EQ(x.data.d, y.data.d);
             }
             SpannerBuilder resumed(*space, p);
@@ -174,7 +173,7 @@ TEST(CheckpointFile, DamagedFilesAreRefusedWithTheFileAndField)
         EXPECT_EQ(r.status().field(), expectField) << r.status().toString();
     };
     flipAt(b.roadmap().state(0), 2 * b.roadmap().numVertices(), "/roadmap@content_hash");
-    flipAt(s.interfaces[0].data.hasA ? s.interfaces[0].data.pointA.data() : s.interfaces[0].data.pointB.data(), 2,
+    flipAt(s.interfaces[0].data.hasA ? s.interfaces[0].data.pointA() : s.interfaces[0].data.pointB(), 2,
            "/checkpoint@state_hash");
     // A plain roadmap file is not a checkpoint.
     const std::string plain = dir.file("plain.h5");
