@@ -26,7 +26,7 @@ bolt_module(util SOURCES util/status.cpp util/rng.cpp util/hash.cpp util/atomic_
   util/file_lock.cpp util/local_peers.cpp PRIVATE_DEPS Threads::Threads)
 bolt_module(space SOURCES space/cspace.cpp space/grid_map.cpp space/map_space.cpp space/added_obstacles.cpp PUBLIC_DEPS bolt::util)
 bolt_module(graph SOURCES graph/roadmap.cpp graph/adjacency.cpp graph/nearest.cpp graph/kd_index.cpp graph/frozen_roadmap.cpp PUBLIC_DEPS bolt::util
-  PRIVATE_DEPS Boost::graph nanoflann::nanoflann)
+  Boost::headers PRIVATE_DEPS nanoflann::nanoflann)
 bolt_module(lattice SOURCES lattice/lattice.cpp lattice/tile.cpp PUBLIC_DEPS bolt::space)
 bolt_module(parallel SOURCES parallel/tbb_executor.cpp parallel/thread_executor.cpp PUBLIC_DEPS bolt::util PRIVATE_DEPS TBB::tbb)
 bolt_module(spanner SOURCES spanner/params.cpp spanner/builder.cpp spanner/query.cpp spanner/sizing.cpp spanner/composite.cpp

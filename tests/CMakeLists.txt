@@ -8,6 +8,7 @@ add_executable(bolt_unit_tests
   unit/graph/test_graph.cpp
   unit/graph/test_nearest.cpp
   unit/graph/test_frozen_roadmap.cpp
+  unit/graph/test_boost_graph.cpp
   unit/spanner/test_formulas.cpp
   unit/spanner/test_criteria.cpp
   unit/spanner/test_build.cpp

@@ -167,6 +167,12 @@ std::vector<VertexId> Roadmap::neighbors(VertexId v) const
     return std::vector<VertexId>(nb, nb + impl_->adj.degree(v));
 }
 
+std::pair<const VertexId *, const VertexId *> Roadmap::neighborRange(VertexId v) const
+{
+    const std::uint32_t *nb = impl_->adj.neighbors(v);
+    return {nb, nb + impl_->adj.degree(v)};
+}
+
 std::size_t Roadmap::degree(VertexId v) const
 {
     return impl_->adj.degree(v);

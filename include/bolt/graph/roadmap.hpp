@@ -86,6 +86,9 @@ public:
     bool removeEdgeKeepingComponents(VertexId u, VertexId v);
     /// Neighbours of v in insertion order.
     std::vector<VertexId> neighbors(VertexId v) const;
+    /// The same without a copy: [first, second) in the roadmap's own storage, valid until the next
+    /// write (bolt/graph/boost_graph.hpp iterates it).
+    std::pair<const VertexId *, const VertexId *> neighborRange(VertexId v) const;
     std::size_t degree(VertexId v) const;
     /// Every edge once, u < v, sorted by (u, v).
     std::vector<Edge> edges() const;
