@@ -35,6 +35,29 @@ double dijkstra(const Roadmap &g, VertexId a, VertexId b)
     }
     return dist[b] >= 1e299 ? std::numeric_limits<double>::infinity() : dist[b];
 }
+/// n random vertices in [0, side]^dim, then `changes` random pairs, each removed with probability
+/// `removeShare` and added otherwise: neighbour lists with holes and out of id order.
+Roadmap churnedRoadmap(std::uint64_t seed, std::size_t dim, double side, int n, int changes, double removeShare)
+{
+    Rng rng(seed, 0);
+    Roadmap g(dim);
+    std::vector<double> q(dim);
+    for (int i = 0; i < n; ++i)
+    {
+        for (double &x : q)
+            x = rng.uniform(0, side);
+        g.addVertex(q.data(), VertexType::Coverage);
+    }
+    for (int k = 0; k < changes; ++k)
+    {
+        const auto a = static_cast<VertexId>(rng.below(n)), b = static_cast<VertexId>(rng.below(n));
+        if (rng.uniform(0, 1) < removeShare)
+            g.removeEdge(a, b);
+        else
+            g.addEdge(a, b);
+    }
+    return g;
+}
 }  // namespace
 
 TEST(Roadmap, EdgesAreUndirectedUniqueAndWeightedByL1)
@@ -84,21 +107,7 @@ TEST(Roadmap, InsertionOrderRebuildsEveryNeighbourOrder)
 {
     // Checkpoints store edges in insertion order; replaying them must give every vertex the
     // neighbour order it had, removals included (the criteria walk neighbours in that order).
-    Rng rng(3, 0);
-    Roadmap g(2);
-    for (int i = 0; i < 60; ++i)
-    {
-        const double q[2] = {rng.uniform(0, 10), rng.uniform(0, 10)};
-        g.addVertex(q, VertexType::Coverage);
-    }
-    for (int k = 0; k < 400; ++k)
-    {
-        const auto a = static_cast<VertexId>(rng.below(60)), b = static_cast<VertexId>(rng.below(60));
-        if (rng.uniform(0, 1) < 0.3)
-            g.removeEdge(a, b);
-        else
-            g.addEdge(a, b);
-    }
+    const Roadmap g = churnedRoadmap(3, 2, 10.0, 60, 400, 0.3);
     const auto order = g.edgesInInsertionOrder();
     ASSERT_EQ(order.size(), g.numEdges());
     Roadmap h(2);
@@ -120,21 +129,7 @@ TEST(Roadmap, InsertionOrderRebuildsEveryNeighbourOrder)
 
 TEST(Roadmap, InsertionRanksPlaceEachSortedEdgeInTheInsertionOrder)
 {
-    Rng rng(11, 0);
-    Roadmap g(3);
-    for (int i = 0; i < 80; ++i)
-    {
-        const double q[3] = {rng.uniform(0, 1), rng.uniform(0, 1), rng.uniform(0, 1)};
-        g.addVertex(q, VertexType::Coverage);
-    }
-    for (int k = 0; k < 900; ++k)
-    {
-        const auto a = static_cast<VertexId>(rng.below(80)), b = static_cast<VertexId>(rng.below(80));
-        if (rng.uniform(0, 1) < 0.25)
-            g.removeEdge(a, b);
-        else
-            g.addEdge(a, b);
-    }
+    const Roadmap g = churnedRoadmap(11, 3, 1.0, 80, 900, 0.25);
     const auto sorted = g.edges();
     const auto inserted = g.edgesInInsertionOrder();
     const auto ranks = g.insertionRanks();
