@@ -21,3 +21,7 @@ target_link_libraries(bolt_bench_query PRIVATE bolt::run CLI11::CLI11 nlohmann_j
 add_executable(bolt_bench_astar bench_astar.cpp)
 target_link_libraries(bolt_bench_astar PRIVATE bolt::graph bolt::storage CLI11::CLI11 nlohmann_json::nlohmann_json
   bolt_warnings)
+
+# A full checkpoint of a large synthetic roadmap, timed (docs/BENCHMARKS.md, "Roadmap memory").
+add_executable(bolt_bench_big_checkpoint bench_big_checkpoint.cpp)
+target_link_libraries(bolt_bench_big_checkpoint PRIVATE bolt::storage bolt_warnings)

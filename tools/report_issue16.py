@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Writes issue 16's memory block of docs/BENCHMARKS.md (between the issue16 markers) from
-docs/bench/issue16/memory.json (tools/bench_memory.sh).
+docs/bench/issue16/memory.json (tools/bench_memory.sh) and, when present, big-checkpoint.json
+beside it (bolt_bench_big_checkpoint).
     tools/report_issue16.py docs/bench/issue16/memory.json docs/BENCHMARKS.md
 """
 import json
@@ -15,7 +16,7 @@ def gb(kb):
     return kb * 1024 / 1e9
 
 
-def block(res):
+def block(res, extra=()):
     lines = ["<!-- issue16 begin: written by tools/report_issue16.py from docs/bench/issue16/memory.json; do not edit -->",
              "",
              "Reproduce: `FULL=1 BASELINE_BOLT=OLD/tools/bolt tools/bench_memory.sh build docs/bench/issue16/memory.json` "
@@ -68,14 +69,35 @@ def block(res):
               "array of 4 d values). How many records a build holds depends on the space: with the quality criterion on "
               "from the first sample, `jobs/arm6/arm6-small.yaml` held 1.88 per vertex at its end, at most 49 on one "
               "vertex (`tools/bench_interface.sh`, docs/bench/issue13/interface-arm6-small.json, measured before the "
-              "records were compacted).", "", "<!-- issue16 end -->"]
+              "records were compacted).", ""] + list(extra) + ["<!-- issue16 end -->"]
     return "\n".join(lines) + "\n"
+
+
+def big_checkpoint(path):
+    """The full checkpoint of a synthetic 10^7-vertex roadmap (bolt_bench_big_checkpoint), against
+    the issue's full-size goals."""
+    if not os.path.exists(path):
+        return []
+    b = json.load(open(path))
+    write, read = b["write_seconds"], b["read_seconds"]
+    return ["A full checkpoint of a synthetic roadmap at the issue's full size (`build/tools/bolt_bench_big_checkpoint "
+            f"/tmp/big.h5 {b['vertices']} {round(b['edges'] / b['vertices'])} {b['dimension']} > "
+            "docs/bench/issue16/big-checkpoint.json`; random 6-D vertices, each joined to the 5 before it):", "",
+            "| vertices | edges | file | full write | read, verify and rebuild (a resume) | peak RSS: built / written / read |",
+            "|---|---|---|---|---|---|",
+            f"| {b['vertices']:,} | {b['edges']:,} | {b['file_bytes'] / 1e9:.2f} GB | {write:.1f} s | {read:.1f} s | "
+            f"{b['peak_rss_gb_built']:.2f} / {b['peak_rss_gb_written']:.2f} / {b['peak_rss_gb_read']:.2f} GB |", "",
+            f"Against the full-size goals: resume in at most 60 s: {read:.1f} s here for the file alone, "
+            f"**{'met' if read <= 60 else 'missed'}** for this part (a build also rebuilds its neighbour index). A periodic "
+            f"checkpoint after 1 % growth in at most 1 s and SIGTERM to exit 75 in at most 10 s: every checkpoint is still "
+            f"a full write ({write:.1f} s), so **missed** until the incremental log exists (not built yet); "
+            f"the stop would take {write:.1f} s of writing plus the sample in hand.", ""]
 
 
 def main():
     res = json.load(open(sys.argv[1]))
     doc = sys.argv[2]
-    b = block(res)
+    b = block(res, big_checkpoint(os.path.join(os.path.dirname(sys.argv[1]), "big-checkpoint.json")))
     write_block(doc, "<!-- issue16 begin", "<!-- issue16 end -->", b)
     print(b)
 
