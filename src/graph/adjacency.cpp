@@ -11,14 +11,6 @@ Adjacency::Adjacency()
     std::fill(std::begin(freeHead_), std::end(freeHead_), kNone);
 }
 
-std::size_t Adjacency::poolCapacity() const
-{
-    std::size_t n = 0;
-    for (const auto &c : chunks_)
-        n += c.capacity();
-    return n;
-}
-
 std::uint32_t Adjacency::allocate(std::uint32_t sizeClass)
 {
     const std::uint32_t cap = capacityOf(sizeClass);

@@ -13,16 +13,6 @@ namespace bolt
 namespace
 {
 // Every backend's answer is computed with bolt/util/l1.hpp's sum (see nearest.hpp).
-double l1(const double *p, const double *q, std::size_t d)
-{
-    return l1Distance(p, q, d);
-}
-
-bool l1AtMost(const double *p, const double *q, std::size_t d, double bound, double &s)
-{
-    return l1DistanceAtMost(p, q, d, bound, s);
-}
-
 // Relative slack of the kd-tree bounds; nanoflann's sums differ from ours by ~d * 1e-16.
 constexpr double kRelSlack = 1e-9;
 constexpr std::size_t kMaxGridCells = std::size_t(1) << 22;
@@ -185,7 +175,7 @@ std::vector<Neighbor> NearestNeighbors::withinRadius(const Roadmap &g, const dou
     auto consider = [&](VertexId v)
     {
         double s;
-        if (l1AtMost(g.state(v), q, d, radius, s))
+        if (l1DistanceAtMost(g.state(v), q, d, radius, s))
             out.push_back({s, v});
     };
     switch (active_)
@@ -236,7 +226,7 @@ std::vector<Neighbor> NearestNeighbors::nearestK(const Roadmap &g, const double 
         kd_->nearest(g.states().data(), q, k, kRelSlack, slackAbs_, candidates);
         all.reserve(candidates.size());
         for (VertexId v : candidates)
-            all.push_back({l1(g.state(v), q, d), v});
+            all.push_back({l1Distance(g.state(v), q, d), v});
     }
     else
     {
@@ -251,10 +241,10 @@ std::vector<Neighbor> NearestNeighbors::nearestK(const Roadmap &g, const double 
             double s;
             if (all.size() < k)
             {
-                all.push_back({l1(g.state(v), q, d), v});
+                all.push_back({l1Distance(g.state(v), q, d), v});
                 std::push_heap(all.begin(), all.end());
             }
-            else if (l1AtMost(g.state(v), q, d, all.front().distance, s) && Neighbor{s, v} < all.front())
+            else if (l1DistanceAtMost(g.state(v), q, d, all.front().distance, s) && Neighbor{s, v} < all.front())
             {
                 std::pop_heap(all.begin(), all.end());
                 all.back() = {s, v};

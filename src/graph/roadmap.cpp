@@ -186,6 +186,17 @@ namespace
 /// edge is emitted when it is first in both lists of what is not emitted yet; the true insertion
 /// order shows such an edge always exists. A vertex is looked at again only when one of its
 /// edges was just emitted: O(V + E) time, 8 bytes per vertex.
+/// Number of u's neighbours w with u < w < v: the rank of edge (u, v) among u's edges as
+/// Roadmap::appendSortedEdgesOf lists them.
+std::size_t upperRank(const detail::Adjacency &adj, VertexId u, VertexId v)
+{
+    const std::uint32_t *nb = adj.neighbors(u);
+    std::size_t r = 0;
+    for (std::uint32_t i = 0; i < adj.degree(u); ++i)
+        r += nb[i] > u && nb[i] < v;
+    return r;
+}
+
 template <class Emit>
 std::size_t forEachInInsertionOrder(const detail::Adjacency &adj, Emit &&emit)
 {
@@ -249,7 +260,7 @@ std::vector<std::uint64_t> Roadmap::insertionRanks() const
                                                         [&](VertexId v, VertexId w)
                                                         {
                                                             const VertexId a = std::min(v, w), b = std::max(v, w);
-                                                            rank[rowStart[a] + upperRank(a, b)] = k++;
+                                                            rank[rowStart[a] + upperRank(adj, a, b)] = k++;
                                                         });
     if (emitted != numEdges())
         throw std::logic_error("Roadmap::insertionRanks: adjacency lists out of order");
@@ -275,16 +286,6 @@ void Roadmap::appendSortedEdgesOf(VertexId u, std::vector<Edge> &out) const
             out.push_back({u, nb[i], distance(u, nb[i])});
     std::sort(out.begin() + static_cast<long>(first), out.end(),
               [](const Edge &a, const Edge &b) { return a.v < b.v; });
-}
-
-std::size_t Roadmap::upperRank(VertexId u, VertexId v) const
-{
-    const auto &adj = impl_->adj;
-    const std::uint32_t *nb = adj.neighbors(u);
-    std::size_t r = 0;
-    for (std::uint32_t i = 0; i < adj.degree(u); ++i)
-        r += nb[i] > u && nb[i] < v;
-    return r;
 }
 
 void Roadmap::recomputeComponents() const

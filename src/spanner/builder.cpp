@@ -23,11 +23,6 @@ namespace
 {
 constexpr unsigned kSampleTries = 10000;  // draws for one valid uniform sample
 
-double l1(const double *a, const double *b, std::size_t d)
-{
-    return l1Distance(a, b, d);
-}
-
 std::uint64_t pairKey(VertexId a, VertexId b)
 {
     if (a > b)
@@ -735,7 +730,7 @@ bool SpannerBuilder::checkInterface(const double *q, const Neighborhood &n, Samp
         return true;
     }
     const std::size_t d = space_.dimension();
-    if (relax && graphPathNoLonger(v0, v1, l1(g_.state(v0), q, d) + l1(q, g_.state(v1), d)))
+    if (relax && graphPathNoLonger(v0, v1, l1Distance(g_.state(v0), q, d) + l1Distance(q, g_.state(v1), d)))
         return false;
     const VertexId v = addVertex(q, VertexType::Interface);
     linkEdge(v, v0);
@@ -803,20 +798,20 @@ void SpannerBuilder::distanceCheck(VertexId rep, const double *q, VertexId r, co
     {
         d.set(first, q, s, dim);
         if (d.hasA && d.hasB)
-            d.d = l1(d.sigmaA(), d.sigmaB(), dim);
+            d.d = l1Distance(d.sigmaA(), d.sigmaB(), dim);
     };
     if (r < rp)  // the A points represent r
     {
         if (!d.hasA)
             set(true);
-        else if (d.hasB && l1(q, d.pointB(), dim) < l1(d.pointA(), d.pointB(), dim))
+        else if (d.hasB && l1Distance(q, d.pointB(), dim) < l1Distance(d.pointA(), d.pointB(), dim))
             set(true);
     }
     else
     {
         if (!d.hasB)
             set(false);
-        else if (d.hasA && l1(q, d.pointA(), dim) < l1(d.pointB(), d.pointA(), dim))
+        else if (d.hasA && l1Distance(q, d.pointA(), dim) < l1Distance(d.pointB(), d.pointA(), dim))
             set(false);
     }
 }
@@ -935,7 +930,7 @@ bool SpannerBuilder::addQualityPath(VertexId v, VertexId r, VertexId rp, const I
         return false;
     double length = 0.0;
     for (std::size_t i = 0; i + 1 < path.size(); ++i)
-        length += l1(path[i].data(), path[i + 1].data(), dim);
+        length += l1Distance(path[i].data(), path[i + 1].data(), dim);
     if (params_.switches.smoothedPathCheck && graphPathNoLonger(r, rp, length))
         return false;
     const std::vector<double> vState = st(v);

@@ -85,37 +85,10 @@ private:
     hid_t id_ = -1;
 };
 
-/// Writes a dataset in one call. Datasets are chunked, one chunk being at least 1 MiB (or the
-/// whole dataset when it is smaller), and never compressed: big arrays read and write at disk
+/// A dataset created with its final shape and written in blocks of whole rows, in order: a big
+/// array need not be in memory at once. Datasets are chunked, one chunk being at least 1 MiB (or
+/// the whole dataset when it is smaller), and never compressed: big arrays read and write at disk
 /// speed, and a later format can make them extendible.
-inline bool writeDataset(hid_t loc, const char *name, hid_t type, int rank, const hsize_t *dims, const void *data)
-{
-    Handle space(H5Screate_simple(rank, dims, nullptr), H5Sclose);
-    if (!space.ok())
-        return false;
-    std::size_t n = 1, rowElems = 1;
-    for (int i = 0; i < rank; ++i)
-        n *= dims[i];
-    for (int i = 1; i < rank; ++i)
-        rowElems *= dims[i];
-    Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
-    if (n > 0)
-    {
-        const std::size_t rowBytes = rowElems * H5Tget_size(type);
-        const std::size_t wantRows = ((std::size_t(1) << 20) + rowBytes - 1) / rowBytes;
-        std::vector<hsize_t> chunk(dims, dims + rank);
-        chunk[0] = std::min<hsize_t>(dims[0], wantRows);
-        if (H5Pset_chunk(dcpl.get(), rank, chunk.data()) < 0)
-            return false;
-    }
-    Handle ds(H5Dcreate2(loc, name, type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT), H5Dclose);
-    if (!ds.ok())
-        return false;
-    return n == 0 || H5Dwrite(ds.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) >= 0;
-}
-
-/// A dataset created with its final shape (chunked as writeDataset's) and written in blocks of
-/// whole rows, in order: a big array need not be in memory at once.
 class RowWriter
 {
 public:
@@ -125,13 +98,12 @@ public:
         Handle space(H5Screate_simple(rank, dims, nullptr), H5Sclose);
         if (!space.ok())
             return;
-        std::size_t rowElems = 1;
         for (int i = 1; i < rank; ++i)
-            rowElems *= dims[i];
+            rowElems_ *= dims[i];
         Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
-        if (dims[0] > 0)
+        if (dims[0] > 0 && rowElems_ > 0)
         {
-            const std::size_t rowBytes = rowElems * H5Tget_size(type);
+            const std::size_t rowBytes = rowElems_ * H5Tget_size(type);
             const std::size_t wantRows = ((std::size_t(1) << 20) + rowBytes - 1) / rowBytes;
             std::vector<hsize_t> chunk(dims_);
             chunk[0] = std::min<hsize_t>(dims[0], wantRows);
@@ -154,8 +126,11 @@ public:
     {
         if (!ok_ || next_ + rows > dims_[0])
             return ok_ = false;
-        if (rows == 0)
+        if (rows == 0 || rowElems_ == 0)
+        {
+            next_ += rows;
             return true;
+        }
         Handle file(H5Dget_space(ds_), H5Sclose);
         std::vector<hsize_t> start(static_cast<std::size_t>(rank_), 0), count(dims_);
         start[0] = next_;
@@ -173,10 +148,18 @@ public:
 private:
     int rank_;
     std::vector<hsize_t> dims_;
+    std::size_t rowElems_ = 1;
     hid_t ds_ = -1;
     hsize_t next_ = 0;
     bool ok_ = false;
 };
+
+/// Writes a dataset in one call (a RowWriter given every row at once).
+inline bool writeDataset(hid_t loc, const char *name, hid_t type, int rank, const hsize_t *dims, const void *data)
+{
+    RowWriter w(loc, name, type, rank, dims);
+    return w.write(type, dims[0], data) && w.done();
+}
 
 inline bool writeAttr(hid_t loc, const char *name, hid_t type, const void *value)
 {

@@ -35,7 +35,7 @@
 // All switches happen once, inside add(); answers never depend on the backend.
 //
 // Memory: the kd-tree backends read the roadmap's own coordinates (each call is given g) and
-// keep only ids and splits: about 5 bytes per vertex (bolt_bench_memory).
+// keep only ids and splits: about 11 (6-D) to 14 (12-D) bytes per vertex (bolt_bench_memory).
 //
 // Thread safety: const members may be called from many threads while no thread calls add().
 #include <cstddef>

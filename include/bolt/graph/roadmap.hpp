@@ -95,9 +95,6 @@ public:
     /// Appends u's edges to vertices above it, (u, w) for w > u sorted by w: edges() one vertex
     /// at a time, for writers that stream a big roadmap instead of holding a sorted copy.
     void appendSortedEdgesOf(VertexId u, std::vector<Edge> &out) const;
-    /// Number of u's neighbours w with u < w < v (the rank of edge (u, v) among u's sorted
-    /// edges, as appendSortedEdgesOf lists them).
-    std::size_t upperRank(VertexId u, VertexId v) const;
     /// Every edge once, u < v, in an insertion order: adding them in this order to a roadmap
     /// with the same vertices gives every vertex the same neighbour order (neighbors() lists
     /// edges in insertion order and removals keep the order of the rest), so a restored roadmap

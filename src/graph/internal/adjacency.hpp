@@ -45,9 +45,6 @@ public:
     /// Room for `capacity` neighbours of v without moving its slot again.
     void reserve(std::uint32_t v, std::uint32_t capacity);
 
-    /// Ids held in the pool's chunks (used, free or not yet handed out), for memory reports.
-    std::size_t poolCapacity() const;
-
 private:
     /// 8 bytes: the slot's offset, then the count (low 22 bits, at most kChunkSize) and the size
     /// class (high 10 bits; capacity 2^(class - 1), class 0: no slot).
