@@ -30,11 +30,11 @@ bolt_module(graph SOURCES graph/roadmap.cpp graph/adjacency.cpp graph/nearest.cp
 bolt_module(lattice SOURCES lattice/lattice.cpp lattice/tile.cpp PUBLIC_DEPS bolt::space)
 bolt_module(parallel SOURCES parallel/tbb_executor.cpp parallel/thread_executor.cpp PUBLIC_DEPS bolt::util PRIVATE_DEPS TBB::tbb)
 bolt_module(spanner SOURCES spanner/params.cpp spanner/builder.cpp spanner/query.cpp spanner/sizing.cpp spanner/composite.cpp
-  spanner/cluster.cpp PUBLIC_DEPS bolt::graph bolt::space bolt::lattice)
+  spanner/cluster.cpp spanner/delta.cpp PUBLIC_DEPS bolt::graph bolt::space bolt::lattice)
 bolt_module(eval SOURCES eval/reference.cpp eval/prm_reference.cpp eval/verify.cpp eval/arm_verify.cpp
   PUBLIC_DEPS bolt::spanner bolt::omplbridge
   PRIVATE_DEPS Threads::Threads)
-bolt_module(storage SOURCES storage/roadmap_file.cpp storage/checkpoint_file.cpp storage/tile_spool_file.cpp
+bolt_module(storage SOURCES storage/roadmap_file.cpp storage/checkpoint_file.cpp storage/checkpoint_log.cpp storage/tile_spool_file.cpp
   storage/file_guard.cpp PUBLIC_DEPS bolt::graph bolt::lattice PRIVATE_DEPS hdf5::hdf5 PkgConfig::XXHASH)
 bolt_module(render SOURCES render/render.cpp PUBLIC_DEPS bolt::graph bolt::space PRIVATE_DEPS PkgConfig::CAIRO)
 bolt_module(omplbridge SOURCES omplbridge/ompl_space.cpp omplbridge/spars2_ompl.cpp omplbridge/gnat_index.cpp

@@ -25,6 +25,7 @@ add_executable(bolt_unit_tests
   unit/eval/test_reference.cpp
   unit/lattice/test_lattice.cpp
   unit/storage/test_tile_spool_file.cpp
+  unit/storage/test_checkpoint_log.cpp
   unit/eval/test_prm_reference.cpp
   unit/omplbridge/test_gnat_index.cpp
   unit/omplbridge/test_planner_data_file.cpp

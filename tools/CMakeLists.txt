@@ -24,4 +24,4 @@ target_link_libraries(bolt_bench_astar PRIVATE bolt::graph bolt::storage CLI11::
 
 # A full checkpoint of a large synthetic roadmap, timed (docs/BENCHMARKS.md, "Roadmap memory").
 add_executable(bolt_bench_big_checkpoint bench_big_checkpoint.cpp)
-target_link_libraries(bolt_bench_big_checkpoint PRIVATE bolt::storage bolt_warnings)
+target_link_libraries(bolt_bench_big_checkpoint PRIVATE bolt::checkpoint bolt::storage bolt_warnings)

@@ -9,6 +9,7 @@
 
 #include "bolt/storage/tile_spool_file.hpp"
 #include "bolt/storage/checkpoint_file.hpp"
+#include "bolt/storage/checkpoint_log.hpp"
 #include "bolt/util/atomic_file.hpp"
 #include "bolt/util/clock.hpp"
 
@@ -42,14 +43,25 @@ struct CheckpointedBuild::Impl
     SpannerBuilder &builder;
     CheckpointedBuildOptions opt;
     CheckpointedBuildHooks hooks;
-    CheckpointInfo info;
+    CheckpointInfo info;  ///< of the last checkpoint written (full or a log record)
     std::unique_ptr<TileSpoolFile> spool;
+    /// The log that follows the last full checkpoint (the builder records its delta from the last
+    /// checkpoint); null: the next checkpoint is a full one.
+    std::unique_ptr<CheckpointLog> log;
+    /// No log yet, but the builder records its delta from OUT as resumed (logAfter): the log is
+    /// created with the first record.
+    bool logPending = false;
+    CheckpointInfo logAfter;
     Status writeError = Status::ok();
-    double lastWrite = 0;                             ///< monotonic time of the last write's end
-    double lastWriteSeconds = 0, lastWriteBytes = 0;  ///< the last checkpoint (stretches the interval)
-    pid_t writer = -1;                                ///< the forked writer in flight
-    double writerStart = 0, writerBytes = 0;
-    bool stopped = false;  ///< stopRequested said so
+    double lastWrite = 0;  ///< monotonic time of the last write's end (full or record)
+    double lastFullWrite = 0, lastFullSeconds = 0, lastFullBytes = 0;  ///< the last full checkpoint
+    double lastRecordSeconds = 0, lastRecordBytes = 0;                 ///< the last log record
+    double snapshotBytes = 0;  ///< OUT's size at the last full checkpoint (the log's fold point)
+    double markBytes = 0;      ///< currentBytes() at the last checkpoint (a record holds the growth since)
+    pid_t writer = -1;         ///< the forked writer in flight
+    double writerStart = 0;
+    CheckpointInfo forked;  ///< what the forked writer writes
+    bool stopped = false;   ///< stopRequested said so
 
     Impl(SpannerBuilder &b, CheckpointedBuildOptions o, CheckpointedBuildHooks h)
         : builder(b), opt(std::move(o)), hooks(std::move(h))
@@ -67,9 +79,17 @@ struct CheckpointedBuild::Impl
         return checkpointBytes(g.dimension(), g.numVertices(), g.numEdges());
     }
     const char *runningPhase() const { return builder.latticeDone() ? "sampling" : "tiles"; }
+    std::string logPath() const { return checkpointLogPath(opt.out); }
+    double outBytes() const
+    {
+        std::error_code ec;
+        const auto n = std::filesystem::file_size(opt.out, ec);
+        return ec ? 0.0 : static_cast<double>(n);
+    }
 
-    /// Resume the checkpoint at opt.out, or refuse it: a file we cannot resume is never
-    /// overwritten without `fresh`. Nothing is written here.
+    /// Resume the checkpoint at opt.out and the log records that follow it, or refuse them: a
+    /// file we cannot resume is never overwritten without `fresh`. Nothing is written here (a
+    /// stale log is removed: it follows an older checkpoint than OUT).
     Status resume(ResumeEvent &event, bool &resumed)
     {
         resumed = false;
@@ -77,18 +97,21 @@ struct CheckpointedBuild::Impl
             return Status::ok();
         const double tRead = monotonicSeconds();
         auto ck = readCheckpointFile(opt.out);
+        auto notResumed = [&](const Status &st, const std::string &also)
+        {
+            return Status::error(
+                st.file(), st.field(),
+                st.message() + "; not resumed, " + opt.out + also + " left as it is (--fresh starts over)");
+        };
         if (!ck)
-            return Status::error(ck.status().file(), ck.status().field(),
-                                 ck.status().message() + "; not resumed and left as it is (--fresh starts over)");
+            return notResumed(ck.status(), "");
         if (ck->info.buildHash != info.buildHash)
             return Status::error(opt.out, "/checkpoint@build_hash",
                                  "belongs to another build (" + ck->info.buildHash + ", this job is " + info.buildHash +
                                      "); left as it is (--fresh starts over, or pick another --out)");
         info.writes = ck->info.writes;
-        event.path = opt.out;
-        event.phase = ck->info.phase;
-        event.samples = ck->state.stats.samples;
-        event.tilesDone = ck->state.stats.tilesDone;
+        info.writtenAt = ck->info.writtenAt;
+        info.phase = ck->info.phase;
         const double tRestore = monotonicSeconds();
         try
         {
@@ -98,10 +121,82 @@ struct CheckpointedBuild::Impl
         {
             return Status::error(opt.out, "/checkpoint", e.what());
         }
+        if (const Status st = replayLog(event); !st)
+            return notResumed(st, " and " + logPath());
+        event.path = opt.out;
+        event.phase = info.phase;
+        event.samples = builder.stats().samples;
+        event.tilesDone = builder.stats().tilesDone;
         event.vertices = builder.roadmap().numVertices();
         event.readSeconds = tRestore - tRead;
         event.restoreSeconds = monotonicSeconds() - tRestore;
+        snapshotBytes = outBytes();
+        markBytes = currentBytes();
         resumed = true;
+        return Status::ok();
+    }
+
+    /// After restoring OUT: the records of OUT.log when it follows OUT (then kept open to append
+    /// to), else a stale log is removed and a new one started (OUT is the state now: the next
+    /// checkpoint can be a record).
+    Status replayLog(ResumeEvent &event)
+    {
+        std::error_code ec;
+        const std::string path = logPath();
+        if (!std::filesystem::exists(path, ec))
+            return startLogAfterResume();
+        auto opened = CheckpointLog::open(path);
+        if (!opened)
+            return opened.status();
+        std::unique_ptr<CheckpointLog> l = std::move(*opened);
+        const CheckpointLogHeader &h = l->header();
+        if (h.identity != info.buildHash || h.dimension != builder.roadmap().dimension() ||
+            h.snapshotWrites != info.writes || h.snapshotWrittenAt != info.writtenAt)
+        {
+            l.reset();
+            std::filesystem::remove(path, ec);  // follows another checkpoint of this file: nobody counts on it
+            return startLogAfterResume();
+        }
+        CheckpointLogRecord rec;
+        for (;;)
+        {
+            const std::string field = "record " + std::to_string(l->records());
+            Result<bool> got = l->next(rec);
+            if (!got)
+                return got.status();
+            if (!*got)
+                break;
+            try
+            {
+                builder.applyDelta(std::move(rec.delta));
+            }
+            catch (const std::invalid_argument &e)
+            {
+                return Status::error(path, field, e.what());
+            }
+            info.writes = rec.writes;
+            info.writtenAt = rec.writtenAt;
+            info.phase = rec.phase;
+        }
+        event.logRecords = l->records();
+        event.logTornBytes = l->tornBytes();
+        if (opt.logFraction > 0)
+        {
+            log = std::move(l);
+            builder.beginDelta();
+        }
+        return Status::ok();
+    }
+
+    /// After a resume without a log: OUT is the state now, so the next checkpoint can be a record;
+    /// the log is created with it (a resume writes nothing).
+    Status startLogAfterResume()
+    {
+        if (!(opt.logFraction > 0) || info.phase == "done")
+            return Status::ok();
+        logAfter = info;
+        logPending = true;
+        builder.beginDelta();
         return Status::ok();
     }
 
@@ -170,59 +265,171 @@ struct CheckpointedBuild::Impl
         return m;
     }
 
-    /// Writes the builder as it is now, counting the write in `inf` (the child's copy, or info).
-    Status writeNow(const std::string &status, CheckpointInfo &inf) const
+    /// The checkpoint must not count tiles that are not on disk.
+    Status syncSpool() const
     {
         if (spool && builder.spooledTiles() > 0)
-            if (const Status st = spool->sync(); !st)
-                return st;  // the checkpoint must not count tiles that are not on disk
+            return spool->sync();
+        return Status::ok();
+    }
+
+    /// The info of the next checkpoint: one more write, now.
+    CheckpointInfo nextInfo() const
+    {
+        CheckpointInfo i = info;
+        ++i.writes;
+        i.writtenAt = unixSeconds();
+        return i;
+    }
+
+    /// Writes the builder as it is now as a full checkpoint `inf` (its phase filled in here).
+    Status writeFull(const std::string &status, CheckpointInfo &inf) const
+    {
+        if (const Status st = syncSpool(); !st)
+            return st;
         RoadmapMetadata meta = metadataNow();
         meta.buildStatus = status;
         const SpannerState state = builder.state();
         inf.phase = checkpointPhase(state);
-        ++inf.writes;
-        inf.writtenAt = unixSeconds();
         return writeCheckpointFile(opt.out, builder.roadmap(), meta, inf, state);
     }
 
-    void reportCheckpoint(double seconds, double bytesEstimate, const std::string &status, bool background)
+    /// After the full checkpoint `inf` of the builder's state now: the log that follows it (none
+    /// when incremental checkpoints are off or `last`), and the builder's mark.
+    Status followFull(const CheckpointInfo &inf, bool last)
     {
-        lastWriteSeconds = seconds;
-        lastWriteBytes = bytesEstimate;
+        log.reset();
+        logPending = false;
+        builder.endDelta();
+        std::error_code ec;
+        if (last || !(opt.logFraction > 0))
+        {
+            std::filesystem::remove(logPath(), ec);  // stale now: it follows an older checkpoint
+            return Status::ok();
+        }
+        if (const Status st = createLog(inf); !st)
+            return st;
+        builder.beginDelta();
+        return Status::ok();
+    }
+
+    /// A new, empty log that follows the full checkpoint `inf` (replacing any log there).
+    Status createLog(const CheckpointInfo &inf)
+    {
+        CheckpointLogHeader h;
+        h.identity = info.buildHash;
+        h.dimension = static_cast<std::uint32_t>(builder.roadmap().dimension());
+        h.snapshotWrites = inf.writes;
+        h.snapshotWrittenAt = inf.writtenAt;
+        auto created = CheckpointLog::create(logPath(), h);
+        if (!created)
+            return created.status();
+        log = std::move(*created);
+        return Status::ok();
+    }
+
+    void report(double seconds, double bytes, const std::string &status, bool background, bool incremental)
+    {
         if (!hooks.onCheckpoint)
             return;
-        std::error_code ec;
-        const auto bytes = std::filesystem::file_size(opt.out, ec);
         CheckpointEvent e;
-        e.path = opt.out;
+        e.path = incremental ? logPath() : opt.out;
         e.phase = info.phase;
         e.status = status;
         e.writes = info.writes;
-        e.bytes = ec ? 0 : static_cast<std::uint64_t>(bytes);
+        e.bytes = static_cast<std::uint64_t>(bytes);
         e.seconds = seconds;
         e.background = background;
+        e.incremental = incremental;
         hooks.onCheckpoint(e);
     }
 
-    Status writeCheckpoint(const std::string &status)
+    /// A full checkpoint in this process; `last`: the build's end (no log follows it).
+    Status writeFullCheckpoint(const std::string &status, bool last)
     {
         const double t0 = monotonicSeconds();
-        const Status st = writeNow(status, info);
+        CheckpointInfo inf = nextInfo();
+        const Status st = writeFull(status, inf);
+        lastWrite = monotonicSeconds();
+        if (!st)
+            return st;
+        info = inf;
+        return fullWritten(lastWrite - t0, status, false, last);
+    }
+
+    /// Bookkeeping after a full checkpoint (info is its info), written `seconds` long.
+    Status fullWritten(double seconds, const std::string &status, bool background, bool last)
+    {
+        lastFullWrite = lastWrite;
+        lastFullSeconds = seconds;
+        lastFullBytes = currentBytes();
+        snapshotBytes = outBytes();
+        const Status follow = background ? Status::ok() : followFull(info, last);
+        markBytes = currentBytes();
+        report(seconds, snapshotBytes, status, background, false);
+        return follow;
+    }
+
+    /// An incremental checkpoint: what changed since the last one, appended to the log.
+    Status writeRecord(const std::string &status)
+    {
+        const double t0 = monotonicSeconds();
+        if (const Status st = syncSpool(); !st)
+            return st;
+        if (!log)
+        {
+            if (const Status st = createLog(logAfter); !st)
+                return st;
+            logPending = false;
+        }
+        CheckpointLogRecord rec;
+        rec.writes = info.writes + 1;
+        rec.writtenAt = unixSeconds();
+        rec.status = status;
+        rec.delta = builder.takeDelta();
+        rec.phase = checkpointPhase(rec.delta.now);
+        const std::uint64_t before = log->bytes();
+        const Status st = log->append(rec);
         lastWrite = monotonicSeconds();
         if (!st)
         {
-            --info.writes;
+            log.reset();  // the build stops: OUT and the records before this one are intact
             return st;
         }
-        reportCheckpoint(lastWrite - t0, currentBytes(), status, false);
-        return st;
+        info.writes = rec.writes;
+        info.writtenAt = rec.writtenAt;
+        info.phase = rec.phase;
+        lastRecordSeconds = lastWrite - t0;
+        lastRecordBytes = static_cast<double>(log->bytes() - before);
+        markBytes = currentBytes();
+        report(lastRecordSeconds, lastRecordBytes, status, false, true);
+        return Status::ok();
     }
 
-    // Periodic checkpoints are written by a forked child from its copy-on-write snapshot of the
-    // builder, so the build does not stall for the write (the tile pipeline would drain: +21 %
-    // wall time at a 30 s interval on a 1.6M-vertex build, docs/BENCHMARKS.md). The child uses no
-    // threads and reports through its exit code; at most one is in flight, and it is reaped
-    // before any other write.
+    /// Whether the next periodic checkpoint is a log record: a log follows the last full
+    /// checkpoint and is below its fold point, or folding now would spend more than maxOverhead
+    /// of the time since the last full checkpoint.
+    /// A record can follow: a log (or one to start) and the builder's delta from its last checkpoint.
+    bool canAppend() const { return (log || logPending) && builder.recordingDelta(); }
+
+    bool nextIsRecord() const
+    {
+        if (!canAppend())
+            return false;
+        if (logPending)
+            return true;
+        if (static_cast<double>(log->bytes()) < opt.logFraction * snapshotBytes)
+            return true;
+        const double fullSeconds = predictWriteSeconds(currentBytes(), lastFullBytes, lastFullSeconds);
+        return opt.maxOverhead > 0 && monotonicSeconds() - lastFullWrite < fullSeconds / opt.maxOverhead;
+    }
+
+    // Periodic full checkpoints can be written by a forked child from its copy-on-write snapshot
+    // of the builder, so the build does not stall for the write (the tile pipeline would drain:
+    // +21 % wall time at a 30 s interval on a 1.6M-vertex build, docs/BENCHMARKS.md). The child
+    // uses no threads and reports through its exit code; at most one is in flight, and it is
+    // reaped before any other write. The builder's mark is set at the fork, and the log that
+    // follows the child's checkpoint is started when the child has written it.
     void reapWriter(bool block)
     {
         if (writer < 0)
@@ -233,28 +440,33 @@ struct CheckpointedBuild::Impl
             return;  // still writing
         writer = -1;
         if (r > 0 && WIFEXITED(status) && WEXITSTATUS(status) == kCheckpointWriterStopped)
-            return;  // stopped by a signal with the build: nothing written, the build writes its own
+            return;  // stopped by a signal with the build: nothing written, the build writes a full one
         if (r < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
         {
             writeError = Status::error(opt.out, "file", "the checkpoint write failed (see above)");
             return;
         }
-        ++info.writes;
-        reportCheckpoint(monotonicSeconds() - writerStart, writerBytes, "in progress", true);
+        info = forked;
+        info.phase = runningPhase();
+        const double seconds = monotonicSeconds() - writerStart;
+        writeError = fullWritten(seconds, "in progress", true, false);
+        if (writeError.isOk() && opt.logFraction > 0)
+            writeError = createLog(forked);  // the builder was marked at the fork: records start from the child's state
     }
 
     Status startWriter()
     {
         const pid_t parent = ::getpid();
+        forked = nextInfo();
         const pid_t pid = ::fork();
         if (pid < 0)
-            return writeCheckpoint("in progress");  // no fork: write here
+            return writeFullCheckpoint("in progress", false);  // no fork: write here
         if (pid == 0)
         {
             if (hooks.inWriterChild && !hooks.inWriterChild(static_cast<int>(parent)))
                 ::_exit(1);
-            CheckpointInfo mine = info;
-            const Status st = writeNow("in progress", mine);
+            CheckpointInfo mine = forked;
+            const Status st = writeFull("in progress", mine);
             if (!st)
             {
                 const std::string line = "bolt: error: " + st.toString() + "\n";
@@ -264,8 +476,14 @@ struct CheckpointedBuild::Impl
         }
         writer = pid;
         writerStart = monotonicSeconds();
-        writerBytes = currentBytes();
-        info.phase = runningPhase();
+        // The log of the last checkpoint ends here; the delta from the child's state starts here.
+        log.reset();
+        logPending = false;
+        if (opt.logFraction > 0)
+            builder.beginDelta();
+        else
+            builder.endDelta();
+        markBytes = currentBytes();
         return Status::ok();
     }
 
@@ -282,16 +500,20 @@ struct CheckpointedBuild::Impl
             stopped = true;
             return true;
         }
-        const double delay = checkpointDelay(
-            opt.interval, predictWriteSeconds(currentBytes(), lastWriteBytes, lastWriteSeconds), opt.maxOverhead);
-        if (opt.interval > 0 && writer < 0 && monotonicSeconds() - lastWrite >= delay)
-        {
-            lastWrite = monotonicSeconds();
-            writeError = opt.backgroundWrites ? startWriter() : writeCheckpoint("in progress");
-            if (!writeError)
-                return true;
-        }
-        return false;
+        if (!(opt.interval > 0) || writer >= 0)
+            return false;
+        const bool record = nextIsRecord();
+        const double predicted =
+            record ? predictWriteSeconds(std::max(0.0, currentBytes() - markBytes), lastRecordBytes, lastRecordSeconds)
+                   : predictWriteSeconds(currentBytes(), lastFullBytes, lastFullSeconds);
+        if (monotonicSeconds() - lastWrite < checkpointDelay(opt.interval, predicted, opt.maxOverhead))
+            return false;
+        lastWrite = monotonicSeconds();
+        if (record)
+            writeError = writeRecord("in progress");
+        else
+            writeError = opt.backgroundWrites ? startWriter() : writeFullCheckpoint("in progress", false);
+        return !writeError;
     }
 
     /// The two phases, from wherever the builder is.
@@ -305,7 +527,7 @@ struct CheckpointedBuild::Impl
         {
             reapWriter(true);
             if (writeError.isOk() && !wasLatticeDone && builder.stats().tilesDone > 0)
-                writeError = writeCheckpoint("in progress");  // end of the tile phase
+                writeError = writeFullCheckpoint("in progress", false);  // end of the tile phase
             if (writeError.isOk())
             {
                 dropSpoolIfMerged();  // that checkpoint holds the merged roadmap
@@ -318,7 +540,9 @@ struct CheckpointedBuild::Impl
 
     std::string intactNote() const
     {
-        return info.writes ? "the last checkpoint " + opt.out + " is intact" : "no checkpoint was written";
+        if (!info.writes)
+            return "no checkpoint was written";
+        return "the last checkpoint " + opt.out + (log ? " (with " + logPath() + ")" : std::string()) + " is intact";
     }
 
     BuildReport run()
@@ -328,6 +552,7 @@ struct CheckpointedBuild::Impl
         info.maxFailures = opt.maxFailures;
         info.coverageFailures = opt.coverageFailures;
         removeStaleTempFiles(opt.out);
+        removeStaleTempFiles(logPath());
         ResumeEvent resumed;
         bool didResume = false;
         if (Status st = resume(resumed, didResume); !st)
@@ -337,20 +562,39 @@ struct CheckpointedBuild::Impl
         if (didResume && hooks.onResume)
             hooks.onResume(resumed);
         const std::uint64_t samplesBefore = builder.stats().samples, tilesBefore = builder.stats().tilesDone;
-        lastWrite = monotonicSeconds();
+        lastWrite = lastFullWrite = monotonicSeconds();
         work();
         r.stats = builder.stats();
         if (!writeError)
             return fail(r, Status::error(writeError.file(), writeError.field(),
                                          writeError.message() + "; the build stopped, " + intactNote()));
-        const bool unchanged = r.stats.samples == samplesBefore && r.stats.tilesDone == tilesBefore && info.writes > 0;
-        if (!unchanged || r.stats.status == BuildStatus::Interrupted)
-            if (const Status w = writeCheckpoint(buildStatusName(r.stats.status)); !w)
+        // Unchanged: nothing was done since the resume and OUT alone holds the state (records in
+        // the log must be folded into the roadmap file).
+        const bool unchanged = r.stats.samples == samplesBefore && r.stats.tilesDone == tilesBefore &&
+                               info.writes > 0 && !(log && log->records() > 0);
+        const bool interrupted = r.stats.status == BuildStatus::Interrupted;
+        if (!unchanged || interrupted)
+        {
+            // A stop appends to the log when there is one (its time does not grow with the
+            // roadmap); the end of the build is a full checkpoint, the documented roadmap file.
+            const std::string status = buildStatusName(r.stats.status);
+            const Status w =
+                interrupted && canAppend() ? writeRecord(status) : writeFullCheckpoint(status, !interrupted);
+            if (!w)
                 return fail(r, Status::error(w.file(), w.field(), w.message() + "; " + intactNote()));
+        }
+        else if (!interrupted && log)
+        {
+            // Already done: OUT holds the end; an empty log is of no use.
+            log.reset();
+            std::error_code ec;
+            std::filesystem::remove(logPath(), ec);
+        }
         dropSpoolIfMerged();
         r.writes = info.writes;
-        r.contentHash = roadmapContentHash(builder.roadmap());
-        if (r.stats.status == BuildStatus::Interrupted)
+        if (!interrupted)  // a stop stays bounded by what changed: the hash is a pass over the whole roadmap
+            r.contentHash = roadmapContentHash(builder.roadmap());
+        if (interrupted)
             r.outcome = BuildReport::Outcome::Interrupted;
         else
             r.outcome = unchanged ? BuildReport::Outcome::AlreadyDone : BuildReport::Outcome::Finished;

@@ -26,6 +26,7 @@
 #include "bolt/spanner/builder.hpp"
 #include "bolt/checkpoint/checkpointed_build.hpp"
 #include "bolt/storage/checkpoint_file.hpp"
+#include "bolt/storage/checkpoint_log.hpp"
 #include "bolt/storage/roadmap_file.hpp"
 #include "bolt/util/atomic_file.hpp"
 #include "bolt/util/clock.hpp"
@@ -250,6 +251,7 @@ CheckpointedBuildOptions buildOptions(const BuildCommand &c, const Built &b)
     o.interval = c.checkpointInterval ? *c.checkpointInterval : b.job.run.checkpointInterval;
     o.maxOverhead = c.checkpointMaxOverhead ? *c.checkpointMaxOverhead : b.job.run.checkpointMaxOverhead;
     o.backgroundWrites = c.backgroundWrites;
+    o.logFraction = b.job.run.checkpointLogFraction;
     o.spoolTiles = b.job.run.spoolTiles;
     return o;
 }
@@ -277,29 +279,40 @@ CheckpointedBuildHooks buildHooks(const Built &b, ProgressReporter &progress, co
     {
         char secs[96];
         std::snprintf(secs, sizeof secs, "read %.2f s, restored %.2f s", e.readSeconds, e.restoreSeconds);
+        std::string logNote;
+        if (e.logRecords > 0 || e.logTornBytes > 0)
+            logNote = ", " + std::to_string(e.logRecords) + " incremental checkpoints replayed" +
+                      (e.logTornBytes > 0 ? " (a torn last one of " + std::to_string(e.logTornBytes) +
+                                                " bytes dropped: its work is done again)"
+                                          : std::string());
         progress.event({{"event", "resume"},
                         {"path", e.path},
                         {"phase", e.phase},
                         {"tiles_done", e.tilesDone},
                         {"samples", e.samples},
                         {"vertices", e.vertices},
+                        {"log_records", e.logRecords},
+                        {"log_torn_bytes", e.logTornBytes},
                         {"read_s", e.readSeconds},
                         {"restore_s", e.restoreSeconds}},
                        "bolt: resuming " + e.path + " (" + e.phase + ", " + std::to_string(e.tilesDone) + " tiles, " +
                            std::to_string(e.samples) + " samples, " + std::to_string(e.vertices) + " vertices; " +
-                           secs + ")",
+                           secs + logNote + ")",
                        true);
     };
     h.onCheckpoint = [&progress](const CheckpointEvent &e)
     {
         char human[192];
-        std::snprintf(human, sizeof human, "bolt: checkpoint %llu written to %s%s (%.2f s, %.1f MB)",
-                      static_cast<unsigned long long>(e.writes), e.path.c_str(),
-                      e.background ? " in the background" : "", e.seconds, static_cast<double>(e.bytes) / 1e6);
+        std::snprintf(human, sizeof human, "bolt: checkpoint %llu %s %s%s (%.2f s, %.1f MB)",
+                      static_cast<unsigned long long>(e.writes), e.incremental ? "appended to" : "written to",
+                      e.path.c_str(), e.background ? " in the background" : "", e.seconds,
+                      static_cast<double>(e.bytes) / 1e6);
         nlohmann::json j{{"event", "checkpoint"}, {"path", e.path},   {"writes", e.writes}, {"seconds", e.seconds},
                          {"bytes", e.bytes},      {"phase", e.phase}, {"status", e.status}};
         if (e.background)
             j["background"] = true;
+        if (e.incremental)
+            j["incremental"] = true;
         progress.event(j, human);
     };
     h.inWriterChild = [&lock](int parent)
@@ -378,7 +391,9 @@ int leadBuild(const BuildCommand &c, Ranks &ranks, std::ostream &out, std::ostre
         else if (!signals.requested() && builder.clusterStopRequested())
             why = "stopped: a worker rank got a stop signal";
         err << "bolt: " << why << " after " << r.stats.tilesDone << " tiles and " << r.stats.samples
-            << " samples; checkpoint " << c.out << " written: run the same command to resume\n";
+            << " samples; checkpoint " << c.out
+            << (std::filesystem::exists(checkpointLogPath(c.out)) ? " with " + checkpointLogPath(c.out) : std::string())
+            << " written: run the same command to resume\n";
         return kExitInterrupted;
     }
     if (r.outcome == BuildReport::Outcome::AlreadyDone)
@@ -455,6 +470,7 @@ int runStatus(const std::string &file, bool json, std::ostream &out, std::ostrea
             j["tiles_done"] = st.tilesDone;
             j["tiles_total"] = st.tilesTotal;
             j["spooled_tiles"] = s->spooledTiles;
+            j["log_records"] = s->logRecords;
             j["samples"] = st.samples;
             j["failures"] = st.consecutiveFailures;
             j["max_failures"] = s->info.maxFailures;
@@ -480,6 +496,10 @@ int runStatus(const std::string &file, bool json, std::ostream &out, std::ostrea
         out << "  build time " << formatDuration(st.latticeSeconds + st.samplingSeconds) << " (tiles "
             << formatDuration(st.latticeSeconds) << ", sampling " << formatDuration(st.samplingSeconds)
             << "); checkpoint " << s->info.writes << " written " << when << "\n";
+        if (s->logRecords > 0)
+            out << "  checkpoint log " << checkpointLogPath(file) << ": the last " << s->logRecords
+                << " checkpoints (incremental; resuming replays them, roadmap readers see the file's own "
+                << s->info.writes - s->logRecords << ")\n";
     }
     return kExitOk;
 }

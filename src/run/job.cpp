@@ -350,7 +350,7 @@ Result<Job> parseJob(const std::string &text, const std::string &path)
         if (top.has("checkpoint"))
         {
             const Reader c = top.sub("checkpoint");
-            c.allow({"interval", "max_overhead"});
+            c.allow({"interval", "max_overhead", "log_fraction"});
             job.run.checkpointInterval = c.get<double>("interval", job.run.checkpointInterval, "a number of seconds");
             if (!(job.run.checkpointInterval >= 0) || !std::isfinite(job.run.checkpointInterval))
                 throw JobError{"checkpoint.interval", "must be a number of seconds >= 0"};
@@ -358,6 +358,10 @@ Result<Job> parseJob(const std::string &text, const std::string &path)
                 c.get<double>("max_overhead", job.run.checkpointMaxOverhead, "a fraction of build time");
             if (!(job.run.checkpointMaxOverhead > 0 && job.run.checkpointMaxOverhead <= 1))
                 throw JobError{"checkpoint.max_overhead", "must be in (0, 1]"};
+            job.run.checkpointLogFraction =
+                c.get<double>("log_fraction", job.run.checkpointLogFraction, "a fraction of the checkpoint's size");
+            if (!(job.run.checkpointLogFraction >= 0 && job.run.checkpointLogFraction <= 10))
+                throw JobError{"checkpoint.log_fraction", "must be in [0, 10] (0: every checkpoint is a full one)"};
         }
         if (top.has("progress"))
         {

@@ -16,6 +16,7 @@
 #include "bolt/util/rng.hpp"
 #include "internal/cluster_link.hpp"
 #include "internal/memo.hpp"
+#include "internal/pair_key.hpp"
 
 namespace bolt
 {
@@ -23,21 +24,9 @@ namespace
 {
 constexpr unsigned kSampleTries = 10000;  // draws for one valid uniform sample
 
-std::uint64_t pairKey(VertexId a, VertexId b)
-{
-    if (a > b)
-        std::swap(a, b);
-    return (static_cast<std::uint64_t>(a) << 32) | b;
-}
-VertexId keyFirst(std::uint64_t k)
-{
-    return static_cast<VertexId>(k >> 32);
-}
-VertexId keySecond(std::uint64_t k)
-{
-    return static_cast<VertexId>(k & 0xffffffffu);
-}
-
+using detail::keyFirst;
+using detail::keySecond;
+using detail::pairKey;
 }  // namespace
 
 SpannerBuilder::SpannerBuilder(const CSpace &space, SpannerParams params)
@@ -76,6 +65,8 @@ const InterfaceData *SpannerBuilder::interfaceData(VertexId v, VertexId r, Verte
 
 InterfaceData &SpannerBuilder::data(VertexId v, VertexId r, VertexId rp)
 {
+    if (tracking_)
+        markInterfaceChanged(v);
     if (!iface_[v])
         iface_[v] = std::make_unique<InterfaceTable>();
     return (*iface_[v])[pairKey(r, rp)];
@@ -149,22 +140,25 @@ SpannerState SpannerBuilder::state() const
     s.complete = complete_;
     s.nextSample = nextSample_;
     for (VertexId v = 0; v < iface_.size(); ++v)
-    {
-        if (!iface_[v])
-            continue;
-        const std::size_t first = s.interfaces.size();
-        for (const auto &[key, d] : *iface_[v])
-            s.interfaces.push_back({v, keyFirst(key), keySecond(key), d});
-        std::sort(s.interfaces.begin() + static_cast<long>(first), s.interfaces.end(),
-                  [](const InterfaceRecord &a, const InterfaceRecord &b)
-                  { return a.r < b.r || (a.r == b.r && a.rp < b.rp); });
-    }
+        appendInterfaceRecords(v, s.interfaces);
     s.bridged.assign(bridged_.begin(), bridged_.end());
     std::sort(s.bridged.begin(), s.bridged.end());
     s.latticeIds.assign(latticeIds_.begin(), latticeIds_.end());
     std::sort(s.latticeIds.begin(), s.latticeIds.end());
     s.spooledTiles = spooledTiles_;
     return s;
+}
+
+void SpannerBuilder::appendInterfaceRecords(VertexId v, std::vector<InterfaceRecord> &out) const
+{
+    if (!iface_[v])
+        return;
+    const std::size_t first = out.size();
+    for (const auto &[key, d] : *iface_[v])
+        out.push_back({v, keyFirst(key), keySecond(key), d});
+    std::sort(out.begin() + static_cast<long>(first), out.end(),
+              [](const InterfaceRecord &a, const InterfaceRecord &b)
+              { return a.r < b.r || (a.r == b.r && a.rp < b.rp); });
 }
 
 void SpannerBuilder::restore(Roadmap g, SpannerState s)
@@ -253,7 +247,8 @@ void SpannerBuilder::mergeTile(const TileResult &tile, bool count)
         iface_.emplace_back();
         if (!params_.switches.latticeEdges)
             continue;
-        latticeIds_.emplace(lin, v);
+        if (latticeIds_.emplace(lin, v).second && tracking_)
+            tracking_->latticeIdsAdded.emplace_back(lin, v);
         const std::uint32_t mask = tile.lowerEdges[k];
         for (std::size_t a = 0; a < d; ++a)
             if (mask & (std::uint32_t(1) << a))
@@ -261,7 +256,7 @@ void SpannerBuilder::mergeTile(const TileResult &tile, bool count)
                 auto it = latticeIds_.find(lin - lat.strides()[a]);
                 if (it == latticeIds_.end())
                     throw std::logic_error("mergeTile: an edge's lower end was not merged (tiles out of order)");
-                if (!g_.addEdge(it->second, v))
+                if (!linkEdge(it->second, v))
                     throw std::logic_error("mergeTile: a lattice edge came twice");
             }
     }
@@ -341,7 +336,9 @@ Status SpannerBuilder::runLattice(const std::function<bool()> &shouldStop)
         // Every tile is in: merge them, in tile order, as the direct path would have (not
         // interruptible: a stop request waits for the end of the merge).
         // A tile that cannot be read back leaves the roadmap half merged: the build must stop
-        // without writing it (its last checkpoint and the spool are as they were).
+        // without writing it (its last checkpoint and the spool are as they were). No delta is
+        // recorded through the merge: the checkpoint after it is a full one.
+        endDelta();
         for (std::uint64_t t = 0; t < spooledTiles_; ++t)
         {
             Result<TileResult> tile = spool_->read(t);
@@ -354,6 +351,11 @@ Status SpannerBuilder::runLattice(const std::function<bool()> &shouldStop)
     }
     latticeDone_ = true;
     latticeIds_ = {};
+    if (tracking_)
+    {
+        tracking_->latticeIdsCleared = true;
+        tracking_->latticeIdsAdded.clear();
+    }
     if (stopAsked)  // after the last tile: the phase is done, but the build stops before sampling
         stats_.status = BuildStatus::Interrupted;
     return Status::ok();
@@ -942,7 +944,8 @@ bool SpannerBuilder::addQualityPath(VertexId v, VertexId r, VertexId rp, const I
         prior = next;
     }
     linkEdge(prior, rp);
-    bridged_.insert(pairKey(r, rp));
+    if (bridged_.insert(pairKey(r, rp)).second && tracking_)
+        tracking_->bridged.push_back({pairKey(r, rp), true});
     return true;
 }
 
@@ -981,7 +984,8 @@ void SpannerBuilder::clearEdgesNear(VertexId q)
         if (g_.shortestPath(u, w, derived_.stretch * len * (1.0 + 1e-9)).found)
         {
             ++stats_.clearedEdges;
-            bridged_.erase(pairKey(u, w));
+            if (bridged_.erase(pairKey(u, w)) && tracking_)
+                tracking_->bridged.push_back({pairKey(u, w), false});
         }
         else
             linkEdge(u, w);
@@ -991,6 +995,11 @@ void SpannerBuilder::clearEdgesNear(VertexId q)
 void SpannerBuilder::abandonInterfaceData(const double *q)
 {
     for (const auto &nb : nn_.withinRadius(g_, q, derived_.delta))
-        iface_[nb.id].reset();
+        if (iface_[nb.id])
+        {
+            if (tracking_)
+                markInterfaceChanged(nb.id);
+            iface_[nb.id].reset();
+        }
 }
 }  // namespace bolt

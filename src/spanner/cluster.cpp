@@ -94,13 +94,19 @@ bool SpannerBuilder::linkEdge(VertexId a, VertexId b)
     const bool added = g_.addEdge(a, b);
     if (added && journaling_)
         journal_.push_back({a, b, 1});
+    if (added && tracking_)
+        recordEdgeChange(a, b, true);
     return added;
 }
 
 void SpannerBuilder::unlinkEdge(VertexId a, VertexId b)
 {
-    if (g_.removeEdgeKeepingComponents(a, b) && journaling_)
+    if (!g_.removeEdgeKeepingComponents(a, b))
+        return;
+    if (journaling_)
         journal_.push_back({a, b, 0});
+    if (tracking_)
+        recordEdgeChange(a, b, false);
 }
 
 bool SpannerBuilder::clusterOtherMessage(const PeerMessage &m)

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <filesystem>
 #include <numeric>
 
+#include "bolt/storage/checkpoint_log.hpp"
 #include "bolt/util/hash.hpp"
 #include "h5.hpp"
 #include "roadmap_group.hpp"
@@ -294,6 +296,46 @@ BuildStats statsOf(const Flat &f)
 }
 }  // namespace
 
+namespace
+{
+/// The summary of the last record of the log that follows the checkpoint `path`, if there is one.
+Result<CheckpointSummary> summarizeLog(const std::string &path, CheckpointSummary out)
+{
+    std::error_code ec;
+    const std::string logPath = checkpointLogPath(path);
+    if (!std::filesystem::exists(logPath, ec))
+        return out;
+    auto log = CheckpointLog::open(logPath);
+    if (!log)
+        return log.status();
+    const CheckpointLogHeader &h = (*log)->header();
+    if (h.identity != out.info.buildHash || h.snapshotWrites != out.info.writes ||
+        h.snapshotWrittenAt != out.info.writtenAt)
+        return out;  // stale: it follows an older checkpoint of this file
+    CheckpointLogRecord rec;
+    for (;;)
+    {
+        Result<bool> got = (*log)->next(rec);
+        if (!got)
+            return got.status();
+        if (!*got)
+            break;
+        out.info.writes = rec.writes;
+        out.info.writtenAt = rec.writtenAt;
+        out.info.phase = rec.phase;
+        out.stats = rec.delta.now.stats;
+        out.spooledTiles = rec.delta.now.spooledTiles;
+        out.meta.buildStatus = rec.status;
+        out.meta.samples = rec.delta.now.stats.samples;
+        out.meta.buildSeconds = rec.delta.now.stats.latticeSeconds + rec.delta.now.stats.samplingSeconds;
+        out.vertices = rec.delta.verticesAfter;
+        out.edges = rec.delta.edgesAfter;
+        ++out.logRecords;
+    }
+    return out;
+}
+}  // namespace
+
 std::string checkpointPhase(const SpannerState &s)
 {
     if (!s.latticeDone)
@@ -493,6 +535,6 @@ Result<CheckpointSummary> readCheckpointSummary(const std::string &path)
     if (readArray(grp.get(), "outcomes", H5T_NATIVE_UINT64, outcomes, why))
         for (std::size_t i = 0; i < std::min(kOutcomes, outcomes.size()); ++i)
             out.stats.outcomes[i] = outcomes[i];
-    return out;
+    return summarizeLog(path, out);
 }
 }  // namespace bolt

@@ -10,11 +10,16 @@
 #include <stdexcept>
 
 #include "bolt/util/hash.hpp"
+#include "raw_io.hpp"
 
 namespace bolt
 {
 namespace
 {
+using detail::errnoText;
+using detail::getRaw;
+using detail::readAll;
+using detail::writeAll;
 constexpr char kMagic[8] = {'B', 'O', 'L', 'T', 'T', 'S', 'P', 'L'};
 constexpr std::uint32_t kVersion = 1;
 constexpr std::uint32_t kRecordMagic = 0x454c4954;  // "TILE" little-endian
@@ -28,53 +33,11 @@ struct Header
     char identity[kIdentityBytes] = {};
 };
 
-std::string errnoText()
-{
-    return std::strerror(errno);
-}
-
-/// pwrite or pread of all `bytes` at `offset` (short transfers and EINTR retried); false on an
-/// error or end of file.
-template <typename Byte, typename Io>
-bool transferAll(Io io, int fd, Byte *p, std::size_t bytes, std::uint64_t offset)
-{
-    while (bytes > 0)
-    {
-        const ssize_t n = io(fd, p, bytes, static_cast<off_t>(offset));
-        if (n < 0 && errno == EINTR)
-            continue;
-        if (n <= 0)
-            return false;
-        p += n;
-        bytes -= static_cast<std::size_t>(n);
-        offset += static_cast<std::uint64_t>(n);
-    }
-    return true;
-}
-
-bool writeAll(int fd, const void *data, std::size_t bytes, std::uint64_t offset)
-{
-    return transferAll(::pwrite, fd, static_cast<const char *>(data), bytes, offset);
-}
-
-bool readAll(int fd, void *data, std::size_t bytes, std::uint64_t offset)
-{
-    return transferAll(::pread, fd, static_cast<char *>(data), bytes, offset);
-}
-
 template <typename T>
 void put(std::vector<char> &b, const T &v)
 {
     const auto *p = reinterpret_cast<const char *>(&v);
     b.insert(b.end(), p, p + sizeof(T));
-}
-
-template <typename T>
-T get(const char *p)
-{
-    T v;
-    std::memcpy(&v, p, sizeof(T));
-    return v;
 }
 
 std::uint64_t checksum(const char *data, std::size_t bytes)
@@ -142,14 +105,14 @@ Result<std::unique_ptr<TileSpoolFile>> TileSpoolFile::open(const std::string &pa
         return Status::error(path, "header", "missing or cut short: not a tile spool");
     if (std::memcmp(h, kMagic, 8) != 0)
         return Status::error(path, "header", "not a tile spool (no BOLTTSPL signature)");
-    if (get<std::uint64_t>(h + kHeaderBytes - 8) != checksum(h, kHeaderBytes - 8))
+    if (getRaw<std::uint64_t>(h + kHeaderBytes - 8) != checksum(h, kHeaderBytes - 8))
         return Status::error(path, "header", "checksum mismatch: the file is damaged");
-    if (get<std::uint32_t>(h + 8) != kVersion)
-        return Status::error(path, "header", "unsupported version " + std::to_string(get<std::uint32_t>(h + 8)));
-    if (get<std::uint32_t>(h + 12) != dimension)
+    if (getRaw<std::uint32_t>(h + 8) != kVersion)
+        return Status::error(path, "header", "unsupported version " + std::to_string(getRaw<std::uint32_t>(h + 8)));
+    if (getRaw<std::uint32_t>(h + 12) != dimension)
         return Status::error(
             path, "dimension",
-            std::to_string(get<std::uint32_t>(h + 12)) + " joints, the build has " + std::to_string(dimension));
+            std::to_string(getRaw<std::uint32_t>(h + 12)) + " joints, the build has " + std::to_string(dimension));
     const std::vector<char> expected = headerBytes(identity, dimension);
     if (std::memcmp(h + 16, expected.data() + 16, kIdentityBytes) != 0)
         return Status::error(path, "identity", "belongs to another build (this one is " + identity + ")");
@@ -163,13 +126,14 @@ Result<std::unique_ptr<TileSpoolFile>> TileSpoolFile::open(const std::string &pa
             return Status::error(path, field,
                                  "missing: the spool holds " + std::to_string(i) + " tiles, the checkpoint counts " +
                                      std::to_string(tiles));
-        const auto n = get<std::uint32_t>(head + 4);
+        const auto n = getRaw<std::uint32_t>(head + 4);
         const std::size_t bytes = recordBytes(n);
-        if (get<std::uint32_t>(head) != kRecordMagic || get<std::uint64_t>(head + 8) != i || at + bytes > fileSize)
+        if (getRaw<std::uint32_t>(head) != kRecordMagic || getRaw<std::uint64_t>(head + 8) != i ||
+            at + bytes > fileSize)
             return Status::error(path, field, "damaged or cut short (tile " + std::to_string(i) + " expected)");
         std::vector<char> rec(bytes);
         if (!readAll(fd, rec.data(), bytes, at) ||
-            get<std::uint64_t>(rec.data() + bytes - 8) != checksum(rec.data(), bytes - 8))
+            getRaw<std::uint64_t>(rec.data() + bytes - 8) != checksum(rec.data(), bytes - 8))
             return Status::error(path, field, "checksum mismatch: the record is damaged");
         s->offsets_.push_back(at);
         at += bytes;
@@ -219,16 +183,16 @@ Result<TileResult> TileSpoolFile::read(std::uint64_t i) const
     char head[kRecordHead];
     if (!readAll(fd_, head, kRecordHead, at))
         return Status::error(path_, "record " + std::to_string(i), "cannot read the tile back: " + errnoText());
-    const auto n = get<std::uint32_t>(head + 4);
+    const auto n = getRaw<std::uint32_t>(head + 4);
     const std::size_t bytes = recordBytes(n);
     std::vector<char> rec(bytes);
-    if (!readAll(fd_, rec.data(), bytes, at) || get<std::uint32_t>(rec.data()) != kRecordMagic ||
-        get<std::uint64_t>(rec.data() + bytes - 8) != checksum(rec.data(), bytes - 8))
+    if (!readAll(fd_, rec.data(), bytes, at) || getRaw<std::uint32_t>(rec.data()) != kRecordMagic ||
+        getRaw<std::uint64_t>(rec.data() + bytes - 8) != checksum(rec.data(), bytes - 8))
         return Status::error(path_, "record " + std::to_string(i), "damaged (checksum mismatch)");
     TileResult t;
-    t.tile = get<std::uint64_t>(rec.data() + 8);
-    t.pointsChecked = get<std::uint64_t>(rec.data() + 16);
-    t.motionsChecked = get<std::uint64_t>(rec.data() + 24);
+    t.tile = getRaw<std::uint64_t>(rec.data() + 8);
+    t.pointsChecked = getRaw<std::uint64_t>(rec.data() + 16);
+    t.motionsChecked = getRaw<std::uint64_t>(rec.data() + 24);
     t.points.resize(n);
     t.lowerEdges.resize(n);
     if (n > 0)  // an empty tile's vectors have no storage: memcpy from or to null is undefined

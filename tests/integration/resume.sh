@@ -77,6 +77,33 @@ for sig in TERM USR1; do
     [ "$(hash_of "$f")" = "$REF" ] && ok || bad "SIG$sig: resumed roadmap differs"
 done
 echo "signal exit: last SIGTERM/SIGUSR1 took $dt s"
+# 2b. Incremental checkpoints: after the first full checkpoint, periodic checkpoints and the stop
+#     are records of FILE.log; bolt status reads them. A record torn by a kill -9 during its write
+#     (its last bytes never written) is dropped on resume, its work done again, and the build ends
+#     with the uninterrupted roadmap.
+f="$T/log.h5"
+"$BOLT" build "$JOB" --out "$f" --progress none >/dev/null 2>"$T/log.err" &
+pid=$!
+sleep 2.5
+kill -TERM $pid
+wait $pid
+rc=$?
+[ $rc -eq 75 ] && ok || bad "log: SIGTERM exit $rc, want 75: $(cat "$T/log.err")"
+recs=$("$BOLT" status "$f" --json | "$PY" -c 'import json,sys; j=json.load(sys.stdin); print(j["log_records"] if j["build_status"]=="interrupted" else -1)')
+[ "${recs:-0}" -ge 1 ] && ok || bad "log: status after the stop: log_records '$recs' (want >= 1, status interrupted)"
+"$BOLT" status "$f" | grep -q "checkpoint log $f.log: the last $recs checkpoints" && ok || bad "log: bolt status text: $("$BOLT" status "$f")"
+size=$(stat -c %s "$f.log")
+truncate -s $((size - 10)) "$f.log"
+"$BOLT" build "$JOB" --out "$f" --progress lines >/dev/null 2>"$T/log2.err" || bad "log: resume after a torn record failed: $(cat "$T/log2.err")"
+"$PY" - "$T/log2.err" "$recs" <<'PYEOF' && ok || bad "log: resume event: $(grep resume "$T/log2.err")"
+import json, sys
+ev = [json.loads(l) for l in open(sys.argv[1]) if l.startswith("{")]
+r = [e for e in ev if e["event"] == "resume"][0]
+assert r["log_records"] == int(sys.argv[2]) - 1 and r["log_torn_bytes"] > 0, r
+PYEOF
+[ "$(hash_of "$f")" = "$REF" ] && ok || bad "log: resumed after a torn record: hash $(hash_of "$f"), uninterrupted $REF"
+[ -e "$f.log" ] && bad "log: $f.log left after the build finished" || ok
+
 # A SIGTERM storm (a scheduler may send several) lasting until the process is gone: still exit
 # 75 with the checkpoint, not death by a later SIGTERM (tools/soak.sh found that).
 f="$T/storm.h5"

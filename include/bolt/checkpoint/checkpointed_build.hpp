@@ -57,6 +57,12 @@ struct CheckpointedBuildOptions
     /// +1.4 % writing in place, docs/BENCHMARKS.md). Phase-end, final and stop checkpoints are
     /// always written in process.
     bool backgroundWrites = false;
+    /// Incremental checkpoints (docs/FORMAT.md "Checkpoint log"): a periodic or stop checkpoint is
+    /// a record appended to OUT.log (what changed since the checkpoint before it) while the log is
+    /// smaller than this fraction of OUT; past it, the next periodic checkpoint is a full one
+    /// (folding the log into OUT), unless that would spend more than maxOverhead of the time since
+    /// the last full one. Phase-end and final checkpoints are always full. 0: every checkpoint is full.
+    double logFraction = 0.25;
     bool spoolTiles = false;  ///< a tile phase that has not begun goes through OUT.tiles
 };
 
@@ -65,7 +71,9 @@ struct ResumeEvent
 {
     std::string path, phase;
     std::uint64_t tilesDone = 0, samples = 0, vertices = 0;
-    double readSeconds = 0, restoreSeconds = 0;
+    std::uint64_t logRecords = 0;                ///< incremental checkpoints replayed from OUT.log
+    std::uint64_t logTornBytes = 0;              ///< bytes of a torn last record dropped (a crash during its write)
+    double readSeconds = 0, restoreSeconds = 0;  ///< restore: the roadmap's index and the log's records
 };
 
 /// A checkpoint was written.
@@ -75,7 +83,8 @@ struct CheckpointEvent
     std::uint64_t writes = 0;  ///< this build's checkpoints so far, this one included
     std::uint64_t bytes = 0;
     double seconds = 0;
-    bool background = false;  ///< written by the forked child
+    bool background = false;   ///< written by the forked child
+    bool incremental = false;  ///< a record of OUT.log (bytes: the record's), not a full write of OUT
 };
 
 /// What a build goes on despite (the caller words it; `path` is the file it is about).
@@ -115,7 +124,9 @@ struct BuildReport
     Status error = Status::ok();
     BuildStats stats;
     std::uint64_t writes = 0;  ///< checkpoints of this build in the file (all runs)
-    std::string contentHash;   ///< of the roadmap written (Finished, AlreadyDone, Interrupted)
+    /// Of the roadmap written (Finished, AlreadyDone); empty for Interrupted, so that a stop's time
+    /// is that of its record, not a pass over the whole roadmap (2.7 s at 10^7 vertices).
+    std::string contentHash;
 };
 
 class CheckpointedBuild

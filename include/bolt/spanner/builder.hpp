@@ -119,6 +119,22 @@ public:
     /// fresh or the two do not fit together.
     void restore(Roadmap g, SpannerState s);
 
+    /// Incremental checkpoints (bolt/storage/checkpoint_log.hpp): from here on the builder records
+    /// what it changes (new vertices, edge changes in order, the vertices whose interface data
+    /// changed, bridged pairs, lattice ids), a few bytes per change. Call between units of work.
+    void beginDelta();
+    /// Stops recording and drops what was recorded.
+    void endDelta();
+    bool recordingDelta() const { return tracking_ != nullptr; }
+    /// What changed since beginDelta or the last takeDelta, and a new mark here (recording goes on).
+    /// Applied to the state at the mark (applyDelta), it gives the state now. Call between units
+    /// of work.
+    SpannerDelta takeDelta();
+    /// Replays a delta taken from this build at the state this builder is in now (after restore
+    /// and the deltas before it). Throws std::invalid_argument when it does not fit (the builder
+    /// must then be discarded).
+    void applyDelta(SpannerDelta delta);
+
     /// A build over ranks (bolt/spanner/cluster.hpp), set on rank 0 before it runs (not owned;
     /// must outlive the builder's calls); the other ranks call serve(). Null: this process alone.
     void setCluster(Peers *peers, ClusterOptions options);
@@ -280,6 +296,31 @@ private:
         VertexId a, b;
         std::uint8_t added;
     };
+    struct DeltaTracking
+    {
+        std::uint64_t firstVertex = 0;
+        /// While every edge change since the mark is an addition whose larger end is a new vertex,
+        /// in the order of that end (the tile phase, a coverage vertex and its edges), or a removal
+        /// of such an edge (it leaves no trace: the rest keep their order), nothing is stored: the
+        /// changes are the new vertices' neighbour lists (derivedEdges). The first change that is
+        /// not turns the list explicit.
+        bool compact = true;
+        VertexId compactHi = 0;
+        std::vector<SpannerDelta::EdgeChange> edges;  ///< explicit changes (compact false)
+        std::vector<VertexId> interfaceVertices;      ///< changed since the mark, in the order first changed
+        std::vector<bool> interfaceChanged;           ///< per vertex: in interfaceVertices
+        std::vector<SpannerDelta::BridgedChange> bridged;
+        bool latticeIdsCleared = false;
+        std::vector<std::pair<std::uint64_t, VertexId>> latticeIdsAdded;
+    };
+    std::unique_ptr<DeltaTracking> tracking_;  ///< null: no delta recorded
+    void markInterfaceChanged(VertexId v);
+    /// v's interface records, sorted by (r, r'), appended to out (as a checkpoint stores them).
+    void appendInterfaceRecords(VertexId v, std::vector<InterfaceRecord> &out) const;
+    void recordEdgeChange(VertexId a, VertexId b, bool added);
+    /// The compact form's changes: for each new vertex v in order, an addition (w, v) per neighbour
+    /// w < v in v's order; `skip` (a, b) left out (an edge just added out of that order).
+    std::vector<SpannerDelta::EdgeChange> derivedEdges(VertexId skipA, VertexId skipB) const;
     bool journaling_ = false;
     std::vector<EdgeChange> journal_;  ///< edge changes since the last delta
     std::size_t replicaVertices_ = 0;  ///< vertices the workers' replicas hold

@@ -110,6 +110,41 @@ struct SpannerState
     std::uint64_t spooledTiles = 0;
 };
 
+/// What a build changed since a mark (SpannerBuilder::beginDelta): with the state it was marked
+/// at, enough to rebuild the state now (SpannerBuilder::applyDelta). An incremental checkpoint
+/// (bolt/storage/checkpoint_log.hpp) stores one per record, so that its size follows the growth
+/// since the last checkpoint, not the roadmap.
+struct SpannerDelta
+{
+    /// The scalar state now: stats, switches, next sample, spooled tiles (its interfaces,
+    /// bridged and latticeIds stay empty: the changes to them are below).
+    SpannerState now;
+    std::uint64_t firstVertex = 0;  ///< vertices at the mark; the new ones follow
+    std::vector<double> coords;     ///< the new vertices' coordinates, d per vertex
+    std::vector<VertexType> types;  ///< and their types
+    struct EdgeChange
+    {
+        VertexId a = 0, b = 0;
+        bool added = false;  ///< false: removed
+    };
+    /// Every edge added or removed, in order (an edge removed and put back moves to the end of
+    /// its ends' neighbour lists, which a search's tie-breaking sees: the order is kept).
+    std::vector<EdgeChange> edges;
+    /// Vertices whose interface data changed, sorted: each one's table is replaced by its
+    /// records in `interfaces` (none: the table is now empty).
+    std::vector<VertexId> interfaceVertices;
+    std::vector<InterfaceRecord> interfaces;  ///< sorted by (v, r, rp)
+    struct BridgedChange
+    {
+        std::uint64_t key = 0;  ///< (r << 32) | r'
+        bool added = false;
+    };
+    std::vector<BridgedChange> bridged;  ///< in order
+    bool latticeIdsCleared = false;      ///< the tile phase ended: the lattice ids are dropped
+    std::vector<std::pair<std::uint64_t, VertexId>> latticeIdsAdded;  ///< in order (none once cleared)
+    std::uint64_t verticesAfter = 0, edgesAfter = 0;                  ///< the roadmap's size now (a check)
+};
+
 inline const char *sampleOutcomeName(SampleOutcome o)
 {
     switch (o)

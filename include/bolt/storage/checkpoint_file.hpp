@@ -45,7 +45,9 @@ Status writeCheckpointFile(const std::string &path, const Roadmap &g, const Road
 /// ranges, format versions). Errors name the file and the dataset or attribute.
 Result<Checkpoint> readCheckpointFile(const std::string &path);
 
-/// Attributes only (fast, for `bolt status`): nothing large is read and nothing is verified.
+/// Attributes only (fast, for `bolt status`): nothing large is read from the file and nothing is
+/// verified. When the checkpoint log OUT.log follows it, the summary is of its last record (the
+/// log is read and its records verified).
 struct CheckpointSummary
 {
     RoadmapMetadata meta;
@@ -54,6 +56,7 @@ struct CheckpointSummary
     CheckpointInfo info;
     BuildStats stats;
     std::uint64_t spooledTiles = 0;  ///< SpannerState::spooledTiles (in FILE.tiles, not /roadmap)
+    std::uint64_t logRecords = 0;    ///< incremental checkpoints in FILE.log after the file's own
 };
 Result<CheckpointSummary> readCheckpointSummary(const std::string &path);
 }  // namespace bolt

@@ -321,3 +321,193 @@ TEST(Resume, TimeBudgetIsEachRunsWallClockAndTheTotalAddsUp)
     EXPECT_EQ(d.build().status, BuildStatus::BudgetReached);
     EXPECT_LE(d.stats().samples, b.stats().samples + 64);
 }
+
+namespace
+{
+void expectSameState(const SpannerBuilder &a, const SpannerBuilder &b, const std::string &where)
+{
+    EXPECT_EQ(roadmapContentHash(a.roadmap()), roadmapContentHash(b.roadmap())) << where;
+    const SpannerState s = a.state(), t = b.state();
+    ASSERT_EQ(s.interfaces.size(), t.interfaces.size()) << where;
+    for (std::size_t i = 0; i < s.interfaces.size(); ++i)
+    {
+        const InterfaceRecord &x = s.interfaces[i], &y = t.interfaces[i];
+        EXPECT_TRUE(x.v == y.v && x.r == y.r && x.rp == y.rp && x.data.hasA == y.data.hasA &&
+                    x.data.hasB == y.data.hasB && x.data.d == y.data.d && x.data.values == y.data.values)
+            << where << ", interface record " << i;
+    }
+    EXPECT_EQ(s.bridged, t.bridged) << where;
+    EXPECT_EQ(s.latticeIds, t.latticeIds) << where;
+    EXPECT_EQ(s.nextSample, t.nextSample) << where;
+    EXPECT_EQ(s.stats.samples, t.stats.samples) << where;
+    EXPECT_EQ(s.stats.tilesDone, t.stats.tilesDone) << where;
+    EXPECT_EQ(s.stats.outcomes, t.stats.outcomes) << where;
+    EXPECT_EQ(s.latticeDone, t.latticeDone) << where;
+    EXPECT_EQ(s.qualityOn, t.qualityOn) << where;
+    EXPECT_EQ(s.complete, t.complete) << where;
+}
+}  // namespace
+
+TEST(Resume, DeltasReplayedOnTheFirstStateGiveEveryLaterState)
+{
+    // The incremental checkpoint's half in memory: one full state, then a delta per stop; a
+    // fresh builder restored from the full state with the deltas replayed is the builder that
+    // took them (and the build continued from the replayed one ends with the uninterrupted
+    // roadmap, so nothing a decision reads was lost: neighbour order, components, interface data).
+    TbbExecutor two(2);
+    for (int variant = 0; variant < 3; ++variant)
+    {
+        auto space = paperSpace(2, 2);  // level 2: quality paths bridge pairs (level 3 has none)
+        const Algorithm a = variant == 2 ? Algorithm::Spars2 : Algorithm::Bolt;
+        SpannerParams p = paramsFor(a);
+        p.switches.latticeEdges = variant == 1;  // lattice ids in the deltas of the tile phase
+        if (variant == 1)
+            p.tileSize = {2};
+        const Executor *ex = variant == 1 ? &two : nullptr;
+        SpannerBuilder whole(*space, p);
+        whole.setExecutor(ex);
+        whole.build();
+        const std::string want = roadmapContentHash(whole.roadmap());
+
+        SpannerBuilder first(*space, p);
+        first.setExecutor(ex);
+        unsigned calls = 0;
+        ASSERT_EQ(first.build([&] { return ++calls >= 3; }).status, BuildStatus::Interrupted);
+        const Roadmap snapshot = replay(first.roadmap());
+        const SpannerState snapshotState = first.state();
+        auto restored = [&]
+        {
+            auto b = std::make_unique<SpannerBuilder>(*space, p);
+            b->setExecutor(ex);
+            b->restore(replay(snapshot), snapshotState);
+            return b;
+        };
+        std::vector<SpannerDelta> deltas;
+        std::unique_ptr<SpannerBuilder> cur = restored();
+        cur->beginDelta();
+        bool sawInterface = false, sawBridged = false, sawLatticeIds = false, sawRemoval = false;
+        while (true)
+        {
+            calls = 0;
+            if (cur->build([&] { return ++calls >= (cur->latticeDone() ? 9u : 2u); }).status !=
+                BuildStatus::Interrupted)
+                break;
+            deltas.push_back(cur->takeDelta());
+            const SpannerDelta &d = deltas.back();
+            sawInterface |= !d.interfaceVertices.empty();
+            sawBridged |= !d.bridged.empty();
+            sawLatticeIds |= !d.latticeIdsAdded.empty();
+            for (const auto &e : d.edges)
+                sawRemoval |= !e.added;
+            auto next = restored();
+            for (const SpannerDelta &x : deltas)
+                next->applyDelta(x);
+            expectSameState(*cur, *next,
+                            algorithmName(a) + std::string(" after delta ") + std::to_string(deltas.size()));
+            next->beginDelta();
+            cur = std::move(next);  // go on from the replayed builder
+        }
+        EXPECT_GT(deltas.size(), 5u);
+        EXPECT_EQ(roadmapContentHash(cur->roadmap()), want) << algorithmName(a);
+        EXPECT_EQ(cur->stats().samples, whole.stats().samples);
+        if (a == Algorithm::Spars2)
+        {
+            EXPECT_TRUE(sawInterface);
+            EXPECT_TRUE(sawBridged);
+        }
+        if (variant == 1)
+        {
+            EXPECT_TRUE(sawLatticeIds);
+        }
+        if (variant == 0)
+        {
+            EXPECT_TRUE(sawRemoval);  // Bolt clears edges
+        }
+    }
+}
+
+TEST(Resume, ADeltaOnTheWrongStateIsRefused)
+{
+    auto space = paperSpace(3, 2);
+    SpannerParams p = paramsFor(Algorithm::Spars2);
+    SpannerBuilder b(*space, p);
+    unsigned calls = 0;
+    b.build([&] { return ++calls >= 3; });
+    b.beginDelta();
+    calls = 0;
+    b.build([&] { return ++calls >= 5; });
+    const SpannerDelta d = b.takeDelta();
+    ASSERT_GT(d.types.size(), 0u);
+    SpannerBuilder fresh(*space, p);  // not at the delta's first vertex
+    EXPECT_THROW(fresh.applyDelta(d), std::invalid_argument);
+    SpannerDelta bad = d;
+    bad.edgesAfter += 1;
+    SpannerBuilder c(*space, p);
+    c.restore(replay(b.roadmap()), b.state());
+    EXPECT_THROW(c.applyDelta(bad), std::invalid_argument);  // starts at the end state: vertex count differs
+    EXPECT_THROW(SpannerBuilder(*space, p).takeDelta(), std::logic_error);
+}
+
+TEST(Resume, ADeltaKeepsEveryNeighbourOrderInBothItsForms)
+{
+    // The tile phase's changes (edges from each new vertex to earlier ones) are not stored but
+    // read back from the new vertices' neighbour lists; the first change out of that order turns
+    // the list explicit. Either way the replay gives every vertex its neighbours in the same order.
+    auto space = paperSpace(3, 2);
+    SpannerParams p = paramsFor(Algorithm::Spars2);
+    auto orders = [](const Roadmap &g)
+    {
+        std::vector<std::vector<VertexId>> o;
+        for (VertexId v = 0; v < g.numVertices(); ++v)
+        {
+            const auto nb = g.neighbors(v);
+            o.emplace_back(nb.begin(), nb.end());
+        }
+        return o;
+    };
+    SpannerBuilder b(*space, p);
+    auto at = [&](double x, double y)
+    {
+        const double q[2] = {x, y};
+        return b.addVertex(q, VertexType::Coverage);
+    };
+    for (int i = 0; i < 4; ++i)
+        at(0.1 + 0.2 * i, 0.1);
+    b.connect(0, 1);
+    b.connect(1, 2);
+    const Roadmap base = replay(b.roadmap());
+    const SpannerState baseState = b.state();
+    b.beginDelta();
+    // Compact: each edge's larger end is new, in order of that end.
+    at(0.1, 0.3);  // 4
+    b.connect(4, 0);
+    b.connect(2, 4);
+    at(0.3, 0.3);  // 5
+    b.connect(5, 4);
+    b.connect(1, 5);
+    const SpannerDelta compact = b.takeDelta();
+    EXPECT_EQ(compact.edges.size(), 4u);
+    // Out of order: an edge to an earlier new vertex (it is in the neighbour lists already, and
+    // must come last), then one between old vertices, and one that is already there.
+    at(0.5, 0.3);  // 6
+    b.connect(6, 1);
+    at(0.7, 0.3);  // 7
+    b.connect(7, 6);
+    b.connect(2, 6);
+    b.connect(0, 3);
+    b.connect(5, 4);  // no change
+    b.connect(4, 7);
+    const SpannerDelta mixed = b.takeDelta();
+    EXPECT_EQ(mixed.edges.size(), 5u);
+    if (mixed.edges.size() == 5u)
+    {
+        EXPECT_TRUE(mixed.edges[2].a == 2 && mixed.edges[2].b == 6);  // in the order it came
+    }
+
+    SpannerBuilder c(*space, p);
+    c.restore(replay(base), baseState);
+    c.applyDelta(compact);
+    c.applyDelta(mixed);
+    EXPECT_EQ(orders(c.roadmap()), orders(b.roadmap()));
+    EXPECT_EQ(c.roadmap().numEdges(), b.roadmap().numEdges());
+}

@@ -39,6 +39,9 @@ struct RunSpec
     /// The interval is stretched so that writing takes at most this fraction of build time
     /// (a checkpoint's cost grows with the roadmap; see checkpointDelay in commands.hpp).
     double checkpointMaxOverhead = 0.01;
+    /// Periodic and stop checkpoints append to OUT.log while it is below this fraction of OUT's
+    /// size (CheckpointedBuildOptions::logFraction); 0: every checkpoint is a full one.
+    double checkpointLogFraction = 0.25;
     double progressInterval = 30;  ///< s between progress lines when not on a terminal
     /// lattice.spool: tile results go to OUT.tiles during the tile phase and are merged when
     /// the last tile is in (flat memory in the tile phase; the same roadmap).
