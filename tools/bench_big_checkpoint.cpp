@@ -6,9 +6,10 @@
 // that samples add interface edges and coverage vertices): the resume of the file (read, restore, the neighbour index
 // rebuilt), periodic checkpoints every INTERVAL seconds (log records, each with the growth it
 // holds), a stop once the roadmap's checkpoint size (checkpointBytes) has grown by GROWTH (the time from the stop
-// request to the build's return: the last record and the content hash), then the last record torn in half as a kill -9
-// during its write leaves it, and a resume that drops it (its content hash checked against a resume of the log cut
-// cleanly before that record). Usage: bolt_bench_big_checkpoint OUT.h5 [VERTICES] [EDGES_PER_VERTEX] [DIM]
+// request to the build's return: the last record; then the builder freed, as a process does before it exits), then the
+// last record torn in half as a kill -9 during its write leaves it, and a resume that drops it (its content hash
+// checked against a resume of the log cut cleanly before that record). Usage: bolt_bench_big_checkpoint OUT.h5
+// [VERTICES] [EDGES_PER_VERTEX] [DIM]
 //            [--incremental [INTERVAL [GROWTH]]]   (JSON on stdout)
 #include <sys/resource.h>
 
@@ -17,6 +18,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -108,7 +110,8 @@ int incremental(const std::string &out, std::size_t d, double interval, double g
     double bytes0 = 0;  // the roadmap's checkpoint size at the resume (growth is measured on it)
     auto sizeOf = [&](const bolt::Roadmap &g) { return bolt::checkpointBytes(d, g.numVertices(), g.numEdges()); };
     double stopAt = 0;
-    bolt::SpannerBuilder b(space, p);
+    auto owned = std::make_unique<bolt::SpannerBuilder>(space, p);
+    bolt::SpannerBuilder &b = *owned;
     bolt::CheckpointedBuildHooks h;
     h.onResume = [&](const bolt::ResumeEvent &e)
     {
@@ -134,6 +137,11 @@ int incremental(const std::string &out, std::size_t d, double interval, double g
     };
     const bolt::BuildReport r = bolt::CheckpointedBuild(b, o, h).run();
     const double stopSeconds = bolt::monotonicSeconds() - stopAt;
+    // What a process does after that before it exits: the builder freed (roadmap, index, tables).
+    const double t1 = bolt::monotonicSeconds();
+    const std::uint64_t vertices = b.roadmap().numVertices();
+    owned.reset();
+    const double teardownSeconds = bolt::monotonicSeconds() - t1;
     if (r.outcome != bolt::BuildReport::Outcome::Interrupted || events.empty() || !events.back().incremental)
     {
         std::fprintf(stderr, "bolt_bench_big_checkpoint: the build did not stop with a log record: %s\n",
@@ -163,13 +171,15 @@ int incremental(const std::string &out, std::size_t d, double interval, double g
     char buf[768];
     std::snprintf(buf, sizeof buf,
                   ", \"incremental\": {\"interval_s\": %.1f, \"growth\": %.3f, \"resume_read_s\": %.3f, "
-                  "\"resume_restore_s\": %.3f, \"resume_vertices\": %llu, \"stop_s\": %.3f, "
+                  "\"resume_restore_s\": %.3f, \"resume_vertices\": %llu, \"stop_s\": %.3f, \"teardown_s\": %.3f, "
+                  "\"stop_vertices\": %llu, "
                   "\"torn_resume\": {\"read_s\": %.3f, \"restore_s\": %.3f, \"records_replayed\": %llu, "
                   "\"torn_bytes\": %llu, \"vertices\": %llu, \"run_s\": %.3f, "
                   "\"same_hash_as_the_log_cut_before_it\": %s, \"hash\": \"%s\"}, "
                   "\"peak_rss_gb\": %.3f, \"checkpoints\": [",
                   interval, growth, first.readSeconds, first.restoreSeconds,
-                  static_cast<unsigned long long>(first.vertices), stopSeconds, torn.readSeconds, torn.restoreSeconds,
+                  static_cast<unsigned long long>(first.vertices), stopSeconds, teardownSeconds,
+                  static_cast<unsigned long long>(vertices), torn.readSeconds, torn.restoreSeconds,
                   static_cast<unsigned long long>(torn.logRecords), static_cast<unsigned long long>(torn.logTornBytes),
                   static_cast<unsigned long long>(torn.vertices), tornSeconds, tornOk ? "true" : "false",
                   tornHash.c_str(), peakRssGb());
