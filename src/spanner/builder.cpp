@@ -133,19 +133,13 @@ std::vector<double> SpannerBuilder::latticeOrigin() const
 
 SpannerState SpannerBuilder::state() const
 {
-    SpannerState s;
-    s.stats = stats_;
-    s.qualityOn = qualityOn_;
-    s.latticeDone = latticeDone_;
-    s.complete = complete_;
-    s.nextSample = nextSample_;
+    SpannerState s = scalarState();
     for (VertexId v = 0; v < iface_.size(); ++v)
         appendInterfaceRecords(v, s.interfaces);
     s.bridged.assign(bridged_.begin(), bridged_.end());
     std::sort(s.bridged.begin(), s.bridged.end());
     s.latticeIds.assign(latticeIds_.begin(), latticeIds_.end());
     std::sort(s.latticeIds.begin(), s.latticeIds.end());
-    s.spooledTiles = spooledTiles_;
     return s;
 }
 
@@ -194,6 +188,23 @@ void SpannerBuilder::restore(Roadmap g, SpannerState s)
         data(rec.v, rec.r, rec.rp) = std::move(rec.data);
     bridged_ = std::unordered_set<std::uint64_t>(s.bridged.begin(), s.bridged.end());
     latticeIds_ = std::unordered_map<std::uint64_t, VertexId>(s.latticeIds.begin(), s.latticeIds.end());
+    setScalarState(s);
+}
+
+SpannerState SpannerBuilder::scalarState() const
+{
+    SpannerState s;
+    s.stats = stats_;
+    s.qualityOn = qualityOn_;
+    s.latticeDone = latticeDone_;
+    s.complete = complete_;
+    s.nextSample = nextSample_;
+    s.spooledTiles = spooledTiles_;
+    return s;
+}
+
+void SpannerBuilder::setScalarState(const SpannerState &s)
+{
     stats_ = s.stats;
     qualityOn_ = s.qualityOn;
     latticeDone_ = s.latticeDone;

@@ -84,13 +84,7 @@ SpannerDelta SpannerBuilder::takeDelta()
         throw std::logic_error("SpannerBuilder::takeDelta: no delta is being recorded (beginDelta)");
     DeltaTracking &t = *tracking_;
     SpannerDelta out;
-    SpannerState &now = out.now;
-    now.stats = stats_;
-    now.qualityOn = qualityOn_;
-    now.latticeDone = latticeDone_;
-    now.complete = complete_;
-    now.nextSample = nextSample_;
-    now.spooledTiles = spooledTiles_;
+    out.now = scalarState();
     const std::size_t d = space_.dimension(), n = g_.numVertices();
     out.firstVertex = t.firstVertex;
     for (VertexId v = static_cast<VertexId>(t.firstVertex); v < n; ++v)
@@ -190,13 +184,7 @@ void SpannerBuilder::applyDelta(SpannerDelta delta)
         latticeIds_ = {};
     for (const auto &[lin, v] : delta.latticeIdsAdded)
         latticeIds_.emplace(lin, v);
-    const SpannerState &s = delta.now;
-    stats_ = s.stats;
-    qualityOn_ = s.qualityOn;
-    latticeDone_ = s.latticeDone;
-    complete_ = s.complete;
-    nextSample_ = s.nextSample;
-    spooledTiles_ = s.spooledTiles;
+    setScalarState(delta.now);
     tracking_ = std::move(recording);
     if (tracking_)
         beginDelta();

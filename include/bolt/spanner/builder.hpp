@@ -315,6 +315,9 @@ private:
     };
     std::unique_ptr<DeltaTracking> tracking_;  ///< null: no delta recorded
     void markInterfaceChanged(VertexId v);
+    /// The counters, switches and position of the build (a SpannerState without its tables), and back.
+    SpannerState scalarState() const;
+    void setScalarState(const SpannerState &s);
     /// v's interface records, sorted by (r, r'), appended to out (as a checkpoint stores them).
     void appendInterfaceRecords(VertexId v, std::vector<InterfaceRecord> &out) const;
     void recordEdgeChange(VertexId a, VertexId b, bool added);
