@@ -308,6 +308,7 @@ TEST(CheckpointedBuild, PeriodicCheckpointsAreLogRecordsFoldedNowAndThen)
         ASSERT_LT(legs, 200u);
     }
     EXPECT_GT(legs, 3u);
+    EXPECT_GE(incremental, legs);    // every stop was a record
     EXPECT_GT(replayedTotal, legs);  // every resume after the first replayed records
     EXPECT_GT(full, 1u);             // besides the tile phase's end, the log was folded into OUT
     EXPECT_FALSE(std::filesystem::exists(checkpointLogPath(out)));  // the end is one file
