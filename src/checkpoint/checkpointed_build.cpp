@@ -150,8 +150,7 @@ struct CheckpointedBuild::Impl
             return opened.status();
         std::unique_ptr<CheckpointLog> l = std::move(*opened);
         const CheckpointLogHeader &h = l->header();
-        if (h.identity != info.buildHash || h.dimension != builder.roadmap().dimension() ||
-            h.snapshotWrites != info.writes || h.snapshotWrittenAt != info.writtenAt)
+        if (!h.follows(info.buildHash, info.writes, info.writtenAt) || h.dimension != builder.roadmap().dimension())
         {
             l.reset();
             std::filesystem::remove(path, ec);  // follows another checkpoint of this file: nobody counts on it

@@ -309,8 +309,7 @@ Result<CheckpointSummary> summarizeLog(const std::string &path, CheckpointSummar
     if (!log)
         return log.status();
     const CheckpointLogHeader &h = (*log)->header();
-    if (h.identity != out.info.buildHash || h.snapshotWrites != out.info.writes ||
-        h.snapshotWrittenAt != out.info.writtenAt)
+    if (!h.follows(out.info.buildHash, out.info.writes, out.info.writtenAt))
         return out;  // stale: it follows an older checkpoint of this file
     CheckpointLogRecord rec;
     for (;;)

@@ -30,6 +30,13 @@ struct CheckpointLogHeader
     std::uint32_t dimension = 0;       ///< joints
     std::uint64_t snapshotWrites = 0;  ///< CheckpointInfo::writes of the checkpoint the log follows
     double snapshotWrittenAt = 0;      ///< and its CheckpointInfo::writtenAt
+
+    /// Whether the log follows the checkpoint of `build` written as `writes` at `writtenAt` (else
+    /// it is stale: it follows another checkpoint of that file).
+    bool follows(const std::string &build, std::uint64_t writes, double writtenAt) const
+    {
+        return identity == build && snapshotWrites == writes && snapshotWrittenAt == writtenAt;
+    }
 };
 
 /// One incremental checkpoint.
