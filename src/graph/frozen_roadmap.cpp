@@ -8,27 +8,36 @@
 #include <stdexcept>
 
 #include "bolt/util/l1.hpp"
+#include "internal/astar.hpp"
 
 namespace bolt
 {
-namespace
+/// How a search node was reached: the edge (or kNoEdge), and -1 (none), -2 (the straight motion
+/// from the previous waypoint) or waypoint * 2^32 + attachment index.
+struct FrozenVia
 {
-using HeapKey = FrozenRoadmap::HeapKey;
-std::uint64_t bitsOf(double x)
+    EdgeId edge = kNoEdge;
+    long link = -1;
+};
+
+struct FrozenRoadmap::Scratch
 {
-    std::uint64_t b;
-    std::memcpy(&b, &x, sizeof b);
-    return b;
-}
-/// f and h are >= 0 (L1 lengths), so their bit patterns order as the numbers do.
-HeapKey heapKey(double f, double h, std::size_t node)
-{
-    return (static_cast<HeapKey>(bitsOf(f)) << 64) | ((bitsOf(h) & ~std::uint64_t{0xffffffff}) | node);
-}
-}  // namespace
+    detail::AStar<FrozenVia> astar;
+    std::vector<std::tuple<VertexId, std::size_t, std::size_t>> reverse;  ///< (vertex, waypoint, index)
+    std::vector<std::uint32_t> attached;  ///< per graph vertex: == generation when in `reverse`
+    std::uint32_t generation = 0;
+    std::vector<std::pair<const double *, double>> targets;  ///< see search()
+    std::vector<std::size_t> layerTargets, active;
+    std::vector<std::pair<double, std::size_t>> score;
+    std::vector<char> layerAlt;
+};
+
+FrozenRoadmap::~FrozenRoadmap() = default;
+FrozenRoadmap::FrozenRoadmap(FrozenRoadmap &&) noexcept = default;
+FrozenRoadmap &FrozenRoadmap::operator=(FrozenRoadmap &&) noexcept = default;
 
 FrozenRoadmap::FrozenRoadmap(const Roadmap &g)
-    : dim_(g.dimension()), baseVertices_(g.numVertices()), states_(g.states())
+    : dim_(g.dimension()), baseVertices_(g.numVertices()), states_(g.states()), scratch_(std::make_unique<Scratch>())
 {
     const std::vector<Edge> edges = g.edges();
     baseEdges_ = edges.size();
@@ -123,10 +132,13 @@ void FrozenRoadmap::truncate(std::size_t vertices, std::size_t edges)
 
 std::vector<double> FrozenRoadmap::baseDistancesFrom(VertexId source) const
 {
+    // All the distances from one source: Dijkstra, on its own (8 bytes per vertex, where the A*
+    // engine's records are 24: through the engine with h = 0 the landmarks took 1.4x as long).
+    // The same open-list key as the engine's.
     std::vector<double> dist(baseVertices_, std::numeric_limits<double>::infinity());
-    std::vector<HeapKey> heap;  // min-heap on the distance, lazy deletion
+    std::vector<detail::HeapKey> heap;  // min-heap on the distance, lazy deletion
     dist[source] = 0;
-    heap.push_back(heapKey(0.0, 0.0, source));
+    heap.push_back(detail::heapKey(0.0, 0.0, source));
     while (!heap.empty())
     {
         std::pop_heap(heap.begin(), heap.end(), std::greater<>());
@@ -134,7 +146,7 @@ std::vector<double> FrozenRoadmap::baseDistancesFrom(VertexId source) const
         const auto duBits = static_cast<std::uint64_t>(heap.back() >> 64);
         heap.pop_back();
         const double du = dist[u];
-        if (duBits != bitsOf(du))
+        if (duBits != detail::bitsOf(du))
             continue;
         for (std::size_t k = offsets_[u]; k < offsets_[u + 1]; ++k)
         {
@@ -143,7 +155,7 @@ std::vector<double> FrozenRoadmap::baseDistancesFrom(VertexId source) const
             if (nd < dist[w])
             {
                 dist[w] = nd;
-                heap.push_back(heapKey(nd, 0.0, w));
+                heap.push_back(detail::heapKey(nd, 0.0, w));
                 std::push_heap(heap.begin(), heap.end(), std::greater<>());
             }
         }
@@ -258,7 +270,7 @@ TaskPath FrozenRoadmap::search(const std::vector<std::vector<double>> &waypoints
     std::vector<double> chain(K + 1, 0.0);
     for (std::size_t j = K; j-- > 0;)
         chain[j] = distance(waypoints[j].data(), waypoints[j + 1].data()) + chain[j + 1];
-    Scratch &s = scratch_;
+    Scratch &s = *scratch_;
     // graph vertex -> the attachments that reach it, sorted by vertex
     s.reverse.clear();
     for (std::size_t j = 0; j < links.size(); ++j)
@@ -359,143 +371,89 @@ TaskPath FrozenRoadmap::search(const std::vector<std::vector<double>> &waypoints
     const std::size_t startNode = N, goalNode = waypointNode(K);
 
     const std::size_t total = K * n;
-    if (total > std::numeric_limits<std::uint32_t>::max())
+    if (total >= detail::AStar<FrozenVia>::kNone)
         throw std::invalid_argument("FrozenRoadmap::search: too many waypoints for this roadmap (2^32 search nodes)");
-    if (s.nodes.size() < total)
-        s.nodes.resize(total);
+    auto &astar = s.astar;
+    astar.begin(total);
+    if (s.attached.size() < N)
+        s.attached.resize(N, 0);
     if (++s.generation == 0)
     {
-        for (Scratch::Node &x : s.nodes)
-            x.stamp = 0;
         std::fill(s.attached.begin(), s.attached.end(), 0);
         s.generation = 1;
     }
     const std::uint32_t gen = s.generation;
-    if (s.attached.size() < N)
-        s.attached.resize(N, 0);
     for (const auto &r : s.reverse)
         s.attached[std::get<0>(r)] = gen;
-    // Min-heap on (f, h, node): among equal f the node nearest its goal (largest g) first. With
-    // the L1 metric many paths have the same length (every monotone staircase between two points
-    // does), and breaking those ties towards the deeper node makes A* follow one of them instead
-    // of expanding the whole plateau of equal f. An entry is one 128-bit key: the bits of f (a
-    // double >= 0 orders as its bit pattern), then those of h with the node in their low 32 bits
-    // (h's last 32 mantissa bits only break ties). One integer compare per heap step instead of
-    // a tuple's three-way branches: the heap was half of the search time.
-    auto &heap = s.heap;
-    heap.clear();
-    // `to` is node layer * n + local; both parts are passed in. A node's search data is one
-    // record, so a relax touches one cache line of it instead of six arrays, and its heuristic
-    // is computed once per search.
+    // `to` is node layer * n + local; both parts are passed in, the heuristic computed once per
+    // node and search (the engine keeps it).
     auto relax = [&](std::size_t from, std::size_t toLayer, std::size_t toLocal, double nd, EdgeId e, long link)
     {
-        const std::size_t to = toLayer * n + toLocal;
-        Scratch::Node &x = s.nodes[to];
-        if (x.stamp == gen && (x.closed || nd >= x.dist))
-            return;
-        if (x.stamp != gen)
+        astar.relax(static_cast<std::uint32_t>(from), static_cast<std::uint32_t>(toLayer * n + toLocal), nd,
+                    FrozenVia{e, link}, [&] { return heuristic(toLayer, toLocal); });
+    };
+    astar.start(static_cast<std::uint32_t>(startNode), heuristic(0, N));
+    const bool reached = astar.run(
+        static_cast<std::uint32_t>(goalNode), kInf,
+        [&](std::uint32_t u)
         {
-            x.stamp = gen;
-            x.h = heuristic(toLayer, toLocal);
-            if (x.h == kInf)
+            const std::size_t layer = u / n, local = u - layer * n;
+            const double du = astar.node(u).g;
+            if (local >= N)
             {
-                x.closed = true;  // the landmarks show the layer's target is out of reach from here
+                // the start of this layer: waypoint `layer`
+                const std::size_t j = local - N;
+                const auto &att = links[j].attachments;
+                for (std::size_t k = 0; k < att.size(); ++k)
+                    if (usable(att[k]))
+                        relax(u, layer, att[k].vertex, du + att[k].length, kNoEdge, static_cast<long>((j << 32) | k));
+                if (links[j].next != Check::Invalid)
+                    relax(u, waypointLayer(j + 1), N + j + 1,
+                          du + distance(waypoints[j].data(), waypoints[j + 1].data()), kNoEdge, -2);
                 return;
             }
-        }
-        x.dist = nd;
-        x.pred = from;
-        x.predEdge = e;
-        x.predLink = link;
-        x.closed = false;
-        heap.push_back(heapKey(nd + x.h, x.h, to));
-        std::push_heap(heap.begin(), heap.end(), std::greater<>());
-    };
-    {
-        Scratch::Node &x = s.nodes[startNode];
-        x.stamp = gen;
-        x.h = heuristic(0, N);
-        x.dist = 0;
-        x.pred = startNode;
-        x.predEdge = kNoEdge;
-        x.predLink = -1;
-        x.closed = false;
-        heap.push_back(heapKey(x.h, x.h, startNode));
-    }
-    bool reached = false;
-    while (!heap.empty())
-    {
-        std::pop_heap(heap.begin(), heap.end(), std::greater<>());
-        const HeapKey top = heap.back();
-        heap.pop_back();
-        const std::size_t u = static_cast<std::uint32_t>(top);
-        Scratch::Node &xu = s.nodes[u];
-        if (xu.closed || static_cast<std::uint64_t>(top >> 64) != bitsOf(xu.dist + xu.h))
-            continue;  // stale
-        if (u == goalNode)
-        {
-            reached = true;
-            break;
-        }
-        xu.closed = true;
-        ++result.expanded;
-        const std::size_t layer = u / n, local = u - layer * n;
-        const double du = xu.dist;
-        if (local >= N)
-        {
-            // the start of this layer: waypoint `layer`
-            const std::size_t j = local - N;
-            const auto &att = links[j].attachments;
-            for (std::size_t k = 0; k < att.size(); ++k)
-                if (usable(att[k]))
-                    relax(u, layer, att[k].vertex, du + att[k].length, kNoEdge, static_cast<long>((j << 32) | k));
-            if (links[j].next != Check::Invalid)
-                relax(u, waypointLayer(j + 1), N + j + 1, du + distance(waypoints[j].data(), waypoints[j + 1].data()),
-                      kNoEdge, -2);
-            continue;
-        }
-        const auto v = static_cast<VertexId>(local);
-        forEachEdge(v,
-                    [&](VertexId w, EdgeId e, double weight)
-                    {
-                        if (checkE_[e] != Check::Invalid && checkV_[w] != Check::Invalid)
-                            relax(u, layer, w, du + weight, e, -1);
-                    });
-        if (s.attached[v] != gen)
-            continue;  // no waypoint attaches here: most vertices, and no search of `reverse`
-        auto it =
-            std::lower_bound(s.reverse.begin(), s.reverse.end(), std::make_tuple(v, std::size_t{0}, std::size_t{0}));
-        for (; it != s.reverse.end() && std::get<0>(*it) == v; ++it)
-        {
-            const auto [vv, j, k] = *it;
-            if (j == layer + 1)
-                relax(u, waypointLayer(j), N + j, du + links[j].attachments[k].length, kNoEdge,
-                      static_cast<long>((j << 32) | k));
-        }
-    }
+            const auto v = static_cast<VertexId>(local);
+            forEachEdge(v,
+                        [&](VertexId w, EdgeId e, double weight)
+                        {
+                            if (checkE_[e] != Check::Invalid && checkV_[w] != Check::Invalid)
+                                relax(u, layer, w, du + weight, e, -1);
+                        });
+            if (s.attached[v] != gen)
+                return;  // no waypoint attaches here: most vertices, and no search of `reverse`
+            auto it = std::lower_bound(s.reverse.begin(), s.reverse.end(),
+                                       std::make_tuple(v, std::size_t{0}, std::size_t{0}));
+            for (; it != s.reverse.end() && std::get<0>(*it) == v; ++it)
+            {
+                const auto [vv, j, k] = *it;
+                if (j == layer + 1)
+                    relax(u, waypointLayer(j), N + j, du + links[j].attachments[k].length, kNoEdge,
+                          static_cast<long>((j << 32) | k));
+            }
+        });
+    result.expanded = astar.expanded();
     if (!reached)
         return result;
     result.found = true;
-    result.length = s.nodes[goalNode].dist;
-    for (std::size_t x = goalNode;; x = s.nodes[x].pred)
-    {
-        TaskPathStep st;
-        st.layer = x / n;
-        const std::size_t local = x % n;
-        st.isWaypoint = local >= N;
-        st.index = st.isWaypoint ? local - N : local;
-        st.edge = s.nodes[x].predEdge;
-        const long link = s.nodes[x].predLink;
-        st.direct = link == -2;
-        if (link >= 0)
-        {
-            st.linkWaypoint = link >> 32;
-            st.linkIndex = static_cast<std::size_t>(link & 0xffffffffL);
-        }
-        result.steps.push_back(st);
-        if (x == startNode)
-            break;
-    }
+    result.length = astar.node(static_cast<std::uint32_t>(goalNode)).g;
+    astar.forEachBack(static_cast<std::uint32_t>(goalNode),
+                      [&](std::uint32_t x)
+                      {
+                          TaskPathStep st;
+                          st.layer = x / n;
+                          const std::size_t local = x % n;
+                          st.isWaypoint = local >= N;
+                          st.index = st.isWaypoint ? local - N : local;
+                          const FrozenVia &via = astar.node(x);
+                          st.edge = via.edge;
+                          st.direct = via.link == -2;
+                          if (via.link >= 0)
+                          {
+                              st.linkWaypoint = via.link >> 32;
+                              st.linkIndex = static_cast<std::size_t>(via.link & 0xffffffffL);
+                          }
+                          result.steps.push_back(st);
+                      });
     std::reverse(result.steps.begin(), result.steps.end());
     return result;
 }

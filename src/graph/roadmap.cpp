@@ -7,6 +7,7 @@
 
 #include "bolt/util/l1.hpp"
 #include "internal/adjacency.hpp"
+#include "internal/astar.hpp"
 
 namespace bolt
 {
@@ -359,87 +360,28 @@ PathResult Roadmap::shortestPath(VertexId a, VertexId b, double bound) const
     }
     if (a == b || !sameComponent(a, b) || distance(a, b) > bound)
         return result;
-    // A* with the L1 heuristic (consistent: edges are straight L1 segments). Boost's
-    // astar_search initialises every vertex on each call, which dominates on roadmaps of
-    // millions of vertices (NOTES.md); this search touches only the vertices it reaches. Its
-    // per-vertex buffers are per thread and reset by a generation stamp, not cleared.
-    struct Scratch
-    {
-        std::vector<std::uint32_t> stamp;
-        std::vector<double> dist;
-        std::vector<VertexId> pred;
-        std::vector<bool> closed;
-        std::uint32_t generation = 0;
-    };
-    thread_local Scratch s;
-    const std::size_t n = numVertices();
-    if (s.stamp.size() < n)
-    {
-        s.stamp.resize(n, 0);
-        s.dist.resize(n);
-        s.pred.resize(n);
-        s.closed.resize(n);
-    }
-    if (++s.generation == 0)  // wrapped: forget every old stamp
-    {
-        std::fill(s.stamp.begin(), s.stamp.end(), 0);
-        s.generation = 1;
-    }
-    const std::uint32_t gen = s.generation;
-    using Entry = std::pair<double, VertexId>;  // (f, vertex); min-heap, ties by id
-    std::vector<Entry> heap;
-    auto touch = [&](VertexId v, double d, VertexId p)
-    {
-        s.stamp[v] = gen;
-        s.dist[v] = d;
-        s.pred[v] = p;
-        s.closed[v] = false;
-    };
-    touch(a, 0.0, a);
-    heap.emplace_back(distance(a, b), a);
+    // A* with the L1 heuristic (consistent: edges are straight L1 segments), the engine's
+    // records per thread (const members may be called from many threads).
+    thread_local detail::AStar<> search;
+    search.begin(numVertices());
+    search.start(a, distance(a, b));
     const auto &adj = impl_->adj;
-    while (!heap.empty())
-    {
-        std::pop_heap(heap.begin(), heap.end(), std::greater<>());
-        const auto [f, u] = heap.back();
-        heap.pop_back();
-        if (s.closed[u] || f != s.dist[u] + distance(u, b))
-            continue;  // a stale entry (its vertex was reached by a shorter path since)
-        // Every path to the goal through the frontier is at least f long (the goal's f is its
-        // path length), so once f exceeds the bound no path within it exists.
-        if (f > bound)
-            return result;
-        if (u == b)
-            break;
-        s.closed[u] = true;
-        const std::uint32_t *nb = adj.neighbors(u);
-        for (std::uint32_t i = 0, deg = adj.degree(u); i < deg; ++i)
-        {
-            const VertexId w = nb[i];
-            const double nd = s.dist[u] + distance(u, w);
-            if (s.stamp[w] != gen)
-                touch(w, nd, u);
-            else if (s.closed[w] || nd >= s.dist[w])
-                continue;
-            else
-            {
-                s.dist[w] = nd;
-                s.pred[w] = u;
-            }
-            heap.emplace_back(nd + distance(w, b), w);
-            std::push_heap(heap.begin(), heap.end(), std::greater<>());
-        }
-    }
-    if (s.stamp[b] != gen || !(s.dist[b] <= bound))
+    const bool found = search.run(b, bound,
+                                  [&](VertexId u)
+                                  {
+                                      const double gu = search.node(u).g;
+                                      const std::uint32_t *nb = adj.neighbors(u);
+                                      for (std::uint32_t i = 0, deg = adj.degree(u); i < deg; ++i)
+                                      {
+                                          const VertexId w = nb[i];
+                                          search.relax(u, w, gu + distance(u, w), [&] { return distance(w, b); });
+                                      }
+                                  });
+    if (!found)
         return result;
     result.found = true;
-    result.length = s.dist[b];
-    for (VertexId v = b;; v = s.pred[v])
-    {
-        result.vertices.push_back(v);
-        if (v == a)
-            break;
-    }
+    result.length = search.node(b).g;
+    search.forEachBack(b, [&](VertexId v) { result.vertices.push_back(v); });
     std::reverse(result.vertices.begin(), result.vertices.end());
     return result;
 }

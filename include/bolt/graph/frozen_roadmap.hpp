@@ -21,6 +21,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <tuple>
 #include <type_traits>
 #include <utility>
@@ -83,6 +84,9 @@ class FrozenRoadmap
 {
 public:
     explicit FrozenRoadmap(const Roadmap &g);
+    ~FrozenRoadmap();
+    FrozenRoadmap(FrozenRoadmap &&) noexcept;
+    FrozenRoadmap &operator=(FrozenRoadmap &&) noexcept;
 
     std::size_t dimension() const { return dim_; }
     std::size_t numVertices() const { return checkV_.size(); }
@@ -150,9 +154,6 @@ public:
     /// not used.
     TaskPath search(const std::vector<std::vector<double>> &waypoints, const std::vector<WaypointLinks> &links);
 
-    /// A* open-list entry: f's bits, then h's with the node in the low 32 bits (see search()).
-    __extension__ typedef unsigned __int128 HeapKey;
-
 private:
     std::size_t dim_;
     std::size_t baseVertices_, baseEdges_;
@@ -177,27 +178,8 @@ private:
     /// Dijkstra over the stored graph (every edge, whatever its check).
     std::vector<double> baseDistancesFrom(VertexId source) const;
 
-    struct Scratch
-    {
-        struct Node
-        {
-            double dist;              ///< g
-            double h;                 ///< heuristic, computed when the node is first reached
-            std::size_t pred;         ///< predecessor node
-            long predLink;            ///< -1 none, -2 direct, else waypoint * 2^32 + attachment index
-            EdgeId predEdge;          ///< edge from pred, or kNoEdge
-            std::uint32_t stamp = 0;  ///< == generation: the fields are of this search
-            bool closed;
-        };
-        std::vector<Node> nodes;
-        std::vector<std::tuple<VertexId, std::size_t, std::size_t>> reverse;  ///< (vertex, waypoint, index)
-        std::vector<std::uint32_t> attached;  ///< per graph vertex: == generation when in `reverse`
-        std::vector<HeapKey> heap;
-        std::vector<std::pair<const double *, double>> targets;  ///< see search()
-        std::vector<std::size_t> layerTargets, active;
-        std::vector<std::pair<double, std::size_t>> score;
-        std::vector<char> layerAlt;
-        std::uint32_t generation = 0;
-    } scratch_;
+    /// The search's buffers (the A* engine's node records, see the .cpp), kept between searches.
+    struct Scratch;
+    std::unique_ptr<Scratch> scratch_;
 };
 }  // namespace bolt

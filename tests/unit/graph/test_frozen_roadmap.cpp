@@ -279,3 +279,42 @@ TEST(FrozenRoadmap, LandmarkCountIsCappedByTheVertices)
     f.buildLandmarks(0);
     EXPECT_EQ(f.numLandmarks(), 0u);
 }
+
+TEST(FrozenRoadmap, EqualLengthPathsAreNotAllExpanded)
+{
+    // A 40 x 40 grid in the plane (z = 0), 4-connected: between opposite corners every monotone
+    // staircase is a shortest L1 path, so every vertex of the grid has the same f. Breaking ties
+    // towards the deeper node (least h) follows one staircase: about 80 expansions, not 1600.
+    constexpr int kSide = 40;
+    Roadmap g(kDim);
+    for (int j = 0; j < kSide; ++j)
+        for (int i = 0; i < kSide; ++i)
+        {
+            const double q[kDim] = {static_cast<double>(i), static_cast<double>(j), 0};
+            g.addVertex(q, VertexType::Coverage);
+        }
+    auto id = [](int i, int j) { return static_cast<VertexId>(j * kSide + i); };
+    for (int j = 0; j < kSide; ++j)
+        for (int i = 0; i < kSide; ++i)
+        {
+            if (i + 1 < kSide)
+                g.addEdge(id(i, j), id(i + 1, j));
+            if (j + 1 < kSide)
+                g.addEdge(id(i, j), id(i, j + 1));
+        }
+    FrozenRoadmap f(g);
+    const std::vector<std::vector<double>> wps{{-0.5, 0, 0}, {kSide - 0.5, kSide - 1.0, 0}};
+    std::vector<WaypointLinks> links(2);
+    links[0].attachments = {{id(0, 0), 0.5}};
+    links[0].next = Check::Invalid;
+    links[1].attachments = {{id(kSide - 1, kSide - 1), 0.5}};
+    const TaskPath p = f.search(wps, links);
+    ASSERT_TRUE(p.found);
+    EXPECT_NEAR(p.length, 1.0 + 2 * (kSide - 1), 1e-9);
+    EXPECT_LE(p.expanded, static_cast<std::size_t>(3 * kSide));
+    // the same on the mutable roadmap's A*
+    const PathResult r = g.shortestPath(id(0, 0), id(kSide - 1, kSide - 1));
+    ASSERT_TRUE(r.found);
+    EXPECT_NEAR(r.length, 2.0 * (kSide - 1), 1e-9);
+    EXPECT_EQ(r.vertices.size(), static_cast<std::size_t>(2 * kSide - 1));
+}
