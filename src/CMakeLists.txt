@@ -7,6 +7,7 @@
 #   cluster (MPI only here: the Peers of util/peers.hpp) <- run
 #   render (cairo only here), omplbridge (OMPL only here)
 #   export (GraphML, CSV) <- storage
+set(BOLT_APP_MODULES run eval render)
 function(bolt_module name)
   cmake_parse_arguments(M "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(bolt_${name} STATIC ${M_SOURCES})
@@ -16,15 +17,16 @@ function(bolt_module name)
   target_link_libraries(bolt_${name} PUBLIC ${M_PUBLIC_DEPS} PRIVATE ${M_PRIVATE_DEPS} bolt_warnings)
   set_target_properties(bolt_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME ${name})
   # The library modules are installed (README "Using Bolt as a library"); the application layer
-  # (run: the CLI commands) is not.
-  if(NOT name STREQUAL "run")
+  # (run: the CLI commands; eval: the verification and its test oracles; render: the pictures) is
+  # not, and its headers live with the module, not under include/.
+  if(NOT name IN_LIST BOLT_APP_MODULES)
     install(TARGETS bolt_${name} EXPORT boltTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
   endif()
 endfunction()
 
 bolt_module(util SOURCES util/status.cpp util/rng.cpp util/hash.cpp util/atomic_file.cpp util/xml.cpp
   util/file_lock.cpp util/local_peers.cpp PRIVATE_DEPS Threads::Threads)
-bolt_module(space SOURCES space/cspace.cpp space/grid_map.cpp space/map_space.cpp space/added_obstacles.cpp PUBLIC_DEPS bolt::util)
+bolt_module(space SOURCES space/cspace.cpp space/grid_map.cpp space/map_space.cpp space/added_obstacles.cpp space/shortcut.cpp PUBLIC_DEPS bolt::util)
 bolt_module(graph SOURCES graph/roadmap.cpp graph/adjacency.cpp graph/nearest.cpp graph/kd_index.cpp graph/frozen_roadmap.cpp PUBLIC_DEPS bolt::util
   Boost::headers PRIVATE_DEPS nanoflann::nanoflann)
 bolt_module(lattice SOURCES lattice/lattice.cpp lattice/tile.cpp PUBLIC_DEPS bolt::space)
@@ -34,19 +36,22 @@ bolt_module(spanner SOURCES spanner/params.cpp spanner/builder.cpp spanner/query
 bolt_module(eval SOURCES eval/reference.cpp eval/prm_reference.cpp eval/verify.cpp eval/arm_verify.cpp
   PUBLIC_DEPS bolt::spanner bolt::omplbridge
   PRIVATE_DEPS Threads::Threads)
+target_include_directories(bolt_eval PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/eval/include>)
 bolt_module(storage SOURCES storage/roadmap_file.cpp storage/checkpoint_file.cpp storage/checkpoint_log.cpp storage/tile_spool_file.cpp
   storage/file_guard.cpp PUBLIC_DEPS bolt::graph bolt::lattice PRIVATE_DEPS hdf5::hdf5 PkgConfig::XXHASH)
 bolt_module(render SOURCES render/render.cpp PUBLIC_DEPS bolt::graph bolt::space PRIVATE_DEPS PkgConfig::CAIRO)
+target_include_directories(bolt_render PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/render/include>)
 bolt_module(omplbridge SOURCES omplbridge/ompl_space.cpp omplbridge/spars2_ompl.cpp omplbridge/gnat_index.cpp
-  omplbridge/planner_data_file.cpp omplbridge/bolt_planner.cpp PUBLIC_DEPS bolt::spanner
+  omplbridge/planner_data_file.cpp omplbridge/bolt_planner.cpp omplbridge/planner_core.cpp omplbridge/baselines.cpp PUBLIC_DEPS bolt::spanner
   PRIVATE_DEPS bolt::ompl bolt::storage)
 # checkpoint: a build that checkpoints itself (resume or refuse, the tile spool, the checkpoint
 # schedule and its forked writer, stop requests): the spanner's state written through storage.
 bolt_module(checkpoint SOURCES checkpoint/checkpointed_build.cpp PUBLIC_DEPS bolt::spanner bolt::storage)
 # cluster: the ranks of one build under mpirun or srun (MPI only here: the Peers of util/peers.hpp).
 bolt_module(cluster SOURCES cluster/mpi_session.cpp PUBLIC_DEPS bolt::util PRIVATE_DEPS MPI::MPI_C)
-# Benchmark baselines kept beside the module that owns their library (OMPL's GNAT) but not part of
-# the installed API: their headers are visible to the build tree's tools and tests only.
+# Benchmark baselines kept beside the module that owns their library (OMPL's GNAT, RRTConnect,
+# PathSimplifier and SPARStwo) but not part of the installed API: their headers are visible to the
+# build tree's tools, tests and application layer only.
 target_include_directories(bolt_omplbridge PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/omplbridge/bench_include>)
 # export: GraphML and CSV text exports of a stored roadmap (no third-party library; the OMPL
 # export is in omplbridge).
@@ -73,7 +78,7 @@ add_library(bolt_all INTERFACE)
 add_library(bolt::bolt ALIAS bolt_all)
 set_target_properties(bolt_all PROPERTIES EXPORT_NAME bolt)
 target_link_libraries(bolt_all INTERFACE bolt_util bolt_space bolt_graph bolt_lattice bolt_parallel bolt_spanner
-  bolt_eval bolt_storage bolt_checkpoint bolt_cluster bolt_render bolt_omplbridge bolt_export bolt_robot bolt_collision)
+  bolt_storage bolt_checkpoint bolt_cluster bolt_omplbridge bolt_export bolt_robot bolt_collision)
 install(TARGETS bolt_all bolt_warnings EXPORT boltTargets)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/bolt DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT boltTargets NAMESPACE bolt:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bolt)

@@ -5,6 +5,7 @@ set(BOLT_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The team's sha
 add_executable(bolt_unit_tests
   unit/util/test_util.cpp
   unit/space/test_space.cpp
+  unit/space/test_shortcut.cpp
   unit/graph/test_graph.cpp
   unit/graph/test_nearest.cpp
   unit/graph/test_frozen_roadmap.cpp
@@ -30,6 +31,7 @@ add_executable(bolt_unit_tests
   unit/omplbridge/test_gnat_index.cpp
   unit/omplbridge/test_planner_data_file.cpp
   unit/omplbridge/test_bolt_planner.cpp
+  unit/omplbridge/test_planner_stages.cpp
   unit/export/test_text_export.cpp
   unit/util/test_atomic_file.cpp
   unit/util/test_executor.cpp
@@ -37,6 +39,8 @@ add_executable(bolt_unit_tests
 # bolt::ompl and hdf5: the OMPL export test loads the file with OMPL itself; the bounds test
 # writes broken files with the HDF5 C API.
 target_link_libraries(bolt_unit_tests PRIVATE bolt::run bolt::ompl hdf5::hdf5 GTest::gtest_main bolt_warnings)
+# The planner-stage test reaches omplbridge's private header through the source tree.
+target_include_directories(bolt_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(bolt_unit_tests PRIVATE
   BOLT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BOLT_SHARED_DIR="${BOLT_SHARED_DIR}")
 gtest_discover_tests(bolt_unit_tests DISCOVERY_TIMEOUT 60)

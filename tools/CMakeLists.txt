@@ -25,3 +25,7 @@ target_link_libraries(bolt_bench_astar PRIVATE bolt::graph bolt::storage CLI11::
 # A full checkpoint of a large synthetic roadmap, timed (docs/BENCHMARKS.md, "Roadmap memory").
 add_executable(bolt_bench_big_checkpoint bench_big_checkpoint.cpp)
 target_link_libraries(bolt_bench_big_checkpoint PRIVATE bolt::checkpoint bolt::storage bolt_warnings)
+
+# Bolt's shortcutter against OMPL's PathSimplifier on the Bolt planner's raw paths.
+add_executable(bolt_bench_shortcut bench_shortcut.cpp)
+target_link_libraries(bolt_bench_shortcut PRIVATE bolt::run CLI11::CLI11 nlohmann_json::nlohmann_json bolt_warnings)

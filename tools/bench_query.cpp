@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "bolt/eval/reference.hpp"
+#include "bolt/omplbridge/baselines.hpp"
 #include "bolt/omplbridge/roadmap_planner.hpp"
 #include "bolt/run/job.hpp"
 #include "bolt/space/added_obstacles.hpp"

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "bolt/eval/verify.hpp"
+#include "bolt/omplbridge/baselines.hpp"
 #include "bolt/spanner/query.hpp"
 #include "bolt/util/rng.hpp"
 

@@ -4,33 +4,6 @@
 
 namespace bolt
 {
-double pathLength(const CSpace &space, const std::vector<std::vector<double>> &path)
-{
-    double len = 0;
-    for (std::size_t i = 0; i + 1 < path.size(); ++i)
-        len += space.distance(path[i].data(), path[i + 1].data());
-    return len;
-}
-
-std::vector<std::vector<double>> shortcutPath(const CSpace &space, const std::vector<std::vector<double>> &path)
-{
-    if (path.size() < 3)
-        return path;
-    std::vector<std::vector<double>> out{path.front()};
-    std::size_t i = 0;
-    while (i + 1 < path.size())
-    {
-        std::size_t j = path.size() - 1;
-        while (j > i + 1 && !space.checkMotion(path[i].data(), path[j].data()))
-            --j;
-        if (j == i + 1 && !space.checkMotion(path[i].data(), path[j].data()))
-            return {};  // the input itself is broken here
-        out.push_back(path[j]);
-        i = j;
-    }
-    return out;
-}
-
 namespace
 {
 std::vector<VertexId> visibleVertices(const Roadmap &g, const NearestNeighbors &nn, const CSpace &space,

@@ -32,7 +32,8 @@
 //    ABORT or TIMEOUT (never exits). Repair samples go into an overlay, not into the stored
 //    roadmap: the samples of a successful repair stay (later queries use them) until clear();
 //    a failed repair keeps none (they would mostly fill a closed pocket).
-// 5. The path is smoothed with OMPL's PathSimplifier, each step between via points on its own.
+// 5. The path is smoothed by Bolt's seeded shortcutter (bolt/space/shortcut.hpp), each step between via points on its
+// own.
 //
 // Goals: GoalState, or any GoalSampleableRegion (its first sample is used). clear() (called by
 // ompl::tools::Benchmark before every run) keeps the loaded roadmap and forgets the lazy checks
@@ -90,6 +91,10 @@ public:
     const std::vector<std::vector<double>> &rawPath() const { return rawPath_; }
 
 private:
+    /// Start, via points and goal from the problem definition: UNKNOWN when read, else the
+    /// status to return (INVALID_START, UNRECOGNIZED_GOAL_TYPE, INVALID_GOAL) and why.
+    ompl::base::PlannerStatus::StatusType readWaypoints(std::vector<std::vector<double>> &wps, std::string &why) const;
+
     struct Impl;
     std::unique_ptr<Impl> impl_;
     BoltPlannerOptions options_;

@@ -39,9 +39,16 @@ struct BoltPlannerOptions
     /// tools/bench_query, two runs each: median 0.061-0.062 ms on, 0.056-0.059 off; p95 0.285-0.289
     /// on, 0.304-0.322 off; A* rounds the same).
     bool checkAround = false;
-    /// Smooth the path with OMPL's PathSimplifier (reduceVertices, shortcutPath), each step
+    /// Smooth the path with Bolt's shortcutter (bolt/space/shortcut.hpp: greedy vertex
+    /// shortcuts, `shortcutRounds` rounds of seeded partial shortcuts, greedy again), each step
     /// between via points on its own so every via point stays on the path. Default true.
     bool simplify = true;
+    /// Random partial shortcuts per smoothing: up to this many times the path's state count
+    /// (ShortcutOptions::rounds). 0: greedy vertex shortcuts only. Default 1: on the UR5 in its
+    /// work cell as fast as OMPL's PathSimplifier (0.41 ms at 0, 1.1 at 1, 1.4 at 2 against its
+    /// 1.0 ms p50) with paths 1.2 % shorter (2.4 % at 2; 1 % longer at 0): docs/BENCHMARKS.md
+    /// "One query engine (issue 14)".
+    std::size_t shortcutRounds = 1;
     /// A* landmarks (FrozenRoadmap::buildLandmarks): graph distances from this many vertices,
     /// computed when the roadmap is set (one Dijkstra each, plus one per large component; 8 bytes
     /// per vertex each; 8 took 1.1-1.3 s on a 301k-vertex 6-DOF roadmap). They raise the L1
@@ -73,7 +80,7 @@ struct BoltQueryStats
     double searchSeconds = 0;          ///< A* (all rounds)
     double validateSeconds = 0;        ///< lazy checks of path vertices, edges and start/goal motions
     double repairSeconds = 0;          ///< local sampling
-    double simplifySeconds = 0;        ///< PathSimplifier
+    double simplifySeconds = 0;        ///< smoothing (the shortcutter)
     std::size_t searches = 0;          ///< A* rounds
     std::size_t expanded = 0;          ///< A* nodes expanded, all rounds
     std::size_t invalidatedEdges = 0;  ///< stored or repair edges found invalid (this solve)
@@ -113,26 +120,6 @@ public:
     PlanResult plan(const std::vector<std::vector<double>> &waypoints, double seconds);
     /// Forgets the lazy checks and the repair samples.
     void clear();
-
-private:
-    struct Impl;
-    std::unique_ptr<Impl> impl_;
-};
-
-/// The from-scratch baseline of the benchmarks: OMPL's RRTConnect with its default settings
-/// (range 0.2 x the space's maximum extent), a fresh planner per query, on the same
-/// SpaceInformation as the Bolt planner (bolt::makeSpaceInformation), then the same
-/// PathSimplifier steps. stats.totalSeconds covers solve() and the simplification, not the
-/// planner's construction and setup(). Not thread-safe.
-class RrtConnectBaseline
-{
-public:
-    explicit RrtConnectBaseline(const CSpace &space);
-    ~RrtConnectBaseline();
-    RrtConnectBaseline(const RrtConnectBaseline &) = delete;
-    RrtConnectBaseline &operator=(const RrtConnectBaseline &) = delete;
-    PlanResult plan(const std::vector<double> &start, const std::vector<double> &goal, double seconds,
-                    bool simplify = true);
 
 private:
     struct Impl;

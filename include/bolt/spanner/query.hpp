@@ -8,6 +8,7 @@
 #include "bolt/graph/nearest.hpp"
 #include "bolt/graph/roadmap.hpp"
 #include "bolt/space/cspace.hpp"
+#include "bolt/space/shortcut.hpp"
 
 namespace bolt
 {
@@ -27,14 +28,8 @@ struct QueryResult
     double searchSeconds = 0;  ///< A* time only
     std::vector<VertexId> roadmapVertices;
     std::vector<std::vector<double>> path;      ///< start, roadmap states, goal
-    std::vector<std::vector<double>> smoothed;  ///< after greedy shortcutting
+    std::vector<std::vector<double>> smoothed;  ///< after greedy shortcutting (space/shortcut.hpp)
 };
-
-/// Greedy deterministic shortcutting: from each kept state, jump to the farthest later state
-/// it can see. Never longer than the input (triangle inequality). Keeps the first and last
-/// state; returns an empty path when two consecutive input states cannot be joined.
-std::vector<std::vector<double>> shortcutPath(const CSpace &space, const std::vector<std::vector<double>> &path);
-double pathLength(const CSpace &space, const std::vector<std::vector<double>> &path);
 
 /// g is modified during the call (temporary vertices) and restored before it returns.
 QueryResult solveQuery(Roadmap &g, const NearestNeighbors &nn, const CSpace &space, const double *start,

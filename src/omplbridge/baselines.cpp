@@ -1,0 +1,146 @@
+#include "bolt/omplbridge/baselines.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+
+#include "bolt/omplbridge/ompl_space.hpp"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace bolt
+{
+namespace
+{
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0)
+{
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+double *valuesOf(ob::State *s)
+{
+    return s->as<ob::RealVectorStateSpace::StateType>()->values;
+}
+/// PathSimplifier with its RNG seeded (it draws from an OMPL RNG seeded from OMPL's process-wide
+/// seed sequence otherwise).
+class SeededSimplifier : public og::PathSimplifier
+{
+public:
+    using og::PathSimplifier::PathSimplifier;
+    void seed(std::uint32_t s) { rng_.setLocalSeed(s); }
+};
+}  // namespace
+
+// ---- RrtConnectBaseline ----
+
+struct RrtConnectBaseline::Impl
+{
+    ob::SpaceInformationPtr si;
+};
+
+RrtConnectBaseline::RrtConnectBaseline(const CSpace &space) : impl_(std::make_unique<Impl>())
+{
+    impl_->si = makeSpaceInformation(space);
+}
+
+RrtConnectBaseline::~RrtConnectBaseline() = default;
+
+PlanResult RrtConnectBaseline::plan(const std::vector<double> &start, const std::vector<double> &goal, double seconds,
+                                    bool simplify)
+{
+    const auto &si = impl_->si;
+    const std::size_t d = si->getStateDimension();
+    ob::ScopedState<> s(si), g(si);
+    std::copy(start.begin(), start.end(), valuesOf(s.get()));
+    std::copy(goal.begin(), goal.end(), valuesOf(g.get()));
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    pdef->setStartAndGoalStates(s, g);
+    og::RRTConnect rrt(si);
+    rrt.setProblemDefinition(pdef);
+    rrt.setup();
+    PlanResult r;
+    const auto t0 = Clock::now();
+    const ob::PlannerStatus st = rrt.solve(ob::timedPlannerTerminationCondition(seconds));
+    r.solved = st == ob::PlannerStatus::EXACT_SOLUTION;
+    r.status = st.asString();
+    if (r.solved)
+    {
+        auto *path = pdef->getSolutionPath()->as<og::PathGeometric>();
+        r.stats.rawLength = path->length();
+        for (std::size_t k = 0; k < path->getStateCount(); ++k)
+            r.rawPath.emplace_back(valuesOf(path->getState(k)), valuesOf(path->getState(k)) + d);
+        const auto ts = Clock::now();
+        if (simplify)
+        {
+            og::PathSimplifier simplifier(si);
+            simplifier.reduceVertices(*path);
+            simplifier.shortcutPath(*path);
+            simplifier.reduceVertices(*path);
+        }
+        r.stats.simplifySeconds = since(ts);
+        r.stats.length = path->length();
+        for (std::size_t k = 0; k < path->getStateCount(); ++k)
+            r.path.emplace_back(valuesOf(path->getState(k)), valuesOf(path->getState(k)) + d);
+    }
+    else
+        r.failure = "RRTConnect found no solution in the time limit";
+    r.stats.totalSeconds = since(t0);
+    return r;
+}
+
+struct OmplSimplifierBaseline::Impl
+{
+    ob::SpaceInformationPtr si;
+    std::unique_ptr<SeededSimplifier> simplifier;
+    std::size_t dim = 0;
+};
+
+OmplSimplifierBaseline::OmplSimplifierBaseline(const CSpace &space) : impl_(std::make_unique<Impl>())
+{
+    impl_->si = makeSpaceInformation(space);
+    impl_->simplifier = std::make_unique<SeededSimplifier>(impl_->si);
+    impl_->dim = space.dimension();
+}
+
+OmplSimplifierBaseline::~OmplSimplifierBaseline() = default;
+
+MotionCheck OmplSimplifierBaseline::motionCheck()
+{
+    auto a = std::make_shared<ob::ScopedState<>>(impl_->si), b = std::make_shared<ob::ScopedState<>>(impl_->si);
+    const std::size_t d = impl_->dim;
+    ob::SpaceInformation *si = impl_->si.get();
+    return [a, b, d, si](const double *p, const double *q)
+    {
+        std::copy(p, p + d, valuesOf(a->get()));
+        std::copy(q, q + d, valuesOf(b->get()));
+        return si->checkMotion(a->get(), b->get());
+    };
+}
+
+Path OmplSimplifierBaseline::simplify(const Path &path, std::uint32_t seed)
+{
+    og::PathGeometric p(impl_->si);
+    ob::ScopedState<> st(impl_->si);
+    for (const auto &q : path)
+    {
+        std::copy(q.begin(), q.end(), valuesOf(st.get()));
+        p.append(st.get());
+    }
+    SeededSimplifier &simplifier = *impl_->simplifier;
+    simplifier.seed(seed);
+    simplifier.reduceVertices(p);
+    simplifier.shortcutPath(p);
+    simplifier.reduceVertices(p);
+    Path out;
+    for (std::size_t k = 0; k < p.getStateCount(); ++k)
+        out.emplace_back(valuesOf(p.getState(k)), valuesOf(p.getState(k)) + impl_->dim);
+    return out;
+}
+}  // namespace bolt

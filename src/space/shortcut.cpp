@@ -1,0 +1,117 @@
+#include "bolt/space/shortcut.hpp"
+
+#include <algorithm>
+
+#include "bolt/space/cspace.hpp"
+#include "bolt/util/l1.hpp"
+#include "bolt/util/rng.hpp"
+
+namespace bolt
+{
+namespace
+{
+/// Attempts per round on a path of fewer states.
+constexpr std::size_t kMinAttempts = 8;
+
+Path greedy(const MotionCheck &motion, const Path &path)
+{
+    if (path.size() < 3)
+        return path;
+    Path out{path.front()};
+    std::size_t i = 0;
+    while (i + 1 < path.size())
+    {
+        std::size_t j = path.size() - 1;
+        while (j > i + 1 && !motion(path[i].data(), path[j].data()))
+            --j;
+        if (j == i + 1 && !motion(path[i].data(), path[j].data()))
+            return {};  // the input itself is broken here
+        out.push_back(path[j]);
+        i = j;
+    }
+    return out;
+}
+
+/// The point at arc length t of `path` (cumulative lengths `at`): segment index and the point.
+std::size_t pointAt(const Path &path, const std::vector<double> &at, double t, std::vector<double> &out)
+{
+    std::size_t k = static_cast<std::size_t>(std::upper_bound(at.begin(), at.end(), t) - at.begin());
+    k = std::min(std::max<std::size_t>(k, 1), at.size() - 1) - 1;  // segment k: path[k] -> path[k + 1]
+    const double len = at[k + 1] - at[k];
+    const double s = len > 0 ? std::clamp((t - at[k]) / len, 0.0, 1.0) : 0.0;
+    const std::size_t d = path[k].size();
+    out.resize(d);
+    for (std::size_t i = 0; i < d; ++i)
+        out[i] = path[k][i] + s * (path[k + 1][i] - path[k][i]);
+    return k;
+}
+}  // namespace
+
+double pathLength(const Path &path)
+{
+    double len = 0;
+    for (std::size_t i = 0; i + 1 < path.size(); ++i)
+        len += l1Distance(path[i].data(), path[i + 1].data(), path[i].size());
+    return len;
+}
+
+double pathLength(const CSpace & /*space: L1*/, const Path &path)
+{
+    return pathLength(path);
+}
+
+Path shortcutPath(std::size_t dimension, const MotionCheck &motion, const Path &path, const ShortcutOptions &options)
+{
+    Path p = greedy(motion, path);
+    if (options.rounds == 0 || p.size() < 3)
+        return p;
+    Rng rng(options.seed, options.stream);
+    std::vector<double> at, a, b;
+    const std::size_t limit = options.rounds * std::max<std::size_t>(p.size(), kMinAttempts);
+    bool cut = false;
+    for (std::size_t attempt = 0; attempt < limit && p.size() >= 3; ++attempt)
+    {
+        at.assign(1, 0.0);
+        for (std::size_t i = 0; i + 1 < p.size(); ++i)
+            at.push_back(at.back() + l1Distance(p[i].data(), p[i + 1].data(), dimension));
+        const double total = at.back();
+        const double range = options.rangeRatio * total;
+        double t1 = rng.uniform(0, total);
+        double t2 = rng.uniform(std::max(0.0, t1 - range), std::min(total, t1 + range));
+        if (t2 < t1)
+            std::swap(t1, t2);
+        const std::size_t k1 = pointAt(p, at, t1, a), k2 = pointAt(p, at, t2, b);
+        // Points on one segment, or on two neighbouring ones around a vertex: nothing to cut
+        // (the greedy pass owns vertex removal). Keep only a real corner cut.
+        if (k2 <= k1)
+            continue;
+        const double along = (at[k1 + 1] - t1) + (at[k2] - at[k1 + 1]) + (t2 - at[k2]);
+        const double straight = l1Distance(a.data(), b.data(), dimension);
+        if (!(straight < along * (1 - 1e-9)) || !motion(a.data(), b.data()))
+            continue;
+        // The pieces of the two cut segments are checked too: a motion check is discretized, and
+        // a part of a valid motion is not checked at the same points (in a map, it can graze a
+        // corner the whole motion's checks stepped over).
+        const bool newA = l1Distance(a.data(), p[k1].data(), dimension) > 0;
+        const bool newB = l1Distance(b.data(), p[k2 + 1].data(), dimension) > 0;
+        if ((newA && !motion(p[k1].data(), a.data())) || (newB && !motion(b.data(), p[k2 + 1].data())))
+            continue;
+        Path next(p.begin(), p.begin() + static_cast<std::ptrdiff_t>(k1 + 1));
+        if (newA)
+            next.push_back(a);
+        if (newB)
+            next.push_back(b);
+        next.insert(next.end(), p.begin() + static_cast<std::ptrdiff_t>(k2 + 1), p.end());
+        p = std::move(next);
+        cut = true;
+    }
+    return cut ? greedy(motion, p) : p;  // unchanged since the first greedy pass: nothing to drop
+}
+
+Path shortcutPath(const CSpace &space, const Path &path, const ShortcutOptions &options)
+{
+    return shortcutPath(
+        space.dimension(), [&space](const double *a, const double *b) { return space.checkMotion(a, b); }, path,
+        options);
+}
+}  // namespace bolt
