@@ -38,22 +38,13 @@
 #include "bolt/spanner/builder.hpp"
 #include "bolt/storage/roadmap_file.hpp"
 #include "bolt/util/rng.hpp"
+#include "bench_stats.hpp"
 
 using namespace bolt;
+using bench::quantile;
 
 namespace
 {
-double quantile(std::vector<double> v, double q)
-{
-    if (v.empty())
-        return NAN;
-    std::sort(v.begin(), v.end());
-    const double pos = q * static_cast<double>(v.size() - 1);
-    const auto lo = static_cast<std::size_t>(std::floor(pos));
-    const std::size_t hi = std::min(lo + 1, v.size() - 1);
-    return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
-}
-
 struct Built
 {
     std::shared_ptr<MapSpace> space;

@@ -32,30 +32,15 @@
 #include "bolt/space/shortcut.hpp"
 #include "bolt/storage/roadmap_file.hpp"
 #include "bolt/util/rng.hpp"
+#include "bench_stats.hpp"
 
 using namespace bolt;
+using bench::mean;
+using bench::quantile;
 using Clock = std::chrono::steady_clock;
 
 namespace
 {
-double quantile(std::vector<double> v, double q)
-{
-    if (v.empty())
-        return NAN;
-    std::sort(v.begin(), v.end());
-    const double pos = q * static_cast<double>(v.size() - 1);
-    const auto lo = static_cast<std::size_t>(std::floor(pos));
-    const std::size_t hi = std::min(lo + 1, v.size() - 1);
-    return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
-}
-double mean(const std::vector<double> &v)
-{
-    double s = 0;
-    for (double x : v)
-        s += x;
-    return v.empty() ? NAN : s / static_cast<double>(v.size());
-}
-
 struct Tally
 {
     std::vector<double> ratioToRaw, ratioToOmpl, ms;

@@ -11,23 +11,19 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 
 #include "bolt/omplbridge/ompl_space.hpp"
+#include "internal/ompl_support.hpp"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
 namespace bolt
 {
+using detail::Clock;
+using detail::since;
+using detail::valuesOf;
+
 namespace
 {
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0)
-{
-    return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-double *valuesOf(ob::State *s)
-{
-    return s->as<ob::RealVectorStateSpace::StateType>()->values;
-}
 /// PathSimplifier with its RNG seeded (it draws from an OMPL RNG seeded from OMPL's process-wide
 /// seed sequence otherwise).
 class SeededSimplifier : public og::PathSimplifier

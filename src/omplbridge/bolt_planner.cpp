@@ -22,6 +22,7 @@
 #include "bolt/omplbridge/ompl_space.hpp"
 #include "bolt/storage/roadmap_file.hpp"
 #include "bolt/util/rng.hpp"
+#include "internal/ompl_support.hpp"
 #include "internal/planner_core.hpp"
 
 namespace ob = ompl::base;
@@ -29,24 +30,9 @@ namespace og = ompl::geometric;
 
 namespace bolt
 {
-namespace
-{
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0)
-{
-    return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-double *valuesOf(ob::State *s)
-{
-    return s->as<ob::RealVectorStateSpace::StateType>()->values;
-}
-const double *valuesOf(const ob::State *s)
-{
-    return s->as<ob::RealVectorStateSpace::StateType>()->values;
-}
-
-}  // namespace
+using detail::Clock;
+using detail::since;
+using detail::valuesOf;
 
 Status BoltPlannerOptions::validate() const
 {

@@ -1,5 +1,7 @@
 #include "internal/planner_core.hpp"
 
+#include "internal/ompl_support.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -13,18 +15,6 @@ namespace ob = ompl::base;
 
 namespace bolt::detail
 {
-namespace
-{
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0)
-{
-    return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-double *valuesOf(ob::State *s)
-{
-    return s->as<ob::RealVectorStateSpace::StateType>()->values;
-}
-}  // namespace
 
 PlannerCore::PlannerCore(ob::SpaceInformation *si, Roadmap roadmap, double delta, std::size_t landmarks)
     : si_(si), roadmap_(std::move(roadmap)), delta_(delta)
