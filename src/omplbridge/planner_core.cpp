@@ -127,10 +127,10 @@ std::vector<Neighbor> PlannerCore::near(const double *x, double radius, std::siz
 WaypointLinks PlannerCore::attach(const double *x, double radius, std::size_t k) const
 {
     WaypointLinks links;
-    for (int pass = 0; pass < 2 && links.attachments.empty(); ++pass)
-        for (const Neighbor &nb : near(x, radius, pass == 0 ? 0 : k, kNoEdge))
-            if (frozen_->vertexCheck(nb.id) != Check::Invalid)
-                links.attachments.push_back({nb.id, nb.distance, Check::Unknown});
+    for (const Neighbor &nb :
+         connectCandidates([&](double r, std::size_t kk) { return near(x, r, kk, kNoEdge); }, radius, k,
+                           [&](const Neighbor &nb) { return frozen_->vertexCheck(nb.id) != Check::Invalid; }))
+        links.attachments.push_back({nb.id, nb.distance, Check::Unknown});
     return links;
 }
 

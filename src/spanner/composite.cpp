@@ -108,21 +108,12 @@ struct CompositePlanner::Impl
         std::vector<Step> visible(const double *q, std::size_t limit, std::size_t k) const
         {
             std::vector<Step> out;
-            for (const Neighbor &nb : nn.withinRadius(*spec.roadmap, q, spec.delta))
-            {
-                if (out.size() >= limit)
-                    break;
-                if (spec.space->checkMotion(q, frozen.state(nb.id)))
-                    out.push_back({nb.id, nb.distance});
-            }
-            if (out.empty())
-                for (const Neighbor &nb : nn.nearestK(*spec.roadmap, q, k))
-                {
-                    if (out.size() >= limit)
-                        break;
-                    if (spec.space->checkMotion(q, frozen.state(nb.id)))
-                        out.push_back({nb.id, nb.distance});
-                }
+            for (const Neighbor &nb : connectCandidates(
+                     [&](double r, std::size_t kk)
+                     { return kk ? nn.nearestK(*spec.roadmap, q, kk) : nn.withinRadius(*spec.roadmap, q, r); },
+                     spec.delta, k, [&](const Neighbor &nb) { return spec.space->checkMotion(q, frozen.state(nb.id)); },
+                     limit))
+                out.push_back({nb.id, nb.distance});
             return out;
         }
         // The heuristic: exact roadmap distances to the goal, found on demand by a backward A*

@@ -10,13 +10,10 @@ std::vector<VertexId> visibleVertices(const Roadmap &g, const NearestNeighbors &
                                       const double *q, const QueryOptions &o)
 {
     std::vector<VertexId> out;
-    for (const auto &nb : nn.withinRadius(g, q, o.connectRadius))
-        if (space.checkMotion(q, g.state(nb.id)))
-            out.push_back(nb.id);
-    if (out.empty())
-        for (const auto &nb : nn.nearestK(g, q, o.fallbackK))
-            if (space.checkMotion(q, g.state(nb.id)))
-                out.push_back(nb.id);
+    for (const Neighbor &nb : connectCandidates(
+             [&](double r, std::size_t k) { return k ? nn.nearestK(g, q, k) : nn.withinRadius(g, q, r); },
+             o.connectRadius, o.fallbackK, [&](const Neighbor &nb) { return space.checkMotion(q, g.state(nb.id)); }))
+        out.push_back(nb.id);
     return out;
 }
 }  // namespace

@@ -39,6 +39,7 @@
 //
 // Thread safety: const members may be called from many threads while no thread calls add().
 #include <cstddef>
+#include <limits>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -128,4 +129,26 @@ private:
     double slackAbs_ = 0.0;
     std::size_t count_ = 0;
 };
+
+/// The one connect rule of Bolt's queries (bolt::solveQuery, the Bolt planner, the composite
+/// planner): the neighbours within `radius` that `accept` takes, nearest first, at most `limit`;
+/// when it takes none there, those among the `k` nearest that it takes (at most `limit`).
+/// `near(radius, 0)` lists the neighbours within the radius, `near(radius, k)` the k nearest, both
+/// sorted (NearestNeighbors::withinRadius / nearestK, or those plus vertices the index does not
+/// hold). `accept(const Neighbor &)` may check the motion (eager) or only what is known (lazy).
+template <typename Near, typename Accept>
+std::vector<Neighbor> connectCandidates(Near &&near, double radius, std::size_t k, Accept &&accept,
+                                        std::size_t limit = std::numeric_limits<std::size_t>::max())
+{
+    std::vector<Neighbor> out;
+    for (int pass = 0; pass < 2 && out.empty(); ++pass)
+        for (const Neighbor &nb : near(radius, pass == 0 ? std::size_t{0} : k))
+        {
+            if (out.size() >= limit)
+                break;
+            if (accept(nb))
+                out.push_back(nb);
+        }
+    return out;
+}
 }  // namespace bolt
