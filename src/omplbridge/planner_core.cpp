@@ -8,6 +8,7 @@
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
+#include "bolt/space/cspace.hpp"
 #include "bolt/util/rng.hpp"
 #include "bolt/util/union_find.hpp"
 
@@ -336,13 +337,7 @@ RepairOutcome PlannerCore::repair(PlannerQuery &q, const BoltPlannerOptions &opt
         const double r = options.repairRadius * delta_ *
                          (1.0 + static_cast<double>(q.draws) / static_cast<double>(options.maxRepairSamples));
         ++q.draws;
-        // Uniform in the L1 ball of radius r around c (CSpace::sampleL1Ball's method).
-        double sum = 0;
-        for (std::size_t i = 0; i < d; ++i)
-            sum += (x[i] = rng.exponential());
-        const double rr = r * std::pow(rng.uniform01(), 1.0 / static_cast<double>(d));
-        for (std::size_t i = 0; i < d; ++i)
-            x[i] = c[i] + ((rng.next() >> 63) ? rr : -rr) * x[i] / sum;
+        sampleInL1Ball(rng, c, r, d, x.data());  // bounds: valid() checks them
         if (!valid(x.data()))
             continue;
         const VertexId v = f.addVertex(x.data());

@@ -47,27 +47,31 @@ void CSpace::sampleUniform(Rng &rng, double *out) const
 
 bool CSpace::sampleL1Ball(Rng &rng, const double *center, double radius, double *out, int maxTries) const
 {
-    const std::size_t d = dimension();
     for (int attempt = 0; attempt < maxTries; ++attempt)
     {
-        // Direction uniform on the L1 sphere: normalised exponentials with random signs;
-        // radius r * U^(1/d) makes the point uniform in the ball.
-        double sum = 0.0;
-        for (std::size_t i = 0; i < d; ++i)
-        {
-            out[i] = rng.exponential();
-            sum += out[i];
-        }
-        const double r = radius * std::pow(rng.uniform01(), 1.0 / static_cast<double>(d));
-        for (std::size_t i = 0; i < d; ++i)
-        {
-            const double sign = (rng.next() >> 63) ? 1.0 : -1.0;
-            out[i] = center[i] + sign * r * out[i] / sum;
-        }
+        sampleInL1Ball(rng, center, radius, dimension(), out);
         if (inBounds(out))
             return true;
     }
     return false;
+}
+
+void sampleInL1Ball(Rng &rng, const double *center, double radius, std::size_t d, double *out)
+{
+    // Direction uniform on the L1 sphere: normalised exponentials with random signs; radius
+    // r * U^(1/d) makes the point uniform in the ball.
+    double sum = 0.0;
+    for (std::size_t i = 0; i < d; ++i)
+    {
+        out[i] = rng.exponential();
+        sum += out[i];
+    }
+    const double r = radius * std::pow(rng.uniform01(), 1.0 / static_cast<double>(d));
+    for (std::size_t i = 0; i < d; ++i)
+    {
+        const double sign = (rng.next() >> 63) ? 1.0 : -1.0;
+        out[i] = center[i] + sign * r * out[i] / sum;
+    }
 }
 
 void CSpace::interpolate(const double *a, const double *b, double s, double *out) const

@@ -46,4 +46,8 @@ public:
 private:
     std::vector<double> lower_, upper_;
 };
+
+/// Uniform in the L1 ball of `radius` around `center` in R^d, bounds ignored (the draws of one
+/// CSpace::sampleL1Ball attempt; the Bolt planner's repair samples).
+void sampleInL1Ball(Rng &rng, const double *center, double radius, std::size_t d, double *out);
 }  // namespace bolt
