@@ -278,8 +278,8 @@ ob::PlannerStatus BoltPlanner::solve(const ob::PlannerTerminationCondition &ptc)
     const auto tsimp = Clock::now();
     stats_.rawLength = path.length;
     rawPath_ = core.statesOf(path, q);
-    const Path smoothed =
-        core.smooth(path, q, options_.simplify, options_.shortcutRounds, options_.seed, kShortcutStreams + solveIndex);
+    const Path smoothed = core.smooth(path, rawPath_, options_.simplify, options_.shortcutRounds, options_.seed,
+                                      kShortcutStreams + solveIndex);
     auto full = std::make_shared<og::PathGeometric>(si_);
     ob::ScopedState<> st(si_);
     for (const auto &x : smoothed)

@@ -392,10 +392,9 @@ Path PlannerCore::statesOf(const TaskPath &path, const PlannerQuery &q) const
     return out;
 }
 
-Path PlannerCore::smooth(const TaskPath &path, const PlannerQuery &q, bool simplify, std::size_t rounds,
+Path PlannerCore::smooth(const TaskPath &path, const Path &states, bool simplify, std::size_t rounds,
                          std::uint64_t seed, std::uint64_t stream)
 {
-    const Path states = statesOf(path, q);
     ShortcutOptions shortcut;
     shortcut.rounds = rounds;
     Rng seeds(seed, stream);  // one seed per step

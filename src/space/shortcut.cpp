@@ -69,11 +69,15 @@ Path shortcutPath(std::size_t dimension, const MotionCheck &motion, const Path &
     std::vector<double> at, a, b;
     const std::size_t limit = options.rounds * std::max<std::size_t>(p.size(), kMinAttempts);
     bool cut = false;
-    for (std::size_t attempt = 0; attempt < limit && p.size() >= 3; ++attempt)
+    auto arcLengths = [&]
     {
         at.assign(1, 0.0);
         for (std::size_t i = 0; i + 1 < p.size(); ++i)
             at.push_back(at.back() + l1Distance(p[i].data(), p[i + 1].data(), dimension));
+    };
+    arcLengths();
+    for (std::size_t attempt = 0; attempt < limit && p.size() >= 3; ++attempt)
+    {
         const double total = at.back();
         const double range = options.rangeRatio * total;
         double t1 = rng.uniform(0, total);
@@ -104,6 +108,7 @@ Path shortcutPath(std::size_t dimension, const MotionCheck &motion, const Path &
         next.insert(next.end(), p.begin() + static_cast<std::ptrdiff_t>(k2 + 1), p.end());
         p = std::move(next);
         cut = true;
+        arcLengths();  // only a cut changes them
     }
     return cut ? greedy(motion, p) : p;  // unchanged since the first greedy pass: nothing to drop
 }

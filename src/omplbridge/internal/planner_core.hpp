@@ -107,9 +107,9 @@ public:
     /// repair that does not join keeps none of its states (nor the query's links to them).
     RepairOutcome repair(PlannerQuery &q, const BoltPlannerOptions &options, double radius, Rng &rng,
                          const std::function<bool()> &stop, BoltQueryStats &stats);
-    /// 5. The path's states, each step between waypoints shortcut on its own (space/shortcut.hpp,
-    /// seeds drawn from Rng(seed, stream)) so every via point stays on it.
-    Path smooth(const TaskPath &path, const PlannerQuery &q, bool simplify, std::size_t rounds, std::uint64_t seed,
+    /// 5. The path's states (`states`: statesOf(path, q)), each step between waypoints shortcut on
+    /// its own (space/shortcut.hpp, seeds drawn from Rng(seed, stream)) so every via point stays.
+    Path smooth(const TaskPath &path, const Path &states, bool simplify, std::size_t rounds, std::uint64_t seed,
                 std::uint64_t stream);
     /// The states of a task path (waypoints and vertices).
     Path statesOf(const TaskPath &path, const PlannerQuery &q) const;

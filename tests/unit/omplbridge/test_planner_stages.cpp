@@ -195,13 +195,13 @@ TEST(PlannerStages, SmoothingKeepsEveryViaPointAndIsNeverLonger)
     }
     ASSERT_TRUE(p.found);
     const Path raw = f.core.statesOf(p, f.q);
-    const Path smooth = f.core.smooth(p, f.q, true, 2, 7, 0);
+    const Path smooth = f.core.smooth(p, raw, true, 2, 7, 0);
     EXPECT_EQ(smooth.front(), f.q.waypoints[0]);
     EXPECT_EQ(smooth.back(), f.q.waypoints[2]);
     EXPECT_NE(std::find(smooth.begin(), smooth.end(), f.q.waypoints[1]), smooth.end());
     EXPECT_LE(pathLength(smooth), pathLength(raw) + 1e-9);
     for (std::size_t k = 0; k + 1 < smooth.size(); ++k)
         EXPECT_TRUE(f.space->checkMotion(smooth[k].data(), smooth[k + 1].data()));
-    EXPECT_EQ(smooth, f.core.smooth(p, f.q, true, 2, 7, 0));  // the same seed, the same path
-    EXPECT_EQ(f.core.smooth(p, f.q, false, 2, 7, 0), raw);    // simplify off: the raw states
+    EXPECT_EQ(smooth, f.core.smooth(p, raw, true, 2, 7, 0));  // the same seed, the same path
+    EXPECT_EQ(f.core.smooth(p, raw, false, 2, 7, 0), raw);    // simplify off: the raw states
 }
