@@ -60,17 +60,24 @@ def link(name, geoms, out):
     out.append("  </link>")
 
 
-def arm(prefix, out):
+def arm(prefix, out, continuous=()):
     link(prefix + "base_link", GEOM["base_link"], out)
     parent = prefix + "base_link"
     origin = ((0, 0, 0), (0, 0, 0))
     for i in range(6):
         child = prefix + LINKS[i]
         link(child, GEOM[LINKS[i]], out)
-        out.append('  <joint name="%s" type="revolute">\n    <parent link="%s"/>\n    <child link="%s"/>\n'
-                   '    <origin xyz="%s" rpy="%s"/>\n    <axis xyz="0 0 1"/>\n'
-                   '    <limit lower="%s" upper="%s" effort="150" velocity="%s"/>\n  </joint>'
-                   % (prefix + JOINTS[i], parent, child, v3(origin[0]), v3(origin[1]), f(-PI), f(PI), f(VELOCITY)))
+        if i in continuous:  # no position limits: a URDF continuous joint turns without end
+            out.append('  <joint name="%s" type="continuous">\n    <parent link="%s"/>\n    <child link="%s"/>\n'
+                       '    <origin xyz="%s" rpy="%s"/>\n    <axis xyz="0 0 1"/>\n'
+                       '    <limit effort="150" velocity="%s"/>\n  </joint>'
+                       % (prefix + JOINTS[i], parent, child, v3(origin[0]), v3(origin[1]), f(VELOCITY)))
+        else:
+            out.append('  <joint name="%s" type="revolute">\n    <parent link="%s"/>\n    <child link="%s"/>\n'
+                       '    <origin xyz="%s" rpy="%s"/>\n    <axis xyz="0 0 1"/>\n'
+                       '    <limit lower="%s" upper="%s" effort="150" velocity="%s"/>\n  </joint>'
+                       % (prefix + JOINTS[i], parent, child, v3(origin[0]), v3(origin[1]), f(-PI), f(PI),
+                          f(VELOCITY)))
         # Tz(d) Tx(a) Rx(alpha) = translation (a, 0, d), then roll alpha.
         origin = ((A[i], 0, D[i]), (ALPHA[i], 0, 0))
         parent = child
@@ -94,6 +101,14 @@ def main():
     arm("", out)
     out.append("</robot>\n")
     write(os.path.join(root, "arm6", "arm6.urdf"), "\n".join(out))
+
+    # arm6 with continuous shoulder pan and wrist joints (as on arms whose joints turn without
+    # end stops), the others revolute +-pi: Bolt's test model for continuous joints.
+    out = [HEADER + '<robot name="arm6c">']
+    arm("", out, continuous=(0, 3, 4, 5))
+    out.append("</robot>\n")
+    os.makedirs(os.path.join(root, "arm6c"), exist_ok=True)
+    write(os.path.join(root, "arm6c", "arm6c.urdf"), "\n".join(out))
 
     out = [HEADER + '<robot name="dual_arm12">']
     link("torso_link", [("box", (0.3, 0.38, 0.8), (0, 0, 0.4), (0, 0, 0)),

@@ -6,6 +6,7 @@ add_executable(bolt_unit_tests
   unit/util/test_util.cpp
   unit/space/test_space.cpp
   unit/space/test_shortcut.cpp
+  unit/space/test_continuous.cpp
   unit/graph/test_graph.cpp
   unit/graph/test_nearest.cpp
   unit/graph/test_frozen_roadmap.cpp
@@ -69,6 +70,9 @@ add_test(NAME cli_query
 add_test(NAME cli_arm_query
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/arm_query.sh $<TARGET_FILE:bolt> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_arm_query PROPERTIES TIMEOUT 300)
+add_test(NAME cli_continuous_arm
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/continuous_arm.sh $<TARGET_FILE:bolt> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_continuous_arm PROPERTIES TIMEOUT 300)
 add_test(NAME cli_arm_verify
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/arm_verify.sh $<TARGET_FILE:bolt> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_arm_verify PROPERTIES TIMEOUT 300)

@@ -15,7 +15,8 @@ add_executable(bolt_robot_tests
   ${CMAKE_CURRENT_LIST_DIR}/unit/robot/test_ompl_arm.cpp
   ${CMAKE_CURRENT_LIST_DIR}/unit/robot/test_arm_spanner.cpp
   ${CMAKE_CURRENT_LIST_DIR}/unit/robot/test_arm_query.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/unit/robot/test_composite_arm.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/unit/robot/test_composite_arm.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/unit/robot/test_continuous_arm.cpp)
 target_link_libraries(bolt_robot_tests PRIVATE bolt::collision bolt::eval bolt::omplbridge bolt::ompl GTest::gtest_main bolt_warnings)
 # Real third-party models used as test data, found next to the project (never copied in).
 target_compile_definitions(bolt_robot_tests PRIVATE

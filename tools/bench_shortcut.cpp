@@ -148,7 +148,7 @@ int main(int argc, char **argv)
             o.seed = seed;
             o.stream = q;
             const auto t = Clock::now();
-            byBolt = shortcutPath(d, motion, raw, o);
+            byBolt = shortcutPath(space->metric(), motion, raw, o);
             boltMs = std::chrono::duration<double, std::milli>(Clock::now() - t).count();
         };
         if (q % 2)

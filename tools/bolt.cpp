@@ -218,6 +218,9 @@ int main(int argc, char **argv)
     ex->add_option("--format", exportCmd.format, "ompl, graphml or csv")->required();
     ex->add_option("--out", exportCmd.out, "File to write (csv: PREFIX of PREFIX.vertices.csv and PREFIX.edges.csv)")
         ->required();
+    ex->add_option("--ompl-space", exportCmd.omplSpace,
+                   "ompl: joints (named SO2 / real vector components; default for arm roadmaps) or real (one real "
+                   "vector space; default for maps)");
     ex->callback([&] { code = bolt::runExport(exportCmd, std::cout, std::cerr); });
 
     std::string runJobPath, runOut = "out";

@@ -26,7 +26,8 @@ const CollisionWorld &checkedWorld(const std::shared_ptr<const CollisionWorld> &
 }  // namespace
 
 ArmSpace::ArmSpace(std::shared_ptr<const CollisionWorld> world, ArmSpaceOptions options)
-    : CSpace(checkedWorld(world).model().lowerBounds(), checkedWorld(world).model().upperBounds()),
+    : CSpace(checkedWorld(world).model().lowerBounds(), checkedWorld(world).model().upperBounds(),
+             checkedWorld(world).model().wrappingVariables()),
       world_(std::move(world)),
       options_(options)
 {
@@ -80,7 +81,7 @@ std::size_t ArmSpace::motionSteps(const double *a, const double *b) const
 {
     double m = 0.0;
     for (std::size_t i = 0; i < dimension(); ++i)
-        m = std::max(m, std::abs(b[i] - a[i]));
+        m = std::max(m, std::abs(l1Step(a[i], b[i], metric().wraps(i))));
     return static_cast<std::size_t>(std::ceil(m / options_.resolution)) + 1;
 }
 

@@ -37,7 +37,11 @@ FrozenRoadmap::FrozenRoadmap(FrozenRoadmap &&) noexcept = default;
 FrozenRoadmap &FrozenRoadmap::operator=(FrozenRoadmap &&) noexcept = default;
 
 FrozenRoadmap::FrozenRoadmap(const Roadmap &g)
-    : dim_(g.dimension()), baseVertices_(g.numVertices()), states_(g.states()), scratch_(std::make_unique<Scratch>())
+    : dim_(g.dimension()),
+      metric_(g.metric()),
+      baseVertices_(g.numVertices()),
+      states_(g.states()),
+      scratch_(std::make_unique<Scratch>())
 {
     const std::vector<Edge> edges = g.edges();
     baseEdges_ = edges.size();
@@ -69,7 +73,7 @@ FrozenRoadmap::FrozenRoadmap(const Roadmap &g)
 
 double FrozenRoadmap::distance(const double *a, const double *b) const
 {
-    return l1Distance(a, b, dim_);
+    return metric_.distance(a, b);
 }
 
 VertexId FrozenRoadmap::addVertex(const double *q)

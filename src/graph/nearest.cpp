@@ -1,6 +1,7 @@
 #include "bolt/graph/nearest.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -168,19 +169,97 @@ void NearestNeighbors::addAll(const Roadmap &g)
     }
 }
 
+namespace
+{
+/// Calls f(image) for q and, on a metric with circle columns, for each copy of q shifted by
+/// +-2 pi in the circle columns whose radius-ball crosses -pi or pi (every combination): a point
+/// within the radius on the torus is within it, in the plain L1 sum, of one of them (the shorter
+/// arc of each column is the plain difference to q or to q shifted by one turn).
+template <typename F>
+void forEachImage(const L1Metric &metric, const double *q, double radius, F &&f)
+{
+    f(q);
+    if (!metric.anyWraps())
+        return;
+    const std::size_t d = metric.dimension();
+    std::vector<std::size_t> cols;
+    std::vector<std::array<double, 2>> shifts;
+    for (std::size_t i = 0; i < d; ++i)
+        if (metric.wraps(i) && (q[i] - radius < -kPi || q[i] + radius > kPi))
+        {
+            cols.push_back(i);
+            shifts.push_back({q[i] - radius < -kPi ? kTwoPi : 0.0, q[i] + radius > kPi ? -kTwoPi : 0.0});
+        }
+    // Odometer over (no shift, shift 0, shift 1) per column; skips shifts that are not needed.
+    std::vector<int> digit(cols.size(), 0);
+    std::vector<double> image(q, q + d);
+    while (true)
+    {
+        std::size_t k = 0;
+        for (; k < cols.size(); ++k)
+        {
+            int &dg = digit[k];
+            do
+                dg = (dg + 1) % 3;
+            while (dg != 0 && shifts[k][static_cast<std::size_t>(dg - 1)] == 0.0);
+            image[cols[k]] = q[cols[k]] + (dg == 0 ? 0.0 : shifts[k][static_cast<std::size_t>(dg - 1)]);
+            if (dg != 0)
+                break;
+        }
+        if (k == cols.size())
+            return;
+        f(image.data());
+    }
+}
+}  // namespace
+
 std::vector<Neighbor> NearestNeighbors::withinRadius(const Roadmap &g, const double *q, double radius) const
 {
     std::vector<Neighbor> out;
     const std::size_t d = lower_.size();
+    const std::uint8_t *wraps = g.metric().flags();
     auto consider = [&](VertexId v)
     {
         double s;
-        if (l1DistanceAtMost(g.state(v), q, d, radius, s))
+        if (l1DistanceAtMost(g.state(v), q, d, radius, s, wraps))
             out.push_back({s, v});
     };
     switch (active_)
     {
         case NearestBackend::Grid:
+            forEachImage(g.metric(), q, radius, [&](const double *p) { gridCandidates(p, radius, consider); });
+            break;
+        case NearestBackend::KdTree:
+        case NearestBackend::KdTreeDynamic:
+        {
+            std::vector<VertexId> candidates;
+            forEachImage(g.metric(), q, radius,
+                         [&](const double *p) { kd_->within(g.states().data(), p, slack(radius), candidates); });
+            if (wraps)
+            {
+                std::sort(candidates.begin(), candidates.end());
+                candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+            }
+            for (VertexId v : candidates)
+                consider(v);
+            break;
+        }
+        default:
+            for (VertexId v = 0; v < count_; ++v)
+                consider(v);
+            break;
+    }
+    std::sort(out.begin(), out.end());
+    if (wraps && active_ == NearestBackend::Grid)
+        out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+}
+
+template <typename F>
+void NearestNeighbors::gridCandidates(const double *q, double radius, F &&consider) const
+{
+    const std::size_t d = lower_.size();
+    {
         {
             long lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
             for (std::size_t i = 0; i < d; ++i)
@@ -196,29 +275,14 @@ std::vector<Neighbor> NearestNeighbors::withinRadius(const Roadmap &g, const dou
                     for (long c0 = lo[0]; c0 <= hi[0]; ++c0)
                         for (VertexId v : buckets_[static_cast<std::size_t>((c2 * n1 + c1) * n0 + c0)])
                             consider(v);
-            break;
         }
-        case NearestBackend::KdTree:
-        case NearestBackend::KdTreeDynamic:
-        {
-            std::vector<VertexId> candidates;
-            kd_->within(g.states().data(), q, slack(radius), candidates);
-            for (VertexId v : candidates)
-                consider(v);
-            break;
-        }
-        default:
-            for (VertexId v = 0; v < count_; ++v)
-                consider(v);
-            break;
     }
-    std::sort(out.begin(), out.end());
-    return out;
 }
 
 std::vector<Neighbor> NearestNeighbors::nearestK(const Roadmap &g, const double *q, std::size_t k) const
 {
     const std::size_t d = lower_.size();
+    const std::uint8_t *wraps = g.metric().flags();
     std::vector<Neighbor> all;
     if (active_ == NearestBackend::KdTree || active_ == NearestBackend::KdTreeDynamic)
     {
@@ -226,7 +290,17 @@ std::vector<Neighbor> NearestNeighbors::nearestK(const Roadmap &g, const double 
         kd_->nearest(g.states().data(), q, k, kRelSlack, slackAbs_, candidates);
         all.reserve(candidates.size());
         for (VertexId v : candidates)
-            all.push_back({l1Distance(g.state(v), q, d), v});
+            all.push_back({l1Distance(g.state(v), q, d, wraps), v});
+        if (wraps && k > 0 && !all.empty())
+        {
+            // The plain k nearest are k vertices within R (their largest torus distance) of q on
+            // the torus too, so the torus k nearest are among those within R: ask for them.
+            const std::size_t kk = std::min(k, all.size());
+            std::nth_element(all.begin(), all.begin() + static_cast<long>(kk - 1), all.end());
+            std::vector<Neighbor> within = withinRadius(g, q, all[kk - 1].distance);
+            within.resize(std::min(within.size(), k));
+            return within;
+        }
     }
     else
     {
@@ -241,10 +315,10 @@ std::vector<Neighbor> NearestNeighbors::nearestK(const Roadmap &g, const double 
             double s;
             if (all.size() < k)
             {
-                all.push_back({l1Distance(g.state(v), q, d), v});
+                all.push_back({l1Distance(g.state(v), q, d, wraps), v});
                 std::push_heap(all.begin(), all.end());
             }
-            else if (l1DistanceAtMost(g.state(v), q, d, all.front().distance, s) && Neighbor{s, v} < all.front())
+            else if (l1DistanceAtMost(g.state(v), q, d, all.front().distance, s, wraps) && Neighbor{s, v} < all.front())
             {
                 std::pop_heap(all.begin(), all.end());
                 all.back() = {s, v};

@@ -37,14 +37,17 @@ const char *vertexTypeName(VertexType t)
     return "unknown";
 }
 
-Roadmap::Roadmap(std::size_t dimension) : dim_(dimension), impl_(std::make_unique<Impl>())
+Roadmap::Roadmap(std::size_t dimension) : Roadmap(L1Metric(dimension)) {}
+Roadmap::Roadmap(L1Metric metric)
+    : dim_(metric.dimension()), metric_(std::move(metric)), impl_(std::make_unique<Impl>())
 {
-    if (dimension == 0)
+    if (dim_ == 0)
         throw std::invalid_argument("Roadmap: dimension must be positive");
 }
 Roadmap::~Roadmap() = default;
 Roadmap::Roadmap(const Roadmap &o)
     : dim_(o.dim_),
+      metric_(o.metric_),
       states_(o.states_),
       types_(o.types_),
       impl_(std::make_unique<Impl>(*o.impl_)),
@@ -108,7 +111,7 @@ void Roadmap::popVertex()
 
 double Roadmap::distance(VertexId a, VertexId b) const
 {
-    return l1Distance(state(a), state(b), dim_);
+    return metric_.distance(state(a), state(b));
 }
 
 bool Roadmap::addEdge(VertexId u, VertexId v)

@@ -1,5 +1,6 @@
 #include "bolt/lattice/lattice.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -12,12 +13,13 @@ constexpr std::uint64_t kMaxPoints = std::uint64_t(1) << 62;
 }
 
 Lattice::Lattice(const std::vector<double> &lower, const std::vector<double> &upper, std::vector<double> spacing,
-                 const std::vector<double> &offset)
+                 const std::vector<double> &offset, const std::vector<std::uint8_t> &wraps)
     : spacing_(std::move(spacing))
 {
     const std::size_t d = lower.size();
-    if (upper.size() != d || spacing_.size() != d || (!offset.empty() && offset.size() != d))
-        throw std::invalid_argument("Lattice: bounds, spacing and offset sizes differ");
+    if (upper.size() != d || spacing_.size() != d || (!offset.empty() && offset.size() != d) ||
+        (!wraps.empty() && wraps.size() != d))
+        throw std::invalid_argument("Lattice: bounds, spacing, offset and wrap flag sizes differ");
     for (std::size_t i = 0; i < d; ++i)
     {
         const double range = upper[i] - lower[i];
@@ -27,7 +29,16 @@ Lattice::Lattice(const std::vector<double> &lower, const std::vector<double> &up
             throw std::invalid_argument("Lattice: empty range on joint " + std::to_string(i));
         std::uint64_t n;
         double o;
-        if (offset.empty())
+        if (!wraps.empty() && wraps[i])
+        {
+            if (offset.empty() ? false : !(offset[i] >= 0.0) || offset[i] > range)
+                throw std::invalid_argument("Lattice: offset of joint " + std::to_string(i) +
+                                            " outside the joint range");
+            n = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::ceil(range / spacing_[i] - 1e-9)));
+            spacing_[i] = range / static_cast<double>(n);
+            o = lower[i] + (offset.empty() ? 0.5 * spacing_[i] : std::fmod(offset[i], spacing_[i]));
+        }
+        else if (offset.empty())
         {
             // Same arithmetic as the original pre-sampling: centred in the range.
             n = static_cast<std::uint64_t>(std::floor(range / spacing_[i] + 1e-9)) + 1;

@@ -20,7 +20,6 @@ namespace bolt
 {
 using detail::Clock;
 using detail::since;
-using detail::valuesOf;
 
 namespace
 {
@@ -52,10 +51,9 @@ PlanResult RrtConnectBaseline::plan(const std::vector<double> &start, const std:
                                     bool simplify)
 {
     const auto &si = impl_->si;
-    const std::size_t d = si->getStateDimension();
     ob::ScopedState<> s(si), g(si);
-    std::copy(start.begin(), start.end(), valuesOf(s.get()));
-    std::copy(goal.begin(), goal.end(), valuesOf(g.get()));
+    detail::writeColumns(si, start.data(), s.get());
+    detail::writeColumns(si, goal.data(), g.get());
     auto pdef = std::make_shared<ob::ProblemDefinition>(si);
     pdef->setStartAndGoalStates(s, g);
     og::RRTConnect rrt(si);
@@ -71,7 +69,7 @@ PlanResult RrtConnectBaseline::plan(const std::vector<double> &start, const std:
         auto *path = pdef->getSolutionPath()->as<og::PathGeometric>();
         r.stats.rawLength = path->length();
         for (std::size_t k = 0; k < path->getStateCount(); ++k)
-            r.rawPath.emplace_back(valuesOf(path->getState(k)), valuesOf(path->getState(k)) + d);
+            r.rawPath.push_back(detail::readColumns(si, path->getState(k)));
         const auto ts = Clock::now();
         if (simplify)
         {
@@ -83,7 +81,7 @@ PlanResult RrtConnectBaseline::plan(const std::vector<double> &start, const std:
         r.stats.simplifySeconds = since(ts);
         r.stats.length = path->length();
         for (std::size_t k = 0; k < path->getStateCount(); ++k)
-            r.path.emplace_back(valuesOf(path->getState(k)), valuesOf(path->getState(k)) + d);
+            r.path.push_back(detail::readColumns(si, path->getState(k)));
     }
     else
         r.failure = "RRTConnect found no solution in the time limit";
@@ -114,8 +112,8 @@ MotionCheck OmplSimplifierBaseline::motionCheck()
     ob::SpaceInformation *si = impl_->si.get();
     return [a, b, d, si](const double *p, const double *q)
     {
-        std::copy(p, p + d, valuesOf(a->get()));
-        std::copy(q, q + d, valuesOf(b->get()));
+        detail::writeColumns(si, p, a->get());
+        detail::writeColumns(si, q, b->get());
         return si->checkMotion(a->get(), b->get());
     };
 }
@@ -126,7 +124,7 @@ Path OmplSimplifierBaseline::simplify(const Path &path, std::uint32_t seed)
     ob::ScopedState<> st(impl_->si);
     for (const auto &q : path)
     {
-        std::copy(q.begin(), q.end(), valuesOf(st.get()));
+        detail::writeColumns(impl_->si, q.data(), st.get());
         p.append(st.get());
     }
     SeededSimplifier &simplifier = *impl_->simplifier;
@@ -136,7 +134,7 @@ Path OmplSimplifierBaseline::simplify(const Path &path, std::uint32_t seed)
     simplifier.reduceVertices(p);
     Path out;
     for (std::size_t k = 0; k < p.getStateCount(); ++k)
-        out.emplace_back(valuesOf(p.getState(k)), valuesOf(p.getState(k)) + impl_->dim);
+        out.push_back(detail::readColumns(impl_->si, p.getState(k)));
     return out;
 }
 }  // namespace bolt

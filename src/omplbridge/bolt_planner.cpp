@@ -32,7 +32,6 @@ namespace bolt
 {
 using detail::Clock;
 using detail::since;
-using detail::valuesOf;
 
 Status BoltPlannerOptions::validate() const
 {
@@ -113,13 +112,8 @@ BoltPlanner::~BoltPlanner() = default;
 
 Status BoltPlanner::setRoadmap(Roadmap roadmap, double delta)
 {
-    auto *rv = dynamic_cast<ob::RealVectorStateSpace *>(si_->getStateSpace().get());
-    if (!rv)
-        return Status::error("", "roadmap", "the state space is not a real vector space");
-    if (rv->getDimension() != roadmap.dimension())
-        return Status::error("", "roadmap",
-                             "dimension " + std::to_string(roadmap.dimension()) + " does not match the state space's " +
-                                 std::to_string(rv->getDimension()));
+    if (const Status s = checkJointStateSpace(*si_->getStateSpace(), roadmap.metric()); !s)
+        return Status::error("", "roadmap", s.message());
     if (!(delta > 0) || !std::isfinite(delta))
         return Status::error("", "delta", "must be positive");
     impl_->core = std::make_unique<detail::PlannerCore>(si_.get(), std::move(roadmap), delta, options_.landmarks);
@@ -133,16 +127,30 @@ Status BoltPlanner::loadRoadmap(const std::string &path)
     auto rf = readRoadmapFile(path);
     if (!rf)
         return rf.status();
-    const auto *rv = dynamic_cast<const ob::RealVectorStateSpace *>(si_->getStateSpace().get());
+    const ob::StateSpace &space = *si_->getStateSpace();
     const Roadmap &g = rf->roadmap;
-    if (rv && g.dimension() == rv->getDimension())
+    if (const Status s = checkJointStateSpace(space, g.metric()); !s)
+        return Status::error(path, g.metric().anyWraps() ? "/roadmap/continuous" : "/roadmap@dimension", s.message());
+    std::vector<double> low, high;
+    columnBounds(space, low, high);
+    for (VertexId v = 0; v < g.numVertices(); ++v)
+        for (std::size_t i = 0; i < g.dimension(); ++i)
+            if (g.state(v)[i] < low[i] || g.state(v)[i] > high[i])
+                return Status::error(path, "/roadmap/vertices",
+                                     "vertex " + std::to_string(v) + " lies outside the state space's bounds");
+    // A compound of one component per joint: each named after its column's joint.
+    if (space.isCompound() && !rf->meta.jointNames.empty())
     {
-        const auto &bounds = rv->getBounds();
-        for (VertexId v = 0; v < g.numVertices(); ++v)
-            for (std::size_t i = 0; i < g.dimension(); ++i)
-                if (g.state(v)[i] < bounds.low[i] || g.state(v)[i] > bounds.high[i])
-                    return Status::error(path, "/roadmap/vertices",
-                                         "vertex " + std::to_string(v) + " lies outside the state space's bounds");
+        const auto &subs = space.as<ob::CompoundStateSpace>()->getSubspaces();
+        std::size_t col = 0;
+        for (const auto &c : subs)
+        {
+            if (c->getDimension() == 1 && c->getName() != rf->meta.jointNames[col])
+                return Status::error(path, "/roadmap/joint_names",
+                                     "column " + std::to_string(col) + " is joint '" + rf->meta.jointNames[col] +
+                                         "' but the state space's component there is '" + c->getName() + "'");
+            col += c->getDimension();
+        }
     }
     const Status s = setRoadmap(std::move(rf->roadmap), rf->meta.delta);
     if (!s)
@@ -284,7 +292,7 @@ ob::PlannerStatus BoltPlanner::solve(const ob::PlannerTerminationCondition &ptc)
     ob::ScopedState<> st(si_);
     for (const auto &x : smoothed)
     {
-        std::copy(x.begin(), x.end(), valuesOf(st.get()));
+        detail::writeColumns(si_, x.data(), st.get());
         full->append(st.get());
     }
     stats_.length = full->length();
@@ -296,14 +304,13 @@ ob::PlannerStatus BoltPlanner::solve(const ob::PlannerTerminationCondition &ptc)
 
 ob::PlannerStatus::StatusType BoltPlanner::readWaypoints(std::vector<std::vector<double>> &wps, std::string &why) const
 {
-    const std::size_t d = si_->getStateDimension();
     const ob::State *start = pdef_->getStartStateCount() ? pdef_->getStartState(0) : nullptr;
     if (!start)
     {
         why = "no start state";
         return ob::PlannerStatus::INVALID_START;
     }
-    wps.emplace_back(valuesOf(start), valuesOf(start) + d);
+    wps.push_back(detail::readColumns(si_, start));
     for (const auto &v : via_)
         wps.push_back(v);
     const ob::GoalPtr &goal = pdef_->getGoal();
@@ -320,7 +327,7 @@ ob::PlannerStatus::StatusType BoltPlanner::readWaypoints(std::vector<std::vector
     }
     ob::ScopedState<> g(si_);
     region->sampleGoal(g.get());
-    wps.emplace_back(valuesOf(g.get()), valuesOf(g.get()) + d);
+    wps.push_back(detail::readColumns(si_, g.get()));
     return ob::PlannerStatus::UNKNOWN;
 }
 
@@ -336,7 +343,7 @@ void BoltPlanner::getPlannerData(ob::PlannerData &data) const
     for (VertexId v = 0; v < f.numVertices(); ++v)
     {
         ob::State *s = si_->allocState();
-        std::copy(f.state(v), f.state(v) + f.dimension(), valuesOf(s));
+        detail::writeColumns(si_, f.state(v), s);
         temp.push_back(s);
         const int tag =
             v < f.numBaseVertices() ? static_cast<int>(core.roadmap().type(v)) : static_cast<int>(VertexType::Query);
@@ -390,8 +397,8 @@ PlanResult RoadmapPlanner::plan(const std::vector<std::vector<double>> &waypoint
         if (w.size() != d)
             throw std::invalid_argument("RoadmapPlanner::plan: a waypoint of the wrong dimension");
     ob::ScopedState<> start(si), goal(si);
-    std::copy(waypoints.front().begin(), waypoints.front().end(), valuesOf(start.get()));
-    std::copy(waypoints.back().begin(), waypoints.back().end(), valuesOf(goal.get()));
+    detail::writeColumns(si, waypoints.front().data(), start.get());
+    detail::writeColumns(si, waypoints.back().data(), goal.get());
     auto pdef = std::make_shared<ob::ProblemDefinition>(si);
     pdef->setStartAndGoalStates(start, goal);
     BoltPlanner &p = *impl_->planner;
@@ -408,7 +415,7 @@ PlanResult RoadmapPlanner::plan(const std::vector<std::vector<double>> &waypoint
     {
         auto *path = pdef->getSolutionPath()->as<og::PathGeometric>();
         for (std::size_t k = 0; k < path->getStateCount(); ++k)
-            r.path.emplace_back(valuesOf(path->getState(k)), valuesOf(path->getState(k)) + d);
+            r.path.push_back(detail::readColumns(si, path->getState(k)));
     }
     p.clearQuery();
     return r;

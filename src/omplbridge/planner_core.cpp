@@ -20,8 +20,9 @@ namespace bolt::detail
 PlannerCore::PlannerCore(ob::SpaceInformation *si, Roadmap roadmap, double delta, std::size_t landmarks)
     : si_(si), roadmap_(std::move(roadmap)), delta_(delta)
 {
-    const auto &bounds = si_->getStateSpace()->as<ob::RealVectorStateSpace>()->getBounds();
-    nn_ = std::make_unique<NearestNeighbors>(bounds.low, bounds.high, delta_);
+    std::vector<double> low, high;
+    columnBounds(*si_->getStateSpace(), low, high);
+    nn_ = std::make_unique<NearestNeighbors>(low, high, delta_);
     for (VertexId v = 0; v < roadmap_.numVertices(); ++v)
         nn_->add(roadmap_, v);
     frozen_ = std::make_unique<FrozenRoadmap>(roadmap_);
@@ -53,14 +54,14 @@ void PlannerCore::reset()
 
 bool PlannerCore::valid(const double *q)
 {
-    std::copy(q, q + dim(), valuesOf(a_));
+    columnsToState(*si_->getStateSpace(), q, a_);
     return si_->satisfiesBounds(a_) && si_->isValid(a_);
 }
 
 bool PlannerCore::motion(const double *p, const double *q)
 {
-    std::copy(p, p + dim(), valuesOf(a_));
-    std::copy(q, q + dim(), valuesOf(b_));
+    columnsToState(*si_->getStateSpace(), p, a_);
+    columnsToState(*si_->getStateSpace(), q, b_);
     return si_->checkMotion(a_, b_);
 }
 
@@ -338,6 +339,7 @@ RepairOutcome PlannerCore::repair(PlannerQuery &q, const BoltPlannerOptions &opt
                          (1.0 + static_cast<double>(q.draws) / static_cast<double>(options.maxRepairSamples));
         ++q.draws;
         sampleInL1Ball(rng, c, r, d, x.data());  // bounds: valid() checks them
+        roadmap_.metric().normalize(x.data());   // continuous joints wrap round
         if (!valid(x.data()))
             continue;
         const VertexId v = f.addVertex(x.data());
@@ -410,7 +412,7 @@ Path PlannerCore::smooth(const TaskPath &path, const Path &states, bool simplify
         if (simplify && seg.size() > 2)
         {
             shortcut.seed = seeds.next();
-            Path cut = shortcutPath(dim(), check, seg, shortcut);
+            Path cut = shortcutPath(roadmap_.metric(), check, seg, shortcut);
             if (!cut.empty())  // empty: a step of the validated path failed its check again; keep it
                 seg = std::move(cut);
         }

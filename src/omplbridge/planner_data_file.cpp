@@ -14,7 +14,7 @@ namespace ob = ompl::base;
 namespace bolt
 {
 Status writePlannerDataFile(const std::string &path, const Roadmap &g, const std::vector<double> &lower,
-                            const std::vector<double> &upper)
+                            const std::vector<double> &upper, const std::vector<std::string> &names)
 {
     const auto d = static_cast<unsigned>(g.dimension());
     const bool bounded = lower.size() == d && upper.size() == d;
@@ -25,13 +25,26 @@ Status writePlannerDataFile(const std::string &path, const Roadmap &g, const std
                     return Status::error(path, "/roadmap/vertices",
                                          "vertex " + std::to_string(v) + " lies outside /roadmap/lower..upper");
 
-    auto space = std::make_shared<L1RealVectorStateSpace>(d);
-    if (bounded)
+    const bool compound = !names.empty() || g.metric().anyWraps();
+    if (!names.empty() && names.size() != d)
+        return Status::error(path, "/roadmap/joint_names",
+                             "has " + std::to_string(names.size()) + " names for dimension " + std::to_string(d));
+    if (compound && !bounded)
+        return Status::error(path, "/roadmap/lower", "missing (the joint space of an arm roadmap needs its limits)");
+    ob::StateSpacePtr space;
+    if (compound)
+        space = makeJointStateSpace(g.metric(), lower, upper, names);
+    else
     {
-        ob::RealVectorBounds b(d);
-        b.low = lower;
-        b.high = upper;
-        space->setBounds(b);
+        auto rv = std::make_shared<L1RealVectorStateSpace>(d);
+        if (bounded)
+        {
+            ob::RealVectorBounds b(d);
+            b.low = lower;
+            b.high = upper;
+            rv->setBounds(b);
+        }
+        space = rv;
     }
     auto si = std::make_shared<ob::SpaceInformation>(space);
 
@@ -45,8 +58,7 @@ Status writePlannerDataFile(const std::string &path, const Roadmap &g, const std
         ob::PlannerData pd(si);
         for (VertexId v = 0; v < g.numVertices(); ++v)
         {
-            auto *values = states[v]->as<ob::RealVectorStateSpace::StateType>()->values;
-            std::copy(g.state(v), g.state(v) + d, values);
+            columnsToState(*space, g.state(v), states[v]);
             pd.addVertex(ob::PlannerDataVertex(states[v], static_cast<int>(g.type(v))));
         }
         for (const Edge &e : g.edges())

@@ -50,10 +50,9 @@ OmplSpars2Result runOmplSpars2(const CSpace &space, const OmplSpars2Options &o)
     r.terminated = planner.reachedFailureLimit();
     ob::PlannerData pd(si);
     planner.getPlannerData(pd);
-    const std::size_t d = space.dimension();
-    r.roadmap = Roadmap(d);
+    r.roadmap = Roadmap(space.metric());
     for (unsigned i = 0; i < pd.numVertices(); ++i)
-        r.roadmap.addVertex(pd.getVertex(i).getState()->as<ob::RealVectorStateSpace::StateType>()->values,
+        r.roadmap.addVertex(stateToColumns(*si->getStateSpace(), pd.getVertex(i).getState()).data(),
                             VertexType::Coverage);
     for (unsigned i = 0; i < pd.numVertices(); ++i)
     {

@@ -30,7 +30,7 @@ int runArmRender(const RenderCommand &c, const Job &job, std::ostream &out, std:
     auto rf = readRoadmapFile(c.files[0]);
     if (!rf)
         return badInput(err, rf.status());
-    if (const Status names = jointNamesMatch(*rf, c.files[0], *arm, c.job); !names)
+    if (const Status names = jointsMatch(*rf, c.files[0], *arm, c.job); !names)
         return badInput(err, names);
     const robot::RobotModel &model = *arm->model;
     const std::size_t d = arm->jointNames.size();

@@ -30,13 +30,28 @@ Result<collision::LoadedArm> armInScene(const Job &job, const std::string &scene
     return makeArm(current);
 }
 
-Status jointNamesMatch(const RoadmapFile &rf, const std::string &file, const collision::LoadedArm &arm,
-                       const std::string &jobPath)
+Status jointsMatch(const RoadmapFile &rf, const std::string &file, const collision::LoadedArm &arm,
+                   const std::string &jobPath)
 {
-    if (rf.meta.jointNames == arm.jointNames)
-        return Status::ok();
-    return Status::error(file, "/roadmap/joint_names",
-                         (rf.meta.jointNames.empty() ? std::string("missing") : joinNames(rf.meta.jointNames)) +
-                             " does not match the planning joints of " + jobPath + " " + joinNames(arm.jointNames));
+    if (rf.meta.jointNames != arm.jointNames)
+        return Status::error(file, "/roadmap/joint_names",
+                             (rf.meta.jointNames.empty() ? std::string("missing") : joinNames(rf.meta.jointNames)) +
+                                 " does not match the planning joints of " + jobPath + " " + joinNames(arm.jointNames));
+    if (rf.roadmap.metric().wrapFlags() != arm.space->metric().wrapFlags())
+    {
+        auto continuous = [&](const L1Metric &m)
+        {
+            std::vector<std::string> names;
+            for (std::size_t i = 0; i < arm.jointNames.size(); ++i)
+                if (m.wraps(i))
+                    names.push_back(arm.jointNames[i]);
+            return joinNames(names);
+        };
+        return Status::error(file, "/roadmap/continuous",
+                             "continuous columns " + continuous(rf.roadmap.metric()) +
+                                 " do not match the continuous joints of " + jobPath + " " +
+                                 continuous(arm.space->metric()));
+    }
+    return Status::ok();
 }
 }  // namespace bolt::detail

@@ -565,6 +565,14 @@ int runInfo(const std::string &file, bool json, std::ostream &out, std::ostream 
             out << " [" << m.lower[k] << ", " << m.upper[k] << "]";
         out << "\n";
     }
+    if (rf->roadmap.metric().anyWraps())
+    {
+        out << "  continuous (wrap round at +-pi):";
+        for (std::size_t k = 0; k < rf->roadmap.dimension(); ++k)
+            if (rf->roadmap.metric().wraps(k))
+                out << " " << (k < m.jointNames.size() ? m.jointNames[k] : "column " + std::to_string(k));
+        out << "\n";
+    }
     if (!m.robotModel.empty())
         out << "  robot model " << m.robotModel << " (hash " << m.robotModelHash << ")\n";
     return kExitOk;

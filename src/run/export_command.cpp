@@ -43,6 +43,10 @@ int runExport(const ExportCommand &c, std::ostream &out, std::ostream &err)
     };
     if (c.format != "ompl" && c.format != "graphml" && c.format != "csv")
         return badInput(Status::error("", "--format", "'" + c.format + "' is not one of ompl, graphml, csv"));
+    if (!c.omplSpace.empty() && c.omplSpace != "joints" && c.omplSpace != "real")
+        return badInput(Status::error("", "--ompl-space", "'" + c.omplSpace + "' is not one of joints, real"));
+    if (!c.omplSpace.empty() && c.format != "ompl")
+        return badInput(Status::error("", "--ompl-space", "applies to --format ompl only"));
     std::vector<std::string> targets{c.out};
     if (c.format == "csv")
     {
@@ -58,7 +62,23 @@ int runExport(const ExportCommand &c, std::ostream &out, std::ostream &err)
 
     Status w;
     if (c.format == "ompl")
-        w = writePlannerDataFile(c.out, rf->roadmap, rf->meta.lower, rf->meta.upper);
+    {
+        const bool arm = !rf->meta.robotModel.empty();
+        const std::string space = c.omplSpace.empty() ? (arm ? "joints" : "real") : c.omplSpace;
+        if (space == "real" && rf->roadmap.metric().anyWraps())
+            return badInput(Status::error(c.file, "/roadmap/continuous",
+                                          "has continuous joints: a real vector space cannot hold them "
+                                          "(--ompl-space joints)"));
+        std::vector<std::string> names;
+        if (space == "joints")
+        {
+            names = rf->meta.jointNames;
+            if (names.empty())
+                for (std::size_t i = 0; i < rf->roadmap.dimension(); ++i)
+                    names.push_back("column_" + std::to_string(i));
+        }
+        w = writePlannerDataFile(c.out, rf->roadmap, rf->meta.lower, rf->meta.upper, names);
+    }
     else if (c.format == "graphml")
         w = writeGraphml(c.out, *rf);
     else

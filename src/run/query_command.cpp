@@ -89,7 +89,7 @@ Result<QuerySpace> armQuerySpace(const QueryCommand &c, const Job &job, const Ro
     if (!loaded)
         return loaded.status();
     auto arm = std::make_shared<const collision::LoadedArm>(std::move(*loaded));
-    if (const Status names = detail::jointNamesMatch(rf, c.file, *arm, c.job); !names)
+    if (const Status names = detail::jointsMatch(rf, c.file, *arm, c.job); !names)
         return names;
 
     QuerySpace qs;

@@ -135,7 +135,7 @@ int runArmVerify(const VerifyCommand &c, const Job &job, std::ostream &out, std:
                         Status::error(c.file, "/roadmap@dimension",
                                       std::to_string(rf->roadmap.dimension()) + " does not match the " +
                                           std::to_string(arm->space->dimension()) + " planning joints of " + c.job));
-    if (const Status names = jointNamesMatch(*rf, c.file, *arm, c.job); !names)
+    if (const Status names = jointsMatch(*rf, c.file, *arm, c.job); !names)
         return badInput(err, names);
     if (!(rf->meta.delta > 0))
         return badInput(err, Status::error(c.file, "/roadmap@delta", "must be positive"));

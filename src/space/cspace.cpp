@@ -8,19 +8,21 @@
 
 namespace bolt
 {
-CSpace::CSpace(std::vector<double> lower, std::vector<double> upper)
+CSpace::CSpace(std::vector<double> lower, std::vector<double> upper, std::vector<std::uint8_t> wraps)
     : lower_(std::move(lower)), upper_(std::move(upper))
 {
     if (lower_.empty() || lower_.size() != upper_.size())
         throw std::invalid_argument("CSpace: bounds must be non-empty and of equal size");
+    if (!wraps.empty() && wraps.size() != lower_.size())
+        throw std::invalid_argument("CSpace: wrap flags must be empty or one per dimension");
     for (std::size_t i = 0; i < lower_.size(); ++i)
+    {
         if (!(lower_[i] < upper_[i]))
             throw std::invalid_argument("CSpace: lower bound must be below upper bound");
-}
-
-double CSpace::distance(const double *a, const double *b) const
-{
-    return l1Distance(a, b, dimension());
+        if (!wraps.empty() && wraps[i] && !(lower_[i] == -kPi && upper_[i] == kPi))
+            throw std::invalid_argument("CSpace: a continuous (wrapping) dimension must have bounds [-pi, pi]");
+    }
+    metric_ = L1Metric(lower_.size(), std::move(wraps));
 }
 
 double CSpace::maximumExtent() const
@@ -50,6 +52,7 @@ bool CSpace::sampleL1Ball(Rng &rng, const double *center, double radius, double 
     for (int attempt = 0; attempt < maxTries; ++attempt)
     {
         sampleInL1Ball(rng, center, radius, dimension(), out);
+        metric_.normalize(out);
         if (inBounds(out))
             return true;
     }
@@ -72,11 +75,5 @@ void sampleInL1Ball(Rng &rng, const double *center, double radius, std::size_t d
         const double sign = (rng.next() >> 63) ? 1.0 : -1.0;
         out[i] = center[i] + sign * r * out[i] / sum;
     }
-}
-
-void CSpace::interpolate(const double *a, const double *b, double s, double *out) const
-{
-    for (std::size_t i = 0; i < dimension(); ++i)
-        out[i] = a[i] + s * (b[i] - a[i]);
 }
 }  // namespace bolt

@@ -33,16 +33,15 @@ Path greedy(const MotionCheck &motion, const Path &path)
 }
 
 /// The point at arc length t of `path` (cumulative lengths `at`): segment index and the point.
-std::size_t pointAt(const Path &path, const std::vector<double> &at, double t, std::vector<double> &out)
+std::size_t pointAt(const L1Metric &metric, const Path &path, const std::vector<double> &at, double t,
+                    std::vector<double> &out)
 {
     std::size_t k = static_cast<std::size_t>(std::upper_bound(at.begin(), at.end(), t) - at.begin());
     k = std::min(std::max<std::size_t>(k, 1), at.size() - 1) - 1;  // segment k: path[k] -> path[k + 1]
     const double len = at[k + 1] - at[k];
     const double s = len > 0 ? std::clamp((t - at[k]) / len, 0.0, 1.0) : 0.0;
-    const std::size_t d = path[k].size();
-    out.resize(d);
-    for (std::size_t i = 0; i < d; ++i)
-        out[i] = path[k][i] + s * (path[k + 1][i] - path[k][i]);
+    out.resize(path[k].size());
+    metric.interpolate(path[k].data(), path[k + 1].data(), s, out.data());
     return k;
 }
 }  // namespace
@@ -55,12 +54,20 @@ double pathLength(const Path &path)
     return len;
 }
 
-double pathLength(const CSpace & /*space: L1*/, const Path &path)
+double pathLength(const L1Metric &metric, const Path &path)
 {
-    return pathLength(path);
+    double len = 0;
+    for (std::size_t i = 0; i + 1 < path.size(); ++i)
+        len += metric.distance(path[i].data(), path[i + 1].data());
+    return len;
 }
 
-Path shortcutPath(std::size_t dimension, const MotionCheck &motion, const Path &path, const ShortcutOptions &options)
+double pathLength(const CSpace &space, const Path &path)
+{
+    return pathLength(space.metric(), path);
+}
+
+Path shortcutPath(const L1Metric &metric, const MotionCheck &motion, const Path &path, const ShortcutOptions &options)
 {
     Path p = greedy(motion, path);
     if (options.rounds == 0 || p.size() < 3)
@@ -73,7 +80,7 @@ Path shortcutPath(std::size_t dimension, const MotionCheck &motion, const Path &
     {
         at.assign(1, 0.0);
         for (std::size_t i = 0; i + 1 < p.size(); ++i)
-            at.push_back(at.back() + l1Distance(p[i].data(), p[i + 1].data(), dimension));
+            at.push_back(at.back() + metric.distance(p[i].data(), p[i + 1].data()));
     };
     arcLengths();
     for (std::size_t attempt = 0; attempt < limit && p.size() >= 3; ++attempt)
@@ -84,20 +91,20 @@ Path shortcutPath(std::size_t dimension, const MotionCheck &motion, const Path &
         double t2 = rng.uniform(std::max(0.0, t1 - range), std::min(total, t1 + range));
         if (t2 < t1)
             std::swap(t1, t2);
-        const std::size_t k1 = pointAt(p, at, t1, a), k2 = pointAt(p, at, t2, b);
+        const std::size_t k1 = pointAt(metric, p, at, t1, a), k2 = pointAt(metric, p, at, t2, b);
         // Points on one segment, or on two neighbouring ones around a vertex: nothing to cut
         // (the greedy pass owns vertex removal). Keep only a real corner cut.
         if (k2 <= k1)
             continue;
         const double along = (at[k1 + 1] - t1) + (at[k2] - at[k1 + 1]) + (t2 - at[k2]);
-        const double straight = l1Distance(a.data(), b.data(), dimension);
+        const double straight = metric.distance(a.data(), b.data());
         if (!(straight < along * (1 - 1e-9)) || !motion(a.data(), b.data()))
             continue;
         // The pieces of the two cut segments are checked too: a motion check is discretized, and
         // a part of a valid motion is not checked at the same points (in a map, it can graze a
         // corner the whole motion's checks stepped over).
-        const bool newA = l1Distance(a.data(), p[k1].data(), dimension) > 0;
-        const bool newB = l1Distance(b.data(), p[k2 + 1].data(), dimension) > 0;
+        const bool newA = metric.distance(a.data(), p[k1].data()) > 0;
+        const bool newB = metric.distance(b.data(), p[k2 + 1].data()) > 0;
         if ((newA && !motion(p[k1].data(), a.data())) || (newB && !motion(b.data(), p[k2 + 1].data())))
             continue;
         Path next(p.begin(), p.begin() + static_cast<std::ptrdiff_t>(k1 + 1));
@@ -116,7 +123,6 @@ Path shortcutPath(std::size_t dimension, const MotionCheck &motion, const Path &
 Path shortcutPath(const CSpace &space, const Path &path, const ShortcutOptions &options)
 {
     return shortcutPath(
-        space.dimension(), [&space](const double *a, const double *b) { return space.checkMotion(a, b); }, path,
-        options);
+        space.metric(), [&space](const double *a, const double *b) { return space.checkMotion(a, b); }, path, options);
 }
 }  // namespace bolt

@@ -33,7 +33,7 @@ SpannerBuilder::SpannerBuilder(const CSpace &space, SpannerParams params)
     : space_(space),
       params_(std::move(params)),
       derived_(deriveParams(params_, static_cast<int>(space.dimension()), space.maximumExtent())),
-      g_(space.dimension()),
+      g_(space.metric()),
       nn_(space.lower(), space.upper(), derived_.delta)
 {
     checks_ = std::make_unique<MemoSpace>(space);
@@ -95,7 +95,8 @@ Lattice SpannerBuilder::lattice() const
     for (std::size_t i = 0; i < given.size(); ++i)
         if (given[i] > 0.0)
             spacing[i] = given[i];
-    return Lattice(space_.lower(), space_.upper(), spacing, perJoint(params_.latticeOffset, "latticeOffset"));
+    return Lattice(space_.lower(), space_.upper(), spacing, perJoint(params_.latticeOffset, "latticeOffset"),
+                   space_.metric().wrapFlags());
 }
 
 TileGrid SpannerBuilder::tiles() const
@@ -163,6 +164,8 @@ void SpannerBuilder::restore(Roadmap g, SpannerState s)
     if (g.dimension() != d)
         throw std::invalid_argument("SpannerBuilder::restore: the roadmap has dimension " +
                                     std::to_string(g.dimension()) + ", the space " + std::to_string(d));
+    if (g.metric() != space_.metric())
+        throw std::invalid_argument("SpannerBuilder::restore: the roadmap's continuous columns are not the space's");
     const std::size_t n = g.numVertices();
     for (const InterfaceRecord &rec : s.interfaces)
     {
@@ -614,7 +617,7 @@ std::vector<Neighbor> SpannerBuilder::within(const double *p, Memo *memo) const
             for (std::size_t v = e.graphSize; v < n; ++v)
             {
                 const double *x = g_.state(static_cast<VertexId>(v));
-                const double dist = l1Distance(x, p, d);
+                const double dist = g_.distance(x, p);
                 if (dist <= derived_.delta)
                     e.list.push_back({dist, static_cast<VertexId>(v)});
             }
@@ -742,8 +745,7 @@ bool SpannerBuilder::checkInterface(const double *q, const Neighborhood &n, Samp
         out = SampleOutcome::InterfaceEdge;
         return true;
     }
-    const std::size_t d = space_.dimension();
-    if (relax && graphPathNoLonger(v0, v1, l1Distance(g_.state(v0), q, d) + l1Distance(q, g_.state(v1), d)))
+    if (relax && graphPathNoLonger(v0, v1, g_.distance(g_.state(v0), q) + g_.distance(q, g_.state(v1))))
         return false;
     const VertexId v = addVertex(q, VertexType::Interface);
     linkEdge(v, v0);
@@ -811,20 +813,20 @@ void SpannerBuilder::distanceCheck(VertexId rep, const double *q, VertexId r, co
     {
         d.set(first, q, s, dim);
         if (d.hasA && d.hasB)
-            d.d = l1Distance(d.sigmaA(), d.sigmaB(), dim);
+            d.d = g_.distance(d.sigmaA(), d.sigmaB());
     };
     if (r < rp)  // the A points represent r
     {
         if (!d.hasA)
             set(true);
-        else if (d.hasB && l1Distance(q, d.pointB(), dim) < l1Distance(d.pointA(), d.pointB(), dim))
+        else if (d.hasB && g_.distance(q, d.pointB()) < g_.distance(d.pointA(), d.pointB()))
             set(true);
     }
     else
     {
         if (!d.hasB)
             set(false);
-        else if (d.hasA && l1Distance(q, d.pointA(), dim) < l1Distance(d.pointB(), d.pointA(), dim))
+        else if (d.hasA && g_.distance(q, d.pointA()) < g_.distance(d.pointB(), d.pointA()))
             set(false);
     }
 }
@@ -943,7 +945,7 @@ bool SpannerBuilder::addQualityPath(VertexId v, VertexId r, VertexId rp, const I
         return false;
     double length = 0.0;
     for (std::size_t i = 0; i + 1 < path.size(); ++i)
-        length += l1Distance(path[i].data(), path[i + 1].data(), dim);
+        length += g_.distance(path[i].data(), path[i + 1].data());
     if (params_.switches.smoothedPathCheck && graphPathNoLonger(r, rp, length))
         return false;
     const std::vector<double> vState = st(v);

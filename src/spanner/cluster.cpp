@@ -426,7 +426,7 @@ void readVertices(ByteReader &r, Roadmap &g, std::size_t from, std::size_t to)
 void SpannerBuilder::applyReplica(ByteReader &r)
 {
     const auto n = static_cast<std::size_t>(r.get<std::uint64_t>("replica vertices"));
-    Roadmap g(space_.dimension());
+    Roadmap g(space_.metric());
     readVertices(r, g, 0, n);
     const auto m = r.get<std::uint64_t>("replica edges");
     if (m > r.remaining() / (2 * sizeof(VertexId)))

@@ -19,6 +19,14 @@ namespace bolt
 {
 namespace h5
 {
+/// The circle columns enter the hash after the edges, and only when there are any: roadmaps
+/// without continuous joints keep the hashes they had before the flags existed.
+void hashWraps(Fnv1a &h, const L1Metric &metric)
+{
+    if (metric.anyWraps())
+        h.update(metric.wrapFlags().data(), metric.wrapFlags().size());
+}
+
 std::string contentHash(const Roadmap &g)
 {
     Fnv1a h;
@@ -40,6 +48,7 @@ std::string contentHash(const Roadmap &g)
             h.updateValue<double>(e.weight);
         }
     }
+    hashWraps(h, g.metric());
     return h.hex();
 }
 }  // namespace h5
@@ -260,6 +269,12 @@ Status writeRoadmapGroup(hid_t file, const Roadmap &g, const RoadmapMetadata &me
     const std::string boundsField = writeBounds(grp.get(), meta, g.dimension(), boundsWhy, root);
     if (!boundsField.empty())
         return fail(boundsField, boundsWhy);
+    if (g.metric().anyWraps())
+    {
+        const hsize_t dims[1] = {g.dimension()};
+        if (!writeDataset(grp.get(), "continuous", H5T_STD_U8LE, 1, dims, g.metric().wrapFlags().data()))
+            return fail(root + "/roadmap/continuous", "write failed");
+    }
     Handle md(H5Gcreate2(file, "metadata", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
     if (!md.ok() || !writeAttr(md.get(), "job_yaml", meta.jobText))
         return fail(root + "/metadata", "cannot write");
@@ -392,6 +407,30 @@ Result<RawRoadmap> readRoadmapGroup(hid_t file, const std::string &path, const s
     const Status bounds = readBounds(r, path, dim, m, root);
     if (!bounds)
         return bounds;
+    if (H5Lexists(r, "continuous", H5P_DEFAULT) > 0)
+    {
+        const std::string field = root + "/roadmap/continuous";
+        if (!readDataset(r, "continuous", H5T_NATIVE_UINT8, 1, dims, out.continuous, why))
+            return Status::error(path, field, why);
+        if (dims[0] != dim)
+            return Status::error(path, field,
+                                 "has " + std::to_string(dims[0]) + " flags, dimension is " + std::to_string(dim));
+        for (std::size_t i = 0; i < dim; ++i)
+        {
+            if (out.continuous[i] > 1)
+                return Status::error(path, field, "column " + std::to_string(i) + ": flag is not 0 or 1");
+            if (!out.continuous[i])
+                continue;
+            if (!m.lower.empty() && !(m.lower[i] == -kPi && m.upper[i] == kPi))
+                return Status::error(path, field,
+                                     "column " + std::to_string(i) + " is continuous but its bounds are not [-pi, pi]");
+            for (std::size_t v = 0; v < out.numVertices(); ++v)
+                if (!(std::fabs(out.states[v * dim + i]) <= kPi))
+                    return Status::error(
+                        path, root + "/roadmap/vertices",
+                        "row " + std::to_string(v) + ": continuous column " + std::to_string(i) + " outside [-pi, pi]");
+        }
+    }
     if (!(m.delta > 0))
         return Status::error(path, root + "/roadmap@delta", "missing or not positive");
     if (!readAttr(r, "content_hash", out.contentHash))
@@ -408,7 +447,7 @@ Result<RawRoadmap> readRoadmapGroup(hid_t file, const std::string &path, const s
 Result<Roadmap> makeRoadmap(const RawRoadmap &raw, const std::string &path, const std::vector<std::uint64_t> &rowOrder,
                             const std::string &root)
 {
-    Roadmap g(raw.dimension);
+    Roadmap g(L1Metric(raw.dimension, raw.continuous));
     const std::size_t n = raw.numVertices(), e = raw.numEdges();
     g.reserve(n);
     for (std::size_t i = 0; i < n; ++i)
@@ -432,6 +471,7 @@ Result<Roadmap> makeRoadmap(const RawRoadmap &raw, const std::string &path, cons
             badWeight = i;
         h.updateValue<double>(w);
     }
+    hashWraps(h, g.metric());
     if (raw.contentHash != h.hex())
         return Status::error(path, root + "/roadmap@content_hash", "does not match the data (file corrupt or edited)");
     if (badWeight != e)

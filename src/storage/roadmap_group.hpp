@@ -24,6 +24,7 @@ Status writeRoadmapGroup(hid_t file, const Roadmap &g, const RoadmapMetadata &me
 struct RawRoadmap
 {
     std::size_t dimension = 0;
+    std::vector<std::uint8_t> continuous;  ///< /roadmap/continuous: empty or one flag per column
     std::vector<double> states;
     std::vector<std::uint8_t> types;
     std::vector<std::uint64_t> edges;  ///< [E, 2] row-major, as stored (u < v, sorted)

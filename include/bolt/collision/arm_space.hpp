@@ -4,7 +4,8 @@
 // (self and scene), motions checked by interpolation.
 //
 // Motion check: a straight joint-space segment a->b is split into n = ceil(max_i |b_i - a_i| /
-// resolution) equal steps (so no joint moves more than `resolution` between checked states);
+// resolution) equal steps (so no joint moves more than `resolution` between checked states; a
+// continuous joint moves the shorter way round, |b_i - a_i| its shorter arc);
 // the n + 1 states are checked endpoints first, then in bisection order (midpoint, quarter
 // points, ...), and the first invalid state stops the check.
 //

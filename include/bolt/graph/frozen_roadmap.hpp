@@ -95,6 +95,8 @@ public:
     std::size_t numBaseEdges() const { return baseEdges_; }
     const double *state(VertexId v) const { return states_.data() + static_cast<std::size_t>(v) * dim_; }
     double distance(const double *a, const double *b) const;
+    /// The roadmap's metric (circle columns of continuous joints included).
+    const L1Metric &metric() const { return metric_; }
 
     /// Overlay: a vertex (state copied) and an edge with its L1 length. Overlay edges start Unknown.
     VertexId addVertex(const double *q);
@@ -156,6 +158,7 @@ public:
 
 private:
     std::size_t dim_;
+    L1Metric metric_;
     std::size_t baseVertices_, baseEdges_;
     std::vector<double> states_;
     std::vector<std::size_t> offsets_;

@@ -34,6 +34,12 @@
 // - otherwise (d > 16, or no grid for d <= 3 below autoKdMinSize) BruteForce.
 // All switches happen once, inside add(); answers never depend on the backend.
 //
+// Continuous joints: on a roadmap whose metric has circle columns (Roadmap::metric()), distances
+// are the torus's (bolt/util/l1.hpp). The grid and kd-tree backends are asked for q and for its
+// copies shifted by one turn in each circle column whose radius ball crosses -pi or pi, and the
+// union is filtered with that distance; k-nearest asks the plain kd-tree for k candidates and
+// then for everything within the largest of their torus distances.
+//
 // Memory: the kd-tree backends read the roadmap's own coordinates (each call is given g) and
 // keep only ids and splits: about 11 (6-D) to 14 (12-D) bytes per vertex (bolt_bench_memory).
 //
@@ -116,6 +122,8 @@ public:
 
 private:
     std::size_t cellIndex(const double *q) const;
+    template <typename F>
+    void gridCandidates(const double *q, double radius, F &&consider) const;
     void startKdTree(const Roadmap &g, NearestBackend kind);
     double slack(double radius) const;
 

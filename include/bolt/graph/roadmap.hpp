@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "bolt/util/l1.hpp"
 #include "bolt/util/union_find.hpp"
 
 namespace bolt
@@ -47,7 +48,10 @@ struct PathResult
 class Roadmap
 {
 public:
+    /// The plain L1 metric of this dimension.
     explicit Roadmap(std::size_t dimension);
+    /// A metric with circle columns (continuous joints; bolt/util/l1.hpp).
+    explicit Roadmap(L1Metric metric);
     ~Roadmap();
     Roadmap(const Roadmap &other);
     Roadmap &operator=(const Roadmap &other);
@@ -55,6 +59,8 @@ public:
     Roadmap &operator=(Roadmap &&) noexcept;
 
     std::size_t dimension() const { return dim_; }
+    /// The metric of edge weights, the A* heuristic and the nearest-neighbour queries.
+    const L1Metric &metric() const { return metric_; }
     std::size_t numVertices() const { return types_.size(); }
     std::size_t numEdges() const;
 
@@ -67,8 +73,10 @@ public:
     VertexType type(VertexId v) const { return types_[v]; }
     const std::vector<double> &states() const { return states_; }
 
-    /// L1 distance between two vertices' states.
+    /// L1 distance between two vertices' states (the metric's).
     double distance(VertexId a, VertexId b) const;
+    /// The metric's distance between two states of this dimension.
+    double distance(const double *a, const double *b) const { return metric_.distance(a, b); }
     /// Adds u-v with the L1 length as weight; false when it exists already or u == v.
     bool addEdge(VertexId u, VertexId v);
     bool hasEdge(VertexId u, VertexId v) const;
@@ -129,6 +137,7 @@ private:
 
     struct Impl;
     std::size_t dim_;
+    L1Metric metric_;
     std::vector<double> states_;
     std::vector<VertexType> types_;
     std::unique_ptr<Impl> impl_;

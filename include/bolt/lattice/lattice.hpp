@@ -27,8 +27,16 @@ public:
     /// spacing[i] > 0 for every joint; offset empty (centred) or offset[i] in [0, upper-lower].
     /// Throws std::invalid_argument on mismatched sizes, non-positive spacing, an offset outside
     /// the range, or more than 2^62 points.
+    ///
+    /// `wraps` (empty, or one flag per joint): a flagged joint is a circle (a continuous joint,
+    /// bounds [-pi, pi]). Its n = ceil(2 pi / spacing) points are spread evenly round the circle,
+    /// spacing 2 pi / n (at most the one asked for), the gap across pi the same as the others: no
+    /// point on both -pi and pi, none closer than the spacing across the seam. Centred, they sit
+    /// half a spacing from -pi; with an offset, at -pi + (offset mod spacing). (Lattice edges,
+    /// lattice_edges, join index neighbours: none crosses the seam; the sampling phase joins
+    /// across it.)
     Lattice(const std::vector<double> &lower, const std::vector<double> &upper, std::vector<double> spacing,
-            const std::vector<double> &offset = {});
+            const std::vector<double> &offset = {}, const std::vector<std::uint8_t> &wraps = {});
 
     std::size_t dimension() const { return counts_.size(); }
     const std::vector<std::uint64_t> &counts() const { return counts_; }

@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -111,6 +112,9 @@ public:
     std::size_t numVariables() const { return variableJoints_.size(); }
     std::vector<double> lowerBounds() const;
     std::vector<double> upperBounds() const;
+    /// One flag per variable: 1 for a continuous joint (a circle: bounds [-pi, pi], distance the
+    /// shorter arc), else 0. Empty when no variable is continuous.
+    std::vector<std::uint8_t> wrappingVariables() const;
     std::vector<std::string> variableNames() const;
     /// Value of every movable joint that is not a planning variable and not a mimic
     /// (indexed by joint): 0 clamped into its limits.

@@ -3,10 +3,17 @@
 // a state validity test and a straight-line motion test. States are plain arrays of
 // `dimension()` doubles owned by the caller.
 //
+// Continuous joints: columns flagged in the metric (bolt/util/l1.hpp) are circles with bounds
+// [-pi, pi]; their distance is the shorter arc, motions go the shorter way round, and samples
+// drawn near pi or -pi wrap to the other end instead of being refused.
+//
 // Thread safety: every const member is safe to call from many threads at once; an
 // implementation that needs scratch space keeps it per thread.
 #include <cstddef>
+#include <cstdint>
 #include <vector>
+
+#include "bolt/util/l1.hpp"
 
 namespace bolt
 {
@@ -15,7 +22,9 @@ class Rng;
 class CSpace
 {
 public:
-    CSpace(std::vector<double> lower, std::vector<double> upper);
+    /// `wraps`: empty, or d flags (1 = continuous joint, whose bounds must be exactly
+    /// [-pi, pi]); throws std::invalid_argument otherwise.
+    CSpace(std::vector<double> lower, std::vector<double> upper, std::vector<std::uint8_t> wraps = {});
     virtual ~CSpace() = default;
 
     std::size_t dimension() const { return lower_.size(); }
@@ -28,8 +37,10 @@ public:
     /// implementation's; it must be at least as fine as documented for that space.
     virtual bool checkMotion(const double *a, const double *b) const = 0;
 
-    /// L1 distance.
-    double distance(const double *a, const double *b) const;
+    /// The metric: dimension and circle columns.
+    const L1Metric &metric() const { return metric_; }
+    /// L1 distance (the shorter arc on circle columns).
+    double distance(const double *a, const double *b) const { return metric_.distance(a, b); }
     /// L2 diagonal of the bounds (OMPL's getMaximumExtent of a real vector space).
     double maximumExtent() const;
     bool inBounds(const double *q) const;
@@ -37,14 +48,19 @@ public:
     /// Uniform in the bounds.
     void sampleUniform(Rng &rng, double *out) const;
     /// Uniform in the L1 ball of `radius` around `center`, intersected with the bounds
-    /// (drawn inside the ball directly, so the acceptance rate does not fall with d).
+    /// (drawn inside the ball directly, so the acceptance rate does not fall with d; circle
+    /// columns wrapped into [-pi, pi], never out of bounds).
     /// Returns false when `maxTries` draws all fell outside the bounds.
     bool sampleL1Ball(Rng &rng, const double *center, double radius, double *out, int maxTries = 100) const;
-    /// out = a + s (b - a)
-    void interpolate(const double *a, const double *b, double s, double *out) const;
+    /// out = a + s (b - a), the shorter way round on circle columns.
+    void interpolate(const double *a, const double *b, double s, double *out) const
+    {
+        metric_.interpolate(a, b, s, out);
+    }
 
 private:
     std::vector<double> lower_, upper_;
+    L1Metric metric_;
 };
 
 /// Uniform in the L1 ball of `radius` around `center` in R^d, bounds ignored (the draws of one

@@ -1,7 +1,7 @@
 #pragma once
 // The one path shortcutter of Bolt, used by the builder's smoothed-path check, `bolt query`, the
 // composite planner and the Bolt planner. A path is a list of states joined by straight motions
-// (linear interpolation, L1 lengths).
+// (linear interpolation, the shorter way round on continuous joints; the metric's L1 lengths).
 //
 // 1. Greedy: from each kept state, jump to the farthest later state it can see (checked from the
 //    end backwards). Deterministic and never longer than the input (triangle inequality). This
@@ -23,6 +23,8 @@
 #include <functional>
 #include <vector>
 
+#include "bolt/util/l1.hpp"
+
 namespace bolt
 {
 class CSpace;
@@ -40,11 +42,12 @@ struct ShortcutOptions
 
 /// Shortcuts `path` (see above). Keeps the first and last state; returns an empty path when two
 /// consecutive input states cannot be joined.
-Path shortcutPath(std::size_t dimension, const MotionCheck &motion, const Path &path,
+Path shortcutPath(const L1Metric &metric, const MotionCheck &motion, const Path &path,
                   const ShortcutOptions &options = {});
 /// The same with the space's checkMotion.
 Path shortcutPath(const CSpace &space, const Path &path, const ShortcutOptions &options = {});
-/// The path's L1 length.
+/// The path's L1 length (plain; with a metric, the metric's).
 double pathLength(const Path &path);
+double pathLength(const L1Metric &metric, const Path &path);
 double pathLength(const CSpace &space, const Path &path);
 }  // namespace bolt

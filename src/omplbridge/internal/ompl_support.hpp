@@ -1,19 +1,25 @@
 #pragma once
-// Private to omplbridge: the coordinates of a real vector state, and seconds since a time point
+// Private to omplbridge: the columns of a state, and seconds since a time point
 // (the stage timings), for the planner, its stages and the baselines.
 #include <chrono>
 
-#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <vector>
+
+#include "bolt/omplbridge/ompl_space.hpp"
 
 namespace bolt::detail
 {
-inline double *valuesOf(ompl::base::State *s)
+/// The columns of a state of si's space (a SpaceInformationPtr or pointer), and back: a real
+/// vector space or the compound joint space (bolt/omplbridge/ompl_space.hpp).
+template <typename SI>
+void writeColumns(const SI &si, const double *q, ompl::base::State *s)
 {
-    return s->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+    columnsToState(*si->getStateSpace(), q, s);
 }
-inline const double *valuesOf(const ompl::base::State *s)
+template <typename SI>
+std::vector<double> readColumns(const SI &si, const ompl::base::State *s)
 {
-    return s->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+    return stateToColumns(*si->getStateSpace(), s);
 }
 
 using Clock = std::chrono::steady_clock;

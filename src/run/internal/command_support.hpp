@@ -28,10 +28,11 @@ int badInput(std::ostream &err, const Status &s);
 /// when that file cannot be opened).
 Result<collision::LoadedArm> armInScene(const Job &job, const std::string &scene);
 
-/// The roadmap (read from `file`) names the arm's planning joints, in order; else an error
-/// naming `/roadmap/joint_names` and the job file.
-Status jointNamesMatch(const RoadmapFile &rf, const std::string &file, const collision::LoadedArm &arm,
-                       const std::string &jobPath);
+/// The roadmap (read from `file`) names the arm's planning joints, in order, and has the same
+/// continuous columns; else an error naming `/roadmap/joint_names` (or `/roadmap/continuous`)
+/// and the job file.
+Status jointsMatch(const RoadmapFile &rf, const std::string &file, const collision::LoadedArm &arm,
+                   const std::string &jobPath);
 
 /// The robot-job halves of runVerify and runRender, given the job those loaded.
 int runArmVerify(const VerifyCommand &c, const Job &job, std::ostream &out, std::ostream &err);

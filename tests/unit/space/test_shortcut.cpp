@@ -44,7 +44,7 @@ TEST(Shortcut, GreedyDropsVerticesItCanSeePastAndKeepsTheEnds)
     const Box box{0.5, 1.5, -1, 1.5};
     // around the box: up, across, down, with redundant states on the way
     const Path in{{0, 0}, {0, 1}, {0, 2}, {1, 2}, {2, 2}, {2, 1}, {2, 0}};
-    const Path out = shortcutPath(2, box.check(), in);
+    const Path out = shortcutPath(L1Metric(2), box.check(), in);
     ASSERT_GE(out.size(), 3u);
     EXPECT_EQ(out.front(), in.front());
     EXPECT_EQ(out.back(), in.back());
@@ -53,14 +53,14 @@ TEST(Shortcut, GreedyDropsVerticesItCanSeePastAndKeepsTheEnds)
     EXPECT_LT(out.size(), in.size());
     // no obstacle: the straight motion
     const Box none{10, 11, 10, 11};
-    EXPECT_EQ(shortcutPath(2, none.check(), in), (Path{{0, 0}, {2, 0}}));
+    EXPECT_EQ(shortcutPath(L1Metric(2), none.check(), in), (Path{{0, 0}, {2, 0}}));
 }
 
 TEST(Shortcut, ABrokenInputGivesNoPath)
 {
     const Box box{0.5, 1.5, -1, 1.5};
     const Path in{{0, 0}, {0, 2}, {2, 0.5}, {2, 0}};  // (0,2) -> (2,0.5) crosses the box
-    EXPECT_TRUE(shortcutPath(2, box.check(), in).empty());
+    EXPECT_TRUE(shortcutPath(L1Metric(2), box.check(), in).empty());
 }
 
 TEST(Shortcut, PartialShortcutsCutCornersTheGreedyPassCannot)
@@ -71,7 +71,7 @@ TEST(Shortcut, PartialShortcutsCutCornersTheGreedyPassCannot)
     // range (a third of the length) a cut must span the 2 across, so it rarely gets one here.
     const Box box{0.5, 1.5, -1, 1.5};
     const Path in{{0, 0}, {0, 3}, {2, 3}, {2, 0}};
-    const Path greedy = shortcutPath(2, box.check(), in);
+    const Path greedy = shortcutPath(L1Metric(2), box.check(), in);
     EXPECT_EQ(greedy, in);
     ShortcutOptions o;
     o.rounds = 10;
@@ -79,7 +79,7 @@ TEST(Shortcut, PartialShortcutsCutCornersTheGreedyPassCannot)
     for (double range : {0.33, 1.0})
     {
         o.rangeRatio = range;
-        const Path cut = shortcutPath(2, box.check(), in, o);
+        const Path cut = shortcutPath(L1Metric(2), box.check(), in, o);
         expectValid(box, cut);
         EXPECT_EQ(cut.front(), in.front());
         EXPECT_EQ(cut.back(), in.back());
@@ -102,10 +102,10 @@ TEST(Shortcut, TheSameSeedGivesTheSamePath)
     for (std::uint64_t seed = 1; seed <= 20; ++seed)
     {
         o.seed = seed;
-        const Path a = shortcutPath(2, box.check(), in, o);
-        EXPECT_EQ(a, shortcutPath(2, box.check(), in, o)) << "seed " << seed;
+        const Path a = shortcutPath(L1Metric(2), box.check(), in, o);
+        EXPECT_EQ(a, shortcutPath(L1Metric(2), box.check(), in, o)) << "seed " << seed;
         o.seed = seed + 100;
-        differ = differ || a != shortcutPath(2, box.check(), in, o);
+        differ = differ || a != shortcutPath(L1Metric(2), box.check(), in, o);
     }
     EXPECT_TRUE(differ) << "the seed is not used";
 }

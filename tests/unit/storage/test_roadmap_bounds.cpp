@@ -1,6 +1,7 @@
 // The optional space bounds of the roadmap file (/roadmap/lower, /roadmap/upper): written when
 // known, read back exactly, absent in older files (readers accept that), refused when broken;
-// the content hash does not cover them.
+// the content hash does not cover them. And the continuous-joint flags (/roadmap/continuous):
+// read into the roadmap's metric, covered by the hash, refused when broken.
 #include <gtest/gtest.h>
 
 #include <hdf5.h>
@@ -86,4 +87,80 @@ TEST(RoadmapBounds, WrongLengthsAreRefused)
     EXPECT_EQ(rf.status().field(), "/roadmap/upper");
     rewriteUpper(path, 2);  // two values again: accepted (the reader does not check the vertices against them)
     EXPECT_TRUE(readRoadmapFile(path).isOk());
+}
+
+namespace
+{
+/// A 2-D roadmap whose column 0 is a continuous joint, with an edge across the seam.
+Roadmap seam()
+{
+    Roadmap g(L1Metric(2, {1, 0}));
+    const double s[3][2] = {{3.0, 0}, {-3.0, 1}, {0.0, -1}};
+    for (const auto &q : s)
+        g.addVertex(q, VertexType::Coverage);
+    g.addEdge(0, 1);
+    g.addEdge(1, 2);
+    return g;
+}
+/// Replaces /roadmap/continuous by these flags (a broken writer).
+void rewriteContinuous(const std::string &path, const std::vector<std::uint8_t> &flags)
+{
+    const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    H5Ldelete(f, "/roadmap/continuous", H5P_DEFAULT);
+    const hsize_t n = flags.size();
+    const hid_t sp = H5Screate_simple(1, &n, nullptr);
+    const hid_t ds = H5Dcreate2(f, "/roadmap/continuous", H5T_STD_U8LE, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    H5Dwrite(ds, H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, flags.data());
+    H5Dclose(ds);
+    H5Sclose(sp);
+    H5Fclose(f);
+    ASSERT_TRUE(bolt::sealFile(path).isOk());
+}
+}  // namespace
+
+TEST(RoadmapContinuous, FlagsRoundTripIntoTheMetricAndTheHash)
+{
+    bolt::test::TempDir dir;
+    RoadmapMetadata m = meta();
+    m.lower = {-kPi, -2};
+    m.upper = {kPi, 2};
+    const Roadmap g = seam();
+    EXPECT_NEAR(g.distance(0, 1), kTwoPi - 6.0 + 1.0, 1e-15);
+    ASSERT_TRUE(writeRoadmapFile(dir.file("c.h5"), g, m).isOk());
+    auto rf = readRoadmapFile(dir.file("c.h5"));
+    ASSERT_TRUE(rf.isOk()) << rf.status().toString();
+    EXPECT_EQ(rf->roadmap.metric().wrapFlags(), (std::vector<std::uint8_t>{1, 0}));
+    EXPECT_EQ(rf->roadmap.edges()[0].weight, g.distance(0, 1));
+    EXPECT_EQ(rf->contentHash, roadmapContentHash(g));
+    // A plain roadmap writes no flags, and its hash is what it always was.
+    ASSERT_TRUE(writeRoadmapFile(dir.file("p.h5"), square(), meta()).isOk());
+    const hid_t f = H5Fopen(dir.file("p.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    EXPECT_LE(H5Lexists(f, "/roadmap/continuous", H5P_DEFAULT), 0);
+    H5Fclose(f);
+}
+
+TEST(RoadmapContinuous, BrokenFlagsAreRefusedNamingTheField)
+{
+    bolt::test::TempDir dir;
+    RoadmapMetadata m = meta();
+    m.lower = {-kPi, -2};
+    m.upper = {kPi, 2};
+    const std::string path = dir.file("c.h5");
+    ASSERT_TRUE(writeRoadmapFile(path, seam(), m).isOk());
+    for (const std::vector<std::uint8_t> &flags :
+         {std::vector<std::uint8_t>{2, 0}, std::vector<std::uint8_t>{1}, std::vector<std::uint8_t>{1, 1}})
+    {
+        rewriteContinuous(path, flags);
+        auto rf = readRoadmapFile(path);
+        ASSERT_FALSE(rf.isOk());
+        // {1, 1}: column 1's bounds are [-2, 2], not [-pi, pi].
+        EXPECT_EQ(rf.status().field(), "/roadmap/continuous") << rf.status().toString();
+    }
+    // All zero: a plain L1 roadmap, whose stored weights (the shorter arc) no longer match.
+    rewriteContinuous(path, {0, 0});
+    auto rf = readRoadmapFile(path);
+    ASSERT_FALSE(rf.isOk());
+    EXPECT_EQ(rf.status().field(), "/roadmap@content_hash") << rf.status().toString();
 }

@@ -102,6 +102,10 @@ struct ExportCommand
     std::string file;    ///< roadmap file (HDF5)
     std::string format;  ///< "ompl", "graphml" or "csv"
     std::string out;     ///< output file; for csv the prefix of PREFIX.vertices.csv / PREFIX.edges.csv
+    /// ompl only: "" (the default: "joints" for arm roadmaps, "real" for maps), "joints" (the
+    /// compound of named SO2 / real vector components) or "real" (one real vector space; refused
+    /// for a roadmap with continuous joints).
+    std::string omplSpace;
 };
 int runExport(const ExportCommand &c, std::ostream &out, std::ostream &err);
 
