@@ -54,8 +54,34 @@ add_test(NAME cli_h5py_reads_roadmap
 add_test(NAME cli_export
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/export_test.sh $<TARGET_FILE:bolt> ${PROJECT_SOURCE_DIR})
 
-# Robot and collision modules (their own test binary and CLI script).
-include(${CMAKE_CURRENT_SOURCE_DIR}/robot.cmake)
+# The tests that load robot models (robot, collision and the modules on an arm): the same layout
+# as bolt_unit_tests (tests/unit/MODULE/test_*.cpp, namespace bolt, helpers in
+# tests/unit/test_support.hpp and tests/unit/robot/test_support.hpp), a binary of their own
+# because they need the models (../shared/robots in CI) and run under the label "robot".
+add_executable(bolt_robot_tests
+  unit/robot/test_model.cpp
+  unit/robot/test_kinematics.cpp
+  unit/robot/test_collision.cpp
+  unit/robot/test_meshes.cpp
+  unit/robot/test_shared_models.cpp
+  unit/robot/test_arm_space.cpp
+  unit/robot/test_acm.cpp
+  unit/robot/test_ompl_arm.cpp
+  unit/robot/test_arm_spanner.cpp
+  unit/robot/test_arm_query.cpp
+  unit/robot/test_composite_arm.cpp
+  unit/robot/test_continuous_arm.cpp)
+target_link_libraries(bolt_robot_tests PRIVATE bolt::collision bolt::eval bolt::omplbridge bolt::ompl GTest::gtest_main bolt_warnings)
+# Real third-party models used as test data, found next to the project (never copied in).
+target_compile_definitions(bolt_robot_tests PRIVATE
+  BOLT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BOLT_SHARED_DIR="${BOLT_SHARED_DIR}")
+gtest_discover_tests(bolt_robot_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS robot)
+
+# End to end: robot-info and acm on every model, bad input exits 2 with one line.
+add_test(NAME robot_cli
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/robot_cli.sh $<TARGET_FILE:bolt>
+          ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/../shared)
+set_tests_properties(robot_cli PROPERTIES LABELS robot TIMEOUT 300)
 add_test(NAME cli_arm_build
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/arm_build.sh $<TARGET_FILE:bolt> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_arm_build PROPERTIES TIMEOUT 600)

@@ -1,8 +1,14 @@
-include(${CMAKE_CURRENT_SOURCE_DIR}/robot.cmake)
-
-add_executable(bolt bolt.cpp)
-target_link_libraries(bolt PRIVATE bolt::run bolt_robot_commands CLI11::CLI11 bolt_warnings)
+# The CLI; robot_commands.cpp holds robot-info and acm.
+add_executable(bolt bolt.cpp robot_commands.cpp)
+target_link_libraries(bolt PRIVATE bolt::run bolt::collision CLI11::CLI11 nlohmann_json::nlohmann_json bolt_warnings)
 install(TARGETS bolt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# Collision-checking benchmark (docs/BENCHMARKS.md, "Collision checking").
+add_executable(bolt_bench_collision bench_collision.cpp)
+target_link_libraries(bolt_bench_collision PRIVATE bolt::collision CLI11::CLI11 nlohmann_json::nlohmann_json
+  bolt_warnings)
+target_compile_definitions(bolt_bench_collision PRIVATE
+  BOLT_DEFAULT_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared" BOLT_DEFAULT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Heap bytes per roadmap vertex and edge (docs/BENCHMARKS.md "Lattice tiles").
 add_executable(bolt_bench_memory bench_memory.cpp)

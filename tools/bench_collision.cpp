@@ -36,21 +36,21 @@ double microsSince(Clock::time_point t0, std::size_t n)
 struct Model
 {
     std::string label;
-    std::shared_ptr<const robot::RobotModel> model;
-    robot::Srdf srdf;
+    std::shared_ptr<const RobotModel> model;
+    Srdf srdf;
 };
 
 bool load(const std::string &label, const std::string &urdf, const std::string &srdf, Model &out)
 {
-    auto m = robot::loadRobotModel(urdf);
+    auto m = loadRobotModel(urdf);
     if (!m)
     {
         std::fprintf(stderr, "%s\n", m.status().toString().c_str());
         return false;
     }
     out.label = label;
-    out.model = std::make_shared<const robot::RobotModel>(std::move(*m));
-    auto s = robot::loadSrdf(srdf, *out.model);
+    out.model = std::make_shared<const RobotModel>(std::move(*m));
+    auto s = loadSrdf(srdf, *out.model);
     if (!s)
     {
         std::fprintf(stderr, "%s\n", s.status().toString().c_str());
@@ -60,7 +60,7 @@ bool load(const std::string &label, const std::string &urdf, const std::string &
     return true;
 }
 
-std::vector<double> randomConfigs(const robot::RobotModel &m, std::size_t n, std::uint64_t seed)
+std::vector<double> randomConfigs(const RobotModel &m, std::size_t n, std::uint64_t seed)
 {
     const auto lo = m.lowerBounds(), hi = m.upperBounds();
     std::vector<double> qs(n * lo.size());
@@ -109,7 +109,7 @@ int main(int argc, char **argv)
     std::printf("%-22s %8s %9s %11s %11s %7s %11s %7s\n", "", "", "", "", "first hit)", "", "", "");
     struct Row
     {
-        std::shared_ptr<const collision::CollisionWorld> exact;
+        std::shared_ptr<const CollisionWorld> exact;
         std::vector<double> qs;
         std::vector<char> naiveAnswer;
     };
@@ -120,7 +120,7 @@ int main(int argc, char **argv)
         const std::size_t n = k == 3 ? yumiConfigs : configs, d = m.model->numVariables();
         Row &row = rows[k];
         row.qs = randomConfigs(*m.model, n, seed);
-        auto w = collision::CollisionWorld::create(m.model, m.srdf.disabled);
+        auto w = CollisionWorld::create(m.model, m.srdf.disabled);
         if (!w)
         {
             std::fprintf(stderr, "%s\n", w.status().toString().c_str());
@@ -129,10 +129,10 @@ int main(int argc, char **argv)
         row.exact = *w;
         auto ctx = row.exact->makeContext();
         // FK alone.
-        robot::KinematicsData data(*m.model);
+        KinematicsData data(*m.model);
         auto t0 = Clock::now();
         for (std::size_t s = 0; s < n; ++s)
-            robot::forwardKinematics(*m.model, &row.qs[s * d], data);
+            forwardKinematics(*m.model, &row.qs[s * d], data);
         const double fk = microsSince(t0, n);
         std::vector<char> exact(n);
         row.naiveAnswer.resize(n);
@@ -177,9 +177,9 @@ int main(int argc, char **argv)
         const Model &m = models[3];
         Row &row = rows[3];
         const std::size_t n = yumiConfigs, d = m.model->numVariables();
-        collision::WorldOptions wo;
+        WorldOptions wo;
         wo.convexHulls = true;
-        auto w = collision::CollisionWorld::create(m.model, m.srdf.disabled, {}, wo);
+        auto w = CollisionWorld::create(m.model, m.srdf.disabled, {}, wo);
         if (!w)
         {
             std::fprintf(stderr, "%s\n", w.status().toString().c_str());
@@ -209,7 +209,7 @@ int main(int argc, char **argv)
     // per joint, at the default resolution.
     {
         const Model &m = models[1];
-        collision::ArmSpace space(rows[1].exact);
+        ArmSpace space(rows[1].exact);
         const std::size_t d = m.model->numVariables();
         Rng rng(seed, 1);
         std::vector<double> a(d * edges), b(d * edges);

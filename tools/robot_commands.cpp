@@ -29,7 +29,7 @@ struct InfoArgs
 
 void runInfo(const InfoArgs &a)
 {
-    collision::RobotInfoOptions o;
+    RobotInfoOptions o;
     o.srdfPath = a.srdf;
     o.timingSamples = a.samples;
     o.convexHulls = a.hulls;
@@ -43,10 +43,10 @@ void runInfo(const InfoArgs &a)
     }
     o.planning.joints = a.joints;
     o.scenePath = a.scene;
-    Result<collision::RobotInfo> r = collision::describeRobot(a.urdf, o);
+    Result<RobotInfo> r = describeRobot(a.urdf, o);
     if (!r)
         fail("robot-info", r.status());
-    const collision::RobotInfo &info = *r;
+    const RobotInfo &info = *r;
     if (a.json)
     {
         nlohmann::json j;
@@ -120,28 +120,28 @@ struct AcmArgs
 
 void runAcm(const AcmArgs &a)
 {
-    Result<robot::RobotModel> m = robot::loadRobotModel(a.urdf);
+    Result<RobotModel> m = loadRobotModel(a.urdf);
     if (!m)
         fail("acm", m.status());
-    auto model = std::make_shared<const robot::RobotModel>(std::move(*m));
-    robot::Srdf srdf;
+    auto model = std::make_shared<const RobotModel>(std::move(*m));
+    Srdf srdf;
     if (!a.base.empty())
     {
-        Result<robot::Srdf> s = robot::loadSrdf(a.base, *model);
+        Result<Srdf> s = loadSrdf(a.base, *model);
         if (!s)
             fail("acm", s.status());
         srdf = std::move(*s);
     }
     if (srdf.robotName.empty())
         srdf.robotName = model->name();
-    collision::AcmOptions o;
+    AcmOptions o;
     o.samples = a.samples;
     o.seed = a.seed;
-    Result<collision::AcmResult> r = collision::generateAcm(model, o);
+    Result<AcmResult> r = generateAcm(model, o);
     if (!r)
         fail("acm", r.status());
     srdf.disabled = r->pairs;
-    if (Status st = robot::writeSrdf(a.out, srdf); !st)
+    if (Status st = writeSrdf(a.out, srdf); !st)
         fail("acm", st);
     std::printf("%s: %zu of %zu link pairs disabled (adjacent %zu, default %zu, always %zu, never %zu; %d samples)\n",
                 a.out.c_str(), r->pairs.size(), r->linkPairs, r->adjacent, r->defaultPose, r->always, r->never,

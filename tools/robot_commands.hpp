@@ -1,6 +1,6 @@
 #pragma once
-// `bolt robot-info` and `bolt acm`: thin CLI11 front ends over bolt::collision::describeRobot and
-// bolt::collision::generateAcm. Bad input prints one line "bolt CMD: FILE: ELEMENT: MESSAGE" to
+// `bolt robot-info` and `bolt acm`: thin CLI11 front ends over bolt::describeRobot and
+// bolt::generateAcm. Bad input prints one line "bolt CMD: FILE: ELEMENT: MESSAGE" to
 // stderr and throws CLI::RuntimeError(2), so CLI11_PARSE / app.exit() return exit code 2.
 #include <CLI/CLI.hpp>
 

@@ -9,20 +9,18 @@
 
 namespace bolt
 {
-namespace collision
-{
 void AcmOptions::validate() const
 {
     if (samples < 0)
         throw std::invalid_argument("AcmOptions::samples must not be negative");
 }
 
-Result<AcmResult> generateAcm(std::shared_ptr<const robot::RobotModel> modelPtr, const AcmOptions &options)
+Result<AcmResult> generateAcm(std::shared_ptr<const RobotModel> modelPtr, const AcmOptions &options)
 {
     if (!modelPtr)
         throw std::invalid_argument("generateAcm: null model");
     options.validate();
-    const robot::RobotModel &model = *modelPtr;
+    const RobotModel &model = *modelPtr;
     WorldOptions wo;
     wo.orderingSamples = 0;
     auto world = CollisionWorld::create(modelPtr, {}, {}, wo);
@@ -122,5 +120,4 @@ Result<AcmResult> generateAcm(std::shared_ptr<const robot::RobotModel> modelPtr,
         }
     return out;
 }
-}  // namespace collision
 }  // namespace bolt

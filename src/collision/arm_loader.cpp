@@ -8,8 +8,6 @@
 
 namespace bolt
 {
-namespace collision
-{
 namespace
 {
 bool hashFile(const std::string &path, Fnv1a &h)
@@ -30,7 +28,7 @@ Result<LoadedArm> loadArm(const ArmSpec &spec)
         return Status::error("", f + ".urdf", "missing");
     if (!(spec.resolution > 0.0))
         return Status::error("", f + ".motion_resolution", "must be positive");
-    robot::LoadOptions lo;
+    LoadOptions lo;
     if (!spec.chain.empty())
     {
         const auto colon = spec.chain.find(':');
@@ -41,13 +39,13 @@ Result<LoadedArm> loadArm(const ArmSpec &spec)
     }
     else
         lo.planning.joints = spec.joints;
-    Result<robot::RobotModel> m = robot::loadRobotModel(spec.urdf, lo);
+    Result<RobotModel> m = loadRobotModel(spec.urdf, lo);
     if (!m)
         return m.status();
-    robot::Srdf srdf;
+    Srdf srdf;
     if (!spec.srdf.empty())
     {
-        Result<robot::Srdf> s = robot::loadSrdf(spec.srdf, *m);
+        Result<Srdf> s = loadSrdf(spec.srdf, *m);
         if (!s)
             return s.status();
         srdf = std::move(*s);
@@ -56,12 +54,12 @@ Result<LoadedArm> loadArm(const ArmSpec &spec)
     {
         if (spec.srdf.empty())
             return Status::error("", f + ".group", "needs " + f + ".srdf");
-        Result<std::vector<std::string>> joints = robot::groupJoints(srdf, spec.group, *m, spec.srdf);
+        Result<std::vector<std::string>> joints = groupJoints(srdf, spec.group, *m, spec.srdf);
         if (!joints)
             return joints.status();
         lo.planning = {};
         lo.planning.joints = *joints;
-        m = robot::loadRobotModel(spec.urdf, lo);
+        m = loadRobotModel(spec.urdf, lo);
         if (!m)
             return m.status();
     }
@@ -74,7 +72,7 @@ Result<LoadedArm> loadArm(const ArmSpec &spec)
         scene = std::move(*sc);
     }
     LoadedArm arm;
-    arm.model = std::make_shared<const robot::RobotModel>(std::move(*m));
+    arm.model = std::make_shared<const RobotModel>(std::move(*m));
     WorldOptions wo;
     wo.convexHulls = spec.convexHulls;
     wo.selfCollision = spec.selfCollision;
@@ -95,7 +93,7 @@ Result<LoadedArm> loadArm(const ArmSpec &spec)
     return arm;
 }
 
-std::vector<int> passiveLinks(const robot::RobotModel &model)
+std::vector<int> passiveLinks(const RobotModel &model)
 {
     const auto &links = model.links();
     const auto &joints = model.joints();
@@ -131,5 +129,4 @@ Result<std::string> modelHash(const ArmSpec &spec)
             return Status::error(*p, "file", "cannot read");
     return h.hex();
 }
-}  // namespace collision
 }  // namespace bolt

@@ -7,8 +7,6 @@
 
 namespace bolt
 {
-namespace collision
-{
 void ArmSpaceOptions::validate() const
 {
     if (!(resolution > 0.0) || !std::isfinite(resolution))
@@ -142,5 +140,4 @@ bool ArmSpace::checkMotion(const double *a, const double *b) const
     }
     return true;
 }
-}  // namespace collision
 }  // namespace bolt

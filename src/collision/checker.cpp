@@ -11,8 +11,6 @@
 
 namespace bolt
 {
-namespace collision
-{
 namespace
 {
 struct GeomEntry
@@ -48,7 +46,7 @@ const fcl::BVHModel<fcl::OBBRSSd> *asMesh(const fcl::CollisionGeometryd *g)
 
 struct CollisionWorld::Impl
 {
-    std::shared_ptr<const robot::RobotModel> model;
+    std::shared_ptr<const RobotModel> model;
     WorldOptions options;
     std::vector<GeomEntry> geoms;  ///< robot geometries, then obstacles
     std::size_t numRobotGeoms = 0;
@@ -95,7 +93,7 @@ struct CollisionContext::Impl
         stamp.assign(w.geoms.size(), 0);
     }
     const CollisionWorld::Impl &world;
-    robot::KinematicsData kin;
+    KinematicsData kin;
     std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects, hulls;
     std::vector<Eigen::Vector3d> centers, obbCenters;  ///< world frame
     std::vector<Eigen::Matrix3d> obbAxes;              ///< world frame
@@ -104,7 +102,7 @@ struct CollisionContext::Impl
 
     void update(const double *q)
     {
-        robot::forwardKinematics(*world.model, q, kin);
+        forwardKinematics(*world.model, q, kin);
         for (std::size_t i = 0; i < world.numRobotGeoms; ++i)
         {
             const GeomEntry &g = world.geoms[i];
@@ -286,8 +284,8 @@ void WorldOptions::validate() const
 CollisionWorld::CollisionWorld(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 CollisionWorld::~CollisionWorld() = default;
 
-Result<std::shared_ptr<const CollisionWorld>> CollisionWorld::create(std::shared_ptr<const robot::RobotModel> model,
-                                                                     const std::vector<robot::DisabledPair> &allowed,
+Result<std::shared_ptr<const CollisionWorld>> CollisionWorld::create(std::shared_ptr<const RobotModel> model,
+                                                                     const std::vector<DisabledPair> &allowed,
                                                                      const Scene &scene, const WorldOptions &options)
 {
     if (!model)
@@ -296,16 +294,16 @@ Result<std::shared_ptr<const CollisionWorld>> CollisionWorld::create(std::shared
     auto impl = std::make_unique<Impl>();
     impl->model = model;
     impl->options = options;
-    const robot::RobotModel &m = *model;
+    const RobotModel &m = *model;
     const std::size_t nl = m.links().size();
-    internal::GeometryFactory factory(options.convexHulls, options.hullPrefilter && !options.convexHulls);
+    detail::GeometryFactory factory(options.convexHulls, options.hullPrefilter && !options.convexHulls);
     impl->linkGeoms.assign(nl, {});
     for (std::size_t l = 0; l < nl; ++l)
     {
-        const robot::Link &lk = m.links()[l];
-        for (const robot::Geometry &g : lk.collision)
+        const Link &lk = m.links()[l];
+        for (const Geometry &g : lk.collision)
         {
-            Result<internal::FclGeometry> fg = factory.make(g, m.sourceFile(), "link '" + lk.name + "'");
+            Result<detail::FclGeometry> fg = factory.make(g, m.sourceFile(), "link '" + lk.name + "'");
             if (!fg)
                 return fg.status();
             GeomEntry e;
@@ -328,7 +326,7 @@ Result<std::shared_ptr<const CollisionWorld>> CollisionWorld::create(std::shared
     impl->numRobotGeoms = impl->geoms.size();
     for (const Obstacle &o : scene.obstacles)
     {
-        Result<internal::FclGeometry> fg = factory.make(o.geometry, o.geometry.meshPath, "obstacle '" + o.name + "'");
+        Result<detail::FclGeometry> fg = factory.make(o.geometry, o.geometry.meshPath, "obstacle '" + o.name + "'");
         if (!fg)
             return fg.status();
         GeomEntry e;
@@ -344,7 +342,7 @@ Result<std::shared_ptr<const CollisionWorld>> CollisionWorld::create(std::shared
     }
 
     impl->allowed.assign(nl * nl, 0);
-    for (const robot::DisabledPair &p : allowed)
+    for (const DisabledPair &p : allowed)
     {
         int a = m.findLink(p.link1), b = m.findLink(p.link2);
         if (a < 0 || b < 0)
@@ -459,11 +457,11 @@ Result<std::shared_ptr<const CollisionWorld>> CollisionWorld::create(std::shared
     return std::shared_ptr<const CollisionWorld>(std::move(world));
 }
 
-const robot::RobotModel &CollisionWorld::model() const
+const RobotModel &CollisionWorld::model() const
 {
     return *impl_->model;
 }
-const std::shared_ptr<const robot::RobotModel> &CollisionWorld::modelPtr() const
+const std::shared_ptr<const RobotModel> &CollisionWorld::modelPtr() const
 {
     return impl_->model;
 }
@@ -606,5 +604,4 @@ const std::vector<int> &CollisionWorld::geometryLinks() const
 {
     return impl_->geometryLinks;
 }
-}  // namespace collision
 }  // namespace bolt

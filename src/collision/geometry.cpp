@@ -11,9 +11,7 @@
 
 namespace bolt
 {
-namespace collision
-{
-namespace internal
+namespace detail
 {
 namespace
 {
@@ -109,9 +107,9 @@ Result<MeshData> loadMesh(const std::string &path, const Eigen::Vector3d &scale)
     return out;
 }
 
-Result<FclGeometry> GeometryFactory::make(const robot::Geometry &g, const std::string &file, const std::string &context)
+Result<FclGeometry> GeometryFactory::make(const Geometry &g, const std::string &file, const std::string &context)
 {
-    using T = robot::Geometry::Type;
+    using T = Geometry::Type;
     FclGeometry out;
     switch (g.type)
     {
@@ -198,6 +196,5 @@ Result<FclGeometry> GeometryFactory::make(const robot::Geometry &g, const std::s
     out.geometry->computeLocalAABB();
     return out;
 }
-}  // namespace internal
-}  // namespace collision
+}  // namespace detail
 }  // namespace bolt

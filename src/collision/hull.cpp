@@ -11,9 +11,7 @@ extern "C"
 
 namespace bolt
 {
-namespace collision
-{
-namespace internal
+namespace detail
 {
 MeshData convexHull(const std::vector<Eigen::Vector3d> &points)
 {
@@ -73,6 +71,5 @@ MeshData convexHull(const std::vector<Eigen::Vector3d> &points)
     qh_memfreeshort(qh, &curlong, &totlong);
     return out;
 }
-}  // namespace internal
-}  // namespace collision
+}  // namespace detail
 }  // namespace bolt

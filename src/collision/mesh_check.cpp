@@ -17,9 +17,7 @@
 
 namespace bolt
 {
-namespace collision
-{
-namespace internal
+namespace detail
 {
 namespace
 {
@@ -252,6 +250,5 @@ Status checkColladaFile(const std::string &path)
         return c.status;
     return Status::ok();
 }
-}  // namespace internal
-}  // namespace collision
+}  // namespace detail
 }  // namespace bolt

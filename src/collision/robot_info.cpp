@@ -6,26 +6,24 @@
 
 namespace bolt
 {
-namespace collision
-{
 Result<RobotInfo> describeRobot(const std::string &urdfPath, const RobotInfoOptions &options)
 {
-    robot::LoadOptions loadOptions;
+    LoadOptions loadOptions;
     loadOptions.planning = options.planning;
-    Result<robot::RobotModel> loaded = robot::loadRobotModel(urdfPath, loadOptions);
+    Result<RobotModel> loaded = loadRobotModel(urdfPath, loadOptions);
     if (!loaded)
         return loaded.status();
-    auto model = std::make_shared<const robot::RobotModel>(std::move(*loaded));
+    auto model = std::make_shared<const RobotModel>(std::move(*loaded));
     RobotInfo info;
     info.name = model->name();
     info.file = urdfPath;
     info.srdf = options.srdfPath;
     info.variables = model->numVariables();
-    for (const robot::Joint &j : model->joints())
+    for (const Joint &j : model->joints())
     {
         RobotInfo::JointInfo ji;
         ji.name = j.name;
-        ji.type = robot::toString(j.type);
+        ji.type = toString(j.type);
         ji.parent = model->links()[static_cast<std::size_t>(j.parentLink)].name;
         ji.child = model->links()[static_cast<std::size_t>(j.childLink)].name;
         if (j.mimicJoint >= 0)
@@ -35,34 +33,34 @@ Result<RobotInfo> describeRobot(const std::string &urdfPath, const RobotInfoOpti
         ji.variable = j.variable;
         info.joints.push_back(std::move(ji));
     }
-    for (const robot::Link &l : model->links())
+    for (const Link &l : model->links())
     {
         info.links.push_back(l.name);
         if (!l.collision.empty())
             ++info.linksWithGeometry;
-        for (const robot::Geometry &g : l.collision)
+        for (const Geometry &g : l.collision)
         {
             switch (g.type)
             {
-                case robot::Geometry::Type::Box:
+                case Geometry::Type::Box:
                     ++info.boxes;
                     break;
-                case robot::Geometry::Type::Sphere:
+                case Geometry::Type::Sphere:
                     ++info.spheres;
                     break;
-                case robot::Geometry::Type::Cylinder:
+                case Geometry::Type::Cylinder:
                     ++info.cylinders;
                     break;
-                case robot::Geometry::Type::Mesh:
+                case Geometry::Type::Mesh:
                     ++info.meshes;
                     break;
             }
         }
     }
-    robot::Srdf srdf;
+    Srdf srdf;
     if (!options.srdfPath.empty())
     {
-        Result<robot::Srdf> s = robot::loadSrdf(options.srdfPath, *model);
+        Result<Srdf> s = loadSrdf(options.srdfPath, *model);
         if (!s)
             return s.status();
         srdf = std::move(*s);
@@ -87,9 +85,9 @@ Result<RobotInfo> describeRobot(const std::string &urdfPath, const RobotInfoOpti
     info.allowedPairs = w.numAllowedLinkPairs();
     info.checkedPairs = w.numCheckedPairs();
     auto ctx = w.makeContext();
-    for (const robot::GroupState &gs : srdf.groupStates)
+    for (const GroupState &gs : srdf.groupStates)
     {
-        Result<std::vector<double>> q = robot::namedConfiguration(srdf, gs.name, *model);
+        Result<std::vector<double>> q = namedConfiguration(srdf, gs.name, *model);
         info.namedStates.emplace_back(gs.name, q && !w.inCollision(q->data(), *ctx));
     }
     // Timing on seeded random configurations.
@@ -114,5 +112,4 @@ Result<RobotInfo> describeRobot(const std::string &urdfPath, const RobotInfoOpti
     }
     return info;
 }
-}  // namespace collision
 }  // namespace bolt

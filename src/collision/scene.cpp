@@ -7,8 +7,6 @@
 
 namespace bolt
 {
-namespace collision
-{
 namespace
 {
 bool parseVec(const char *s, int n, double *out)
@@ -46,32 +44,32 @@ Result<Scene> loadScene(const std::string &path)
         Obstacle o;
         o.name = e->Attribute("name") ? e->Attribute("name") : tag + std::to_string(scene.obstacles.size());
         const std::string field = "<" + tag + "> '" + o.name + "' (line " + std::to_string(e->GetLineNum()) + ")";
-        robot::Geometry &g = o.geometry;
+        Geometry &g = o.geometry;
         double v[3] = {0, 0, 0};
         if (tag == "box")
         {
-            g.type = robot::Geometry::Type::Box;
+            g.type = Geometry::Type::Box;
             if (!parseVec(e->Attribute("size"), 3, v))
                 return Status::error(path, field, "size must be three numbers");
             g.size = Eigen::Vector3d(v[0], v[1], v[2]);
         }
         else if (tag == "sphere")
         {
-            g.type = robot::Geometry::Type::Sphere;
+            g.type = Geometry::Type::Sphere;
             if (!parseVec(e->Attribute("radius"), 1, v))
                 return Status::error(path, field, "radius must be a number");
             g.size = Eigen::Vector3d(v[0], 0, 0);
         }
         else if (tag == "cylinder")
         {
-            g.type = robot::Geometry::Type::Cylinder;
+            g.type = Geometry::Type::Cylinder;
             if (!parseVec(e->Attribute("radius"), 1, v) || !parseVec(e->Attribute("length"), 1, v + 1))
                 return Status::error(path, field, "radius and length must be numbers");
             g.size = Eigen::Vector3d(v[0], v[1], 0);
         }
         else if (tag == "mesh")
         {
-            g.type = robot::Geometry::Type::Mesh;
+            g.type = Geometry::Type::Mesh;
             const char *f = e->Attribute("filename");
             if (!f)
                 return Status::error(path, field, "no filename");
@@ -90,7 +88,7 @@ Result<Scene> loadScene(const std::string &path)
         }
         else
             return Status::error(path, field, "unknown obstacle type");
-        if (g.type != robot::Geometry::Type::Mesh && !(g.size.array() >= 0).all())
+        if (g.type != Geometry::Type::Mesh && !(g.size.array() >= 0).all())
             return Status::error(path, field, "negative size");
         if (const tinyxml2::XMLElement *org = e->FirstChildElement("origin"))
         {
@@ -111,5 +109,4 @@ Result<Scene> loadScene(const std::string &path)
     }
     return scene;
 }
-}  // namespace collision
 }  // namespace bolt

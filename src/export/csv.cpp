@@ -24,8 +24,8 @@ void writeVertices(std::ostream &out, const RoadmapFile &rf)
 {
     const Roadmap &g = rf.roadmap;
     const std::size_t d = g.dimension();
-    const auto names = internal::coordinateNames(rf, {"id", "type"});
-    internal::BlockWriter w(out);
+    const auto names = detail::coordinateNames(rf, {"id", "type"});
+    detail::BlockWriter w(out);
     std::string &b = w.buffer();
     b += "id,type";
     for (const auto &n : names)
@@ -40,7 +40,7 @@ void writeVertices(std::ostream &out, const RoadmapFile &rf)
         for (std::size_t i = 0; i < d; ++i)
         {
             b += ',';
-            internal::appendDouble(b, q[i]);
+            detail::appendDouble(b, q[i]);
         }
         b += '\n';
         w.maybeFlush();
@@ -49,7 +49,7 @@ void writeVertices(std::ostream &out, const RoadmapFile &rf)
 
 void writeEdges(std::ostream &out, const Roadmap &g)
 {
-    internal::BlockWriter w(out);
+    detail::BlockWriter w(out);
     std::string &b = w.buffer();
     b += "u,v,weight\n";
     for (const Edge &e : g.edges())
@@ -58,7 +58,7 @@ void writeEdges(std::ostream &out, const Roadmap &g)
         b += ',';
         b += std::to_string(e.v);
         b += ',';
-        internal::appendDouble(b, e.weight);
+        detail::appendDouble(b, e.weight);
         b += '\n';
         w.maybeFlush();
     }

@@ -17,7 +17,7 @@ std::string joined(const std::vector<double> &v)
     {
         if (i)
             s += ' ';
-        internal::appendDouble(s, v[i]);
+        detail::appendDouble(s, v[i]);
     }
     return s;
 }
@@ -32,9 +32,9 @@ Status writeGraphml(const std::string &path, const RoadmapFile &rf)
     const Roadmap &g = rf.roadmap;
     const auto &m = rf.meta;
     const std::size_t d = g.dimension();
-    const auto names = internal::coordinateNames(rf, {"type"});
+    const auto names = detail::coordinateNames(rf, {"type"});
     {
-        internal::BlockWriter w(file.stream());
+        detail::BlockWriter w(file.stream());
         std::string &b = w.buffer();
         b += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
              "<!-- Bolt roadmap export; layout in docs/FORMAT.md, \"GraphML export\" -->\n"
@@ -62,9 +62,9 @@ Status writeGraphml(const std::string &path, const RoadmapFile &rf)
         b += "    <data key=\"g_algorithm\">" + xmlEscape(m.algorithm) + "</data>\n";
         b += "    <data key=\"g_space\">" + xmlEscape(m.spaceKind) + "</data>\n";
         b += "    <data key=\"g_delta\">";
-        internal::appendDouble(b, m.delta);
+        detail::appendDouble(b, m.delta);
         b += "</data>\n    <data key=\"g_stretch\">";
-        internal::appendDouble(b, m.stretch);
+        detail::appendDouble(b, m.stretch);
         b += "</data>\n    <data key=\"g_content_hash\">" + xmlEscape(rf.contentHash) + "</data>\n";
         if (bounds)
             b += "    <data key=\"g_lower\">" + joined(m.lower) + "</data>\n    <data key=\"g_upper\">" +
@@ -77,7 +77,7 @@ Status writeGraphml(const std::string &path, const RoadmapFile &rf)
             for (std::size_t i = 0; i < d; ++i)
             {
                 b += "<data key=\"q" + std::to_string(i) + "\">";
-                internal::appendDouble(b, q[i]);
+                detail::appendDouble(b, q[i]);
                 b += "</data>";
             }
             b += "</node>\n";
@@ -87,7 +87,7 @@ Status writeGraphml(const std::string &path, const RoadmapFile &rf)
         {
             b += "    <edge source=\"" + std::to_string(e.u) + "\" target=\"" + std::to_string(e.v) +
                  "\"><data key=\"weight\">";
-            internal::appendDouble(b, e.weight);
+            detail::appendDouble(b, e.weight);
             b += "</data></edge>\n";
             w.maybeFlush();
         }

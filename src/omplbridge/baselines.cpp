@@ -93,14 +93,12 @@ struct OmplSimplifierBaseline::Impl
 {
     ob::SpaceInformationPtr si;
     std::unique_ptr<SeededSimplifier> simplifier;
-    std::size_t dim = 0;
 };
 
 OmplSimplifierBaseline::OmplSimplifierBaseline(const CSpace &space) : impl_(std::make_unique<Impl>())
 {
     impl_->si = makeSpaceInformation(space);
     impl_->simplifier = std::make_unique<SeededSimplifier>(impl_->si);
-    impl_->dim = space.dimension();
 }
 
 OmplSimplifierBaseline::~OmplSimplifierBaseline() = default;
@@ -108,9 +106,8 @@ OmplSimplifierBaseline::~OmplSimplifierBaseline() = default;
 MotionCheck OmplSimplifierBaseline::motionCheck()
 {
     auto a = std::make_shared<ob::ScopedState<>>(impl_->si), b = std::make_shared<ob::ScopedState<>>(impl_->si);
-    const std::size_t d = impl_->dim;
     ob::SpaceInformation *si = impl_->si.get();
-    return [a, b, d, si](const double *p, const double *q)
+    return [a, b, si](const double *p, const double *q)
     {
         detail::writeColumns(si, p, a->get());
         detail::writeColumns(si, q, b->get());

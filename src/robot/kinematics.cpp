@@ -2,8 +2,6 @@
 
 namespace bolt
 {
-namespace robot
-{
 KinematicsData::KinematicsData(const RobotModel &model)
     : jointValue(model.joints().size(), 0.0), linkPose(model.links().size(), Eigen::Isometry3d::Identity())
 {
@@ -56,5 +54,4 @@ void forwardKinematics(const RobotModel &model, const double *q, KinematicsData 
             out = out * jointMotion(jt, data.jointValue[static_cast<std::size_t>(lk.parentJoint)]);
     }
 }
-}  // namespace robot
 }  // namespace bolt

@@ -5,8 +5,6 @@
 
 namespace bolt
 {
-namespace robot
-{
 const char *toString(JointType t)
 {
     switch (t)
@@ -274,5 +272,4 @@ Result<RobotModel> RobotModel::build(std::string name, std::string file, std::ve
             m.passive_[j] = std::clamp(0.0, m.joints_[j].lower, m.joints_[j].upper);
     return m;
 }
-}  // namespace robot
 }  // namespace bolt

@@ -15,8 +15,6 @@
 
 namespace bolt
 {
-namespace robot
-{
 namespace
 {
 std::string lineOf(const tinyxml2::XMLElement *e)
@@ -322,5 +320,4 @@ Status writeSrdf(const std::string &path, const Srdf &srdf)
         return Status::error(path, "", "rename failed: " + ec.message());
     return Status::ok();
 }
-}  // namespace robot
 }  // namespace bolt

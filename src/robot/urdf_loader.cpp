@@ -17,8 +17,6 @@ namespace fs = std::filesystem;
 
 namespace bolt
 {
-namespace robot
-{
 namespace
 {
 Eigen::Isometry3d toIsometry(const urdf::Pose &p)
@@ -374,5 +372,4 @@ Result<RobotModel> loadRobotModel(const std::string &urdfPath, const LoadOptions
         }
     return RobotModel::build(um->getName(), urdfPath, std::move(links), std::move(joints), options.planning);
 }
-}  // namespace robot
 }  // namespace bolt

@@ -32,7 +32,7 @@ int runArmRender(const RenderCommand &c, const Job &job, std::ostream &out, std:
         return badInput(err, rf.status());
     if (const Status names = jointsMatch(*rf, c.files[0], *arm, c.job); !names)
         return badInput(err, names);
-    const robot::RobotModel &model = *arm->model;
+    const RobotModel &model = *arm->model;
     const std::size_t d = arm->jointNames.size();
     // The pose: an SRDF group_state by name, else the middle of the joint limits.
     std::vector<double> pose(d);
@@ -44,10 +44,10 @@ int runArmRender(const RenderCommand &c, const Job &job, std::ostream &out, std:
         if (job.robotSpec.srdf.empty())
             return badInput(err,
                             Status::error(c.job, "--pose", "needs an SRDF (space.robot.srdf) for its group states"));
-        auto srdf = robot::loadSrdf(job.robotSpec.srdf, model);
+        auto srdf = loadSrdf(job.robotSpec.srdf, model);
         if (!srdf)
             return badInput(err, srdf.status());
-        const robot::GroupState *gs = nullptr;
+        const GroupState *gs = nullptr;
         std::string known;
         for (const auto &s : srdf->groupStates)
         {
@@ -66,7 +66,7 @@ int runArmRender(const RenderCommand &c, const Job &job, std::ostream &out, std:
     }
     // The tool link: --link, else the child link of the last planning joint.
     int tool = -1;
-    for (const robot::Joint &j : model.joints())
+    for (const Joint &j : model.joints())
         if (j.variable == static_cast<int>(d) - 1)
             tool = j.childLink;
     if (!c.link.empty())
@@ -83,14 +83,14 @@ int runArmRender(const RenderCommand &c, const Job &job, std::ostream &out, std:
 
     const Roadmap &g = rf->roadmap;
     WorkspaceDrawing dr;
-    robot::KinematicsData kd(model);
+    KinematicsData kd(model);
     auto at = [&](const Eigen::Isometry3d &T) {
         return std::array<double, 3>{T.translation().x(), T.translation().y(), T.translation().z()};
     };
     dr.points.reserve(g.numVertices());
     for (VertexId v = 0; v < g.numVertices(); ++v)
     {
-        robot::forwardKinematics(model, g.state(v), kd);
+        forwardKinematics(model, g.state(v), kd);
         dr.points.push_back(at(kd.linkPose[static_cast<std::size_t>(tool)]));
         dr.types.push_back(g.type(v));
     }
@@ -99,7 +99,7 @@ int runArmRender(const RenderCommand &c, const Job &job, std::ostream &out, std:
         std::max<std::size_t>(1, (edges.size() + c.maxEdges - 1) / std::max<std::size_t>(1, c.maxEdges));
     for (std::size_t k = 0; k < edges.size(); k += step)
         dr.edges.emplace_back(edges[k].u, edges[k].v);
-    robot::forwardKinematics(model, pose.data(), kd);
+    forwardKinematics(model, pose.data(), kd);
     for (std::size_t k = 0; k < model.links().size(); ++k)
         if (model.links()[k].parentLink >= 0)
             dr.skeleton.emplace_back(at(kd.linkPose[static_cast<std::size_t>(model.links()[k].parentLink)]),

@@ -19,7 +19,7 @@ int badInput(std::ostream &err, const Status &s)
     return kExitBadInput;
 }
 
-Result<collision::LoadedArm> armInScene(const Job &job, const std::string &scene)
+Result<LoadedArm> armInScene(const Job &job, const std::string &scene)
 {
     if (scene.empty())
         return makeArm(job);
@@ -30,8 +30,7 @@ Result<collision::LoadedArm> armInScene(const Job &job, const std::string &scene
     return makeArm(current);
 }
 
-Status jointsMatch(const RoadmapFile &rf, const std::string &file, const collision::LoadedArm &arm,
-                   const std::string &jobPath)
+Status jointsMatch(const RoadmapFile &rf, const std::string &file, const LoadedArm &arm, const std::string &jobPath)
 {
     if (rf.meta.jointNames != arm.jointNames)
         return Status::error(file, "/roadmap/joint_names",

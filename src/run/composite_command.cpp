@@ -24,7 +24,7 @@ int runCompose(const ComposeCommand &c, std::ostream &out, std::ostream &err)
         return badInput(err, job.status());
     if (!job->robot)
         return badInput(err, Status::error(c.job, "space.robot", "a composite is of a robot job (missing)"));
-    auto hash = collision::modelHash(job->robotSpec);
+    auto hash = modelHash(job->robotSpec);
     if (!hash)
         return badInput(err, hash.status());
     auto arm = makeArm(*job);
@@ -123,17 +123,17 @@ Status compositeModelMatches(const CompositeRoadmapFile &cf, const std::string &
         "'" + cf.meta.robotModelHash + "' is not the hash '" + hash + "' of the URDF, SRDF and scene of " + jobPath);
 }
 
-Result<std::vector<collision::LoadedArm>> compositePartArms(const Job &job, const CompositeRoadmapFile &cf)
+Result<std::vector<LoadedArm>> compositePartArms(const Job &job, const CompositeRoadmapFile &cf)
 {
-    std::vector<collision::LoadedArm> arms;
+    std::vector<LoadedArm> arms;
     for (const RoadmapFile &p : cf.parts)
     {
-        collision::ArmSpec spec = job.robotSpec;
+        ArmSpec spec = job.robotSpec;
         spec.group.clear();
         spec.chain.clear();
         spec.joints = p.meta.jointNames;
         spec.ignorePassiveLinks = true;
-        auto a = collision::loadArm(spec);
+        auto a = loadArm(spec);
         if (!a)
             return a.status();
         arms.push_back(std::move(*a));

@@ -418,11 +418,11 @@ std::string jobKeyOf(const std::string &parameter)
     return it == keys.end() ? parameter : it->second;
 }
 
-Result<collision::LoadedArm> makeArm(const Job &job)
+Result<LoadedArm> makeArm(const Job &job)
 {
     if (!job.robot)
         return Status::error(job.path, "space.robot", "missing: this job plans on a map");
-    auto arm = collision::loadArm(job.robotSpec);
+    auto arm = loadArm(job.robotSpec);
     if (!arm)
     {
         const Status &st = arm.status();

@@ -88,7 +88,7 @@ Result<QuerySpace> armQuerySpace(const QueryCommand &c, const Job &job, const Ro
     auto loaded = detail::armInScene(job, c.scene);
     if (!loaded)
         return loaded.status();
-    auto arm = std::make_shared<const collision::LoadedArm>(std::move(*loaded));
+    auto arm = std::make_shared<const LoadedArm>(std::move(*loaded));
     if (const Status names = detail::jointsMatch(rf, c.file, *arm, c.job); !names)
         return names;
 
@@ -105,9 +105,9 @@ Result<QuerySpace> armQuerySpace(const QueryCommand &c, const Job &job, const Ro
         std::string unreadable;
         for (const std::string &scene : {job.robotSpec.scene, std::string(), c.scene})
         {
-            collision::ArmSpec spec = job.robotSpec;
+            ArmSpec spec = job.robotSpec;
             spec.scene = scene;
-            auto h = collision::modelHash(spec);
+            auto h = modelHash(spec);
             if (h)
                 same = same || *h == rf.meta.robotModelHash;
             else if (unreadable.empty())
@@ -124,7 +124,7 @@ Result<QuerySpace> armQuerySpace(const QueryCommand &c, const Job &job, const Ro
     qs.space = std::shared_ptr<const CSpace>(arm, arm->space.get());
     qs.whyInvalid = [arm, sceneFile](const std::vector<double> &q) -> std::string
     {
-        const collision::ArmSpace &space = *arm->space;
+        const ArmSpace &space = *arm->space;
         for (std::size_t i = 0; i < q.size(); ++i)
             if (!(q[i] >= space.lower()[i] && q[i] <= space.upper()[i]))
             {
@@ -196,7 +196,7 @@ int runQuery(const QueryCommand &c, std::ostream &out, std::ostream &err)
     // A composite roadmap (one roadmap per arm, bolt compose): the parts' product is searched.
     const bool composite = isCompositeRoadmapFile(c.file);
     std::optional<CompositeRoadmapFile> cf;
-    std::vector<collision::LoadedArm> partArms;
+    std::vector<LoadedArm> partArms;
     std::optional<RoadmapFile> rf;
     if (composite)
     {
@@ -209,7 +209,7 @@ int runQuery(const QueryCommand &c, std::ostream &out, std::ostream &err)
         if (!read)
             return badInput(err, read.status());
         cf = std::move(*read);
-        auto hash = collision::modelHash(job->robotSpec);
+        auto hash = modelHash(job->robotSpec);
         if (!hash)
             return badInput(err, hash.status());
         if (const Status st = detail::compositeModelMatches(*cf, c.file, *hash, c.job); !st)

@@ -70,11 +70,11 @@ nlohmann::json verifyReportJson(const ArmVerifyReport &r, const VerifyCommand &c
             {"blocked", verifyGroupJson(r.blocked)}};
 }
 
-std::unique_ptr<collision::ArmSpace> fineRecheck(const collision::LoadedArm &arm)
+std::unique_ptr<ArmSpace> fineRecheck(const LoadedArm &arm)
 {
-    collision::ArmSpaceOptions fine = arm.space->options();
+    ArmSpaceOptions fine = arm.space->options();
     fine.resolution /= 5.0;
-    return std::make_unique<collision::ArmSpace>(arm.world, fine);
+    return std::make_unique<ArmSpace>(arm.world, fine);
 }
 
 void printVerifyText(const ArmVerifyReport &r, const std::string &file, std::ostream &out)

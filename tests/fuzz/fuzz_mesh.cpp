@@ -10,7 +10,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
         return 0;
     static const char *const kExt[] = {"stl", "dae", "obj"};
     const std::string path = bolt_fuzz::writeInput(data + 1, size - 1, std::string("mesh.") + kExt[data[0] % 3]);
-    auto mesh = bolt::collision::internal::loadMesh(path, Eigen::Vector3d::Ones());
+    auto mesh = bolt::detail::loadMesh(path, Eigen::Vector3d::Ones());
     if (!mesh)
         bolt_fuzz::checkRefusal(mesh.status(), path);
     return 0;

@@ -6,10 +6,10 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
 {
     const std::string path = bolt_fuzz::writeInput(data, size, "robot.urdf");
-    bolt::robot::LoadOptions options;
+    bolt::LoadOptions options;
     options.requireMeshFiles = false;
     options.usePackagePathEnv = false;
-    auto model = bolt::robot::loadRobotModel(path, options);
+    auto model = bolt::loadRobotModel(path, options);
     if (!model)
         bolt_fuzz::checkRefusal(model.status(), path);
     return 0;

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # End-to-end test of `bolt robot-info` and `bolt acm`.
 # Usage: robot_cli.sh BOLT_COMMAND SOURCE_DIR SHARED_DIR
-# BOLT_COMMAND is any executable that registers the robot commands (bolt or bolt_robot_cli).
+# BOLT_COMMAND is the bolt executable.
 set -u
 BOLT=$1
 source "$(dirname "$0")/lib.sh"

@@ -1,5 +1,5 @@
 #pragma once
-// Small fixtures shared by the unit tests: maps written from ASCII art, temp folders.
+// Small fixtures shared by the unit and robot tests: maps written from ASCII art, temp folders.
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -30,6 +30,14 @@ struct TempDir
     TempDir &operator=(const TempDir &) = delete;
     ~TempDir() { std::filesystem::remove_all(path); }
     std::string file(const std::string &name) const { return (path / name).string(); }
+    /// Writes `content` to NAME (parent folders made) and returns its path.
+    std::string file(const std::string &name, const std::string &content) const
+    {
+        const std::filesystem::path p = path / name;
+        std::filesystem::create_directories(p.parent_path());
+        std::ofstream(p, std::ios::binary) << content;
+        return p.string();
+    }
 };
 
 /// '#' = obstacle, anything else free; rows top to bottom.

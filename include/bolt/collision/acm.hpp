@@ -15,8 +15,6 @@
 
 namespace bolt
 {
-namespace collision
-{
 struct AcmOptions
 {
     /// Random configurations for the "Always" and "Never" tests (default 10000, MoveIt's).
@@ -31,7 +29,7 @@ struct AcmResult
     /// Reasons: "Adjacent" (joined by a joint, across links without geometry), "Default"
     /// (colliding in the default configuration), "Always" (colliding in all samples),
     /// "Never" (colliding in none). Each link pair appears once, first reason wins, in that order.
-    std::vector<robot::DisabledPair> pairs;
+    std::vector<DisabledPair> pairs;
     std::size_t adjacent = 0, defaultPose = 0, always = 0, never = 0;
     std::size_t linkPairs = 0;  ///< pairs of links with geometry considered
     int samples = 0;
@@ -41,15 +39,15 @@ struct AcmResult
 /// default. The default configuration is RobotModel::defaultConfiguration() (every variable at
 /// 0 clamped into its limits). Deterministic for a given seed. Errors: meshes that cannot be
 /// loaded.
-Result<AcmResult> generateAcm(std::shared_ptr<const robot::RobotModel> model, const AcmOptions &options = {});
+Result<AcmResult> generateAcm(std::shared_ptr<const RobotModel> model, const AcmOptions &options = {});
 
 struct RobotInfoOptions
 {
-    std::string srdfPath;            ///< optional; its disabled pairs and named states are used
-    robot::PlanningJoints planning;  ///< default: every movable non-mimic joint
-    std::string scenePath;           ///< optional scene file (static obstacles, docs/FORMAT.md)
-    int timingSamples = 1000;        ///< random configurations timed (default 1000; negative counts as 0)
-    std::uint64_t seed = 1;          ///< stream 2 of this seed draws them
+    std::string srdfPath;      ///< optional; its disabled pairs and named states are used
+    PlanningJoints planning;   ///< default: every movable non-mimic joint
+    std::string scenePath;     ///< optional scene file (static obstacles, docs/FORMAT.md)
+    int timingSamples = 1000;  ///< random configurations timed (default 1000; negative counts as 0)
+    std::uint64_t seed = 1;    ///< stream 2 of this seed draws them
     bool convexHulls = false;
 };
 
@@ -78,5 +76,4 @@ struct RobotInfo
 };
 
 Result<RobotInfo> describeRobot(const std::string &urdfPath, const RobotInfoOptions &options = {});
-}  // namespace collision
 }  // namespace bolt

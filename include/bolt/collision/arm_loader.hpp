@@ -13,8 +13,6 @@
 
 namespace bolt
 {
-namespace collision
-{
 struct ArmSpec
 {
     std::string urdf;   ///< required
@@ -37,7 +35,7 @@ struct ArmSpec
 
 struct LoadedArm
 {
-    std::shared_ptr<const robot::RobotModel> model;
+    std::shared_ptr<const RobotModel> model;
     std::shared_ptr<const CollisionWorld> world;
     std::shared_ptr<ArmSpace> space;
     std::vector<std::string> jointNames;  ///< planning joints in configuration order
@@ -49,11 +47,10 @@ Result<LoadedArm> loadArm(const ArmSpec &spec);
 
 /// The links that a movable joint outside the planning variables moves: every link below such a
 /// joint (a mimic joint counts as its source joint). Sorted link indices.
-std::vector<int> passiveLinks(const robot::RobotModel &model);
+std::vector<int> passiveLinks(const RobotModel &model);
 
 /// LoadedArm::modelHash of the spec's files without loading them: FNV-1a over the bytes of the
 /// URDF, SRDF and scene, in that order, skipping empty paths. Lets a caller that plans in another
 /// scene check a roadmap against the files it was built from. Errors name the unreadable file.
 Result<std::string> modelHash(const ArmSpec &spec);
-}  // namespace collision
 }  // namespace bolt

@@ -22,8 +22,6 @@
 
 namespace bolt
 {
-namespace collision
-{
 struct ArmSpaceOptions
 {
     /// Largest joint step (radians, or metres for prismatic joints) between checked states of a
@@ -63,5 +61,4 @@ private:
 /// The order in which checkMotion visits the states 0..n: 0, n, then bisection order.
 /// Exposed for tests.
 std::vector<std::size_t> bisectionOrder(std::size_t n);
-}  // namespace collision
 }  // namespace bolt

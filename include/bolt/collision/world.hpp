@@ -30,13 +30,11 @@
 
 namespace bolt
 {
-namespace collision
-{
 /// A static obstacle: geometry with its pose in the world (the robot's root link frame).
 struct Obstacle
 {
     std::string name;
-    robot::Geometry geometry;  ///< geometry.origin is the world pose
+    Geometry geometry;  ///< geometry.origin is the world pose
 };
 
 struct Scene
@@ -90,16 +88,16 @@ public:
     /// Builds the world. `allowed` are link pairs never checked (SRDF disable_collisions; names
     /// must exist in the model). Fails with a Status naming the mesh file that cannot be loaded.
     /// Throws std::invalid_argument when model is null or options.validate() throws.
-    static Result<std::shared_ptr<const CollisionWorld>> create(std::shared_ptr<const robot::RobotModel> model,
-                                                                const std::vector<robot::DisabledPair> &allowed,
+    static Result<std::shared_ptr<const CollisionWorld>> create(std::shared_ptr<const RobotModel> model,
+                                                                const std::vector<DisabledPair> &allowed,
                                                                 const Scene &scene = {},
                                                                 const WorldOptions &options = {});
     ~CollisionWorld();
     CollisionWorld(const CollisionWorld &) = delete;
     CollisionWorld &operator=(const CollisionWorld &) = delete;
 
-    const robot::RobotModel &model() const;
-    const std::shared_ptr<const robot::RobotModel> &modelPtr() const;
+    const RobotModel &model() const;
+    const std::shared_ptr<const RobotModel> &modelPtr() const;
     const WorldOptions &options() const;
 
     /// One context per thread.
@@ -151,5 +149,4 @@ private:
     explicit CollisionContext(std::unique_ptr<Impl> impl);
     std::unique_ptr<Impl> impl_;
 };
-}  // namespace collision
 }  // namespace bolt

@@ -11,8 +11,6 @@
 
 namespace bolt
 {
-namespace robot
-{
 /// Scratch and output buffers of forward kinematics for one model. Owned by one thread.
 struct KinematicsData
 {
@@ -29,5 +27,4 @@ void forwardKinematics(const RobotModel &model, const double *q, KinematicsData 
 
 /// Motion of a single joint for value v: rotation about or translation along the joint axis.
 Eigen::Isometry3d jointMotion(const Joint &joint, double v);
-}  // namespace robot
 }  // namespace bolt

@@ -16,8 +16,6 @@
 
 namespace bolt
 {
-namespace robot
-{
 enum class JointType
 {
     Fixed,
@@ -157,5 +155,4 @@ Result<RobotModel> loadRobotModel(const std::string &urdfPath, const LoadOptions
 /// URDF's folder. Returns the empty string when nothing exists.
 std::string resolveResource(const std::string &uri, const std::string &urdfPath,
                             const std::vector<std::string> &searchPath);
-}  // namespace robot
 }  // namespace bolt

@@ -19,8 +19,6 @@
 
 namespace bolt
 {
-namespace robot
-{
 struct DisabledPair
 {
     std::string link1, link2;
@@ -70,5 +68,4 @@ Result<std::vector<double>> namedConfiguration(const Srdf &srdf, const std::stri
 /// Writes an SRDF with `srdf`'s groups, group states and disabled pairs (temp file + rename).
 Status writeSrdf(const std::string &path, const Srdf &srdf);
 std::string srdfToString(const Srdf &srdf);
-}  // namespace robot
 }  // namespace bolt

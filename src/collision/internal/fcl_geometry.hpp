@@ -1,5 +1,5 @@
 #pragma once
-// Private: robot::Geometry -> FCL collision geometry (assimp for meshes).
+// Private: Geometry -> FCL collision geometry (assimp for meshes).
 #include <fcl/fcl.h>
 
 #include <map>
@@ -12,9 +12,7 @@
 
 namespace bolt
 {
-namespace collision
-{
-namespace internal
+namespace detail
 {
 struct FclGeometry
 {
@@ -58,12 +56,11 @@ public:
     /// mesh's hull for the separation test.
     GeometryFactory(bool convexHulls, bool hullPrefilter) : hulls_(convexHulls), prefilter_(hullPrefilter) {}
     /// `context` names the element in errors (e.g. "link 'wrist_1_link'").
-    Result<FclGeometry> make(const robot::Geometry &g, const std::string &file, const std::string &context);
+    Result<FclGeometry> make(const Geometry &g, const std::string &file, const std::string &context);
 
 private:
     bool hulls_, prefilter_;
     std::map<std::tuple<std::string, double, double, double>, FclGeometry> cache_;
 };
-}  // namespace internal
-}  // namespace collision
+}  // namespace detail
 }  // namespace bolt

@@ -9,7 +9,7 @@
 
 #include "bolt/storage/roadmap_file.hpp"
 
-namespace bolt::internal
+namespace bolt::detail
 {
 /// Appends the shortest decimal that parses back to exactly `x` (round trip, no locale).
 inline void appendDouble(std::string &out, double x)
@@ -59,4 +59,4 @@ private:
     std::ostream &out_;
     std::string buf_;
 };
-}  // namespace bolt::internal
+}  // namespace bolt::detail

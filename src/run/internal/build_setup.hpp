@@ -17,9 +17,9 @@ namespace bolt::detail
 struct Built
 {
     Job job;
-    std::shared_ptr<MapSpace> space;          ///< map jobs
-    std::optional<collision::LoadedArm> arm;  ///< robot jobs
-    const CSpace *cspace = nullptr;           ///< whichever of the two
+    std::shared_ptr<MapSpace> space;  ///< map jobs
+    std::optional<LoadedArm> arm;     ///< robot jobs
+    const CSpace *cspace = nullptr;   ///< whichever of the two
     std::unique_ptr<TbbExecutor> executor;
     std::unique_ptr<SpannerBuilder> builder;
     BuildStats stats;

@@ -26,13 +26,12 @@ int badInput(std::ostream &err, const Status &s);
 
 /// The job's arm, in `scene` instead of space.robot.scene when it is not empty (field "--scene"
 /// when that file cannot be opened).
-Result<collision::LoadedArm> armInScene(const Job &job, const std::string &scene);
+Result<LoadedArm> armInScene(const Job &job, const std::string &scene);
 
 /// The roadmap (read from `file`) names the arm's planning joints, in order, and has the same
 /// continuous columns; else an error naming `/roadmap/joint_names` (or `/roadmap/continuous`)
 /// and the job file.
-Status jointsMatch(const RoadmapFile &rf, const std::string &file, const collision::LoadedArm &arm,
-                   const std::string &jobPath);
+Status jointsMatch(const RoadmapFile &rf, const std::string &file, const LoadedArm &arm, const std::string &jobPath);
 
 /// The robot-job halves of runVerify and runRender, given the job those loaded.
 int runArmVerify(const VerifyCommand &c, const Job &job, std::ostream &out, std::ostream &err);
@@ -50,7 +49,7 @@ Status compositeModelMatches(const CompositeRoadmapFile &cf, const std::string &
                              const std::string &jobPath);
 /// The arms of a composite's parts: the job's robot with each part's joints as the planning
 /// joints and the other joints' links left out (ArmSpec::ignorePassiveLinks).
-Result<std::vector<collision::LoadedArm>> compositePartArms(const Job &job, const CompositeRoadmapFile &cf);
+Result<std::vector<LoadedArm>> compositePartArms(const Job &job, const CompositeRoadmapFile &cf);
 
 /// The arm verification's figures as bolt verify --json prints them (`trusted` is
 /// roadmap_trusted), and as its table.
@@ -58,5 +57,5 @@ nlohmann::json verifyReportJson(const ArmVerifyReport &r, const VerifyCommand &c
                                 std::size_t referenceRuns);
 void printVerifyText(const ArmVerifyReport &r, const std::string &file, std::ostream &out);
 /// The verification's re-check: the arm's world at a fifth of its motion resolution.
-std::unique_ptr<collision::ArmSpace> fineRecheck(const collision::LoadedArm &arm);
+std::unique_ptr<ArmSpace> fineRecheck(const LoadedArm &arm);
 }  // namespace bolt::detail

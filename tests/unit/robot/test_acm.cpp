@@ -9,7 +9,6 @@
 #include "test_support.hpp"
 
 using namespace bolt;
-using namespace bolt::collision;
 
 namespace
 {
@@ -25,7 +24,7 @@ std::set<std::pair<std::string, std::string>> withReason(const AcmResult &r, con
 
 TEST(Acm, FindsAdjacentPairsOfOurArm)
 {
-    auto m = bolt_test::loadOrDie(bolt_test::sourceDir() + "/robots/arm6/arm6.urdf");
+    auto m = bolt::test::loadOrDie(bolt::test::sourceDir() + "/robots/arm6/arm6.urdf");
     ASSERT_TRUE(m);
     AcmOptions o;
     o.samples = 2000;
@@ -52,7 +51,7 @@ TEST(Acm, FindsAdjacentPairsOfOurArm)
 TEST(Acm, AdjacencyBridgesLinksWithoutGeometry)
 {
     // dual_arm12: both arm bases hang off the torso; the tool0 links carry no geometry.
-    auto m = bolt_test::loadOrDie(bolt_test::sourceDir() + "/robots/dual_arm12/dual_arm12.urdf");
+    auto m = bolt::test::loadOrDie(bolt::test::sourceDir() + "/robots/dual_arm12/dual_arm12.urdf");
     ASSERT_TRUE(m);
     AcmOptions o;
     o.samples = 500;
@@ -67,10 +66,10 @@ TEST(Acm, AdjacencyBridgesLinksWithoutGeometry)
 TEST(Acm, FindsTheAdjacentPairsOfTheUr5Srdf)
 {
     BOLT_REQUIRE_SHARED();
-    const std::string dir = bolt_test::sharedRobots() + "/ur5/";
-    auto m = bolt_test::loadOrDie(dir + "ur5_joint_limited_robot.urdf");
+    const std::string dir = bolt::test::sharedRobots() + "/ur5/";
+    auto m = bolt::test::loadOrDie(dir + "ur5_joint_limited_robot.urdf");
     ASSERT_TRUE(m);
-    auto srdf = robot::loadSrdf(dir + "ur5_joint_limited_robot.srdf", *m);
+    auto srdf = loadSrdf(dir + "ur5_joint_limited_robot.srdf", *m);
     ASSERT_TRUE(srdf.isOk()) << srdf.status().toString();
     AcmOptions o;
     o.samples = 300;

@@ -19,11 +19,10 @@
 #include "test_support.hpp"
 
 using namespace bolt;
-using namespace bolt::collision;
 
 namespace
 {
-const std::string kArm6 = bolt_test::sourceDir() + "/robots/arm6/arm6";
+const std::string kArm6 = bolt::test::sourceDir() + "/robots/arm6/arm6";
 
 ArmSpec arm6Spec(const std::string &scene, double resolution = 0.05)
 {
@@ -72,7 +71,7 @@ TEST(ArmQuery, PathsInAnAddedSceneAreCollisionFreeAtFineResolution)
     ASSERT_GT(g.numVertices(), 1000u);
 
     // A 10 x 10 x 50 cm post 0.6 m from the base, where the stretched arm points at pan 0.
-    bolt_test::TempDir tmp;
+    bolt::test::TempDir tmp;
     const std::string scene = tmp.file(
         "post.xml", "<scene><box name=\"post\" size=\"0.1 0.1 0.5\"><origin xyz=\"-0.6 0 0.25\"/></box></scene>\n");
     auto current = loadArm(arm6Spec(scene, 0.01));

@@ -9,18 +9,17 @@
 #include "test_support.hpp"
 
 using namespace bolt;
-using namespace bolt::collision;
 
 namespace
 {
-const std::string kArm6 = bolt_test::sourceDir() + "/robots/arm6/arm6";
+const std::string kArm6 = bolt::test::sourceDir() + "/robots/arm6/arm6";
 
 std::shared_ptr<ArmSpace> arm6Space(const Scene &scene, double resolution = 0.02)
 {
-    auto m = bolt_test::loadOrDie(kArm6 + ".urdf");
+    auto m = bolt::test::loadOrDie(kArm6 + ".urdf");
     if (!m)
         return nullptr;
-    auto s = robot::loadSrdf(kArm6 + ".srdf", *m);
+    auto s = loadSrdf(kArm6 + ".srdf", *m);
     EXPECT_TRUE(s.isOk());
     auto w = CollisionWorld::create(m, s->disabled, scene);
     EXPECT_TRUE(w.isOk()) << w.status().toString();
@@ -35,7 +34,7 @@ Scene thinPlate(double thickness)
     // through when the shoulder pans from -0.3 to -1.2 rad (both ends clear of it).
     Obstacle o;
     o.name = "plate";
-    o.geometry.type = robot::Geometry::Type::Box;
+    o.geometry.type = Geometry::Type::Box;
     o.geometry.size = Eigen::Vector3d(0.55, thickness, 0.6);
     o.geometry.origin.translation() = Eigen::Vector3d(-0.575, 0.45, 0.0);
     Scene s;

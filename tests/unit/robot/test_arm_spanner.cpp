@@ -22,17 +22,16 @@
 #include "test_support.hpp"
 
 using namespace bolt;
-using namespace bolt::collision;
 
 namespace
 {
-const std::string kArm6 = bolt_test::sourceDir() + "/robots/arm6/arm6";
+const std::string kArm6 = bolt::test::sourceDir() + "/robots/arm6/arm6";
 
 Obstacle box(const std::string &name, Eigen::Vector3d size, Eigen::Vector3d centre)
 {
     Obstacle o;
     o.name = name;
-    o.geometry.type = robot::Geometry::Type::Box;
+    o.geometry.type = Geometry::Type::Box;
     o.geometry.size = size;
     o.geometry.origin.translation() = centre;
     return o;
@@ -55,12 +54,12 @@ Scene floorAndPosts()
 
 std::shared_ptr<ArmSpace> arm3Space(const Scene &scene)
 {
-    robot::LoadOptions lo;
+    LoadOptions lo;
     lo.planning.joints = {"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint"};
-    auto m = bolt_test::loadOrDie(kArm6 + ".urdf", lo);
+    auto m = bolt::test::loadOrDie(kArm6 + ".urdf", lo);
     if (!m)
         return nullptr;
-    auto s = robot::loadSrdf(kArm6 + ".srdf", *m);
+    auto s = loadSrdf(kArm6 + ".srdf", *m);
     EXPECT_TRUE(s.isOk());
     auto w = CollisionWorld::create(m, s->disabled, scene);
     EXPECT_TRUE(w.isOk()) << w.status().toString();

@@ -11,24 +11,23 @@
 #include "test_support.hpp"
 
 using namespace bolt;
-using namespace bolt::collision;
 
 namespace
 {
 struct Loaded
 {
-    std::shared_ptr<const robot::RobotModel> model;
-    robot::Srdf srdf;
+    std::shared_ptr<const RobotModel> model;
+    Srdf srdf;
     std::shared_ptr<const CollisionWorld> world;
 };
 
 Loaded load(const std::string &urdf, const std::string &srdf, const Scene &scene = {}, WorldOptions wo = {})
 {
     Loaded l;
-    l.model = bolt_test::loadOrDie(urdf);
+    l.model = bolt::test::loadOrDie(urdf);
     if (!l.model)
         return l;
-    auto s = robot::loadSrdf(srdf, *l.model);
+    auto s = loadSrdf(srdf, *l.model);
     EXPECT_TRUE(s.isOk()) << s.status().toString();
     if (s)
         l.srdf = *s;
@@ -39,7 +38,7 @@ Loaded load(const std::string &urdf, const std::string &srdf, const Scene &scene
     return l;
 }
 
-std::vector<double> randomConfigs(const robot::RobotModel &m, std::size_t count, std::uint64_t seed)
+std::vector<double> randomConfigs(const RobotModel &m, std::size_t count, std::uint64_t seed)
 {
     const auto lo = m.lowerBounds(), hi = m.upperBounds();
     std::vector<double> qs(count * lo.size());
@@ -50,8 +49,8 @@ std::vector<double> randomConfigs(const robot::RobotModel &m, std::size_t count,
     return qs;
 }
 
-const std::string kArm6 = bolt_test::sourceDir() + "/robots/arm6/arm6";
-const std::string kDual = bolt_test::sourceDir() + "/robots/dual_arm12/dual_arm12";
+const std::string kArm6 = bolt::test::sourceDir() + "/robots/arm6/arm6";
+const std::string kDual = bolt::test::sourceDir() + "/robots/dual_arm12/dual_arm12";
 }  // namespace
 
 TEST(Collision, Arm6KnownFreeAndCollidingConfigurations)
@@ -59,7 +58,7 @@ TEST(Collision, Arm6KnownFreeAndCollidingConfigurations)
     Loaded l = load(kArm6 + ".urdf", kArm6 + ".srdf");
     ASSERT_TRUE(l.world);
     auto ctx = l.world->makeContext();
-    auto home = robot::namedConfiguration(l.srdf, "home", *l.model);
+    auto home = namedConfiguration(l.srdf, "home", *l.model);
     ASSERT_TRUE(home.isOk());
     EXPECT_FALSE(l.world->inCollision(home->data(), *ctx));
     const double zero[6] = {0, 0, 0, 0, 0, 0};
@@ -78,7 +77,7 @@ TEST(Collision, DualArmHomeFreeArmsIntoTorsoCollide)
     Loaded l = load(kDual + ".urdf", kDual + ".srdf");
     ASSERT_TRUE(l.world);
     auto ctx = l.world->makeContext();
-    auto home = robot::namedConfiguration(l.srdf, "home", *l.model);
+    auto home = namedConfiguration(l.srdf, "home", *l.model);
     ASSERT_TRUE(home.isOk());
     EXPECT_FALSE(l.world->inCollision(home->data(), *ctx));
     // From home, the left shoulder lift swings the upper arm into the torso.
@@ -98,7 +97,7 @@ TEST(Collision, DualArmHomeFreeArmsIntoTorsoCollide)
 
 TEST(Collision, SceneObstaclesFromFile)
 {
-    bolt_test::TempDir dir;
+    bolt::test::TempDir dir;
     const std::string scene = dir.file("table.xml", R"(<scene>
   <box name="table" size="2 2 0.04"><origin xyz="0 0 -0.05" rpy="0 0 0"/></box>
   <sphere name="ball" radius="0.05"><origin xyz="-0.81725 -0.19145 -0.005491"/></sphere>
@@ -113,7 +112,7 @@ TEST(Collision, SceneObstaclesFromFile)
     auto ctx = l.world->makeContext();
     const double zero[6] = {0, 0, 0, 0, 0, 0};
     EXPECT_TRUE(l.world->inCollision(zero, *ctx)) << "the ball sits at the tool";
-    auto home = robot::namedConfiguration(l.srdf, "home", *l.model);
+    auto home = namedConfiguration(l.srdf, "home", *l.model);
     EXPECT_FALSE(l.world->inCollision(home->data(), *ctx));
     const double down[6] = {0, 1.2, 0, 0, 0, 0};  // upper arm pointing down through the table
     EXPECT_TRUE(l.world->inCollision(down, *ctx));
@@ -187,11 +186,11 @@ TEST(Collision, PairOrderingIsDeterministic)
 
 TEST(Collision, SelfCollisionCanBeSwitchedOff)
 {
-    auto m = bolt_test::loadOrDie(kArm6 + ".urdf");
+    auto m = bolt::test::loadOrDie(kArm6 + ".urdf");
     ASSERT_TRUE(m);
     Scene scene;
     Obstacle o;
-    o.geometry.type = robot::Geometry::Type::Sphere;
+    o.geometry.type = Geometry::Type::Sphere;
     o.geometry.size = Eigen::Vector3d(0.05, 0, 0);
     o.geometry.origin.translation() = Eigen::Vector3d(-0.81725, -0.19145, -0.005491);  // at the zero-pose tool
     scene.obstacles.push_back(o);
@@ -208,7 +207,7 @@ TEST(Collision, SelfCollisionCanBeSwitchedOff)
 
 TEST(Collision, BrokenPreconditionsThrow)
 {
-    auto m = bolt_test::loadOrDie(kArm6 + ".urdf");
+    auto m = bolt::test::loadOrDie(kArm6 + ".urdf");
     ASSERT_TRUE(m);
     WorldOptions wo;
     wo.orderingSamples = -1;

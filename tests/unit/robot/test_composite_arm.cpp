@@ -10,11 +10,10 @@
 #include "test_support.hpp"
 
 using namespace bolt;
-using namespace bolt::collision;
 
 namespace
 {
-const std::string kDual = bolt_test::sourceDir() + "/robots/dual_arm12/dual_arm12";
+const std::string kDual = bolt::test::sourceDir() + "/robots/dual_arm12/dual_arm12";
 
 std::vector<std::string> armJoints(const std::string &side)
 {

@@ -28,13 +28,12 @@
 #include "test_support.hpp"
 
 using namespace bolt;
-using namespace bolt::collision;
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
 namespace
 {
-const std::string kArm6c = bolt_test::sourceDir() + "/robots/arm6c/arm6c";
+const std::string kArm6c = bolt::test::sourceDir() + "/robots/arm6c/arm6c";
 
 LoadedArm loadArm6c()
 {
@@ -187,8 +186,8 @@ TEST(ContinuousArm, ModelSpaceAndMotions)
     const LoadedArm plain = [&]
     {
         ArmSpec spec;
-        spec.urdf = bolt_test::sourceDir() + "/robots/arm6/arm6.urdf";
-        spec.srdf = bolt_test::sourceDir() + "/robots/arm6/arm6.srdf";
+        spec.urdf = bolt::test::sourceDir() + "/robots/arm6/arm6.urdf";
+        spec.srdf = bolt::test::sourceDir() + "/robots/arm6/arm6.srdf";
         spec.group = "arm";
         spec.resolution = 0.05;
         return *loadArm(spec);
@@ -217,8 +216,8 @@ TEST(ContinuousArm, RoadmapUsesTheSeamAndRoundTrips)
     for (VertexId v = 0; v < g.numVertices(); ++v)
         ASSERT_TRUE(b.arm.space->inBounds(g.state(v))) << v;
 
-    bolt_test::TempDir dir;
-    const std::string file = dir.path("c.h5");
+    bolt::test::TempDir dir;
+    const std::string file = dir.file("c.h5");
     RoadmapMetadata meta;
     meta.algorithm = "bolt";
     meta.delta = b.delta;
@@ -240,8 +239,8 @@ TEST(ContinuousArm, OmplPrmAndLazyPrmLoadTheExportInTheJointSpace)
     const Built &b = built();
     ASSERT_TRUE(b.arm.space);
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-    bolt_test::TempDir dir;
-    const std::string file = dir.path("c.ompl");
+    bolt::test::TempDir dir;
+    const std::string file = dir.file("c.ompl");
     const Status w =
         writePlannerDataFile(file, b.roadmap, b.arm.space->lower(), b.arm.space->upper(), b.arm.jointNames);
     ASSERT_TRUE(w.isOk()) << w.toString();

@@ -7,7 +7,7 @@
 #include "bolt/util/rng.hpp"
 #include "test_support.hpp"
 
-using namespace bolt::robot;
+using namespace bolt;
 
 namespace
 {
@@ -38,7 +38,7 @@ Eigen::Isometry3d linkPose(const RobotModel &m, const KinematicsData &d, const s
 
 TEST(Kinematics, Arm6ZeroPoseToolPosition)
 {
-    auto m = bolt_test::loadOrDie(bolt_test::sourceDir() + "/robots/arm6/arm6.urdf");
+    auto m = bolt::test::loadOrDie(bolt::test::sourceDir() + "/robots/arm6/arm6.urdf");
     ASSERT_TRUE(m);
     ASSERT_EQ(m->numVariables(), 6u);
     KinematicsData data(*m);
@@ -64,7 +64,7 @@ TEST(Kinematics, Arm6ZeroPoseToolPosition)
 
 TEST(Kinematics, Arm6MatchesDhOnRandomConfigurations)
 {
-    auto m = bolt_test::loadOrDie(bolt_test::sourceDir() + "/robots/arm6/arm6.urdf");
+    auto m = bolt::test::loadOrDie(bolt::test::sourceDir() + "/robots/arm6/arm6.urdf");
     ASSERT_TRUE(m);
     KinematicsData data(*m);
     bolt::Rng rng(7, 0);
@@ -83,7 +83,7 @@ TEST(Kinematics, Arm6MatchesDhOnRandomConfigurations)
 TEST(Kinematics, SharedUr5ToolPositionsMatchDh)
 {
     BOLT_REQUIRE_SHARED();
-    auto m = bolt_test::loadOrDie(bolt_test::sharedRobots() + "/ur5/ur5_robot.urdf");
+    auto m = bolt::test::loadOrDie(bolt::test::sharedRobots() + "/ur5/ur5_robot.urdf");
     ASSERT_TRUE(m);
     ASSERT_EQ(m->numVariables(), 6u);
     KinematicsData data(*m);
@@ -108,7 +108,7 @@ TEST(Kinematics, SharedUr5ToolPositionsMatchDh)
 
 TEST(Kinematics, MimicPrismaticAndContinuousJoints)
 {
-    bolt_test::TempDir dir;
+    bolt::test::TempDir dir;
     const std::string urdf = dir.file("m.urdf", R"(<robot name="m">
   <link name="a"/><link name="b"/><link name="c"/><link name="d"/>
   <joint name="slide" type="prismatic"><parent link="a"/><child link="b"/><axis xyz="1 0 0"/>
@@ -117,7 +117,7 @@ TEST(Kinematics, MimicPrismaticAndContinuousJoints)
     <limit lower="-1" upper="1" effort="1" velocity="1"/><mimic joint="slide" multiplier="-2" offset="0.1"/></joint>
   <joint name="spin" type="continuous"><parent link="c"/><child link="d"/><origin xyz="0 0 1"/><axis xyz="0 0 1"/></joint>
 </robot>)");
-    auto m = bolt_test::loadOrDie(urdf);
+    auto m = bolt::test::loadOrDie(urdf);
     ASSERT_TRUE(m);
     ASSERT_EQ(m->numVariables(), 2u);  // slide, spin; the mimic follows
     EXPECT_EQ(m->variableNames()[0], "slide");

@@ -10,7 +10,6 @@
 #include "test_support.hpp"
 
 using namespace bolt;
-using namespace bolt::collision;
 
 namespace
 {
@@ -102,12 +101,12 @@ std::string robotWithMesh(const std::string &file, const std::string &scale = "1
 }
 
 /// Does a 1 cm ball at p touch the mesh?
-bool probe(const std::shared_ptr<const robot::RobotModel> &m, const Eigen::Vector3d &p, bool hulls = false)
+bool probe(const std::shared_ptr<const RobotModel> &m, const Eigen::Vector3d &p, bool hulls = false)
 {
     Scene scene;
     Obstacle o;
     o.name = "probe";
-    o.geometry.type = robot::Geometry::Type::Sphere;
+    o.geometry.type = Geometry::Type::Sphere;
     o.geometry.size = Eigen::Vector3d(0.01, 0, 0);
     o.geometry.origin.translation() = p;
     scene.obstacles.push_back(o);
@@ -124,10 +123,10 @@ bool probe(const std::shared_ptr<const robot::RobotModel> &m, const Eigen::Vecto
 
 void expectCube(const std::string &name, const std::string &content, double scale = 1.0)
 {
-    bolt_test::TempDir dir;
+    bolt::test::TempDir dir;
     dir.file("meshes/" + name, content);
     const std::string s = std::to_string(scale);
-    auto m = bolt_test::loadOrDie(dir.file("m.urdf", robotWithMesh("meshes/" + name, s + " " + s + " " + s)));
+    auto m = bolt::test::loadOrDie(dir.file("m.urdf", robotWithMesh("meshes/" + name, s + " " + s + " " + s)));
     ASSERT_TRUE(m);
     auto w = CollisionWorld::create(m, {});
     ASSERT_TRUE(w.isOk()) << name << ": " << w.status().toString();
@@ -167,7 +166,7 @@ TEST(Meshes, DaeKeepsUrdfCoordinates)
 TEST(Meshes, ConvexHullIsConservative)
 {
     // An L-shaped non-convex prism: the hull covers the notch, the exact mesh does not.
-    bolt_test::TempDir dir;
+    bolt::test::TempDir dir;
     const double pts[6][2] = {{0, 0}, {0.4, 0}, {0.4, 0.1}, {0.1, 0.1}, {0.1, 0.4}, {0, 0.4}};
     std::string s = "# L\n";
     for (double z : {0.0, 0.1})
@@ -186,7 +185,7 @@ TEST(Meshes, ConvexHullIsConservative)
         s += "f " + std::to_string(a) + " " + std::to_string(b + 6) + " " + std::to_string(a + 6) + "\n";
     }
     dir.file("l.obj", s);
-    auto m = bolt_test::loadOrDie(dir.file("m.urdf", robotWithMesh("l.obj")));
+    auto m = bolt::test::loadOrDie(dir.file("m.urdf", robotWithMesh("l.obj")));
     ASSERT_TRUE(m);
     const Eigen::Vector3d notch(0.2, 0.2, 0.05), inside(0.05, 0.05, 0.05), outside(0.6, 0.6, 0.05);
     EXPECT_FALSE(probe(m, notch, false));
@@ -197,9 +196,9 @@ TEST(Meshes, ConvexHullIsConservative)
 
 TEST(Meshes, MalformedMeshIsAnErrorNamingTheMesh)
 {
-    bolt_test::TempDir dir;
+    bolt::test::TempDir dir;
     dir.file("broken.stl", "this is not a mesh at all");
-    auto m = bolt_test::loadOrDie(dir.file("m.urdf", robotWithMesh("broken.stl")));
+    auto m = bolt::test::loadOrDie(dir.file("m.urdf", robotWithMesh("broken.stl")));
     ASSERT_TRUE(m);
     auto w = CollisionWorld::create(m, {});
     ASSERT_FALSE(w.isOk());
@@ -213,10 +212,10 @@ namespace
 /// no content, the file `name` itself); "accepted" when it loads.
 std::string meshError(const std::string &name, const std::string &content)
 {
-    bolt_test::TempDir dir;
+    bolt::test::TempDir dir;
     if (!content.empty())
         dir.file(name, content);
-    auto m = bolt_test::loadOrDie(dir.file("m.urdf", robotWithMesh(name)));
+    auto m = bolt::test::loadOrDie(dir.file("m.urdf", robotWithMesh(name)));
     if (!m)
         return "model did not load";
     auto w = CollisionWorld::create(m, {});
@@ -274,7 +273,7 @@ TEST(Meshes, TheRealColladaMeshesPassTheCheck)
 {
     BOLT_REQUIRE_SHARED();
     int n = 0;
-    for (const auto &e : std::filesystem::recursive_directory_iterator(bolt_test::sharedRobots()))
+    for (const auto &e : std::filesystem::recursive_directory_iterator(bolt::test::sharedRobots()))
     {
         std::string ext = e.path().extension().string();
         for (char &c : ext)
@@ -284,5 +283,5 @@ TEST(Meshes, TheRealColladaMeshesPassTheCheck)
         ++n;
         EXPECT_EQ(meshError(e.path().string(), ""), "accepted") << e.path();
     }
-    EXPECT_GT(n, 0) << "no .dae file under " << bolt_test::sharedRobots();
+    EXPECT_GT(n, 0) << "no .dae file under " << bolt::test::sharedRobots();
 }

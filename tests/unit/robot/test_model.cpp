@@ -6,7 +6,7 @@
 #include "bolt/robot/srdf.hpp"
 #include "test_support.hpp"
 
-using namespace bolt::robot;
+using namespace bolt;
 
 namespace
 {
@@ -27,7 +27,7 @@ std::string errorOf(const std::string &urdf, const LoadOptions &o = {})
 
 TEST(RobotModel, LoadsOurArm)
 {
-    auto m = bolt_test::loadOrDie(bolt_test::sourceDir() + "/robots/arm6/arm6.urdf");
+    auto m = bolt::test::loadOrDie(bolt::test::sourceDir() + "/robots/arm6/arm6.urdf");
     ASSERT_TRUE(m);
     EXPECT_EQ(m->name(), "arm6");
     EXPECT_EQ(m->numVariables(), 6u);
@@ -44,21 +44,21 @@ TEST(RobotModel, LoadsOurArm)
 
 TEST(RobotModel, PlanningJointsByChainAndList)
 {
-    const std::string urdf = bolt_test::sourceDir() + "/robots/dual_arm12/dual_arm12.urdf";
-    auto all = bolt_test::loadOrDie(urdf);
+    const std::string urdf = bolt::test::sourceDir() + "/robots/dual_arm12/dual_arm12.urdf";
+    auto all = bolt::test::loadOrDie(urdf);
     ASSERT_TRUE(all);
     EXPECT_EQ(all->numVariables(), 12u);
     LoadOptions o;
     o.planning.chainBase = "torso_link";
     o.planning.chainTip = "left_tool0";
-    auto left = bolt_test::loadOrDie(urdf, o);
+    auto left = bolt::test::loadOrDie(urdf, o);
     ASSERT_TRUE(left);
     ASSERT_EQ(left->numVariables(), 6u);
     EXPECT_EQ(left->variableNames().front(), "left_shoulder_pan_joint");
     EXPECT_EQ(left->variableNames().back(), "left_wrist_3_joint");
     LoadOptions l;
     l.planning.joints = {"right_elbow_joint", "left_elbow_joint"};
-    auto two = bolt_test::loadOrDie(urdf, l);
+    auto two = bolt::test::loadOrDie(urdf, l);
     ASSERT_TRUE(two);
     EXPECT_EQ(two->variableNames(), (std::vector<std::string>{"right_elbow_joint", "left_elbow_joint"}));
 }
@@ -68,7 +68,7 @@ TEST(RobotModel, ChainWhoseLinksDoNotConnectIsAnError)
     LoadOptions o;
     o.planning.chainBase = "left_tool0";
     o.planning.chainTip = "right_tool0";
-    const std::string e = errorOf(bolt_test::sourceDir() + "/robots/dual_arm12/dual_arm12.urdf", o);
+    const std::string e = errorOf(bolt::test::sourceDir() + "/robots/dual_arm12/dual_arm12.urdf", o);
     EXPECT_NE(e.find("dual_arm12.urdf"), std::string::npos) << e;
     EXPECT_NE(e.find("chain 'left_tool0' -> 'right_tool0'"), std::string::npos) << e;
     EXPECT_NE(e.find("do not connect"), std::string::npos) << e;
@@ -76,7 +76,7 @@ TEST(RobotModel, ChainWhoseLinksDoNotConnectIsAnError)
 
 TEST(RobotModel, UnknownPlanningJointIsAnError)
 {
-    bolt_test::TempDir dir;
+    bolt::test::TempDir dir;
     LoadOptions o;
     o.planning.joints = {"nope"};
     const std::string e = errorOf(dir.file("t.urdf", kTwoLinks), o);
@@ -85,7 +85,7 @@ TEST(RobotModel, UnknownPlanningJointIsAnError)
 
 TEST(RobotModel, MalformedXmlNamesFileAndLine)
 {
-    bolt_test::TempDir dir;
+    bolt::test::TempDir dir;
     const std::string f = dir.file("bad.urdf", "<robot name=\"x\">\n  <link name=\"a\">\n</robot>\n");
     const std::string e = errorOf(f);
     EXPECT_NE(e.find("bad.urdf"), std::string::npos) << e;
@@ -96,7 +96,7 @@ TEST(RobotModel, MalformedXmlNamesFileAndLine)
 
 TEST(RobotModel, JointWithoutLimitsIsAnError)
 {
-    bolt_test::TempDir dir;
+    bolt::test::TempDir dir;
     std::string xml = kTwoLinks;
     xml.replace(xml.find("<limit"), xml.find("</joint>") - xml.find("<limit"), "");
     const std::string e = errorOf(dir.file("nolimit.urdf", xml));
@@ -107,7 +107,7 @@ TEST(RobotModel, JointWithoutLimitsIsAnError)
 
 TEST(RobotModel, MimicCycleIsAnError)
 {
-    bolt_test::TempDir dir;
+    bolt::test::TempDir dir;
     const std::string f = dir.file("cycle.urdf", R"(<robot name="c">
   <link name="a"/><link name="b"/><link name="c"/>
   <joint name="j1" type="revolute"><parent link="a"/><child link="b"/><limit lower="-1" upper="1" effort="1" velocity="1"/>
@@ -142,7 +142,7 @@ TEST(RobotModel, LinksThatAreNotATreeAreRefusedBeforeUrdfdom)
         {links + R"(<link name="a"/>)", "link 'a': defined twice"},
         {links + joint("j1", "a", "b") + joint("j1", "b", "c"), "joint 'j1': defined twice"},
     };
-    bolt_test::TempDir dir;
+    bolt::test::TempDir dir;
     for (const auto &c : cases)
     {
         const std::string e = errorOf(dir.file("tree.urdf", "<robot name=\"t\">" + c.body + "</robot>"));
@@ -153,7 +153,7 @@ TEST(RobotModel, LinksThatAreNotATreeAreRefusedBeforeUrdfdom)
 
 TEST(RobotModel, MissingMeshNamesLinkAndUri)
 {
-    bolt_test::TempDir dir;
+    bolt::test::TempDir dir;
     std::string xml = kTwoLinks;
     xml.replace(xml.find("<box size=\"0.1 0.1 0.1\"/>"), std::string("<box size=\"0.1 0.1 0.1\"/>").size(),
                 "<mesh filename=\"package://pkg/meshes/gone.stl\"/>");
@@ -166,20 +166,20 @@ TEST(RobotModel, MissingMeshNamesLinkAndUri)
 
 TEST(RobotModel, PackageUrisResolveAgainstModelFolderAndSearchPath)
 {
-    bolt_test::TempDir dir;
+    bolt::test::TempDir dir;
     const std::string mesh = dir.file("elsewhere/pkg/meshes/m.stl", "solid x\nendsolid x\n");
     dir.file("model/inner/pkg2/m.stl", "solid x\nendsolid x\n");
     const std::string urdf = dir.file("model/r.urdf", "<robot name=\"r\"/>");
     EXPECT_EQ(resolveResource("package://pkg/meshes/m.stl", urdf, {}), "");
-    EXPECT_EQ(resolveResource("package://pkg/meshes/m.stl", urdf, {dir.path("elsewhere")}), mesh);
-    EXPECT_EQ(resolveResource("package://inner/pkg2/m.stl", urdf, {}), dir.path("model/inner/pkg2/m.stl"));
-    EXPECT_EQ(resolveResource("inner/pkg2/m.stl", urdf, {}), dir.path("model/inner/pkg2/m.stl"));
+    EXPECT_EQ(resolveResource("package://pkg/meshes/m.stl", urdf, {dir.file("elsewhere")}), mesh);
+    EXPECT_EQ(resolveResource("package://inner/pkg2/m.stl", urdf, {}), dir.file("model/inner/pkg2/m.stl"));
+    EXPECT_EQ(resolveResource("inner/pkg2/m.stl", urdf, {}), dir.file("model/inner/pkg2/m.stl"));
     // The environment variable is a colon-separated search path.
     std::string xml = kTwoLinks;
     xml.replace(xml.find("<box size=\"0.1 0.1 0.1\"/>"), std::string("<box size=\"0.1 0.1 0.1\"/>").size(),
                 "<mesh filename=\"package://pkg/meshes/m.stl\" scale=\"2 2 2\"/>");
     const std::string withMesh = dir.file("model/with_mesh.urdf", xml);
-    const std::string envValue = "/nonexistent:" + dir.path("elsewhere");
+    const std::string envValue = "/nonexistent:" + dir.file("elsewhere");
     setenv("BOLT_PACKAGE_PATH", envValue.c_str(), 1);
     auto m = loadRobotModel(withMesh);
     unsetenv("BOLT_PACKAGE_PATH");
@@ -191,9 +191,9 @@ TEST(RobotModel, PackageUrisResolveAgainstModelFolderAndSearchPath)
 
 TEST(Srdf, ParsesPairsStatesAndGroups)
 {
-    auto m = bolt_test::loadOrDie(bolt_test::sourceDir() + "/robots/dual_arm12/dual_arm12.urdf");
+    auto m = bolt::test::loadOrDie(bolt::test::sourceDir() + "/robots/dual_arm12/dual_arm12.urdf");
     ASSERT_TRUE(m);
-    auto s = loadSrdf(bolt_test::sourceDir() + "/robots/dual_arm12/dual_arm12.srdf", *m);
+    auto s = loadSrdf(bolt::test::sourceDir() + "/robots/dual_arm12/dual_arm12.srdf", *m);
     ASSERT_TRUE(s.isOk()) << s.status().toString();
     EXPECT_FALSE(s->disabled.empty());
     ASSERT_NE(s->findState("home"), nullptr);
@@ -207,7 +207,7 @@ TEST(Srdf, ParsesPairsStatesAndGroups)
 
 TEST(Srdf, UnknownLinkOrJointNamesFileAndElement)
 {
-    bolt_test::TempDir dir;
+    bolt::test::TempDir dir;
     auto m = loadRobotModel(dir.file("t.urdf", kTwoLinks));
     ASSERT_TRUE(m.isOk());
     auto bad =
@@ -236,7 +236,7 @@ TEST(Srdf, UnknownLinkOrJointNamesFileAndElement)
 
 TEST(Srdf, WriteThenReadRoundTrips)
 {
-    bolt_test::TempDir dir;
+    bolt::test::TempDir dir;
     auto m = loadRobotModel(dir.file("t.urdf", kTwoLinks));
     ASSERT_TRUE(m.isOk());
     Srdf s;
@@ -244,8 +244,8 @@ TEST(Srdf, WriteThenReadRoundTrips)
     s.disabled.push_back({"base", "arm", "Adjacent"});
     s.groupStates.push_back({"home", "all", {{"j1", 0.25}}});
     s.groups.push_back({"all", {}, {"j1"}, {}, {}});
-    ASSERT_TRUE(writeSrdf(dir.path("t.srdf"), s).isOk());
-    auto r = loadSrdf(dir.path("t.srdf"), *m);
+    ASSERT_TRUE(writeSrdf(dir.file("t.srdf"), s).isOk());
+    auto r = loadSrdf(dir.file("t.srdf"), *m);
     ASSERT_TRUE(r.isOk()) << r.status().toString();
     ASSERT_EQ(r->disabled.size(), 1u);
     EXPECT_EQ(r->disabled[0].reason, "Adjacent");

@@ -17,22 +17,21 @@
 #include "test_support.hpp"
 
 using namespace bolt;
-using namespace bolt::collision;
 namespace ob = ompl::base;
 
 namespace
 {
 std::shared_ptr<ArmSpace> arm6WithPlate()
 {
-    const std::string base = bolt_test::sourceDir() + "/robots/arm6/arm6";
-    auto m = bolt_test::loadOrDie(base + ".urdf");
+    const std::string base = bolt::test::sourceDir() + "/robots/arm6/arm6";
+    auto m = bolt::test::loadOrDie(base + ".urdf");
     if (!m)
         return nullptr;
-    auto s = robot::loadSrdf(base + ".srdf", *m);
+    auto s = loadSrdf(base + ".srdf", *m);
     EXPECT_TRUE(s.isOk());
     Obstacle o;
     o.name = "plate";
-    o.geometry.type = robot::Geometry::Type::Box;
+    o.geometry.type = Geometry::Type::Box;
     o.geometry.size = Eigen::Vector3d(0.55, 0.02, 0.6);
     o.geometry.origin.translation() = Eigen::Vector3d(-0.575, 0.45, 0.0);
     Scene scene;

@@ -9,7 +9,6 @@
 #include "test_support.hpp"
 
 using namespace bolt;
-using namespace bolt::collision;
 
 namespace
 {
@@ -34,7 +33,7 @@ const std::vector<Case> &cases()
     return c;
 }
 
-std::shared_ptr<const CollisionWorld> world(const std::shared_ptr<const robot::RobotModel> &m, const robot::Srdf &s,
+std::shared_ptr<const CollisionWorld> world(const std::shared_ptr<const RobotModel> &m, const Srdf &s,
                                             bool hulls = false, int orderingSamples = 20)
 {
     WorldOptions wo;
@@ -52,10 +51,10 @@ TEST(SharedModels, EveryModelLoadsWithItsJointCountAndNamedPosesAreFree)
     for (const Case &c : cases())
     {
         SCOPED_TRACE(c.urdf);
-        auto m = bolt_test::loadOrDie(bolt_test::sharedRobots() + "/" + c.urdf);
+        auto m = bolt::test::loadOrDie(bolt::test::sharedRobots() + "/" + c.urdf);
         ASSERT_TRUE(m);
         EXPECT_EQ(m->numVariables(), c.variables);
-        auto s = robot::loadSrdf(bolt_test::sharedRobots() + "/" + c.srdf, *m);
+        auto s = loadSrdf(bolt::test::sharedRobots() + "/" + c.srdf, *m);
         ASSERT_TRUE(s.isOk()) << s.status().toString();
         auto w = world(m, *s);
         ASSERT_TRUE(w);
@@ -66,14 +65,14 @@ TEST(SharedModels, EveryModelLoadsWithItsJointCountAndNamedPosesAreFree)
         std::vector<double> ready;
         if (s->findState("ready"))
         {
-            ready = *robot::namedConfiguration(*s, "ready", *m);
+            ready = *namedConfiguration(*s, "ready", *m);
             base = &ready;
         }
-        for (const robot::GroupState &gs : s->groupStates)
+        for (const GroupState &gs : s->groupStates)
         {
             if (gs.name == "transport")
                 continue;  // Panda's 'transport' folds the wrist into the hand (upstream SOURCE.md)
-            auto q = robot::namedConfiguration(*s, gs.name, *m, gs.group == "hand" ? base : nullptr);
+            auto q = namedConfiguration(*s, gs.name, *m, gs.group == "hand" ? base : nullptr);
             ASSERT_TRUE(q.isOk());
             EXPECT_FALSE(w->inCollision(q->data(), *ctx)) << "named state " << gs.name;
         }
@@ -83,29 +82,29 @@ TEST(SharedModels, EveryModelLoadsWithItsJointCountAndNamedPosesAreFree)
 TEST(SharedModels, PlanningJointsFromSrdfGroups)
 {
     BOLT_REQUIRE_SHARED();
-    const std::string dir = bolt_test::sharedRobots();
-    auto yumi = bolt_test::loadOrDie(dir + "/yumi/yumi.urdf");
+    const std::string dir = bolt::test::sharedRobots();
+    auto yumi = bolt::test::loadOrDie(dir + "/yumi/yumi.urdf");
     ASSERT_TRUE(yumi);
-    auto s = robot::loadSrdf(dir + "/yumi/yumi.srdf", *yumi);
+    auto s = loadSrdf(dir + "/yumi/yumi.srdf", *yumi);
     ASSERT_TRUE(s.isOk());
-    auto joints = robot::groupJoints(*s, "both_arms", *yumi, "yumi.srdf");
+    auto joints = groupJoints(*s, "both_arms", *yumi, "yumi.srdf");
     ASSERT_TRUE(joints.isOk()) << joints.status().toString();
     EXPECT_EQ(joints->size(), 14u);
-    robot::LoadOptions o;
+    LoadOptions o;
     o.planning.joints = *joints;
-    auto arms = bolt_test::loadOrDie(dir + "/yumi/yumi.urdf", o);
+    auto arms = bolt::test::loadOrDie(dir + "/yumi/yumi.urdf", o);
     ASSERT_TRUE(arms);
     EXPECT_EQ(arms->numVariables(), 14u);
-    robot::LoadOptions chain;
+    LoadOptions chain;
     chain.planning.chainBase = "panda_link0";
     chain.planning.chainTip = "panda_link8";
-    auto panda = bolt_test::loadOrDie(dir + "/panda/panda.urdf", chain);
+    auto panda = bolt::test::loadOrDie(dir + "/panda/panda.urdf", chain);
     ASSERT_TRUE(panda);
     EXPECT_EQ(panda->numVariables(), 7u);
     // Baxter's SRDF prefixes joint names with "baxter/".
-    auto baxter = bolt_test::loadOrDie(dir + "/baxter/baxter.urdf");
+    auto baxter = bolt::test::loadOrDie(dir + "/baxter/baxter.urdf");
     ASSERT_TRUE(baxter);
-    auto bs = robot::loadSrdf(dir + "/baxter/baxter_manipulation.srdf", *baxter);
+    auto bs = loadSrdf(dir + "/baxter/baxter_manipulation.srdf", *baxter);
     ASSERT_TRUE(bs.isOk()) << bs.status().toString();
     ASSERT_NE(bs->findState("neutral"), nullptr);
     EXPECT_EQ(bs->findState("neutral")->values[0].first.find('/'), std::string::npos);
@@ -116,9 +115,9 @@ TEST(SharedModels, PandaAndYumiZeroPosesCollide)
     BOLT_REQUIRE_SHARED();
     for (const std::string name : {"panda/panda", "yumi/yumi"})
     {
-        auto m = bolt_test::loadOrDie(bolt_test::sharedRobots() + "/" + name + ".urdf");
+        auto m = bolt::test::loadOrDie(bolt::test::sharedRobots() + "/" + name + ".urdf");
         ASSERT_TRUE(m);
-        auto s = robot::loadSrdf(bolt_test::sharedRobots() + "/" + name + ".srdf", *m);
+        auto s = loadSrdf(bolt::test::sharedRobots() + "/" + name + ".srdf", *m);
         ASSERT_TRUE(s.isOk());
         auto w = world(m, *s, false, 5);
         ASSERT_TRUE(w);
@@ -132,10 +131,10 @@ TEST(SharedModels, PandaAndYumiZeroPosesCollide)
 TEST(SharedModels, Ur5MeshesExactMatchesNaiveAndHullsNeverMiss)
 {
     BOLT_REQUIRE_SHARED();
-    const std::string dir = bolt_test::sharedRobots() + "/ur5/";
-    auto m = bolt_test::loadOrDie(dir + "ur5_robot.urdf");
+    const std::string dir = bolt::test::sharedRobots() + "/ur5/";
+    auto m = bolt::test::loadOrDie(dir + "ur5_robot.urdf");
     ASSERT_TRUE(m);
-    auto s = robot::loadSrdf(dir + "ur5_joint_limited_robot.srdf", *m);
+    auto s = loadSrdf(dir + "ur5_joint_limited_robot.srdf", *m);
     ASSERT_TRUE(s.isOk());
     auto exact = world(m, *s, false, 100), hull = world(m, *s, true, 100);
     ASSERT_TRUE(exact && hull);
@@ -174,9 +173,9 @@ TEST(SharedModels, ExactCheckerMatchesFclOnDualUr5AndYumi)
     BOLT_REQUIRE_SHARED();
     for (const std::string name : {"dual_ur5/dual_ur5", "yumi/yumi"})
     {
-        auto m = bolt_test::loadOrDie(bolt_test::sharedRobots() + "/" + name + ".urdf");
+        auto m = bolt::test::loadOrDie(bolt::test::sharedRobots() + "/" + name + ".urdf");
         ASSERT_TRUE(m);
-        auto s = robot::loadSrdf(bolt_test::sharedRobots() + "/" + name + ".srdf", *m);
+        auto s = loadSrdf(bolt::test::sharedRobots() + "/" + name + ".srdf", *m);
         ASSERT_TRUE(s.isOk());
         auto w = world(m, *s, false, 50);
         ASSERT_TRUE(w);
@@ -202,10 +201,10 @@ TEST(SharedModels, ExactCheckerMatchesFclOnDualUr5AndYumi)
 TEST(SharedModels, DualUr5TwoThreadsMatchOneOn10000Configurations)
 {
     BOLT_REQUIRE_SHARED();
-    const std::string dir = bolt_test::sharedRobots() + "/dual_ur5/";
-    auto m = bolt_test::loadOrDie(dir + "dual_ur5.urdf");
+    const std::string dir = bolt::test::sharedRobots() + "/dual_ur5/";
+    auto m = bolt::test::loadOrDie(dir + "dual_ur5.urdf");
     ASSERT_TRUE(m);
-    auto s = robot::loadSrdf(dir + "dual_ur5.srdf", *m);
+    auto s = loadSrdf(dir + "dual_ur5.srdf", *m);
     ASSERT_TRUE(s.isOk());
     auto w = world(m, *s);
     ASSERT_TRUE(w);

@@ -1,5 +1,6 @@
 #pragma once
-// Helpers for the robot/collision tests: data folders and temporary files.
+// Helpers for the robot/collision tests: the shared models folder and loading a model (temp
+// folders and files: ../test_support.hpp, the same as the unit tests').
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -9,9 +10,10 @@
 #include <string>
 #include <unistd.h>
 
+#include "../test_support.hpp"
 #include "bolt/robot/model.hpp"
 
-namespace bolt_test
+namespace bolt::test
 {
 inline std::string sharedRobots()
 {
@@ -36,47 +38,20 @@ inline bool sharedRequired()
 #define BOLT_REQUIRE_SHARED()                                                                   \
     do                                                                                          \
     {                                                                                           \
-        if (!bolt_test::haveSharedRobots())                                                     \
+        if (!bolt::test::haveSharedRobots())                                                    \
         {                                                                                       \
-            if (bolt_test::sharedRequired())                                                    \
+            if (bolt::test::sharedRequired())                                                   \
                 GTEST_FAIL() << "../shared/robots not present, and BOLT_REQUIRE_SHARED=1 (CI)"; \
             GTEST_SKIP() << "../shared/robots not present";                                     \
         }                                                                                       \
     } while (0)
 
-/// A fresh folder under the system temp dir, removed at destruction.
-class TempDir
+inline std::shared_ptr<const bolt::RobotModel> loadOrDie(const std::string &urdf, const bolt::LoadOptions &o = {})
 {
-public:
-    TempDir()
-    {
-        const auto *info = ::testing::UnitTest::GetInstance()->current_test_info();
-        path_ = std::filesystem::temp_directory_path() /
-                ("bolt_robot_" + std::string(info ? info->name() : "x") + "_" + std::to_string(::getpid()));
-        std::filesystem::remove_all(path_);
-        std::filesystem::create_directories(path_);
-    }
-    ~TempDir() { std::filesystem::remove_all(path_); }
-    std::string file(const std::string &name, const std::string &content) const
-    {
-        const std::string p = (path_ / name).string();
-        std::filesystem::create_directories(std::filesystem::path(p).parent_path());
-        std::ofstream(p, std::ios::binary) << content;
-        return p;
-    }
-    std::string path(const std::string &name) const { return (path_ / name).string(); }
-
-private:
-    std::filesystem::path path_;
-};
-
-inline std::shared_ptr<const bolt::robot::RobotModel> loadOrDie(const std::string &urdf,
-                                                                const bolt::robot::LoadOptions &o = {})
-{
-    auto r = bolt::robot::loadRobotModel(urdf, o);
+    auto r = bolt::loadRobotModel(urdf, o);
     EXPECT_TRUE(r.isOk()) << r.status().toString();
     if (!r)
         return nullptr;
-    return std::make_shared<const bolt::robot::RobotModel>(std::move(*r));
+    return std::make_shared<const bolt::RobotModel>(std::move(*r));
 }
-}  // namespace bolt_test
+}  // namespace bolt::test

@@ -65,8 +65,8 @@ struct Job
     std::string hash;  ///< FNV-1a of its bytes
     std::string name;  ///< optional `name:`; defaults to the file stem
     SpaceSpec space;
-    bool robot = false;            ///< space.robot: an arm (robot, below), else a map (space)
-    collision::ArmSpec robotSpec;  ///< paths resolved against the job's folder
+    bool robot = false;  ///< space.robot: an arm (robot, below), else a map (space)
+    ArmSpec robotSpec;   ///< paths resolved against the job's folder
     SpannerParams params;
     ParallelSpec parallel;
     RunSpec run;
@@ -86,7 +86,7 @@ Result<Job> parseJob(const std::string &text, const std::string &path);
 /// Loads the job's map and makes its space; errors name the map file or the job key.
 Result<std::shared_ptr<MapSpace>> makeSpace(const Job &job);
 /// Loads the job's arm (robot jobs only); errors name the model file or the job key.
-Result<collision::LoadedArm> makeArm(const Job &job);
+Result<LoadedArm> makeArm(const Job &job);
 /// The job-file key of a SpannerParams member as its checks name it (validate, checkDimension):
 /// "deltaFraction" -> "algorithm.delta_fraction"; other names are returned as they are.
 std::string jobKeyOf(const std::string &parameter);
