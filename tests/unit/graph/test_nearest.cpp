@@ -9,6 +9,7 @@
 
 #include "bolt/graph/nearest.hpp"
 #include "bolt/graph/roadmap.hpp"
+#include "bolt/util/l1.hpp"
 #include "bolt/util/rng.hpp"
 
 using namespace bolt;
@@ -297,6 +298,65 @@ TEST(NearestNeighbors, AddAllEndsAsOneAddPerVertex)
             ASSERT_EQ(bulk.withinRadius(g, q.data(), r), want);
             ASSERT_EQ(partly.withinRadius(g, q.data(), r), want);
             ASSERT_EQ(bulk.nearestK(g, q.data(), 7), one.nearestK(g, q.data(), 7));
+        }
+    }
+}
+
+// Continuous joints: on a metric with circle columns every backend equals a scan with the
+// torus distance, queries at the seam included.
+TEST(NearestBackends, CircleColumnsEqualTheTorusScan)
+{
+    for (std::size_t d : {2u, 3u, 6u})
+    {
+        std::vector<std::uint8_t> w(d, 0);
+        for (std::size_t i = 0; i < d; i += 2)
+            w[i] = 1;
+        const L1Metric metric(d, w);
+        Roadmap g(metric);
+        Rng rng(11 + d, 0);
+        std::vector<double> q(d);
+        for (int v = 0; v < 700; ++v)
+        {
+            for (std::size_t i = 0; i < d; ++i)
+                q[i] = rng.uniform(-kPi, kPi);
+            g.addVertex(q.data(), VertexType::Coverage);
+        }
+        std::vector<NearestBackend> backends = {NearestBackend::BruteForce, NearestBackend::KdTree,
+                                                NearestBackend::KdTreeDynamic, NearestBackend::Auto};
+        if (d <= 3)
+            backends.push_back(NearestBackend::Grid);
+        for (NearestBackend b : backends)
+        {
+            NearestNeighbors nn(std::vector<double>(d, -kPi), std::vector<double>(d, kPi), 0.4, smallOptions(b));
+            nn.addAll(g);
+            for (int k = 0; k < 60; ++k)
+            {
+                for (std::size_t i = 0; i < d; ++i)
+                    q[i] = rng.uniform(-kPi, kPi);
+                if (k % 2 == 0)
+                    q[0] = (k % 4 == 0 ? 1 : -1) * (kPi - 0.05 * rng.uniform01());  // at the seam
+                const double r = 0.3 + 0.3 * d * rng.uniform01();
+                std::vector<Neighbor> want;
+                for (VertexId v = 0; v < g.numVertices(); ++v)
+                {
+                    const double s = metric.distance(g.state(v), q.data());
+                    if (s <= r)
+                        want.push_back({s, v});
+                }
+                std::sort(want.begin(), want.end());
+                const std::vector<Neighbor> got = nn.withinRadius(g, q.data(), r);
+                ASSERT_EQ(got, want) << "d " << d << " backend " << nearestBackendName(b) << " query " << k;
+                std::vector<Neighbor> all;
+                for (VertexId v = 0; v < g.numVertices(); ++v)
+                    all.push_back({metric.distance(g.state(v), q.data()), v});
+                std::sort(all.begin(), all.end());
+                for (std::size_t kk : {std::size_t(1), std::size_t(9), std::size_t(800)})
+                {
+                    std::vector<Neighbor> wantK(all.begin(), all.begin() + static_cast<long>(std::min(kk, all.size())));
+                    ASSERT_EQ(nn.nearestK(g, q.data(), kk), wantK)
+                        << "d " << d << " backend " << nearestBackendName(b) << " k " << kk;
+                }
+            }
         }
     }
 }

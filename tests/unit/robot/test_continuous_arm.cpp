@@ -22,6 +22,7 @@
 #include "bolt/omplbridge/bolt_planner.hpp"
 #include "bolt/omplbridge/ompl_space.hpp"
 #include "bolt/omplbridge/planner_data_file.hpp"
+#include "bolt/space/shortcut.hpp"
 #include "bolt/spanner/builder.hpp"
 #include "bolt/storage/roadmap_file.hpp"
 #include "bolt/util/rng.hpp"
@@ -123,11 +124,12 @@ ob::SpaceInformationPtr userSpaceInformation(const LoadedArm &arm)
 
 /// Valid query pairs drawn uniformly in the joint limits, half of them with a continuous joint
 /// set across the seam (start near pi, goal near -pi), where the short way round is through pi.
-std::vector<std::pair<std::vector<double>, std::vector<double>>> queries(const ArmSpace &space, std::size_t n)
+using Queries = std::vector<std::pair<std::vector<double>, std::vector<double>>>;
+Queries queries(const ArmSpace &space, std::size_t n)
 {
     Rng rng(17, 0);
     const std::size_t d = space.dimension();
-    std::vector<std::pair<std::vector<double>, std::vector<double>>> out;
+    Queries out;
     std::vector<double> a(d), b(d);
     while (out.size() < n)
     {
@@ -155,6 +157,45 @@ double recheck(const ArmSpace &space, const std::vector<std::vector<double>> &pa
         len += space.distance(path[i].data(), path[i + 1].data());
     }
     return len;
+}
+
+/// Plans each query with `planner` (2 s each); returns each solved path's columns (empty when not
+/// solved). Every path is re-checked with Bolt's motion check and its OMPL length (the compound
+/// space's distance) must equal Bolt's L1 length.
+std::vector<std::vector<std::vector<double>>> planAll(ob::Planner &planner, const ob::SpaceInformationPtr &si,
+                                                      const ArmSpace &space, const Queries &qs, const std::string &name)
+{
+    std::vector<std::vector<std::vector<double>>> out;
+    for (const auto &[a, g] : qs)
+    {
+        ob::ScopedState<> s(si), t(si);
+        columnsToState(*si->getStateSpace(), a.data(), s.get());
+        columnsToState(*si->getStateSpace(), g.data(), t.get());
+        auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+        pdef->setStartAndGoalStates(s, t);
+        planner.setProblemDefinition(pdef);
+        out.emplace_back();
+        if (planner.solve(ob::timedPlannerTerminationCondition(2.0)) == ob::PlannerStatus::EXACT_SOLUTION)
+        {
+            auto *path = pdef->getSolutionPath()->as<og::PathGeometric>();
+            for (std::size_t k = 0; k < path->getStateCount(); ++k)
+                out.back().push_back(stateToColumns(*si->getStateSpace(), path->getState(k)));
+            bool ok = false;
+            const double len = recheck(space, out.back(), ok);
+            EXPECT_TRUE(ok) << name << ": a returned path fails Bolt's motion check";
+            EXPECT_NEAR(len, path->length(), 1e-9) << name;
+        }
+        planner.clearQuery();
+    }
+    return out;
+}
+
+std::size_t solvedCount(const std::vector<std::vector<std::vector<double>>> &paths)
+{
+    std::size_t n = 0;
+    for (const auto &p : paths)
+        n += !p.empty();
+    return n;
 }
 }  // namespace
 
@@ -261,34 +302,16 @@ TEST(ContinuousArm, OmplPrmAndLazyPrmLoadTheExportInTheJointSpace)
             planner = std::make_shared<og::PRM>(data);
         else
             planner = std::make_shared<og::LazyPRM>(data);
-        std::size_t solved = 0, seam = 0;
-        for (const auto &[a, g] : qs)
-        {
-            ob::ScopedState<> s(si), t(si);
-            columnsToState(*si->getStateSpace(), a.data(), s.get());
-            columnsToState(*si->getStateSpace(), g.data(), t.get());
-            auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-            pdef->setStartAndGoalStates(s, t);
-            planner->setProblemDefinition(pdef);
-            if (planner->solve(ob::timedPlannerTerminationCondition(2.0)) != ob::PlannerStatus::EXACT_SOLUTION)
-                continue;
-            auto *path = pdef->getSolutionPath()->as<og::PathGeometric>();
-            std::vector<std::vector<double>> cols;
-            for (std::size_t k = 0; k < path->getStateCount(); ++k)
-                cols.push_back(stateToColumns(*si->getStateSpace(), path->getState(k)));
-            bool ok = false;
-            const double len = recheck(*b.arm.space, cols, ok);
-            EXPECT_TRUE(ok) << name << ": a returned path fails Bolt's motion check";
-            EXPECT_NEAR(len, path->length(), 1e-9) << name;
+        const auto paths = planAll(*planner, si, *b.arm.space, qs, name);
+        std::size_t seam = 0;
+        for (const auto &cols : paths)
             for (std::size_t k = 0; k + 1 < cols.size(); ++k)
                 if (std::fabs(cols[k][0] - cols[k + 1][0]) > M_PI)
                 {
                     ++seam;
                     break;
                 }
-            ++solved;
-            planner->clearQuery();
-        }
+        const std::size_t solved = solvedCount(paths);
         EXPECT_GE(solved, qs.size() * 3 / 4) << name;
         EXPECT_GT(seam, 0u) << name << ": no path went the short way round across the seam";
         planner->clear();
@@ -308,34 +331,21 @@ TEST(ContinuousArm, BoltPlannerPlansInTheCompoundSpace)
     auto planner = std::make_shared<BoltPlanner>(si, b.roadmap, b.delta, o);
     planner->setup();
     const auto qs = queries(*b.arm.space, 10);
-    std::size_t solved = 0;
-    for (const auto &[a, g] : qs)
-    {
-        ob::ScopedState<> s(si), t(si);
-        columnsToState(*si->getStateSpace(), a.data(), s.get());
-        columnsToState(*si->getStateSpace(), g.data(), t.get());
-        auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-        pdef->setStartAndGoalStates(s, t);
-        planner->setProblemDefinition(pdef);
-        if (planner->solve(ob::timedPlannerTerminationCondition(2.0)) != ob::PlannerStatus::EXACT_SOLUTION)
+    const auto paths = planAll(*planner, si, *b.arm.space, qs, "Bolt");
+    EXPECT_GE(solvedCount(paths), qs.size() * 3 / 4);
+    // Where the straight motion across the seam is free, that is the path: 2 pi - |a - b| on the
+    // pan joint, not the long way round.
+    std::size_t straight = 0;
+    for (std::size_t i = 0; i < qs.size(); ++i)
+        if (!paths[i].empty() && b.arm.space->checkMotion(qs[i].first.data(), qs[i].second.data()))
         {
-            planner->clearQuery();
-            continue;
+            ++straight;
+            EXPECT_EQ(paths[i].size(), 2u) << i;
+            EXPECT_NEAR(pathLength(b.arm.space->metric(), paths[i]),
+                        b.arm.space->distance(qs[i].first.data(), qs[i].second.data()), 1e-9)
+                << i;
         }
-        auto *path = pdef->getSolutionPath()->as<og::PathGeometric>();
-        std::vector<std::vector<double>> cols;
-        for (std::size_t k = 0; k < path->getStateCount(); ++k)
-            cols.push_back(stateToColumns(*si->getStateSpace(), path->getState(k)));
-        bool ok = false;
-        const double len = recheck(*b.arm.space, cols, ok);
-        EXPECT_TRUE(ok);
-        EXPECT_NEAR(len, path->length(), 1e-9);
-        // Never longer than the long way round would be.
-        EXPECT_LE(len, planner->lastStats().length + 1e-9);
-        ++solved;
-        planner->clearQuery();
-    }
-    EXPECT_GE(solved, qs.size() * 3 / 4);
+    EXPECT_GT(straight, 0u);
 
     // A real vector space cannot hold this roadmap: refused with a reason.
     auto rv = std::make_shared<ob::RealVectorStateSpace>(6);

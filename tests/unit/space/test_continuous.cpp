@@ -1,6 +1,6 @@
 // Continuous joints (circle columns, bolt/util/l1.hpp): the metric, the interpolation, the
-// space's sampling, the lattice round the circle, nearest neighbours across the seam (every
-// backend equals a scan with the torus distance), the roadmap's A*, and the shortcutter.
+// space's sampling, the lattice round the circle, the roadmap's A*, and the shortcutter
+// (nearest neighbours across the seam: test_nearest.cpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,7 +8,6 @@
 #include <stdexcept>
 #include <vector>
 
-#include "bolt/graph/nearest.hpp"
 #include "bolt/graph/roadmap.hpp"
 #include "bolt/lattice/lattice.hpp"
 #include "bolt/space/cspace.hpp"
@@ -137,69 +136,6 @@ TEST(ContinuousLattice, PointsSpreadEvenlyRoundTheCircle)
     const Lattice exact(lo, hi, {kTwoPi / 4, 1.0}, {}, {1, 0});
     EXPECT_EQ(exact.counts()[0], 4u);
     EXPECT_THROW(Lattice(lo, hi, {1.0, 1.0}, {}, {1}), std::invalid_argument);
-}
-
-TEST(ContinuousNearest, EveryBackendEqualsTheTorusScan)
-{
-    for (std::size_t d : {2u, 3u, 6u})
-    {
-        std::vector<std::uint8_t> w(d, 0);
-        for (std::size_t i = 0; i < d; i += 2)
-            w[i] = 1;
-        const L1Metric metric(d, w);
-        Roadmap g(metric);
-        Rng rng(11 + d, 0);
-        std::vector<double> q(d);
-        for (int v = 0; v < 700; ++v)
-        {
-            for (std::size_t i = 0; i < d; ++i)
-                q[i] = rng.uniform(-kPi, kPi);
-            g.addVertex(q.data(), VertexType::Coverage);
-        }
-        std::vector<NearestBackend> backends = {NearestBackend::BruteForce, NearestBackend::KdTree,
-                                                NearestBackend::KdTreeDynamic, NearestBackend::Auto};
-        if (d <= 3)
-            backends.push_back(NearestBackend::Grid);
-        for (NearestBackend b : backends)
-        {
-            NearestOptions o;
-            o.backend = b;
-            o.kdTailSize = 8;
-            o.kdLeafSize = 3;
-            o.autoKdMinSize = 40;
-            o.autoGridMaxSize = 100;
-            NearestNeighbors nn(box(d, -kPi), box(d, kPi), 0.4, o);
-            nn.addAll(g);
-            for (int k = 0; k < 60; ++k)
-            {
-                for (std::size_t i = 0; i < d; ++i)
-                    q[i] = rng.uniform(-kPi, kPi);
-                if (k % 2 == 0)
-                    q[0] = (k % 4 == 0 ? 1 : -1) * (kPi - 0.05 * rng.uniform01());  // at the seam
-                const double r = 0.3 + 0.3 * d * rng.uniform01();
-                std::vector<Neighbor> want;
-                for (VertexId v = 0; v < g.numVertices(); ++v)
-                {
-                    const double s = metric.distance(g.state(v), q.data());
-                    if (s <= r)
-                        want.push_back({s, v});
-                }
-                std::sort(want.begin(), want.end());
-                const std::vector<Neighbor> got = nn.withinRadius(g, q.data(), r);
-                ASSERT_EQ(got, want) << "d " << d << " backend " << nearestBackendName(b) << " query " << k;
-                std::vector<Neighbor> all;
-                for (VertexId v = 0; v < g.numVertices(); ++v)
-                    all.push_back({metric.distance(g.state(v), q.data()), v});
-                std::sort(all.begin(), all.end());
-                for (std::size_t kk : {std::size_t(1), std::size_t(9), std::size_t(800)})
-                {
-                    std::vector<Neighbor> wantK(all.begin(), all.begin() + static_cast<long>(std::min(kk, all.size())));
-                    ASSERT_EQ(nn.nearestK(g, q.data(), kk), wantK)
-                        << "d " << d << " backend " << nearestBackendName(b) << " k " << kk;
-                }
-            }
-        }
-    }
 }
 
 TEST(ContinuousRoadmap, WeightsAndShortestPathsWrap)

@@ -32,20 +32,28 @@ RoadmapMetadata meta()
     m.delta = 6.93;
     return m;
 }
-/// Replaces /roadmap/upper by a dataset of n values (a broken writer).
-void rewriteUpper(const std::string &path, hsize_t n)
+/// Replaces dataset `name` by `values` (a broken writer), then seals the file again so that the
+/// reader's own checks see it.
+template <typename T>
+void rewriteDataset(const std::string &path, const char *name, hid_t fileType, hid_t memType,
+                    const std::vector<T> &values)
 {
     const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
     ASSERT_GE(f, 0);
-    H5Ldelete(f, "/roadmap/upper", H5P_DEFAULT);
-    std::vector<double> v(n, 1.0);
+    H5Ldelete(f, name, H5P_DEFAULT);
+    const hsize_t n = values.size();
     const hid_t sp = H5Screate_simple(1, &n, nullptr);
-    const hid_t ds = H5Dcreate2(f, "/roadmap/upper", H5T_IEEE_F64LE, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+    const hid_t ds = H5Dcreate2(f, name, fileType, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    H5Dwrite(ds, memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data());
     H5Dclose(ds);
     H5Sclose(sp);
     H5Fclose(f);
     ASSERT_TRUE(bolt::sealFile(path).isOk());  // past the file guard: the reader's own checks
+}
+/// Replaces /roadmap/upper by a dataset of n values.
+void rewriteUpper(const std::string &path, hsize_t n)
+{
+    rewriteDataset(path, "/roadmap/upper", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, std::vector<double>(n, 1.0));
 }
 }  // namespace
 
@@ -102,20 +110,10 @@ Roadmap seam()
     g.addEdge(1, 2);
     return g;
 }
-/// Replaces /roadmap/continuous by these flags (a broken writer).
+/// Replaces /roadmap/continuous by these flags.
 void rewriteContinuous(const std::string &path, const std::vector<std::uint8_t> &flags)
 {
-    const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-    ASSERT_GE(f, 0);
-    H5Ldelete(f, "/roadmap/continuous", H5P_DEFAULT);
-    const hsize_t n = flags.size();
-    const hid_t sp = H5Screate_simple(1, &n, nullptr);
-    const hid_t ds = H5Dcreate2(f, "/roadmap/continuous", H5T_STD_U8LE, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    H5Dwrite(ds, H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, flags.data());
-    H5Dclose(ds);
-    H5Sclose(sp);
-    H5Fclose(f);
-    ASSERT_TRUE(bolt::sealFile(path).isOk());
+    rewriteDataset(path, "/roadmap/continuous", H5T_STD_U8LE, H5T_NATIVE_UINT8, flags);
 }
 }  // namespace
 
