@@ -1,7 +1,6 @@
 #include "bolt/graph/nearest.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -182,32 +181,37 @@ void forEachImage(const L1Metric &metric, const double *q, double radius, F &&f)
     if (!metric.anyWraps())
         return;
     const std::size_t d = metric.dimension();
-    std::vector<std::size_t> cols;
-    std::vector<std::array<double, 2>> shifts;
+    std::vector<std::size_t> cols;             // the circle columns whose ball crosses the seam
+    std::vector<std::vector<double>> offsets;  // per such column: 0, then the turns it needs
     for (std::size_t i = 0; i < d; ++i)
-        if (metric.wraps(i) && (q[i] - radius < -kPi || q[i] + radius > kPi))
+    {
+        if (!metric.wraps(i))
+            continue;
+        std::vector<double> o{0.0};
+        if (q[i] - radius < -kPi)
+            o.push_back(kTwoPi);
+        if (q[i] + radius > kPi)
+            o.push_back(-kTwoPi);
+        if (o.size() > 1)
         {
             cols.push_back(i);
-            shifts.push_back({q[i] - radius < -kPi ? kTwoPi : 0.0, q[i] + radius > kPi ? -kTwoPi : 0.0});
+            offsets.push_back(std::move(o));
         }
-    // Odometer over (no shift, shift 0, shift 1) per column; skips shifts that are not needed.
-    std::vector<int> digit(cols.size(), 0);
+    }
+    // Every combination of offsets but all zero (q itself, done above): an odometer.
+    std::vector<std::size_t> digit(cols.size(), 0);
     std::vector<double> image(q, q + d);
     while (true)
     {
         std::size_t k = 0;
-        for (; k < cols.size(); ++k)
+        for (; k < cols.size() && ++digit[k] == offsets[k].size(); ++k)
         {
-            int &dg = digit[k];
-            do
-                dg = (dg + 1) % 3;
-            while (dg != 0 && shifts[k][static_cast<std::size_t>(dg - 1)] == 0.0);
-            image[cols[k]] = q[cols[k]] + (dg == 0 ? 0.0 : shifts[k][static_cast<std::size_t>(dg - 1)]);
-            if (dg != 0)
-                break;
+            digit[k] = 0;
+            image[cols[k]] = q[cols[k]];
         }
         if (k == cols.size())
             return;
+        image[cols[k]] = q[cols[k]] + offsets[k][digit[k]];
         f(image.data());
     }
 }
@@ -235,11 +239,6 @@ std::vector<Neighbor> NearestNeighbors::withinRadius(const Roadmap &g, const dou
             std::vector<VertexId> candidates;
             forEachImage(g.metric(), q, radius,
                          [&](const double *p) { kd_->within(g.states().data(), p, slack(radius), candidates); });
-            if (wraps)
-            {
-                std::sort(candidates.begin(), candidates.end());
-                candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
-            }
             for (VertexId v : candidates)
                 consider(v);
             break;
@@ -250,7 +249,7 @@ std::vector<Neighbor> NearestNeighbors::withinRadius(const Roadmap &g, const dou
             break;
     }
     std::sort(out.begin(), out.end());
-    if (wraps && active_ == NearestBackend::Grid)
+    if (wraps)  // a vertex near two images of q was found twice, with the same (distance, id)
         out.erase(std::unique(out.begin(), out.end()), out.end());
     return out;
 }
@@ -259,24 +258,20 @@ template <typename F>
 void NearestNeighbors::gridCandidates(const double *q, double radius, F &&consider) const
 {
     const std::size_t d = lower_.size();
+    long lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+    for (std::size_t i = 0; i < d; ++i)
     {
-        {
-            long lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
-            for (std::size_t i = 0; i < d; ++i)
-            {
-                const auto n = static_cast<long>(cellsPerAxis_[i]);
-                lo[i] = std::clamp<long>(static_cast<long>(std::floor((q[i] - radius - lower_[i]) / cell_)), 0, n - 1);
-                hi[i] = std::clamp<long>(static_cast<long>(std::floor((q[i] + radius - lower_[i]) / cell_)), 0, n - 1);
-            }
-            const long n0 = static_cast<long>(cellsPerAxis_[0]);
-            const long n1 = d > 1 ? static_cast<long>(cellsPerAxis_[1]) : 1;
-            for (long c2 = lo[2]; c2 <= hi[2]; ++c2)
-                for (long c1 = lo[1]; c1 <= hi[1]; ++c1)
-                    for (long c0 = lo[0]; c0 <= hi[0]; ++c0)
-                        for (VertexId v : buckets_[static_cast<std::size_t>((c2 * n1 + c1) * n0 + c0)])
-                            consider(v);
-        }
+        const auto n = static_cast<long>(cellsPerAxis_[i]);
+        lo[i] = std::clamp<long>(static_cast<long>(std::floor((q[i] - radius - lower_[i]) / cell_)), 0, n - 1);
+        hi[i] = std::clamp<long>(static_cast<long>(std::floor((q[i] + radius - lower_[i]) / cell_)), 0, n - 1);
     }
+    const long n0 = static_cast<long>(cellsPerAxis_[0]);
+    const long n1 = d > 1 ? static_cast<long>(cellsPerAxis_[1]) : 1;
+    for (long c2 = lo[2]; c2 <= hi[2]; ++c2)
+        for (long c1 = lo[1]; c1 <= hi[1]; ++c1)
+            for (long c0 = lo[0]; c0 <= hi[0]; ++c0)
+                for (VertexId v : buckets_[static_cast<std::size_t>((c2 * n1 + c1) * n0 + c0)])
+                    consider(v);
 }
 
 std::vector<Neighbor> NearestNeighbors::nearestK(const Roadmap &g, const double *q, std::size_t k) const

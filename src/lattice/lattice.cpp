@@ -27,13 +27,12 @@ Lattice::Lattice(const std::vector<double> &lower, const std::vector<double> &up
             throw std::invalid_argument("Lattice: spacing of joint " + std::to_string(i) + " must be positive");
         if (!(range >= 0.0))
             throw std::invalid_argument("Lattice: empty range on joint " + std::to_string(i));
+        if (!offset.empty() && (!(offset[i] >= 0.0) || offset[i] > range))
+            throw std::invalid_argument("Lattice: offset of joint " + std::to_string(i) + " outside the joint range");
         std::uint64_t n;
         double o;
         if (!wraps.empty() && wraps[i])
         {
-            if (offset.empty() ? false : !(offset[i] >= 0.0) || offset[i] > range)
-                throw std::invalid_argument("Lattice: offset of joint " + std::to_string(i) +
-                                            " outside the joint range");
             n = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::ceil(range / spacing_[i] - 1e-9)));
             spacing_[i] = range / static_cast<double>(n);
             o = lower[i] + (offset.empty() ? 0.5 * spacing_[i] : std::fmod(offset[i], spacing_[i]));
@@ -46,9 +45,6 @@ Lattice::Lattice(const std::vector<double> &lower, const std::vector<double> &up
         }
         else
         {
-            if (!(offset[i] >= 0.0) || offset[i] > range)
-                throw std::invalid_argument("Lattice: offset of joint " + std::to_string(i) +
-                                            " outside the joint range");
             n = static_cast<std::uint64_t>(std::floor((range - offset[i]) / spacing_[i] + 1e-9)) + 1;
             o = lower[i] + offset[i];
         }

@@ -162,23 +162,25 @@ std::vector<double> stateToColumns(const ob::StateSpace &space, const ob::State 
     return q;
 }
 
+namespace
+{
+/// The columns of s for a check: a real vector state's own values, else copied into `scratch`
+/// (one per thread and use: the checks run on many threads).
+const double *columnsForCheck(const ob::StateSpace &space, const ob::State *s, std::vector<double> &scratch)
+{
+    if (space.getType() == ob::STATE_SPACE_REAL_VECTOR)
+        return s->as<ob::RealVectorStateSpace::StateType>()->values;
+    scratch.resize(space.getDimension());
+    stateToColumns(space, s, scratch.data());
+    return scratch.data();
+}
+}  // namespace
+
 bool CSpaceMotionValidator::checkMotion(const ob::State *s1, const ob::State *s2) const
 {
     const ob::StateSpace &ss = *si_->getStateSpace();
-    if (ss.getType() == ob::STATE_SPACE_REAL_VECTOR)
-    {
-        const bool ok = space_.checkMotion(s1->as<ob::RealVectorStateSpace::StateType>()->values,
-                                           s2->as<ob::RealVectorStateSpace::StateType>()->values);
-        ok ? ++valid_ : ++invalid_;
-        return ok;
-    }
-    const std::size_t d = space_.dimension();
     thread_local std::vector<double> a, b;
-    a.resize(d);
-    b.resize(d);
-    stateToColumns(ss, s1, a.data());
-    stateToColumns(ss, s2, b.data());
-    const bool ok = space_.checkMotion(a.data(), b.data());
+    const bool ok = space_.checkMotion(columnsForCheck(ss, s1, a), columnsForCheck(ss, s2, b));
     if (ok)
         ++valid_;
     else
@@ -221,12 +223,8 @@ ob::SpaceInformationPtr makeSpaceInformation(const CSpace &space, const std::vec
     si->setStateValidityChecker(
         [&space, raw](const ob::State *s)
         {
-            if (raw->getType() == ob::STATE_SPACE_REAL_VECTOR)
-                return space.isValid(s->as<ob::RealVectorStateSpace::StateType>()->values);
             thread_local std::vector<double> q;
-            q.resize(space.dimension());
-            stateToColumns(*raw, s, q.data());
-            return space.isValid(q.data());
+            return space.isValid(columnsForCheck(*raw, s, q));
         });
     si->setMotionValidator(std::make_shared<CSpaceMotionValidator>(si.get(), space));
     si->setup();

@@ -54,14 +54,14 @@ void PlannerCore::reset()
 
 bool PlannerCore::valid(const double *q)
 {
-    columnsToState(*si_->getStateSpace(), q, a_);
+    detail::writeColumns(si_, q, a_);
     return si_->satisfiesBounds(a_) && si_->isValid(a_);
 }
 
 bool PlannerCore::motion(const double *p, const double *q)
 {
-    columnsToState(*si_->getStateSpace(), p, a_);
-    columnsToState(*si_->getStateSpace(), q, b_);
+    detail::writeColumns(si_, p, a_);
+    detail::writeColumns(si_, q, b_);
     return si_->checkMotion(a_, b_);
 }
 

@@ -56,13 +56,9 @@ std::vector<double> RobotModel::upperBounds() const
 std::vector<std::uint8_t> RobotModel::wrappingVariables() const
 {
     std::vector<std::uint8_t> out;
-    bool any = false;
     for (int j : variableJoints_)
-    {
         out.push_back(joints_[static_cast<std::size_t>(j)].type == JointType::Continuous ? 1 : 0);
-        any = any || out.back();
-    }
-    return any ? out : std::vector<std::uint8_t>{};
+    return out;
 }
 
 std::vector<std::string> RobotModel::variableNames() const

@@ -13,6 +13,15 @@ std::string joinNames(const std::vector<std::string> &names)
     return s + "]";
 }
 
+std::vector<std::string> continuousColumns(const L1Metric &metric, const std::vector<std::string> &names)
+{
+    std::vector<std::string> out;
+    for (std::size_t i = 0; i < metric.dimension(); ++i)
+        if (metric.wraps(i))
+            out.push_back(i < names.size() ? names[i] : "column " + std::to_string(i));
+    return out;
+}
+
 int badInput(std::ostream &err, const Status &s)
 {
     err << "bolt: error: " << s.toString() << "\n";
@@ -37,20 +46,10 @@ Status jointsMatch(const RoadmapFile &rf, const std::string &file, const LoadedA
                              (rf.meta.jointNames.empty() ? std::string("missing") : joinNames(rf.meta.jointNames)) +
                                  " does not match the planning joints of " + jobPath + " " + joinNames(arm.jointNames));
     if (rf.roadmap.metric().wrapFlags() != arm.space->metric().wrapFlags())
-    {
-        auto continuous = [&](const L1Metric &m)
-        {
-            std::vector<std::string> names;
-            for (std::size_t i = 0; i < arm.jointNames.size(); ++i)
-                if (m.wraps(i))
-                    names.push_back(arm.jointNames[i]);
-            return joinNames(names);
-        };
         return Status::error(file, "/roadmap/continuous",
-                             "continuous columns " + continuous(rf.roadmap.metric()) +
+                             "continuous columns " + joinNames(continuousColumns(rf.roadmap.metric(), arm.jointNames)) +
                                  " do not match the continuous joints of " + jobPath + " " +
-                                 continuous(arm.space->metric()));
-    }
+                                 joinNames(continuousColumns(arm.space->metric(), arm.jointNames)));
     return Status::ok();
 }
 }  // namespace bolt::detail

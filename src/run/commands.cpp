@@ -568,9 +568,8 @@ int runInfo(const std::string &file, bool json, std::ostream &out, std::ostream 
     if (rf->roadmap.metric().anyWraps())
     {
         out << "  continuous (wrap round at +-pi):";
-        for (std::size_t k = 0; k < rf->roadmap.dimension(); ++k)
-            if (rf->roadmap.metric().wraps(k))
-                out << " " << (k < m.jointNames.size() ? m.jointNames[k] : "column " + std::to_string(k));
+        for (const std::string &name : detail::continuousColumns(rf->roadmap.metric(), m.jointNames))
+            out << " " << name;
         out << "\n";
     }
     if (!m.robotModel.empty())

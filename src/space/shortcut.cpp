@@ -48,10 +48,7 @@ std::size_t pointAt(const L1Metric &metric, const Path &path, const std::vector<
 
 double pathLength(const Path &path)
 {
-    double len = 0;
-    for (std::size_t i = 0; i + 1 < path.size(); ++i)
-        len += l1Distance(path[i].data(), path[i + 1].data(), path[i].size());
-    return len;
+    return path.empty() ? 0.0 : pathLength(L1Metric(path.front().size()), path);
 }
 
 double pathLength(const L1Metric &metric, const Path &path)

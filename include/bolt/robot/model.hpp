@@ -111,7 +111,7 @@ public:
     std::vector<double> lowerBounds() const;
     std::vector<double> upperBounds() const;
     /// One flag per variable: 1 for a continuous joint (a circle: bounds [-pi, pi], distance the
-    /// shorter arc), else 0. Empty when no variable is continuous.
+    /// shorter arc), else 0.
     std::vector<std::uint8_t> wrappingVariables() const;
     std::vector<std::string> variableNames() const;
     /// Value of every movable joint that is not a planning variable and not a mimic

@@ -20,6 +20,8 @@ namespace bolt::detail
 {
 /// "[a, b, c]"
 std::string joinNames(const std::vector<std::string> &names);
+/// The names of the metric's continuous (wrapping) columns, in order ("column K" past `names`).
+std::vector<std::string> continuousColumns(const L1Metric &metric, const std::vector<std::string> &names);
 
 /// Prints "bolt: error: FILE: FIELD: MESSAGE" and returns kExitBadInput.
 int badInput(std::ostream &err, const Status &s);
