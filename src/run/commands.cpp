@@ -198,6 +198,7 @@ void printBuild(const Built &b, const std::string &outPath, const std::string &h
                          {"delta", d.delta},
                          {"dense_delta", d.denseDelta},
                          {"stretch", d.stretch},
+                         {"interface_stretch", d.interfaceStretch},
                          {"lattice_step", d.latticeStep},
                          {"seconds", b.stats.latticeSeconds + b.stats.samplingSeconds},
                          {"content_hash", hash}};
@@ -213,7 +214,7 @@ void printBuild(const Built &b, const std::string &outPath, const std::string &h
     out << "  " << g.numVertices() << " vertices (" << typeCounts(g) << "), " << g.numEdges() << " edges, "
         << g.numComponents() << " component(s)\n";
     out << "  Delta " << d.delta << ", delta " << d.denseDelta << ", beta " << d.latticeStep << ", t " << d.stretch
-        << ", seed " << b.job.params.seed << "\n";
+        << ", interface stretch " << d.interfaceStretch << ", seed " << b.job.params.seed << "\n";
     if (b.stats.tilesTotal)
         out << "  lattice: " << b.stats.tilesDone << " of " << b.stats.tilesTotal << " tiles, " << b.stats.latticePoints
             << " points, " << b.stats.latticeVertices << " valid, "

@@ -228,7 +228,8 @@ Result<Job> parseJob(const std::string &text, const std::string &path)
         {
             const Reader al = top.sub("algorithm");
             al.allow({"name", "delta_fraction", "dense_delta_fraction", "penetration_fraction", "stretch",
-                      "max_failures", "coverage_failures", "near_samples", "near_sample_tries", "switches"});
+                      "interface_stretch", "max_failures", "coverage_failures", "near_samples", "near_sample_tries",
+                      "switches"});
             const auto name = al.get<std::string>("name", "bolt", "bolt or spars2");
             if (name == "bolt")
             {
@@ -254,6 +255,17 @@ Result<Job> parseJob(const std::string &text, const std::string &path)
                 {
                     p.stretch = al.get<double>("stretch", p.stretch, "a number or auto");
                     p.switches.computedStretch = false;
+                }
+            }
+            if (al.has("interface_stretch"))
+            {
+                if (al.node()["interface_stretch"].IsScalar() && al.node()["interface_stretch"].Scalar() == "auto")
+                    p.interfaceStretch = -1.0;
+                else
+                {
+                    p.interfaceStretch = al.get<double>("interface_stretch", 0.0, "auto or a number of at least 1");
+                    if (!(p.interfaceStretch >= 1.0))
+                        throw JobError{"algorithm.interface_stretch", "must be auto or a number of at least 1"};
                 }
             }
             p.maxFailures = al.getCount("max_failures", p.maxFailures);
@@ -413,7 +425,8 @@ std::string jobKeyOf(const std::string &parameter)
         {"tileSize", "lattice.tile_size"},
         {"sampleBatch", "parallel.sample_batch"},
         {"switches.latticeEdges", "algorithm.switches.lattice_edges"},
-        {"latticeThin", "lattice.thin"}};
+        {"latticeThin", "lattice.thin"},
+        {"interfaceStretch", "algorithm.interface_stretch"}};
     const auto it = keys.find(parameter);
     return it == keys.end() ? parameter : it->second;
 }

@@ -736,16 +736,18 @@ bool SpannerBuilder::checkInterface(const double *q, const Neighborhood &n, Samp
     const VertexId v0 = n.visible[0], v1 = n.visible[1];
     if (g_.hasEdge(v0, v1))
         return false;
-    const bool relax = params_.switches.l1Relaxation;
+    // The L1 relaxation, widened by the interface stretch s (1: a path as short).
+    const double s = derived_.interfaceStretch;
+    const bool relax = s > 0.0;
     if (checks_->checkMotion(g_.state(v0), g_.state(v1)))
     {
-        if (relax && graphPathNoLonger(v0, v1, g_.distance(v0, v1)))
+        if (relax && graphPathNoLonger(v0, v1, s * g_.distance(v0, v1)))
             return false;
         linkEdge(v0, v1);
         out = SampleOutcome::InterfaceEdge;
         return true;
     }
-    if (relax && graphPathNoLonger(v0, v1, g_.distance(g_.state(v0), q) + g_.distance(q, g_.state(v1))))
+    if (relax && graphPathNoLonger(v0, v1, s * (g_.distance(g_.state(v0), q) + g_.distance(q, g_.state(v1)))))
         return false;
     const VertexId v = addVertex(q, VertexType::Interface);
     linkEdge(v, v0);

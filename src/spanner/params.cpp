@@ -60,6 +60,8 @@ Status SpannerParams::validate(const std::string &file) const
         return bad("switches.latticeEdges", "needs lattice on");
     if (!std::isfinite(latticeThin) || latticeThin > 2.0)
         return bad("latticeThin", "must be auto or a fraction of Delta in [0, 2]");
+    if (!std::isfinite(interfaceStretch) || (interfaceStretch >= 0.0 && interfaceStretch < 1.0))
+        return bad("interfaceStretch", "must be auto or a number of at least 1");
     if (latticeThin > 0.0 && switches.latticeEdges)
         return bad("latticeThin", "needs lattice edges off (thinned points have no lattice neighbours)");
     return Status::ok();
@@ -109,6 +111,15 @@ double latticeThin(const SpannerParams &p, int d)
     return d >= kHighDimension && !p.switches.latticeEdges ? 1.0 : 0.0;
 }
 
+double interfaceStretch(const SpannerParams &p, int d, double t)
+{
+    if (!p.switches.l1Relaxation)
+        return 0.0;
+    if (p.interfaceStretch >= 0.0)
+        return p.interfaceStretch;
+    return d >= kHighDimension ? t : 1.0;
+}
+
 DerivedParams deriveParams(const SpannerParams &p, int d, double maximumExtent)
 {
     DerivedParams r;
@@ -127,6 +138,7 @@ DerivedParams deriveParams(const SpannerParams &p, int d, double maximumExtent)
     else
         r.stretch = p.stretch;
     r.latticeThin = p.switches.lattice ? latticeThin(p, d) : 0.0;
+    r.interfaceStretch = interfaceStretch(p, d, r.stretch);
     return r;
 }
 }  // namespace bolt

@@ -71,6 +71,13 @@ struct SpannerParams
     /// point (the paper). Negative (default, `auto`): 1 for d >= kHighDimension without
     /// lattice_edges, else 0 (see latticeThin()). Needs lattice_edges off when positive.
     double latticeThin = -1.0;
+    /// Interface stretch s (job key algorithm.interface_stretch): with the L1 relaxation on, the
+    /// interface criterion adds no edge (and no interface vertex) between the two nearest
+    /// visible vertices when the graph already joins them by a path at most s times the
+    /// edge's length (the vertex's: the two half-motions through the sample). s = 1 is the
+    /// paper's relaxation (a path as short). Negative (default, `auto`): 1 for d < kHighDimension,
+    /// t for d >= kHighDimension (see interfaceStretch(); docs/STRETCH.md).
+    double interfaceStretch = -1.0;
     /// Lattice spacing per joint; empty = beta on every joint, an entry of 0 = beta for that joint.
     std::vector<double> latticeSpacing;
     /// Position of the first lattice point above each joint's lower limit; empty = centred.
@@ -101,15 +108,20 @@ constexpr int kHighDimension = 4;
 /// The thinning fraction in use: p.latticeThin, or its `auto` value for dimension d.
 double latticeThin(const SpannerParams &p, int d);
 
+/// The interface stretch in use for dimension d and stretch t: p.interfaceStretch, or its `auto`
+/// value; 0 when the L1 relaxation is off (every interface edge is added, as in SPARS2).
+double interfaceStretch(const SpannerParams &p, int d, double t);
+
 /// Derived quantities of the paper's formulas for a space of dimension d and extent.
 struct DerivedParams
 {
-    double delta = 0;        ///< Delta, the visibility (sparse) radius
-    double denseDelta = 0;   ///< delta used for the interface samples (clamped, see stretch)
-    double penetration = 0;  ///< Psi
-    double latticeStep = 0;  ///< beta = 2 Delta / d - Psi
-    double stretch = 0;      ///< t in use
-    double latticeThin = 0;  ///< thinning radius in use, as a fraction of Delta (0: none)
+    double delta = 0;             ///< Delta, the visibility (sparse) radius
+    double denseDelta = 0;        ///< delta used for the interface samples (clamped, see stretch)
+    double penetration = 0;       ///< Psi
+    double latticeStep = 0;       ///< beta = 2 Delta / d - Psi
+    double stretch = 0;           ///< t in use
+    double latticeThin = 0;       ///< thinning radius in use, as a fraction of Delta (0: none)
+    double interfaceStretch = 0;  ///< interface stretch in use (0: the relaxation is off)
     bool denseDeltaClamped = false;
     bool stretchFromDimension = false;  ///< t came from the high-dimension rule (d >= kHighDimension)
 };

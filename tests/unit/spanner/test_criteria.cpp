@@ -139,6 +139,44 @@ TEST(Criteria, L1RelaxationSkipsAnEdgeAsLongAsAGraphPath)
     }
 }
 
+TEST(Criteria, InterfaceStretchSkipsAnEdgeWithAGraphPathWithinSTimesIt)
+{
+    // a (10,10) and b (16,10) are joined through c (13,16): a path of 18, three times |a-b| = 6.
+    for (double s : {1.0, 2.5, 3.5})
+    {
+        SpannerParams p = mode(Algorithm::Spars2);
+        p.switches.l1Relaxation = true;
+        p.interfaceStretch = s;
+        Fixture f(openArt(), p);
+        const VertexId a = f.add(10, 10), b = f.add(16, 10), c = f.add(13, 16);
+        f.b->connect(a, c);
+        f.b->connect(c, b);
+        const SampleOutcome o = f.sample(13, 10.5);
+        EXPECT_EQ(o, s > 3.0 ? SampleOutcome::Nothing : SampleOutcome::InterfaceEdge) << s;
+        EXPECT_EQ(f.b->roadmap().hasEdge(a, b), s < 3.0) << s;
+    }
+}
+
+TEST(Criteria, InterfaceStretchMeasuresAnInterfaceVertexByItsTwoMotions)
+{
+    // The edge a-b is blocked; the vertex at q = (13, 12.6) would join them by 5.6 + 5.6 = 11.2,
+    // and the graph path through c (13, 30) is 46: 4.1 times that.
+    auto art = openArt();
+    art[10][13] = '#';
+    for (double s : {3.0, 5.0})
+    {
+        SpannerParams p = mode(Algorithm::Spars2);
+        p.switches.l1Relaxation = true;
+        p.interfaceStretch = s;
+        Fixture f(art, p);
+        const VertexId a = f.add(10, 10), b = f.add(16, 10), c = f.add(13, 30);
+        f.b->connect(a, c);
+        f.b->connect(c, b);
+        EXPECT_EQ(f.sample(13, 12.6), s > 4.2 ? SampleOutcome::Nothing : SampleOutcome::InterfaceVertex) << s;
+        EXPECT_EQ(f.b->roadmap().numVertices(), s > 4.2 ? 3u : 4u) << s;
+    }
+}
+
 TEST(Criteria, EdgeClearingNeverSplitsComponents)
 {
     // Build on a cluttered paper map and check the invariant against an independent BFS.

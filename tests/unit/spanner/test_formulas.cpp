@@ -70,6 +70,25 @@ TEST(Formulas, HighDimensionsUseTheJobStretchOfAtMostThreeByDefault)
     EXPECT_DOUBLE_EQ(deriveParams(p, 2, 10.0).stretch, 1.5);
 }
 
+TEST(Formulas, InterfaceStretchIsOneOnMapsAndTInHighDimensions)
+{
+    SpannerParams p;
+    EXPECT_DOUBLE_EQ(deriveParams(p, 2, 69.3).interfaceStretch, 1.0);
+    EXPECT_DOUBLE_EQ(deriveParams(p, 3, 69.3).interfaceStretch, 1.0);
+    p.stretch = 2.0;
+    for (int d = kHighDimension; d <= 12; ++d)
+        EXPECT_DOUBLE_EQ(deriveParams(p, d, 10.0).interfaceStretch, 2.0) << d;
+    p.interfaceStretch = 1.5;  // a job's value, everywhere
+    EXPECT_DOUBLE_EQ(deriveParams(p, 2, 69.3).interfaceStretch, 1.5);
+    EXPECT_DOUBLE_EQ(deriveParams(p, 6, 10.0).interfaceStretch, 1.5);
+    p.switches.l1Relaxation = false;  // SPARS2: every interface edge
+    EXPECT_DOUBLE_EQ(deriveParams(p, 6, 10.0).interfaceStretch, 0.0);
+    p.interfaceStretch = 0.5;
+    const Status st = p.validate("job.yaml");
+    ASSERT_FALSE(st);
+    EXPECT_EQ(st.field(), "interfaceStretch");
+}
+
 TEST(Formulas, ComputedStretchCanBeSwitchedOff)
 {
     SpannerParams p;
