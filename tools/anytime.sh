@@ -3,8 +3,9 @@
 # MINUTES (wall-clock build seconds: tile phase + sampling phase), each stop's roadmap kept as
 # OUT/NAME-<T>min.h5 and verified with `bolt verify --json` (OUT/NAME-<T>min.verify.json).
 # The stages are one build continued with larger budgets (a continued build ends exactly as one
-# started with the larger budget): first the tile phase alone, then the sampling phase up to
-# T x 60 s minus the tile phase's time.
+# started with the larger budget): first the tile phase alone, then both phases up to T x 60 s
+# in all (budget.max_total_seconds: budget.max_seconds is each run's own allowance, so stages
+# given max_seconds would add up).
 #   tools/anytime.sh BOLT JOB OUT "5 15 30 60 120" [verify flags...]
 set -euo pipefail
 BOLT="$1"; JOB="$2"; OUT="$3"; MINUTES="$4"; shift 4
@@ -18,8 +19,8 @@ trap 'rm -f "$staged"' EXIT
 lattice_s=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['lattice']['seconds'])" "$OUT/$name-tiles.build.json")
 echo "anytime: tile phase $lattice_s s"
 for T in $MINUTES; do
-    budget=$(python3 -c "import sys; print(max(1.0, float(sys.argv[1]) * 60 - float(sys.argv[2])))" "$T" "$lattice_s")
-    stage_job "$JOB" "max_seconds: $budget" > /dev/null
+    budget=$(python3 -c "import sys; print(float(sys.argv[1]) * 60)" "$T")
+    stage_job "$JOB" "max_total_seconds: $budget" > /dev/null
     set +e
     "$BOLT" build "$staged" --out "$ck" --progress none --json > "$OUT/$name-${T}min.build.json"
     rc=$?

@@ -4,8 +4,8 @@
 # the parts composed with `bolt compose` against the whole robot's JOB and verified with
 # `bolt verify --json`. Files: OUT/NAME-<T>min.h5 (the composite), OUT/NAME-<T>min.verify.json,
 # OUT/NAME-<T>min.compose.json and each part's OUT/<part>-<T>min.build.json. Each part's build is
-# continued with larger budgets, as tools/anytime.sh does (first the tile phase alone, then the
-# sampling phase up to T x 60 s minus the tile phase's time).
+# continued with larger budgets, as tools/anytime.sh does (first the tile phase alone, then both
+# phases up to T x 60 s in all, budget.max_total_seconds).
 #   tools/anytime_composite.sh BOLT JOB OUT "5 15 30" PART_JOB PART_JOB [...] [-- verify flags...]
 set -euo pipefail
 BOLT="$1"; JOB="$2"; OUT="$3"; MINUTES="$4"; shift 4
@@ -30,8 +30,8 @@ for T in $MINUTES; do
     files=()
     for part in "${PARTS[@]}"; do
         p="$(basename "$part" .yaml)"
-        budget=$(python3 -c "import sys; print(max(1.0, float(sys.argv[1]) * 60 - float(sys.argv[2])))" "$T" "${tiles_s[$p]}")
-        st="$(stage_job "$part" "max_seconds: $budget")"; staged+=("$st")
+        budget=$(python3 -c "import sys; print(float(sys.argv[1]) * 60)" "$T")
+        st="$(stage_job "$part" "max_total_seconds: $budget")"; staged+=("$st")
         set +e
         "$BOLT" build "$st" --out "$OUT/$p.h5" --progress none --json > "$OUT/$p-${T}min.build.json"
         rc=$?
