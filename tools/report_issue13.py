@@ -7,6 +7,7 @@ of BENCHMARKS.md and, when matplotlib is importable, writes DIR/*.png.
 
 Files read (each optional; a missing one leaves its table out):
   anytime/NAME-<T>min.build.json, .verify.json   tools/anytime.sh
+  anytime/NAME-tiles.build.json                   its tile-phase stop (the projection's first interval)
   spars2/NAME-<S>.build.json, .verify.json        bolt spars2-ompl + bolt verify
   estimate-NAME.json, tiles-NAME.build.json       bolt estimate --json, the tile-phase build
   stretch.json                                    tools/bench_stretch.sh
@@ -115,6 +116,9 @@ def report(d):
         proj = []
         for name in sorted({r[0] for r in any_rows}):
             rs = [r for r in any_rows if r[0] == name]
+            tiles = os.path.join(d, "anytime", f"{name}-tiles.build.json")
+            if os.path.exists(tiles):  # the tile phase's stop (0 samples drawn) opens the first interval
+                rs = [(name, 0, load(tiles), None)] + rs
             pts = []
             for (_, _, pb, _), (_, t, b, _) in zip(rs, rs[1:]):
                 adds = lambda x: sum(x["outcomes"][k] for k in x["outcomes"] if k != "nothing")
@@ -140,6 +144,30 @@ def report(d):
         if proj:
             parts.append("Projection to termination (M = 15000 consecutive failures), from the last two intervals:\n\n"
                          + "\n".join(proj))
+        # The interface-stretch runs (NAME-istretch<S>): the interface criterion's share and the
+        # query-side cost, stop by stop.
+        irows = []
+        for name, t, b, v in any_rows:
+            m = re.search(r"-istretch([\d.]+)$", name)
+            if not m:
+                continue
+            o = b["outcomes"]
+            added = sum(o[k] for k in o if k != "nothing")
+            bl = v["blocked"]
+            irows.append([name, f"{b['seconds'] / 60:.1f} min", b.get("interface_stretch", m.group(1)),
+                          f'{b["samples"]:,}', f'{b["samples"] / b["seconds"]:,.0f}', f'{b["vertices"]:,}',
+                          f'{b["edges"]:,}', f'{o["interface_edge"]:,} ({100 * o["interface_edge"] / max(1, added):.0f} %)',
+                          f'{o["interface_vertex"]:,}', f'{bl["solved"]} / {bl["queries"]}',
+                          f'{bl["mean_raw_ratio"]:.3f}', f'{bl["mean_smoothed_ratio"]:.3f}',
+                          f'{bl["within_bound"]}/{bl["solved"]}', f'{bl["bolt_mean_ms"]["search"]:.2f}',
+                          f'{bl["bolt_mean_ms"]["simplify"]:.2f}', f'{bl["bolt_p50_ms"]:.2f}'])
+        if irows:
+            parts.append("#### Interface stretch (tools/anytime.sh on jobs/shared/ur5-cell.yaml and "
+                         "ur5-cell-istretch1.yaml, the same binary)\n\n" + table(
+                "run | build time | interface stretch | samples | samples/s | vertices | edges | "
+                "interface edges added (share of additions) | interface vertices | blocked solved | "
+                "raw/ref (blocked) | smoothed/ref (blocked) | within bound (blocked) | search ms (blocked, mean) | "
+                "smoothing ms (blocked, mean) | Bolt p50 ms (blocked)", irows))
     sp = spars2_rows(d)
     if sp:
         rows = [[name, f'{s:.0f} s', b["status"], f'{b["vertices"]:,}', f'{b["edges"]:,}'] + verify_cells(v)
