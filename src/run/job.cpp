@@ -70,6 +70,19 @@ public:
             throw JobError{key_(k), "out of range"};
         }
     }
+    /// `auto` (returned as -1, the parameters' mark for it) or a number of at least `minimum`;
+    /// `what` words the error. Absent: fallback.
+    double getAutoOr(const std::string &k, double fallback, double minimum, const char *what) const
+    {
+        if (!has(k))
+            return fallback;
+        if (node_[k].IsScalar() && node_[k].Scalar() == "auto")
+            return -1.0;
+        const double v = get<double>(k, 0.0, what);
+        if (!(v >= minimum))
+            throw JobError{key_(k), std::string("must be ") + what};
+        return v;
+    }
     std::string key_(const std::string &k) const
     {
         const std::string name = k.empty() ? "''" : k;  // an empty key still names a field
@@ -257,17 +270,8 @@ Result<Job> parseJob(const std::string &text, const std::string &path)
                     p.switches.computedStretch = false;
                 }
             }
-            if (al.has("interface_stretch"))
-            {
-                if (al.node()["interface_stretch"].IsScalar() && al.node()["interface_stretch"].Scalar() == "auto")
-                    p.interfaceStretch = -1.0;
-                else
-                {
-                    p.interfaceStretch = al.get<double>("interface_stretch", 0.0, "auto or a number of at least 1");
-                    if (!(p.interfaceStretch >= 1.0))
-                        throw JobError{"algorithm.interface_stretch", "must be auto or a number of at least 1"};
-                }
-            }
+            p.interfaceStretch =
+                al.getAutoOr("interface_stretch", p.interfaceStretch, 1.0, "auto or a number of at least 1");
             p.maxFailures = al.getCount("max_failures", p.maxFailures);
             p.coverageFailures = al.getCount("coverage_failures", p.coverageFailures);
             p.nearSamples = static_cast<unsigned>(al.getCount("near_samples", p.nearSamples));
@@ -301,17 +305,7 @@ Result<Job> parseJob(const std::string &text, const std::string &path)
         {
             const Reader la = top.sub("lattice");
             la.allow({"spacing", "offset", "tile_size", "tiles_in_flight", "spool", "thin"});
-            if (la.has("thin"))
-            {
-                if (la.node()["thin"].IsScalar() && la.node()["thin"].Scalar() == "auto")
-                    p.latticeThin = -1.0;
-                else
-                {
-                    p.latticeThin = la.get<double>("thin", 0.0, "auto or a fraction of Delta in [0, 2]");
-                    if (!(p.latticeThin >= 0.0))
-                        throw JobError{"lattice.thin", "must be auto or a fraction of Delta in [0, 2]"};
-                }
-            }
+            p.latticeThin = la.getAutoOr("thin", p.latticeThin, 0.0, "auto or a fraction of Delta in [0, 2]");
             // A number (every joint) or a list (one per joint).
             auto numbers = [&](const char *k, const char *what)
             {
