@@ -727,14 +727,29 @@ void SpannerBuilder::clusterSampling(const std::function<bool()> &stopHere)
         const auto [lo, hi] = chunkRange(j);
         const std::uint64_t base = s->base;
         std::vector<Prefetched> &batch = s->samples;
-        const double t0 = now();
-        ex.parallelFor(hi - lo,
-                       [&, lo = lo](std::size_t i)
-                       {
-                           draw(base + lo + i, batch[lo + i]);
-                           prefetch(batch[lo + i]);
-                       });
-        const double spent = now() - t0;
+        // In pieces of a few samples per thread, reading the workers' results and handing out
+        // chunks between them: a worker holds at most two chunks, and one that finishes while
+        // rank 0 is busy with a whole chunk of its own would wait out the rest of it. (Whole
+        // chunks: the worker idled about 0.8 s of the 6.8 s the UR5's 150,000 samples took.)
+        const std::size_t piece = std::max<std::size_t>(4, 2 * ex.concurrency());
+        double spent = 0;
+        for (std::size_t from = lo; from < hi; from += piece)
+        {
+            const std::size_t to = std::min(hi, from + piece);
+            const double t0 = now();
+            ex.parallelFor(to - from,
+                           [&, from = from](std::size_t i)
+                           {
+                               draw(base + from + i, batch[from + i]);
+                               prefetch(batch[from + i]);
+                           });
+            spent += now() - t0;
+            if (to < hi)
+            {
+                drain();
+                handOut();
+            }
+        }
         cstats_.localChunkSeconds += spent;
         ++cstats_.chunksLocal;
         c.sawUnit(spent);
@@ -778,7 +793,8 @@ SpannerBuilder::ServeResult SpannerBuilder::serve(Peers &peers, const std::funct
                 told = true;
             }
             const bool busy = !tiles.empty() || !chunks.empty();
-            while (auto m = peers.receive(busy ? 0.0 : 0.2))
+            double waitFor = busy ? 0.0 : 0.2;
+            while (auto m = peers.receive(waitFor))
             {
                 heard = now();
                 if (m->source != 0)
@@ -839,8 +855,8 @@ SpannerBuilder::ServeResult SpannerBuilder::serve(Peers &peers, const std::funct
                     default:
                         throw std::runtime_error("message: unknown tag " + std::to_string(m->tag) + " from rank 0");
                 }
-                if (!busy && (!tiles.empty() || !chunks.empty()))
-                    break;  // work came: read what else is there without waiting, then work
+                if (!tiles.empty() || !chunks.empty())
+                    waitFor = 0.0;  // work came: read what else is there without waiting, then work
             }
             if (!tiles.empty())
             {
