@@ -107,6 +107,16 @@ std::vector<std::size_t> bisectionOrder(std::size_t n)
 
 bool ArmSpace::checkMotion(const double *a, const double *b) const
 {
+    return motion(a, b, true);
+}
+
+bool ArmSpace::checkMotionBetweenValid(const double *a, const double *b) const
+{
+    return motion(a, b, false);
+}
+
+bool ArmSpace::motion(const double *a, const double *b, bool ends) const
+{
     if (!inBounds(a) || !inBounds(b))
         return false;
     const std::size_t n = motionSteps(a, b) - 1;
@@ -119,11 +129,11 @@ bool ArmSpace::checkMotion(const double *a, const double *b) const
         interpolate(a, b, s, q.data());
         return !world_->inCollision(q.data(), *ctx);
     };
-    if (!check(0))
+    if (ends && !check(0))
         return false;
     if (n == 0)
         return true;
-    if (!check(n))
+    if (ends && !check(n))
         return false;
     std::deque<std::pair<std::size_t, std::size_t>> intervals{{0, n}};
     while (!intervals.empty())

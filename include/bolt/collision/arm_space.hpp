@@ -41,6 +41,8 @@ public:
 
     bool isValid(const double *q) const override;
     bool checkMotion(const double *a, const double *b) const override;
+    /// The interior states only (a and b known valid; their bounds are still checked).
+    bool checkMotionBetweenValid(const double *a, const double *b) const override;
 
     const CollisionWorld &world() const { return *world_; }
     const ArmSpaceOptions &options() const { return options_; }
@@ -49,6 +51,7 @@ public:
 
 private:
     class Lease;
+    bool motion(const double *a, const double *b, bool ends) const;
     std::unique_ptr<CollisionContext> acquire() const;
     void release(std::unique_ptr<CollisionContext> ctx) const;
 
@@ -58,7 +61,8 @@ private:
     mutable std::vector<std::unique_ptr<CollisionContext>> pool_;
 };
 
-/// The order in which checkMotion visits the states 0..n: 0, n, then bisection order.
+/// The order in which checkMotion visits the states 0..n: 0, n, then bisection order
+/// (checkMotionBetweenValid: the same without 0 and n).
 /// Exposed for tests.
 std::vector<std::size_t> bisectionOrder(std::size_t n);
 }  // namespace bolt

@@ -36,6 +36,10 @@ public:
     /// True when the straight segment a->b is valid (a and b included). The resolution is the
     /// implementation's; it must be at least as fine as documented for that space.
     virtual bool checkMotion(const double *a, const double *b) const = 0;
+    /// checkMotion for a caller that knows a and b valid (isValid true: roadmap vertices,
+    /// checked samples): the same answer, and an implementation may skip checking the two ends
+    /// again. The builder's motions are all of this kind. This default checks them.
+    virtual bool checkMotionBetweenValid(const double *a, const double *b) const { return checkMotion(a, b); }
 
     /// The metric: dimension and circle columns.
     const L1Metric &metric() const { return metric_; }

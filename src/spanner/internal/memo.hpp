@@ -165,7 +165,10 @@ struct SpannerBuilder::Memo
     }
 };
 
-/// The space's checks through a memo (when one is set).
+/// The space's checks through a memo (when one is set). Every motion the builder checks joins
+/// two valid states (roadmap vertices, and samples it checked first), so its motion checks are
+/// the inner space's checkMotionBetweenValid (on the UR5 the two end states were 8 % of the
+/// sampling phase).
 class SpannerBuilder::MemoSpace final : public CSpace
 {
 public:
@@ -185,12 +188,12 @@ public:
     bool checkMotion(const double *a, const double *b) const override
     {
         if (!memo_)
-            return inner_.checkMotion(a, b);
+            return inner_.checkMotionBetweenValid(a, b);
         return memo_->motion.lookup(a, b, dimension(),
                                     [&]
                                     {
                                         ++misses_;
-                                        return inner_.checkMotion(a, b);
+                                        return inner_.checkMotionBetweenValid(a, b);
                                     });
     }
     /// Checks made through a memo that did not hold their answer.

@@ -100,6 +100,41 @@ TEST(ArmSpace, MotionThroughThinObstacleIsRejected)
     EXPECT_TRUE(blocked->checkMotion(a, c));
 }
 
+TEST(ArmSpace, MotionBetweenValidStatesSkipsOnlyTheEnds)
+{
+    // The same answers as checkMotion wherever both ends are valid ...
+    const double a[6] = {-0.3, 0, 0, 0, 0, 0}, b[6] = {-1.2, 0, 0, 0, 0, 0}, c[6] = {-0.35, 0, 0, 0, 0, 0};
+    auto blocked = arm6Space(thinPlate(0.05));
+    ASSERT_TRUE(blocked);
+    EXPECT_FALSE(blocked->checkMotionBetweenValid(a, b));
+    EXPECT_FALSE(blocked->checkMotionBetweenValid(b, a));
+    EXPECT_TRUE(blocked->checkMotionBetweenValid(a, c));
+    Rng rng(7, 0);
+    std::vector<double> p(6), q(6);
+    std::size_t pairs = 0, valid = 0;
+    while (pairs < 300)
+    {
+        blocked->sampleUniform(rng, p.data());
+        blocked->sampleUniform(rng, q.data());
+        if (!blocked->isValid(p.data()) || !blocked->isValid(q.data()))
+            continue;
+        ++pairs;
+        const bool full = blocked->checkMotion(p.data(), q.data());
+        valid += full;
+        EXPECT_EQ(blocked->checkMotionBetweenValid(p.data(), q.data()), full);
+    }
+    EXPECT_GT(valid, 0u);
+    EXPECT_LT(valid, pairs);
+    // ... and the ends are not checked again (a caller's promise), while the bounds still are.
+    auto space = arm6Space({});
+    const double folded[6] = {0, 0, 3.1, 0, 0, 0}, home[6] = {0, -M_PI / 2, M_PI / 2, -M_PI / 2, -M_PI / 2, 0};
+    ASSERT_FALSE(space->isValid(folded));
+    EXPECT_FALSE(space->checkMotion(folded, folded));
+    EXPECT_TRUE(space->checkMotionBetweenValid(folded, folded));
+    const double outside[6] = {0, 0, 0, 0, 0, 4.0};
+    EXPECT_FALSE(space->checkMotionBetweenValid(home, outside));
+}
+
 TEST(ArmSpace, ManyThreadsAgreeWithOne)
 {
     auto space = arm6Space(thinPlate(0.05));
