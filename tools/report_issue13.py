@@ -227,13 +227,23 @@ def report(d):
             srows.append([os.path.basename(f)[9:-5], f'{s["start_samples"]:,}', f'{one["samples"]:,}',
                           sp_["sample_batch"], timed, f'{t1:.1f}', f'{t2:.1f}', f'{sp_["speedup"]:.2f}x',
                           "yes" if sp_["same_hash"] else "NO"])
+    base_notes = []
+    for f in sorted(glob.glob(os.path.join(d, "sampling-*.json"))):
+        s = load(f)
+        for sp_ in s.get("speedups", []):
+            if "base_ratio" in sp_:
+                base_notes.append(f'Row {os.path.basename(f)[9:-5]} (`BASE_BOLT={s["base_bolt"]}`): at 1 thread the '
+                                  f'base binary took {sp_["base_one_thread_seconds"]:.2f} s against '
+                                  f'{sp_["one_thread_seconds"]:.2f} s, {sp_["base_ratio"]:.2f}x (fastest of '
+                                  f'{sp_["repeats"]} each); the same roadmap in every run: '
+                                  f'{"yes" if sp_["same_hash"] else "NO"}.')
     if srows:
         parts.append("#### Sampling phase, 1 against 2 threads (tools/bench_sampling.sh)\n\n"
                      "The `prefetch-` rows are the current binary: the pre-check also makes the commit's "
                      "connectivity and interface motion checks, and the next batch is drawn while the commit runs. "
                      "The other rows are the binaries before it (timed by wall clock, one pair each).\n\n" + table(
             "run | from sample | samples | sample_batch | timed | 1 thread s | 2 threads s | speedup | same roadmap",
-            srows))
+            srows) + ("\n\n" + "\n".join(base_notes) if base_notes else ""))
     ob, ot = (os.path.join(d, "sampling-ur5-at-30min-old-binary" + x) for x in (".build.json", ".time.json"))
     nf = os.path.join(d, "sampling-ur5-at-30min.json")
     if os.path.exists(ob) and os.path.exists(ot) and os.path.exists(nf):
