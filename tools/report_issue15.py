@@ -79,6 +79,17 @@ def block(results):
     for path, res in results:
         t, s = res["phases"]["tiles"], res["phases"]["sampling"]
         m = model(res)
+        # cluster-JOB-COMMIT.json: the same benchmark, another run (the build of that commit), for comparison
+        parts = os.path.basename(path)[len("cluster-"):-len(".json")].split("-")
+        if len(parts) > 1:
+            lines += [f"The same benchmark, run with the build of commit {parts[-1]} "
+                      f"(`{os.path.relpath(path)}`, {res['when']}): tile phase {fmt(t['seconds_1x1'])} s against "
+                      f"{fmt(t['seconds_2x1'])} s, **{t['speedup']:.2f}x** (single pairs "
+                      + ", ".join(f"{p:.2f}x" for p in t["pairs"]) + f"); sampling phase {fmt(s['seconds_1x1'])} s against "
+                      f"{fmt(s['seconds_2x1'])} s, **{s['speedup']:.2f}x** (single pairs "
+                      + ", ".join(f"{p:.2f}x" for p in s["pairs"]) + f"); rank 0 waited {m['wait_batch'] * 1e3:.2f} ms a batch; "
+                      f"same roadmap: {'yes' if t['same_roadmap'] and s['same_roadmap'] else 'NO'}.", ""]
+            continue
         lines += [f"`{res['command']}` ({res['when']}, {res['cores']} cores, fastest of {res['repeats']} alternating runs per layout; "
                   f"results file `{os.path.relpath(path)}`):", "",
                   "| phase | units | 1 rank x 1 thread s | 2 ranks x 1 thread s | speedup | single pairs | same roadmap |",
@@ -120,14 +131,19 @@ def block(results):
                   f"{m['tile_bound_ranks']:.0f} ranks; the network carries {m['tile_bytes']:,.0f} bytes per tile, far below the link.",
                   "- Sampling phase, pipelined: while rank 0 commits batch k, the workers pre-check batch k + 1 against a replica "
                   "one delta old, and rank 0 takes chunks of batch k + 1 while it waits for batch k's last ones (but leaves the "
-                  "workers one chunk per thread of theirs). The memo is only a cache of pure answers, so a stale pre-check costs misses at the "
+                  "workers one chunk per thread of theirs). Rank 0 pre-checks its own chunks in pieces of a few samples, reading "
+                  "the workers' results and handing out chunks between them, so that a worker does not wait out a whole chunk "
+                  "of rank 0's for its next one. The memo is only a cache of pure answers, so a stale pre-check costs misses at the "
                   "commit, never a different roadmap (the same content hash in every run).",
-                  f"- Why 2 ranks stop short of 1.8x: a batch's work in the ranked build (pre-check {m['prefetch'] * 1e3:.1f} ms + "
+                  (f"- Why 2 ranks stop short of 1.8x: " if s["speedup"] < 1.8 else f"- What 2 ranks lose against a perfect split: ") +
+                  f"a batch's work in the ranked build (pre-check {m['prefetch'] * 1e3:.1f} ms + "
                   f"commit {m['commit'] * 1e3:.2f} ms) is {m['work_ratio']:.2f}x the one-process build's "
                   f"({m['alone_us'] * m['batch'] / 1e3:.1f} ms a batch, no memo), so even a perfect split over 2 ranks gives at "
                   f"most {m['two_rank_bound']:.2f}x; rank 0 also waited {m['wait_batch'] * 1e3:.2f} ms a batch (it leaves the worker "
-                  f"its share, and the two cores of this VM do not run at the same speed: pre-check per sample {m['rank0_us']:.1f} us "
-                  f"on rank 0 against {m['worker_us']:.1f} us on the worker). The model's 2-rank row assumes that perfect split; "
+                  f"its share" + (f", and the two cores of this VM do not run at the same speed: pre-check per sample {m['rank0_us']:.1f} us "
+                  f"on rank 0 against {m['worker_us']:.1f} us on the worker" if abs(m['rank0_us'] / m['worker_us'] - 1) > 0.05 else
+                  f"; pre-check per sample {m['rank0_us']:.1f} us on rank 0 against {m['worker_us']:.1f} us on the worker") +
+                  "). The model's 2-rank row assumes that perfect split; "
                   f"the measured {s['speedup']:.2f}x is what this VM gave.",
                   f"- The bound at scale: rank 0's serial part per batch (commit {m['commit'] * 1e3:.2f} ms, decoding and delta "
                   f"{(2 * m['chunk_recv'] + m['delta_secs']) * 1e3:.2f} ms) against {m['prefetch'] * 1e3:.1f} ms of pre-checks: the "
@@ -141,7 +157,9 @@ def block(results):
 
 def main():
     folder, doc = sys.argv[1], sys.argv[2]
-    results = [(p, json.load(open(p))) for p in sorted(glob.glob(os.path.join(folder, "cluster-*.json")))]
+    # the current build's file first, then any earlier commit's (cluster-JOB-COMMIT.json)
+    paths = sorted(glob.glob(os.path.join(folder, "cluster-*.json")), key=lambda p: (os.path.basename(p).count("-"), p))
+    results = [(p, json.load(open(p))) for p in paths]
     b = block(results)
     write_block(doc, "<!-- issue15 begin", "<!-- issue15 end -->", b)
     print(b)
