@@ -3,13 +3,16 @@
 // with before), in one process, on the same raw paths. On one roadmap and its job (a map or a
 // robot job): random valid query pairs whose straight motion is blocked (drawn uniformly in the
 // bounds with the given seed, independently of the roadmap), each planned by the Bolt planner
-// without smoothing; every raw path found is then smoothed by both, in alternating order, each
+// without smoothing; every raw path found is then smoothed by each, each
 // seeded per query, both through the same OMPL SpaceInformation's checkMotion (as in the
 // planner; each made once, outside the timing), timed, and re-checked segment by segment in path
 // order with the space's own checkMotion (the raw paths too: the planner checked some of their
 // edges in the other direction, and a discretized check may differ between the two). Printed (and
 // --json): per smoother the mean smoothed / raw length, the mean length against OMPL's, the
-// time p50 / p95 / mean, and paths that fail the re-check (must be 0).
+// time p50 / p95 / mean, and paths that fail the re-check (must be 0). A third smoother is
+// Bolt's shortcutter as the Bolt planner runs it since 2026-12-24: motions between states known
+// valid through CSpaceMotionValidator::checkMotionBetweenValid; its paths must equal the second's.
+// The three run in a rotating order.
 //
 //   bolt_bench_shortcut ROADMAP.h5 JOB.yaml [--queries 200] [--rounds 1] [--time-limit 5]
 //                       [--seed 11] [--json FILE]
@@ -18,6 +21,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -105,9 +109,12 @@ int main(int argc, char **argv)
     const std::size_t d = space->dimension();
     Rng rng(seed, 0);
     std::vector<double> a(d), b(d);
-    Tally ompl, bolt;
+    Tally ompl, bolt, known;
     OmplSimplifierBaseline omplSimplifier(*space);
     const MotionCheck motion = omplSimplifier.motionCheck();  // the planner's checks, for both
+    // the Bolt planner's since 2026-12-24: motions between states already valid skip their ends
+    const MotionCheck between = omplSimplifier.motionCheckBetweenValid();
+    std::size_t knownDiffers = 0;
     std::vector<double> rawStates;
     std::size_t drawn = 0, solved = 0, rawInvalid = 0;
     auto recheck = [&](const Path &p)
@@ -133,8 +140,8 @@ int main(int argc, char **argv)
         rawStates.push_back(static_cast<double>(raw.size()));
         const double rawLen = pathLength(raw);
         rawInvalid += !recheck(raw);
-        Path byOmpl, byBolt;
-        double omplMs = 0, boltMs = 0;
+        Path byOmpl, byBolt, byKnown;
+        double omplMs = 0, boltMs = 0, knownMs = 0;
         auto runOmpl = [&]
         {
             const auto t = Clock::now();
@@ -151,16 +158,21 @@ int main(int argc, char **argv)
             byBolt = shortcutPath(space->metric(), motion, raw, o);
             boltMs = std::chrono::duration<double, std::milli>(Clock::now() - t).count();
         };
-        if (q % 2)
+        auto runKnown = [&]
         {
-            runOmpl();
-            runBolt();
-        }
-        else
-        {
-            runBolt();
-            runOmpl();
-        }
+            ShortcutOptions o;
+            o.rounds = rounds;
+            o.seed = seed;
+            o.stream = q;
+            const auto t = Clock::now();
+            byKnown = shortcutPath(space->metric(), motion, between, raw, o);
+            knownMs = std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+        };
+        // the three in a rotating order
+        const std::function<void()> runs[3] = {runOmpl, runBolt, runKnown};
+        for (std::size_t k = 0; k < 3; ++k)
+            runs[(q + k) % 3]();
+        knownDiffers += byKnown != byBolt;
         const double lo = pathLength(byOmpl), lb = pathLength(byBolt);
         ompl.ratioToRaw.push_back(lo / rawLen);
         bolt.ratioToRaw.push_back(lb / rawLen);
@@ -170,6 +182,11 @@ int main(int argc, char **argv)
         bolt.ms.push_back(boltMs);
         ompl.invalid += !recheck(byOmpl);
         bolt.invalid += !recheck(byBolt);
+        const double lk = pathLength(byKnown);
+        known.ratioToRaw.push_back(lk / rawLen);
+        known.ratioToOmpl.push_back(lk / lo);
+        known.ms.push_back(knownMs);
+        known.invalid += !recheck(byKnown);
     }
 
     nlohmann::json out{{"roadmap", roadmapPath},
@@ -178,26 +195,32 @@ int main(int argc, char **argv)
                        {"solved", solved},
                        {"rounds", rounds},
                        {"raw_states_mean", mean(rawStates)},
-                       {"raw_recheck_failed", rawInvalid}};
+                       {"raw_recheck_failed", rawInvalid},
+                       {"known_ends_paths_differing", knownDiffers}};
     std::cout << "Blocked pairs " << drawn << ", solved " << solved << ", raw path states mean " << mean(rawStates)
               << ", raw paths failing the re-check " << rawInvalid
               << "\n\n| smoother | smoothed / raw | / OMPL's | ms p50 | ms p95 | ms mean | re-check failed |\n"
               << "|---|---|---|---|---|---|---|\n";
     for (const auto &[name, t] : {std::pair<std::string, const Tally &>{"OMPL PathSimplifier", ompl},
-                                  std::pair<std::string, const Tally &>{"Bolt shortcutter", bolt}})
+                                  std::pair<std::string, const Tally &>{"Bolt shortcutter", bolt},
+                                  std::pair<std::string, const Tally &>{"Bolt shortcutter, ends known valid", known}})
     {
         std::printf("| %s | %.4f | %.4f | %.3f | %.3f | %.3f | %zu |\n", name.c_str(), mean(t.ratioToRaw),
                     mean(t.ratioToOmpl), quantile(t.ms, 0.5), quantile(t.ms, 0.95), mean(t.ms), t.invalid);
-        out[name == "Bolt shortcutter" ? "bolt" : "ompl"] = {{"ratio_to_raw", mean(t.ratioToRaw)},
-                                                             {"ratio_to_ompl", mean(t.ratioToOmpl)},
-                                                             {"ms_p50", quantile(t.ms, 0.5)},
-                                                             {"ms_p95", quantile(t.ms, 0.95)},
-                                                             {"ms_mean", mean(t.ms)},
-                                                             {"recheck_failed", t.invalid}};
+        out[name == "Bolt shortcutter"      ? "bolt"
+            : name == "OMPL PathSimplifier" ? "ompl"
+                                            : "bolt_known_ends"] = {{"ratio_to_raw", mean(t.ratioToRaw)},
+                                                                    {"ratio_to_ompl", mean(t.ratioToOmpl)},
+                                                                    {"ms_p50", quantile(t.ms, 0.5)},
+                                                                    {"ms_p95", quantile(t.ms, 0.95)},
+                                                                    {"ms_mean", mean(t.ms)},
+                                                                    {"recheck_failed", t.invalid}};
     }
     std::printf("\nBolt / OMPL: length %.4f (mean per path), time %.3f (p50) %.3f (mean)\n", mean(bolt.ratioToOmpl),
                 quantile(bolt.ms, 0.5) / quantile(ompl.ms, 0.5), mean(bolt.ms) / mean(ompl.ms));
+    std::printf("Bolt with the ends known valid / Bolt: time %.3f (p50) %.3f (mean); paths differing: %zu\n",
+                quantile(known.ms, 0.5) / quantile(bolt.ms, 0.5), mean(known.ms) / mean(bolt.ms), knownDiffers);
     if (!jsonPath.empty())
         std::ofstream(jsonPath) << out.dump(2) << "\n";
-    return ompl.invalid + bolt.invalid ? 1 : 0;
+    return ompl.invalid + bolt.invalid + known.invalid + knownDiffers ? 1 : 0;
 }

@@ -115,6 +115,19 @@ MotionCheck OmplSimplifierBaseline::motionCheck()
     };
 }
 
+MotionCheck OmplSimplifierBaseline::motionCheckBetweenValid()
+{
+    auto a = std::make_shared<ob::ScopedState<>>(impl_->si), b = std::make_shared<ob::ScopedState<>>(impl_->si);
+    ob::SpaceInformation *si = impl_->si.get();
+    const auto *validator = dynamic_cast<const CSpaceMotionValidator *>(si->getMotionValidator().get());
+    return [a, b, si, validator](const double *p, const double *q)
+    {
+        detail::writeColumns(si, p, a->get());
+        detail::writeColumns(si, q, b->get());
+        return validator->checkMotionBetweenValid(a->get(), b->get());
+    };
+}
+
 Path OmplSimplifierBaseline::simplify(const Path &path, std::uint32_t seed)
 {
     og::PathGeometric p(impl_->si);

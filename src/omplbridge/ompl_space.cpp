@@ -188,6 +188,18 @@ bool CSpaceMotionValidator::checkMotion(const ob::State *s1, const ob::State *s2
     return ok;
 }
 
+bool CSpaceMotionValidator::checkMotionBetweenValid(const ob::State *s1, const ob::State *s2) const
+{
+    const ob::StateSpace &ss = *si_->getStateSpace();
+    thread_local std::vector<double> a, b;
+    const bool ok = space_.checkMotionBetweenValid(columnsForCheck(ss, s1, a), columnsForCheck(ss, s2, b));
+    if (ok)
+        ++valid_;
+    else
+        ++invalid_;
+    return ok;
+}
+
 bool CSpaceMotionValidator::checkMotion(const ob::State *s1, const ob::State *s2,
                                         std::pair<ob::State *, double> &lastValid) const
 {

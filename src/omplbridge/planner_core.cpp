@@ -8,6 +8,7 @@
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
+#include "bolt/omplbridge/ompl_space.hpp"
 #include "bolt/space/cspace.hpp"
 #include "bolt/util/rng.hpp"
 #include "bolt/util/union_find.hpp"
@@ -63,6 +64,16 @@ bool PlannerCore::motion(const double *p, const double *q)
     detail::writeColumns(si_, p, a_);
     detail::writeColumns(si_, q, b_);
     return si_->checkMotion(a_, b_);
+}
+
+bool PlannerCore::motionBetweenValid(const double *p, const double *q)
+{
+    const auto *ours = dynamic_cast<const CSpaceMotionValidator *>(si_->getMotionValidator().get());
+    if (!ours)
+        return motion(p, q);
+    detail::writeColumns(si_, p, a_);
+    detail::writeColumns(si_, q, b_);
+    return ours->checkMotionBetweenValid(a_, b_);
 }
 
 bool PlannerCore::checkVertex(VertexId v)
@@ -400,7 +411,9 @@ Path PlannerCore::smooth(const TaskPath &path, const Path &states, bool simplify
     ShortcutOptions shortcut;
     shortcut.rounds = rounds;
     Rng seeds(seed, stream);  // one seed per step
+    // The states of a validated path are valid: motions between them need not check their ends.
     const MotionCheck check = [this](const double *p, const double *x) { return motion(p, x); };
+    const MotionCheck between = [this](const double *p, const double *x) { return motionBetweenValid(p, x); };
     Path out;
     std::size_t segStart = 0;
     for (std::size_t k = 1; k < path.steps.size(); ++k)
@@ -412,7 +425,7 @@ Path PlannerCore::smooth(const TaskPath &path, const Path &states, bool simplify
         if (simplify && seg.size() > 2)
         {
             shortcut.seed = seeds.next();
-            Path cut = shortcutPath(roadmap_.metric(), check, seg, shortcut);
+            Path cut = shortcutPath(roadmap_.metric(), check, between, seg, shortcut);
             if (!cut.empty())  // empty: a step of the validated path failed its check again; keep it
                 seg = std::move(cut);
         }

@@ -66,7 +66,14 @@ double pathLength(const CSpace &space, const Path &path)
 
 Path shortcutPath(const L1Metric &metric, const MotionCheck &motion, const Path &path, const ShortcutOptions &options)
 {
-    Path p = greedy(motion, path);
+    return shortcutPath(metric, motion, motion, path, options);
+}
+
+Path shortcutPath(const L1Metric &metric, const MotionCheck &motion, const MotionCheck &betweenValid, const Path &path,
+                  const ShortcutOptions &options)
+{
+    const MotionCheck &known = betweenValid ? betweenValid : motion;
+    Path p = greedy(known, path);
     if (options.rounds == 0 || p.size() < 3)
         return p;
     Rng rng(options.seed, options.stream);
@@ -102,7 +109,7 @@ Path shortcutPath(const L1Metric &metric, const MotionCheck &motion, const Path 
         // corner the whole motion's checks stepped over).
         const bool newA = metric.distance(a.data(), p[k1].data()) > 0;
         const bool newB = metric.distance(b.data(), p[k2 + 1].data()) > 0;
-        if ((newA && !motion(p[k1].data(), a.data())) || (newB && !motion(b.data(), p[k2 + 1].data())))
+        if ((newA && !known(p[k1].data(), a.data())) || (newB && !known(b.data(), p[k2 + 1].data())))
             continue;
         Path next(p.begin(), p.begin() + static_cast<std::ptrdiff_t>(k1 + 1));
         if (newA)
@@ -114,7 +121,7 @@ Path shortcutPath(const L1Metric &metric, const MotionCheck &motion, const Path 
         cut = true;
         arcLengths();  // only a cut changes them
     }
-    return cut ? greedy(motion, p) : p;  // unchanged since the first greedy pass: nothing to drop
+    return cut ? greedy(known, p) : p;  // unchanged since the first greedy pass: nothing to drop
 }
 
 Path shortcutPath(const CSpace &space, const Path &path, const ShortcutOptions &options)

@@ -69,6 +69,8 @@ public:
     bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const override;
     bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
                      std::pair<ompl::base::State *, double> &lastValid) const override;
+    /// CSpace::checkMotionBetweenValid: s1 and s2 are known valid (not checked again).
+    bool checkMotionBetweenValid(const ompl::base::State *s1, const ompl::base::State *s2) const;
 
 private:
     const CSpace &space_;

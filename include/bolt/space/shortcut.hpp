@@ -17,6 +17,12 @@
 //    count) attempts; only an attempt that would shorten the path checks a motion.
 // 3. Then the greedy pass once more (when step 2 changed the path).
 //
+// With `betweenValid` (the caller knows every input state valid): every motion between two
+// states the path already holds, and the pieces beside a partial shortcut whose ends its own
+// check has just shown valid, go through it (CSpace::checkMotionBetweenValid: the ends are not
+// checked again); only the shortcut's own motion between two new points is checked in full.
+// The same answers, so the same path.
+//
 // The same input, options and checker give the same path.
 #include <cstddef>
 #include <cstdint>
@@ -43,6 +49,8 @@ struct ShortcutOptions
 /// Shortcuts `path` (see above). Keeps the first and last state; returns an empty path when two
 /// consecutive input states cannot be joined.
 Path shortcutPath(const L1Metric &metric, const MotionCheck &motion, const Path &path,
+                  const ShortcutOptions &options = {});
+Path shortcutPath(const L1Metric &metric, const MotionCheck &motion, const MotionCheck &betweenValid, const Path &path,
                   const ShortcutOptions &options = {});
 /// The same with the space's checkMotion.
 Path shortcutPath(const CSpace &space, const Path &path, const ShortcutOptions &options = {});

@@ -73,6 +73,9 @@ public:
     /// Checks through si (bounds and validity; its motion validator).
     bool valid(const double *q);
     bool motion(const double *p, const double *q);
+    /// The same for two states known valid (CSpace::checkMotionBetweenValid through the space's
+    /// motion validator when it is Bolt's; else a full check).
+    bool motionBetweenValid(const double *p, const double *q);
     /// Lazy checks: the state kept in the frozen roadmap; Invalid ones counted for the solve.
     bool checkVertex(VertexId v);
     bool checkEdge(EdgeId e);

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "bolt/space/shortcut.hpp"
@@ -108,4 +109,47 @@ TEST(Shortcut, TheSameSeedGivesTheSamePath)
         differ = differ || a != shortcutPath(L1Metric(2), box.check(), in, o);
     }
     EXPECT_TRUE(differ) << "the seed is not used";
+}
+
+TEST(Shortcut, OnlyAShortcutsOwnMotionIsCheckedInFullGivenValidStates)
+{
+    // With betweenValid, every motion whose two ends are input states or ends of a passed full
+    // check goes through it; the full check sees only the shortcuts' own new points. Same path.
+    const Box box{0.5, 1.5, -1, 1.5};
+    const Path in{{0, 0}, {0, 1}, {0, 3}, {1, 3}, {2, 3}, {2, 0}};
+    std::vector<std::vector<double>> known(in.begin(), in.end());
+    auto isKnown = [&](const double *q)
+    { return std::any_of(known.begin(), known.end(), [&](const auto &k) { return k[0] == q[0] && k[1] == q[1]; }); };
+    std::size_t full = 0, between = 0;
+    const MotionCheck fullCheck = [&](const double *a, const double *b)
+    {
+        ++full;
+        const bool ok = box.motion(a, b);
+        if (ok)
+        {
+            known.push_back({a[0], a[1]});
+            known.push_back({b[0], b[1]});
+        }
+        return ok;
+    };
+    const MotionCheck betweenCheck = [&](const double *a, const double *b)
+    {
+        ++between;
+        EXPECT_TRUE(isKnown(a) && isKnown(b));
+        return box.motion(a, b);
+    };
+    ShortcutOptions o;
+    o.rounds = 10;
+    o.rangeRatio = 1.0;
+    o.seed = 7;
+    const Path with = shortcutPath(L1Metric(2), fullCheck, betweenCheck, in, o);
+    EXPECT_EQ(with, shortcutPath(L1Metric(2), box.check(), in, o));
+    EXPECT_LT(pathLength(with), pathLength(in));
+    EXPECT_GT(full, 0u);
+    EXPECT_GT(between, 0u);
+    // Without it, the one check does everything.
+    full = between = 0;
+    shortcutPath(L1Metric(2), fullCheck, MotionCheck{}, in, o);
+    EXPECT_EQ(between, 0u);
+    EXPECT_GT(full, 0u);
 }

@@ -47,6 +47,8 @@ public:
     Path simplify(const Path &path, std::uint32_t seed);
     /// Motion checks through the same SpaceInformation (si->checkMotion, as the Bolt planner's).
     MotionCheck motionCheck();
+    /// The same SpaceInformation's CSpaceMotionValidator::checkMotionBetweenValid (both ends known valid).
+    MotionCheck motionCheckBetweenValid();
 
 private:
     struct Impl;
