@@ -148,26 +148,21 @@ int main(int argc, char **argv)
             byOmpl = omplSimplifier.simplify(raw, static_cast<std::uint32_t>(seed * 1000003 + q));
             omplMs = std::chrono::duration<double, std::milli>(Clock::now() - t).count();
         };
-        auto runBolt = [&]
+        // Bolt's shortcutter, with `known` (the ends known valid) or without (an empty check)
+        auto bolts = [&](const MotionCheck &known, Path &path, double &ms)
         {
-            ShortcutOptions o;
-            o.rounds = rounds;
-            o.seed = seed;
-            o.stream = q;
-            const auto t = Clock::now();
-            byBolt = shortcutPath(space->metric(), motion, raw, o);
-            boltMs = std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+            return [&, known]
+            {
+                ShortcutOptions o;
+                o.rounds = rounds;
+                o.seed = seed;
+                o.stream = q;
+                const auto t = Clock::now();
+                path = shortcutPath(space->metric(), motion, known, raw, o);
+                ms = std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+            };
         };
-        auto runKnown = [&]
-        {
-            ShortcutOptions o;
-            o.rounds = rounds;
-            o.seed = seed;
-            o.stream = q;
-            const auto t = Clock::now();
-            byKnown = shortcutPath(space->metric(), motion, between, raw, o);
-            knownMs = std::chrono::duration<double, std::milli>(Clock::now() - t).count();
-        };
+        const auto runBolt = bolts(MotionCheck{}, byBolt, boltMs), runKnown = bolts(between, byKnown, knownMs);
         // the three in a rotating order
         const std::function<void()> runs[3] = {runOmpl, runBolt, runKnown};
         for (std::size_t k = 0; k < 3; ++k)

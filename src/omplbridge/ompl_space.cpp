@@ -176,11 +176,12 @@ const double *columnsForCheck(const ob::StateSpace &space, const ob::State *s, s
 }
 }  // namespace
 
-bool CSpaceMotionValidator::checkMotion(const ob::State *s1, const ob::State *s2) const
+bool CSpaceMotionValidator::check(const ob::State *s1, const ob::State *s2, bool ends) const
 {
     const ob::StateSpace &ss = *si_->getStateSpace();
     thread_local std::vector<double> a, b;
-    const bool ok = space_.checkMotion(columnsForCheck(ss, s1, a), columnsForCheck(ss, s2, b));
+    const double *pa = columnsForCheck(ss, s1, a), *pb = columnsForCheck(ss, s2, b);
+    const bool ok = ends ? space_.checkMotion(pa, pb) : space_.checkMotionBetweenValid(pa, pb);
     if (ok)
         ++valid_;
     else
@@ -188,16 +189,14 @@ bool CSpaceMotionValidator::checkMotion(const ob::State *s1, const ob::State *s2
     return ok;
 }
 
+bool CSpaceMotionValidator::checkMotion(const ob::State *s1, const ob::State *s2) const
+{
+    return check(s1, s2, true);
+}
+
 bool CSpaceMotionValidator::checkMotionBetweenValid(const ob::State *s1, const ob::State *s2) const
 {
-    const ob::StateSpace &ss = *si_->getStateSpace();
-    thread_local std::vector<double> a, b;
-    const bool ok = space_.checkMotionBetweenValid(columnsForCheck(ss, s1, a), columnsForCheck(ss, s2, b));
-    if (ok)
-        ++valid_;
-    else
-        ++invalid_;
-    return ok;
+    return check(s1, s2, false);
 }
 
 bool CSpaceMotionValidator::checkMotion(const ob::State *s1, const ob::State *s2,

@@ -73,6 +73,7 @@ public:
     bool checkMotionBetweenValid(const ompl::base::State *s1, const ompl::base::State *s2) const;
 
 private:
+    bool check(const ompl::base::State *s1, const ompl::base::State *s2, bool ends) const;
     const CSpace &space_;
 };
 
