@@ -3,8 +3,8 @@
 // with before), in one process, on the same raw paths. On one roadmap and its job (a map or a
 // robot job): random valid query pairs whose straight motion is blocked (drawn uniformly in the
 // bounds with the given seed, independently of the roadmap), each planned by the Bolt planner
-// without smoothing; every raw path found is then smoothed by each, each
-// seeded per query, both through the same OMPL SpaceInformation's checkMotion (as in the
+// without smoothing; every raw path found is then smoothed by each smoother, each seeded per
+// query, all through the same OMPL SpaceInformation's motion validator (as in the
 // planner; each made once, outside the timing), timed, and re-checked segment by segment in path
 // order with the space's own checkMotion (the raw paths too: the planner checked some of their
 // edges in the other direction, and a discretized check may differ between the two). Printed (and
@@ -21,9 +21,9 @@
 
 #include <algorithm>
 #include <chrono>
-#include <functional>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <string>

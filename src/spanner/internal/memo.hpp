@@ -167,8 +167,8 @@ struct SpannerBuilder::Memo
 
 /// The space's checks through a memo (when one is set). Every motion the builder checks joins
 /// two valid states (roadmap vertices, and samples it checked first), so its motion checks are
-/// the inner space's checkMotionBetweenValid (on the UR5 the two end states were 8 % of the
-/// sampling phase).
+/// the inner space's checkMotionBetweenValid (at 1 thread: 10 % less sampling time on the UR5
+/// with self collision only, 4 % in its work cell; docs/BENCHMARKS.md).
 class SpannerBuilder::MemoSpace final : public CSpace
 {
 public:
