@@ -417,11 +417,35 @@ TaskPath FrozenRoadmap::search(const std::vector<std::vector<double>> &waypoints
                 return;
             }
             const auto v = static_cast<VertexId>(local);
+            if (v < baseVertices_)
+            {
+                // Ask for what the relaxes below read of each neighbour (its search record, its
+                // checks, its state and landmark row) before the first of them: the loads of all
+                // neighbours overlap instead of one cache miss after another. Hints only.
+                const std::size_t nodeBase = layer * n;
+                for (std::size_t k = offsets_[v]; k < offsets_[v + 1]; ++k)
+                {
+                    const VertexId w = slots_[k].target;
+                    astar.prefetch(static_cast<std::uint32_t>(nodeBase + w));
+                    __builtin_prefetch(&checkE_[slots_[k].edge]);
+                    __builtin_prefetch(&checkV_[w]);
+                    __builtin_prefetch(state(w));
+                    __builtin_prefetch(&offsets_[w]);
+                    if (alt)
+                        __builtin_prefetch(rowOf(w));
+                }
+            }
             forEachEdge(v,
                         [&](VertexId w, EdgeId e, double weight)
                         {
                             if (checkE_[e] != Check::Invalid && checkV_[w] != Check::Invalid)
+                            {
                                 relax(u, layer, w, du + weight, e, -1);
+                                // The search often expands a neighbour next (ties go to the
+                                // deeper node): its adjacency, too, is asked for now.
+                                if (w < baseVertices_)
+                                    __builtin_prefetch(slots_.data() + offsets_[w]);
+                            }
                         });
             if (s.attached[v] != gen)
                 return;  // no waypoint attaches here: most vertices, and no search of `reverse`

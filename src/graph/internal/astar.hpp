@@ -89,6 +89,8 @@ public:
     bool reached(Id v) const { return nodes_[v].stamp == generation_ || closed(v); }
     bool closed(Id v) const { return nodes_[v].stamp == generation_ + 1; }
     const Node &node(Id v) const { return nodes_[v]; }
+    /// Asks the cache for v's record ahead of a relax(.., v, ..) (a hint: no effect on results).
+    void prefetch(Id v) const { __builtin_prefetch(&nodes_[v], 1); }
     /// Nodes expanded (closed and their neighbours relaxed) since begin().
     std::size_t expanded() const { return expanded_; }
 
