@@ -2,6 +2,7 @@
 
 #include <fstream>
 #include <iterator>
+#include <utility>
 
 #include "bolt/robot/srdf.hpp"
 #include "bolt/util/hash.hpp"
@@ -39,6 +40,11 @@ Result<LoadedArm> loadArm(const ArmSpec &spec)
     }
     else
         lo.planning.joints = spec.joints;
+    // A file the job names that cannot be opened is the job's error (its field); what is wrong
+    // inside a file that opens is that file's (its element).
+    for (const auto &[path, key] : {std::pair{&spec.urdf, ".urdf"}, {&spec.srdf, ".srdf"}, {&spec.scene, ".scene"}})
+        if (!path->empty() && !std::ifstream(*path))
+            return Status::error("", f + key, "cannot open " + *path);
     Result<RobotModel> m = loadRobotModel(spec.urdf, lo);
     if (!m)
         return m.status();
@@ -124,9 +130,9 @@ std::vector<int> passiveLinks(const RobotModel &model)
 Result<std::string> modelHash(const ArmSpec &spec)
 {
     Fnv1a h;
-    for (const std::string *p : {&spec.urdf, &spec.srdf, &spec.scene})
-        if (!p->empty() && !hashFile(*p, h))
-            return Status::error(*p, "file", "cannot read");
+    for (const auto &[path, key] : {std::pair{&spec.urdf, ".urdf"}, {&spec.srdf, ".srdf"}, {&spec.scene, ".scene"}})
+        if (!path->empty() && !hashFile(*path, h))
+            return Status::error("", spec.fieldPrefix + key, "cannot read " + *path);
     return h.hex();
 }
 }  // namespace bolt

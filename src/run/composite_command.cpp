@@ -26,7 +26,7 @@ int runCompose(const ComposeCommand &c, std::ostream &out, std::ostream &err)
         return badInput(err, Status::error(c.job, "space.robot", "a composite is of a robot job (missing)"));
     auto hash = modelHash(job->robotSpec);
     if (!hash)
-        return badInput(err, hash.status());
+        return badInput(err, inJob(*job, hash.status()));
     auto arm = makeArm(*job);
     if (!arm)
         return badInput(err, arm.status());
@@ -135,7 +135,7 @@ Result<std::vector<LoadedArm>> compositePartArms(const Job &job, const Composite
         spec.ignorePassiveLinks = true;
         auto a = loadArm(spec);
         if (!a)
-            return a.status();
+            return inJob(job, a.status());
         arms.push_back(std::move(*a));
     }
     return arms;

@@ -431,20 +431,23 @@ Result<LoadedArm> makeArm(const Job &job)
         return Status::error(job.path, "space.robot", "missing: this job plans on a map");
     auto arm = loadArm(job.robotSpec);
     if (!arm)
-    {
-        const Status &st = arm.status();
-        // Spec-level errors come without a file: they are the job's.
-        if (st.file().empty())
-            return Status::error(job.path, st.field(), st.message());
-        return st;
-    }
+        return inJob(job, arm.status());
     return arm;
+}
+
+Status inJob(const Job &job, const Status &st)
+{
+    if (st.isOk() || !st.file().empty())
+        return st;
+    return Status::error(job.path, st.field(), st.message());
 }
 
 Result<std::shared_ptr<MapSpace>> makeSpace(const Job &job)
 {
     if (job.robot)
         return Status::error(job.path, "space.map", "missing: this job plans for a robot (space.robot)");
+    if (!std::ifstream(job.space.map))  // the job names a file that is not there: the job's error
+        return Status::error(job.path, "space.map", "cannot open " + job.space.map);
     auto map = loadGridMap(job.space.map);
     if (!map)
         return map.status();

@@ -111,7 +111,7 @@ Result<QuerySpace> armQuerySpace(const QueryCommand &c, const Job &job, const Ro
             if (h)
                 same = same || *h == rf.meta.robotModelHash;
             else if (unreadable.empty())
-                unreadable = h.status().toString();
+                unreadable = inJob(job, h.status()).toString();
         }
         if (!same)
             qs.warning = c.file + ": /roadmap@robot_model_hash: " + rf.meta.robotModelHash +
@@ -211,7 +211,7 @@ int runQuery(const QueryCommand &c, std::ostream &out, std::ostream &err)
         cf = std::move(*read);
         auto hash = modelHash(job->robotSpec);
         if (!hash)
-            return badInput(err, hash.status());
+            return badInput(err, inJob(*job, hash.status()));
         if (const Status st = detail::compositeModelMatches(*cf, c.file, *hash, c.job); !st)
             return badInput(err, st);
         auto arms = detail::compositePartArms(*job, *cf);

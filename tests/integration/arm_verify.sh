@@ -83,6 +83,17 @@ sed -i "s#\.\./\.\./robots#$SRC/robots#g" "$TMP/j.yaml"
 expect_refused "job reference_runs 0" "verify.reference_runs" "$BOLT" verify "$TMP/a.h5" "$TMP/j.yaml"
 sed "s#\.\./\.\./robots#$SRC/robots#g" "$JOB" >"$TMP/k.yaml"; printf 'verify:\n  blocks: 3\n' >>"$TMP/k.yaml"
 expect_refused "unknown verify key" "verify.blocks" "$BOLT" verify "$TMP/a.h5" "$TMP/k.yaml"
+# A model file the job names that is not there: the job's field, and the path.
+sed "s#\.\./\.\./robots#$SRC/robots#g" "$JOB" >"$TMP/m.yaml"
+sed -e 's#urdf: .*#urdf: /nonexistent/arm.urdf#' "$TMP/m.yaml" >"$TMP/nourdf.yaml"
+expect_refused "missing urdf" "nourdf.yaml: space.robot.urdf: cannot open /nonexistent/arm.urdf" \
+    "$BOLT" verify "$TMP/a.h5" "$TMP/nourdf.yaml"
+expect_refused "build, missing urdf" "nourdf.yaml: space.robot.urdf: cannot open" \
+    "$BOLT" build "$TMP/nourdf.yaml" --out "$TMP/nourdf.h5"
+[[ ! -e $TMP/nourdf.h5 ]] && ok || bad "build wrote a file on a missing urdf"
+sed -e 's#srdf: .*#srdf: /nonexistent/arm.srdf#' "$TMP/m.yaml" >"$TMP/nosrdf.yaml"
+expect_refused "missing srdf" "nosrdf.yaml: space.robot.srdf: cannot open /nonexistent/arm.srdf" \
+    "$BOLT" verify "$TMP/a.h5" "$TMP/nosrdf.yaml"
 # A roadmap of another robot (the 12-joint dual arm's job) is refused by its joint count.
 expect_refused "other robot" "/roadmap@dimension" "$BOLT" verify "$TMP/a.h5" "$SRC/jobs/dual_arm12/dual_arm12.yaml"
 # A map roadmap with a robot job, and robot-only flags on a map job.

@@ -90,7 +90,7 @@ grep -q "solved" "$T/run.txt" && ok || bad "run summary lacks the verification"
 # bad input: job and map files
 expect_bad "missing job" "nope.yaml" "$T/o1.h5" "$BOLT" build "$T/nope.yaml" --out "$T/o1.h5"
 J=$(mkjob missingmap "$T/none.ppm" 2)
-expect_bad "missing map" "none.ppm" "$T/o2.h5" "$BOLT" build "$J" --out "$T/o2.h5"
+expect_bad "missing map" "space.map: cannot open $T/none.ppm" "$T/o2.h5" "$BOLT" build "$J" --out "$T/o2.h5"
 printf 'P6\n50 50\n255\nshort' > "$T/trunc.ppm"
 J=$(mkjob truncmap "$T/trunc.ppm" 2)
 expect_bad "truncated map" "pixel data" "$T/o3.h5" "$BOLT" build "$J" --out "$T/o3.h5"

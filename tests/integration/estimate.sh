@@ -36,7 +36,8 @@ expect_refused "missing job" "nothere.yaml" "$BOLT" estimate "$TMP/nothere.yaml"
 sed -e 's/delta_fraction: 0.15/delta_fraction: 7/' "$TMP/thin.yaml" >"$TMP/bad.yaml"
 expect_refused "bad job value" "algorithm.delta_fraction" "$BOLT" estimate "$TMP/bad.yaml"
 sed -e "s#\.\./\.\./robots#$SRC/robots#g" -e 's#urdf: .*arm6.urdf#urdf: /nonexistent/arm.urdf#' "$SRC/jobs/arm6/arm6-small.yaml" >"$TMP/nourdf.yaml"
-expect_refused "missing urdf" "arm.urdf" "$BOLT" estimate "$TMP/nourdf.yaml"
+expect_refused "missing urdf" "nourdf.yaml: space.robot.urdf: cannot open /nonexistent/arm.urdf" \
+    "$BOLT" estimate "$TMP/nourdf.yaml"
 expect_refused "too few samples" "--samples" "$BOLT" estimate "$TMP/thin.yaml" --samples 5
 
 finish estimate

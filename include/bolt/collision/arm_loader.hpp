@@ -51,6 +51,7 @@ std::vector<int> passiveLinks(const RobotModel &model);
 
 /// LoadedArm::modelHash of the spec's files without loading them: FNV-1a over the bytes of the
 /// URDF, SRDF and scene, in that order, skipping empty paths. Lets a caller that plans in another
-/// scene check a roadmap against the files it was built from. Errors name the unreadable file.
+/// scene check a roadmap against the files it was built from. Errors name the spec field of the
+/// unreadable file (and its path), as loadArm's do for a file it cannot open.
 Result<std::string> modelHash(const ArmSpec &spec);
 }  // namespace bolt

@@ -86,7 +86,39 @@ TEST(Job, MissingJobFileAndMissingMap)
     ASSERT_TRUE(ok.isOk());
     auto space = makeSpace(*ok);
     ASSERT_FALSE(space.isOk());
-    EXPECT_EQ(space.status().file(), "/nonexistent/map.ppm");
+    // The job names a file that is not there: the job's field, and the path in the message.
+    EXPECT_EQ(space.status().file(), "/jobs/x.yaml");
+    EXPECT_EQ(space.status().field(), "space.map");
+    EXPECT_EQ(space.status().message(), "cannot open /nonexistent/map.ppm");
+}
+
+TEST(Job, MissingModelFilesAreTheJobsFields)
+{
+    for (const std::string key : {"urdf", "srdf", "scene"})
+    {
+        std::string text = "space:\n  robot:\n    urdf: /nonexistent/a.urdf\n";
+        if (key != "urdf")  // a URDF that is there (the test's own source will not parse, unread)
+            text = "space:\n  robot:\n    urdf: " + std::string(__FILE__) + "\n    " + key + ": /nonexistent/a." + key +
+                   "\n";
+        auto job = parseJob(text, "/jobs/x.yaml");
+        ASSERT_TRUE(job.isOk()) << job.status().toString();
+        auto arm = makeArm(*job);
+        ASSERT_FALSE(arm.isOk());
+        EXPECT_EQ(arm.status().file(), "/jobs/x.yaml") << key;
+        EXPECT_EQ(arm.status().field(), "space.robot." + key);
+        EXPECT_EQ(arm.status().message(), "cannot open /nonexistent/a." + key);
+        auto hash = modelHash(job->robotSpec);
+        ASSERT_FALSE(hash.isOk());
+        const Status st = inJob(*job, hash.status());
+        EXPECT_EQ(st.file(), "/jobs/x.yaml");
+        EXPECT_EQ(st.field(), "space.robot." + key);
+    }
+    // What is wrong inside a file that opens stays that file's.
+    auto job = parseJob("space:\n  robot:\n    urdf: " + std::string(__FILE__) + "\n", "/jobs/x.yaml");
+    ASSERT_TRUE(job.isOk());
+    auto arm = makeArm(*job);
+    ASSERT_FALSE(arm.isOk());
+    EXPECT_EQ(arm.status().file(), __FILE__);
 }
 
 TEST(Job, CheckpointAndProgressKeys)

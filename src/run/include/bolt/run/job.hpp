@@ -87,6 +87,9 @@ Result<Job> parseJob(const std::string &text, const std::string &path);
 Result<std::shared_ptr<MapSpace>> makeSpace(const Job &job);
 /// Loads the job's arm (robot jobs only); errors name the model file or the job key.
 Result<LoadedArm> makeArm(const Job &job);
+/// An error of the job's arm spec (loadArm, modelHash) names no file: it is the job file's.
+/// Errors that name a file (inside a model file) are returned as they are.
+Status inJob(const Job &job, const Status &st);
 /// The job-file key of a SpannerParams member as its checks name it (validate, checkDimension):
 /// "deltaFraction" -> "algorithm.delta_fraction"; other names are returned as they are.
 std::string jobKeyOf(const std::string &parameter);
