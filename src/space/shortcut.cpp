@@ -13,7 +13,9 @@ namespace
 /// Attempts per round on a path of fewer states.
 constexpr std::size_t kMinAttempts = 8;
 
-Path greedy(const MotionCheck &motion, const Path &path)
+/// `segmentsChecked`: every motion path[i] -> path[i + 1] is known to pass `motion` (it did in
+/// this shortcutter, in this direction), so it is not checked again.
+Path greedy(const MotionCheck &motion, const Path &path, bool segmentsChecked = false)
 {
     if (path.size() < 3)
         return path;
@@ -24,7 +26,7 @@ Path greedy(const MotionCheck &motion, const Path &path)
         std::size_t j = path.size() - 1;
         while (j > i + 1 && !motion(path[i].data(), path[j].data()))
             --j;
-        if (j == i + 1 && !motion(path[i].data(), path[j].data()))
+        if (j == i + 1 && !segmentsChecked && !motion(path[i].data(), path[j].data()))
             return {};  // the input itself is broken here
         out.push_back(path[j]);
         i = j;
@@ -121,7 +123,10 @@ Path shortcutPath(const L1Metric &metric, const MotionCheck &motion, const Motio
         cut = true;
         arcLengths();  // only a cut changes them
     }
-    return cut ? greedy(known, p) : p;  // unchanged since the first greedy pass: nothing to drop
+    // Unchanged since the first greedy pass: nothing to drop. Else each segment of p passed a
+    // check here already, in path order (the first pass's jumps, the shortcuts, their pieces;
+    // `known` checks a subset of what `motion` does), so the second pass checks only jumps.
+    return cut ? greedy(known, p, true) : p;
 }
 
 Path shortcutPath(const CSpace &space, const Path &path, const ShortcutOptions &options)

@@ -153,3 +153,40 @@ TEST(Shortcut, OnlyAShortcutsOwnMotionIsCheckedInFullGivenValidStates)
     EXPECT_EQ(between, 0u);
     EXPECT_GT(full, 0u);
 }
+
+TEST(Shortcut, NoMotionIsCheckedAgainOnceItPassed)
+{
+    // The second greedy pass runs on a path whose every segment passed a check in this call (the
+    // first pass's jumps, the shortcuts and their pieces): it checks only jumps over states.
+    // Every (a, b) that passes is counted; none may pass twice. Same path as the plain call.
+    const Box box{0.5, 1.5, -1, 1.5};
+    const Path in{{0, 0}, {0, 1}, {0, 3}, {1, 3}, {2, 3}, {2, 0}};
+    std::vector<std::vector<double>> passed;
+    std::size_t again = 0;
+    const MotionCheck counting = [&](const double *a, const double *b)
+    {
+        const bool ok = box.motion(a, b);
+        const std::vector<double> key{a[0], a[1], b[0], b[1]};
+        if (ok)
+        {
+            again += static_cast<std::size_t>(std::count(passed.begin(), passed.end(), key));
+            passed.push_back(key);
+        }
+        return ok;
+    };
+    ShortcutOptions o;
+    o.rangeRatio = 1.0;
+    bool cut = false;
+    for (std::uint64_t seed = 1; seed <= 20; ++seed)
+    {
+        o.rounds = 3;
+        o.seed = seed;
+        passed.clear();
+        const Path p = shortcutPath(L1Metric(2), counting, in, o);
+        EXPECT_EQ(p, shortcutPath(L1Metric(2), box.check(), in, o)) << "seed " << seed;
+        expectValid(box, p);
+        cut = cut || pathLength(p) < 7.999;
+    }
+    EXPECT_TRUE(cut) << "no seed cut a corner: the second pass never ran";
+    EXPECT_EQ(again, 0u);
+}
