@@ -14,6 +14,7 @@ Files read (each optional; a missing one leaves its table out):
   sampling-NAME.json                              tools/bench_sampling.sh
   composite/NAME-composite-<T>min.verify.json,    tools/anytime_composite.sh (T per part)
     .compose.json, composite/PART-<T>min.build.json
+  query-ab-NAME.json                              tools/bench_verify_ab.sh
 """
 import glob
 import json
@@ -289,6 +290,26 @@ def report(d):
                      + table("robot | build time per part | build time in all | status (parts) | vertices (parts) | "
                              "edges (parts) | samples (parts) | " + VERIFY_HEAD.replace("| components", "| product components"),
                              rows))
+    ab = sorted(glob.glob(os.path.join(d, "query-ab-*.json")))
+    if ab:
+        rows = []
+        for f in ab:
+            x = load(f)
+            name = os.path.basename(f)[len("query-ab-"):-len(".json")]
+            mb, mn, r = x["median"]["base"], x["median"]["new"], x["base_over_new"]
+            for key, label in (("blocked_p50_ms", "Bolt p50 ms (blocked)"), ("blocked_p95_ms", "Bolt p95 ms (blocked)"),
+                               ("blocked_search_mean_ms", "search mean ms (blocked)"),
+                               ("blocked_simplify_mean_ms", "smoothing mean ms (blocked)"),
+                               ("random_p50_ms", "Bolt p50 ms (random)"),
+                               ("rrt_blocked_p50_ms", "RRTConnect p50 ms (blocked; same code: the control)")):
+                rows.append([name, label, f"{mb[key]:.3f}", f"{mn[key]:.3f}", f"{r[key]:.2f}x"])
+            rows.append([name, "blocked solved (of pairs)", f'{mb["blocked_solved"]:.0f} / {mb["blocked_queries"]:.0f}',
+                         f'{mn["blocked_solved"]:.0f} / {mn["blocked_queries"]:.0f}', ""])
+            rows.append([name, "smoothed / reference (blocked)", f'{mb["blocked_mean_smoothed_ratio"]:.4f}',
+                         f'{mn["blocked_mean_smoothed_ratio"]:.4f}', ""])
+        parts.append("#### Query time, two binaries on one roadmap (tools/bench_verify_ab.sh; medians over the runs "
+                     "of each binary, alternating)\n\n"
+                     + table("run | figure | base | new | base / new", rows))
     return "\n\n".join(parts)
 
 
