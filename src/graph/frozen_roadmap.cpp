@@ -420,8 +420,9 @@ TaskPath FrozenRoadmap::search(const std::vector<std::vector<double>> &waypoints
             if (v < baseVertices_)
             {
                 // Ask for what the relaxes below read of each neighbour (its search record, its
-                // checks, its state and landmark row) before the first of them: the loads of all
-                // neighbours overlap instead of one cache miss after another. Hints only.
+                // checks, its state, landmark row and CSR offset) before the first of them: the
+                // loads of all neighbours overlap instead of one cache miss after another. Hints
+                // only.
                 const std::size_t nodeBase = layer * n;
                 for (std::size_t k = offsets_[v]; k < offsets_[v + 1]; ++k)
                 {
