@@ -1,5 +1,6 @@
 #include "bolt/collision/arm_loader.hpp"
 
+#include <array>
 #include <fstream>
 #include <iterator>
 #include <utility>
@@ -19,6 +20,12 @@ bool hashFile(const std::string &path, Fnv1a &h)
     std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     h.updateString(bytes);
     return true;
+}
+
+/// The spec's files with the field suffix each comes from, in hash order.
+std::array<std::pair<const std::string *, const char *>, 3> specFiles(const ArmSpec &spec)
+{
+    return {{{&spec.urdf, ".urdf"}, {&spec.srdf, ".srdf"}, {&spec.scene, ".scene"}}};
 }
 }  // namespace
 
@@ -42,7 +49,7 @@ Result<LoadedArm> loadArm(const ArmSpec &spec)
         lo.planning.joints = spec.joints;
     // A file the job names that cannot be opened is the job's error (its field); what is wrong
     // inside a file that opens is that file's (its element).
-    for (const auto &[path, key] : {std::pair{&spec.urdf, ".urdf"}, {&spec.srdf, ".srdf"}, {&spec.scene, ".scene"}})
+    for (const auto &[path, key] : specFiles(spec))
         if (!path->empty() && !std::ifstream(*path))
             return Status::error("", f + key, "cannot open " + *path);
     Result<RobotModel> m = loadRobotModel(spec.urdf, lo);
@@ -130,7 +137,7 @@ std::vector<int> passiveLinks(const RobotModel &model)
 Result<std::string> modelHash(const ArmSpec &spec)
 {
     Fnv1a h;
-    for (const auto &[path, key] : {std::pair{&spec.urdf, ".urdf"}, {&spec.srdf, ".srdf"}, {&spec.scene, ".scene"}})
+    for (const auto &[path, key] : specFiles(spec))
         if (!path->empty() && !hashFile(*path, h))
             return Status::error("", spec.fieldPrefix + key, "cannot read " + *path);
     return h.hex();
