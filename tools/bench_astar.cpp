@@ -6,7 +6,9 @@
 // roadmap's Delta (L1), as the Bolt planner's candidates. `--evict-kb` streams through that many
 // KiB of memory before every search, as the other work of a planner does between two searches
 // (a query's collision checks, the other planner of a benchmark). Every variant must return the
-// same length for every query ("mismatches": must be 0).
+// same length for every query ("mismatches": must be 0). The first landmark count runs twice: in
+// FrozenRoadmap's spatial vertex layout (the default, as every other variant) and in the
+// roadmap's own order ("stored layout"), the same searches over the same ids.
 //
 //   bolt_bench_astar ROADMAP.h5... [--queries 3000] [--landmarks 8,16] [--per-search 2]
 //                    [--evict-kb 1024] [--json FILE]
@@ -93,15 +95,18 @@ int main(int argc, char **argv)
         variants.back().name = "L1";
         variants.back().graph = std::make_unique<FrozenRoadmap>(g);
         for (std::size_t count : landmarks)
-        {
-            Variant v;
-            v.name = "landmarks " + std::to_string(count);
-            v.graph = std::make_unique<FrozenRoadmap>(g);
-            const auto t0 = Clock::now();
-            v.graph->buildLandmarks(count, perSearch);
-            v.buildSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
-            variants.push_back(std::move(v));
-        }
+            for (const VertexOrder order : {VertexOrder::Spatial, VertexOrder::Stored})
+            {
+                if (order == VertexOrder::Stored && count != landmarks.front())
+                    continue;
+                Variant v;
+                v.name = "landmarks " + std::to_string(count) + (order == VertexOrder::Stored ? ", stored layout" : "");
+                const auto t0 = Clock::now();
+                v.graph = std::make_unique<FrozenRoadmap>(g, order);
+                v.graph->buildLandmarks(count, perSearch);
+                v.buildSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
+                variants.push_back(std::move(v));
+            }
         Rng rng(1, 0);
         std::size_t mismatches = 0;
         for (std::size_t q = 0; q < queries; ++q)

@@ -32,26 +32,86 @@ struct FrozenRoadmap::Scratch
     std::vector<char> layerAlt;
 };
 
+namespace
+{
+/// VertexOrder::Spatial: the vertices (ids) in the order of the leaves of a k-d split of their
+/// states. Each range splits at its median in its widest coordinate (ties by id, so the halves
+/// hold the same vertices whatever the sort's implementation), down to kLeaf vertices, each
+/// leaf in id order.
+std::vector<VertexId> spatialOrder(const std::vector<double> &states, std::size_t dim, std::size_t n)
+{
+    constexpr std::size_t kLeaf = 8;
+    std::vector<VertexId> order(n);
+    std::iota(order.begin(), order.end(), VertexId{0});
+    std::vector<double> lo(dim), hi(dim);
+    std::vector<std::pair<std::size_t, std::size_t>> ranges{{0, n}};
+    while (!ranges.empty())
+    {
+        const auto [a, b] = ranges.back();
+        ranges.pop_back();
+        const auto first = order.begin() + static_cast<std::ptrdiff_t>(a);
+        const auto last = order.begin() + static_cast<std::ptrdiff_t>(b);
+        std::fill(lo.begin(), lo.end(), std::numeric_limits<double>::infinity());
+        std::fill(hi.begin(), hi.end(), -std::numeric_limits<double>::infinity());
+        for (auto it = first; it != last; ++it)
+            for (std::size_t j = 0; j < dim; ++j)
+            {
+                const double x = states[*it * dim + j];
+                lo[j] = std::min(lo[j], x);
+                hi[j] = std::max(hi[j], x);
+            }
+        std::size_t axis = 0;
+        for (std::size_t j = 1; j < dim; ++j)
+            if (hi[j] - lo[j] > hi[axis] - lo[axis])
+                axis = j;
+        if (b - a <= kLeaf || !(hi[axis] > lo[axis]))
+        {
+            std::sort(first, last);
+            continue;
+        }
+        const std::size_t mid = a + (b - a) / 2;
+        std::nth_element(first, order.begin() + static_cast<std::ptrdiff_t>(mid), last,
+                         [&](VertexId u, VertexId v)
+                         {
+                             const double x = states[u * dim + axis], y = states[v * dim + axis];
+                             return x < y || (x == y && u < v);
+                         });
+        ranges.emplace_back(mid, b);
+        ranges.emplace_back(a, mid);
+    }
+    return order;
+}
+}  // namespace
+
 FrozenRoadmap::~FrozenRoadmap() = default;
 FrozenRoadmap::FrozenRoadmap(FrozenRoadmap &&) noexcept = default;
 FrozenRoadmap &FrozenRoadmap::operator=(FrozenRoadmap &&) noexcept = default;
 
-FrozenRoadmap::FrozenRoadmap(const Roadmap &g)
-    : dim_(g.dimension()),
-      metric_(g.metric()),
-      baseVertices_(g.numVertices()),
-      states_(g.states()),
-      scratch_(std::make_unique<Scratch>())
+FrozenRoadmap::FrozenRoadmap(const Roadmap &g, VertexOrder order)
+    : dim_(g.dimension()), metric_(g.metric()), baseVertices_(g.numVertices()), scratch_(std::make_unique<Scratch>())
 {
     const std::vector<Edge> edges = g.edges();
     baseEdges_ = edges.size();
     if (baseVertices_ >= std::numeric_limits<VertexId>::max() || baseEdges_ >= kNoEdge)
         throw std::invalid_argument("FrozenRoadmap: too many vertices or edges");
+    if (order == VertexOrder::Spatial && baseVertices_ > 1)
+    {
+        outer_ = spatialOrder(g.states(), dim_, baseVertices_);
+        inner_.resize(baseVertices_);
+        states_.resize(baseVertices_ * dim_);
+        for (VertexId i = 0; i < baseVertices_; ++i)
+        {
+            inner_[outer_[i]] = i;
+            std::copy_n(g.state(outer_[i]), dim_, states_.begin() + static_cast<std::ptrdiff_t>(i * dim_));
+        }
+    }
+    else
+        states_ = g.states();
     offsets_.assign(baseVertices_ + 1, 0);
     for (const Edge &e : edges)
     {
-        ++offsets_[e.u + 1];
-        ++offsets_[e.v + 1];
+        ++offsets_[in(e.u) + 1];
+        ++offsets_[in(e.v) + 1];
     }
     for (std::size_t v = 0; v < baseVertices_; ++v)
         offsets_[v + 1] += offsets_[v];
@@ -63,8 +123,9 @@ FrozenRoadmap::FrozenRoadmap(const Roadmap &g)
         edgeU_.push_back(e.u);
         edgeV_.push_back(e.v);
         edgeW_.push_back(e.weight);
-        slots_[fill[e.u]++] = {e.v, static_cast<EdgeId>(k), e.weight};
-        slots_[fill[e.v]++] = {e.u, static_cast<EdgeId>(k), e.weight};
+        const VertexId u = in(e.u), v = in(e.v);
+        slots_[fill[u]++] = {v, static_cast<EdgeId>(k), e.weight};
+        slots_[fill[v]++] = {u, static_cast<EdgeId>(k), e.weight};
     }
     checkE_.assign(baseEdges_, Check::Unknown);
     checkV_.assign(baseVertices_, Check::Unknown);
@@ -74,6 +135,15 @@ FrozenRoadmap::FrozenRoadmap(const Roadmap &g)
 double FrozenRoadmap::distance(const double *a, const double *b) const
 {
     return metric_.distance(a, b);
+}
+
+std::vector<VertexId> FrozenRoadmap::layout() const
+{
+    if (!outer_.empty())
+        return outer_;
+    std::vector<VertexId> ids(baseVertices_);
+    std::iota(ids.begin(), ids.end(), VertexId{0});
+    return ids;
 }
 
 VertexId FrozenRoadmap::addVertex(const double *q)
@@ -92,8 +162,8 @@ EdgeId FrozenRoadmap::addEdge(VertexId u, VertexId v)
     edgeV_.push_back(std::max(u, v));
     edgeW_.push_back(distance(state(u), state(v)));
     checkE_.push_back(Check::Unknown);
-    extra_[u].emplace_back(v, e);
-    extra_[v].emplace_back(u, e);
+    extra_[in(u)].emplace_back(in(v), e);
+    extra_[in(v)].emplace_back(in(u), e);
     return e;
 }
 
@@ -117,8 +187,8 @@ void FrozenRoadmap::truncate(std::size_t vertices, std::size_t edges)
     for (std::size_t e = edges; e < numEdges(); ++e)
         for (VertexId v : {edgeU_[e], edgeV_[e]})
             if (v < vertices)
-                while (!extra_[v].empty() && extra_[v].back().second >= edges)
-                    extra_[v].pop_back();  // overlay edges are appended in id order
+                for (auto &list = extra_[in(v)]; !list.empty() && list.back().second >= edges;)
+                    list.pop_back();  // overlay edges are appended in id order
     if (vertices < numVertices())
     {
         states_.resize(vertices * dim_);
@@ -176,11 +246,14 @@ void FrozenRoadmap::buildLandmarks(std::size_t count, std::size_t perSearch)
     count = std::min(count, baseVertices_);
     if (count == 0)
         return;
-    // Components of the stored graph, and their sizes.
+    // Components of the stored graph, and their sizes. Vectors here are by place; choices go by
+    // id (components numbered from the least id, ties to the least id), so the landmarks are
+    // the same whatever the layout.
     constexpr auto kNone = std::numeric_limits<std::size_t>::max();
     std::vector<std::size_t> component(baseVertices_, kNone), size;
-    for (VertexId r = 0; r < baseVertices_; ++r)
+    for (VertexId id = 0; id < baseVertices_; ++id)
     {
+        const VertexId r = in(id);
         if (component[r] != kNone)
             continue;
         const std::size_t c = size.size();
@@ -216,8 +289,8 @@ void FrozenRoadmap::buildLandmarks(std::size_t count, std::size_t perSearch)
     {
         const std::vector<double> d = baseDistancesFrom(v);
         VertexId best = v;
-        for (VertexId w = 0; w < baseVertices_; ++w)
-            if (std::isfinite(d[w]) && d[w] > d[best])
+        for (VertexId id = 0; id < baseVertices_; ++id)
+            if (const VertexId w = in(id); std::isfinite(d[w]) && d[w] > d[best])
                 best = w;
         return best;
     };
@@ -232,15 +305,15 @@ void FrozenRoadmap::buildLandmarks(std::size_t count, std::size_t perSearch)
         {
             // a periphery vertex of the largest component without a landmark
             VertexId first = 0;
-            while (component[first] != order[nextBig])
+            while (component[in(first)] != order[nextBig])
                 ++first;
-            next = farthestFrom(first);
+            next = farthestFrom(in(first));
         }
         else
         {
             double far = -1;
-            for (VertexId v = 0; v < baseVertices_; ++v)
-                if (std::isfinite(nearest[v]) && nearest[v] > far)
+            for (VertexId id = 0; id < baseVertices_; ++id)
+                if (const VertexId v = in(id); std::isfinite(nearest[v]) && nearest[v] > far)
                 {
                     far = nearest[v];
                     next = v;
@@ -249,7 +322,7 @@ void FrozenRoadmap::buildLandmarks(std::size_t count, std::size_t perSearch)
                 break;  // every vertex of the landmarks' components is a landmark already
         }
         hasLandmark[component[next]] = 1;
-        landmarkVertices_.push_back(next);
+        landmarkVertices_.push_back(out(next));
         rows.push_back(baseDistancesFrom(next));
         for (VertexId v = 0; v < baseVertices_; ++v)
             nearest[v] = std::min(nearest[v], rows.back()[v]);
@@ -280,7 +353,7 @@ TaskPath FrozenRoadmap::search(const std::vector<std::vector<double>> &waypoints
     for (std::size_t j = 0; j < links.size(); ++j)
         for (std::size_t k = 0; k < links[j].attachments.size(); ++k)
             if (links[j].attachments[k].check != Check::Invalid)
-                s.reverse.emplace_back(links[j].attachments[k].vertex, j, k);
+                s.reverse.emplace_back(in(links[j].attachments[k].vertex), j, k);
     std::sort(s.reverse.begin(), s.reverse.end());
 
     // Landmark bounds (see buildLandmarks): only while the graph is the stored one; overlay
@@ -303,7 +376,8 @@ TaskPath FrozenRoadmap::search(const std::vector<std::vector<double>> &waypoints
     auto &layerAlt = s.layerAlt;
     layerAlt.clear();
     auto rowOf = [&](VertexId v) { return landmarkDist_.data() + static_cast<std::size_t>(v) * L; };
-    auto usable = [&](const Attachment &a) { return a.check != Check::Invalid && checkV_[a.vertex] != Check::Invalid; };
+    auto usable = [&](const Attachment &a)
+    { return a.check != Check::Invalid && checkV_[in(a.vertex)] != Check::Invalid; };
     auto firstUsable = [&](const WaypointLinks &w) -> const Attachment *
     {
         const Attachment *best = nullptr;
@@ -316,14 +390,14 @@ TaskPath FrozenRoadmap::search(const std::vector<std::vector<double>> &waypoints
     {
         for (const Attachment &a : links[l + 1].attachments)
             if (usable(a))
-                targets.emplace_back(rowOf(a.vertex), a.length);
+                targets.emplace_back(rowOf(in(a.vertex)), a.length);
         layerTargets.push_back(targets.size());
         s.score.clear();
         const Attachment *from = firstUsable(links[l]), *to = firstUsable(links[l + 1]);
         for (std::size_t i = 0; i < L; ++i)
         {
             // |d(i, from) - d(i, to)|: inf ranks first (two components), NaN (neither reached) last
-            double score = from && to ? std::fabs(rowOf(from->vertex)[i] - rowOf(to->vertex)[i]) : 0;
+            double score = from && to ? std::fabs(rowOf(in(from->vertex))[i] - rowOf(in(to->vertex))[i]) : 0;
             if (std::isnan(score))
                 score = -1;
             s.score.emplace_back(-score, i);
@@ -342,7 +416,7 @@ TaskPath FrozenRoadmap::search(const std::vector<std::vector<double>> &waypoints
     }
 
     auto pointOf = [&](std::size_t local) -> const double *
-    { return local < N ? state(static_cast<VertexId>(local)) : waypoints[local - N].data(); };
+    { return local < N ? at(static_cast<VertexId>(local)) : waypoints[local - N].data(); };
     auto heuristic = [&](std::size_t layer, std::size_t local)
     {
         double h = distance(pointOf(local), waypoints[layer + 1].data());
@@ -397,69 +471,70 @@ TaskPath FrozenRoadmap::search(const std::vector<std::vector<double>> &waypoints
                     FrozenVia{e, link}, [&] { return heuristic(toLayer, toLocal); });
     };
     astar.start(static_cast<std::uint32_t>(startNode), heuristic(0, N));
-    const bool reached = astar.run(
-        static_cast<std::uint32_t>(goalNode), kInf,
-        [&](std::uint32_t u)
-        {
-            const std::size_t layer = u / n, local = u - layer * n;
-            const double du = astar.node(u).g;
-            if (local >= N)
-            {
-                // the start of this layer: waypoint `layer`
-                const std::size_t j = local - N;
-                const auto &att = links[j].attachments;
-                for (std::size_t k = 0; k < att.size(); ++k)
-                    if (usable(att[k]))
-                        relax(u, layer, att[k].vertex, du + att[k].length, kNoEdge, static_cast<long>((j << 32) | k));
-                if (links[j].next != Check::Invalid)
-                    relax(u, waypointLayer(j + 1), N + j + 1,
-                          du + distance(waypoints[j].data(), waypoints[j + 1].data()), kNoEdge, -2);
-                return;
-            }
-            const auto v = static_cast<VertexId>(local);
-            if (v < baseVertices_)
-            {
-                // Ask for what the relaxes below read of each neighbour (its search record, its
-                // checks, its state, landmark row and CSR offset) before the first of them: the
-                // loads of all neighbours overlap instead of one cache miss after another. Hints
-                // only.
-                const std::size_t nodeBase = layer * n;
-                for (std::size_t k = offsets_[v]; k < offsets_[v + 1]; ++k)
-                {
-                    const VertexId w = slots_[k].target;
-                    astar.prefetch(static_cast<std::uint32_t>(nodeBase + w));
-                    __builtin_prefetch(&checkE_[slots_[k].edge]);
-                    __builtin_prefetch(&checkV_[w]);
-                    __builtin_prefetch(state(w));
-                    __builtin_prefetch(&offsets_[w]);
-                    if (alt)
-                        __builtin_prefetch(rowOf(w));
-                }
-            }
-            forEachEdge(v,
-                        [&](VertexId w, EdgeId e, double weight)
-                        {
-                            if (checkE_[e] != Check::Invalid && checkV_[w] != Check::Invalid)
-                            {
-                                relax(u, layer, w, du + weight, e, -1);
-                                // The search often expands a neighbour next (ties go to the
-                                // deeper node): its adjacency, too, is asked for now.
-                                if (w < baseVertices_)
-                                    __builtin_prefetch(slots_.data() + offsets_[w]);
-                            }
-                        });
-            if (s.attached[v] != gen)
-                return;  // no waypoint attaches here: most vertices, and no search of `reverse`
-            auto it = std::lower_bound(s.reverse.begin(), s.reverse.end(),
-                                       std::make_tuple(v, std::size_t{0}, std::size_t{0}));
-            for (; it != s.reverse.end() && std::get<0>(*it) == v; ++it)
-            {
-                const auto [vv, j, k] = *it;
-                if (j == layer + 1)
-                    relax(u, waypointLayer(j), N + j, du + links[j].attachments[k].length, kNoEdge,
-                          static_cast<long>((j << 32) | k));
-            }
-        });
+    const bool reached =
+        astar.run(static_cast<std::uint32_t>(goalNode), kInf,
+                  [&](std::uint32_t u)
+                  {
+                      const std::size_t layer = u / n, local = u - layer * n;
+                      const double du = astar.node(u).g;
+                      if (local >= N)
+                      {
+                          // the start of this layer: waypoint `layer`
+                          const std::size_t j = local - N;
+                          const auto &att = links[j].attachments;
+                          for (std::size_t k = 0; k < att.size(); ++k)
+                              if (usable(att[k]))
+                                  relax(u, layer, in(att[k].vertex), du + att[k].length, kNoEdge,
+                                        static_cast<long>((j << 32) | k));
+                          if (links[j].next != Check::Invalid)
+                              relax(u, waypointLayer(j + 1), N + j + 1,
+                                    du + distance(waypoints[j].data(), waypoints[j + 1].data()), kNoEdge, -2);
+                          return;
+                      }
+                      const auto v = static_cast<VertexId>(local);
+                      if (v < baseVertices_)
+                      {
+                          // Ask for what the relaxes below read of each neighbour (its search record, its
+                          // checks, its state, landmark row and CSR offset) before the first of them: the
+                          // loads of all neighbours overlap instead of one cache miss after another. Hints
+                          // only.
+                          const std::size_t nodeBase = layer * n;
+                          for (std::size_t k = offsets_[v]; k < offsets_[v + 1]; ++k)
+                          {
+                              const VertexId w = slots_[k].target;
+                              astar.prefetch(static_cast<std::uint32_t>(nodeBase + w));
+                              __builtin_prefetch(&checkE_[slots_[k].edge]);
+                              __builtin_prefetch(&checkV_[w]);
+                              __builtin_prefetch(at(w));
+                              __builtin_prefetch(&offsets_[w]);
+                              if (alt)
+                                  __builtin_prefetch(rowOf(w));
+                          }
+                      }
+                      forEachEdgeAt(v,
+                                    [&](VertexId w, EdgeId e, double weight)
+                                    {
+                                        if (checkE_[e] != Check::Invalid && checkV_[w] != Check::Invalid)
+                                        {
+                                            relax(u, layer, w, du + weight, e, -1);
+                                            // The search often expands a neighbour next (ties go to the
+                                            // deeper node): its adjacency, too, is asked for now.
+                                            if (w < baseVertices_)
+                                                __builtin_prefetch(slots_.data() + offsets_[w]);
+                                        }
+                                    });
+                      if (s.attached[v] != gen)
+                          return;  // no waypoint attaches here: most vertices, and no search of `reverse`
+                      auto it = std::lower_bound(s.reverse.begin(), s.reverse.end(),
+                                                 std::make_tuple(v, std::size_t{0}, std::size_t{0}));
+                      for (; it != s.reverse.end() && std::get<0>(*it) == v; ++it)
+                      {
+                          const auto [vv, j, k] = *it;
+                          if (j == layer + 1)
+                              relax(u, waypointLayer(j), N + j, du + links[j].attachments[k].length, kNoEdge,
+                                    static_cast<long>((j << 32) | k));
+                      }
+                  });
     result.expanded = astar.expanded();
     if (!reached)
         return result;
@@ -472,7 +547,7 @@ TaskPath FrozenRoadmap::search(const std::vector<std::vector<double>> &waypoints
                           st.layer = x / n;
                           const std::size_t local = x % n;
                           st.isWaypoint = local >= N;
-                          st.index = st.isWaypoint ? local - N : local;
+                          st.index = st.isWaypoint ? local - N : out(static_cast<VertexId>(local));
                           const FrozenVia &via = astar.node(x);
                           st.edge = via.edge;
                           st.direct = via.link == -2;

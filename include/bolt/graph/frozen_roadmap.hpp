@@ -17,6 +17,13 @@
 // and the check state of the straight motion to the next waypoint. Like edges, attachments are
 // used unless Invalid, so they too can be validated lazily.
 //
+// Vertex ids are the stored roadmap's, in and out (overlay vertices follow them). Inside, the
+// stored vertices may be laid out in another order (VertexOrder::Spatial): a search is bound by
+// memory latency, one neighbour's record, checks, state, adjacency and landmark row after
+// another, and a layout that keeps vertices near in the joint space near in memory lets those
+// loads share cache lines and pages. Searches give the same lengths in either layout; among
+// paths of exactly equal length they may pick another.
+//
 // Not thread-safe: the search keeps its buffers in the object.
 #include <cstddef>
 #include <cstdint>
@@ -80,10 +87,19 @@ struct TaskPath
     std::size_t expanded = 0;         ///< search nodes expanded (closed), found or not
 };
 
+/// How FrozenRoadmap lays out the stored vertices in memory (ids are the roadmap's either way).
+enum class VertexOrder
+{
+    Stored,  ///< the roadmap's order
+    /// Leaves of a k-d split of the states (median of the widest coordinate, ties by id, down to
+    /// a few vertices), left to right: vertices near in the joint space are near in memory.
+    Spatial
+};
+
 class FrozenRoadmap
 {
 public:
-    explicit FrozenRoadmap(const Roadmap &g);
+    explicit FrozenRoadmap(const Roadmap &g, VertexOrder order = VertexOrder::Spatial);
     ~FrozenRoadmap();
     FrozenRoadmap(FrozenRoadmap &&) noexcept;
     FrozenRoadmap &operator=(FrozenRoadmap &&) noexcept;
@@ -93,8 +109,10 @@ public:
     std::size_t numBaseVertices() const { return baseVertices_; }
     std::size_t numEdges() const { return edgeU_.size(); }
     std::size_t numBaseEdges() const { return baseEdges_; }
-    const double *state(VertexId v) const { return states_.data() + static_cast<std::size_t>(v) * dim_; }
+    const double *state(VertexId v) const { return at(in(v)); }
     double distance(const double *a, const double *b) const;
+    /// The stored vertices' ids in the order they are laid out in memory (see VertexOrder).
+    std::vector<VertexId> layout() const;
     /// The roadmap's metric (circle columns of continuous joints included).
     const L1Metric &metric() const { return metric_; }
 
@@ -112,8 +130,8 @@ public:
     double edgeWeight(EdgeId e) const { return edgeW_[e]; }
     Check edgeCheck(EdgeId e) const { return checkE_[e]; }
     void setEdgeCheck(EdgeId e, Check c) { checkE_[e] = c; }
-    Check vertexCheck(VertexId v) const { return checkV_[v]; }
-    void setVertexCheck(VertexId v, Check c) { checkV_[v] = c; }
+    Check vertexCheck(VertexId v) const { return checkV_[in(v)]; }
+    void setVertexCheck(VertexId v, Check c) { checkV_[in(v)] = c; }
 
     /// Calls f(neighbour, edge id) or f(neighbour, edge id, L1 length) for every edge of v
     /// (stored, then overlay), whatever its check.
@@ -127,12 +145,7 @@ public:
             else
                 f(w, e);
         };
-        if (v < baseVertices_)
-            for (std::size_t k = offsets_[v]; k < offsets_[v + 1]; ++k)
-                call(slots_[k].target, slots_[k].edge, slots_[k].weight);
-        if (edgeU_.size() != baseEdges_)  // an overlay: not the per-vertex list's cache line otherwise
-            for (const auto &[w, e] : extra_[v])
-                call(w, e, edgeW_[e]);
+        forEachEdgeAt(in(v), [&](VertexId w, EdgeId e, double weight) { call(out(w), e, weight); });
     }
 
     /// Landmark lower bounds for A* (ALT: Goldberg & Harrelson, "Computing the shortest path: A*
@@ -160,6 +173,25 @@ private:
     std::size_t dim_;
     L1Metric metric_;
     std::size_t baseVertices_, baseEdges_;
+    /// The layout: inner_[id] is a stored vertex's place, outer_[place] its id (both empty for
+    /// VertexOrder::Stored). Overlay vertices are at their id. Everything below that is per
+    /// vertex (states, checks, CSR rows and targets, overlay lists, landmark rows) is by place;
+    /// edgeU_ and edgeV_ hold ids.
+    std::vector<VertexId> inner_, outer_;
+    VertexId in(VertexId v) const { return v < inner_.size() ? inner_[v] : v; }
+    VertexId out(VertexId i) const { return i < outer_.size() ? outer_[i] : i; }
+    const double *at(VertexId i) const { return states_.data() + static_cast<std::size_t>(i) * dim_; }
+    /// forEachEdge by place: f(neighbour's place, edge id, L1 length).
+    template <typename F>
+    void forEachEdgeAt(VertexId i, F &&f) const
+    {
+        if (i < baseVertices_)
+            for (std::size_t k = offsets_[i]; k < offsets_[i + 1]; ++k)
+                f(slots_[k].target, slots_[k].edge, slots_[k].weight);
+        if (edgeU_.size() != baseEdges_)  // an overlay: not the per-vertex list's cache line otherwise
+            for (const auto &[w, e] : extra_[i])
+                f(w, e, edgeW_[e]);
+    }
     std::vector<double> states_;
     std::vector<std::size_t> offsets_;
     /// One CSR entry: a search reads the neighbour, the edge and its length from one place.
@@ -178,7 +210,7 @@ private:
     std::vector<double> landmarkDist_;  ///< [vertex][landmark], stored graph; inf: not reached
     std::vector<VertexId> landmarkVertices_;
 
-    /// Dijkstra over the stored graph (every edge, whatever its check).
+    /// Dijkstra over the stored graph (every edge, whatever its check); by place.
     std::vector<double> baseDistancesFrom(VertexId source) const;
 
     /// The search's buffers (the A* engine's node records, see the .cpp), kept between searches.

@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <queue>
+#include <tuple>
+#include <utility>
 
 #include "bolt/graph/frozen_roadmap.hpp"
 #include "bolt/graph/roadmap.hpp"
@@ -317,4 +319,132 @@ TEST(FrozenRoadmap, EqualLengthPathsAreNotAllExpanded)
     ASSERT_TRUE(r.found);
     EXPECT_NEAR(r.length, 2.0 * (kSide - 1), 1e-9);
     EXPECT_EQ(r.vertices.size(), static_cast<std::size_t>(2 * kSide - 1));
+}
+
+namespace
+{
+/// A path's steps name ids: each graph-to-graph step's edge joins the two ids, each step from a
+/// waypoint to a vertex (or back) is that waypoint's attachment of the vertex, and the lengths
+/// add up to the path's.
+void expectPathOfIds(const FrozenRoadmap &f, const std::vector<std::vector<double>> &wps,
+                     const std::vector<WaypointLinks> &links, const TaskPath &p)
+{
+    double length = 0;
+    for (std::size_t k = 1; k < p.steps.size(); ++k)
+    {
+        const TaskPathStep &a = p.steps[k - 1], &b = p.steps[k];
+        if (!a.isWaypoint && !b.isWaypoint)
+        {
+            ASSERT_NE(b.edge, kNoEdge);
+            auto ends = std::make_pair(f.edgeSource(b.edge), f.edgeTarget(b.edge));
+            auto ids = std::make_pair(static_cast<VertexId>(a.index), static_cast<VertexId>(b.index));
+            if (ids.first > ids.second)
+                std::swap(ids.first, ids.second);
+            EXPECT_EQ(ends, ids);  // edgeSource < edgeTarget
+            length += f.edgeWeight(b.edge);
+        }
+        else if (b.direct)
+            length += l1(wps[a.index].data(), wps[b.index].data());
+        else
+        {
+            ASSERT_GE(b.linkWaypoint, 0);
+            const Attachment &att = links[static_cast<std::size_t>(b.linkWaypoint)].attachments[b.linkIndex];
+            EXPECT_EQ(att.vertex, a.isWaypoint ? b.index : a.index);
+            length += att.length;
+        }
+    }
+    EXPECT_NEAR(length, p.length, 1e-9 * (1 + p.length));
+}
+}  // namespace
+
+TEST(FrozenRoadmap, SpatialLayoutKeepsIdsLengthsAndLandmarks)
+{
+    // The same roadmap laid out in its own order and spatially: every id has the same state and
+    // the same edges in the same order, the landmarks are the same vertices, and under the same
+    // invalidation, overlay and truncation every search finds the same length along a path
+    // whose steps name ids. The spatial layout is a permutation that puts neighbours in memory
+    // nearer in space than the roadmap's order (the blobs' points are in random order).
+    const Roadmap g = randomGraph(5, 3, 150, 2.6);
+    FrozenRoadmap stored(g, VertexOrder::Stored), spatial(g);
+    const std::vector<VertexId> order = spatial.layout();
+    ASSERT_EQ(order.size(), g.numVertices());
+    std::vector<VertexId> sorted = order;
+    std::sort(sorted.begin(), sorted.end());
+    EXPECT_EQ(sorted, stored.layout());  // a permutation
+    double spatialSteps = 0, storedSteps = 0;
+    for (std::size_t i = 1; i < order.size(); ++i)
+    {
+        spatialSteps += l1(g.state(order[i - 1]), g.state(order[i]));
+        storedSteps += l1(g.state(static_cast<VertexId>(i - 1)), g.state(static_cast<VertexId>(i)));
+    }
+    EXPECT_LT(spatialSteps * 1.5, storedSteps);  // 2.1x shorter here; a random order: about 1x
+    for (VertexId v = 0; v < g.numVertices(); ++v)
+    {
+        ASSERT_TRUE(std::equal(g.state(v), g.state(v) + kDim, spatial.state(v))) << "vertex " << v;
+        std::vector<std::tuple<VertexId, EdgeId, double>> a, b;
+        stored.forEachEdge(v, [&](VertexId w, EdgeId e, double x) { a.emplace_back(w, e, x); });
+        spatial.forEachEdge(v, [&](VertexId w, EdgeId e, double x) { b.emplace_back(w, e, x); });
+        ASSERT_EQ(a, b) << "vertex " << v;
+    }
+    stored.buildLandmarks(6);
+    spatial.buildLandmarks(6);
+    EXPECT_EQ(stored.landmarkVertices(), spatial.landmarkVertices());
+
+    Rng rng(5, 4);
+    invalidateSome({&stored, &spatial}, rng);
+    auto compare = [&](const char *stage)
+    {
+        SCOPED_TRACE(stage);
+        std::size_t found = 0;
+        for (int q = 0; q < 100; ++q)
+        {
+            const std::size_t K = 1 + rng.below(3);
+            std::vector<std::vector<double>> wps;
+            std::vector<WaypointLinks> links;
+            for (std::size_t j = 0; j <= K; ++j)
+            {
+                wps.push_back(randomPoint(rng, 3));
+                links.push_back(attachmentsOf(stored, wps.back(), 2.5, rng));
+            }
+            const TaskPath a = stored.search(wps, links), b = spatial.search(wps, links);
+            ASSERT_EQ(a.found, b.found) << "query " << q;
+            if (!a.found)
+                continue;
+            ++found;
+            EXPECT_NEAR(a.length, b.length, 1e-9 * (1 + a.length)) << "query " << q;
+            expectPathOfIds(stored, wps, links, a);
+            expectPathOfIds(spatial, wps, links, b);
+        }
+        EXPECT_GE(found, 10u);
+    };
+    compare("stored graph");
+    std::size_t keepVertices = 0, keepEdges = 0;
+    for (int k = 0; k < 10; ++k)
+    {
+        if (k == 4)
+            std::tie(keepVertices, keepEdges) = std::make_pair(stored.numVertices(), stored.numEdges());
+        const std::vector<double> q = randomPoint(rng, 3);
+        const auto u = static_cast<VertexId>(rng.below(g.numVertices()));
+        const auto w = static_cast<VertexId>(rng.below(g.numVertices()));
+        for (FrozenRoadmap *f : {&stored, &spatial})
+        {
+            const VertexId x = f->addVertex(q.data());
+            f->addEdge(x, u);
+            if (w != u)
+                f->addEdge(w, x);
+        }
+    }
+    ASSERT_EQ(stored.numEdges(), spatial.numEdges());
+    for (EdgeId e = 0; e < stored.numEdges(); ++e)
+        ASSERT_EQ(std::make_pair(stored.edgeSource(e), stored.edgeTarget(e)),
+                  std::make_pair(spatial.edgeSource(e), spatial.edgeTarget(e)));
+    compare("with an overlay");
+    for (FrozenRoadmap *f : {&stored, &spatial})
+    {
+        f->addEdge(static_cast<VertexId>(keepVertices - 1), 0);  // a later edge of a kept vertex
+        f->truncate(keepVertices, keepEdges);
+        EXPECT_EQ(f->numVertices(), keepVertices);
+        EXPECT_EQ(f->numEdges(), keepEdges);
+    }
+    compare("truncated");
 }
