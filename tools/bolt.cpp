@@ -128,6 +128,10 @@ int main(int argc, char **argv)
                                 "Robot jobs: states of the coverage estimate (verify.coverage_samples)");
     v->add_option("--time-limit", verify.timeLimit, "Robot jobs: seconds per query and per reference run (2)");
     v->add_option("--scene", verify.scene, "Robot jobs: scene file replacing space.robot.scene");
+    double vweight = 1;
+    auto *vwOpt = v->add_option("--search-weight", vweight,
+                                "Robot jobs: the planner's A* heuristic weight, >= 1 (1: shortest roadmap paths; w: "
+                                "within w times, the stretch bound w times too)");
     v->callback(
         [&]
         {
@@ -137,6 +141,8 @@ int main(int argc, char **argv)
                 verify.seed = vseed;
             if (*vbOpt)
                 verify.blocked = vblocked;
+            if (*vwOpt)
+                verify.searchWeight = vweight;
             if (*vrOpt)
                 verify.referenceRuns = vruns;
             if (*vcOpt)

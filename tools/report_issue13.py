@@ -15,6 +15,7 @@ Files read (each optional; a missing one leaves its table out):
   composite/NAME-composite-<T>min.verify.json,    tools/anytime_composite.sh (T per part)
     .compose.json, composite/PART-<T>min.build.json
   query-ab-NAME.json                              tools/bench_verify_ab.sh
+  search-weight-NAME.json                         tools/bench_search_weight.sh
 """
 import glob
 import json
@@ -310,6 +311,27 @@ def report(d):
         parts.append("#### Query time, two binaries on one roadmap (tools/bench_verify_ab.sh; medians over the runs "
                      "of each binary, alternating)\n\n"
                      + table("run | figure | base | new | base / new", rows))
+    sw = sorted(glob.glob(os.path.join(d, "search-weight-*.json")))
+    if sw:
+        rows = []
+        for f in sw:
+            x = load(f)
+            name = os.path.basename(f)[len("search-weight-"):-len(".json")]
+            for w, m in sorted(x["median"].items(), key=lambda kv: float(kv[0])):
+                rows.append([name, f"{float(w):g}", f'{m["blocked_p50_ms"]:.3f}', f'{m["blocked_p95_ms"]:.3f}',
+                             f'{m["blocked_search_mean_ms"]:.3f}', f'{m["blocked_simplify_mean_ms"]:.3f}',
+                             f'{m["rrt_blocked_p50_ms"]:.3f}', f'{m["random_p50_ms"]:.3f}',
+                             f'{m["random_solved"]:.0f} / {m["random_queries"]:.0f}',
+                             f'{m["blocked_solved"]:.0f} / {m["blocked_queries"]:.0f}',
+                             f'{m["blocked_mean_raw_ratio"]:.3f} / {m["blocked_worst_raw_ratio"]:.3f}',
+                             f'{m["blocked_mean_smoothed_ratio"]:.4f}', f'{m["random_mean_smoothed_ratio"]:.4f}',
+                             f'{m["blocked_within_bound"]:.0f}/{m["blocked_solved_with_reference"]:.0f}',
+                             f'{m["recheck_failed"]:.0f}'])
+        parts.append("#### Search weight (tools/bench_search_weight.sh; medians over the runs of each weight)\n\n"
+                     + table("roadmap | weight | Bolt p50 ms (blocked) | p95 ms | search mean ms | smoothing mean ms | "
+                             "RRTConnect p50 ms (blocked) | Bolt p50 ms (random) | solved (random) | solved (blocked) | "
+                             "raw / ref mean / worst (blocked) | smoothed / ref (blocked) | smoothed / ref (random) | "
+                             "within w x bound (blocked) | re-check failures", rows))
     return "\n\n".join(parts)
 
 

@@ -96,6 +96,7 @@ ArmVerifyReport verifyQueries(const QueryEngine &engine, const CSpace &space, co
     rep.delta = delta;
     rep.stretch = stretch;
     rep.additive = 4 * delta;
+    rep.searchWeight = o.planner.searchWeight;
     const std::size_t d = space.dimension();
 
     // The query set: independent of the roadmap (streams of the seed only).
@@ -183,8 +184,10 @@ ArmVerifyReport verifyQueries(const QueryEngine &engine, const CSpace &space, co
         if (r.blocked)
             inBlocked.push_back(&r);
     }
-    summarize(rep.random, inRandom, stretch, rep.additive);
-    summarize(rep.blocked, inBlocked, stretch, rep.additive);
+    // A weighted search returns a roadmap path within w times the roadmap's shortest.
+    const double w = rep.searchWeight;
+    summarize(rep.random, inRandom, w * stretch, w * rep.additive);
+    summarize(rep.blocked, inBlocked, w * stretch, w * rep.additive);
 
     // Coverage: random valid states that see the roadmap (a vertex within Delta).
     std::size_t seen = 0;

@@ -335,11 +335,13 @@ void FrozenRoadmap::buildLandmarks(std::size_t count, std::size_t perSearch)
 }
 
 TaskPath FrozenRoadmap::search(const std::vector<std::vector<double>> &waypoints,
-                               const std::vector<WaypointLinks> &links)
+                               const std::vector<WaypointLinks> &links, double weight)
 {
     TaskPath result;
     if (waypoints.size() < 2 || links.size() != waypoints.size())
         throw std::invalid_argument("FrozenRoadmap::search: needs >= 2 waypoints, one link list each");
+    if (!(weight >= 1) || !std::isfinite(weight))
+        throw std::invalid_argument("FrozenRoadmap::search: the heuristic's weight must be a finite number >= 1");
     const std::size_t K = waypoints.size() - 1;  // layers
     const std::size_t N = numVertices();
     const std::size_t n = N + waypoints.size();  // nodes per layer
@@ -441,7 +443,7 @@ TaskPath FrozenRoadmap::search(const std::vector<std::vector<double>> &waypoints
             }
             h = std::max(h, best);
         }
-        return h + chain[layer + 1];
+        return weight * (h + chain[layer + 1]);  // inf stays inf: out of reach
     };
     // The node of waypoint j entered from layer j - 1: the start of layer j, or the goal.
     auto waypointLayer = [&](std::size_t j) { return j < K ? j : K - 1; };

@@ -43,6 +43,8 @@ Status BoltPlannerOptions::validate() const
         return Status::error("", "repair_radius", "must be positive");
     if (repairConnections == 0)
         return Status::error("", "repair_connections", "must be positive");
+    if (!(searchWeight >= 1) || !std::isfinite(searchWeight))
+        return Status::error("", "search_weight", "must be a finite number >= 1");
     return Status::ok();
 }
 
@@ -92,6 +94,15 @@ BoltPlanner::BoltPlanner(const ob::SpaceInformationPtr &si, const BoltPlannerOpt
                 impl_->core->buildLandmarks(v);
         },
         [this] { return static_cast<unsigned>(options_.landmarks); });
+    params_.declareParam<double>(
+        "search_weight",
+        [this](double v)
+        {
+            if (!(v >= 1) || !std::isfinite(v))
+                throw std::invalid_argument("BoltPlanner: search_weight must be a finite number >= 1");
+            options_.searchWeight = v;
+        },
+        [this] { return options_.searchWeight; });
     params_.declareParam<bool>(
         "trust_roadmap", [this](bool v) { options_.trustRoadmap = v; }, [this] { return options_.trustRoadmap; });
     params_.declareParam<bool>(
@@ -255,7 +266,7 @@ ob::PlannerStatus BoltPlanner::solve(const ob::PlannerTerminationCondition &ptc)
         {
             if (ptc)
                 return finish(ob::PlannerStatus::TIMEOUT, "time limit reached");
-            path = core.search(q, stats_);
+            path = core.search(q, stats_, options_.searchWeight);
             if (path.found)
             {
                 if (core.validate(path, q, options_.checkAround, stats_))

@@ -213,10 +213,10 @@ void PlannerCore::connect(PlannerQuery &q, double radius, std::size_t k, BoltQue
     stats.connectSeconds += since(tc);
 }
 
-TaskPath PlannerCore::search(PlannerQuery &q, BoltQueryStats &stats)
+TaskPath PlannerCore::search(PlannerQuery &q, BoltQueryStats &stats, double weight)
 {
     const auto ts = Clock::now();
-    TaskPath path = frozen_->search(q.waypoints, q.links);
+    TaskPath path = frozen_->search(q.waypoints, q.links, weight);
     ++stats.searches;
     stats.expanded += path.expanded;
     stats.searchSeconds += since(ts);

@@ -590,7 +590,8 @@ int runVerify(const VerifyCommand &c, std::ostream &out, std::ostream &err)
     for (const auto &[given, flag] : {std::pair{c.blocked.has_value(), "--blocked"},
                                       {c.referenceRuns.has_value(), "--reference-runs"},
                                       {c.coverageSamples.has_value(), "--coverage-samples"},
-                                      {!c.scene.empty(), "--scene"}})
+                                      {!c.scene.empty(), "--scene"},
+                                      {c.searchWeight.has_value(), "--search-weight"}})
         if (given)
             return bad(err, Status::error(c.job, flag, "works on robot jobs only (space.robot)"));
     auto l = loadWithJob(c.file, c.job);

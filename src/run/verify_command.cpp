@@ -1,5 +1,6 @@
 // `bolt verify` on robot jobs (issue 13): the arm verification of eval/arm_verify.hpp on a
 // stored roadmap, in the job's scene or --scene, printed as a table or JSON.
+#include <cmath>
 #include <iomanip>
 #include <ostream>
 #include <sstream>
@@ -63,6 +64,7 @@ nlohmann::json verifyReportJson(const ArmVerifyReport &r, const VerifyCommand &c
             {"delta", r.delta},
             {"stretch", r.stretch},
             {"additive", r.additive},
+            {"search_weight", r.searchWeight},
             {"roadmap_trusted", trusted},
             {"reference", "straight motion (unblocked) or best of " + std::to_string(referenceRuns) +
                               " RRTConnect + PathSimplifier runs (blocked)"},
@@ -85,7 +87,10 @@ void printVerifyText(const ArmVerifyReport &r, const std::string &file, std::ost
     out << "  coverage estimate " << 100.0 * r.coverage << " % of " << r.coverageSamples
         << " valid states see a vertex within Delta " << r.delta << "\n";
     out << "  queries: " << r.random.queries << " random, " << r.blocked.queries << " blocked (" << r.pairsDrawn
-        << " pairs drawn); stretch bound t " << r.stretch << " x reference + " << r.additive << "\n";
+        << " pairs drawn); stretch bound t " << r.stretch << " x reference + " << r.additive;
+    if (r.searchWeight != 1)
+        out << ", times the search weight " << r.searchWeight;
+    out << "\n";
     out << "  set      queries  solved   success  of-solvable  recheck-fail  within-bound  raw/ref  smoothed/ref  "
            "bolt p50/p95 ms     rrt p50/p95 ms\n";
     auto row = [&](const char *name, const ArmVerifyGroup &g)
@@ -114,6 +119,8 @@ int runArmVerify(const VerifyCommand &c, const Job &job, std::ostream &out, std:
         return badInput(err, Status::error(c.job, "verify.queries", "must be at least 1"));
     if (!(c.timeLimit > 0))
         return badInput(err, Status::error("", "--time-limit", "must be a positive number of seconds"));
+    if (c.searchWeight && (!(*c.searchWeight >= 1) || !std::isfinite(*c.searchWeight)))
+        return badInput(err, Status::error("", "--search-weight", "must be a finite number >= 1"));
     ArmVerifyOptions o;
     o.queries = c.queries.value_or(job.verify.queries);
     o.seed = c.seed.value_or(job.verify.seed);
@@ -122,8 +129,14 @@ int runArmVerify(const VerifyCommand &c, const Job &job, std::ostream &out, std:
     o.coverageSamples = c.coverageSamples.value_or(job.verify.coverageSamples);
     o.querySeconds = c.timeLimit;
     o.referenceSeconds = c.timeLimit;
+    o.planner.searchWeight = c.searchWeight.value_or(1.0);
     if (isCompositeRoadmapFile(c.file))
+    {
+        if (c.searchWeight)
+            return badInput(err, Status::error(c.file, "--search-weight",
+                                               "works on single roadmaps only (the composite searches its own way)"));
         return runCompositeVerify(c, job, o, out, err);
+    }
     auto rf = readRoadmapFile(c.file);
     if (!rf)
         return badInput(err, rf.status());

@@ -51,6 +51,17 @@ key = lambda v: (v["pairs_drawn"], v["blocked"]["queries"], v["coverage"], v["ra
 assert key(a) == key(b), (key(a), key(b))
 assert (a["pairs_drawn"], a["coverage"]) != (c["pairs_drawn"], c["coverage"]), (key(a), key(c))
 PY
+# A weighted search (--search-weight): the same query set, the bound w times the stretch bound.
+"$BOLT" verify "$TMP/a.h5" "$JOB" --queries 60 --blocked 12 --reference-runs 2 --coverage-samples 200 --json \
+    --search-weight 2 >"$TMP/vw.json" 2>"$TMP/err" && ok || bad "verify --search-weight: $(cat "$TMP/err")"
+python3 - "$TMP/v.json" "$TMP/vw.json" <<'PY' && ok || bad "search weight figures"
+import json, sys
+a, w = (json.load(open(f)) for f in sys.argv[1:])
+assert a["search_weight"] == 1 and w["search_weight"] == 2, (a["search_weight"], w["search_weight"])
+assert (a["pairs_drawn"], a["blocked"]["queries"]) == (w["pairs_drawn"], w["blocked"]["queries"])
+for g in (w["random"], w["blocked"]):
+    assert g["recheck_failed"] == 0 and g["within_bound"] <= g["solved"], g
+PY
 # Text output: one row per set.
 "$BOLT" verify "$TMP/a.h5" "$JOB" --queries 20 --blocked 2 --coverage-samples 50 >"$TMP/v.txt" 2>"$TMP/err" &&
     grep -q '^  random ' "$TMP/v.txt" && grep -q '^  blocked ' "$TMP/v.txt" && grep -q 'coverage estimate' "$TMP/v.txt" &&
@@ -75,6 +86,7 @@ expect_refused "not a roadmap" "junk.h5" "$BOLT" verify "$TMP/junk.h5" "$JOB" --
 expect_refused "zero queries" "--queries" "$BOLT" verify "$TMP/a.h5" "$JOB" --queries 0
 expect_refused "zero reference runs" "--reference-runs" "$BOLT" verify "$TMP/a.h5" "$JOB" --reference-runs 0
 expect_refused "bad time limit" "--time-limit" "$BOLT" verify "$TMP/a.h5" "$JOB" --time-limit 0
+expect_refused "search weight below 1" "--search-weight" "$BOLT" verify "$TMP/a.h5" "$JOB" --search-weight 0.5
 expect_refused "missing scene" "--scene" "$BOLT" verify "$TMP/a.h5" "$JOB" --scene "$TMP/none.xml"
 printf '<scene><box name="b"/></scene>\n' >"$TMP/badscene.xml"
 expect_refused "malformed scene" "badscene.xml" "$BOLT" verify "$TMP/a.h5" "$JOB" --scene "$TMP/badscene.xml"

@@ -167,7 +167,12 @@ public:
     /// `waypoints` holds K + 1 >= 2 states, `links` one entry per waypoint (the last one's
     /// `next` is ignored). Attachments, `next` motions, edges and vertices that are Invalid are
     /// not used.
-    TaskPath search(const std::vector<std::vector<double>> &waypoints, const std::vector<WaypointLinks> &links);
+    /// `weight` >= 1 inflates the heuristic (weighted A*, Pohl 1970), and nodes are not reopened:
+    /// the path found is at most `weight` times the shortest (Likhachev, Gordon & Thrun, "ARA*:
+    /// Anytime A* with provable bounds on sub-optimality", NIPS 2003: the bound holds without
+    /// re-expansions for a consistent heuristic), for far fewer expansions. 1: the shortest.
+    TaskPath search(const std::vector<std::vector<double>> &waypoints, const std::vector<WaypointLinks> &links,
+                    double weight = 1.0);
 
 private:
     std::size_t dim_;

@@ -57,6 +57,11 @@ struct BoltPlannerOptions
     /// search mean 28.2 -> 2.4 ms, tools/bench_astar, docs/BENCHMARKS.md). Not
     /// used while repair samples are kept (until clear()). 0: L1 only. Default 8.
     std::size_t landmarks = 8;
+    /// The A* heuristic's weight (FrozenRoadmap::search): >= 1; each roadmap path the search
+    /// returns is at most this many times the shortest one of the roadmap between the same
+    /// connections, so a roadmap's stretch promise t becomes weight x t. 1 (default): the
+    /// shortest. The trade-off on the UR5 in its work cell: docs/BENCHMARKS.md "Search weight".
+    double searchWeight = 1.0;
     /// The stored roadmap's vertices and edges count as valid without a check: set it when the
     /// environment is the one the roadmap was built in (bolt verify does when the roadmap's
     /// robot_model_hash matches the job's URDF, SRDF and scene). Start, via and goal

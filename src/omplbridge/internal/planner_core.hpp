@@ -94,8 +94,8 @@ public:
     /// 1. Candidates of every waypoint: the vertices within `radius` not known invalid, or when
     /// there are none the k nearest (checked lazily, when a path uses them).
     void connect(PlannerQuery &q, double radius, std::size_t k, BoltQueryStats &stats);
-    /// 2. A* over what is not known invalid.
-    TaskPath search(PlannerQuery &q, BoltQueryStats &stats);
+    /// 2. A* over what is not known invalid, its heuristic weighted by `weight` (>= 1).
+    TaskPath search(PlannerQuery &q, BoltQueryStats &stats, double weight = 1.0);
     /// 3. Lazy validation of a found path: its vertices, then its edges and links in order, until
     /// one is invalid. True when the whole path is valid. `checkAround`: an invalid edge or link
     /// also checks the other unknown ones at its ends.

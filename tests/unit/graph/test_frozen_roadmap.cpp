@@ -448,3 +448,56 @@ TEST(FrozenRoadmap, SpatialLayoutKeepsIdsLengthsAndLandmarks)
     }
     compare("truncated");
 }
+
+TEST(FrozenRoadmap, WeightedSearchIsWithinItsWeightAndExpandsLess)
+{
+    // Weighted A* without reopening: every path found is at most w times the shortest (and
+    // found exactly when one exists), under invalidation and via points; larger weights expand
+    // fewer nodes over the queries. A weight below 1 (or not finite) is refused.
+    // One blob with its wall, L1 heuristic alone: paths around the wall are much longer than the
+    // heuristic says, where a weight changes what the search finds.
+    const Roadmap g = randomGraph(13, 1, 500, 1.9);
+    FrozenRoadmap f(g);
+    Rng rng(13, 5);
+    invalidateSome({&f}, rng);
+    std::size_t expanded[3] = {0, 0, 0}, found = 0, longer = 0;
+    const double weights[3] = {1.0, 1.5, 3.0};
+    for (int q = 0; q < 150; ++q)
+    {
+        const std::size_t K = 1 + rng.below(3);
+        std::vector<std::vector<double>> wps;
+        std::vector<WaypointLinks> links;
+        for (std::size_t j = 0; j <= K; ++j)
+        {
+            wps.push_back(randomPoint(rng, 1));
+            links.push_back(attachmentsOf(f, wps.back(), 2.0, rng));
+        }
+        const double expected = layeredDijkstra(f, wps, links);
+        for (int i = 0; i < 3; ++i)
+        {
+            const TaskPath p = f.search(wps, links, weights[i]);
+            ASSERT_EQ(p.found, std::isfinite(expected)) << "query " << q << " weight " << weights[i];
+            expanded[i] += p.expanded;
+            if (!p.found)
+                continue;
+            expectPathOfIds(f, wps, links, p);
+            EXPECT_GE(p.length, expected - 1e-9 * (1 + expected));
+            EXPECT_LE(p.length, weights[i] * expected + 1e-9 * (1 + expected)) << "query " << q;
+            if (i == 0)
+            {
+                EXPECT_NEAR(p.length, expected, 1e-9 * (1 + expected));
+                ++found;
+            }
+            longer += p.length > expected + 1e-9 * (1 + expected);
+        }
+    }
+    EXPECT_GE(found, 10u);
+    EXPECT_GT(longer, 0u);
+    EXPECT_LT(expanded[1], expanded[0]);
+    EXPECT_LT(expanded[2], expanded[1]);
+    const std::vector<std::vector<double>> wps{{1, 1, 1}, {2, 2, 2}};
+    const std::vector<WaypointLinks> links(2);
+    EXPECT_THROW(f.search(wps, links, 0.99), std::invalid_argument);
+    EXPECT_THROW(f.search(wps, links, std::numeric_limits<double>::infinity()), std::invalid_argument);
+    EXPECT_THROW(f.search(wps, links, std::nan("")), std::invalid_argument);
+}

@@ -303,6 +303,47 @@ TEST(BoltPlanner, ThreeStepTaskPassesThroughEveryViaPoint)
     }
 }
 
+TEST(BoltPlanner, WeightedSearchStaysWithinItsWeight)
+{
+    // search_weight w: each raw roadmap path at most w times the shortest between the same
+    // connections (the unweighted planner's, in the roadmap's own environment: nothing is
+    // invalid), in fewer expansions over all queries. Below 1 is refused. No landmarks: with the
+    // L1 heuristic alone the weight has the most to change.
+    const MapRoadmap &r = paperRoadmap(3);
+    BoltPlannerOptions plain, weighted;
+    plain.landmarks = weighted.landmarks = 0;
+    weighted.searchWeight = 2.0;
+    RoadmapPlanner shortest(*r.space, r.roadmap, r.delta, plain), fast(*r.space, r.roadmap, r.delta, weighted);
+    Rng rng(31, 0);
+    GridReference grid(*r.space);
+    std::size_t solved = 0, longer = 0, expandedShortest = 0, expandedFast = 0;
+    for (int k = 0; k < 80; ++k)
+    {
+        std::vector<std::vector<double>> wps{validState(*r.space, rng), validState(*r.space, rng)};
+        if (!std::isfinite(grid.shortestLength(wps[0].data(), wps[1].data())))
+            continue;
+        const PlanResult a = shortest.plan(wps, 5.0), b = fast.plan(wps, 5.0);
+        ASSERT_TRUE(a.solved) << a.failure;
+        ASSERT_TRUE(b.solved) << b.failure;
+        EXPECT_TRUE(fineValid(*r.map, b.path));
+        EXPECT_LE(b.stats.rawLength, 2.0 * a.stats.rawLength + 1e-9) << "query " << k;
+        EXPECT_GE(b.stats.rawLength, a.stats.rawLength - 1e-9) << "query " << k;
+        longer += b.stats.rawLength > a.stats.rawLength + 1e-9;
+        expandedShortest += a.stats.expanded;
+        expandedFast += b.stats.expanded;
+        ++solved;
+    }
+    EXPECT_GE(solved, 20u);
+    EXPECT_LT(expandedFast, expandedShortest);
+    EXPECT_GT(longer, 0u);  // the weight does change paths here
+    BoltPlannerOptions low;
+    low.searchWeight = 0.9;
+    EXPECT_FALSE(low.validate());
+    EXPECT_NE(low.validate().toString().find("search_weight"), std::string::npos);
+    auto si = makeSpaceInformation(*r.space);
+    EXPECT_THROW(BoltPlanner(si, r.roadmap, r.delta, low), std::invalid_argument);
+}
+
 TEST(BoltPlanner, BadInputIsAStatusNotAnExit)
 {
     const MapRoadmap &r = paperRoadmap(3);

@@ -17,7 +17,8 @@
 // - Every returned path (smoothed and raw roadmap path) is re-checked with `recheck`, a checker
 //   of the same scene at a finer motion resolution; a path failing it counts as unsolved.
 // - Stretch bound: a raw roadmap path within t x reference + 4 Delta (SPARS's additive term:
-//   start and goal each join the roadmap within Delta, and the interface slack).
+//   start and goal each join the roadmap within Delta, and the interface slack); w times that
+//   when the planner's A* is weighted by w (BoltPlannerOptions::searchWeight).
 // - Coverage estimate: the fraction of `coverageSamples` random valid states (their own streams)
 //   that see (a valid straight motion) a roadmap vertex within Delta.
 #include <cstddef>
@@ -71,7 +72,7 @@ struct ArmVerifyGroup
     std::size_t queries = 0, solved = 0, recheckFailed = 0;
     std::size_t withReference = 0;        ///< queries with a reference length (known to be solvable)
     std::size_t solvedWithReference = 0;  ///< of those, solved by Bolt
-    std::size_t withinBound = 0;          ///< solved with a reference, raw <= t ref + 4 Delta
+    std::size_t withinBound = 0;          ///< solved with a reference, raw <= w (t ref + 4 Delta)
     std::size_t rrtSolved = 0;            ///< queries at least one reference run solved (blocked only)
     double meanRawRatio = 0, meanSmoothedRatio = 0, worstRawRatio = 0;  ///< Bolt / reference
     double boltP50 = 0, boltP95 = 0;                                    ///< seconds, solved queries
@@ -96,6 +97,7 @@ struct ArmVerifyReport
     std::size_t coverageSamples = 0;
     std::size_t vertices = 0, edges = 0, components = 0, largestComponent = 0;
     double delta = 0, stretch = 0, additive = 0;
+    double searchWeight = 1;              ///< the planner's A* weight w (o.planner.searchWeight): the bound's factor
     std::vector<ArmQueryRecord> records;  ///< random set first, then the extra blocked pairs
 };
 

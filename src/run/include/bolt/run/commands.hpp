@@ -56,6 +56,7 @@ struct VerifyCommand
     std::optional<std::size_t> coverageSamples;  ///< states of the coverage estimate (verify.coverage_samples)
     double timeLimit = 2.0;                      ///< seconds per Bolt query and per reference run
     std::string scene;                           ///< scene replacing space.robot.scene, empty = the job's
+    std::optional<double> searchWeight;          ///< the planner's A* weight (BoltPlannerOptions::searchWeight)
 };
 /// Map jobs: queries against the grid reference (eval/verify.hpp). Robot jobs: the arm
 /// verification of eval/arm_verify.hpp (random and blocked queries, RRTConnect reference and
