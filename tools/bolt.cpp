@@ -209,12 +209,18 @@ int main(int argc, char **argv)
                   "Robot jobs: the current scene (XML, docs/FORMAT.md \"Scene\"), used instead of space.robot.scene");
     q->add_option("--time-limit", query.timeLimit, "Seconds per query (default 5)");
     auto *repairOpt = q->add_option("--repair-samples", repairSamples, "Repair sample budget per query (default 3000)");
+    double searchWeight = 1;
+    auto *weightOpt = q->add_option("--search-weight", searchWeight,
+                                    "A* heuristic weight, >= 1: paths within that many times the roadmap's shortest, "
+                                    "found faster (default 1: the shortest)");
     q->add_flag("--json", query.json, "JSON output (one object per line)");
     q->callback(
         [&]
         {
             if (*repairOpt)
                 query.repairSamples = repairSamples;
+            if (*weightOpt)
+                query.searchWeight = searchWeight;
             code = bolt::runQuery(query, std::cout, std::cerr);
         });
 

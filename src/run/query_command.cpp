@@ -189,6 +189,8 @@ int runQuery(const QueryCommand &c, std::ostream &out, std::ostream &err)
                         Status::error("", c.from.empty() ? "--from" : "--to", "is required with --from/--to/--via"));
     if (!(c.timeLimit > 0) || !std::isfinite(c.timeLimit))
         return badInput(err, Status::error("", "--time-limit", "must be positive"));
+    if (c.searchWeight && (!(*c.searchWeight >= 1) || !std::isfinite(*c.searchWeight)))
+        return badInput(err, Status::error("", "--search-weight", "must be a finite number >= 1"));
 
     auto job = loadJob(c.job);
     if (!job)
@@ -198,6 +200,9 @@ int runQuery(const QueryCommand &c, std::ostream &out, std::ostream &err)
     std::optional<CompositeRoadmapFile> cf;
     std::vector<LoadedArm> partArms;
     std::optional<RoadmapFile> rf;
+    if (composite && c.searchWeight)
+        return badInput(err, Status::error(c.file, "--search-weight",
+                                           "works on single roadmaps only (the composite searches its own way)"));
     if (composite)
     {
         if (!job->robot)
@@ -274,6 +279,8 @@ int runQuery(const QueryCommand &c, std::ostream &out, std::ostream &err)
     BoltPlannerOptions options;
     if (c.repairSamples)
         options.maxRepairSamples = *c.repairSamples;
+    if (c.searchWeight)
+        options.searchWeight = *c.searchWeight;
     std::unique_ptr<RoadmapPlanner> planner;
     std::unique_ptr<CompositePlanner> compositePlanner;
     if (composite)

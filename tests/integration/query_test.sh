@@ -44,6 +44,15 @@ assert 90 <= j["length"] <= j["raw_length"] + 1e-9, j
 assert set(j["timings_ms"]) == {"total", "connect", "search", "validate", "repair", "simplify"}, j
 PY
 
+# a weighted search: solved, its raw path within 3 times the shortest (the unweighted one's)
+"$BOLT" query "$R" "$J" --from 2,2 --to 47,47 --json --search-weight 3 > "$T/qw.json" && ok || bad "weighted query failed"
+python3 - "$T/q.json" "$T/qw.json" <<'PY' && ok || bad "weighted query JSON"
+import json, sys
+a, w = (json.load(open(f)) for f in sys.argv[1:])
+assert w["solved"] and w["path"][0] == [2, 2] and w["path"][-1] == [47, 47], w
+assert a["raw_length"] - 1e-9 <= w["raw_length"] <= 3 * a["raw_length"] + 1e-9, (a["raw_length"], w["raw_length"])
+PY
+
 # via points: the path passes through each, in order
 "$BOLT" query "$R" "$J" --from 2,2 --via 2,47 --via 40,40 --to 47,47 --json > "$T/v.json" && ok || bad "via query failed"
 python3 - "$T/v.json" <<'PY' && ok || bad "via path"
@@ -93,6 +102,7 @@ expect_bad "no query" "--queries" "$BOLT" query "$R" "$J"
 expect_bad "both forms" "--queries" "$BOLT" query "$R" "$J" --from 2,2 --to 47,47 --queries "$T/queries.txt"
 expect_bad "--from without --to" "--to" "$BOLT" query "$R" "$J" --from 2,2
 expect_bad "bad time limit" "--time-limit" "$BOLT" query "$R" "$J" --from 2,2 --to 47,47 --time-limit 0
+expect_bad "search weight below 1" "--search-weight" "$BOLT" query "$R" "$J" --from 2,2 --to 47,47 --search-weight 0.9
 printf '2,2 47,47\n2,2 47\n' > "$T/bad1.txt"
 expect_bad "batch line of the wrong dimension" "line 2: goal" "$BOLT" query "$R" "$J" --queries "$T/bad1.txt"
 printf '2,2\n' > "$T/bad2.txt"

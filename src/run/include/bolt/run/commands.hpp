@@ -92,6 +92,7 @@ struct QueryCommand
     std::string scene;             ///< scene file replacing space.robot.scene, empty = the job's; robot jobs only
     double timeLimit = 5.0;        ///< seconds per query
     std::optional<std::size_t> repairSamples;  ///< overrides BoltPlannerOptions::maxRepairSamples
+    std::optional<double> searchWeight;        ///< overrides BoltPlannerOptions::searchWeight
 };
 int runQuery(const QueryCommand &c, std::ostream &out, std::ostream &err);
 
