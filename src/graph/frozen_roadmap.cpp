@@ -169,15 +169,26 @@ EdgeId FrozenRoadmap::addEdge(VertexId u, VertexId v)
 
 void FrozenRoadmap::reset()
 {
+    // Only the ends of overlay edges have overlay lists to empty: not a pass over every vertex's
+    // (a planner resets once per query).
+    for (std::size_t e = baseEdges_; e < numEdges(); ++e)
+        for (const VertexId v : {edgeU_[e], edgeV_[e]})
+            if (v < baseVertices_)
+                extra_[in(v)].clear();
     states_.resize(baseVertices_ * dim_);
     edgeU_.resize(baseEdges_);
     edgeV_.resize(baseEdges_);
     edgeW_.resize(baseEdges_);
-    checkE_.assign(baseEdges_, Check::Unknown);
-    checkV_.assign(baseVertices_, Check::Unknown);
+    checkE_.resize(baseEdges_);
+    checkV_.resize(baseVertices_);
+    setStoredChecks(Check::Unknown);
     extra_.resize(baseVertices_);
-    for (auto &x : extra_)
-        x.clear();
+}
+
+void FrozenRoadmap::setStoredChecks(Check c)
+{
+    std::fill(checkE_.begin(), checkE_.begin() + static_cast<std::ptrdiff_t>(baseEdges_), c);
+    std::fill(checkV_.begin(), checkV_.begin() + static_cast<std::ptrdiff_t>(baseVertices_), c);
 }
 
 void FrozenRoadmap::truncate(std::size_t vertices, std::size_t edges)

@@ -40,10 +40,7 @@ PlannerCore::~PlannerCore()
 
 void PlannerCore::trustStored()
 {
-    for (VertexId v = 0; v < static_cast<VertexId>(frozen_->numBaseVertices()); ++v)
-        frozen_->setVertexCheck(v, Check::Valid);
-    for (EdgeId e = 0; e < static_cast<EdgeId>(frozen_->numBaseEdges()); ++e)
-        frozen_->setEdgeCheck(e, Check::Valid);
+    frozen_->setStoredChecks(Check::Valid);
     trusted_ = true;
 }
 

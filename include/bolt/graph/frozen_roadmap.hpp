@@ -121,6 +121,9 @@ public:
     EdgeId addEdge(VertexId u, VertexId v);
     /// Drops every overlay vertex and edge and sets every check back to Unknown.
     void reset();
+    /// Sets the check of every stored vertex and edge to `c` (one pass over each array: a
+    /// trusted roadmap's Valid for every query of a planner, without a call per vertex).
+    void setStoredChecks(Check c);
     /// Drops the overlay vertices with ids >= `vertices` and the overlay edges with ids >= `edges`
     /// (both at least the stored counts; every dropped vertex's edges must be dropped too).
     void truncate(std::size_t vertices, std::size_t edges);

@@ -447,6 +447,32 @@ TEST(FrozenRoadmap, SpatialLayoutKeepsIdsLengthsAndLandmarks)
         EXPECT_EQ(f->numEdges(), keepEdges);
     }
     compare("truncated");
+    // reset(): no overlay left in any list, every check Unknown; setStoredChecks sets them all.
+    for (FrozenRoadmap *f : {&stored, &spatial})
+    {
+        f->addEdge(f->addVertex(g.state(0)), 1);
+        f->reset();
+        ASSERT_EQ(f->numVertices(), g.numVertices());
+        ASSERT_EQ(f->numEdges(), g.numEdges());
+        // a new overlay elsewhere: vertex 1's list must not bring back the dropped edge
+        f->addEdge(f->addVertex(g.state(2)), 2);
+        for (VertexId v = 0; v < g.numVertices(); ++v)
+        {
+            ASSERT_EQ(f->vertexCheck(v), Check::Unknown);
+            std::size_t n = 0;
+            f->forEachEdge(v, [&](VertexId, EdgeId) { ++n; });
+            ASSERT_EQ(n, g.degree(v) + (v == 2)) << "vertex " << v;
+        }
+        f->reset();
+        f->setStoredChecks(Check::Valid);
+        for (VertexId v = 0; v < g.numVertices(); ++v)
+            ASSERT_EQ(f->vertexCheck(v), Check::Valid);
+        for (EdgeId e = 0; e < f->numEdges(); ++e)
+            ASSERT_EQ(f->edgeCheck(e), Check::Valid);
+        f->setStoredChecks(Check::Unknown);
+    }
+    invalidateSome({&stored, &spatial}, rng);
+    compare("reset");
 }
 
 TEST(FrozenRoadmap, WeightedSearchIsWithinItsWeightAndExpandsLess)
