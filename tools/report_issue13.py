@@ -29,6 +29,12 @@ def load(path):
         return json.load(f)
 
 
+def named_results(d, prefix):
+    """(NAME, contents) of every DIR/PREFIXNAME.json, by name."""
+    files = sorted(glob.glob(os.path.join(d, prefix + "*.json")))
+    return [(os.path.basename(f)[len(prefix):-len(".json")], load(f)) for f in files]
+
+
 def pct(x):
     return f"{100 * x:.1f} %"
 
@@ -291,12 +297,10 @@ def report(d):
                      + table("robot | build time per part | build time in all | status (parts) | vertices (parts) | "
                              "edges (parts) | samples (parts) | " + VERIFY_HEAD.replace("| components", "| product components"),
                              rows))
-    ab = sorted(glob.glob(os.path.join(d, "query-ab-*.json")))
+    ab = named_results(d, "query-ab-")
     if ab:
         rows = []
-        for f in ab:
-            x = load(f)
-            name = os.path.basename(f)[len("query-ab-"):-len(".json")]
+        for name, x in ab:
             mb, mn, r = x["median"]["base"], x["median"]["new"], x["base_over_new"]
             for key, label in (("blocked_p50_ms", "Bolt p50 ms (blocked)"), ("blocked_p95_ms", "Bolt p95 ms (blocked)"),
                                ("blocked_search_mean_ms", "search mean ms (blocked)"),
@@ -311,12 +315,10 @@ def report(d):
         parts.append("#### Query time, two binaries on one roadmap (tools/bench_verify_ab.sh; medians over the runs "
                      "of each binary, alternating)\n\n"
                      + table("run | figure | base | new | base / new", rows))
-    sw = sorted(glob.glob(os.path.join(d, "search-weight-*.json")))
+    sw = named_results(d, "search-weight-")
     if sw:
         rows = []
-        for f in sw:
-            x = load(f)
-            name = os.path.basename(f)[len("search-weight-"):-len(".json")]
+        for name, x in sw:
             for w, m in sorted(x["median"].items(), key=lambda kv: float(kv[0])):
                 rows.append([name, f"{float(w):g}", f'{m["blocked_p50_ms"]:.3f}', f'{m["blocked_p95_ms"]:.3f}',
                              f'{m["blocked_search_mean_ms"]:.3f}', f'{m["blocked_simplify_mean_ms"]:.3f}',

@@ -134,6 +134,21 @@ std::vector<double> randomPoint(Rng &rng, std::size_t clusters)
     return q;
 }
 
+/// A random task of 1-3 steps: its waypoints (in `clusters` blobs) and their attachments within
+/// `radius` in f.
+void randomTask(const FrozenRoadmap &f, std::size_t clusters, double radius, Rng &rng,
+                std::vector<std::vector<double>> &wps, std::vector<WaypointLinks> &links)
+{
+    const std::size_t K = 1 + rng.below(3);
+    wps.clear();
+    links.clear();
+    for (std::size_t j = 0; j <= K; ++j)
+    {
+        wps.push_back(randomPoint(rng, clusters));
+        links.push_back(attachmentsOf(f, wps.back(), radius, rng));
+    }
+}
+
 /// Random invalid edges (15 %) and vertices (5 %), the same in every copy.
 void invalidateSome(std::vector<FrozenRoadmap *> copies, Rng &rng)
 {
@@ -159,14 +174,9 @@ Tally compareSearches(FrozenRoadmap &plain, FrozenRoadmap &withLandmarks, std::s
     Tally t;
     for (int q = 0; q < 150; ++q)
     {
-        const std::size_t K = 1 + rng.below(3);
         std::vector<std::vector<double>> wps;
         std::vector<WaypointLinks> links;
-        for (std::size_t j = 0; j <= K; ++j)
-        {
-            wps.push_back(randomPoint(rng, clusters));
-            links.push_back(attachmentsOf(plain, wps.back(), 2.5, rng));
-        }
+        randomTask(plain, clusters, 2.5, rng, wps, links);
         const double expected = layeredDijkstra(plain, wps, links);
         const TaskPath a = plain.search(wps, links), b = withLandmarks.search(wps, links);
         EXPECT_EQ(a.found, std::isfinite(expected)) << "query " << q;
@@ -398,14 +408,9 @@ TEST(FrozenRoadmap, SpatialLayoutKeepsIdsLengthsAndLandmarks)
         std::size_t found = 0;
         for (int q = 0; q < 100; ++q)
         {
-            const std::size_t K = 1 + rng.below(3);
             std::vector<std::vector<double>> wps;
             std::vector<WaypointLinks> links;
-            for (std::size_t j = 0; j <= K; ++j)
-            {
-                wps.push_back(randomPoint(rng, 3));
-                links.push_back(attachmentsOf(stored, wps.back(), 2.5, rng));
-            }
+            randomTask(stored, 3, 2.5, rng, wps, links);
             const TaskPath a = stored.search(wps, links), b = spatial.search(wps, links);
             ASSERT_EQ(a.found, b.found) << "query " << q;
             if (!a.found)
@@ -490,14 +495,9 @@ TEST(FrozenRoadmap, WeightedSearchIsWithinItsWeightAndExpandsLess)
     const double weights[3] = {1.0, 1.5, 3.0};
     for (int q = 0; q < 150; ++q)
     {
-        const std::size_t K = 1 + rng.below(3);
         std::vector<std::vector<double>> wps;
         std::vector<WaypointLinks> links;
-        for (std::size_t j = 0; j <= K; ++j)
-        {
-            wps.push_back(randomPoint(rng, 1));
-            links.push_back(attachmentsOf(f, wps.back(), 2.0, rng));
-        }
+        randomTask(f, 1, 2.0, rng, wps, links);
         const double expected = layeredDijkstra(f, wps, links);
         for (int i = 0; i < 3; ++i)
         {
