@@ -43,7 +43,7 @@ Status BoltPlannerOptions::validate() const
         return Status::error("", "repair_radius", "must be positive");
     if (repairConnections == 0)
         return Status::error("", "repair_connections", "must be positive");
-    if (!(searchWeight >= 1) || !std::isfinite(searchWeight))
+    if (!validSearchWeight(searchWeight))
         return Status::error("", "search_weight", "must be a finite number >= 1");
     return Status::ok();
 }
@@ -98,7 +98,7 @@ BoltPlanner::BoltPlanner(const ob::SpaceInformationPtr &si, const BoltPlannerOpt
         "search_weight",
         [this](double v)
         {
-            if (!(v >= 1) || !std::isfinite(v))
+            if (!BoltPlannerOptions::validSearchWeight(v))
                 throw std::invalid_argument("BoltPlanner: search_weight must be a finite number >= 1");
             options_.searchWeight = v;
         },

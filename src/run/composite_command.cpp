@@ -104,13 +104,17 @@ int runCompose(const ComposeCommand &c, std::ostream &out, std::ostream &err)
 
 namespace detail
 {
-Status compositeRefusesScene(const std::string &file, const std::string &scene)
+Status compositeRefusesFlags(const std::string &file, const std::string &scene,
+                             const std::optional<double> &searchWeight)
 {
-    if (scene.empty())
-        return Status::ok();
-    return Status::error(
-        file, "--scene",
-        "not supported on a composite roadmap (its parts are trusted in the scene they were built in)");
+    if (!scene.empty())
+        return Status::error(
+            file, "--scene",
+            "not supported on a composite roadmap (its parts are trusted in the scene they were built in)");
+    if (searchWeight)
+        return Status::error(file, "--search-weight",
+                             "works on single roadmaps only (the composite searches its own way)");
+    return Status::ok();
 }
 
 Status compositeModelMatches(const CompositeRoadmapFile &cf, const std::string &file, const std::string &hash,
@@ -144,7 +148,7 @@ Result<std::vector<LoadedArm>> compositePartArms(const Job &job, const Composite
 int runCompositeVerify(const VerifyCommand &c, const Job &job, const ArmVerifyOptions &base, std::ostream &out,
                        std::ostream &err)
 {
-    if (const Status st = compositeRefusesScene(c.file, c.scene); !st)
+    if (const Status st = compositeRefusesFlags(c.file, c.scene, c.searchWeight); !st)
         return badInput(err, st);
     auto cf = readCompositeRoadmapFile(c.file);
     if (!cf)

@@ -189,7 +189,7 @@ int runQuery(const QueryCommand &c, std::ostream &out, std::ostream &err)
                         Status::error("", c.from.empty() ? "--from" : "--to", "is required with --from/--to/--via"));
     if (!(c.timeLimit > 0) || !std::isfinite(c.timeLimit))
         return badInput(err, Status::error("", "--time-limit", "must be positive"));
-    if (c.searchWeight && (!(*c.searchWeight >= 1) || !std::isfinite(*c.searchWeight)))
+    if (c.searchWeight && !BoltPlannerOptions::validSearchWeight(*c.searchWeight))
         return badInput(err, Status::error("", "--search-weight", "must be a finite number >= 1"));
 
     auto job = loadJob(c.job);
@@ -200,15 +200,12 @@ int runQuery(const QueryCommand &c, std::ostream &out, std::ostream &err)
     std::optional<CompositeRoadmapFile> cf;
     std::vector<LoadedArm> partArms;
     std::optional<RoadmapFile> rf;
-    if (composite && c.searchWeight)
-        return badInput(err, Status::error(c.file, "--search-weight",
-                                           "works on single roadmaps only (the composite searches its own way)"));
     if (composite)
     {
         if (!job->robot)
             return badInput(err,
                             Status::error(c.job, "space.robot", "a composite roadmap is of a robot job (missing)"));
-        if (const Status st = detail::compositeRefusesScene(c.file, c.scene); !st)
+        if (const Status st = detail::compositeRefusesFlags(c.file, c.scene, c.searchWeight); !st)
             return badInput(err, st);
         auto read = readCompositeRoadmapFile(c.file);
         if (!read)

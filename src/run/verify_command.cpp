@@ -1,6 +1,5 @@
 // `bolt verify` on robot jobs (issue 13): the arm verification of eval/arm_verify.hpp on a
 // stored roadmap, in the job's scene or --scene, printed as a table or JSON.
-#include <cmath>
 #include <iomanip>
 #include <ostream>
 #include <sstream>
@@ -119,7 +118,7 @@ int runArmVerify(const VerifyCommand &c, const Job &job, std::ostream &out, std:
         return badInput(err, Status::error(c.job, "verify.queries", "must be at least 1"));
     if (!(c.timeLimit > 0))
         return badInput(err, Status::error("", "--time-limit", "must be a positive number of seconds"));
-    if (c.searchWeight && (!(*c.searchWeight >= 1) || !std::isfinite(*c.searchWeight)))
+    if (c.searchWeight && !BoltPlannerOptions::validSearchWeight(*c.searchWeight))
         return badInput(err, Status::error("", "--search-weight", "must be a finite number >= 1"));
     ArmVerifyOptions o;
     o.queries = c.queries.value_or(job.verify.queries);
@@ -131,12 +130,7 @@ int runArmVerify(const VerifyCommand &c, const Job &job, std::ostream &out, std:
     o.referenceSeconds = c.timeLimit;
     o.planner.searchWeight = c.searchWeight.value_or(1.0);
     if (isCompositeRoadmapFile(c.file))
-    {
-        if (c.searchWeight)
-            return badInput(err, Status::error(c.file, "--search-weight",
-                                               "works on single roadmaps only (the composite searches its own way)"));
         return runCompositeVerify(c, job, o, out, err);
-    }
     auto rf = readRoadmapFile(c.file);
     if (!rf)
         return badInput(err, rf.status());

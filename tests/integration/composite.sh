@@ -105,6 +105,8 @@ expect_refused "a composite query of 6 values" "--from" \
     "$BOLT" query "$TMP/both.h5" "$TMP/both.yaml" --from 0,0,0,0,0,0 --to $Q1
 expect_refused "a composite query with --scene" "--scene" \
     "$BOLT" query "$TMP/both.h5" "$TMP/both.yaml" --from $Q0 --to $Q1 --scene "$SRC/robots/scenes/ur5_cell.xml"
+expect_refused "a composite query with --search-weight" "--search-weight" \
+    "$BOLT" query "$TMP/both.h5" "$TMP/both.yaml" --from $Q0 --to $Q1 --search-weight 1.5
 
 expect_refused "one part" "at least two" "$BOLT" compose "$TMP/both.yaml" "$TMP/left.h5" --out "$TMP/x.h5"
 expect_refused "the same arm twice" "is also in part 0" \
@@ -118,6 +120,8 @@ expect_refused "an unwritable output" "$TMP/nope/x.h5" \
     "$BOLT" compose "$TMP/both.yaml" "$TMP/left.h5" "$TMP/right.h5" --out "$TMP/nope/x.h5"
 expect_refused "a scene on a composite" "--scene" \
     "$BOLT" verify "$TMP/both.h5" "$TMP/both.yaml" --queries 2 --scene "$SRC/robots/scenes/ur5_cell.xml"
+expect_refused "a search weight on a composite" "--search-weight" \
+    "$BOLT" verify "$TMP/both.h5" "$TMP/both.yaml" --queries 2 --search-weight 1.5
 expect_refused "a composite of other joints" "/composite/joint_names" \
     "$BOLT" verify "$TMP/both.h5" "$SRC/jobs/arm6/arm6-small.yaml" --queries 2
 head -c 5000 "$TMP/both.h5" >"$TMP/cut.h5"

@@ -2,6 +2,7 @@
 // Queries on a stored roadmap in a possibly changed environment: the Bolt planner's options and
 // outcomes, and RoadmapPlanner, a facade over the OMPL planner (omplbridge/bolt_planner.hpp)
 // for callers that should not include OMPL (the CLI, benchmarks). OMPL headers stay in the .cpp.
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -75,6 +76,8 @@ struct BoltPlannerOptions
 
     /// Error naming the field when a value is out of range.
     Status validate() const;
+    /// What searchWeight accepts: a finite number >= 1.
+    static bool validSearchWeight(double w) { return w >= 1 && std::isfinite(w); }
 };
 
 /// What one solve did.

@@ -4,6 +4,7 @@
 // robot-job halves of bolt verify and bolt render.
 #include <iosfwd>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,8 +44,10 @@ int runArmRender(const RenderCommand &c, const Job &job, std::ostream &out, std:
 /// robot half resolved from the flags and the job.
 int runCompositeVerify(const VerifyCommand &c, const Job &job, const ArmVerifyOptions &options, std::ostream &out,
                        std::ostream &err);
-/// Composite roadmaps are planned in the scene their parts were built in: an error for --scene.
-Status compositeRefusesScene(const std::string &file, const std::string &scene);
+/// The flags a composite roadmap refuses: --scene (it is planned in the scene its parts were
+/// built in) and --search-weight (its product search has no weight). An error naming the first.
+Status compositeRefusesFlags(const std::string &file, const std::string &scene,
+                             const std::optional<double> &searchWeight);
 /// The composite (read from `file`) was built for the model files whose hash is `hash` (the
 /// job's URDF, SRDF and scene): else an error naming /composite@robot_model_hash.
 Status compositeModelMatches(const CompositeRoadmapFile &cf, const std::string &file, const std::string &hash,
