@@ -16,6 +16,7 @@ add_executable(bolt_unit_tests
   unit/spanner/test_build.cpp
   unit/spanner/test_cluster.cpp
   unit/spanner/test_resume.cpp
+  unit/spanner/test_interface_store.cpp
   unit/spanner/test_sizing.cpp
   unit/spanner/test_composite.cpp
   unit/storage/test_composite_file.cpp

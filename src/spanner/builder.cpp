@@ -9,6 +9,7 @@
 #include <cstring>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 
 #include "bolt/spanner/query.hpp"
 #include "bolt/util/executor.hpp"
@@ -34,7 +35,8 @@ SpannerBuilder::SpannerBuilder(const CSpace &space, SpannerParams params)
       params_(std::move(params)),
       derived_(deriveParams(params_, static_cast<int>(space.dimension()), space.maximumExtent())),
       g_(space.metric()),
-      nn_(space.lower(), space.upper(), derived_.delta)
+      nn_(space.lower(), space.upper(), derived_.delta),
+      iface_(space.dimension())
 {
     checks_ = std::make_unique<MemoSpace>(space);
     const Status st = params_.validate("");
@@ -51,25 +53,42 @@ VertexId SpannerBuilder::addVertex(const double *q, VertexType type)
     abandonInterfaceData(q);
     const VertexId v = g_.addVertex(q, type);
     nn_.add(g_, v);
-    iface_.emplace_back();
+    iface_.addVertex();
     return v;
 }
 
-const InterfaceData *SpannerBuilder::interfaceData(VertexId v, VertexId r, VertexId rp) const
-{
-    if (v >= iface_.size() || !iface_[v])
-        return nullptr;
-    auto it = iface_[v]->find(pairKey(r, rp));
-    return it == iface_[v]->end() ? nullptr : &it->second;
-}
-
-InterfaceData &SpannerBuilder::data(VertexId v, VertexId r, VertexId rp)
+InterfaceStore::Slot &SpannerBuilder::slot(VertexId v, VertexId r, VertexId rp)
 {
     if (tracking_)
         markInterfaceChanged(v);
-    if (!iface_[v])
-        iface_[v] = std::make_unique<InterfaceTable>();
-    return (*iface_[v])[pairKey(r, rp)];
+    return iface_.slot(v, pairKey(r, rp));
+}
+
+void SpannerBuilder::sortInterfaces(std::vector<InterfaceRecord> &records, const char *what)
+{
+    auto less = [](const InterfaceRecord &a, const InterfaceRecord &b)
+    { return std::tie(a.v, a.r, a.rp) < std::tie(b.v, b.r, b.rp); };
+    if (!std::is_sorted(records.begin(), records.end(), less))
+        std::stable_sort(records.begin(), records.end(), less);
+    for (std::size_t i = 1; i < records.size(); ++i)
+        if (!less(records[i - 1], records[i]))
+            throw std::invalid_argument(std::string(what) + ": two interface records of vertex " +
+                                        std::to_string(records[i].v) + " name one pair");
+}
+
+void SpannerBuilder::assignInterfaces(std::vector<InterfaceRecord> &records)
+{
+    for (std::size_t i = 0; i < records.size();)
+    {
+        std::size_t j = i + 1;
+        while (j < records.size() && records[j].v == records[i].v)
+            ++j;
+        if (tracking_)
+            markInterfaceChanged(records[i].v);
+        iface_.assign(records[i].v, records.data() + i, records.data() + j);
+        i = j;
+    }
+    records = {};
 }
 
 bool SpannerBuilder::bridged(VertexId a, VertexId b) const
@@ -135,6 +154,7 @@ std::vector<double> SpannerBuilder::latticeOrigin() const
 SpannerState SpannerBuilder::state() const
 {
     SpannerState s = scalarState();
+    s.interfaces.reserve(iface_.records());
     for (VertexId v = 0; v < iface_.size(); ++v)
         appendInterfaceRecords(v, s.interfaces);
     s.bridged.assign(bridged_.begin(), bridged_.end());
@@ -146,14 +166,8 @@ SpannerState SpannerBuilder::state() const
 
 void SpannerBuilder::appendInterfaceRecords(VertexId v, std::vector<InterfaceRecord> &out) const
 {
-    if (!iface_[v])
-        return;
-    const std::size_t first = out.size();
-    for (const auto &[key, d] : *iface_[v])
-        out.push_back({v, keyFirst(key), keySecond(key), d});
-    std::sort(out.begin() + static_cast<long>(first), out.end(),
-              [](const InterfaceRecord &a, const InterfaceRecord &b)
-              { return a.r < b.r || (a.r == b.r && a.rp < b.rp); });
+    for (const InterfaceStore::Slot &x : iface_.slots(v))  // sorted by key: by (r, r')
+        out.push_back({v, keyFirst(x.key), keySecond(x.key), iface_.data(x)});
 }
 
 void SpannerBuilder::restore(Roadmap g, SpannerState s)
@@ -174,6 +188,7 @@ void SpannerBuilder::restore(Roadmap g, SpannerState s)
         if (rec.v >= n || rec.r >= n || rec.rp >= n || rec.r >= rec.rp || !sized)
             throw std::invalid_argument("SpannerBuilder::restore: an interface record does not fit the roadmap");
     }
+    sortInterfaces(s.interfaces, "SpannerBuilder::restore");
     for (std::uint64_t key : s.bridged)
         if (keyFirst(key) >= keySecond(key) || keySecond(key) >= n)
             throw std::invalid_argument("SpannerBuilder::restore: a bridged pair does not fit the roadmap");
@@ -185,10 +200,8 @@ void SpannerBuilder::restore(Roadmap g, SpannerState s)
                                     ") do not fit the state");
     g_ = std::move(g);
     nn_.addAll(g_);
-    iface_.clear();
-    iface_.resize(n);
-    for (InterfaceRecord &rec : s.interfaces)
-        data(rec.v, rec.r, rec.rp) = std::move(rec.data);
+    iface_.reset(n);
+    assignInterfaces(s.interfaces);
     bridged_ = std::unordered_set<std::uint64_t>(s.bridged.begin(), s.bridged.end());
     latticeIds_ = std::unordered_map<std::uint64_t, VertexId>(s.latticeIds.begin(), s.latticeIds.end());
     setScalarState(s);
@@ -258,7 +271,7 @@ void SpannerBuilder::mergeTile(const TileResult &tile, bool count)
         // nobody has interface data yet).
         const VertexId v = g_.addVertex(q.data(), VertexType::Lattice);
         nn_.add(g_, v);
-        iface_.emplace_back();
+        iface_.addVertex();
         if (!params_.switches.latticeEdges)
             continue;
         if (latticeIds_.emplace(lin, v).second && tracking_)
@@ -803,32 +816,35 @@ bool SpannerBuilder::checkQuality(const double *q, const Neighborhood &n, Rng &r
 
 void SpannerBuilder::updatePairPoints(VertexId rep, const double *q, VertexId r, const double *s)
 {
+    std::uint32_t side = InterfaceStore::kNoSide;
     for (VertexId rp : computeVPP(rep, r))
-        distanceCheck(rep, q, r, s, rp);
+        distanceCheck(rep, q, r, s, rp, side);
 }
 
-void SpannerBuilder::distanceCheck(VertexId rep, const double *q, VertexId r, const double *s, VertexId rp)
+void SpannerBuilder::distanceCheck(VertexId rep, const double *q, VertexId r, const double *s, VertexId rp,
+                                   std::uint32_t &side)
 {
-    const std::size_t dim = space_.dimension();
-    InterfaceData &d = data(rep, r, rp);
+    InterfaceStore::Slot &d = slot(rep, r, rp);
     auto set = [&](bool first)
     {
-        d.set(first, q, s, dim);
-        if (d.hasA && d.hasB)
-            d.d = g_.distance(d.sigmaA(), d.sigmaB());
+        if (side == InterfaceStore::kNoSide)
+            side = iface_.addSide(q, s);
+        iface_.setSide(d, first, side);
+        if (d.hasA() && d.hasB())
+            d.d = g_.distance(iface_.sigma(d.a), iface_.sigma(d.b));
     };
     if (r < rp)  // the A points represent r
     {
-        if (!d.hasA)
+        if (!d.hasA())
             set(true);
-        else if (d.hasB && g_.distance(q, d.pointB()) < g_.distance(d.pointA(), d.pointB()))
+        else if (d.hasB() && g_.distance(q, iface_.point(d.b)) < g_.distance(iface_.point(d.a), iface_.point(d.b)))
             set(true);
     }
     else
     {
-        if (!d.hasB)
+        if (!d.hasB())
             set(false);
-        else if (d.hasA && g_.distance(q, d.pointA()) < g_.distance(d.pointB(), d.pointA()))
+        else if (d.hasA() && g_.distance(q, iface_.point(d.a)) < g_.distance(iface_.point(d.b), iface_.point(d.a)))
             set(false);
     }
 }
@@ -848,8 +864,8 @@ std::vector<VertexId> SpannerBuilder::computeX(VertexId v, VertexId vp, VertexId
     for (VertexId cx : g_.neighbors(vpp))
         if (cx != v && g_.hasEdge(cx, v) && !adjacentOrBridged(cx, vp))
         {
-            const InterfaceData *d = interfaceData(v, vpp, cx);
-            if (d && ((vpp < cx && d->hasA) || (cx < vpp && d->hasB)))
+            const InterfaceStore::Slot *d = iface_.find(v, pairKey(vpp, cx));
+            if (d && ((vpp < cx && d->hasA()) || (cx < vpp && d->hasB())))
                 out.push_back(cx);
         }
     out.push_back(vpp);
@@ -878,12 +894,11 @@ bool SpannerBuilder::checkAddPath(VertexId v, SampleOutcome &out)
         return -1;
     };
     std::vector<std::pair<long, long>> pairs;  // (index of r, index of r') in rs
-    static const InterfaceTable kNoData;
-    for (const auto &[key, d] : iface_[v] ? *iface_[v] : kNoData)
+    for (const InterfaceStore::Slot &x : iface_.slots(v))
     {
-        if (!d.hasA || !d.hasB)
+        if (!x.hasA() || !x.hasB())
             continue;
-        const long ia = position(keyFirst(key)), ib = position(keySecond(key));
+        const long ia = position(keyFirst(x.key)), ib = position(keySecond(x.key));
         if (ia < 0 || ib < 0)
             continue;
         pairs.emplace_back(ia, ib);
@@ -904,8 +919,8 @@ bool SpannerBuilder::checkAddPath(VertexId v, SampleOutcome &out)
         const VertexId rp = rs[static_cast<std::size_t>(pairs[k].second)];
         if (adjacentOrBridged(r, rp))  // not in computeVPP(v, r), or joined earlier in this loop
             continue;
-        const InterfaceData *pd = interfaceData(v, r, rp);
-        if (!pd || !pd->hasA || !pd->hasB)
+        const InterfaceStore::Slot *pd = iface_.find(v, pairKey(r, rp));
+        if (!pd || !pd->hasA() || !pd->hasB())
             continue;
         if (!(0.5 * (g_.distance(r, v) + farthest) > derived_.stretch * pd->d))
             continue;
@@ -914,7 +929,7 @@ bool SpannerBuilder::checkAddPath(VertexId v, SampleOutcome &out)
             rm = std::max(rm, 0.5 * (g_.distance(r, v) + g_.distance(v, rpp)));
         if (!(rm > derived_.stretch * pd->d))
             continue;
-        const InterfaceData d = *pd;  // adding vertices may abandon v's interface data
+        const InterfaceData d = iface_.data(*pd);  // adding vertices may abandon v's interface data
         if (checks_->checkMotion(g_.state(r), g_.state(rp)))
         {
             if (params_.switches.l1Relaxation && graphPathNoLonger(r, rp, g_.distance(r, rp)))
@@ -1010,11 +1025,11 @@ void SpannerBuilder::clearEdgesNear(VertexId q)
 void SpannerBuilder::abandonInterfaceData(const double *q)
 {
     for (const auto &nb : nn_.withinRadius(g_, q, derived_.delta))
-        if (iface_[nb.id])
+        if (!iface_.empty(nb.id))
         {
             if (tracking_)
                 markInterfaceChanged(nb.id);
-            iface_[nb.id].reset();
+            iface_.clear(nb.id);
         }
 }
 }  // namespace bolt

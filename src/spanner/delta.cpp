@@ -143,6 +143,7 @@ void SpannerBuilder::applyDelta(SpannerDelta delta)
             !std::binary_search(delta.interfaceVertices.begin(), delta.interfaceVertices.end(), rec.v))
             misfit("an interface record does not fit the roadmap");
     }
+    sortInterfaces(delta.interfaces, "SpannerBuilder::applyDelta");
     for (const SpannerDelta::BridgedChange &b : delta.bridged)
         if (keyFirst(b.key) >= keySecond(b.key) || keySecond(b.key) >= n)
             misfit("a bridged pair does not fit the roadmap");
@@ -158,7 +159,7 @@ void SpannerBuilder::applyDelta(SpannerDelta delta)
     {
         const VertexId v = g_.addVertex(delta.coords.data() + i * d, delta.types[i]);
         nn_.add(g_, v);
-        iface_.emplace_back();
+        iface_.addVertex();
     }
     for (const SpannerDelta::EdgeChange &e : delta.edges)
     {
@@ -170,9 +171,8 @@ void SpannerBuilder::applyDelta(SpannerDelta delta)
     if (g_.numEdges() != delta.edgesAfter)
         misfit("the edge count after it is not the one it states");
     for (VertexId v : delta.interfaceVertices)
-        iface_[v].reset();
-    for (InterfaceRecord &rec : delta.interfaces)
-        data(rec.v, rec.r, rec.rp) = std::move(rec.data);
+        iface_.clear(v);
+    assignInterfaces(delta.interfaces);
     for (const SpannerDelta::BridgedChange &b : delta.bridged)
     {
         if (b.added)

@@ -48,6 +48,7 @@
 #include "bolt/lattice/tile.hpp"
 #include "bolt/space/cspace.hpp"
 #include "bolt/spanner/cluster.hpp"
+#include "bolt/spanner/interface_store.hpp"
 #include "bolt/spanner/params.hpp"
 #include "bolt/spanner/state.hpp"
 
@@ -163,7 +164,8 @@ public:
     // Building blocks, public for tests on hand-built graphs.
     VertexId addVertex(const double *q, VertexType type);
     bool connect(VertexId a, VertexId b) { return linkEdge(a, b); }
-    const InterfaceData *interfaceData(VertexId v, VertexId r, VertexId rp) const;
+    /// The interface records held now (SPARS2's pair points; their memory, docs/BENCHMARKS.md).
+    const InterfaceStore &interfaces() const { return iface_; }
     /// Lattice geometry: points per axis and the first point.
     std::vector<std::size_t> latticeCounts() const;
     std::vector<double> latticeOrigin() const;
@@ -242,7 +244,9 @@ private:
     /// Nearest vertex within Delta visible from s, or none.
     bool findRepresentative(const double *s, VertexId &rep, const CSpace &checks, Memo *memo) const;
     void updatePairPoints(VertexId rep, const double *q, VertexId r, const double *s);
-    void distanceCheck(VertexId rep, const double *q, VertexId r, const double *s, VertexId rp);
+    /// `side`: the (q, s) side this updatePairPoints call stored, made when first set (kNoSide
+    /// until then): every r' it sets shares it.
+    void distanceCheck(VertexId rep, const double *q, VertexId r, const double *s, VertexId rp, std::uint32_t &side);
     std::vector<VertexId> computeVPP(VertexId v, VertexId vp) const;
     std::vector<VertexId> computeX(VertexId v, VertexId vp, VertexId vpp) const;
     /// Returns true when something was added.
@@ -257,7 +261,13 @@ private:
     void abandonInterfaceData(const double *q);
     bool bridged(VertexId a, VertexId b) const;
     bool adjacentOrBridged(VertexId a, VertexId b) const { return g_.hasEdge(a, b) || bridged(a, b); }
-    InterfaceData &data(VertexId v, VertexId r, VertexId rp);
+    /// v's record for (r, r'), made if missing; marks v's interface data changed.
+    InterfaceStore::Slot &slot(VertexId v, VertexId r, VertexId rp);
+    /// Sorts records by (v, r, r') (when they are not); throws std::invalid_argument naming
+    /// `what` on two records of one pair.
+    static void sortInterfaces(std::vector<InterfaceRecord> &records, const char *what);
+    /// Replaces the tables of the vertices sorted records name with them (and empties records).
+    void assignInterfaces(std::vector<InterfaceRecord> &records);
 
     const CSpace &space_;
     std::unique_ptr<MemoSpace> checks_;  ///< space_ seen through the memo of the sample in commit
@@ -279,10 +289,9 @@ private:
     DerivedParams derived_;
     Roadmap g_;
     NearestNeighbors nn_;
-    /// Per vertex: its interface data keyed by pairKey(r, r'), null while it has none (8 bytes
-    /// per vertex then; most vertices have none at any time, as a new vertex nearby drops them).
-    using InterfaceTable = std::unordered_map<std::uint64_t, InterfaceData>;
-    std::vector<std::unique_ptr<InterfaceTable>> iface_;
+    /// Per vertex: its interface records (most vertices have none at any time, as a new vertex
+    /// nearby drops them).
+    InterfaceStore iface_;
     std::unordered_set<std::uint64_t> bridged_;
     BuildStats stats_;
     bool qualityOn_ = true;

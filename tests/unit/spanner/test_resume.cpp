@@ -4,6 +4,7 @@
 // tests/unit/storage/test_checkpoint_file.cpp, the CLI half in tests/integration/resume.sh).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 
 #include "../test_support.hpp"
@@ -118,6 +119,12 @@ TEST(Resume, StateRoundTripsInterfaceDataBridgesAndLatticeIds)
         EXPECT_EQ(t.interfaces[i].v, s.interfaces[i].v);
         EXPECT_EQ(t.interfaces[i].data.values, s.interfaces[i].data.values);
     }
+    // One sample's pair points are one side for every r' they update: shared in the build, and
+    // again once restored.
+    const InterfaceStore &bs = b.interfaces(), &cs = c.interfaces();
+    EXPECT_EQ(bs.records(), s.interfaces.size());
+    EXPECT_LT(bs.liveSides(), 2 * bs.records());
+    EXPECT_LE(cs.liveSides(), bs.liveSides());
     EXPECT_EQ(t.bridged, s.bridged);
     EXPECT_EQ(t.nextSample, s.nextSample);
     EXPECT_EQ(t.stats.samples, s.stats.samples);
@@ -152,6 +159,17 @@ TEST(Resume, RestoreRefusesABuilderInUseOrAStateThatDoesNotFit)
     EXPECT_THROW(fresh.restore(replay(b.roadmap()), bad), std::invalid_argument);
     SpannerBuilder other(*space, p);
     EXPECT_THROW(other.restore(Roadmap(3), b.state()), std::invalid_argument);
+    // Records in any order restore as sorted ones; two of one pair are refused.
+    SpannerState shuffled = b.state();
+    ASSERT_GT(shuffled.interfaces.size(), 1u);
+    std::reverse(shuffled.interfaces.begin(), shuffled.interfaces.end());
+    SpannerBuilder reordered(*space, p);
+    reordered.restore(replay(b.roadmap()), shuffled);
+    EXPECT_EQ(reordered.state().interfaces.size(), b.state().interfaces.size());
+    SpannerState twice = b.state();
+    twice.interfaces.push_back(twice.interfaces.front());
+    SpannerBuilder dup(*space, p);
+    EXPECT_THROW(dup.restore(replay(b.roadmap()), twice), std::invalid_argument);
 }
 
 TEST(Resume, SpooledTilePhaseEndsWithTheRoadmapOfMergingInMemory)
