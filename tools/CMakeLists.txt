@@ -12,7 +12,7 @@ target_compile_definitions(bolt_bench_collision PRIVATE
 
 # Heap bytes per roadmap vertex and edge (docs/BENCHMARKS.md "Lattice tiles").
 add_executable(bolt_bench_memory bench_memory.cpp)
-target_link_libraries(bolt_bench_memory PRIVATE bolt::graph bolt::lattice bolt_warnings)
+target_link_libraries(bolt_bench_memory PRIVATE bolt::graph bolt::lattice bolt::spanner bolt_warnings)
 
 # Nearest-neighbour benchmark (docs/BENCHMARKS.md, "Nearest neighbours"); GNAT through omplbridge.
 add_executable(bolt_bench_nn bench_nn.cpp)

@@ -7,8 +7,9 @@
 //   graph      Roadmap: coordinates, types, adjacency heads, union-find (per vertex) and the
 //              adjacency entries (per edge)
 //   neighbours NearestNeighbors over those vertices (the kd-tree once past its first vertices)
-//   interface  the builder's per-vertex interface-data table while no vertex has any, and one
-//              interface record (r, r', points and sigmas of d coordinates) on its own
+//   interface  the builder's interface store (bolt/spanner/interface_store.hpp) while no vertex
+//              has a record; one record with two sides of its own (points and sigmas of d
+//              coordinates); and one more record sharing those sides (as the r' of one sample do)
 // A lattice of the given dimension is inserted with its axis edges, like the tile phase does.
 // Usage: bolt_bench_memory [DIM] [POINTS_PER_AXIS] [--json]
 #include <malloc.h>
@@ -17,14 +18,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <memory>
-#include <unordered_map>
 #include <vector>
 
 #include "bolt/graph/nearest.hpp"
 #include "bolt/graph/roadmap.hpp"
 #include "bolt/lattice/lattice.hpp"
-#include "bolt/spanner/state.hpp"
+#include "bolt/spanner/interface_store.hpp"
 
 namespace
 {
@@ -55,8 +54,6 @@ Part between(const Usage &a, const Usage &b, double n)
 {
     return {(b.heap - a.heap) / n, (b.resident - a.resident) / n};
 }
-
-using InterfaceTable = std::unordered_map<std::uint64_t, bolt::InterfaceData>;
 }  // namespace
 
 int main(int argc, char **argv)
@@ -91,22 +88,35 @@ int main(int argc, char **argv)
     for (bolt::VertexId v = 0; v < g.numVertices(); ++v)
         nn.add(g, v);
     const Usage h3 = usage();
-    std::vector<std::unique_ptr<InterfaceTable>> iface(g.numVertices());
+    bolt::InterfaceStore iface(d);
+    iface.reset(g.numVertices());
     const Usage h4 = usage();
-    // One record each for a tenth of the vertices: a record's own cost.
+    // One record each for a tenth of the vertices: a record's own cost, then a second record of
+    // each of those vertices holding the same two sides.
     const std::size_t withData = g.numVertices() / 10;
+    std::vector<std::uint32_t> sideA(withData), sideB(withData);
     for (std::size_t v = 0; v < withData; ++v)
     {
-        iface[v] = std::make_unique<InterfaceTable>();
-        bolt::InterfaceData &x = (*iface[v])[v];
-        x.set(true, q.data(), q.data(), d);
-        x.set(false, q.data(), q.data(), d);
+        const auto id = static_cast<bolt::VertexId>(v);
+        bolt::InterfaceStore::Slot &x = iface.slot(id, 1);
+        sideA[v] = iface.addSide(q.data(), q.data());
+        iface.setSide(x, true, sideA[v]);
+        sideB[v] = iface.addSide(q.data(), q.data());
+        iface.setSide(x, false, sideB[v]);
     }
     const Usage h5 = usage();
+    for (std::size_t v = 0; v < withData; ++v)
+    {
+        const auto id = static_cast<bolt::VertexId>(v);
+        iface.setSide(iface.slot(id, 2), true, sideA[v]);
+        iface.setSide(iface.slot(id, 2), false, sideB[v]);
+    }
+    const Usage h6 = usage();
 
     const double nv = static_cast<double>(g.numVertices()), ne = static_cast<double>(g.numEdges());
     const Part graphV = between(h0, h1, nv), graphE = between(h1, h2, ne), nnV = between(h2, h3, nv);
     const Part ifaceV = between(h3, h4, nv), record = between(h4, h5, static_cast<double>(withData));
+    const Part shared = between(h5, h6, static_cast<double>(withData));
     const double budgetV = 8.0 * static_cast<double>(d) + 32.0;
     const double perVertex = graphV.resident + nnV.resident;
     const bool vertexMet = perVertex <= budgetV, edgeMet = graphE.resident <= 16.0;
@@ -120,6 +130,7 @@ int main(int argc, char **argv)
         part("neighbour_index_bytes_per_vertex", nnV);
         part("interface_table_bytes_per_vertex", ifaceV);
         part("interface_record_bytes", record);
+        part("interface_shared_record_bytes", shared);
         std::printf(
             "\"goal_bytes_per_vertex\": %.0f, \"goal_bytes_per_edge\": 16, \"vertex_goal_met\": %s, "
             "\"edge_goal_met\": %s}\n",
@@ -136,8 +147,10 @@ int main(int argc, char **argv)
     std::printf("graph and neighbour index, per vertex: %.1f resident (goal at most 8 d + 32 = %.0f): %s\n", perVertex,
                 budgetV, vertexMet ? "met" : "missed");
     std::printf("per edge: %.1f resident (goal at most 16): %s\n", graphE.resident, edgeMet ? "met" : "missed");
-    std::printf("interface-data table, per vertex while empty: %.1f / %.1f; one interface record: %.0f / %.0f\n",
-                ifaceV.resident, ifaceV.heap, record.resident, record.heap);
+    std::printf(
+        "interface store, per vertex while empty: %.1f / %.1f; one interface record with its own sides: %.0f / "
+        "%.0f; one sharing them: %.0f / %.0f\n",
+        ifaceV.resident, ifaceV.heap, record.resident, record.heap, shared.resident, shared.heap);
     std::printf("file bytes: %zu per vertex (float64 state + type byte), 24 per edge (2 x uint64 + float64)\n",
                 d * 8 + 1);
     return 0;

@@ -64,8 +64,9 @@ InterfaceStore::Slot &SpannerBuilder::slot(VertexId v, VertexId r, VertexId rp)
     return iface_.slot(v, pairKey(r, rp));
 }
 
-void SpannerBuilder::sortInterfaces(std::vector<InterfaceRecord> &records, const char *what)
+void SpannerBuilder::sortInterfaces(InterfaceRecords &table, const char *what)
 {
+    std::vector<InterfaceRecord> &records = table.records;
     auto less = [](const InterfaceRecord &a, const InterfaceRecord &b)
     { return std::tie(a.v, a.r, a.rp) < std::tie(b.v, b.r, b.rp); };
     if (!std::is_sorted(records.begin(), records.end(), less))
@@ -76,8 +77,9 @@ void SpannerBuilder::sortInterfaces(std::vector<InterfaceRecord> &records, const
                                         std::to_string(records[i].v) + " name one pair");
 }
 
-void SpannerBuilder::assignInterfaces(std::vector<InterfaceRecord> &records)
+void SpannerBuilder::assignInterfaces(InterfaceRecords &table)
 {
+    const std::vector<InterfaceRecord> &records = table.records;
     for (std::size_t i = 0; i < records.size();)
     {
         std::size_t j = i + 1;
@@ -85,10 +87,22 @@ void SpannerBuilder::assignInterfaces(std::vector<InterfaceRecord> &records)
             ++j;
         if (tracking_)
             markInterfaceChanged(records[i].v);
-        iface_.assign(records[i].v, records.data() + i, records.data() + j);
+        iface_.assign(records[i].v, table, i, j);
         i = j;
     }
-    records = {};
+    table = {};
+}
+
+std::string SpannerBuilder::interfacesMisfit(const InterfaceRecords &t, std::size_t n) const
+{
+    const std::size_t sides = t.numSides();
+    if (!t.empty() && (t.dim != space_.dimension() || t.sides.size() % (2 * t.dim) != 0))
+        return "the interface sides are not " + std::to_string(space_.dimension()) + "-D points and sigmas";
+    for (const InterfaceRecord &rec : t.records)
+        if (rec.v >= n || rec.r >= n || rec.rp >= n || rec.r >= rec.rp || (rec.hasA() && rec.a >= sides) ||
+            (rec.hasB() && rec.b >= sides))
+            return "an interface record does not fit the roadmap";
+    return {};
 }
 
 bool SpannerBuilder::bridged(VertexId a, VertexId b) const
@@ -154,20 +168,16 @@ std::vector<double> SpannerBuilder::latticeOrigin() const
 SpannerState SpannerBuilder::state() const
 {
     SpannerState s = scalarState();
-    s.interfaces.reserve(iface_.records());
+    s.interfaces.dim = space_.dimension();
+    s.interfaces.records.reserve(iface_.records());
+    s.interfaces.sides.reserve(2 * s.interfaces.dim * iface_.liveSides());
     for (VertexId v = 0; v < iface_.size(); ++v)
-        appendInterfaceRecords(v, s.interfaces);
+        iface_.append(v, s.interfaces);
     s.bridged.assign(bridged_.begin(), bridged_.end());
     std::sort(s.bridged.begin(), s.bridged.end());
     s.latticeIds.assign(latticeIds_.begin(), latticeIds_.end());
     std::sort(s.latticeIds.begin(), s.latticeIds.end());
     return s;
-}
-
-void SpannerBuilder::appendInterfaceRecords(VertexId v, std::vector<InterfaceRecord> &out) const
-{
-    for (const InterfaceStore::Slot &x : iface_.slots(v))  // sorted by key: by (r, r')
-        out.push_back({v, keyFirst(x.key), keySecond(x.key), iface_.data(x)});
 }
 
 void SpannerBuilder::restore(Roadmap g, SpannerState s)
@@ -181,13 +191,8 @@ void SpannerBuilder::restore(Roadmap g, SpannerState s)
     if (g.metric() != space_.metric())
         throw std::invalid_argument("SpannerBuilder::restore: the roadmap's continuous columns are not the space's");
     const std::size_t n = g.numVertices();
-    for (const InterfaceRecord &rec : s.interfaces)
-    {
-        const InterfaceData &x = rec.data;
-        const bool sized = (x.hasA || x.hasB) ? x.values.size() == 4 * d : x.values.empty();
-        if (rec.v >= n || rec.r >= n || rec.rp >= n || rec.r >= rec.rp || !sized)
-            throw std::invalid_argument("SpannerBuilder::restore: an interface record does not fit the roadmap");
-    }
+    if (const std::string why = interfacesMisfit(s.interfaces, n); !why.empty())
+        throw std::invalid_argument("SpannerBuilder::restore: " + why);
     sortInterfaces(s.interfaces, "SpannerBuilder::restore");
     for (std::uint64_t key : s.bridged)
         if (keyFirst(key) >= keySecond(key) || keySecond(key) >= n)

@@ -98,7 +98,7 @@ SpannerDelta SpannerBuilder::takeDelta()
     for (VertexId v : t.interfaceVertices)
     {
         t.interfaceChanged[v] = false;
-        appendInterfaceRecords(v, out.interfaces);
+        iface_.append(v, out.interfaces);
     }
     out.interfaceVertices = std::move(t.interfaceVertices);
     out.bridged = std::move(t.bridged);
@@ -135,14 +135,11 @@ void SpannerBuilder::applyDelta(SpannerDelta delta)
     for (std::size_t i = 0; i < delta.interfaceVertices.size(); ++i)
         if (delta.interfaceVertices[i] >= n || (i > 0 && delta.interfaceVertices[i] <= delta.interfaceVertices[i - 1]))
             misfit("the changed interface vertices are not sorted vertex ids");
-    for (const InterfaceRecord &rec : delta.interfaces)
-    {
-        const InterfaceData &x = rec.data;
-        const bool sized = (x.hasA || x.hasB) ? x.values.size() == 4 * d : x.values.empty();
-        if (rec.r >= n || rec.rp >= n || rec.r >= rec.rp || !sized ||
-            !std::binary_search(delta.interfaceVertices.begin(), delta.interfaceVertices.end(), rec.v))
-            misfit("an interface record does not fit the roadmap");
-    }
+    if (const std::string why = interfacesMisfit(delta.interfaces, n); !why.empty())
+        misfit(why);
+    for (const InterfaceRecord &rec : delta.interfaces.records)
+        if (!std::binary_search(delta.interfaceVertices.begin(), delta.interfaceVertices.end(), rec.v))
+            misfit("an interface record's vertex is not among the changed ones");
     sortInterfaces(delta.interfaces, "SpannerBuilder::applyDelta");
     for (const SpannerDelta::BridgedChange &b : delta.bridged)
         if (keyFirst(b.key) >= keySecond(b.key) || keySecond(b.key) >= n)

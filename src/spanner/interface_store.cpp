@@ -106,23 +106,50 @@ InterfaceData InterfaceStore::data(const Slot &x) const
     return out;
 }
 
-void InterfaceStore::assign(VertexId v, const InterfaceRecord *first, const InterfaceRecord *last)
+void InterfaceStore::append(VertexId v, InterfaceRecords &out) const
 {
-    for (const InterfaceRecord *rec = first; rec != last; ++rec)
-        if (rec != first && detail::pairKey(rec[-1].r, rec[-1].rp) >= detail::pairKey(rec->r, rec->rp))
+    out.dim = dim_;
+    if (remap_.size() < refs_.size())
+        remap_.resize(refs_.size(), kNoSide);
+    auto outSide = [&](std::uint32_t side)
+    {
+        if (remap_[side] == kNoSide)
+            remap_[side] = out.addSide(point(side));
+        return remap_[side];
+    };
+    for (const Slot &x : tables_[v])
+    {
+        InterfaceRecord rec{v, detail::keyFirst(x.key), detail::keySecond(x.key), kNoSide, kNoSide, x.d};
+        if (x.hasA())
+            rec.a = outSide(x.a);
+        if (x.hasB())
+            rec.b = outSide(x.b);
+        out.records.push_back(rec);
+    }
+    for (const Slot &x : tables_[v])
+        for (std::uint32_t side : {x.a, x.b})
+            if (side != kNoSide)
+                remap_[side] = kNoSide;
+}
+
+void InterfaceStore::assign(VertexId v, const InterfaceRecords &from, std::size_t first, std::size_t last)
+{
+    const InterfaceRecord *recs = from.records.data();
+    for (std::size_t i = first + 1; i < last; ++i)
+        if (detail::pairKey(recs[i - 1].r, recs[i - 1].rp) >= detail::pairKey(recs[i].r, recs[i].rp))
             throw std::invalid_argument("InterfaceStore::assign: the records are not sorted by (r, r')");
+    if (last > first && from.dim != dim_)
+        throw std::invalid_argument("InterfaceStore::assign: the records' sides have another dimension");
     clear(v);
     std::vector<Slot> &t = tables_[v];
-    t.reserve(static_cast<std::size_t>(last - first));
+    t.reserve(last - first);
     // Sides equal to the bit share one: by content hash, then compared.
     std::unordered_multimap<std::uint64_t, std::uint32_t> seen;
     const std::size_t bytes = 2 * dim_ * sizeof(double);
-    auto sideOf = [&](const double *values) -> std::uint32_t
+    auto sideOf = [&](std::uint32_t fromSide) -> std::uint32_t
     {
-        std::uint64_t h = 1469598103934665603ull;  // FNV-1a over the bytes
-        const auto *c = reinterpret_cast<const unsigned char *>(values);
-        for (std::size_t i = 0; i < bytes; ++i)
-            h = (h ^ c[i]) * 1099511628211ull;
+        const double *values = from.point(fromSide);
+        const std::uint64_t h = interfaceSideHash(values, dim_);
         auto [lo, hi] = seen.equal_range(h);
         for (auto it = lo; it != hi; ++it)
             if (std::memcmp(point(it->second), values, bytes) == 0)
@@ -131,17 +158,17 @@ void InterfaceStore::assign(VertexId v, const InterfaceRecord *first, const Inte
         seen.emplace(h, side);
         return side;
     };
-    for (const InterfaceRecord *rec = first; rec != last; ++rec)
+    for (std::size_t i = first; i < last; ++i)
     {
         Slot x;
-        x.key = detail::pairKey(rec->r, rec->rp);
-        x.d = rec->data.d;
+        x.key = detail::pairKey(recs[i].r, recs[i].rp);
+        x.d = recs[i].d;
         t.push_back(x);
         Slot &y = t.back();
-        if (rec->data.hasA)
-            setSide(y, true, sideOf(rec->data.pointA()));
-        if (rec->data.hasB)
-            setSide(y, false, sideOf(rec->data.pointB()));
+        if (recs[i].hasA())
+            setSide(y, true, sideOf(recs[i].a));
+        if (recs[i].hasB())
+            setSide(y, false, sideOf(recs[i].b));
     }
 }
 

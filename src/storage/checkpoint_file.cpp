@@ -52,7 +52,48 @@ struct Flat
     std::vector<std::uint32_t> interfaceIds, latticeVertex;  // [I, 3], [L]
     std::vector<std::uint8_t> interfaceFlags;                // [I]: bit 0 hasA, bit 1 hasB
     std::vector<double> interfacePoints, interfaceD;         // [I, 4, d], [I]
+    /// Writer side: the records interface_points is drawn from, a chunk at a time (then
+    /// interfacePoints stays empty: a build's 10 M records would be 2 GB more at d = 6).
+    const InterfaceRecords *pointSource = nullptr;
+    std::size_t dim = 0;
 };
+
+constexpr std::size_t kPointChunk = 1 << 16;  // records per chunk of interface_points
+
+/// The interface_points rows [first, first + count): each record's pointA, sigmaA, pointB,
+/// sigmaB (a side not set is zeros), into out (resized).
+void pointRows(const InterfaceRecords &t, std::size_t first, std::size_t count, std::vector<double> &out)
+{
+    const std::size_t d = t.dim;
+    out.assign(4 * d * count, 0.0);
+    for (std::size_t i = 0; i < count; ++i)
+    {
+        const InterfaceRecord &r = t.records[first + i];
+        double *row = out.data() + 4 * d * i;
+        if (r.hasA())
+            std::copy(t.point(r.a), t.point(r.a) + 2 * d, row);
+        if (r.hasB())
+            std::copy(t.point(r.b), t.point(r.b) + 2 * d, row + 2 * d);
+    }
+}
+
+/// interface_points' values in order, a chunk at a time, to `use(count, values)`; false when use is.
+template <typename Use>
+bool forEachPointChunk(const Flat &f, Use use)
+{
+    if (!f.pointSource)
+        return use(f.interfacePoints.size(), f.interfacePoints.data());
+    const std::size_t n = f.pointSource->size();
+    std::vector<double> buf;
+    for (std::size_t first = 0; first < n; first += kPointChunk)
+    {
+        const std::size_t count = std::min(kPointChunk, n - first);
+        pointRows(*f.pointSource, first, count, buf);
+        if (!use(buf.size(), buf.data()))
+            return false;
+    }
+    return true;
+}
 
 template <typename T>
 void hashArray(Fnv1a &h, const std::vector<T> &v)
@@ -84,7 +125,14 @@ std::string stateHash(const Flat &f)
     hashArray(h, f.edgeRank);
     hashArray(h, f.interfaceIds);
     hashArray(h, f.interfaceFlags);
-    hashArray(h, f.interfacePoints);
+    // As hashArray of the whole array.
+    h.updateValue<std::uint64_t>(f.pointSource ? 4 * f.dim * f.pointSource->size() : f.interfacePoints.size());
+    forEachPointChunk(f,
+                      [&](std::size_t count, const double *values)
+                      {
+                          h.update(values, count * sizeof(double));
+                          return true;
+                      });
     hashArray(h, f.interfaceD);
     hashArray(h, f.bridged);
     hashArray(h, f.latticeIndex);
@@ -116,17 +164,19 @@ Flat flatten(const CheckpointInfo &info, const SpannerState &s, std::vector<std:
     f.outcomes.assign(s.stats.outcomes.begin(), s.stats.outcomes.end());
     f.edgeRank = std::move(edgeRank);
     const std::size_t n = s.interfaces.size();
+    const InterfaceRecords &t = s.interfaces;
+    if (n > 0 && t.dim != d)
+        throw std::logic_error("writeCheckpointFile: the interface sides are not of the roadmap's dimension");
+    f.dim = d;
+    f.pointSource = &t;
     f.interfaceIds.reserve(3 * n);
     f.interfaceFlags.reserve(n);
-    f.interfacePoints.assign(4 * d * n, 0.0);
     f.interfaceD.reserve(n);
-    for (std::size_t i = 0; i < n; ++i)
+    for (const InterfaceRecord &r : t.records)
     {
-        const InterfaceRecord &r = s.interfaces[i];
         f.interfaceIds.insert(f.interfaceIds.end(), {r.v, r.r, r.rp});
-        f.interfaceFlags.push_back(static_cast<std::uint8_t>((r.data.hasA ? 1 : 0) | (r.data.hasB ? 2 : 0)));
-        std::copy(r.data.values.begin(), r.data.values.end(), f.interfacePoints.begin() + static_cast<long>(4 * i * d));
-        f.interfaceD.push_back(r.data.d);
+        f.interfaceFlags.push_back(static_cast<std::uint8_t>((r.hasA() ? 1 : 0) | (r.hasB() ? 2 : 0)));
+        f.interfaceD.push_back(r.d);
     }
     f.bridged = s.bridged;
     for (const auto &[lin, v] : s.latticeIds)
@@ -210,7 +260,10 @@ Status writeCheckpointGroup(hid_t file, const Flat &f, std::size_t d)
          [&]
          {
              const hsize_t dims[3] = {f.interfaceD.size(), 4, d};
-             return writeDataset(c, "interface_points", H5T_IEEE_F64LE, 3, dims, f.interfacePoints.data());
+             RowWriter w(c, "interface_points", H5T_IEEE_F64LE, 3, dims);
+             return forEachPointChunk(f, [&](std::size_t count, const double *values)
+                                      { return w.write(H5T_NATIVE_DOUBLE, count / (4 * d), values); }) &&
+                    w.done();
          }},
         {"interface_d", [&] { return writeArray(c, "interface_d", H5T_IEEE_F64LE, f.interfaceD); }},
         {"bridged", [&] { return writeArray(c, "bridged", H5T_STD_U64LE, f.bridged); }},
@@ -443,28 +496,23 @@ Result<Checkpoint> readCheckpointFile(const std::string &path)
     s.spooledTiles = f.spooledTiles;
     s.complete = f.info.phase == "done";
     s.nextSample = f.nextSample;
-    s.interfaces.resize(ni);
+    s.interfaces.dim = d;
+    s.interfaces.records.resize(ni);
+    InterfaceSideSharer share(s.interfaces);  // the file gives each record its own copy of its sides
     for (std::size_t i = 0; i < ni; ++i)
     {
-        InterfaceRecord &r = s.interfaces[i];
+        InterfaceRecord &r = s.interfaces.records[i];
         r.v = f.interfaceIds[3 * i];
         r.r = f.interfaceIds[3 * i + 1];
         r.rp = f.interfaceIds[3 * i + 2];
         if (r.v >= n || r.r >= n || r.rp >= n || r.r >= r.rp)
             return wrong("interface_ids", "row " + std::to_string(i) + " is not (v, r, r') with r < r' < N");
-        r.data.hasA = (f.interfaceFlags[i] & 1) != 0;
-        r.data.hasB = (f.interfaceFlags[i] & 2) != 0;
         const double *p = f.interfacePoints.data() + 4 * d * i;
-        if (r.data.hasA || r.data.hasB)
-        {
-            // A side not set is zeros, as the builder keeps it (the writer stores zeros there).
-            r.data.values.assign(4 * d, 0.0);
-            if (r.data.hasA)
-                std::copy(p, p + 2 * d, r.data.values.begin());
-            if (r.data.hasB)
-                std::copy(p + 2 * d, p + 4 * d, r.data.values.begin() + static_cast<long>(2 * d));
-        }
-        r.data.d = f.interfaceD[i];
+        if ((f.interfaceFlags[i] & 1) != 0)
+            r.a = share.side(r.v, p);
+        if ((f.interfaceFlags[i] & 2) != 0)
+            r.b = share.side(r.v, p + 2 * d);
+        r.d = f.interfaceD[i];
     }
     for (std::uint64_t key : f.bridged)
         if ((key >> 32) >= (key & 0xffffffffu) || (key & 0xffffffffu) >= n)

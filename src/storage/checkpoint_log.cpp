@@ -107,19 +107,21 @@ Bytes payloadBytes(const CheckpointLogRecord &rec, std::size_t d)
     }
     w.putVector(x.interfaceVertices);
     w.put<std::uint64_t>(x.interfaces.size());
-    for (const InterfaceRecord &ir : x.interfaces)
+    const InterfaceRecords &t = x.interfaces;
+    if (!t.empty() && t.dim != d)
+        throw std::logic_error("CheckpointLog: the interface sides are not of the log's dimension");
+    const std::vector<double> unset(2 * d, 0.0);  // a side not set is written as zeros
+    for (const InterfaceRecord &ir : t.records)
     {
         w.put<std::uint32_t>(ir.v);
         w.put<std::uint32_t>(ir.r);
         w.put<std::uint32_t>(ir.rp);
-        const bool sized = ir.data.hasA || ir.data.hasB;
-        w.put<std::uint8_t>(static_cast<std::uint8_t>((ir.data.hasA ? 1 : 0) | (ir.data.hasB ? 2 : 0)));
-        w.put<double>(ir.data.d);
-        if (sized)
+        w.put<std::uint8_t>(static_cast<std::uint8_t>((ir.hasA() ? 1 : 0) | (ir.hasB() ? 2 : 0)));
+        w.put<double>(ir.d);
+        if (ir.hasA() || ir.hasB())
         {
-            if (ir.data.values.size() != 4 * d)
-                throw std::logic_error("CheckpointLog: an interface record's points are not 4 x d values");
-            w.putArray(ir.data.values.data(), ir.data.values.size());
+            w.putArray(ir.hasA() ? t.point(ir.a) : unset.data(), 2 * d);
+            w.putArray(ir.hasB() ? t.point(ir.b) : unset.data(), 2 * d);
         }
     }
     w.put<std::uint64_t>(x.bridged.size());
@@ -185,8 +187,11 @@ CheckpointLogRecord decodePayload(ByteReader &r, std::size_t d)
         e.added = getFlag(r, "edge change");
     }
     x.interfaceVertices = r.getVector<VertexId>("interface vertices");
-    x.interfaces.resize(getCount(r, 21, "interface records"));
-    for (InterfaceRecord &ir : x.interfaces)
+    x.interfaces.dim = d;
+    x.interfaces.records.resize(getCount(r, 21, "interface records"));
+    std::vector<double> points(4 * d);
+    InterfaceSideSharer share(x.interfaces);  // the log gives each record its own copy of its sides
+    for (InterfaceRecord &ir : x.interfaces.records)
     {
         ir.v = r.get<std::uint32_t>("interface record");
         ir.r = r.get<std::uint32_t>("interface record");
@@ -194,15 +199,16 @@ CheckpointLogRecord decodePayload(ByteReader &r, std::size_t d)
         const auto flags = r.get<std::uint8_t>("interface record");
         if (flags > 3)
             throw std::runtime_error("an interface record's flags are not 0-3");
-        ir.data.hasA = (flags & 1) != 0;
-        ir.data.hasB = (flags & 2) != 0;
-        ir.data.d = r.get<double>("interface record");
+        ir.d = r.get<double>("interface record");
         if (flags != 0)
         {
             if (4 * d > r.remaining() / 8)
                 throw std::runtime_error("message: cut short while reading interface points");
-            ir.data.values.resize(4 * d);
-            r.getArray(ir.data.values.data(), ir.data.values.size(), "interface points");
+            r.getArray(points.data(), points.size(), "interface points");
+            if (flags & 1)
+                ir.a = share.side(ir.v, points.data());
+            if (flags & 2)
+                ir.b = share.side(ir.v, points.data() + 2 * d);
         }
     }
     x.bridged.resize(getCount(r, 9, "bridged changes"));

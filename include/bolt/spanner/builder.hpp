@@ -265,9 +265,9 @@ private:
     InterfaceStore::Slot &slot(VertexId v, VertexId r, VertexId rp);
     /// Sorts records by (v, r, r') (when they are not); throws std::invalid_argument naming
     /// `what` on two records of one pair.
-    static void sortInterfaces(std::vector<InterfaceRecord> &records, const char *what);
+    static void sortInterfaces(InterfaceRecords &records, const char *what);
     /// Replaces the tables of the vertices sorted records name with them (and empties records).
-    void assignInterfaces(std::vector<InterfaceRecord> &records);
+    void assignInterfaces(InterfaceRecords &records);
 
     const CSpace &space_;
     std::unique_ptr<MemoSpace> checks_;  ///< space_ seen through the memo of the sample in commit
@@ -327,8 +327,8 @@ private:
     /// The counters, switches and position of the build (a SpannerState without its tables), and back.
     SpannerState scalarState() const;
     void setScalarState(const SpannerState &s);
-    /// v's interface records, sorted by (r, r'), appended to out (as a checkpoint stores them).
-    void appendInterfaceRecords(VertexId v, std::vector<InterfaceRecord> &out) const;
+    /// Records sized for the roadmap (d, and side indices within sides): the message when not.
+    std::string interfacesMisfit(const InterfaceRecords &records, std::size_t n) const;
     void recordEdgeChange(VertexId a, VertexId b, bool added);
     /// The compact form's changes: for each new vertex v in order, an addition (w, v) per neighbour
     /// w < v in v's order; `skip` (a, b) left out (an edge just added out of that order).

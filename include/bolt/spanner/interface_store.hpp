@@ -17,7 +17,7 @@ namespace bolt
 class InterfaceStore
 {
 public:
-    static constexpr std::uint32_t kNoSide = 0xffffffffu;
+    static constexpr std::uint32_t kNoSide = kNoInterfaceSide;
 
     /// One record: key = pairKey(r, r') (r < r'), a and b its sides (kNoSide: not set).
     struct Slot
@@ -55,10 +55,13 @@ public:
     const double *point(std::uint32_t side) const { return sides_.data() + 2 * dim_ * side; }
     const double *sigma(std::uint32_t side) const { return point(side) + dim_; }
 
-    /// A record as a checkpoint stores it (both sides' values copied out).
+    /// A record with both sides' values copied out.
     InterfaceData data(const Slot &x) const;
-    /// Replaces v's records with `records` (all of v, sorted by (r, r')); equal sides share one.
-    void assign(VertexId v, const InterfaceRecord *first, const InterfaceRecord *last);
+    /// Appends v's records, sorted by (r, r'), and their sides (each once) to out (dimension set).
+    void append(VertexId v, InterfaceRecords &out) const;
+    /// Replaces v's records with from.records[first, last) (all v's, sorted by (r, r'); their
+    /// sides in from); equal sides share one.
+    void assign(VertexId v, const InterfaceRecords &from, std::size_t first, std::size_t last);
 
     /// Records and sides held now (for tests and measurements).
     std::size_t records() const;
@@ -71,5 +74,8 @@ private:
     std::vector<double> sides_;              ///< 2 x dim per side: point, sigma
     std::vector<std::uint32_t> refs_;        ///< per side: the slots holding it (0: free)
     std::vector<std::uint32_t> free_;        ///< sides to reuse
+    /// append's map from a side here to its index in out (kNoSide outside a call). A side is held
+    /// by one vertex's records only (assign shares within a vertex; so does the builder).
+    mutable std::vector<std::uint32_t> remap_;
 };
 }  // namespace bolt

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <cstring>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -56,10 +58,10 @@ struct BuildStats
     double latticeSeconds = 0, samplingSeconds = 0;
 };
 
-/// Interface data of vertex v for its neighbour pair (r, r'), r < r' (SPARS2's "pair points"):
-/// pointA near v on the interface with r and sigmaA on r's side, likewise B for r'. The four
-/// points are one array of 4 x dim values (pointA, sigmaA, pointB, sigmaB; a side not set is
-/// zeros), empty until a side is set: one allocation per record, not four.
+/// Interface data of vertex v for its neighbour pair (r, r'), r < r' (SPARS2's "pair points"),
+/// one record's copied out: pointA near v on the interface with r and sigmaA on r's side,
+/// likewise B for r'. The four points are one array of 4 x dim values (pointA, sigmaA, pointB,
+/// sigmaB; a side not set is zeros, as a checkpoint file lays them out), empty until a side is set.
 struct InterfaceData
 {
     bool hasA = false, hasB = false;
@@ -83,11 +85,103 @@ struct InterfaceData
     }
 };
 
-/// One vertex's interface data for one neighbour pair, as a checkpoint stores it.
+/// A record's side not set (InterfaceRecord::a, b).
+constexpr std::uint32_t kNoInterfaceSide = 0xffffffffu;
+
+/// One vertex's interface data for one neighbour pair, as a checkpoint holds it: its sides are
+/// indices into the InterfaceRecords' sides (kNoInterfaceSide: not set).
 struct InterfaceRecord
 {
     VertexId v = 0, r = 0, rp = 0;  ///< r < rp
-    InterfaceData data;
+    std::uint32_t a = kNoInterfaceSide, b = kNoInterfaceSide;
+    double d = 0;  ///< |sigmaA - sigmaB| when both are set
+    bool hasA() const { return a != kNoInterfaceSide; }
+    bool hasB() const { return b != kNoInterfaceSide; }
+};
+
+/// Interface records with their sides stored once: records of one vertex that hold the same
+/// (point, sigma) name one side (a build in its quality phase holds tens of millions of records,
+/// a few sides each; issue 13), so a checkpoint's state costs what the builder's store does.
+struct InterfaceRecords
+{
+    std::size_t dim = 0;
+    std::vector<InterfaceRecord> records;  ///< sorted by (v, r, rp)
+    std::vector<double> sides;             ///< 2 x dim per side: point, sigma
+
+    std::size_t size() const { return records.size(); }
+    bool empty() const { return records.empty(); }
+    std::size_t numSides() const { return dim ? sides.size() / (2 * dim) : 0; }
+    const double *point(std::uint32_t side) const { return sides.data() + 2 * dim * side; }
+    const double *sigma(std::uint32_t side) const { return point(side) + dim; }
+    /// A new side from 2 x dim values (point, sigma); its index.
+    std::uint32_t addSide(const double *pointThenSigma)
+    {
+        const auto side = static_cast<std::uint32_t>(numSides());
+        sides.insert(sides.end(), pointThenSigma, pointThenSigma + 2 * dim);
+        return side;
+    }
+    /// Record x with its sides' values copied out.
+    InterfaceData data(const InterfaceRecord &x) const
+    {
+        InterfaceData out;
+        out.d = x.d;
+        if (x.hasA())
+            out.set(true, point(x.a), sigma(x.a), dim);
+        if (x.hasB())
+            out.set(false, point(x.b), sigma(x.b), dim);
+        return out;
+    }
+    /// Appends the record (v, r, r') holding x's sides, each a new side.
+    void add(VertexId v, VertexId r, VertexId rp, const InterfaceData &x)
+    {
+        InterfaceRecord rec{v, r, rp, kNoInterfaceSide, kNoInterfaceSide, x.d};
+        if (x.hasA)
+            rec.a = addSide(x.pointA());
+        if (x.hasB)
+            rec.b = addSide(x.pointB());
+        records.push_back(rec);
+    }
+};
+
+/// Content hash of a side's 2 x dim values (point, sigma), to the bit (FNV-1a over the bytes).
+inline std::uint64_t interfaceSideHash(const double *values, std::size_t dim)
+{
+    std::uint64_t h = 1469598103934665603ull;
+    const auto *c = reinterpret_cast<const unsigned char *>(values);
+    for (std::size_t i = 0; i < 2 * dim * sizeof(double); ++i)
+        h = (h ^ c[i]) * 1099511628211ull;
+    return h;
+}
+
+/// Fills InterfaceRecords' sides so that the records of one vertex holding equal sides (to the
+/// bit) name one: for readers of a layout that gives every record its own copy of its sides (a
+/// checkpoint file, a log record). Records of a vertex come together; another vertex starts afresh.
+class InterfaceSideSharer
+{
+public:
+    explicit InterfaceSideSharer(InterfaceRecords &t) : t_(t) {}
+    /// The side of vertex v with these 2 x dim values: one of v's added before, or a new one.
+    std::uint32_t side(VertexId v, const double *pointThenSigma)
+    {
+        if (v != v_)
+        {
+            seen_.clear();
+            v_ = v;
+        }
+        const std::uint64_t h = interfaceSideHash(pointThenSigma, t_.dim);
+        auto [lo, hi] = seen_.equal_range(h);
+        for (auto it = lo; it != hi; ++it)
+            if (std::memcmp(t_.point(it->second), pointThenSigma, 2 * t_.dim * sizeof(double)) == 0)
+                return it->second;
+        const std::uint32_t side = t_.addSide(pointThenSigma);
+        seen_.emplace(h, side);
+        return side;
+    }
+
+private:
+    InterfaceRecords &t_;
+    VertexId v_ = 0xffffffffu;
+    std::unordered_multimap<std::uint64_t, std::uint32_t> seen_;
 };
 
 /// Everything a builder holds besides its roadmap, so that a build can stop anywhere between two
@@ -101,8 +195,8 @@ struct SpannerState
     bool latticeDone = false;
     bool complete = false;  ///< sampling reached M consecutive failures: nothing left to do
     std::uint64_t nextSample = 0;
-    std::vector<InterfaceRecord> interfaces;  ///< sorted by (v, r, rp)
-    std::vector<std::uint64_t> bridged;       ///< pairs joined by a quality path, (r << 32) | r', r < r', sorted
+    InterfaceRecords interfaces;
+    std::vector<std::uint64_t> bridged;  ///< pairs joined by a quality path, (r << 32) | r', r < r', sorted
     /// Tile phase only: lattice index -> vertex of the lattice points merged so far, sorted.
     std::vector<std::pair<std::uint64_t, VertexId>> latticeIds;
     /// A spooled tile phase (SpannerBuilder::setTileSpool): the tiles done so far are in the
@@ -133,7 +227,7 @@ struct SpannerDelta
     /// Vertices whose interface data changed, sorted: each one's table is replaced by its
     /// records in `interfaces` (none: the table is now empty).
     std::vector<VertexId> interfaceVertices;
-    std::vector<InterfaceRecord> interfaces;  ///< sorted by (v, r, rp)
+    InterfaceRecords interfaces;
     struct BridgedChange
     {
         std::uint64_t key = 0;  ///< (r << 32) | r'

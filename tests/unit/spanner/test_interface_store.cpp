@@ -15,16 +15,17 @@ std::uint64_t key(VertexId r, VertexId rp)
     return (static_cast<std::uint64_t>(r) << 32) | rp;
 }
 
-InterfaceRecord record(VertexId v, VertexId r, VertexId rp, const std::vector<double> &a, const std::vector<double> &b)
+/// Appends (v, r, r') with sides a and b (2 x dim values each; empty: not set), d = 0.25.
+void add(InterfaceRecords &t, VertexId v, VertexId r, VertexId rp, const std::vector<double> &a,
+         const std::vector<double> &b)
 {
-    InterfaceRecord rec{v, r, rp, {}};
-    const std::size_t d = (a.empty() ? b.size() : a.size()) / 2;
+    InterfaceData x;
     if (!a.empty())
-        rec.data.set(true, a.data(), a.data() + d, d);
+        x.set(true, a.data(), a.data() + t.dim, t.dim);
     if (!b.empty())
-        rec.data.set(false, b.data(), b.data() + d, d);
-    rec.data.d = 0.25;
-    return rec;
+        x.set(false, b.data(), b.data() + t.dim, t.dim);
+    x.d = 0.25;
+    t.add(v, r, rp, x);
 }
 }  // namespace
 
@@ -75,31 +76,70 @@ TEST(InterfaceStore, SlotsAreSortedAndSidesSharedUntilTheLastHolderLetsGo)
     EXPECT_TRUE(again == side || again == other);
 }
 
-TEST(InterfaceStore, AssignSharesEqualSidesAndReadsBackTheRecords)
+TEST(InterfaceStore, AssignSharesEqualSidesAndAppendWritesEachOnce)
 {
     InterfaceStore s(2);
     s.reset(2);
     const std::vector<double> a = {1, 2, 3, 4}, b = {-1, 0.5, 7, 8}, a2 = {1, 2, 3, 4.0000001};
-    const std::vector<InterfaceRecord> recs = {record(1, 0, 2, a, b), record(1, 0, 3, a, {}), record(1, 2, 3, {}, b),
-                                               record(1, 4, 5, a2, a)};
-    s.assign(1, recs.data(), recs.data() + recs.size());
+    InterfaceRecords recs;
+    recs.dim = 2;
+    add(recs, 1, 0, 2, a, b);
+    add(recs, 1, 0, 3, a, {});
+    add(recs, 1, 2, 3, {}, b);
+    add(recs, 1, 4, 5, a2, a);
+    EXPECT_EQ(recs.numSides(), 6u);  // add gives every side its own
+    s.assign(1, recs, 0, recs.size());
     EXPECT_EQ(s.records(), 4u);
     EXPECT_EQ(s.liveSides(), 3u);  // a, b and a2 (equal to the bit only)
-    for (std::size_t i = 0; i < recs.size(); ++i)
+    for (const InterfaceRecord &rec : recs.records)
     {
-        const InterfaceStore::Slot *x = s.find(1, key(recs[i].r, recs[i].rp));
+        const InterfaceStore::Slot *x = s.find(1, key(rec.r, rec.rp));
         ASSERT_NE(x, nullptr);
-        const InterfaceData d = s.data(*x);
-        EXPECT_EQ(d.hasA, recs[i].data.hasA);
-        EXPECT_EQ(d.hasB, recs[i].data.hasB);
-        EXPECT_EQ(d.values, recs[i].data.values);
+        const InterfaceData d = s.data(*x), want = recs.data(rec);
+        EXPECT_EQ(d.hasA, want.hasA);
+        EXPECT_EQ(d.hasB, want.hasB);
+        EXPECT_EQ(d.values, want.values);
         EXPECT_EQ(d.d, 0.25);
     }
+    // Written out, each side once; read back the same records.
+    InterfaceRecords out;
+    s.append(0, out);
+    s.append(1, out);
+    EXPECT_EQ(out.dim, 2u);
+    ASSERT_EQ(out.size(), 4u);
+    EXPECT_EQ(out.numSides(), 3u);
+    for (std::size_t i = 0; i < out.size(); ++i)
+    {
+        EXPECT_EQ(out.records[i].r, recs.records[i].r);
+        EXPECT_EQ(out.records[i].rp, recs.records[i].rp);
+        EXPECT_EQ(out.data(out.records[i]).values, recs.data(recs.records[i]).values);
+    }
+    EXPECT_EQ(out.records[0].a, out.records[1].a);
+    EXPECT_EQ(out.records[0].b, out.records[2].b);
     // Assigning again replaces the table and frees what only it held.
-    s.assign(1, recs.data() + 2, recs.data() + 3);
+    s.assign(1, recs, 2, 3);
     EXPECT_EQ(s.records(), 1u);
     EXPECT_EQ(s.liveSides(), 1u);
-    const std::vector<InterfaceRecord> unsorted = {recs[1], recs[0]};
-    EXPECT_THROW(s.assign(1, unsorted.data(), unsorted.data() + 2), std::invalid_argument);
+    std::swap(recs.records[0], recs.records[1]);
+    EXPECT_THROW(s.assign(1, recs, 0, 2), std::invalid_argument);
     EXPECT_EQ(s.records(), 1u);  // refused before anything changed
+}
+
+TEST(InterfaceStore, ReadersShareEqualSidesWithinAVertex)
+{
+    // InterfaceSideSharer (bolt/spanner/state.hpp), as the checkpoint readers use it.
+    InterfaceRecords t;
+    t.dim = 2;
+    InterfaceSideSharer share(t);
+    const double a[4] = {1, 2, 3, 4}, b[4] = {1, 2, 3, -4};
+    const std::uint32_t a1 = share.side(5, a), b1 = share.side(5, b), a2 = share.side(5, a);
+    EXPECT_EQ(a1, a2);
+    EXPECT_NE(a1, b1);
+    EXPECT_EQ(t.numSides(), 2u);
+    const std::uint32_t a3 = share.side(6, a);  // another vertex: its own
+    EXPECT_NE(a3, a1);
+    EXPECT_EQ(t.numSides(), 3u);
+    EXPECT_EQ(std::vector<double>(t.point(a3), t.point(a3) + 4), std::vector<double>(a, a + 4));
+    EXPECT_EQ(interfaceSideHash(a, 2), interfaceSideHash(t.point(a1), 2));
+    EXPECT_NE(interfaceSideHash(a, 2), interfaceSideHash(b, 2));
 }

@@ -107,7 +107,7 @@ TEST(Resume, StateRoundTripsInterfaceDataBridgesAndLatticeIds)
     EXPECT_FALSE(s.interfaces.empty());
     for (std::size_t i = 1; i < s.interfaces.size(); ++i)
     {
-        const auto &x = s.interfaces[i - 1], &y = s.interfaces[i];
+        const auto &x = s.interfaces.records[i - 1], &y = s.interfaces.records[i];
         EXPECT_TRUE(x.v < y.v || (x.v == y.v && (x.r < y.r || (x.r == y.r && x.rp < y.rp))));
     }
     SpannerBuilder c(*space, p);
@@ -116,8 +116,8 @@ TEST(Resume, StateRoundTripsInterfaceDataBridgesAndLatticeIds)
     ASSERT_EQ(t.interfaces.size(), s.interfaces.size());
     for (std::size_t i = 0; i < s.interfaces.size(); ++i)
     {
-        EXPECT_EQ(t.interfaces[i].v, s.interfaces[i].v);
-        EXPECT_EQ(t.interfaces[i].data.values, s.interfaces[i].data.values);
+        EXPECT_EQ(t.interfaces.records[i].v, s.interfaces.records[i].v);
+        EXPECT_EQ(t.interfaces.data(t.interfaces.records[i]).values, s.interfaces.data(s.interfaces.records[i]).values);
     }
     // One sample's pair points are one side for every r' they update: shared in the build, and
     // again once restored.
@@ -125,6 +125,7 @@ TEST(Resume, StateRoundTripsInterfaceDataBridgesAndLatticeIds)
     EXPECT_EQ(bs.records(), s.interfaces.size());
     EXPECT_LT(bs.liveSides(), 2 * bs.records());
     EXPECT_LE(cs.liveSides(), bs.liveSides());
+    EXPECT_EQ(s.interfaces.numSides(), bs.liveSides());  // each side once in the state too
     EXPECT_EQ(t.bridged, s.bridged);
     EXPECT_EQ(t.nextSample, s.nextSample);
     EXPECT_EQ(t.stats.samples, s.stats.samples);
@@ -162,12 +163,12 @@ TEST(Resume, RestoreRefusesABuilderInUseOrAStateThatDoesNotFit)
     // Records in any order restore as sorted ones; two of one pair are refused.
     SpannerState shuffled = b.state();
     ASSERT_GT(shuffled.interfaces.size(), 1u);
-    std::reverse(shuffled.interfaces.begin(), shuffled.interfaces.end());
+    std::reverse(shuffled.interfaces.records.begin(), shuffled.interfaces.records.end());
     SpannerBuilder reordered(*space, p);
     reordered.restore(replay(b.roadmap()), shuffled);
     EXPECT_EQ(reordered.state().interfaces.size(), b.state().interfaces.size());
     SpannerState twice = b.state();
-    twice.interfaces.push_back(twice.interfaces.front());
+    twice.interfaces.records.push_back(twice.interfaces.records.front());
     SpannerBuilder dup(*space, p);
     EXPECT_THROW(dup.restore(replay(b.roadmap()), twice), std::invalid_argument);
 }
@@ -349,9 +350,9 @@ void expectSameState(const SpannerBuilder &a, const SpannerBuilder &b, const std
     ASSERT_EQ(s.interfaces.size(), t.interfaces.size()) << where;
     for (std::size_t i = 0; i < s.interfaces.size(); ++i)
     {
-        const InterfaceRecord &x = s.interfaces[i], &y = t.interfaces[i];
-        EXPECT_TRUE(x.v == y.v && x.r == y.r && x.rp == y.rp && x.data.hasA == y.data.hasA &&
-                    x.data.hasB == y.data.hasB && x.data.d == y.data.d && x.data.values == y.data.values)
+        const InterfaceRecord &x = s.interfaces.records[i], &y = t.interfaces.records[i];
+        EXPECT_TRUE(x.v == y.v && x.r == y.r && x.rp == y.rp && x.hasA() == y.hasA() && x.hasB() == y.hasB() &&
+                    x.d == y.d && s.interfaces.data(x).values == t.interfaces.data(y).values)
             << where << ", interface record " << i;
     }
     EXPECT_EQ(s.bridged, t.bridged) << where;

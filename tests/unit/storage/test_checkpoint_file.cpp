@@ -108,14 +108,15 @@ TEST(CheckpointFile, RoundTripRestoresTheBuildExactly)
             EXPECT_EQ(ck->state.latticeIds, saved.latticeIds);
             EXPECT_EQ(ck->state.spooledTiles, 0u);
             ASSERT_EQ(ck->state.interfaces.size(), saved.interfaces.size());
+            EXPECT_LE(ck->state.interfaces.numSides(), saved.interfaces.numSides());  // shared again on reading
             for (std::size_t i = 0; i < saved.interfaces.size(); ++i)
             {
-                const auto &x = ck->state.interfaces[i], &y = saved.interfaces[i];
+                const auto &x = ck->state.interfaces.records[i], &y = saved.interfaces.records[i];
                 EXPECT_EQ(x.v, y.v);
                 EXPECT_EQ(x.rp, y.rp);
-                EXPECT_EQ(x.data.hasA, y.data.hasA);
-                EXPECT_EQ(x.data.values, y.data.values);
-                EXPECT_EQ(x.data.d, y.data.d);
+                EXPECT_EQ(x.hasA(), y.hasA());
+                EXPECT_EQ(ck->state.interfaces.data(x).values, saved.interfaces.data(y).values);
+                EXPECT_EQ(x.d, y.d);
             }
             SpannerBuilder resumed(*space, p);
             resumed.restore(std::move(ck->file.roadmap), std::move(ck->state));
@@ -173,8 +174,8 @@ TEST(CheckpointFile, DamagedFilesAreRefusedWithTheFileAndField)
         EXPECT_EQ(r.status().field(), expectField) << r.status().toString();
     };
     flipAt(b.roadmap().state(0), 2 * b.roadmap().numVertices(), "/roadmap@content_hash");
-    flipAt(s.interfaces[0].data.hasA ? s.interfaces[0].data.pointA() : s.interfaces[0].data.pointB(), 2,
-           "/checkpoint@state_hash");
+    const InterfaceRecord &first = s.interfaces.records[0];
+    flipAt(s.interfaces.point(first.hasA() ? first.a : first.b), 2, "/checkpoint@state_hash");
     // A plain roadmap file is not a checkpoint.
     const std::string plain = dir.file("plain.h5");
     ASSERT_TRUE(writeRoadmapFile(plain, b.roadmap(), meta()).isOk());

@@ -62,13 +62,11 @@ CheckpointLogRecord record(std::uint32_t k)
     d.coords = {0.1, 0.2, 0.3 + k, -1, -2, -3};
     d.edges = {{1, 41, true}, {2, 3, false}, {1, 41, false}, {1, 41, true}};
     d.interfaceVertices = {4, 9};
-    InterfaceRecord ir;
-    ir.v = 4;
-    ir.r = 1;
-    ir.rp = 2;
-    ir.data.set(true, d.coords.data(), d.coords.data() + 3, kDim);
-    ir.data.d = 0.75;
-    d.interfaces = {ir};
+    InterfaceData ir;
+    ir.set(true, d.coords.data(), d.coords.data() + 3, kDim);
+    ir.d = 0.75;
+    d.interfaces.dim = kDim;
+    d.interfaces.add(4, 1, 2, ir);
     d.bridged = {{(std::uint64_t(1) << 32) | 2u, true}, {(std::uint64_t(3) << 32) | 5u, false}};
     d.latticeIdsCleared = k == 1;
     d.latticeIdsAdded = {{123456789012ull, 7u}};
@@ -114,9 +112,9 @@ void expectSame(const CheckpointLogRecord &a, const CheckpointLogRecord &b)
     ASSERT_EQ(x.interfaces.size(), y.interfaces.size());
     for (std::size_t i = 0; i < x.interfaces.size(); ++i)
     {
-        const InterfaceRecord &p = x.interfaces[i], &q = y.interfaces[i];
-        EXPECT_TRUE(p.v == q.v && p.r == q.r && p.rp == q.rp && p.data.hasA == q.data.hasA &&
-                    p.data.hasB == q.data.hasB && p.data.d == q.data.d && p.data.values == q.data.values);
+        const InterfaceRecord &p = x.interfaces.records[i], &q = y.interfaces.records[i];
+        EXPECT_TRUE(p.v == q.v && p.r == q.r && p.rp == q.rp && p.hasA() == q.hasA() && p.hasB() == q.hasB() &&
+                    p.d == q.d && x.interfaces.data(p).values == y.interfaces.data(q).values);
     }
     ASSERT_EQ(x.bridged.size(), y.bridged.size());
     for (std::size_t i = 0; i < x.bridged.size(); ++i)
