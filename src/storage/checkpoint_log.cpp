@@ -7,7 +7,11 @@
 #include <array>
 #include <cerrno>
 #include <cstring>
+#include <memory>
+#include <new>
 #include <stdexcept>
+#include <type_traits>
+#include <vector>
 
 #include "bolt/util/atomic_file.hpp"
 #include "bolt/util/bytes.hpp"
@@ -51,7 +55,80 @@ Bytes headerBytes(const CheckpointLogHeader &h)
     return b;
 }
 
-void putStats(ByteWriter &w, const BuildStats &s)
+/// Where a record's payload goes: counted only (its size, known before anything is written), or
+/// written to the log's file from an offset a chunk at a time, the checksum taken over every byte,
+/// so that a record of gigabytes (a quality phase's interface records) is never whole in memory.
+class RecordSink
+{
+public:
+    RecordSink() = default;  // counting only
+    RecordSink(int fd, std::uint64_t offset, XXH3_state_t *sum) : fd_(fd), offset_(offset), sum_(sum)
+    {
+        buf_.reserve(kChunk);
+    }
+    template <class T>
+    void put(const T &v)
+    {
+        static_assert(std::is_trivially_copyable_v<T>);
+        putBytes(&v, sizeof(T));
+    }
+    template <class T>
+    void putArray(const T *v, std::size_t n)
+    {
+        static_assert(std::is_trivially_copyable_v<T>);
+        putBytes(v, n * sizeof(T));
+    }
+    template <class T>
+    void putVector(const std::vector<T> &v)
+    {
+        put<std::uint64_t>(v.size());
+        putArray(v.data(), v.size());
+    }
+    void putString(const std::string &s)
+    {
+        put<std::uint64_t>(s.size());
+        putArray(s.data(), s.size());
+    }
+    std::uint64_t size() const { return count_; }
+    /// Writes what is buffered; false when a write failed (now or before).
+    bool flush()
+    {
+        if (ok_ && !buf_.empty())
+        {
+            XXH3_64bits_update(sum_, buf_.data(), buf_.size());
+            ok_ = writeAll(fd_, buf_.data(), buf_.size(), offset_);
+            offset_ += buf_.size();
+            buf_.clear();
+        }
+        return ok_;
+    }
+
+private:
+    static constexpr std::size_t kChunk = std::size_t(1) << 20;
+    void putBytes(const void *data, std::size_t n)
+    {
+        count_ += n;
+        if (fd_ < 0)
+            return;
+        const auto *p = static_cast<const std::uint8_t *>(data);
+        while (n > 0)
+        {
+            const std::size_t take = std::min(n, kChunk - buf_.size());
+            buf_.insert(buf_.end(), p, p + take);
+            p += take;
+            n -= take;
+            if (buf_.size() == kChunk)
+                flush();
+        }
+    }
+    int fd_ = -1;
+    std::uint64_t offset_ = 0, count_ = 0;
+    XXH3_state_t *sum_ = nullptr;
+    std::vector<std::uint8_t> buf_;
+    bool ok_ = true;
+};
+
+void putStats(RecordSink &w, const BuildStats &s)
 {
     w.put<std::uint8_t>(static_cast<std::uint8_t>(s.status));
     for (std::uint64_t v : {s.samples, s.latticePoints, s.latticeVertices, s.latticeEdges, s.latticeMotions,
@@ -81,10 +158,10 @@ BuildStats getStats(ByteReader &r)
     return s;
 }
 
-Bytes payloadBytes(const CheckpointLogRecord &rec, std::size_t d)
+/// A record's payload, to w.
+void putPayload(RecordSink &w, const CheckpointLogRecord &rec, std::size_t d)
 {
     const SpannerDelta &x = rec.delta;
-    ByteWriter w;
     w.put<std::uint64_t>(rec.writes);
     w.put<double>(rec.writtenAt);
     w.putString(rec.phase);
@@ -139,7 +216,6 @@ Bytes payloadBytes(const CheckpointLogRecord &rec, std::size_t d)
     }
     w.put<std::uint64_t>(x.verticesAfter);
     w.put<std::uint64_t>(x.edgesAfter);
-    return w.take();
 }
 
 bool getFlag(ByteReader &r, const char *what)
@@ -362,21 +438,24 @@ Status CheckpointLog::append(const CheckpointLogRecord &record)
         fileSize_ = end_;
         torn_ = 0;
     }
-    const Bytes payload = payloadBytes(record, header_.dimension);
-    const std::uint64_t bytes = recordBytes(payload.size());
-    Bytes b;
-    b.reserve(static_cast<std::size_t>(bytes));
-    ByteWriter head;
-    head.put<std::uint32_t>(kRecordMagic);
-    head.put<std::uint32_t>(0);
-    head.put<std::uint64_t>(payload.size());
-    b = head.take();
-    b.insert(b.end(), payload.begin(), payload.end());
-    b.resize(static_cast<std::size_t>(bytes - 8), 0);
-    const std::uint64_t sum = checksum(b.data(), b.size());
-    const auto *p = reinterpret_cast<const std::uint8_t *>(&sum);
-    b.insert(b.end(), p, p + 8);
-    if (!writeAll(fd_, b.data(), b.size(), end_) || ::fdatasync(fd_) != 0)
+    RecordSink counted;
+    putPayload(counted, record, header_.dimension);  // throws (before anything is written) on a malformed delta
+    const std::uint64_t payload = counted.size();
+    const std::uint64_t bytes = recordBytes(payload);
+    std::unique_ptr<XXH3_state_t, decltype(&XXH3_freeState)> sum(XXH3_createState(), XXH3_freeState);
+    if (!sum || XXH3_64bits_reset(sum.get()) == XXH_ERROR)
+        throw std::bad_alloc();
+    RecordSink out(fd_, end_, sum.get());
+    out.put<std::uint32_t>(kRecordMagic);
+    out.put<std::uint32_t>(0);
+    out.put<std::uint64_t>(payload);
+    putPayload(out, record, header_.dimension);
+    const std::array<std::uint8_t, 8> zeros{};
+    out.putArray(zeros.data(), static_cast<std::size_t>(bytes - 8 - kRecordHead - payload));  // padded to 8
+    bool ok = out.flush();
+    const std::uint64_t digest = XXH3_64bits_digest(sum.get());
+    ok = ok && writeAll(fd_, &digest, 8, end_ + bytes - 8);
+    if (!ok || ::fdatasync(fd_) != 0)
     {
         const Status st = Status::error(path_, field, "cannot append the checkpoint (disk full?): " + errnoText());
         if (::ftruncate(fd_, static_cast<off_t>(end_)) == 0)

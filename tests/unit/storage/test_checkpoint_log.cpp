@@ -300,3 +300,41 @@ TEST(CheckpointLog, CreateReplacesALogWithoutATempFileLeft)
         ++files;
     EXPECT_EQ(files, 1u);
 }
+
+TEST(CheckpointLog, ARecordOfManyMegabytesIsWrittenInChunksAndReadsBack)
+{
+    // A quality phase's record holds millions of interface records: it is written a chunk at a
+    // time (never whole in memory), and must read back the same, checksum included.
+    bolt::test::TempDir dir;
+    const std::string path = dir.file("big.h5.log");
+    CheckpointLogRecord big = record(1);
+    SpannerDelta &d = big.delta;
+    d.interfaceVertices.clear();
+    d.interfaces = {};
+    d.interfaces.dim = kDim;
+    for (VertexId v = 0; v < 30000; ++v)  // 30,000 x 117 bytes: 3.5 MB, across several chunks
+    {
+        d.interfaceVertices.push_back(v);
+        InterfaceData x;
+        const double p[2 * kDim] = {0.5 * v, 1, 2, 3, 4, -1.0 * v};
+        x.set(v % 3 != 0, p, p + kDim, kDim);
+        if (v % 2 == 0)
+            x.set(v % 3 == 0, p, p + kDim, kDim);
+        x.d = 0.125 * v;
+        d.interfaces.add(v, v + 1, v + 2, x);
+    }
+    d.verticesAfter = 30002;
+    d.firstVertex = 30002 - d.types.size();
+    auto log = CheckpointLog::create(path, header());
+    ASSERT_TRUE(log.isOk()) << log.status().toString();
+    ASSERT_TRUE((*log)->append(big).isOk());
+    ASSERT_TRUE((*log)->append(record(2)).isOk());  // and the next record after it
+    EXPECT_GT(std::filesystem::file_size(path), std::uint64_t(3) << 20);
+    std::vector<CheckpointLogRecord> back;
+    std::uint64_t torn = 1;
+    ASSERT_TRUE(readAll(path, back, torn).isOk());
+    EXPECT_EQ(torn, 0u);
+    ASSERT_EQ(back.size(), 2u);
+    expectSame(back[0], big);
+    expectSame(back[1], record(2));
+}
