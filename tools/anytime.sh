@@ -36,5 +36,8 @@ print(f"anytime: {sys.argv[3]} min: {b['status']}, {b['vertices']} vertices, {b[
       f"blocked {v['blocked']['success_rate']:.4f} ({v['blocked']['queries']}), "
       f"blocked p50 {v['blocked']['bolt_p50_ms']:.2f} ms vs rrt {v['blocked']['rrt_p50_ms']:.2f} ms")
 PY
-    grep -q '"status": "complete"' "$OUT/$name-${T}min.build.json" && { echo "anytime: terminated (M failures)"; break; }
+    if grep -q '"status": "complete"' "$OUT/$name-${T}min.build.json"; then
+        echo "anytime: terminated (M failures)"
+        break
+    fi
 done

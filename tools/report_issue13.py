@@ -334,6 +334,22 @@ def report(d):
                              "RRTConnect p50 ms (blocked) | Bolt p50 ms (random) | solved (random) | solved (blocked) | "
                              "raw / ref mean / worst (blocked) | smoothed / ref (blocked) | smoothed / ref (random) | "
                              "within w x bound (blocked) | re-check failures", rows))
+    im = named_results(d, "interface-memory-")
+    if im:
+        rows = []
+        for name, x in im:
+            for r in x["runs"]:
+                gib = lambda b: f"{b / 2**30:.2f}" if b is not None else "?"
+                rows.append([name, r["binary"], f'{x["samples"]:,}', str(r["exit"]) + (" (killed)" if r["exit"] == 137 else ""),
+                             gib(r["peak_rss_bytes"]), gib(r["peak_machine_bytes_above_start"]),
+                             f'{r["wall_seconds"]:.0f}', gib(r["file_bytes"]), gib(r["log_bytes"]),
+                             f'{r["vertices"]:,}' if r.get("vertices") else "-", r.get("content_hash") or "-"])
+            rows.append([name, "base / new", "", "", f'{x.get("peak_rss_ratio_base_over_new", float("nan")):.2f}x',
+                         f'{x.get("peak_machine_ratio_base_over_new", float("nan")):.2f}x', "", "", "", "",
+                         "same" if x["same_roadmap"] else "differ (or base killed)"])
+        parts.append("#### The quality phase's memory, two binaries from one checkpoint (tools/bench_interface_memory.sh)\n\n"
+                     + table("checkpoint | binary | samples | exit | peak RSS GiB | peak machine GiB (above start) | "
+                             "wall s | file GiB | log GiB | vertices | content hash", rows))
     return "\n\n".join(parts)
 
 
