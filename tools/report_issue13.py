@@ -345,7 +345,7 @@ def report(d):
                              f'{r["wall_seconds"]:.0f}', gib(r["file_bytes"]), gib(r["log_bytes"]),
                              f'{r["vertices"]:,}' if r.get("vertices") else "-", r.get("content_hash") or "-"])
             rows.append([name, "base / new", "", "", f'{x.get("peak_rss_ratio_base_over_new", float("nan")):.2f}x',
-                         f'{x.get("peak_machine_ratio_base_over_new", float("nan")):.2f}x', "", "", "", "",
+                         f'{x.get("peak_machine_above_start_ratio_base_over_new", float("nan")):.2f}x', "", "", "", "",
                          "same" if x["same_roadmap"] else "differ (or base killed)"])
         parts.append("#### The quality phase's memory, two binaries from one checkpoint (tools/bench_interface_memory.sh)\n\n"
                      + table("checkpoint | binary | samples | exit | peak RSS GiB | peak machine GiB (above start) | "
