@@ -97,13 +97,7 @@ void InterfaceStore::release(std::uint32_t side)
 
 InterfaceData InterfaceStore::data(const Slot &x) const
 {
-    InterfaceData out;
-    out.d = x.d;
-    if (x.hasA())
-        out.set(true, point(x.a), sigma(x.a), dim_);
-    if (x.hasB())
-        out.set(false, point(x.b), sigma(x.b), dim_);
-    return out;
+    return InterfaceData::of(x.d, x.hasA() ? point(x.a) : nullptr, x.hasB() ? point(x.b) : nullptr, dim_);
 }
 
 void InterfaceStore::append(VertexId v, InterfaceRecords &out) const

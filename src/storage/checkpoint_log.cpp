@@ -10,7 +10,6 @@
 #include <memory>
 #include <new>
 #include <stdexcept>
-#include <type_traits>
 #include <vector>
 
 #include "bolt/util/atomic_file.hpp"
@@ -58,36 +57,13 @@ Bytes headerBytes(const CheckpointLogHeader &h)
 /// Where a record's payload goes: counted only (its size, known before anything is written), or
 /// written to the log's file from an offset a chunk at a time, the checksum taken over every byte,
 /// so that a record of gigabytes (a quality phase's interface records) is never whole in memory.
-class RecordSink
+class RecordSink : public BytePutter<RecordSink>
 {
 public:
     RecordSink() = default;  // counting only
     RecordSink(int fd, std::uint64_t offset, XXH3_state_t *sum) : fd_(fd), offset_(offset), sum_(sum)
     {
         buf_.reserve(kChunk);
-    }
-    template <class T>
-    void put(const T &v)
-    {
-        static_assert(std::is_trivially_copyable_v<T>);
-        putBytes(&v, sizeof(T));
-    }
-    template <class T>
-    void putArray(const T *v, std::size_t n)
-    {
-        static_assert(std::is_trivially_copyable_v<T>);
-        putBytes(v, n * sizeof(T));
-    }
-    template <class T>
-    void putVector(const std::vector<T> &v)
-    {
-        put<std::uint64_t>(v.size());
-        putArray(v.data(), v.size());
-    }
-    void putString(const std::string &s)
-    {
-        put<std::uint64_t>(s.size());
-        putArray(s.data(), s.size());
     }
     std::uint64_t size() const { return count_; }
     /// Writes what is buffered; false when a write failed (now or before).
@@ -103,8 +79,6 @@ public:
         return ok_;
     }
 
-private:
-    static constexpr std::size_t kChunk = std::size_t(1) << 20;
     void putBytes(const void *data, std::size_t n)
     {
         count_ += n;
@@ -121,6 +95,9 @@ private:
                 flush();
         }
     }
+
+private:
+    static constexpr std::size_t kChunk = std::size_t(1) << 20;
     int fd_ = -1;
     std::uint64_t offset_ = 0, count_ = 0;
     XXH3_state_t *sum_ = nullptr;

@@ -73,6 +73,17 @@ struct InterfaceData
     const double *sigmaA() const { return values.data() + dim(); }
     const double *pointB() const { return values.data() + 2 * dim(); }
     const double *sigmaB() const { return values.data() + 3 * dim(); }
+    /// d and the sides given (each 2 x dimension values, point then sigma; null: not set).
+    static InterfaceData of(double d, const double *sideA, const double *sideB, std::size_t dimension)
+    {
+        InterfaceData out;
+        out.d = d;
+        if (sideA)
+            out.set(true, sideA, sideA + dimension, dimension);
+        if (sideB)
+            out.set(false, sideB, sideB + dimension, dimension);
+        return out;
+    }
     /// Sets side A (first) or B to (point, sigma), each of `dimension` values.
     void set(bool first, const double *point, const double *sigma, std::size_t dimension)
     {
@@ -123,13 +134,7 @@ struct InterfaceRecords
     /// Record x with its sides' values copied out.
     InterfaceData data(const InterfaceRecord &x) const
     {
-        InterfaceData out;
-        out.d = x.d;
-        if (x.hasA())
-            out.set(true, point(x.a), sigma(x.a), dim);
-        if (x.hasB())
-            out.set(false, point(x.b), sigma(x.b), dim);
-        return out;
+        return InterfaceData::of(x.d, x.hasA() ? point(x.a) : nullptr, x.hasB() ? point(x.b) : nullptr, dim);
     }
     /// Appends the record (v, r, r') holding x's sides, each a new side.
     void add(VertexId v, VertexId r, VertexId rp, const InterfaceData &x)

@@ -15,22 +15,22 @@
 
 namespace bolt
 {
-class ByteWriter
+/// The encoding, over any sink of bytes: Out has putBytes(const void *, std::size_t).
+template <class Out>
+class BytePutter
 {
 public:
     template <class T>
     void put(const T &v)
     {
         static_assert(std::is_trivially_copyable_v<T>);
-        const auto *p = reinterpret_cast<const std::uint8_t *>(&v);
-        out_.insert(out_.end(), p, p + sizeof(T));
+        out().putBytes(&v, sizeof(T));
     }
     template <class T>
     void putArray(const T *v, std::size_t n)
     {
         static_assert(std::is_trivially_copyable_v<T>);
-        const auto *p = reinterpret_cast<const std::uint8_t *>(v);
-        out_.insert(out_.end(), p, p + n * sizeof(T));
+        out().putBytes(v, n * sizeof(T));
     }
     /// A count, then the elements.
     template <class T>
@@ -43,6 +43,20 @@ public:
     {
         put<std::uint64_t>(s.size());
         putArray(s.data(), s.size());
+    }
+
+private:
+    Out &out() { return static_cast<Out &>(*this); }
+};
+
+/// Encodes into memory.
+class ByteWriter : public BytePutter<ByteWriter>
+{
+public:
+    void putBytes(const void *data, std::size_t n)
+    {
+        const auto *p = static_cast<const std::uint8_t *>(data);
+        out_.insert(out_.end(), p, p + n);
     }
     std::size_t size() const { return out_.size(); }
     Bytes take() { return std::move(out_); }
