@@ -1,9 +1,7 @@
 #include "bolt/spanner/interface_store.hpp"
 
 #include <algorithm>
-#include <cstring>
 #include <stdexcept>
-#include <unordered_map>
 
 #include "internal/pair_key.hpp"
 
@@ -108,7 +106,7 @@ void InterfaceStore::append(VertexId v, InterfaceRecords &out) const
     auto outSide = [&](std::uint32_t side)
     {
         if (remap_[side] == kNoSide)
-            remap_[side] = out.addSide(point(side));
+            remap_[side] = out.addSide(point(side), sigma(side));
         return remap_[side];
     };
     for (const Slot &x : tables_[v])
@@ -137,21 +135,7 @@ void InterfaceStore::assign(VertexId v, const InterfaceRecords &from, std::size_
     clear(v);
     std::vector<Slot> &t = tables_[v];
     t.reserve(last - first);
-    // Sides equal to the bit share one: by content hash, then compared.
-    std::unordered_multimap<std::uint64_t, std::uint32_t> seen;
-    const std::size_t bytes = 2 * dim_ * sizeof(double);
-    auto sideOf = [&](std::uint32_t fromSide) -> std::uint32_t
-    {
-        const double *values = from.point(fromSide);
-        const std::uint64_t h = interfaceSideHash(values, dim_);
-        auto [lo, hi] = seen.equal_range(h);
-        for (auto it = lo; it != hi; ++it)
-            if (std::memcmp(point(it->second), values, bytes) == 0)
-                return it->second;
-        const std::uint32_t side = addSide(values, values + dim_);
-        seen.emplace(h, side);
-        return side;
-    };
+    InterfaceSideSharer<InterfaceStore> share(*this, dim_);  // equal sides (to the bit) share one
     for (std::size_t i = first; i < last; ++i)
     {
         Slot x;
@@ -160,9 +144,9 @@ void InterfaceStore::assign(VertexId v, const InterfaceRecords &from, std::size_
         t.push_back(x);
         Slot &y = t.back();
         if (recs[i].hasA())
-            setSide(y, true, sideOf(recs[i].a));
+            setSide(y, true, share.side(v, from.point(recs[i].a)));
         if (recs[i].hasB())
-            setSide(y, false, sideOf(recs[i].b));
+            setSide(y, false, share.side(v, from.point(recs[i].b)));
     }
 }
 

@@ -55,7 +55,6 @@ struct Flat
     /// Writer side: the records interface_points is drawn from, a chunk at a time (then
     /// interfacePoints stays empty: a build's 10 M records would be 2 GB more at d = 6).
     const InterfaceRecords *pointSource = nullptr;
-    std::size_t dim = 0;
 };
 
 constexpr std::size_t kPointChunk = 1 << 16;  // records per chunk of interface_points
@@ -126,7 +125,8 @@ std::string stateHash(const Flat &f)
     hashArray(h, f.interfaceIds);
     hashArray(h, f.interfaceFlags);
     // As hashArray of the whole array.
-    h.updateValue<std::uint64_t>(f.pointSource ? 4 * f.dim * f.pointSource->size() : f.interfacePoints.size());
+    h.updateValue<std::uint64_t>(f.pointSource ? 4 * f.pointSource->dim * f.pointSource->size()
+                                               : f.interfacePoints.size());
     forEachPointChunk(f,
                       [&](std::size_t count, const double *values)
                       {
@@ -167,7 +167,6 @@ Flat flatten(const CheckpointInfo &info, const SpannerState &s, std::vector<std:
     const InterfaceRecords &t = s.interfaces;
     if (n > 0 && t.dim != d)
         throw std::logic_error("writeCheckpointFile: the interface sides are not of the roadmap's dimension");
-    f.dim = d;
     f.pointSource = &t;
     f.interfaceIds.reserve(3 * n);
     f.interfaceFlags.reserve(n);
@@ -498,7 +497,8 @@ Result<Checkpoint> readCheckpointFile(const std::string &path)
     s.nextSample = f.nextSample;
     s.interfaces.dim = d;
     s.interfaces.records.resize(ni);
-    InterfaceSideSharer share(s.interfaces);  // the file gives each record its own copy of its sides
+    InterfaceSideSharer<InterfaceRecords> share(s.interfaces,
+                                                d);  // the file gives each record its own copy of its sides
     for (std::size_t i = 0; i < ni; ++i)
     {
         InterfaceRecord &r = s.interfaces.records[i];

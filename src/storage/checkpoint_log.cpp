@@ -243,7 +243,8 @@ CheckpointLogRecord decodePayload(ByteReader &r, std::size_t d)
     x.interfaces.dim = d;
     x.interfaces.records.resize(getCount(r, 21, "interface records"));
     std::vector<double> points(4 * d);
-    InterfaceSideSharer share(x.interfaces);  // the log gives each record its own copy of its sides
+    InterfaceSideSharer<InterfaceRecords> share(x.interfaces,
+                                                d);  // the log gives each record its own copy of its sides
     for (InterfaceRecord &ir : x.interfaces.records)
     {
         ir.v = r.get<std::uint32_t>("interface record");

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "bolt/graph/roadmap.hpp"
+#include "bolt/util/hash.hpp"
 
 namespace bolt
 {
@@ -124,11 +125,12 @@ struct InterfaceRecords
     std::size_t numSides() const { return dim ? sides.size() / (2 * dim) : 0; }
     const double *point(std::uint32_t side) const { return sides.data() + 2 * dim * side; }
     const double *sigma(std::uint32_t side) const { return point(side) + dim; }
-    /// A new side from 2 x dim values (point, sigma); its index.
-    std::uint32_t addSide(const double *pointThenSigma)
+    /// A new side (point, sigma: dim values each); its index.
+    std::uint32_t addSide(const double *point, const double *sigma)
     {
         const auto side = static_cast<std::uint32_t>(numSides());
-        sides.insert(sides.end(), pointThenSigma, pointThenSigma + 2 * dim);
+        sides.insert(sides.end(), point, point + dim);
+        sides.insert(sides.end(), sigma, sigma + dim);
         return side;
     }
     /// Record x with its sides' values copied out.
@@ -141,30 +143,30 @@ struct InterfaceRecords
     {
         InterfaceRecord rec{v, r, rp, kNoInterfaceSide, kNoInterfaceSide, x.d};
         if (x.hasA)
-            rec.a = addSide(x.pointA());
+            rec.a = addSide(x.pointA(), x.sigmaA());
         if (x.hasB)
-            rec.b = addSide(x.pointB());
+            rec.b = addSide(x.pointB(), x.sigmaB());
         records.push_back(rec);
     }
 };
 
-/// Content hash of a side's 2 x dim values (point, sigma), to the bit (FNV-1a over the bytes).
+/// Content hash of a side's 2 x dim values (point, sigma), to the bit.
 inline std::uint64_t interfaceSideHash(const double *values, std::size_t dim)
 {
-    std::uint64_t h = 1469598103934665603ull;
-    const auto *c = reinterpret_cast<const unsigned char *>(values);
-    for (std::size_t i = 0; i < 2 * dim * sizeof(double); ++i)
-        h = (h ^ c[i]) * 1099511628211ull;
-    return h;
+    Fnv1a h;
+    h.update(values, 2 * dim * sizeof(double));
+    return h.digest();
 }
 
-/// Fills InterfaceRecords' sides so that the records of one vertex holding equal sides (to the
-/// bit) name one: for readers of a layout that gives every record its own copy of its sides (a
-/// checkpoint file, a log record). Records of a vertex come together; another vertex starts afresh.
+/// Adds sides to a pool (InterfaceRecords, or the builder's InterfaceStore: point(side) and
+/// addSide(point, sigma)) so that the records of one vertex holding equal sides (to the bit) name
+/// one: for a layout that gives every record its own copy of its sides (a checkpoint file, a log
+/// record). Records of a vertex come together; another vertex starts afresh.
+template <class Pool>
 class InterfaceSideSharer
 {
 public:
-    explicit InterfaceSideSharer(InterfaceRecords &t) : t_(t) {}
+    InterfaceSideSharer(Pool &pool, std::size_t dim) : pool_(pool), dim_(dim) {}
     /// The side of vertex v with these 2 x dim values: one of v's added before, or a new one.
     std::uint32_t side(VertexId v, const double *pointThenSigma)
     {
@@ -173,18 +175,19 @@ public:
             seen_.clear();
             v_ = v;
         }
-        const std::uint64_t h = interfaceSideHash(pointThenSigma, t_.dim);
+        const std::uint64_t h = interfaceSideHash(pointThenSigma, dim_);
         auto [lo, hi] = seen_.equal_range(h);
         for (auto it = lo; it != hi; ++it)
-            if (std::memcmp(t_.point(it->second), pointThenSigma, 2 * t_.dim * sizeof(double)) == 0)
+            if (std::memcmp(pool_.point(it->second), pointThenSigma, 2 * dim_ * sizeof(double)) == 0)
                 return it->second;
-        const std::uint32_t side = t_.addSide(pointThenSigma);
+        const std::uint32_t side = pool_.addSide(pointThenSigma, pointThenSigma + dim_);
         seen_.emplace(h, side);
         return side;
     }
 
 private:
-    InterfaceRecords &t_;
+    Pool &pool_;
+    std::size_t dim_;
     VertexId v_ = 0xffffffffu;
     std::unordered_multimap<std::uint64_t, std::uint32_t> seen_;
 };

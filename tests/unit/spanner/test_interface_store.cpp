@@ -130,7 +130,7 @@ TEST(InterfaceStore, ReadersShareEqualSidesWithinAVertex)
     // InterfaceSideSharer (bolt/spanner/state.hpp), as the checkpoint readers use it.
     InterfaceRecords t;
     t.dim = 2;
-    InterfaceSideSharer share(t);
+    InterfaceSideSharer<InterfaceRecords> share(t, t.dim);
     const double a[4] = {1, 2, 3, 4}, b[4] = {1, 2, 3, -4};
     const std::uint32_t a1 = share.side(5, a), b1 = share.side(5, b), a2 = share.side(5, a);
     EXPECT_EQ(a1, a2);
