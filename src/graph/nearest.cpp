@@ -254,6 +254,20 @@ std::vector<Neighbor> NearestNeighbors::withinRadius(const Roadmap &g, const dou
     return out;
 }
 
+std::vector<Neighbor> withinRadiusAmong(const Roadmap &g, const std::vector<Neighbor> &around, const double *p,
+                                        double radius)
+{
+    std::vector<Neighbor> out;
+    const std::size_t d = g.dimension();
+    const std::uint8_t *wraps = g.metric().flags();
+    double s;
+    for (const Neighbor &nb : around)  // the sum withinRadius's candidates get, in the same order
+        if (l1DistanceAtMost(g.state(nb.id), p, d, radius, s, wraps))
+            out.push_back({s, nb.id});
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
 template <typename F>
 void NearestNeighbors::gridCandidates(const double *q, double radius, F &&consider) const
 {

@@ -430,7 +430,9 @@ void SpannerBuilder::prefetch(Prefetched &out) const
         return;
     MemoSpace checks(space_);
     checks.setMemo(&out.memo);
-    const Neighborhood n = findNeighborhood(out.q.data(), checks, &out.memo, true);
+    Around around;
+    around.center = out.q.data();
+    const Neighborhood n = findNeighborhood(out.q.data(), checks, &out.memo, true, qualityOn_ ? &around : nullptr);
     prefetchEdgeChecks(n, checks);
     if (n.visible.empty() || !qualityOn_)
         return;
@@ -441,7 +443,7 @@ void SpannerBuilder::prefetch(Prefetched &out) const
     {
         VertexId r;
         if (drawNearSample(rng, out.q.data(), s.data(), checks))
-            findRepresentative(s.data(), r, checks, &out.memo);
+            findRepresentative(s.data(), r, checks, &out.memo, &around);
     }
 }
 
@@ -618,10 +620,28 @@ bool SpannerBuilder::commitBatch(std::vector<Prefetched> &batch, const std::func
     return true;
 }
 
-std::vector<Neighbor> SpannerBuilder::within(const double *p, Memo *memo) const
+std::vector<Neighbor> SpannerBuilder::withinAround(const double *p, Around &a) const
 {
-    if (!memo)
+    // A vertex within Delta of p is within Delta + d(p, c) of c; the slack covers the rounding of
+    // the three sums (each within about d x 1e-16 of its value).
+    const double reach = derived_.delta + derived_.denseDelta;
+    double toCenter;
+    if (!g_.metric().distanceAtMost(p, a.center, derived_.denseDelta, toCenter))
         return nn_.withinRadius(g_, p, derived_.delta);
+    if (!a.searched || a.graphSize != g_.numVertices())
+    {
+        a.list = nn_.withinRadius(g_, a.center, reach + 1e-9 * (1.0 + reach));
+        a.graphSize = g_.numVertices();
+        a.searched = true;
+    }
+    return withinRadiusAmong(g_, a.list, p, derived_.delta);
+}
+
+std::vector<Neighbor> SpannerBuilder::within(const double *p, Memo *memo, Around *around) const
+{
+    auto search = [&] { return around ? withinAround(p, *around) : nn_.withinRadius(g_, p, derived_.delta); };
+    if (!memo)
+        return search();
     const std::size_t d = space_.dimension();
     for (Memo::Near &e : memo->near)
     {
@@ -647,16 +667,16 @@ std::vector<Neighbor> SpannerBuilder::within(const double *p, Memo *memo) const
     Memo::Near e;
     e.p.assign(p, p + d);
     e.graphSize = g_.numVertices();
-    e.list = nn_.withinRadius(g_, p, derived_.delta);
+    e.list = search();
     memo->near.push_back(e);
     return e.list;
 }
 
 SpannerBuilder::Neighborhood SpannerBuilder::findNeighborhood(const double *q, const CSpace &checks, Memo *memo,
-                                                              bool concurrent) const
+                                                              bool concurrent, Around *around) const
 {
     Neighborhood n;
-    n.graph = within(q, memo);
+    n.graph = within(q, memo, around);
     auto same = [&](VertexId a, VertexId b)
     { return concurrent ? g_.sameComponentReadOnly(a, b) : g_.sameComponent(a, b); };
     bool oneComponent = true;
@@ -684,7 +704,9 @@ SpannerBuilder::Neighborhood SpannerBuilder::findNeighborhood(const double *q, c
 
 SampleOutcome SpannerBuilder::processSample(const double *q, Rng &rng)
 {
-    const Neighborhood n = findNeighborhood(q, *checks_, memo_, false);
+    Around around;
+    around.center = q;
+    const Neighborhood n = findNeighborhood(q, *checks_, memo_, false, qualityOn_ ? &around : nullptr);
     SampleOutcome out = SampleOutcome::Nothing;
     if (checkCoverage(q, n))
         return SampleOutcome::CoverageVertex;
@@ -692,7 +714,7 @@ SampleOutcome SpannerBuilder::processSample(const double *q, Rng &rng)
         return out;
     if (checkInterface(q, n, out))
         return out;
-    if (qualityOn_ && !n.visible.empty() && checkQuality(q, n, rng, out))
+    if (qualityOn_ && !n.visible.empty() && checkQuality(q, n, rng, out, around))
         return out;
     return SampleOutcome::Nothing;
 }
@@ -776,9 +798,10 @@ bool SpannerBuilder::checkInterface(const double *q, const Neighborhood &n, Samp
     return true;
 }
 
-bool SpannerBuilder::findRepresentative(const double *s, VertexId &rep, const CSpace &checks, Memo *memo) const
+bool SpannerBuilder::findRepresentative(const double *s, VertexId &rep, const CSpace &checks, Memo *memo,
+                                        Around *around) const
 {
-    for (const Neighbor &nb : within(s, memo))
+    for (const Neighbor &nb : within(s, memo, around))
         if (checks.checkMotion(s, g_.state(nb.id)))
         {
             rep = nb.id;
@@ -787,7 +810,7 @@ bool SpannerBuilder::findRepresentative(const double *s, VertexId &rep, const CS
     return false;
 }
 
-bool SpannerBuilder::checkQuality(const double *q, const Neighborhood &n, Rng &rng, SampleOutcome &out)
+bool SpannerBuilder::checkQuality(const double *q, const Neighborhood &n, Rng &rng, SampleOutcome &out, Around &around)
 {
     const VertexId rep = n.visible[0];
     const std::size_t d = space_.dimension();
@@ -798,7 +821,7 @@ bool SpannerBuilder::checkQuality(const double *q, const Neighborhood &n, Rng &r
         if (!drawNearSample(rng, q, s.data(), *checks_))
             continue;  // every try failed: do not use the last draw
         VertexId r;
-        if (!findRepresentative(s.data(), r, *checks_, memo_))
+        if (!findRepresentative(s.data(), r, *checks_, memo_, &around))
         {
             // Nobody sees s: take the chance to cover it.
             addVertex(s.data(), VertexType::Coverage);

@@ -138,6 +138,14 @@ private:
     std::size_t count_ = 0;
 };
 
+/// The neighbours within `radius` of p among `around`, a withinRadius answer (or any list of
+/// distinct vertices): in withinRadius's (distance, id) order, its distances bit for bit. It is
+/// withinRadius(g, p, radius) when `around` holds every vertex within `radius` of p, e.g. every
+/// vertex within R of a centre c with d(p, c) + radius < R (one search for many nearby points:
+/// the spanner's quality criterion asks for the Delta neighbourhoods of a sample's near samples).
+std::vector<Neighbor> withinRadiusAmong(const Roadmap &g, const std::vector<Neighbor> &around, const double *p,
+                                        double radius);
+
 /// The one connect rule of Bolt's queries (bolt::solveQuery, the Bolt planner, the composite
 /// planner): the neighbours within `radius` that `accept` takes, nearest first, at most `limit`;
 /// when it takes none there, those among the `k` nearest that it takes (at most `limit`).

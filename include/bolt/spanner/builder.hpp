@@ -182,11 +182,26 @@ private:
     struct Memo;
     class MemoSpace;
     struct Prefetched;
-    /// `concurrent`: read the components without writes (pre-checks in parallel).
-    Neighborhood findNeighborhood(const double *q, const CSpace &checks, Memo *memo, bool concurrent) const;
+    /// The vertices within Delta + denseDelta of a sample q, searched when first asked for: the
+    /// Delta neighbourhood of q and of each of its near samples (within denseDelta of q) is
+    /// among them, so the quality criterion's 2 d + 1 searches become one (withinRadiusAmong).
+    /// For one roadmap: a vertex added since the search starts a new one.
+    struct Around
+    {
+        const double *center = nullptr;
+        std::vector<Neighbor> list;
+        std::size_t graphSize = 0;
+        bool searched = false;
+    };
+    /// `concurrent`: read the components without writes (pre-checks in parallel). `around`: q's
+    /// (or null).
+    Neighborhood findNeighborhood(const double *q, const CSpace &checks, Memo *memo, bool concurrent,
+                                  Around *around = nullptr) const;
     /// Vertices within Delta of p; a memo that searched p before only extends its list with
-    /// the vertices added since.
-    std::vector<Neighbor> within(const double *p, Memo *memo) const;
+    /// the vertices added since; else the list comes from `around` when p is within denseDelta
+    /// of its centre (the same list), or from a search.
+    std::vector<Neighbor> within(const double *p, Memo *memo, Around *around = nullptr) const;
+    std::vector<Neighbor> withinAround(const double *p, Around &around) const;
     /// Draws sample k into out (reads nothing of the roadmap; runs concurrently).
     void draw(std::uint64_t k, Prefetched &out) const;
     /// Pre-checks the drawn sample against the roadmap as it is (const; runs concurrently).
@@ -239,10 +254,11 @@ private:
     bool checkCoverage(const double *q, const Neighborhood &n);
     bool checkConnectivity(const double *q, const Neighborhood &n, SampleOutcome &out);
     bool checkInterface(const double *q, const Neighborhood &n, SampleOutcome &out);
-    bool checkQuality(const double *q, const Neighborhood &n, Rng &rng, SampleOutcome &out);
+    /// `around`: q's, as findNeighborhood may have searched it.
+    bool checkQuality(const double *q, const Neighborhood &n, Rng &rng, SampleOutcome &out, Around &around);
 
-    /// Nearest vertex within Delta visible from s, or none.
-    bool findRepresentative(const double *s, VertexId &rep, const CSpace &checks, Memo *memo) const;
+    /// Nearest vertex within Delta visible from s, or none (around: the sample's s is near).
+    bool findRepresentative(const double *s, VertexId &rep, const CSpace &checks, Memo *memo, Around *around) const;
     void updatePairPoints(VertexId rep, const double *q, VertexId r, const double *s);
     /// `side`: the (q, s) side this updatePairPoints call stored, made when first set (kNoSide
     /// until then): every r' it sets shares it.

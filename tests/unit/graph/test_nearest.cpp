@@ -360,3 +360,71 @@ TEST(NearestBackends, CircleColumnsEqualTheTorusScan)
         }
     }
 }
+
+// One search for many nearby points (the spanner's quality criterion): the neighbours within r
+// of a point p within s of a centre c, taken from the neighbours within R > r + s of c, are
+// withinRadius's answer for p exactly, on plain and circle metrics, p on the ball's rim too.
+TEST(NearestNeighbors, WithinRadiusAmongANeighbourhoodEqualsTheSearch)
+{
+    for (std::size_t d : {2u, 6u, 12u})
+        for (bool circles : {false, true})
+        {
+            std::vector<std::uint8_t> w(d, 0);
+            if (circles)
+                for (std::size_t i = 0; i < d; i += 2)
+                    w[i] = 1;
+            const L1Metric metric(d, w);
+            Roadmap g(metric);
+            Rng rng(5 + d + (circles ? 100 : 0), 0);
+            std::vector<double> x(d);
+            for (int v = 0; v < 3000; ++v)
+            {
+                for (std::size_t i = 0; i < d; ++i)
+                    x[i] = rng.uniform(-kPi, kPi);
+                g.addVertex(x.data(), VertexType::Coverage);
+            }
+            NearestNeighbors nn(std::vector<double>(d, -kPi), std::vector<double>(d, kPi), 0.5);
+            nn.addAll(g);
+            const double r = 1.25 * static_cast<double>(d), spread = 0.1 * r;  // a few % of the points within r
+            std::size_t found = 0;
+            for (int k = 0; k < 40; ++k)
+            {
+                std::vector<double> c(d), p(d);
+                for (std::size_t i = 0; i < d; ++i)
+                    c[i] = rng.uniform(-kPi, kPi);
+                if (circles)
+                    c[0] = kPi - 0.01;  // p may cross the seam
+                const std::vector<Neighbor> around = nn.withinRadius(g, c.data(), r + spread + 1e-9 * (1 + r));
+                for (int j = 0; j < 12; ++j)
+                {
+                    // p = c moved by `spread` in L1 (on the rim when j is even), circle columns wrapped
+                    double left = spread * (j % 2 == 0 ? 1.0 : rng.uniform01());
+                    for (std::size_t i = 0; i < d; ++i)
+                    {
+                        const double step = i + 1 == d ? left : left * rng.uniform01();
+                        left -= step;
+                        p[i] = c[i] + (rng.uniform01() < 0.5 ? -step : step);
+                        if (metric.wraps(i))
+                            p[i] = wrapAngle(p[i]);
+                        else
+                            p[i] = std::clamp(p[i], -kPi, kPi);
+                    }
+                    const std::vector<Neighbor> want = nn.withinRadius(g, p.data(), r);
+                    ASSERT_EQ(withinRadiusAmong(g, around, p.data(), r), want)
+                        << "d " << d << " circles " << circles << " centre " << k << " point " << j;
+                    found += want.size();
+                }
+            }
+            EXPECT_GT(found, 40u) << "d " << d;  // the neighbourhoods are not all empty
+            // A list without the answer's vertices gives a different answer (the test can fail).
+            std::vector<double> c(d, 0.0);
+            std::vector<Neighbor> around = nn.withinRadius(g, c.data(), r + spread);
+            ASSERT_FALSE(around.empty());
+            const std::vector<Neighbor> want = nn.withinRadius(g, c.data(), r);
+            if (!want.empty())
+            {
+                around.erase(std::find(around.begin(), around.end(), want.front()));
+                EXPECT_NE(withinRadiusAmong(g, around, c.data(), r), want);
+            }
+        }
+}
