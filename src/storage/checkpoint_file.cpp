@@ -1,9 +1,13 @@
 #include "bolt/storage/checkpoint_file.hpp"
 
+#include <xxhash.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <filesystem>
+#include <memory>
+#include <new>
 #include <numeric>
 
 #include "bolt/storage/checkpoint_log.hpp"
@@ -94,8 +98,42 @@ bool forEachPointChunk(const Flat &f, Use use)
     return true;
 }
 
+/// The state hash's function, by format version: FNV-1a 64 up to 2, XXH3-64 from 3 (the same
+/// bytes in the same order either way; 16 lower-case hex digits).
+class StateHasher
+{
+public:
+    explicit StateHasher(int formatVersion) : xxh_(formatVersion >= 3 ? XXH3_createState() : nullptr, XXH3_freeState)
+    {
+        if (formatVersion >= 3 && (!xxh_ || XXH3_64bits_reset(xxh_.get()) == XXH_ERROR))
+            throw std::bad_alloc();
+    }
+    void update(const void *data, std::size_t bytes)
+    {
+        if (xxh_)
+            XXH3_64bits_update(xxh_.get(), data, bytes);
+        else
+            fnv_.update(data, bytes);
+    }
+    template <typename T>
+    void updateValue(const T &v)
+    {
+        update(&v, sizeof(T));
+    }
+    void updateString(const std::string &s)
+    {
+        updateValue<std::uint64_t>(s.size());
+        update(s.data(), s.size());
+    }
+    std::string hex() const { return xxh_ ? toHex64(XXH3_64bits_digest(xxh_.get())) : fnv_.hex(); }
+
+private:
+    std::unique_ptr<XXH3_state_t, decltype(&XXH3_freeState)> xxh_;
+    Fnv1a fnv_;
+};
+
 template <typename T>
-void hashArray(Fnv1a &h, const std::vector<T> &v)
+void hashArray(StateHasher &h, const std::vector<T> &v)
 {
     h.updateValue<std::uint64_t>(v.size());
     h.update(v.data(), v.size() * sizeof(T));
@@ -103,7 +141,7 @@ void hashArray(Fnv1a &h, const std::vector<T> &v)
 
 std::string stateHash(const Flat &f)
 {
-    Fnv1a h;
+    StateHasher h(f.formatVersion);
     h.updateValue<std::int32_t>(f.formatVersion);
     h.updateString(f.info.buildHash);
     h.updateString(f.info.phase);
@@ -291,9 +329,10 @@ Status readCheckpointAttrs(hid_t file, const std::string &path, Flat &f, std::st
     { return Status::error(path, "/checkpoint@" + a, "missing or unreadable"); };
     if (!readAttr(c, "format_version", H5T_NATIVE_INT, &f.formatVersion))
         return missing("format_version");
-    if (f.formatVersion != kCheckpointFormatVersion)
+    if (f.formatVersion < kCheckpointOldestReadVersion || f.formatVersion > kCheckpointFormatVersion)
         return Status::error(path, "/checkpoint@format_version",
                              "unsupported version " + std::to_string(f.formatVersion) + " (this build reads " +
+                                 std::to_string(kCheckpointOldestReadVersion) + " to " +
                                  std::to_string(kCheckpointFormatVersion) + ")");
     struct S
     {
@@ -573,6 +612,7 @@ Result<CheckpointSummary> readCheckpointSummary(const std::string &path)
     if (const Status st = readCheckpointAttrs(file->get(), path, f, storedHash); !st)
         return st;
     out.hasCheckpoint = true;
+    out.formatVersion = f.formatVersion;
     out.info = f.info;
     out.stats = statsOf(f);
     out.spooledTiles = f.spooledTiles;

@@ -12,8 +12,12 @@
 
 namespace bolt
 {
-/// 2: adds /checkpoint@spooled_tiles (format 1 checkpoints are refused: start them over).
-constexpr int kCheckpointFormatVersion = 2;
+/// The version written. 3: the state hash is XXH3-64 (FNV-1a 64 in 2, byte at a time: 7 s of the
+/// 10 s write of a 6.5 GB checkpoint). 2 added /checkpoint@spooled_tiles. Versions 2 and 3 are
+/// read (the same layout); format 1 checkpoints are refused: start them over.
+constexpr int kCheckpointFormatVersion = 3;
+/// The oldest version read.
+constexpr int kCheckpointOldestReadVersion = 2;
 
 /// What a checkpoint says about itself (attributes of /checkpoint).
 struct CheckpointInfo
@@ -53,6 +57,7 @@ struct CheckpointSummary
     RoadmapMetadata meta;
     std::uint64_t vertices = 0, edges = 0;
     bool hasCheckpoint = false;  ///< false: a roadmap file without /checkpoint
+    int formatVersion = 0;       ///< /checkpoint@format_version
     CheckpointInfo info;
     BuildStats stats;
     std::uint64_t spooledTiles = 0;  ///< SpannerState::spooledTiles (in FILE.tiles, not /roadmap)

@@ -235,3 +235,49 @@ TEST(CheckpointFile, ASpooledTilePhaseKeepsItsCount)
     EXPECT_EQ(summary->spooledTiles, 42u);
     EXPECT_EQ(summary->vertices, 0u);
 }
+
+// Format 2 (the state hash FNV-1a; tests/data/README.md says how the file was made) is still
+// read and its hash still checked; what is written now is format 3 (XXH3), read back the same.
+TEST(CheckpointFile, AFormatTwoCheckpointIsReadAndItsStateHashChecked)
+{
+    bolt::test::TempDir dir;
+    const std::string v2 = std::string(BOLT_SOURCE_DIR) + "/tests/data/checkpoint-v2-default-8000.h5";
+    auto summary = readCheckpointSummary(v2);
+    ASSERT_TRUE(summary.isOk()) << summary.status().toString();
+    EXPECT_EQ(summary->formatVersion, 2);
+    auto r = readCheckpointFile(v2);
+    ASSERT_TRUE(r.isOk()) << r.status().toString();
+    EXPECT_EQ(r->info.phase, "sampling");
+    EXPECT_EQ(r->state.stats.samples, 8000u);
+    ASSERT_EQ(r->state.interfaces.size(), 231u);
+
+    // Written again: format 3, the same state.
+    const std::string v3 = dir.file("v3.h5");
+    ASSERT_TRUE(writeCheckpointFile(v3, r->file.roadmap, r->file.meta, r->info, r->state).isOk());
+    auto s3 = readCheckpointSummary(v3);
+    ASSERT_TRUE(s3.isOk());
+    EXPECT_EQ(s3->formatVersion, kCheckpointFormatVersion);
+    EXPECT_EQ(kCheckpointFormatVersion, 3);
+    auto r3 = readCheckpointFile(v3);
+    ASSERT_TRUE(r3.isOk()) << r3.status().toString();
+    EXPECT_EQ(r3->state.interfaces.size(), r->state.interfaces.size());
+    EXPECT_EQ(r3->state.stats.samples, r->state.stats.samples);
+    EXPECT_EQ(roadmapContentHash(r3->file.roadmap), roadmapContentHash(r->file.roadmap));
+
+    // A byte of the format 2 file's interface points flipped, the file guard made to match: the
+    // FNV-1a state hash finds it.
+    const InterfaceRecord &first = r->state.interfaces.records[0];
+    const double *point = r->state.interfaces.point(first.hasA() ? first.a : first.b);
+    const std::string bytes = bytesOf(v2);
+    const std::string needle(reinterpret_cast<const char *>(point), 2 * sizeof(double));
+    const auto at = bytes.find(needle);
+    ASSERT_NE(at, std::string::npos);
+    std::string damaged = bytes;
+    damaged[at + 3] = static_cast<char>(damaged[at + 3] ^ 0x5a);
+    const std::string bad = dir.file("bad-v2.h5");
+    writeBytes(bad, damaged);
+    ASSERT_TRUE(sealFile(bad).isOk());
+    auto rb = readCheckpointFile(bad);
+    ASSERT_FALSE(rb.isOk());
+    EXPECT_EQ(rb.status().field(), "/checkpoint@state_hash") << rb.status().toString();
+}
