@@ -11,6 +11,8 @@
 // checked against a resume of the log cut cleanly before that record). Usage: bolt_bench_big_checkpoint OUT.h5
 // [VERTICES] [EDGES_PER_VERTEX] [DIM]
 //            [--incremental [INTERVAL [GROWTH]]]   (JSON on stdout)
+// bolt_bench_big_checkpoint OUT.h5 --from CHECKPOINT.h5 [REPEATS]: a real checkpoint read (in its
+// format), written (in the current one) and read back, timed (fromFile below).
 #include <sys/resource.h>
 
 #include <chrono>
@@ -200,15 +202,70 @@ int incremental(const std::string &out, std::size_t d, double interval, double g
 }
 }  // namespace
 
+/// --from: a real checkpoint read (its own format, e.g. 2), written (the current format) and the
+/// written file read, each timed, REPEATS times alternating (the page cache holds both files after
+/// the first round; the fastest of each counts).
+int fromFile(const std::string &out, const std::string &from, int repeats)
+{
+    double readFrom = 1e300, write = 1e300, readWritten = 1e300;
+    int fromVersion = 0, writtenVersion = 0;
+    std::size_t records = 0, vertices = 0;
+    for (int rep = 0; rep < repeats; ++rep)
+    {
+        {  // one state in memory at a time
+            double t0 = bolt::monotonicSeconds();
+            auto c = bolt::readCheckpointFile(from);
+            if (!c.isOk())
+            {
+                std::fprintf(stderr, "bolt_bench_big_checkpoint: %s\n", c.status().toString().c_str());
+                return 1;
+            }
+            readFrom = std::min(readFrom, bolt::monotonicSeconds() - t0);
+            records = c->state.interfaces.size();
+            vertices = c->file.roadmap.numVertices();
+            t0 = bolt::monotonicSeconds();
+            const bolt::Status st = bolt::writeCheckpointFile(out, c->file.roadmap, c->file.meta, c->info, c->state);
+            if (!st)
+            {
+                std::fprintf(stderr, "bolt_bench_big_checkpoint: %s\n", st.toString().c_str());
+                return 1;
+            }
+            write = std::min(write, bolt::monotonicSeconds() - t0);
+        }
+        const double t0 = bolt::monotonicSeconds();
+        auto w = bolt::readCheckpointFile(out);
+        if (!w.isOk())
+        {
+            std::fprintf(stderr, "bolt_bench_big_checkpoint: %s\n", w.status().toString().c_str());
+            return 1;
+        }
+        readWritten = std::min(readWritten, bolt::monotonicSeconds() - t0);
+    }
+    fromVersion = bolt::readCheckpointSummary(from)->formatVersion;
+    writtenVersion = bolt::readCheckpointSummary(out)->formatVersion;
+    std::printf(
+        "{\"from\": \"%s\", \"from_format\": %d, \"written_format\": %d, \"repeats\": %d, "
+        "\"vertices\": %zu, \"interface_records\": %zu, \"file_bytes\": %ju, "
+        "\"read_from_seconds\": %.3f, \"write_seconds\": %.3f, \"read_written_seconds\": %.3f, "
+        "\"read_ratio\": %.3f, \"peak_rss_gb\": %.2f}\n",
+        from.c_str(), fromVersion, writtenVersion, repeats, vertices, records,
+        static_cast<std::uintmax_t>(std::filesystem::file_size(out)), readFrom, write, readWritten,
+        readFrom / readWritten, peakRssGb());
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     if (argc < 2)
     {
         std::fprintf(stderr,
                      "usage: bolt_bench_big_checkpoint OUT.h5 [VERTICES] [EDGES_PER_VERTEX] [DIM] "
-                     "[--incremental [INTERVAL [GROWTH]]]\n");
+                     "[--incremental [INTERVAL [GROWTH]]]\n"
+                     "       bolt_bench_big_checkpoint OUT.h5 --from CHECKPOINT.h5 [REPEATS]\n");
         return 2;
     }
+    if (argc >= 4 && std::strcmp(argv[2], "--from") == 0)
+        return fromFile(argv[1], argv[3], argc > 4 ? std::atoi(argv[4]) : 2);
     int inc = 0;
     for (int i = 2; i < argc; ++i)
         if (std::strcmp(argv[i], "--incremental") == 0)

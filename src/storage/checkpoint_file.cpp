@@ -100,7 +100,7 @@ bool forEachPointChunk(const Flat &f, Use use)
 
 /// The state hash's function, by format version: FNV-1a 64 up to 2, XXH3-64 from 3 (the same
 /// bytes in the same order either way; 16 lower-case hex digits).
-class StateHasher
+class StateHasher : public HashUpdates<StateHasher>
 {
 public:
     explicit StateHasher(int formatVersion) : xxh_(formatVersion >= 3 ? XXH3_createState() : nullptr, XXH3_freeState)
@@ -114,16 +114,6 @@ public:
             XXH3_64bits_update(xxh_.get(), data, bytes);
         else
             fnv_.update(data, bytes);
-    }
-    template <typename T>
-    void updateValue(const T &v)
-    {
-        update(&v, sizeof(T));
-    }
-    void updateString(const std::string &s)
-    {
-        updateValue<std::uint64_t>(s.size());
-        update(s.data(), s.size());
     }
     std::string hex() const { return xxh_ ? toHex64(XXH3_64bits_digest(xxh_.get())) : fnv_.hex(); }
 

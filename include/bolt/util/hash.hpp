@@ -8,20 +8,31 @@
 
 namespace bolt
 {
-class Fnv1a
+/// A value's bytes and a string (as uint64 length + bytes) fed to any hasher with
+/// update(data, bytes): the one encoding of every hash of the project (CRTP).
+template <class Hasher>
+class HashUpdates
 {
 public:
-    void update(const void *data, std::size_t bytes);
     template <typename T>
     void updateValue(const T &v)
     {
-        update(&v, sizeof(T));
+        self().update(&v, sizeof(T));
     }
     void updateString(const std::string &s)
     {
         updateValue<std::uint64_t>(s.size());
-        update(s.data(), s.size());
+        self().update(s.data(), s.size());
     }
+
+private:
+    Hasher &self() { return static_cast<Hasher &>(*this); }
+};
+
+class Fnv1a : public HashUpdates<Fnv1a>
+{
+public:
+    void update(const void *data, std::size_t bytes);
     std::uint64_t digest() const { return h_; }
     /// 16 lower-case hex digits.
     std::string hex() const;

@@ -1,0 +1,39 @@
+#!/usr/bin/env python3
+"""The quality criterion's interface records in a checkpoint, against what they could grow to
+(issue 13): per vertex v, the representatives its records name (r or r' of a record (v, r, r'),
+stored with r < r'), and the records over the pairs of those (one record per pair is the most
+the named representatives allow). One JSON line on stdout. Needs python3-h5py and numpy.
+    /usr/bin/python3 tools/interface_records.py CHECKPOINT.h5 > OUT.json
+"""
+import json
+import sys
+
+import h5py
+import numpy as np
+
+
+def summary(path):
+    with h5py.File(path, "r") as f:
+        c = f["checkpoint"]
+        ids = c["interface_ids"][...].astype(np.int64)  # [I, 3]: v, r, r'
+        flags = c["interface_flags"][...]  # bit 0: side A set, bit 1: side B set
+        n = int(f["roadmap/vertices"].shape[0])
+        samples = int(c.attrs["samples"])
+    v, r, rp = ids[:, 0], ids[:, 1], ids[:, 2]
+    named = np.unique(np.concatenate([v * n + r, v * n + rp]))  # distinct (v, representative)
+    per_v = np.bincount(named // n, minlength=n)
+    pairs = int((per_v * (per_v - 1) // 2).sum())
+    with_records = per_v > 0
+    return {"file": path, "samples": samples, "vertices": n, "records": int(len(v)),
+            "records_both_sides": int(np.count_nonzero((flags & 3) == 3)),
+            "vertices_with_records": int(np.count_nonzero(with_records)),
+            "named_per_vertex_mean": float(per_v[with_records].mean()) if with_records.any() else 0.0,
+            "named_per_vertex_p50": float(np.median(per_v[with_records])) if with_records.any() else 0.0,
+            "named_per_vertex_max": int(per_v.max()) if n else 0,
+            "pairs_of_named": pairs, "records_over_pairs_of_named": len(v) / pairs if pairs else 0.0}
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        sys.exit("usage: interface_records.py CHECKPOINT.h5")
+    print(json.dumps(summary(sys.argv[1])))
