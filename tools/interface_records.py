@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
 """The quality criterion's interface records in a checkpoint, against what they could grow to
-(issue 13): per vertex v, the representatives its records name (r or r' of a record (v, r, r'),
+(issue 13), with the build's counts: per vertex v, the representatives its records name (r or r' of a record (v, r, r'),
 stored with r < r'), and the records over the pairs of those (one record per pair is the most
 the named representatives allow). One JSON line on stdout. Needs python3-h5py and numpy.
     /usr/bin/python3 tools/interface_records.py CHECKPOINT.h5 > OUT.json
 """
 import json
+import os
 import sys
 
 import h5py
@@ -18,13 +19,19 @@ def summary(path):
         ids = c["interface_ids"][...].astype(np.int64)  # [I, 3]: v, r, r'
         flags = c["interface_flags"][...]  # bit 0: side A set, bit 1: side B set
         n = int(f["roadmap/vertices"].shape[0])
+        edges = int(f["roadmap/edges"].shape[0])
         samples = int(c.attrs["samples"])
+        seconds = float(c.attrs["lattice_seconds"]) + float(c.attrs["sampling_seconds"])
+        names = c.attrs["outcome_names"]
+        names = (names.decode() if isinstance(names, bytes) else str(names)).split(",")
+        outcomes = dict(zip(names, (int(x) for x in c["outcomes"][...])))
     v, r, rp = ids[:, 0], ids[:, 1], ids[:, 2]
     named = np.unique(np.concatenate([v * n + r, v * n + rp]))  # distinct (v, representative)
     per_v = np.bincount(named // n, minlength=n)
     pairs = int((per_v * (per_v - 1) // 2).sum())
     with_records = per_v > 0
-    return {"file": path, "samples": samples, "vertices": n, "records": int(len(v)),
+    return {"file": path, "file_bytes": os.path.getsize(path), "build_seconds": seconds, "samples": samples,
+            "vertices": n, "edges": edges, "outcomes": outcomes, "records": int(len(v)),
             "records_both_sides": int(np.count_nonzero((flags & 3) == 3)),
             "vertices_with_records": int(np.count_nonzero(with_records)),
             "named_per_vertex_mean": float(per_v[with_records].mean()) if with_records.any() else 0.0,

@@ -350,6 +350,37 @@ def report(d):
         parts.append("#### The quality phase's memory, two binaries from one checkpoint (tools/bench_interface_memory.sh)\n\n"
                      + table("checkpoint | binary | samples | exit | peak RSS GiB | peak machine GiB (above start) | "
                              "wall s | file GiB | log GiB | vertices | content hash", rows))
+    qp = os.path.join(d, "interface-records-ur5-cell.json")
+    if os.path.exists(qp):
+        q = load(qp)
+        rows = []
+        prev = None
+        adds = lambda o: sum(o[k] for k in o if k != "nothing")
+        for st in q["stops"]:
+            o = st["outcomes"]
+            per, qual, rate, recs = "", "", "", ""
+            if prev is not None:
+                ds = st["samples"] - prev["samples"]
+                po = prev["outcomes"]
+                per = f'{(adds(o) - adds(po)) / ds:.4f}'
+                qual = f'{(o["quality_edge"] + o["quality_path"] - po["quality_edge"] - po["quality_path"]) / ds:.4f}'
+                rate = f'{ds / (st["build_seconds"] - prev["build_seconds"]):,.0f}'
+                recs = f'{(st["records"] - prev["records"]) / ds:.2f}'
+            mem = os.path.join(d, "anytime", f'{q["run"]}-{st["minutes"]}min.memory.json')
+            peak = ""
+            if os.path.exists(mem):
+                m = load(mem)
+                peak = f'{m["peak_rss_gib"]:.2f}' + (f' / {m["peak_rss_gib_from_120s"]:.2f}' if "peak_rss_gib_from_120s" in m else "")
+            rows.append([f'{st["minutes"]} min', f'{st["samples"]:,}', f'{st["vertices"]:,}', f'{st["edges"]:,}', per, qual,
+                         rate, f'{st["records"]:,}', f'{st["records_both_sides"]:,}', recs,
+                         f'{st["named_per_vertex_mean"]:.1f} / {st["named_per_vertex_max"]}',
+                         f'{st["records_over_pairs_of_named"]:.2f}', f'{st["file_bytes"] / 1e9:.2f}', peak])
+            prev = st
+        parts.append(f"#### The quality phase, stop by stop ({q['run']}; tools/interface_records.py on each stop's checkpoint)\n\n"
+                     + table("stop | samples | vertices | edges | additions per sample since the stop before | "
+                             "quality edges and paths per sample | samples/s | interface records | with both sides | "
+                             "records per sample | representatives named per vertex (mean / max) | "
+                             "records / pairs of the named | checkpoint GB | peak RSS GiB (stage / after its first 2 min)", rows))
     return "\n\n".join(parts)
 
 
