@@ -150,12 +150,10 @@ struct InterfaceRecords
     }
 };
 
-/// Content hash of a side's 2 x dim values (point, sigma), to the bit.
+/// Hash of a side's 2 x dim values (point, sigma), to the bit (in memory only: the sharer's table).
 inline std::uint64_t interfaceSideHash(const double *values, std::size_t dim)
 {
-    Fnv1a h;
-    h.update(values, 2 * dim * sizeof(double));
-    return h.digest();
+    return hashBits(values, 2 * dim);
 }
 
 /// Adds sides to a pool (InterfaceRecords, or the builder's InterfaceStore: point(side) and

@@ -4,6 +4,7 @@
 // little-endian as stored).
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <string>
 
 namespace bolt
@@ -41,6 +42,21 @@ private:
     std::uint64_t h_ = 0xcbf29ce484222325ULL;
 };
 std::string toHex64(std::uint64_t v);
+
+/// A hash of doubles to the bit for in-memory tables (a multiply and xor-shift per value, about
+/// 8x FNV-1a's speed): never stored, so free to change; stored hashes are Fnv1a (and the
+/// storage module's XXH3). `h` continues an earlier call's result.
+inline std::uint64_t hashBits(const double *x, std::size_t n, std::uint64_t h = 0x9e3779b97f4a7c15ull)
+{
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        std::uint64_t bits;
+        std::memcpy(&bits, x + i, sizeof bits);
+        h = (h ^ bits) * 0xff51afd7ed558ccdull;
+        h ^= h >> 32;
+    }
+    return h;
+}
 /// Hash of a file's bytes; empty string when it cannot be read.
 std::string hashFile(const std::string &path);
 }  // namespace bolt

@@ -11,6 +11,7 @@
 
 #include "bolt/spanner/builder.hpp"
 #include "bolt/util/bytes.hpp"
+#include "bolt/util/hash.hpp"
 #include "bolt/util/rng.hpp"
 
 namespace bolt
@@ -27,20 +28,9 @@ public:
     bool lookup(const double *a, const double *b, std::size_t d, Compute compute)
     {
         const std::size_t width = b ? 2 * d : d;
-        std::uint64_t h = 0x9e3779b97f4a7c15ull;
-        auto mix = [&h](const double *x, std::size_t n)
-        {
-            for (std::size_t i = 0; i < n; ++i)
-            {
-                std::uint64_t bits;
-                std::memcpy(&bits, x + i, sizeof bits);
-                h = (h ^ bits) * 0xff51afd7ed558ccdull;
-                h ^= h >> 32;
-            }
-        };
-        mix(a, d);
+        std::uint64_t h = hashBits(a, d);
         if (b)
-            mix(b, d);
+            h = hashBits(b, d, h);
         auto same = [&](std::size_t e)
         {
             const double *k = keys_.data() + e * width;

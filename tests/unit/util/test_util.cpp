@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <set>
 
 #include "bolt/util/hash.hpp"
@@ -56,6 +57,25 @@ TEST(Hash, Fnv1aKnownValues)
     Fnv1a a;
     a.update("a", 1);
     EXPECT_EQ(a.hex(), "af63dc4c8601ec8c");  // FNV-1a 64 of "a"
+}
+
+TEST(Hash, HashBitsSeesEveryBitAndContinues)
+{
+    const double a[3] = {1.0, -2.5, 3.25};
+    double b[3] = {1.0, -2.5, 3.25};
+    EXPECT_EQ(hashBits(a, 3), hashBits(b, 3));
+    EXPECT_EQ(hashBits(a, 3), hashBits(a + 1, 2, hashBits(a, 1)));  // continued over parts
+    EXPECT_NE(hashBits(a, 3), hashBits(a, 2));
+    std::uint64_t bits;
+    std::memcpy(&bits, &b[1], sizeof bits);
+    for (int k = 0; k < 64; ++k)  // any one bit flipped changes it
+    {
+        const std::uint64_t flipped = bits ^ (std::uint64_t{1} << k);
+        std::memcpy(&b[1], &flipped, sizeof flipped);
+        EXPECT_NE(hashBits(a, 3), hashBits(b, 3)) << "bit " << k;
+    }
+    const double zero = 0.0, negativeZero = -0.0;  // equal values, different bits
+    EXPECT_NE(hashBits(&zero, 1), hashBits(&negativeZero, 1));
 }
 
 TEST(Status, OneLineNamesFileAndField)
