@@ -628,11 +628,10 @@ std::vector<Neighbor> SpannerBuilder::withinAround(const double *p, Around &a) c
     double toCenter;
     if (!g_.metric().distanceAtMost(p, a.center, derived_.denseDelta, toCenter))
         return nn_.withinRadius(g_, p, derived_.delta);
-    if (!a.searched || a.graphSize != g_.numVertices())
+    if (a.graphSize != g_.numVertices())
     {
         a.list = nn_.withinRadius(g_, a.center, reach + 1e-9 * (1.0 + reach));
         a.graphSize = g_.numVertices();
-        a.searched = true;
     }
     return withinRadiusAmong(g_, a.list, p, derived_.delta);
 }

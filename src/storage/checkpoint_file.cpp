@@ -1,19 +1,17 @@
 #include "bolt/storage/checkpoint_file.hpp"
 
-#include <xxhash.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <filesystem>
-#include <memory>
-#include <new>
 #include <numeric>
+#include <optional>
 
 #include "bolt/storage/checkpoint_log.hpp"
 #include "bolt/util/hash.hpp"
 #include "h5.hpp"
 #include "roadmap_group.hpp"
+#include "xxh3_stream.hpp"
 
 namespace bolt
 {
@@ -103,22 +101,22 @@ bool forEachPointChunk(const Flat &f, Use use)
 class StateHasher : public HashUpdates<StateHasher>
 {
 public:
-    explicit StateHasher(int formatVersion) : xxh_(formatVersion >= 3 ? XXH3_createState() : nullptr, XXH3_freeState)
+    explicit StateHasher(int formatVersion)
     {
-        if (formatVersion >= 3 && (!xxh_ || XXH3_64bits_reset(xxh_.get()) == XXH_ERROR))
-            throw std::bad_alloc();
+        if (formatVersion >= 3)
+            xxh_.emplace();
     }
     void update(const void *data, std::size_t bytes)
     {
         if (xxh_)
-            XXH3_64bits_update(xxh_.get(), data, bytes);
+            xxh_->update(data, bytes);
         else
             fnv_.update(data, bytes);
     }
-    std::string hex() const { return xxh_ ? toHex64(XXH3_64bits_digest(xxh_.get())) : fnv_.hex(); }
+    std::string hex() const { return xxh_ ? toHex64(xxh_->digest()) : fnv_.hex(); }
 
 private:
-    std::unique_ptr<XXH3_state_t, decltype(&XXH3_freeState)> xxh_;
+    std::optional<detail::Xxh3Stream> xxh_;
     Fnv1a fnv_;
 };
 
@@ -526,8 +524,8 @@ Result<Checkpoint> readCheckpointFile(const std::string &path)
     s.nextSample = f.nextSample;
     s.interfaces.dim = d;
     s.interfaces.records.resize(ni);
-    InterfaceSideSharer<InterfaceRecords> share(s.interfaces,
-                                                d);  // the file gives each record its own copy of its sides
+    // The file gives each record its own copy of its sides.
+    InterfaceSideSharer<InterfaceRecords> share(s.interfaces, d);
     for (std::size_t i = 0; i < ni; ++i)
     {
         InterfaceRecord &r = s.interfaces.records[i];

@@ -15,6 +15,7 @@
 #include "bolt/util/atomic_file.hpp"
 #include "bolt/util/bytes.hpp"
 #include "raw_io.hpp"
+#include "xxh3_stream.hpp"
 
 namespace bolt
 {
@@ -61,7 +62,7 @@ class RecordSink : public BytePutter<RecordSink>
 {
 public:
     RecordSink() = default;  // counting only
-    RecordSink(int fd, std::uint64_t offset, XXH3_state_t *sum) : fd_(fd), offset_(offset), sum_(sum)
+    RecordSink(int fd, std::uint64_t offset, detail::Xxh3Stream *sum) : fd_(fd), offset_(offset), sum_(sum)
     {
         buf_.reserve(kChunk);
     }
@@ -71,7 +72,7 @@ public:
     {
         if (ok_ && !buf_.empty())
         {
-            XXH3_64bits_update(sum_, buf_.data(), buf_.size());
+            sum_->update(buf_.data(), buf_.size());
             ok_ = writeAll(fd_, buf_.data(), buf_.size(), offset_);
             offset_ += buf_.size();
             buf_.clear();
@@ -100,7 +101,7 @@ private:
     static constexpr std::size_t kChunk = std::size_t(1) << 20;
     int fd_ = -1;
     std::uint64_t offset_ = 0, count_ = 0;
-    XXH3_state_t *sum_ = nullptr;
+    detail::Xxh3Stream *sum_ = nullptr;
     std::vector<std::uint8_t> buf_;
     bool ok_ = true;
 };
@@ -420,10 +421,8 @@ Status CheckpointLog::append(const CheckpointLogRecord &record)
     putPayload(counted, record, header_.dimension);  // throws (before anything is written) on a malformed delta
     const std::uint64_t payload = counted.size();
     const std::uint64_t bytes = recordBytes(payload);
-    std::unique_ptr<XXH3_state_t, decltype(&XXH3_freeState)> sum(XXH3_createState(), XXH3_freeState);
-    if (!sum || XXH3_64bits_reset(sum.get()) == XXH_ERROR)
-        throw std::bad_alloc();
-    RecordSink out(fd_, end_, sum.get());
+    detail::Xxh3Stream sum;
+    RecordSink out(fd_, end_, &sum);
     out.put<std::uint32_t>(kRecordMagic);
     out.put<std::uint32_t>(0);
     out.put<std::uint64_t>(payload);
@@ -431,7 +430,7 @@ Status CheckpointLog::append(const CheckpointLogRecord &record)
     const std::array<std::uint8_t, 8> zeros{};
     out.putArray(zeros.data(), static_cast<std::size_t>(bytes - 8 - kRecordHead - payload));  // padded to 8
     bool ok = out.flush();
-    const std::uint64_t digest = XXH3_64bits_digest(sum.get());
+    const std::uint64_t digest = sum.digest();
     ok = ok && writeAll(fd_, &digest, 8, end_ + bytes - 8);
     if (!ok || ::fdatasync(fd_) != 0)
     {

@@ -8,8 +8,11 @@
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <memory>
+#include <new>
 #include <vector>
-#include <xxhash.h>
+
+#include "xxh3_stream.hpp"
 
 namespace bolt
 {
@@ -69,10 +72,13 @@ bool readAt(int fd, void *buf, std::size_t n, std::uint64_t off)
 /// XXH3-64 of the bytes [from, to) of fd; false on a read error.
 bool hashRange(int fd, std::uint64_t from, std::uint64_t to, std::uint64_t &out)
 {
-    XXH3_state_t *st = XXH3_createState();
-    if (st == nullptr || XXH3_64bits_reset(st) == XXH_ERROR)
+    std::unique_ptr<detail::Xxh3Stream> st;
+    try
     {
-        XXH3_freeState(st);
+        st = std::make_unique<detail::Xxh3Stream>();
+    }
+    catch (const std::bad_alloc &)
+    {
         return false;
     }
     std::vector<char> buf(std::size_t{1} << 20);
@@ -80,11 +86,10 @@ bool hashRange(int fd, std::uint64_t from, std::uint64_t to, std::uint64_t &out)
     for (std::uint64_t off = from; off < to && ok;)
     {
         const std::size_t n = static_cast<std::size_t>(std::min<std::uint64_t>(buf.size(), to - off));
-        ok = readAt(fd, buf.data(), n, off) && XXH3_64bits_update(st, buf.data(), n) != XXH_ERROR;
+        ok = readAt(fd, buf.data(), n, off) && st->update(buf.data(), n);
         off += n;
     }
-    out = XXH3_64bits_digest(st);
-    XXH3_freeState(st);
+    out = st->digest();
     return ok;
 }
 

@@ -190,8 +190,7 @@ private:
     {
         const double *center = nullptr;
         std::vector<Neighbor> list;
-        std::size_t graphSize = 0;
-        bool searched = false;
+        std::size_t graphSize = 0;  ///< the roadmap's vertices at the search (none yet: 0, nothing to find)
     };
     /// `concurrent`: read the components without writes (pre-checks in parallel). `around`: q's
     /// (or null).
