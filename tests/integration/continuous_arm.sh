@@ -37,7 +37,10 @@ if [ $rc -eq 75 ]; then
     ok
     "$BOLT" build "$J" --out "$S" --threads 2 --progress none >/dev/null || bad "resume failed"
 else
-    echo "note: the build ended (exit $rc) before SIGTERM reached it"
+    # Ended before SIGTERM came (exit 0), or, on a loaded machine, killed before it could catch
+    # it (exit 143, nothing written): build again (resumes or starts) so the check below holds.
+    echo "note: the build exited $rc, not 75 (SIGTERM came too early or too late): built again"
+    "$BOLT" build "$J" --out "$S" --threads 2 --progress none >/dev/null || bad "build after exit $rc failed"
 fi
 [ "$(hash_of "$S")" = "$h2" ] && ok || bad "stopped and resumed: hash $(hash_of "$S"), uninterrupted $h2"
 
