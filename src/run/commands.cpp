@@ -199,6 +199,7 @@ void printBuild(const Built &b, const std::string &outPath, const std::string &h
                          {"dense_delta", d.denseDelta},
                          {"stretch", d.stretch},
                          {"interface_stretch", d.interfaceStretch},
+                         {"quality_stretch", d.qualityStretch},
                          {"lattice_step", d.latticeStep},
                          {"seconds", b.stats.latticeSeconds + b.stats.samplingSeconds},
                          {"content_hash", hash}};
@@ -214,7 +215,8 @@ void printBuild(const Built &b, const std::string &outPath, const std::string &h
     out << "  " << g.numVertices() << " vertices (" << typeCounts(g) << "), " << g.numEdges() << " edges, "
         << g.numComponents() << " component(s)\n";
     out << "  Delta " << d.delta << ", delta " << d.denseDelta << ", beta " << d.latticeStep << ", t " << d.stretch
-        << ", interface stretch " << d.interfaceStretch << ", seed " << b.job.params.seed << "\n";
+        << ", interface stretch " << d.interfaceStretch << ", quality stretch " << d.qualityStretch << ", seed "
+        << b.job.params.seed << "\n";
     if (b.stats.tilesTotal)
         out << "  lattice: " << b.stats.tilesDone << " of " << b.stats.tilesTotal << " tiles, " << b.stats.latticePoints
             << " points, " << b.stats.latticeVertices << " valid, "

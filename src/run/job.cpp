@@ -241,8 +241,8 @@ Result<Job> parseJob(const std::string &text, const std::string &path)
         {
             const Reader al = top.sub("algorithm");
             al.allow({"name", "delta_fraction", "dense_delta_fraction", "penetration_fraction", "stretch",
-                      "interface_stretch", "max_failures", "coverage_failures", "near_samples", "near_sample_tries",
-                      "switches"});
+                      "interface_stretch", "quality_stretch", "max_failures", "coverage_failures", "near_samples",
+                      "near_sample_tries", "switches"});
             const auto name = al.get<std::string>("name", "bolt", "bolt or spars2");
             if (name == "bolt")
             {
@@ -272,6 +272,7 @@ Result<Job> parseJob(const std::string &text, const std::string &path)
             }
             p.interfaceStretch =
                 al.getAutoOr("interface_stretch", p.interfaceStretch, 1.0, "auto or a number of at least 1");
+            p.qualityStretch = al.getAutoOr("quality_stretch", p.qualityStretch, 1.0, "auto or a number of at least 1");
             p.maxFailures = al.getCount("max_failures", p.maxFailures);
             p.coverageFailures = al.getCount("coverage_failures", p.coverageFailures);
             p.nearSamples = static_cast<unsigned>(al.getCount("near_samples", p.nearSamples));
@@ -420,7 +421,8 @@ std::string jobKeyOf(const std::string &parameter)
         {"sampleBatch", "parallel.sample_batch"},
         {"switches.latticeEdges", "algorithm.switches.lattice_edges"},
         {"latticeThin", "lattice.thin"},
-        {"interfaceStretch", "algorithm.interface_stretch"}};
+        {"interfaceStretch", "algorithm.interface_stretch"},
+        {"qualityStretch", "algorithm.quality_stretch"}};
     const auto it = keys.find(parameter);
     return it == keys.end() ? parameter : it->second;
 }

@@ -959,7 +959,8 @@ bool SpannerBuilder::checkAddPath(VertexId v, SampleOutcome &out)
         const InterfaceData d = iface_.data(*pd);  // adding vertices may abandon v's interface data
         if (checks_->checkMotion(g_.state(r), g_.state(rp)))
         {
-            if (params_.switches.l1Relaxation && graphPathNoLonger(r, rp, g_.distance(r, rp)))
+            // The L1 relaxation, widened by the quality stretch (1: a path as short).
+            if (params_.switches.l1Relaxation && graphPathNoLonger(r, rp, derived_.qualityStretch * g_.distance(r, rp)))
                 continue;
             linkEdge(r, rp);
             out = SampleOutcome::QualityEdge;
@@ -990,7 +991,7 @@ bool SpannerBuilder::addQualityPath(VertexId v, VertexId r, VertexId rp, const I
     double length = 0.0;
     for (std::size_t i = 0; i + 1 < path.size(); ++i)
         length += g_.distance(path[i].data(), path[i + 1].data());
-    if (params_.switches.smoothedPathCheck && graphPathNoLonger(r, rp, length))
+    if (params_.switches.smoothedPathCheck && graphPathNoLonger(r, rp, derived_.qualityStretch * length))
         return false;
     const std::vector<double> vState = st(v);
     VertexId prior = r;

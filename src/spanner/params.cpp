@@ -62,6 +62,8 @@ Status SpannerParams::validate(const std::string &file) const
         return bad("latticeThin", "must be auto or a fraction of Delta in [0, 2]");
     if (!std::isfinite(interfaceStretch) || (interfaceStretch >= 0.0 && interfaceStretch < 1.0))
         return bad("interfaceStretch", "must be auto or a number of at least 1");
+    if (!std::isfinite(qualityStretch) || (qualityStretch >= 0.0 && qualityStretch < 1.0))
+        return bad("qualityStretch", "must be auto or a number of at least 1");
     if (latticeThin > 0.0 && switches.latticeEdges)
         return bad("latticeThin", "needs lattice edges off (thinned points have no lattice neighbours)");
     return Status::ok();
@@ -120,6 +122,13 @@ double interfaceStretch(const SpannerParams &p, int d, double t)
     return d >= kHighDimension ? t : 1.0;
 }
 
+double qualityStretch(const SpannerParams &p, int d, double t)
+{
+    if (p.qualityStretch >= 0.0)
+        return p.qualityStretch;
+    return d >= kHighDimension ? t : 1.0;
+}
+
 DerivedParams deriveParams(const SpannerParams &p, int d, double maximumExtent)
 {
     DerivedParams r;
@@ -139,6 +148,7 @@ DerivedParams deriveParams(const SpannerParams &p, int d, double maximumExtent)
         r.stretch = p.stretch;
     r.latticeThin = p.switches.lattice ? latticeThin(p, d) : 0.0;
     r.interfaceStretch = interfaceStretch(p, d, r.stretch);
+    r.qualityStretch = qualityStretch(p, d, r.stretch);
     return r;
 }
 }  // namespace bolt

@@ -33,6 +33,8 @@ assert d["status"] == "budget reached", d["status"]
 assert l["tiles_done"] == l["tiles_total"] == 729, l
 assert l["edges"] > 0 and l["vertices"] > 0 and d["samples"] == 20000, d
 assert d["threads"] == 2
+# From 4 joints on the interface and quality stretches default to t (docs/STRETCH.md).
+assert d["stretch"] == 3.0 and d["interface_stretch"] == 3.0 and d["quality_stretch"] == 3.0, d
 PY
 # The file names its columns and its robot model.
 "$BOLT" info "$TMP/t1.h5" --json >"$TMP/info.json" && ok || bad "info"
@@ -82,5 +84,13 @@ w thinedges; sed -i 's/^lattice:/lattice:\n  thin: 1.0/' "$TMP/thinedges.yaml"  
 expect_error "thinning with lattice edges" "lattice.thin" "$BOLT" build "$TMP/thinedges.yaml" --out "$TMP/bad.h5"
 w badthin; sed -i 's/^lattice:/lattice:\n  thin: lots/' "$TMP/badthin.yaml"
 expect_error "thin not a number" "lattice.thin" "$BOLT" build "$TMP/badthin.yaml" --out "$TMP/bad.h5"
+w badquality; sed -i 's/^algorithm:/algorithm:\n  quality_stretch: 0.5/' "$TMP/badquality.yaml"
+expect_error "quality stretch below 1" "algorithm.quality_stretch" "$BOLT" build "$TMP/badquality.yaml" --out "$TMP/bad.h5"
+# A job's quality stretch is the one in use.
+w quality2; sed -i 's/^algorithm:/algorithm:\n  quality_stretch: 2/' "$TMP/quality2.yaml"
+sed -i 's/max_samples: 20000/max_tiles: 1/' "$TMP/quality2.yaml"
+"$BOLT" build "$TMP/quality2.yaml" --out "$TMP/q2.h5" --json >"$TMP/q2.json" 2>"$TMP/err" &&
+    python3 -c "import json,sys; assert json.load(open(sys.argv[1]))['quality_stretch'] == 2.0" "$TMP/q2.json" && ok ||
+    bad "quality_stretch: 2 not in use: $(cat "$TMP/err")"
 
 finish arm_build

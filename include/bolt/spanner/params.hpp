@@ -78,6 +78,13 @@ struct SpannerParams
     /// paper's relaxation (a path as short). Negative (default, `auto`): 1 for d < kHighDimension,
     /// t for d >= kHighDimension (see interfaceStretch(); docs/STRETCH.md).
     double interfaceStretch = -1.0;
+    /// Quality stretch q (job key algorithm.quality_stretch): the quality criterion's L1
+    /// relaxation (an edge r-r') and smoothed-path check (a quality path) widened the same way:
+    /// nothing is added when the graph already joins r and r' by a path at most q times the
+    /// addition's length. q = 1 is the paper's test (a path as short). Negative (default,
+    /// `auto`): 1 for d < kHighDimension, t for d >= kHighDimension (see qualityStretch();
+    /// docs/STRETCH.md).
+    double qualityStretch = -1.0;
     /// Lattice spacing per joint; empty = beta on every joint, an entry of 0 = beta for that joint.
     std::vector<double> latticeSpacing;
     /// Position of the first lattice point above each joint's lower limit; empty = centred.
@@ -112,6 +119,11 @@ double latticeThin(const SpannerParams &p, int d);
 /// value; 0 when the L1 relaxation is off (every interface edge is added, as in SPARS2).
 double interfaceStretch(const SpannerParams &p, int d, double t);
 
+/// The quality stretch in use for dimension d and stretch t: p.qualityStretch, or its `auto`
+/// value. It applies where the L1 relaxation (quality edges) and the smoothed-path check
+/// (quality paths) are on.
+double qualityStretch(const SpannerParams &p, int d, double t);
+
 /// Derived quantities of the paper's formulas for a space of dimension d and extent.
 struct DerivedParams
 {
@@ -122,6 +134,7 @@ struct DerivedParams
     double stretch = 0;           ///< t in use
     double latticeThin = 0;       ///< thinning radius in use, as a fraction of Delta (0: none)
     double interfaceStretch = 0;  ///< interface stretch in use (0: the relaxation is off)
+    double qualityStretch = 1;    ///< quality stretch in use
     bool denseDeltaClamped = false;
     bool stretchFromDimension = false;  ///< t came from the high-dimension rule (d >= kHighDimension)
 };

@@ -215,27 +215,32 @@ TEST(Job, LatticeThinAndArmVerifyKeys)
     EXPECT_NE(a->identity, b->identity);
 }
 
-TEST(Job, InterfaceStretch)
+TEST(Job, InterfaceAndQualityStretch)
 {
     const std::string base = "space:\n  map: a.ppm\n";
-    auto j = parseJob(base, "/jobs/x.yaml");
-    ASSERT_TRUE(j.isOk());
-    EXPECT_LT(j->params.interfaceStretch, 0.0);  // auto
-    j = parseJob(base + "algorithm:\n  interface_stretch: 2.5\n", "/jobs/x.yaml");
-    ASSERT_TRUE(j.isOk()) << j.status().toString();
-    EXPECT_DOUBLE_EQ(j->params.interfaceStretch, 2.5);
-    j = parseJob(base + "algorithm:\n  interface_stretch: auto\n", "/jobs/x.yaml");
-    ASSERT_TRUE(j.isOk());
-    EXPECT_LT(j->params.interfaceStretch, 0.0);
-    for (const char *v : {"0.5", "-1", "lots", ".nan"})
-        EXPECT_EQ(field(base + "algorithm:\n  interface_stretch: " + v + "\n"), "algorithm.interface_stretch") << v;
+    for (const auto &[key, member] : {std::pair{"interface_stretch", &SpannerParams::interfaceStretch},
+                                      std::pair{"quality_stretch", &SpannerParams::qualityStretch}})
+    {
+        const std::string k = key;
+        auto j = parseJob(base, "/jobs/x.yaml");
+        ASSERT_TRUE(j.isOk());
+        EXPECT_LT(j->params.*member, 0.0) << k;  // auto
+        j = parseJob(base + "algorithm:\n  " + k + ": 2.5\n", "/jobs/x.yaml");
+        ASSERT_TRUE(j.isOk()) << j.status().toString();
+        EXPECT_DOUBLE_EQ(j->params.*member, 2.5) << k;
+        j = parseJob(base + "algorithm:\n  " + k + ": auto\n", "/jobs/x.yaml");
+        ASSERT_TRUE(j.isOk());
+        EXPECT_LT(j->params.*member, 0.0) << k;
+        for (const char *v : {"0.5", "-1", "lots", ".nan"})
+            EXPECT_EQ(field(base + "algorithm:\n  " + k + ": " + v + "\n"), "algorithm." + k) << v;
+    }
 }
 
 TEST(Job, EveryParameterTheSpannerChecksHasAJobKey)
 {
     // Each failure SpannerParams::validate / checkDimension can report names a member; the job
     // layer must turn every one into a job key (a dotted path), or users would see C++ names.
-    std::vector<SpannerParams> bad(17);
+    std::vector<SpannerParams> bad(18);
     bad[0].deltaFraction = 0;
     bad[1].denseDeltaFraction = 1;
     bad[2].penetrationFraction = 0.5;
@@ -254,6 +259,7 @@ TEST(Job, EveryParameterTheSpannerChecksHasAJobKey)
     bad[14].tileSize = {2, 2, 2};
     bad[15].maxTotalSeconds = -1;
     bad[16].interfaceStretch = 0.5;
+    bad[17].qualityStretch = 0.5;
     for (std::size_t i = 0; i < bad.size(); ++i)
     {
         const Status st = i == 14 ? bad[i].checkDimension(2, "j.yaml") : bad[i].validate("j.yaml");

@@ -177,6 +177,36 @@ TEST(Criteria, InterfaceStretchMeasuresAnInterfaceVertexByItsTwoMotions)
     }
 }
 
+TEST(Criteria, QualityStretchSkipsAQualityEdgeWithAGraphPathWithinQTimesIt)
+{
+    // v (20,20) is joined to r (24,21) and r' (24,19), which are not joined: the graph path
+    // r - v - r' is 10, five times |r - r'| = 2. Samples next to the point where the three
+    // regions meet (22.5, 20) have v as representative and near samples represented by r and
+    // r', whose interface points lie within 2 of each other: the quality criterion's midpoint
+    // path (5) exceeds t = 1.5 times that, so it asks for the edge r - r'. The quality stretch
+    // q skips it when the graph already joins r and r' within q x 2.
+    for (double q : {1.0, 4.5, 6.0})
+    {
+        SpannerParams p = mode(Algorithm::Spars2);
+        p.switches.l1Relaxation = true;
+        p.stretch = 1.5;
+        p.qualityStretch = q;
+        Fixture f(openArt(), p);
+        const VertexId v = f.add(20, 20), r = f.add(24, 21), rp = f.add(24, 19);
+        f.b->connect(v, r);
+        f.b->connect(v, rp);
+        std::size_t quality = 0;
+        for (int k = 0; k < 24 && !f.b->roadmap().hasEdge(r, rp); ++k)
+        {
+            const SampleOutcome o = f.sample(22.1 + 0.02 * (k % 6), k % 2 ? 20.15 : 19.85);
+            quality += o == SampleOutcome::QualityEdge || o == SampleOutcome::QualityPath;
+        }
+        EXPECT_EQ(f.b->roadmap().hasEdge(r, rp), q < 5.0) << q;
+        EXPECT_EQ(quality, q < 5.0 ? 1u : 0u) << q;
+        EXPECT_EQ(f.b->roadmap().numVertices(), 3u) << q;
+    }
+}
+
 TEST(Criteria, EdgeClearingNeverSplitsComponents)
 {
     // Build on a cluttered paper map and check the invariant against an independent BFS.

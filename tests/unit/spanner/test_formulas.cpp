@@ -70,23 +70,36 @@ TEST(Formulas, HighDimensionsUseTheJobStretchOfAtMostThreeByDefault)
     EXPECT_DOUBLE_EQ(deriveParams(p, 2, 10.0).stretch, 1.5);
 }
 
-TEST(Formulas, InterfaceStretchIsOneOnMapsAndTInHighDimensions)
+TEST(Formulas, InterfaceAndQualityStretchesAreOneOnMapsAndTInHighDimensions)
 {
+    struct Stretch
+    {
+        double SpannerParams::*given;
+        double DerivedParams::*used;
+        const char *field;
+    };
+    for (const Stretch &x :
+         {Stretch{&SpannerParams::interfaceStretch, &DerivedParams::interfaceStretch, "interfaceStretch"},
+          Stretch{&SpannerParams::qualityStretch, &DerivedParams::qualityStretch, "qualityStretch"}})
+    {
+        SpannerParams p;
+        EXPECT_DOUBLE_EQ(deriveParams(p, 2, 69.3).*x.used, 1.0) << x.field;
+        EXPECT_DOUBLE_EQ(deriveParams(p, 3, 69.3).*x.used, 1.0) << x.field;
+        p.stretch = 2.0;
+        for (int d = kHighDimension; d <= 12; ++d)
+            EXPECT_DOUBLE_EQ(deriveParams(p, d, 10.0).*x.used, 2.0) << x.field << d;
+        p.*x.given = 1.5;  // a job's value, everywhere
+        EXPECT_DOUBLE_EQ(deriveParams(p, 2, 69.3).*x.used, 1.5) << x.field;
+        EXPECT_DOUBLE_EQ(deriveParams(p, 6, 10.0).*x.used, 1.5) << x.field;
+        p.*x.given = 0.5;
+        const Status st = p.validate("job.yaml");
+        ASSERT_FALSE(st) << x.field;
+        EXPECT_EQ(st.field(), x.field);
+    }
+    // SPARS2 (no L1 relaxation): every interface edge; the quality stretch is then unused.
     SpannerParams p;
-    EXPECT_DOUBLE_EQ(deriveParams(p, 2, 69.3).interfaceStretch, 1.0);
-    EXPECT_DOUBLE_EQ(deriveParams(p, 3, 69.3).interfaceStretch, 1.0);
-    p.stretch = 2.0;
-    for (int d = kHighDimension; d <= 12; ++d)
-        EXPECT_DOUBLE_EQ(deriveParams(p, d, 10.0).interfaceStretch, 2.0) << d;
-    p.interfaceStretch = 1.5;  // a job's value, everywhere
-    EXPECT_DOUBLE_EQ(deriveParams(p, 2, 69.3).interfaceStretch, 1.5);
-    EXPECT_DOUBLE_EQ(deriveParams(p, 6, 10.0).interfaceStretch, 1.5);
-    p.switches.l1Relaxation = false;  // SPARS2: every interface edge
+    p.switches.l1Relaxation = false;
     EXPECT_DOUBLE_EQ(deriveParams(p, 6, 10.0).interfaceStretch, 0.0);
-    p.interfaceStretch = 0.5;
-    const Status st = p.validate("job.yaml");
-    ASSERT_FALSE(st);
-    EXPECT_EQ(st.field(), "interfaceStretch");
 }
 
 TEST(Formulas, ComputedStretchCanBeSwitchedOff)
