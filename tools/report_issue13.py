@@ -381,6 +381,36 @@ def report(d):
                              "quality edges and paths per sample | samples/s | interface records | with both sides | "
                              "records per sample | representatives named per vertex (mean / max) | "
                              "records / pairs of the named | checkpoint GB | peak RSS GiB (stage / after its first 2 min)", rows))
+    for f in sorted(glob.glob(os.path.join(d, "quality-stretch-*.json"))):
+        q = load(f)
+        name = os.path.basename(f)[len("quality-stretch-"):-5]
+        rows, vrows = [], []
+        for label, run in q["runs"].items():
+            before = q.get("start_sampling_seconds")
+            qs = run["stages"][0].get("quality_stretch")
+            who = f"{label} (q = {qs:g})" if qs is not None else label
+            for st in run["stages"]:
+                o = st["outcomes_since_previous"]
+                rows.append([who, f'+{st["samples"] - q["start_samples"]:,}', f'{st["vertices"]:,}', f'{st["edges"]:,}',
+                             f'{st["additions_per_sample"]:.4f}', f'{st["quality_additions_per_sample"]:.4f}',
+                             f'{o.get("quality_edge", 0):,} / {o.get("quality_path", 0):,}',
+                             f'{o.get("interface_edge", 0) + o.get("interface_vertex", 0):,}',
+                             f'{o.get("coverage_vertex", 0) + o.get("representative_coverage", 0):,}',
+                             f'{st["records"] / 1e6:.1f} M', f'{st["peak_rss_bytes"] / 2**30:.2f}',
+                             f'{st["sampling_seconds"] - before:.0f}' if before is not None else "", st["content_hash"]])
+                before = st["sampling_seconds"]
+            v = run["verify"]
+            bl = v["blocked"]
+            vrows.append([who] + verify_cells(v)[:8] + [f'{bl["mean_raw_ratio"]:.3f}', f'{bl["bolt_p50_ms"]:.2f}'])
+        parts.append(f"#### The quality stretch, two binaries from one checkpoint ({name}; tools/bench_quality_stretch.sh, "
+                     f"one thread each, at once; start: {q['start_samples']:,} samples, {q['start_vertices']:,} vertices, "
+                     f"{q['start_edges']:,} edges, {q['start_records'] / 1e6:.1f} M interface records)\n\n"
+                     + table("binary | samples since the start | vertices | edges | additions per sample since the stage before | "
+                             "quality edges and paths per sample | quality edges / paths | interface edges and vertices | "
+                             "coverage vertices | interface records | peak RSS GiB | sampling s of the stage (shared machine) | content hash", rows)
+                     + "\n\n" + table("binary | success (random) | of solvable | blocked pairs | success (blocked) | of solvable | "
+                                       "smoothed/ref (random) | smoothed/ref (blocked) | within bound (blocked) | "
+                                       "raw/ref (blocked) | Bolt p50 ms (blocked; both verifications at once)", vrows))
     return "\n\n".join(parts)
 
 

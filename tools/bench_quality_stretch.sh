@@ -1,0 +1,91 @@
+#!/usr/bin/env bash
+# The quality phase continued from one checkpoint by two binaries (issue 13: a change to the
+# quality criterion, e.g. a base build of the commit before it against BOLT): each continues its
+# own copy of START.h5 through the stages (samples added to START's count, e.g. "500000 1000000"),
+# both at once, one thread each (additions per sample, records and roadmaps do not depend on the
+# thread count or on the machine's load; the seconds do, and are shared-machine figures). Per
+# stage: the build's JSON, tools/interface_records.py on the stage's checkpoint, GNU time's peak
+# resident set; after the last stage `bolt verify ROADMAP JOB --json VERIFY_FLAGS` on each roadmap
+# (both at once). Writes OUT.json: per binary, the stages with the additions per sample since the
+# previous stage (the quality criterion's edges and paths apart), and the verification.
+#   tools/bench_quality_stretch.sh BASE_BOLT BOLT JOB START.h5 "STAGES" OUT.json [VERIFY_FLAGS...]
+set -euo pipefail
+BASE="$1"; BOLT="$2"; JOB="$3"; START="$4"; STAGES="$5"; OUT="$6"; shift 6
+TMP=$(mktemp -d "${TMPDIR:-/tmp}/bench-qstretch-XXXXXX")
+here="$(cd "$(dirname "$0")" && pwd)"
+jobdir="$(cd "$(dirname "$JOB")" && pwd)"
+start_samples=$("$BOLT" status "$START" --json | python3 -c "import json,sys; print(json.load(sys.stdin)['samples'])")
+"$BOLT" status "$START" --json >"$TMP/start.json"
+/usr/bin/python3 "$here/interface_records.py" "$START" >"$TMP/start.records.json"
+staged=()
+trap 'rm -f "${staged[@]}"; rm -rf "$TMP"' EXIT
+run_one() {  # label binary
+    local label="$1" bin="$2" st n
+    cp "$START" "$TMP/$label.h5"
+    for n in $STAGES; do
+        st="$jobdir/.bench-qstretch-$label-$$.yaml"  # beside the job: its relative paths stay valid
+        grep -v -e '^budget:' -e '^  max_samples:' -e '^  max_seconds:' -e '^  max_total_seconds:' \
+            -e '^  max_tiles:' -e '^parallel:' -e '^  threads:' "$JOB" >"$st"
+        printf 'budget:\n  max_samples: %s\nparallel:\n  threads: 1\n' $((start_samples + n)) >>"$st"
+        /usr/bin/time -v "$bin" build "$st" --out "$TMP/$label.h5" --progress none --json \
+            >"$TMP/$label-$n.build.json" 2>"$TMP/$label-$n.time.txt"
+        /usr/bin/python3 "$here/interface_records.py" "$TMP/$label.h5" >"$TMP/$label-$n.records.json"
+        rm -f "$st"
+    done
+    "$bin" verify "$TMP/$label.h5" "$JOB" --json "${VERIFY[@]}" >"$TMP/$label.verify.json"
+}
+VERIFY=("$@")
+staged=("$jobdir/.bench-qstretch-base-$$.yaml" "$jobdir/.bench-qstretch-new-$$.yaml")
+run_one base "$BASE" & pb=$!
+run_one new "$BOLT" & pn=$!
+wait $pb; wait $pn
+python3 - "$TMP" "$STAGES" "$OUT" "$BASE" "$BOLT" "$START" "$JOB" "$start_samples" <<'PY'
+import json, os, re, sys
+tmp, stages, out, base, new, start, job, start_samples = sys.argv[1:]
+stages = [int(s) for s in stages.split()]
+def load(p):
+    with open(p) as f:
+        return json.load(f)
+start_rec = load(os.path.join(tmp, "start.records.json"))
+QUALITY = ("quality_edge", "quality_path")
+def adds(outcomes):
+    return sum(v for k, v in outcomes.items() if k not in ("nothing", "invalid"))
+start_status = load(os.path.join(tmp, "start.json"))
+result = {"start": start, "job": job, "start_samples": int(start_samples),
+          "start_sampling_seconds": start_status.get("sampling_seconds"),
+          "start_records": start_rec["records"], "start_vertices": start_rec["vertices"],
+          "start_edges": start_rec["edges"], "runs": {}}
+for label, binary in (("base", base), ("new", new)):
+    prev = start_rec
+    rows = []
+    for n in stages:
+        b = load(os.path.join(tmp, f"{label}-{n}.build.json"))
+        rec = load(os.path.join(tmp, f"{label}-{n}.records.json"))
+        text = open(os.path.join(tmp, f"{label}-{n}.time.txt")).read()
+        m = re.search(r"Maximum resident set size \(kbytes\): (\d+)", text)
+        ds = rec["samples"] - prev["samples"]
+        o, po = rec["outcomes"], prev["outcomes"]
+        diff = {k: o.get(k, 0) - po.get(k, 0) for k in o}
+        rows.append({"samples": rec["samples"], "added_samples": ds, "vertices": rec["vertices"],
+                     "edges": rec["edges"], "outcomes_since_previous": diff,
+                     "additions_per_sample": adds(diff) / ds if ds else None,
+                     "quality_additions_per_sample": sum(diff.get(k, 0) for k in QUALITY) / ds if ds else None,
+                     "records": rec["records"], "records_both_sides": rec["records_both_sides"],
+                     "named_per_vertex_mean": rec["named_per_vertex_mean"], "file_bytes": rec["file_bytes"],
+                     "peak_rss_bytes": int(m.group(1)) * 1024 if m else None,
+                     "sampling_seconds": b.get("sampling_seconds"), "status": b.get("status"),
+                     "content_hash": b.get("content_hash"), "quality_stretch": b.get("quality_stretch")})
+        prev = rec
+    v = load(os.path.join(tmp, f"{label}.verify.json"))
+    result["runs"][label] = {"binary": binary, "stages": rows, "verify": v}
+with open(out, "w") as f:
+    json.dump(result, f, indent=1)
+for label, r in result["runs"].items():
+    for s in r["stages"]:
+        print(f"{label}: {s['samples']} samples, {s['vertices']} vertices, {s['edges']} edges, "
+              f"additions/sample {s['additions_per_sample']:.4f} (quality {s['quality_additions_per_sample']:.4f}), "
+              f"records {s['records']}")
+    vv = r["verify"]
+    print(f"{label}: random {vv['random']['success_rate']:.4f}, blocked {vv['blocked']['success_rate']:.4f}, "
+          f"blocked p50 {vv['blocked']['bolt_p50_ms']:.2f} ms")
+PY
