@@ -40,6 +40,12 @@ wait_gone() { # wait_gone PID: at most 60 s
         sleep 0.1
     done
 }
+wait_ranks_gone() { # wait_ranks_gone 'JOB --out FILE': until no rank process of that build is left, at most 60 s
+    for _ in $(seq 600); do
+        [ -z "$(ranks_of "$1")" ] && return 0
+        sleep 0.1
+    done
+}
 
 {
     arm6_job mpi-arm
@@ -174,9 +180,12 @@ wait $pid
 rc=$?
 [ $rc -ne 0 ] && ok || bad "kill -9 of a worker: exit 0"
 echo "mpi: kill -9 of a worker rank: mpirun exit $rc after $secs s"
+# mpirun can exit before rank 0 has finished writing its checkpoint on the SIGTERM it got; a
+# resume started meanwhile is refused by the file's lock (exit 2), so wait for the ranks to go.
+wait_ranks_gone "$T/arm.yaml --out $out"
 "$BOLT" status "$out" >/dev/null 2>"$T/k.err" && ok || bad "kill -9 of a worker: no valid checkpoint: $(cat "$T/k.err")"
 run_ranks 2 build "$T/arm.yaml" --out "$out" --threads 1 --progress none >/dev/null 2>"$T/k2.err" ||
-    bad "resume after a killed worker: $(tail -3 "$T/k2.err")"
+    bad "resume after a killed worker: $(grep -m3 'bolt' "$T/k2.err" || tail -3 "$T/k2.err")"
 got=$(hash_of "$out")
 [ "$got" = "$REF" ] && ok || bad "killed worker and resume: hash $got, uninterrupted $REF"
 
