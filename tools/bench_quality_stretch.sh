@@ -9,21 +9,22 @@
 # (both at once). Writes OUT.json: per binary, the stages with the additions per sample since the
 # previous stage (the quality criterion's edges and paths apart), and the verification.
 #   tools/bench_quality_stretch.sh BASE_BOLT BOLT JOB START.h5 "STAGES" OUT.json [VERIFY_FLAGS...]
+# JOB is a robot job (the summary reads bolt verify's arm report: random and blocked pairs).
 set -euo pipefail
 BASE="$1"; BOLT="$2"; JOB="$3"; START="$4"; STAGES="$5"; OUT="$6"; shift 6
 TMP=$(mktemp -d "${TMPDIR:-/tmp}/bench-qstretch-XXXXXX")
 here="$(cd "$(dirname "$0")" && pwd)"
 jobdir="$(cd "$(dirname "$JOB")" && pwd)"
-start_samples=$("$BOLT" status "$START" --json | python3 -c "import json,sys; print(json.load(sys.stdin)['samples'])")
+staged() { echo "$jobdir/.bench-qstretch-$1-$$.yaml"; }  # beside the job: its relative paths stay valid
+trap 'rm -f "$(staged base)" "$(staged new)"; rm -rf "$TMP"' EXIT
 "$BOLT" status "$START" --json >"$TMP/start.json"
+start_samples=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['samples'])" "$TMP/start.json")
 /usr/bin/python3 "$here/interface_records.py" "$START" >"$TMP/start.records.json"
-staged=()
-trap 'rm -f "${staged[@]}"; rm -rf "$TMP"' EXIT
 run_one() {  # label binary
     local label="$1" bin="$2" st n
+    st="$(staged "$label")"
     cp "$START" "$TMP/$label.h5"
     for n in $STAGES; do
-        st="$jobdir/.bench-qstretch-$label-$$.yaml"  # beside the job: its relative paths stay valid
         grep -v -e '^budget:' -e '^  max_samples:' -e '^  max_seconds:' -e '^  max_total_seconds:' \
             -e '^  max_tiles:' -e '^parallel:' -e '^  threads:' "$JOB" >"$st"
         printf 'budget:\n  max_samples: %s\nparallel:\n  threads: 1\n' $((start_samples + n)) >>"$st"
@@ -35,7 +36,6 @@ run_one() {  # label binary
     "$bin" verify "$TMP/$label.h5" "$JOB" --json "${VERIFY[@]}" >"$TMP/$label.verify.json"
 }
 VERIFY=("$@")
-staged=("$jobdir/.bench-qstretch-base-$$.yaml" "$jobdir/.bench-qstretch-new-$$.yaml")
 run_one base "$BASE" & pb=$!
 run_one new "$BOLT" & pn=$!
 wait $pb; wait $pn
@@ -49,7 +49,7 @@ def load(p):
 start_rec = load(os.path.join(tmp, "start.records.json"))
 QUALITY = ("quality_edge", "quality_path")
 def adds(outcomes):
-    return sum(v for k, v in outcomes.items() if k not in ("nothing", "invalid"))
+    return sum(v for k, v in outcomes.items() if k != "nothing")
 start_status = load(os.path.join(tmp, "start.json"))
 result = {"start": start, "job": job, "start_samples": int(start_samples),
           "start_sampling_seconds": start_status.get("sampling_seconds"),

@@ -1,6 +1,7 @@
 #include "bolt/spanner/params.hpp"
 
 #include <cmath>
+#include <utility>
 
 namespace bolt
 {
@@ -60,10 +61,11 @@ Status SpannerParams::validate(const std::string &file) const
         return bad("switches.latticeEdges", "needs lattice on");
     if (!std::isfinite(latticeThin) || latticeThin > 2.0)
         return bad("latticeThin", "must be auto or a fraction of Delta in [0, 2]");
-    if (!std::isfinite(interfaceStretch) || (interfaceStretch >= 0.0 && interfaceStretch < 1.0))
-        return bad("interfaceStretch", "must be auto or a number of at least 1");
-    if (!std::isfinite(qualityStretch) || (qualityStretch >= 0.0 && qualityStretch < 1.0))
-        return bad("qualityStretch", "must be auto or a number of at least 1");
+    // The interface and quality stretches: auto (negative) or at least 1.
+    for (const auto &[value, name] :
+         {std::pair{interfaceStretch, "interfaceStretch"}, std::pair{qualityStretch, "qualityStretch"}})
+        if (!std::isfinite(value) || (value >= 0.0 && value < 1.0))
+            return bad(name, "must be auto or a number of at least 1");
     if (latticeThin > 0.0 && switches.latticeEdges)
         return bad("latticeThin", "needs lattice edges off (thinned points have no lattice neighbours)");
     return Status::ok();
@@ -113,20 +115,26 @@ double latticeThin(const SpannerParams &p, int d)
     return d >= kHighDimension && !p.switches.latticeEdges ? 1.0 : 0.0;
 }
 
+namespace
+{
+/// A job's interface or quality stretch, or its `auto` value: 1 below kHighDimension (the
+/// paper's tests), t from there on (docs/STRETCH.md).
+double stretchOrAuto(double given, int d, double t)
+{
+    if (given >= 0.0)
+        return given;
+    return d >= kHighDimension ? t : 1.0;
+}
+}  // namespace
+
 double interfaceStretch(const SpannerParams &p, int d, double t)
 {
-    if (!p.switches.l1Relaxation)
-        return 0.0;
-    if (p.interfaceStretch >= 0.0)
-        return p.interfaceStretch;
-    return d >= kHighDimension ? t : 1.0;
+    return p.switches.l1Relaxation ? stretchOrAuto(p.interfaceStretch, d, t) : 0.0;
 }
 
 double qualityStretch(const SpannerParams &p, int d, double t)
 {
-    if (p.qualityStretch >= 0.0)
-        return p.qualityStretch;
-    return d >= kHighDimension ? t : 1.0;
+    return stretchOrAuto(p.qualityStretch, d, t);
 }
 
 DerivedParams deriveParams(const SpannerParams &p, int d, double maximumExtent)
