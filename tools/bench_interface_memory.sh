@@ -11,14 +11,13 @@
 set -euo pipefail
 BASE="$1"; BOLT="$2"; JOB="$3"; START="$4"; SAMPLES="$5"; OUT="$6"
 TMP=$(mktemp -d "${TMPDIR:-/tmp}/bench-iface-XXXXXX")
-jobdir="$(cd "$(dirname "$JOB")" && pwd)"
-staged="$jobdir/.bench-iface-memory-$$.yaml"   # beside the job: its relative paths stay valid
+# shellcheck source=tools/anytime_lib.sh
+. "$(cd "$(dirname "$0")" && pwd)/anytime_lib.sh"
+staged=""
 trap 'rm -rf "$TMP" "$staged"' EXIT
 "$BOLT" status "$START" --json >"$TMP/start.json"
 start_samples=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['samples'])" "$TMP/start.json")
-grep -v -e '^budget:' -e '^  max_samples:' -e '^  max_seconds:' -e '^  max_total_seconds:' -e '^  max_tiles:' \
-    "$JOB" >"$staged"
-printf 'budget:\n  max_samples: %s\n' $((start_samples + SAMPLES)) >>"$staged"
+staged="$(stage_job "$JOB" "max_samples: $((start_samples + SAMPLES))" bench-iface-memory)"
 : >"$TMP/rows.jsonl"
 for which in base new; do
     bin="$BOLT"; [ "$which" = base ] && bin="$BASE"

@@ -14,20 +14,18 @@ set -euo pipefail
 BASE="$1"; BOLT="$2"; JOB="$3"; START="$4"; STAGES="$5"; OUT="$6"; shift 6
 TMP=$(mktemp -d "${TMPDIR:-/tmp}/bench-qstretch-XXXXXX")
 here="$(cd "$(dirname "$0")" && pwd)"
+# shellcheck source=tools/anytime_lib.sh
+. "$here/anytime_lib.sh"
 jobdir="$(cd "$(dirname "$JOB")" && pwd)"
-staged() { echo "$jobdir/.bench-qstretch-$1-$$.yaml"; }  # beside the job: its relative paths stay valid
-trap 'rm -f "$(staged base)" "$(staged new)"; rm -rf "$TMP"' EXIT
+trap 'rm -f "$jobdir"/.qstretch-base-*-$$.yaml "$jobdir"/.qstretch-new-*-$$.yaml; rm -rf "$TMP"' EXIT
 "$BOLT" status "$START" --json >"$TMP/start.json"
 start_samples=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['samples'])" "$TMP/start.json")
 /usr/bin/python3 "$here/interface_records.py" "$START" >"$TMP/start.records.json"
 run_one() {  # label binary
     local label="$1" bin="$2" st n
-    st="$(staged "$label")"
     cp "$START" "$TMP/$label.h5"
     for n in $STAGES; do
-        grep -v -e '^budget:' -e '^  max_samples:' -e '^  max_seconds:' -e '^  max_total_seconds:' \
-            -e '^  max_tiles:' -e '^parallel:' -e '^  threads:' "$JOB" >"$st"
-        printf 'budget:\n  max_samples: %s\nparallel:\n  threads: 1\n' $((start_samples + n)) >>"$st"
+        st="$(stage_job "$JOB" "max_samples: $((start_samples + n))" "qstretch-$label" 1)"
         /usr/bin/time -v "$bin" build "$st" --out "$TMP/$label.h5" --progress none --json \
             >"$TMP/$label-$n.build.json" 2>"$TMP/$label-$n.time.txt"
         /usr/bin/python3 "$here/interface_records.py" "$TMP/$label.h5" >"$TMP/$label-$n.records.json"
