@@ -17,7 +17,9 @@ def summary(path):
     with h5py.File(path, "r") as f:
         c = f["checkpoint"]
         ids = c["interface_ids"][...].astype(np.int64)  # [I, 3]: v, r, r'
-        flags = c["interface_flags"][...]  # bit 0: side A set, bit 1: side B set
+        # bit 0: side A set, bit 1: side B set; from format 4 bit 2: A bare, bit 3: B bare (no points)
+        flags = c["interface_flags"][...]
+        point_rows = int(c["interface_points"].shape[0])
         n = int(f["roadmap/vertices"].shape[0])
         edges = int(f["roadmap/edges"].shape[0])
         samples = int(c.attrs["samples"])
@@ -33,6 +35,7 @@ def summary(path):
     return {"file": path, "file_bytes": os.path.getsize(path), "build_seconds": seconds, "samples": samples,
             "vertices": n, "edges": edges, "outcomes": outcomes, "records": int(len(v)),
             "records_both_sides": int(np.count_nonzero((flags & 3) == 3)),
+            "records_bare": int(np.count_nonzero((flags & 12) != 0)), "point_rows": point_rows,
             "vertices_with_records": int(np.count_nonzero(with_records)),
             "named_per_vertex_mean": float(per_v[with_records].mean()) if with_records.any() else 0.0,
             "named_per_vertex_p50": float(np.median(per_v[with_records])) if with_records.any() else 0.0,

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -88,9 +89,31 @@ void SpannerBuilder::assignInterfaces(InterfaceRecords &table)
         if (tracking_)
             markInterfaceChanged(records[i].v);
         iface_.assign(records[i].v, table, i, j);
+        bareSettled(records[i].v);
         i = j;
     }
     table = {};
+}
+
+void SpannerBuilder::bareSettled(VertexId v)
+{
+    // Records of a checkpoint written before bare sides (or by a version 1 log) may hold points
+    // for settled pairs: drop them, as distanceCheck would on the next update.
+    if (!params_.bareSettledInterfaces)
+        return;
+    const std::size_t n = iface_.slots(v).size();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const InterfaceStore::Slot &x = iface_.slots(v)[i];
+        if (!(x.pointsA() || x.pointsB()) || !settledPair(v, keyFirst(x.key), keySecond(x.key)))
+            continue;
+        InterfaceStore::Slot &y = iface_.slot(v, x.key);
+        if (y.pointsA())
+            iface_.setSide(y, true, InterfaceStore::kBare);
+        if (y.pointsB())
+            iface_.setSide(y, false, InterfaceStore::kBare);
+        y.d = std::numeric_limits<double>::infinity();
+    }
 }
 
 std::string SpannerBuilder::interfacesMisfit(const InterfaceRecords &t, std::size_t n) const
@@ -99,8 +122,8 @@ std::string SpannerBuilder::interfacesMisfit(const InterfaceRecords &t, std::siz
     if (!t.empty() && (t.dim != space_.dimension() || t.sides.size() % (2 * t.dim) != 0))
         return "the interface sides are not " + std::to_string(space_.dimension()) + "-D points and sigmas";
     for (const InterfaceRecord &rec : t.records)
-        if (rec.v >= n || rec.r >= n || rec.rp >= n || rec.r >= rec.rp || (rec.hasA() && rec.a >= sides) ||
-            (rec.hasB() && rec.b >= sides))
+        if (rec.v >= n || rec.r >= n || rec.rp >= n || rec.r >= rec.rp || (rec.pointsA() && rec.a >= sides) ||
+            (rec.pointsB() && rec.b >= sides))
             return "an interface record does not fit the roadmap";
     return {};
 }
@@ -852,28 +875,46 @@ void SpannerBuilder::distanceCheck(VertexId rep, const double *q, VertexId r, co
                                    std::uint32_t &side)
 {
     InterfaceStore::Slot &d = slot(rep, r, rp);
+    if (params_.bareSettledInterfaces && settledPair(rep, r, rp))
+    {
+        // Only whether r's side is set is ever read (computeX): keep it bare, and drop the points
+        // a record of an older checkpoint may hold.
+        const bool first = r < rp;
+        if ((first ? d.a : d.b) != InterfaceStore::kBare)
+            iface_.setSide(d, first, InterfaceStore::kBare);
+        d.d = std::numeric_limits<double>::infinity();
+        return;
+    }
     auto set = [&](bool first)
     {
         if (side == InterfaceStore::kNoSide)
             side = iface_.addSide(q, s);
         iface_.setSide(d, first, side);
-        if (d.hasA() && d.hasB())
+        if (d.pointsA() && d.pointsB())
             d.d = g_.distance(iface_.sigma(d.a), iface_.sigma(d.b));
     };
     if (r < rp)  // the A points represent r
     {
-        if (!d.hasA())
+        if (!d.pointsA())
             set(true);
-        else if (d.hasB() && g_.distance(q, iface_.point(d.b)) < g_.distance(iface_.point(d.a), iface_.point(d.b)))
+        else if (d.pointsB() && g_.distance(q, iface_.point(d.b)) < g_.distance(iface_.point(d.a), iface_.point(d.b)))
             set(true);
     }
     else
     {
-        if (!d.hasB())
+        if (!d.pointsB())
             set(false);
-        else if (d.hasA() && g_.distance(q, iface_.point(d.a)) < g_.distance(iface_.point(d.b), iface_.point(d.a)))
+        else if (d.pointsA() && g_.distance(q, iface_.point(d.a)) < g_.distance(iface_.point(d.b), iface_.point(d.a)))
             set(false);
     }
+}
+
+bool SpannerBuilder::settledPair(VertexId v, VertexId r, VertexId rp) const
+{
+    if (!params_.switches.l1Relaxation || !params_.switches.smoothedPathCheck)
+        return false;
+    // graphPathNoLonger's slack (1e-9 relative) covers the rounding of these sums.
+    return g_.distance(r, v) + g_.distance(v, rp) <= derived_.qualityStretch * g_.distance(r, rp);
 }
 
 std::vector<VertexId> SpannerBuilder::computeVPP(VertexId v, VertexId vp) const
@@ -923,11 +964,11 @@ bool SpannerBuilder::checkAddPath(VertexId v, SampleOutcome &out)
     std::vector<std::pair<long, long>> pairs;  // (index of r, index of r') in rs
     for (const InterfaceStore::Slot &x : iface_.slots(v))
     {
-        if (!x.hasA() || !x.hasB())
+        if (!x.pointsA() || !x.pointsB())
             continue;
         const long ia = position(keyFirst(x.key)), ib = position(keySecond(x.key));
-        if (ia < 0 || ib < 0)
-            continue;
+        if (ia < 0 || ib < 0 || settledPair(v, keyFirst(x.key), keySecond(x.key)))
+            continue;  // a settled pair never adds (it may still hold points from an older file)
         pairs.emplace_back(ia, ib);
         pairs.emplace_back(ib, ia);
     }
@@ -947,7 +988,7 @@ bool SpannerBuilder::checkAddPath(VertexId v, SampleOutcome &out)
         if (adjacentOrBridged(r, rp))  // not in computeVPP(v, r), or joined earlier in this loop
             continue;
         const InterfaceStore::Slot *pd = iface_.find(v, pairKey(r, rp));
-        if (!pd || !pd->hasA() || !pd->hasB())
+        if (!pd || !pd->pointsA() || !pd->pointsB())
             continue;
         if (!(0.5 * (g_.distance(r, v) + farthest) > derived_.stretch * pd->d))
             continue;

@@ -48,10 +48,8 @@ void InterfaceStore::clear(VertexId v)
 {
     for (const Slot &x : tables_[v])
     {
-        if (x.hasA())
-            release(x.a);
-        if (x.hasB())
-            release(x.b);
+        release(x.a);
+        release(x.b);
     }
     std::vector<Slot>().swap(tables_[v]);  // give the memory back: most tables are not refilled
 }
@@ -81,21 +79,21 @@ std::uint32_t InterfaceStore::addSide(const double *point, const double *sigma)
 void InterfaceStore::setSide(Slot &x, bool first, std::uint32_t side)
 {
     std::uint32_t &held = first ? x.a : x.b;
-    ++refs_[side];
-    if (held != kNoSide)
-        release(held);
+    if (side != kBare)
+        ++refs_[side];
+    release(held);
     held = side;
 }
 
 void InterfaceStore::release(std::uint32_t side)
 {
-    if (--refs_[side] == 0)
+    if (side != kNoSide && side != kBare && --refs_[side] == 0)
         free_.push_back(side);
 }
 
 InterfaceData InterfaceStore::data(const Slot &x) const
 {
-    return InterfaceData::of(x.d, x.hasA() ? point(x.a) : nullptr, x.hasB() ? point(x.b) : nullptr, dim_);
+    return InterfaceData::of(x.d, x.pointsA() ? point(x.a) : nullptr, x.pointsB() ? point(x.b) : nullptr, dim_);
 }
 
 void InterfaceStore::append(VertexId v, InterfaceRecords &out) const
@@ -105,6 +103,8 @@ void InterfaceStore::append(VertexId v, InterfaceRecords &out) const
         remap_.resize(refs_.size(), kNoSide);
     auto outSide = [&](std::uint32_t side)
     {
+        if (side == kBare)
+            return side;
         if (remap_[side] == kNoSide)
             remap_[side] = out.addSide(point(side), sigma(side));
         return remap_[side];
@@ -120,7 +120,7 @@ void InterfaceStore::append(VertexId v, InterfaceRecords &out) const
     }
     for (const Slot &x : tables_[v])
         for (std::uint32_t side : {x.a, x.b})
-            if (side != kNoSide)
+            if (side != kNoSide && side != kBare)
                 remap_[side] = kNoSide;
 }
 
@@ -144,9 +144,9 @@ void InterfaceStore::assign(VertexId v, const InterfaceRecords &from, std::size_
         t.push_back(x);
         Slot &y = t.back();
         if (recs[i].hasA())
-            setSide(y, true, share.side(v, from.point(recs[i].a)));
+            setSide(y, true, recs[i].pointsA() ? share.side(v, from.point(recs[i].a)) : kBare);
         if (recs[i].hasB())
-            setSide(y, false, share.side(v, from.point(recs[i].b)));
+            setSide(y, false, recs[i].pointsB() ? share.side(v, from.point(recs[i].b)) : kBare);
     }
 }
 

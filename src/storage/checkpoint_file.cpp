@@ -10,6 +10,7 @@
 #include "bolt/storage/checkpoint_log.hpp"
 #include "bolt/util/hash.hpp"
 #include "h5.hpp"
+#include "interface_flags.hpp"
 #include "roadmap_group.hpp"
 #include "xxh3_stream.hpp"
 
@@ -52,28 +53,38 @@ struct Flat
     double latticeSeconds = 0, samplingSeconds = 0;
     std::vector<std::uint64_t> outcomes, edgeRank, bridged, latticeIndex;
     std::vector<std::uint32_t> interfaceIds, latticeVertex;  // [I, 3], [L]
-    std::vector<std::uint8_t> interfaceFlags;                // [I]: bit 0 hasA, bit 1 hasB
-    std::vector<double> interfacePoints, interfaceD;         // [I, 4, d], [I]
+    std::vector<std::uint8_t> interfaceFlags;                // [I]: interfaceFlags()
+    std::vector<double> interfacePoints, interfaceD;         // [P, 4, d], [I]
     /// Writer side: the records interface_points is drawn from, a chunk at a time (then
     /// interfacePoints stays empty: a build's 10 M records would be 2 GB more at d = 6).
     const InterfaceRecords *pointSource = nullptr;
+    std::size_t pointRows = 0;  ///< P: records with a side that keeps its points (writer side)
 };
+
+/// A record has a row of interface_points: from format 4 only when a side keeps its points.
+bool hasPointRow(const InterfaceRecord &r)
+{
+    return r.pointsA() || r.pointsB();
+}
 
 constexpr std::size_t kPointChunk = 1 << 16;  // records per chunk of interface_points
 
-/// The interface_points rows [first, first + count): each record's pointA, sigmaA, pointB,
-/// sigmaB (a side not set is zeros), into out (resized).
+/// The interface_points rows of records [first, first + count) that have one (hasPointRow): each
+/// one's pointA, sigmaA, pointB, sigmaB (a side not set, or bare, is zeros), into out (resized).
 void pointRows(const InterfaceRecords &t, std::size_t first, std::size_t count, std::vector<double> &out)
 {
     const std::size_t d = t.dim;
-    out.assign(4 * d * count, 0.0);
+    out.clear();
     for (std::size_t i = 0; i < count; ++i)
     {
         const InterfaceRecord &r = t.records[first + i];
-        double *row = out.data() + 4 * d * i;
-        if (r.hasA())
+        if (!hasPointRow(r))
+            continue;
+        out.resize(out.size() + 4 * d, 0.0);
+        double *row = out.data() + out.size() - 4 * d;
+        if (r.pointsA())
             std::copy(t.point(r.a), t.point(r.a) + 2 * d, row);
-        if (r.hasB())
+        if (r.pointsB())
             std::copy(t.point(r.b), t.point(r.b) + 2 * d, row + 2 * d);
     }
 }
@@ -151,8 +162,7 @@ std::string stateHash(const Flat &f)
     hashArray(h, f.interfaceIds);
     hashArray(h, f.interfaceFlags);
     // As hashArray of the whole array.
-    h.updateValue<std::uint64_t>(f.pointSource ? 4 * f.pointSource->dim * f.pointSource->size()
-                                               : f.interfacePoints.size());
+    h.updateValue<std::uint64_t>(f.pointSource ? 4 * f.pointSource->dim * f.pointRows : f.interfacePoints.size());
     forEachPointChunk(f,
                       [&](std::size_t count, const double *values)
                       {
@@ -200,8 +210,9 @@ Flat flatten(const CheckpointInfo &info, const SpannerState &s, std::vector<std:
     for (const InterfaceRecord &r : t.records)
     {
         f.interfaceIds.insert(f.interfaceIds.end(), {r.v, r.r, r.rp});
-        f.interfaceFlags.push_back(static_cast<std::uint8_t>((r.hasA() ? 1 : 0) | (r.hasB() ? 2 : 0)));
+        f.interfaceFlags.push_back(detail::interfaceFlagsOf(r));
         f.interfaceD.push_back(r.d);
+        f.pointRows += hasPointRow(r) ? 1 : 0;
     }
     f.bridged = s.bridged;
     for (const auto &[lin, v] : s.latticeIds)
@@ -284,7 +295,7 @@ Status writeCheckpointGroup(hid_t file, const Flat &f, std::size_t d)
         {"interface_points",
          [&]
          {
-             const hsize_t dims[3] = {f.interfaceD.size(), 4, d};
+             const hsize_t dims[3] = {f.pointRows, 4, d};
              RowWriter w(c, "interface_points", H5T_IEEE_F64LE, 3, dims);
              return forEachPointChunk(f, [&](std::size_t count, const double *values)
                                       { return w.write(H5T_NATIVE_DOUBLE, count / (4 * d), values); }) &&
@@ -496,8 +507,25 @@ Result<Checkpoint> readCheckpointFile(const std::string &path)
             return wrong("edge_rank", "is not a permutation of the edge rows");
         rowOrder[f.edgeRank[i]] = i;
     }
-    if (f.interfaceIds.size() != 3 * ni || f.interfaceFlags.size() != ni || f.interfacePoints.size() != 4 * d * ni)
+    if (f.interfaceIds.size() != 3 * ni || f.interfaceFlags.size() != ni)
         return wrong("interface_ids", "interface arrays differ in length");
+    // Formats 2 and 3: a row of interface_points per record, flags 0-3. Format 4: bits 2 and 3
+    // (a side set without points) need bits 0 and 1, and only a record with a side that keeps
+    // its points has a row.
+    std::size_t rows = 0;
+    for (std::size_t i = 0; i < ni; ++i)
+    {
+        const std::uint8_t fl = f.interfaceFlags[i];
+        if (!detail::interfaceFlagsValid(fl, f.formatVersion >= 4))
+            return wrong(
+                "interface_flags",
+                "row " + std::to_string(i) + " holds " + std::to_string(fl) +
+                    (f.formatVersion >= 4 ? ", not a set of sides (bit 2 needs bit 0, bit 3 bit 1)" : ", not 0-3"));
+        rows += f.formatVersion < 4 || detail::interfaceFlagsKeepPoints(fl) ? 1 : 0;
+    }
+    if (f.interfacePoints.size() != 4 * d * rows)
+        return wrong("interface_points", "holds " + std::to_string(f.interfacePoints.size() / (4 * d)) +
+                                             " rows, the flags call for " + std::to_string(rows));
     if (f.latticeIndex.size() != f.latticeVertex.size())
         return wrong("lattice_vertex", "length differs from lattice_index");
     BuildStatus status;
@@ -526,6 +554,7 @@ Result<Checkpoint> readCheckpointFile(const std::string &path)
     s.interfaces.records.resize(ni);
     // The file gives each record its own copy of its sides.
     InterfaceSideSharer<InterfaceRecords> share(s.interfaces, d);
+    std::size_t row = 0;
     for (std::size_t i = 0; i < ni; ++i)
     {
         InterfaceRecord &r = s.interfaces.records[i];
@@ -534,11 +563,13 @@ Result<Checkpoint> readCheckpointFile(const std::string &path)
         r.rp = f.interfaceIds[3 * i + 2];
         if (r.v >= n || r.r >= n || r.rp >= n || r.r >= r.rp)
             return wrong("interface_ids", "row " + std::to_string(i) + " is not (v, r, r') with r < r' < N");
-        const double *p = f.interfacePoints.data() + 4 * d * i;
-        if ((f.interfaceFlags[i] & 1) != 0)
-            r.a = share.side(r.v, p);
-        if ((f.interfaceFlags[i] & 2) != 0)
-            r.b = share.side(r.v, p + 2 * d);
+        const std::uint8_t fl = f.interfaceFlags[i];
+        const bool keeps = f.formatVersion < 4 || detail::interfaceFlagsKeepPoints(fl);
+        const double *p = keeps ? f.interfacePoints.data() + 4 * d * row++ : nullptr;
+        if ((fl & 1) != 0)
+            r.a = (fl & 4) ? kBareInterfaceSide : share.side(r.v, p);
+        if ((fl & 2) != 0)
+            r.b = (fl & 8) ? kBareInterfaceSide : share.side(r.v, p + 2 * d);
         r.d = f.interfaceD[i];
     }
     for (std::uint64_t key : f.bridged)

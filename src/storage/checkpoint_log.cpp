@@ -14,6 +14,7 @@
 
 #include "bolt/util/atomic_file.hpp"
 #include "bolt/util/bytes.hpp"
+#include "interface_flags.hpp"
 #include "raw_io.hpp"
 #include "xxh3_stream.hpp"
 
@@ -26,7 +27,10 @@ using detail::getRaw;
 using detail::readAll;
 using detail::writeAll;
 constexpr char kMagic[8] = {'B', 'O', 'L', 'T', 'C', 'L', 'O', 'G'};
-constexpr std::uint32_t kVersion = 1;
+// 2: an interface record's flags may mark a side bare (bits 2 and 3, as the checkpoint's
+// interface_flags from format 4), and its points follow only when a side keeps them. Version 1 logs
+// are read, and appended to in their own layout.
+constexpr std::uint32_t kVersion = 2;
 constexpr std::uint32_t kRecordMagic = 0x5245474c;  // "LGER" little-endian
 constexpr std::size_t kIdentityBytes = 32;
 constexpr std::size_t kHeaderBytes = 8 + 4 + 4 + kIdentityBytes + 8 + 8 + 8;  // 72, checksum last
@@ -41,7 +45,7 @@ Bytes headerBytes(const CheckpointLogHeader &h)
 {
     ByteWriter w;
     w.putArray(kMagic, 8);
-    w.put<std::uint32_t>(kVersion);
+    w.put<std::uint32_t>(h.version);
     w.put<std::uint32_t>(h.dimension);
     std::array<char, kIdentityBytes> id{};
     std::memcpy(id.data(), h.identity.data(), std::min(h.identity.size(), kIdentityBytes));
@@ -137,7 +141,7 @@ BuildStats getStats(ByteReader &r)
 }
 
 /// A record's payload, to w.
-void putPayload(RecordSink &w, const CheckpointLogRecord &rec, std::size_t d)
+void putPayload(RecordSink &w, const CheckpointLogRecord &rec, std::size_t d, std::uint32_t version)
 {
     const SpannerDelta &x = rec.delta;
     w.put<std::uint64_t>(rec.writes);
@@ -165,18 +169,21 @@ void putPayload(RecordSink &w, const CheckpointLogRecord &rec, std::size_t d)
     const InterfaceRecords &t = x.interfaces;
     if (!t.empty() && t.dim != d)
         throw std::logic_error("CheckpointLog: the interface sides are not of the log's dimension");
-    const std::vector<double> unset(2 * d, 0.0);  // a side not set is written as zeros
+    // A side not set, or bare, is written as zeros. Version 1 has no bare sides: there a bare side
+    // is a set one of zeros, which the builder reads as bare again (its pair is settled).
+    const std::vector<double> unset(2 * d, 0.0);
     for (const InterfaceRecord &ir : t.records)
     {
         w.put<std::uint32_t>(ir.v);
         w.put<std::uint32_t>(ir.r);
         w.put<std::uint32_t>(ir.rp);
-        w.put<std::uint8_t>(static_cast<std::uint8_t>((ir.hasA() ? 1 : 0) | (ir.hasB() ? 2 : 0)));
+        const std::uint8_t flags = detail::interfaceFlagsOf(ir, version >= 2);
+        w.put<std::uint8_t>(flags);
         w.put<double>(ir.d);
-        if (ir.hasA() || ir.hasB())
+        if (detail::interfaceFlagsKeepPoints(flags))
         {
-            w.putArray(ir.hasA() ? t.point(ir.a) : unset.data(), 2 * d);
-            w.putArray(ir.hasB() ? t.point(ir.b) : unset.data(), 2 * d);
+            w.putArray(ir.pointsA() ? t.point(ir.a) : unset.data(), 2 * d);
+            w.putArray(ir.pointsB() ? t.point(ir.b) : unset.data(), 2 * d);
         }
     }
     w.put<std::uint64_t>(x.bridged.size());
@@ -213,7 +220,7 @@ std::size_t getCount(ByteReader &r, std::size_t each, const char *what)
     return static_cast<std::size_t>(n);
 }
 
-CheckpointLogRecord decodePayload(ByteReader &r, std::size_t d)
+CheckpointLogRecord decodePayload(ByteReader &r, std::size_t d, std::uint32_t version)
 {
     CheckpointLogRecord rec;
     SpannerDelta &x = rec.delta;
@@ -252,19 +259,22 @@ CheckpointLogRecord decodePayload(ByteReader &r, std::size_t d)
         ir.r = r.get<std::uint32_t>("interface record");
         ir.rp = r.get<std::uint32_t>("interface record");
         const auto flags = r.get<std::uint8_t>("interface record");
-        if (flags > 3)
-            throw std::runtime_error("an interface record's flags are not 0-3");
+        if (!detail::interfaceFlagsValid(flags, version >= 2))
+            throw std::runtime_error(version >= 2 ? "an interface record's flags are not a set of sides (bit 2 needs "
+                                                    "bit 0, bit 3 bit 1)"
+                                                  : "an interface record's flags are not 0-3");
         ir.d = r.get<double>("interface record");
-        if (flags != 0)
+        const bool bareA = (flags & 4) != 0, bareB = (flags & 8) != 0;
+        if (detail::interfaceFlagsKeepPoints(flags))
         {
             if (4 * d > r.remaining() / 8)
                 throw std::runtime_error("message: cut short while reading interface points");
             r.getArray(points.data(), points.size(), "interface points");
-            if (flags & 1)
-                ir.a = share.side(ir.v, points.data());
-            if (flags & 2)
-                ir.b = share.side(ir.v, points.data() + 2 * d);
         }
+        if (flags & 1)
+            ir.a = bareA ? kBareInterfaceSide : share.side(ir.v, points.data());
+        if (flags & 2)
+            ir.b = bareB ? kBareInterfaceSide : share.side(ir.v, points.data() + 2 * d);
     }
     x.bridged.resize(getCount(r, 9, "bridged changes"));
     for (SpannerDelta::BridgedChange &b : x.bridged)
@@ -299,9 +309,13 @@ std::string checkpointLogPath(const std::string &out)
 
 std::uint64_t checkpointLogRecordBytes(const SpannerDelta &x, std::size_t d)
 {
-    // 448: the counters, flags, counts and the phase and status strings.
+    // 448: the counters, flags, counts and the phase and status strings; an interface record's
+    // points only when a side keeps them (the current layout).
+    std::uint64_t withPoints = 0;
+    for (const InterfaceRecord &ir : x.interfaces.records)
+        withPoints += ir.pointsA() || ir.pointsB() ? 1 : 0;
     const std::uint64_t payload = 448 + x.types.size() * (1 + 8 * d) + 9 * x.edges.size() +
-                                  4 * x.interfaceVertices.size() + x.interfaces.size() * (21 + 32 * d) +
+                                  4 * x.interfaceVertices.size() + x.interfaces.size() * 21 + withPoints * 32 * d +
                                   9 * x.bridged.size() + 12 * x.latticeIdsAdded.size();
     return recordBytes(payload);
 }
@@ -318,6 +332,8 @@ Result<std::unique_ptr<CheckpointLog>> CheckpointLog::create(const std::string &
 {
     if (h.identity.size() > kIdentityBytes)
         return Status::error(path, "identity", "longer than " + std::to_string(kIdentityBytes) + " bytes");
+    if (h.version < 1 || h.version > kVersion)
+        return Status::error(path, "version", "unsupported version " + std::to_string(h.version));
     const std::string tmp = tempFileFor(path);
     const int fd = ::open(tmp.c_str(), O_RDWR | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
     if (fd < 0)
@@ -351,9 +367,13 @@ Result<std::unique_ptr<CheckpointLog>> CheckpointLog::open(const std::string &pa
         return Status::error(path, "header", "not a checkpoint log (no BOLTCLOG signature)");
     if (getRaw<std::uint64_t>(h + kHeaderBytes - 8) != checksum(h, kHeaderBytes - 8))
         return Status::error(path, "header", "checksum mismatch: the file is damaged");
-    if (getRaw<std::uint32_t>(h + 8) != kVersion)
-        return Status::error(path, "header", "unsupported version " + std::to_string(getRaw<std::uint32_t>(h + 8)));
+    const auto version = getRaw<std::uint32_t>(h + 8);
+    if (version < 1 || version > kVersion)
+        return Status::error(path, "header",
+                             "unsupported version " + std::to_string(version) + " (this build reads 1 to " +
+                                 std::to_string(kVersion) + ")");
     CheckpointLogHeader &hd = log->header_;
+    hd.version = version;
     hd.dimension = getRaw<std::uint32_t>(h + 12);
     const char *id = reinterpret_cast<const char *>(h + 16);
     hd.identity.assign(id, strnlen(id, kIdentityBytes));
@@ -396,7 +416,7 @@ Result<bool> CheckpointLog::next(CheckpointLogRecord &out)
     try
     {
         ByteReader r(rec.data() + kRecordHead, static_cast<std::size_t>(payload));
-        out = decodePayload(r, header_.dimension);
+        out = decodePayload(r, header_.dimension, header_.version);
     }
     catch (const std::exception &e)
     {
@@ -418,7 +438,8 @@ Status CheckpointLog::append(const CheckpointLogRecord &record)
         torn_ = 0;
     }
     RecordSink counted;
-    putPayload(counted, record, header_.dimension);  // throws (before anything is written) on a malformed delta
+    putPayload(counted, record, header_.dimension,
+               header_.version);  // throws (before anything is written) on a malformed delta
     const std::uint64_t payload = counted.size();
     const std::uint64_t bytes = recordBytes(payload);
     detail::Xxh3Stream sum;
@@ -426,7 +447,7 @@ Status CheckpointLog::append(const CheckpointLogRecord &record)
     out.put<std::uint32_t>(kRecordMagic);
     out.put<std::uint32_t>(0);
     out.put<std::uint64_t>(payload);
-    putPayload(out, record, header_.dimension);
+    putPayload(out, record, header_.dimension, header_.version);
     const std::array<std::uint8_t, 8> zeros{};
     out.putArray(zeros.data(), static_cast<std::size_t>(bytes - 8 - kRecordHead - payload));  // padded to 8
     bool ok = out.flush();

@@ -241,7 +241,7 @@ for attr in /checkpoint /roadmap; do
     refuse "future format ($attr)" "unsupported version 99" "$T/future.h5"
 done
 # A format 2 checkpoint (tests/data/README.md) continues to the roadmap a fresh build makes and
-# is written again in format 3.
+# is written again in the current format (4).
 cp "$SRC/tests/data/checkpoint-v2-default-8000.h5" "$T/v2.h5"
 "$BOLT" build "$SRC/jobs/default.yaml" --out "$T/v2.h5" --progress none >/dev/null 2>"$T/v2.err" ||
     bad "resuming a format 2 checkpoint: $(cat "$T/v2.err")"
@@ -250,7 +250,7 @@ cp "$SRC/tests/data/checkpoint-v2-default-8000.h5" "$T/v2.h5"
     bad "a format 2 checkpoint continued: $(hash_of "$T/v2.h5"), a fresh build $(hash_of "$T/v2-fresh.h5")"
 grep -q "resuming" "$T/v2.err" && ok || bad "the format 2 checkpoint was not resumed: $(cat "$T/v2.err")"
 v=$("$PY" -c "import h5py; print(int(h5py.File('$T/v2.h5', 'r')['checkpoint'].attrs['format_version']))")
-[ "$v" = 3 ] && ok || bad "a continued format 2 checkpoint was written in format $v"
+[ "$v" = 4 ] && ok || bad "a continued format 2 checkpoint was written in format $v"
 "$BOLT" build "$JOB" --out "$T/other.h5" --fresh --progress none >/dev/null 2>&1 && ok || bad "--fresh did not start over"
 [ "$(hash_of "$T/other.h5")" = "$REF" ] && ok || bad "--fresh build differs from the reference"
 

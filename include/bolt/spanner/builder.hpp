@@ -264,6 +264,14 @@ private:
     void distanceCheck(VertexId rep, const double *q, VertexId r, const double *s, VertexId rp, std::uint32_t &side);
     std::vector<VertexId> computeVPP(VertexId v, VertexId vp) const;
     std::vector<VertexId> computeX(VertexId v, VertexId vp, VertexId vpp) const;
+    /// True when v's pair (r, r') can never ask for an addition: both of the criterion's graph
+    /// tests are on (L1 relaxation, smoothed-path check) and |r v| + |v r'| <= q |r r'|. Its
+    /// records are only ever read for r and r' both neighbours of v, when the path r-v-r' is in
+    /// the graph, within q times any r-r' connection (each at least |r r'| long), so both tests
+    /// would skip: such a record keeps its sides bare (no points), with the same decisions.
+    bool settledPair(VertexId v, VertexId r, VertexId rp) const;
+    /// Makes the sides of v's settled records bare (those restored with points).
+    void bareSettled(VertexId v);
     /// Returns true when something was added.
     bool checkAddPath(VertexId v, SampleOutcome &out);
     bool addQualityPath(VertexId v, VertexId r, VertexId rp, const InterfaceData &d);

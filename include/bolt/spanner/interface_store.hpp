@@ -18,6 +18,8 @@ class InterfaceStore
 {
 public:
     static constexpr std::uint32_t kNoSide = kNoInterfaceSide;
+    /// A side set without points (kBareInterfaceSide): held by no pool entry.
+    static constexpr std::uint32_t kBare = kBareInterfaceSide;
 
     /// One record: key = pairKey(r, r') (r < r'), a and b its sides (kNoSide: not set).
     struct Slot
@@ -27,6 +29,8 @@ public:
         double d = 0;  ///< |sigmaA - sigmaB| when both are set
         bool hasA() const { return a != kNoSide; }
         bool hasB() const { return b != kNoSide; }
+        bool pointsA() const { return hasA() && a != kBare; }
+        bool pointsB() const { return hasB() && b != kBare; }
     };
 
     explicit InterfaceStore(std::size_t dimension = 0) : dim_(dimension) {}
@@ -50,12 +54,12 @@ public:
 
     /// A new side (point, sigma: dimension() values each), held by nobody: set it at once.
     std::uint32_t addSide(const double *point, const double *sigma);
-    /// Sets slot x's side A (first) or B to `side`, releasing the one it held.
+    /// Sets slot x's side A (first) or B to `side` (or kBare), releasing the one it held.
     void setSide(Slot &x, bool first, std::uint32_t side);
     const double *point(std::uint32_t side) const { return sides_.data() + 2 * dim_ * side; }
     const double *sigma(std::uint32_t side) const { return point(side) + dim_; }
 
-    /// A record with both sides' values copied out.
+    /// A record with both sides' values copied out (a bare side reads as not set).
     InterfaceData data(const Slot &x) const;
     /// Appends v's records, sorted by (r, r'), and their sides (each once) to out (dimension set).
     void append(VertexId v, InterfaceRecords &out) const;

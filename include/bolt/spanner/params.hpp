@@ -54,6 +54,10 @@ struct SpannerParams
     unsigned nearSamples = 0;
     /// Draws allowed to find one valid sample near a state; when all fail it is skipped.
     unsigned nearSampleTries = 100;
+    /// Keep no points for the interface records of pairs that can never ask for an addition
+    /// (SpannerBuilder::settledPair): the same roadmap, far less memory. Not a job key: false
+    /// only to measure or test that it changes nothing.
+    bool bareSettledInterfaces = true;
     /// Budgets: 0 means none. A build that stops on a budget reports "budget reached".
     std::uint64_t maxSamples = 0;
     /// Wall-clock seconds of this run, both phases together, counted from the builder's run start

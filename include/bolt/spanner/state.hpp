@@ -99,16 +99,26 @@ struct InterfaceData
 
 /// A record's side not set (InterfaceRecord::a, b).
 constexpr std::uint32_t kNoInterfaceSide = 0xffffffffu;
+/// A record's side set without its points (InterfaceRecord::a, b): a "bare" side. The builder
+/// keeps no points for a pair (r, r') of v that can never ask for an addition, because the path
+/// r-v-r' is already within the quality stretch of any connection the criterion could add
+/// (|r v| + |v r'| <= q |r r'|, SpannerBuilder::settledPair); only that the side is set is ever
+/// read (SPARS2's computeX), and d is then infinite.
+constexpr std::uint32_t kBareInterfaceSide = 0xfffffffeu;
 
 /// One vertex's interface data for one neighbour pair, as a checkpoint holds it: its sides are
-/// indices into the InterfaceRecords' sides (kNoInterfaceSide: not set).
+/// indices into the InterfaceRecords' sides (kNoInterfaceSide: not set; kBareInterfaceSide: set,
+/// no points kept).
 struct InterfaceRecord
 {
     VertexId v = 0, r = 0, rp = 0;  ///< r < rp
     std::uint32_t a = kNoInterfaceSide, b = kNoInterfaceSide;
-    double d = 0;  ///< |sigmaA - sigmaB| when both are set
+    double d = 0;  ///< |sigmaA - sigmaB| when both are set with their points
     bool hasA() const { return a != kNoInterfaceSide; }
     bool hasB() const { return b != kNoInterfaceSide; }
+    /// The side is set with its points (an index into the sides).
+    bool pointsA() const { return hasA() && a != kBareInterfaceSide; }
+    bool pointsB() const { return hasB() && b != kBareInterfaceSide; }
 };
 
 /// Interface records with their sides stored once: records of one vertex that hold the same
@@ -133,10 +143,10 @@ struct InterfaceRecords
         sides.insert(sides.end(), sigma, sigma + dim);
         return side;
     }
-    /// Record x with its sides' values copied out.
+    /// Record x with its sides' values copied out (a bare side reads as not set).
     InterfaceData data(const InterfaceRecord &x) const
     {
-        return InterfaceData::of(x.d, x.hasA() ? point(x.a) : nullptr, x.hasB() ? point(x.b) : nullptr, dim);
+        return InterfaceData::of(x.d, x.pointsA() ? point(x.a) : nullptr, x.pointsB() ? point(x.b) : nullptr, dim);
     }
     /// Appends the record (v, r, r') holding x's sides, each a new side.
     void add(VertexId v, VertexId r, VertexId rp, const InterfaceData &x)

@@ -12,10 +12,13 @@
 
 namespace bolt
 {
-/// The version written. 3: the state hash is XXH3-64 (FNV-1a 64 in 2, byte at a time: 7 s of the
-/// 10 s write of a 6.5 GB checkpoint). 2 added /checkpoint@spooled_tiles. Versions 2 and 3 are
-/// read (the same layout); format 1 checkpoints are refused: start them over.
-constexpr int kCheckpointFormatVersion = 3;
+/// The version written. 4: interface records may hold bare sides (interface_flags bits 2 and 3),
+/// and interface_points has a row only for the records with a side that keeps its points (at 6
+/// joints in the quality phase, 0.05 % of them). 3: the state hash is XXH3-64 (FNV-1a 64 in 2,
+/// byte at a time: 7 s of the 10 s write of a 6.5 GB checkpoint). 2 added
+/// /checkpoint@spooled_tiles. Versions 2 to 4 are read; format 1 checkpoints are refused: start
+/// them over.
+constexpr int kCheckpointFormatVersion = 4;
 /// The oldest version read.
 constexpr int kCheckpointOldestReadVersion = 2;
 

@@ -30,6 +30,9 @@ struct CheckpointLogHeader
     std::uint32_t dimension = 0;       ///< joints
     std::uint64_t snapshotWrites = 0;  ///< CheckpointInfo::writes of the checkpoint the log follows
     double snapshotWrittenAt = 0;      ///< and its CheckpointInfo::writtenAt
+    /// The layout of its records: a new log is written in the current one (2); open() gives the
+    /// file's (1 or 2), which records appended to it then keep.
+    std::uint32_t version = 2;
 
     /// Whether the log follows the checkpoint of `build` written as `writes` at `writtenAt` (else
     /// it is stale: it follows another checkpoint of that file).

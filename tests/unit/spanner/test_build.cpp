@@ -157,3 +157,53 @@ TEST(Build, TheParallelCommitRedoesNoCheckItsPreCheckMade)
             EXPECT_LT(parallel.stats().commitChecks, parallel.stats().samples);
     }
 }
+
+TEST(Build, SettledInterfacePairsKeepNoPointsAndChangeNothing)
+{
+    // A pair (r, r') of v with |r v| + |v r'| <= q |r r'| can never ask for an addition (the path
+    // r-v-r' is within q of any r-r' connection): its records keep bare sides. The roadmap, the
+    // records and which of their sides are set must be those of a build that keeps every point.
+    auto space = paperSpace(3, 3);
+    for (double q : {1.0, 3.0})
+    {
+        SpannerParams p;  // Bolt
+        p.switches.delayedQuality = false;
+        p.qualityStretch = q;
+        p.maxSamples = 1500;
+        SpannerParams keep = p;
+        keep.bareSettledInterfaces = false;
+        SpannerBuilder bare(*space, p), full(*space, keep);
+        bare.build();
+        full.build();
+        EXPECT_EQ(roadmapContentHash(bare.roadmap()), roadmapContentHash(full.roadmap())) << q;
+        const InterfaceStore &a = bare.interfaces(), &b = full.interfaces();
+        ASSERT_EQ(a.records(), b.records()) << q;
+        ASSERT_GT(a.records(), 100u) << q;
+        const Roadmap &g = bare.roadmap();
+        std::size_t settled = 0;
+        for (VertexId v = 0; v < a.size(); ++v)
+        {
+            ASSERT_EQ(a.slots(v).size(), b.slots(v).size());
+            for (std::size_t i = 0; i < a.slots(v).size(); ++i)
+            {
+                const InterfaceStore::Slot &x = a.slots(v)[i], &y = b.slots(v)[i];
+                ASSERT_EQ(x.key, y.key);
+                EXPECT_EQ(x.hasA(), y.hasA());
+                EXPECT_EQ(x.hasB(), y.hasB());
+                const VertexId r = static_cast<VertexId>(x.key >> 32), rp = static_cast<VertexId>(x.key);
+                const bool s = g.distance(r, v) + g.distance(v, rp) <= q * g.distance(r, rp);
+                settled += s;
+                // Settled: every set side bare. Else: the very points of the full build.
+                EXPECT_EQ(x.hasA() && !x.pointsA(), s && x.hasA());
+                EXPECT_EQ(x.hasB() && !x.pointsB(), s && x.hasB());
+                if (!s)
+                {
+                    EXPECT_EQ(a.data(x).values, b.data(y).values);
+                    EXPECT_EQ(x.d, y.d);
+                }
+            }
+        }
+        EXPECT_GT(settled, 0u) << q;
+        EXPECT_LT(a.liveSides(), b.liveSides()) << q;
+    }
+}

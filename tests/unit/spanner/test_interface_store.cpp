@@ -143,3 +143,47 @@ TEST(InterfaceStore, ReadersShareEqualSidesWithinAVertex)
     EXPECT_EQ(interfaceSideHash(a, 2), interfaceSideHash(t.point(a1), 2));
     EXPECT_NE(interfaceSideHash(a, 2), interfaceSideHash(b, 2));
 }
+
+TEST(InterfaceStore, BareSidesHoldNoPointsAndSurviveAppendAndAssign)
+{
+    InterfaceStore s(2);
+    s.reset(2);
+    const double p[2] = {1, 2}, sigma[2] = {3, 4};
+    const std::uint32_t side = s.addSide(p, sigma);
+    s.setSide(s.slot(1, key(0, 3)), true, side);
+    s.setSide(s.slot(1, key(0, 4)), true, side);
+    s.setSide(s.slot(1, key(0, 4)), false, InterfaceStore::kBare);
+    EXPECT_EQ(s.liveSides(), 1u);
+    // A bare side replaces a real one: the real one is released with its last holder.
+    s.setSide(s.slot(1, key(0, 3)), true, InterfaceStore::kBare);
+    EXPECT_EQ(s.liveSides(), 1u);
+    s.setSide(s.slot(1, key(0, 4)), true, InterfaceStore::kBare);
+    EXPECT_EQ(s.liveSides(), 0u);
+    s.setSide(s.slot(1, key(0, 5)), false, s.addSide(p, sigma));
+    const InterfaceStore::Slot &x = *s.find(1, key(0, 4));
+    EXPECT_TRUE(x.hasA() && x.hasB());
+    EXPECT_FALSE(x.pointsA() || x.pointsB());
+    const InterfaceData dx = s.data(x);  // a bare side reads as not set
+    EXPECT_FALSE(dx.hasA || dx.hasB);
+
+    InterfaceRecords out;
+    s.append(1, out);
+    ASSERT_EQ(out.size(), 3u);
+    EXPECT_EQ(out.numSides(), 1u);  // only (0, 5)'s B side has points
+    EXPECT_EQ(out.records[0].a, kBareInterfaceSide);
+    EXPECT_FALSE(out.records[0].hasB());
+    EXPECT_EQ(out.records[1].a, kBareInterfaceSide);
+    EXPECT_EQ(out.records[1].b, kBareInterfaceSide);
+    EXPECT_TRUE(out.records[2].pointsB());
+    EXPECT_FALSE(out.data(out.records[1]).hasA);
+
+    InterfaceStore t(2);
+    t.reset(2);
+    t.assign(1, out, 0, out.size());
+    EXPECT_EQ(t.liveSides(), 1u);
+    EXPECT_EQ(t.find(1, key(0, 4))->a, InterfaceStore::kBare);
+    EXPECT_EQ(t.find(1, key(0, 4))->b, InterfaceStore::kBare);
+    EXPECT_EQ(t.sigma(t.find(1, key(0, 5))->b)[1], 4);
+    t.clear(1);  // releases only the real side
+    EXPECT_EQ(t.liveSides(), 0u);
+}

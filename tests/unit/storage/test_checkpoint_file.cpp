@@ -69,9 +69,17 @@ TEST(CheckpointFile, RoundTripRestoresTheBuildExactly)
 {
     bolt::test::TempDir dir;
     auto space = paperSpace(3, 2);
-    for (Algorithm a : {Algorithm::Spars2, Algorithm::Bolt})
+    // SPARS2, Bolt, and Bolt with the quality criterion on from the start at q = 3, whose
+    // interface records are mostly bare (format 4: flags bits 2-3, no interface_points rows).
+    for (int config = 0; config < 3; ++config)
     {
-        const SpannerParams p = params(a);
+        const Algorithm a = config == 0 ? Algorithm::Spars2 : Algorithm::Bolt;
+        SpannerParams p = params(a);
+        if (config == 2)
+        {
+            p.switches.delayedQuality = false;
+            p.qualityStretch = 3.0;
+        }
         SpannerBuilder whole(*space, p);
         whole.build();
         for (unsigned stopAt : {5u, 40u})  // in the tile phase (Bolt) and in sampling
@@ -109,14 +117,23 @@ TEST(CheckpointFile, RoundTripRestoresTheBuildExactly)
             EXPECT_EQ(ck->state.spooledTiles, 0u);
             ASSERT_EQ(ck->state.interfaces.size(), saved.interfaces.size());
             EXPECT_LE(ck->state.interfaces.numSides(), saved.interfaces.numSides());  // shared again on reading
+            std::size_t bare = 0;
             for (std::size_t i = 0; i < saved.interfaces.size(); ++i)
             {
                 const auto &x = ck->state.interfaces.records[i], &y = saved.interfaces.records[i];
                 EXPECT_EQ(x.v, y.v);
                 EXPECT_EQ(x.rp, y.rp);
                 EXPECT_EQ(x.hasA(), y.hasA());
+                EXPECT_EQ(x.hasB(), y.hasB());
+                EXPECT_EQ(x.pointsA(), y.pointsA());
+                EXPECT_EQ(x.pointsB(), y.pointsB());
+                bare += (y.hasA() && !y.pointsA()) || (y.hasB() && !y.pointsB());
                 EXPECT_EQ(ck->state.interfaces.data(x).values, saved.interfaces.data(y).values);
                 EXPECT_EQ(x.d, y.d);
+            }
+            if (config == 2 && stopAt == 40)
+            {
+                EXPECT_GT(bare, saved.interfaces.size() / 2);
             }
             SpannerBuilder resumed(*space, p);
             resumed.restore(std::move(ck->file.roadmap), std::move(ck->state));
@@ -237,7 +254,7 @@ TEST(CheckpointFile, ASpooledTilePhaseKeepsItsCount)
 }
 
 // Format 2 (the state hash FNV-1a; tests/data/README.md says how the file was made) is still
-// read and its hash still checked; what is written now is format 3 (XXH3), read back the same.
+// read and its hash still checked; what is written now is format 4 (XXH3), read back the same.
 TEST(CheckpointFile, AFormatTwoCheckpointIsReadAndItsStateHashChecked)
 {
     bolt::test::TempDir dir;
@@ -251,13 +268,13 @@ TEST(CheckpointFile, AFormatTwoCheckpointIsReadAndItsStateHashChecked)
     EXPECT_EQ(r->state.stats.samples, 8000u);
     ASSERT_EQ(r->state.interfaces.size(), 231u);
 
-    // Written again: format 3, the same state.
+    // Written again: the current format, the same state.
     const std::string v3 = dir.file("v3.h5");
     ASSERT_TRUE(writeCheckpointFile(v3, r->file.roadmap, r->file.meta, r->info, r->state).isOk());
     auto s3 = readCheckpointSummary(v3);
     ASSERT_TRUE(s3.isOk());
     EXPECT_EQ(s3->formatVersion, kCheckpointFormatVersion);
-    EXPECT_EQ(kCheckpointFormatVersion, 3);
+    EXPECT_EQ(kCheckpointFormatVersion, 4);
     auto r3 = readCheckpointFile(v3);
     ASSERT_TRUE(r3.isOk()) << r3.status().toString();
     EXPECT_EQ(r3->state.interfaces.size(), r->state.interfaces.size());

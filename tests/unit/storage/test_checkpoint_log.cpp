@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "../test_support.hpp"
 #include "bolt/storage/checkpoint_log.hpp"
@@ -67,6 +68,10 @@ CheckpointLogRecord record(std::uint32_t k)
     ir.d = 0.75;
     d.interfaces.dim = kDim;
     d.interfaces.add(4, 1, 2, ir);
+    d.interfaces.add(9, 0, 3, ir);
+    d.interfaces.records.back().b = kBareInterfaceSide;  // A with points, B bare
+    d.interfaces.records.push_back(
+        {9, 1, 3, kBareInterfaceSide, kBareInterfaceSide, std::numeric_limits<double>::infinity()});
     d.bridged = {{(std::uint64_t(1) << 32) | 2u, true}, {(std::uint64_t(3) << 32) | 5u, false}};
     d.latticeIdsCleared = k == 1;
     d.latticeIdsAdded = {{123456789012ull, 7u}};
@@ -114,7 +119,8 @@ void expectSame(const CheckpointLogRecord &a, const CheckpointLogRecord &b)
     {
         const InterfaceRecord &p = x.interfaces.records[i], &q = y.interfaces.records[i];
         EXPECT_TRUE(p.v == q.v && p.r == q.r && p.rp == q.rp && p.hasA() == q.hasA() && p.hasB() == q.hasB() &&
-                    p.d == q.d && x.interfaces.data(p).values == y.interfaces.data(q).values);
+                    p.pointsA() == q.pointsA() && p.pointsB() == q.pointsB() && p.d == q.d &&
+                    x.interfaces.data(p).values == y.interfaces.data(q).values);
     }
     ASSERT_EQ(x.bridged.size(), y.bridged.size());
     for (std::size_t i = 0; i < x.bridged.size(); ++i)
@@ -185,6 +191,47 @@ TEST(CheckpointLog, RecordsRoundTripEveryField)
     // The size estimate is an upper bound of what a record takes.
     const auto ends = writeLog(dir.file("s.log"), 1);
     EXPECT_GE(checkpointLogRecordBytes(record(0).delta, kDim), ends[1] - ends[0]);
+}
+
+TEST(CheckpointLog, AVersionOneLogIsReadAndAppendedToInItsOwnLayout)
+{
+    // Version 1 has no bare sides: appended to such a log, a bare side is written as a set side of
+    // zeros (which the builder, its pair being settled, reads as bare again), and the log stays
+    // readable as version 1.
+    bolt::test::TempDir dir;
+    const std::string path = dir.file("v1.log");
+    CheckpointLogHeader h = header();
+    h.version = 1;
+    {
+        auto log = CheckpointLog::create(path, h);
+        ASSERT_TRUE(log.isOk()) << log.status().toString();
+        ASSERT_TRUE((*log)->append(record(0)).isOk());
+    }
+    auto log = CheckpointLog::open(path);
+    ASSERT_TRUE(log.isOk()) << log.status().toString();
+    EXPECT_EQ((*log)->header().version, 1u);
+    CheckpointLogRecord got;
+    ASSERT_TRUE((*log)->next(got).isOk());
+    const CheckpointLogRecord want = record(0);
+    ASSERT_EQ(got.delta.interfaces.size(), want.delta.interfaces.size());
+    for (std::size_t i = 0; i < want.delta.interfaces.size(); ++i)
+    {
+        const InterfaceRecord &g = got.delta.interfaces.records[i], &w = want.delta.interfaces.records[i];
+        EXPECT_EQ(g.hasA(), w.hasA());
+        EXPECT_EQ(g.hasB(), w.hasB());
+        EXPECT_EQ(g.pointsA(), w.hasA());  // no bare sides in version 1
+        EXPECT_EQ(g.pointsB(), w.hasB());
+        if (w.hasB() && !w.pointsB())
+        {
+            EXPECT_EQ(got.delta.interfaces.sigma(g.b)[0], 0.0);
+        }
+    }
+    // The current version writes bare sides without points: the same record is smaller.
+    const auto ends = writeLog(dir.file("v2.log"), 1);
+    EXPECT_LT(ends[1] - ends[0], std::filesystem::file_size(path) - ends[0]);
+    h.version = 3;
+    auto refused = CheckpointLog::create(dir.file("v3.log"), h);
+    EXPECT_FALSE(refused.isOk());
 }
 
 TEST(CheckpointLog, ATornLastRecordCutAtAnyByteIsDroppedAndTheOthersRead)
