@@ -37,43 +37,20 @@ VERIFY=("$@")
 run_one base "$BASE" & pb=$!
 run_one new "$BOLT" & pn=$!
 wait $pb; wait $pn
-python3 - "$TMP" "$STAGES" "$OUT" "$BASE" "$BOLT" "$START" "$JOB" "$start_samples" <<'PY'
-import json, os, re, sys
-tmp, stages, out, base, new, start, job, start_samples = sys.argv[1:]
+python3 - "$TMP" "$STAGES" "$OUT" "$BASE" "$BOLT" "$START" "$JOB" "$start_samples" "$here" <<'PY'
+import json, os, sys
+tmp, stages, out, base, new, start, job, start_samples, here = sys.argv[1:]
+sys.path.insert(0, here)
+from stage_rows import load, stage_rows
 stages = [int(s) for s in stages.split()]
-def load(p):
-    with open(p) as f:
-        return json.load(f)
 start_rec = load(os.path.join(tmp, "start.records.json"))
-QUALITY = ("quality_edge", "quality_path")
-def adds(outcomes):
-    return sum(v for k, v in outcomes.items() if k != "nothing")
 start_status = load(os.path.join(tmp, "start.json"))
 result = {"start": start, "job": job, "start_samples": int(start_samples),
           "start_sampling_seconds": start_status.get("sampling_seconds"),
-          "start_records": start_rec["records"], "start_vertices": start_rec["vertices"],
+          "start_records": start_rec["records"], "start_summary": start_rec, "start_vertices": start_rec["vertices"],
           "start_edges": start_rec["edges"], "runs": {}}
 for label, binary in (("base", base), ("new", new)):
-    prev = start_rec
-    rows = []
-    for n in stages:
-        b = load(os.path.join(tmp, f"{label}-{n}.build.json"))
-        rec = load(os.path.join(tmp, f"{label}-{n}.records.json"))
-        text = open(os.path.join(tmp, f"{label}-{n}.time.txt")).read()
-        m = re.search(r"Maximum resident set size \(kbytes\): (\d+)", text)
-        ds = rec["samples"] - prev["samples"]
-        o, po = rec["outcomes"], prev["outcomes"]
-        diff = {k: o.get(k, 0) - po.get(k, 0) for k in o}
-        rows.append({"samples": rec["samples"], "added_samples": ds, "vertices": rec["vertices"],
-                     "edges": rec["edges"], "outcomes_since_previous": diff,
-                     "additions_per_sample": adds(diff) / ds if ds else None,
-                     "quality_additions_per_sample": sum(diff.get(k, 0) for k in QUALITY) / ds if ds else None,
-                     "records": rec["records"], "records_both_sides": rec["records_both_sides"],
-                     "named_per_vertex_mean": rec["named_per_vertex_mean"], "file_bytes": rec["file_bytes"],
-                     "peak_rss_bytes": int(m.group(1)) * 1024 if m else None,
-                     "sampling_seconds": b.get("sampling_seconds"), "status": b.get("status"),
-                     "content_hash": b.get("content_hash"), "quality_stretch": b.get("quality_stretch")})
-        prev = rec
+    rows = stage_rows(tmp, stages, start_rec, prefix=label + "-")
     v = load(os.path.join(tmp, f"{label}.verify.json"))
     result["runs"][label] = {"binary": binary, "stages": rows, "verify": v}
 with open(out, "w") as f:

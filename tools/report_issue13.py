@@ -381,36 +381,75 @@ def report(d):
                              "quality edges and paths per sample | samples/s | interface records | with both sides | "
                              "records per sample | representatives named per vertex (mean / max) | "
                              "records / pairs of the named | checkpoint GB | peak RSS GiB (stage / after its first 2 min)", rows))
-    for f in sorted(glob.glob(os.path.join(d, "quality-stretch-*.json"))):
+    # Two binaries continuing one checkpoint (tools/bench_quality_stretch.sh): the quality stretch,
+    # then bare interface sides.
+    kinds = [("quality-stretch-", "The quality stretch"), ("bare-sides-", "Bare interface sides")]
+    for prefix, title in kinds:
+        for f in sorted(glob.glob(os.path.join(d, prefix + "*.json"))):
+            q = load(f)
+            name = os.path.basename(f)[len(prefix):-5]
+            rows, vrows = [], []
+            for label, run in q["runs"].items():
+                before = q.get("start_sampling_seconds")
+                qs = run["stages"][0].get("quality_stretch")
+                who = f"{label} (q = {qs:g})" if qs is not None else label
+                for st in run["stages"]:
+                    o = st["outcomes_since_previous"]
+                    rows.append([who, f'+{st["samples"] - q["start_samples"]:,}', f'{st["vertices"]:,}', f'{st["edges"]:,}',
+                                 f'{st["additions_per_sample"]:.4f}', f'{st["quality_additions_per_sample"]:.4f}',
+                                 f'{o.get("quality_edge", 0):,} / {o.get("quality_path", 0):,}',
+                                 f'{o.get("interface_edge", 0) + o.get("interface_vertex", 0):,}',
+                                 f'{o.get("coverage_vertex", 0) + o.get("representative_coverage", 0):,}',
+                                 f'{st["records"] / 1e6:.1f} M', f'{st["peak_rss_bytes"] / 2**30:.2f}',
+                                 f'{st["file_bytes"] / 2**30:.2f}',
+                                 f'{st["sampling_seconds"] - before:.0f}' if before is not None else "", st["content_hash"]])
+                    before = st["sampling_seconds"]
+                v = run["verify"]
+                bl = v["blocked"]
+                vrows.append([who] + verify_cells(v)[:8] + [f'{bl["mean_raw_ratio"]:.3f}', f'{bl["bolt_p50_ms"]:.2f}'])
+            parts.append(f"#### {title}, two binaries from one checkpoint ({name}; tools/bench_quality_stretch.sh, "
+                         f"one thread each, at once; start: {q['start_samples']:,} samples, {q['start_vertices']:,} vertices, "
+                         f"{q['start_edges']:,} edges, {q['start_records'] / 1e6:.1f} M interface records)\n\n"
+                         + table("binary | samples since the start | vertices | edges | additions per sample since the stage before | "
+                                 "quality edges and paths per sample | quality edges / paths | interface edges and vertices | "
+                                 "coverage vertices | interface records | peak RSS GiB | checkpoint GiB | "
+                                 "sampling s of the stage (shared machine) | content hash", rows)
+                         + "\n\n" + table("binary | success (random) | of solvable | blocked pairs | success (blocked) | of solvable | "
+                                           "smoothed/ref (random) | smoothed/ref (blocked) | within bound (blocked) | "
+                                           "raw/ref (blocked) | Bolt p50 ms (blocked; both verifications at once)", vrows))
+    # One checkpoint continued through sample stages (tools/anytime_continue.sh).
+    for f in sorted(glob.glob(os.path.join(d, "continue-*.json"))):
         q = load(f)
-        name = os.path.basename(f)[len("quality-stretch-"):-5]
-        rows, vrows = [], []
-        for label, run in q["runs"].items():
-            before = q.get("start_sampling_seconds")
-            qs = run["stages"][0].get("quality_stretch")
-            who = f"{label} (q = {qs:g})" if qs is not None else label
-            for st in run["stages"]:
-                o = st["outcomes_since_previous"]
-                rows.append([who, f'+{st["samples"] - q["start_samples"]:,}', f'{st["vertices"]:,}', f'{st["edges"]:,}',
-                             f'{st["additions_per_sample"]:.4f}', f'{st["quality_additions_per_sample"]:.4f}',
-                             f'{o.get("quality_edge", 0):,} / {o.get("quality_path", 0):,}',
-                             f'{o.get("interface_edge", 0) + o.get("interface_vertex", 0):,}',
-                             f'{o.get("coverage_vertex", 0) + o.get("representative_coverage", 0):,}',
-                             f'{st["records"] / 1e6:.1f} M', f'{st["peak_rss_bytes"] / 2**30:.2f}',
-                             f'{st["sampling_seconds"] - before:.0f}' if before is not None else "", st["content_hash"]])
-                before = st["sampling_seconds"]
-            v = run["verify"]
-            bl = v["blocked"]
-            vrows.append([who] + verify_cells(v)[:8] + [f'{bl["mean_raw_ratio"]:.3f}', f'{bl["bolt_p50_ms"]:.2f}'])
-        parts.append(f"#### The quality stretch, two binaries from one checkpoint ({name}; tools/bench_quality_stretch.sh, "
-                     f"one thread each, at once; start: {q['start_samples']:,} samples, {q['start_vertices']:,} vertices, "
-                     f"{q['start_edges']:,} edges, {q['start_records'] / 1e6:.1f} M interface records)\n\n"
-                     + table("binary | samples since the start | vertices | edges | additions per sample since the stage before | "
-                             "quality edges and paths per sample | quality edges / paths | interface edges and vertices | "
-                             "coverage vertices | interface records | peak RSS GiB | sampling s of the stage (shared machine) | content hash", rows)
-                     + "\n\n" + table("binary | success (random) | of solvable | blocked pairs | success (blocked) | of solvable | "
-                                       "smoothed/ref (random) | smoothed/ref (blocked) | within bound (blocked) | "
-                                       "raw/ref (blocked) | Bolt p50 ms (blocked; both verifications at once)", vrows))
+        name = os.path.basename(f)[len("continue-"):-5]
+        rows = []
+        before = q.get("start_sampling_seconds")
+        per = lambda o, ds, *ks: f'{sum(o.get(k, 0) for k in ks) / ds:.5f}'
+        for st in q["stages"]:
+            o, ds = st["outcomes_since_previous"], st["added_samples"]
+            secs = st["sampling_seconds"] - before if before is not None else None
+            rows.append([f'{st["samples"]:,}', f'{st["vertices"]:,}', f'{st["edges"]:,}', f'{st["additions_per_sample"]:.5f}',
+                         per(o, ds, "interface_edge"), per(o, ds, "interface_vertex"),
+                         per(o, ds, "connectivity_direct_edge", "connectivity_vertex"),
+                         per(o, ds, "coverage_vertex"), per(o, ds, "representative_coverage"),
+                         per(o, ds, "quality_edge", "quality_path"), f'{st["records"] / 1e6:.1f} M',
+                         f'{st["peak_rss_bytes"] / 2**30:.2f}', f'{st["file_bytes"] / 2**30:.2f}',
+                         f'{ds / secs:,.0f}' if secs else "", st["content_hash"]])
+            before = st["sampling_seconds"]
+        fit = q.get("fit") or {}
+        n_m = fit.get("samples_at_rate_one_over_m")
+        fit_text = (f"Fit over the stages' midpoints: additions per sample ~ n^-{fit['alpha']:.2f}; "
+                    + (f"1/M (M = {fit['max_failures']:,}) at about {n_m:.2g} samples." if n_m else
+                       "the rate does not fall: no projection to 1/M.")) if fit else ""
+        vrow = [f'{q["stages"][-1]["samples"]:,}'] + verify_cells(q["verify"])
+        parts.append(f"#### One checkpoint continued ({name}; tools/anytime_continue.sh, {q['threads']} threads; start: "
+                     f"{q['start_samples']:,} samples, {q['start_vertices']:,} vertices, {q['start_edges']:,} edges, "
+                     f"{q['start_records'] / 1e6:.1f} M interface records)\n\n"
+                     + table("samples | vertices | edges | additions per sample since the stage before | interface edges | "
+                             "interface vertices | connectivity (direct edges and vertices) | coverage vertices | "
+                             "representative coverage | quality edges and paths | interface records | peak RSS GiB | "
+                             "checkpoint GiB | samples/s (shared machine) | content hash", rows)
+                     + "\n\n" + fit_text + "\n\n"
+                     + table("samples | " + VERIFY_HEAD, [vrow]))
     return "\n\n".join(parts)
 
 

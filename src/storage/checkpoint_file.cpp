@@ -524,7 +524,7 @@ Result<Checkpoint> readCheckpointFile(const std::string &path)
         rows += f.formatVersion < 4 || detail::interfaceFlagsKeepPoints(fl) ? 1 : 0;
     }
     if (f.interfacePoints.size() != 4 * d * rows)
-        return wrong("interface_points", "holds " + std::to_string(f.interfacePoints.size() / (4 * d)) +
+        return wrong("interface_points", "holds " + std::to_string(d ? f.interfacePoints.size() / (4 * d) : 0) +
                                              " rows, the flags call for " + std::to_string(rows));
     if (f.latticeIndex.size() != f.latticeVertex.size())
         return wrong("lattice_vertex", "length differs from lattice_index");
