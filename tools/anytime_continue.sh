@@ -32,51 +32,30 @@ for n in $STAGES; do
     echo "stage +$n done $(date -u +%H:%M:%S)" >&2
 done
 "$BOLT" verify "$TMP/roadmap.h5" "$JOB" --json "${VERIFY[@]}" >"$TMP/verify.json"
-python3 - "$TMP" "$STAGES" "$OUT" "$BOLT" "$START" "$JOB" "$start_samples" "$THREADS" <<'PY'
-import json, math, os, re, sys
-tmp, stages, out, binary, start, job, start_samples, threads = sys.argv[1:]
+python3 - "$TMP" "$STAGES" "$OUT" "$BOLT" "$START" "$JOB" "$start_samples" "$THREADS" "$here" <<'PY'
+import json, math, os, sys
+tmp, stages, out, binary, start, job, start_samples, threads, here = sys.argv[1:]
+sys.path.insert(0, here)
+from stage_rows import load, stage_rows
 stages = [int(s) for s in stages.split()]
-def load(p):
-    with open(p) as f:
-        return json.load(f)
 start_rec = load(os.path.join(tmp, "start.records.json"))
 start_status = load(os.path.join(tmp, "start.json"))
-QUALITY = ("quality_edge", "quality_path")
-prev, rows = start_rec, []
-for n in stages:
-    b = load(os.path.join(tmp, f"{n}.build.json"))
-    rec = load(os.path.join(tmp, f"{n}.records.json"))
-    m = re.search(r"Maximum resident set size \(kbytes\): (\d+)", open(os.path.join(tmp, f"{n}.time.txt")).read())
-    ds = rec["samples"] - prev["samples"]
-    diff = {k: rec["outcomes"].get(k, 0) - prev["outcomes"].get(k, 0) for k in rec["outcomes"]}
-    adds = sum(v for k, v in diff.items() if k != "nothing")
-    rows.append({"samples": rec["samples"], "added_samples": ds, "vertices": rec["vertices"], "edges": rec["edges"],
-                 "outcomes_since_previous": diff, "additions_per_sample": adds / ds if ds else None,
-                 "quality_additions_per_sample": sum(diff.get(k, 0) for k in QUALITY) / ds if ds else None,
-                 "records": rec["records"], "records_both_sides": rec["records_both_sides"],
-                 "file_bytes": rec["file_bytes"], "peak_rss_bytes": int(m.group(1)) * 1024 if m else None,
-                 "sampling_seconds": b.get("sampling_seconds"), "status": b.get("status"),
-                 "content_hash": b.get("content_hash"), "max_failures": b.get("max_failures"),
-                 "consecutive_failures": b.get("consecutive_failures")})
-    prev = rec
+rows = stage_rows(tmp, stages, start_rec)
 # rate ~ c n^-alpha, least squares in logs over the stages' midpoints
 pts = [((r["samples"] - r["added_samples"] / 2), r["additions_per_sample"]) for r in rows if r["additions_per_sample"]]
 fit = None
 if len(pts) >= 2:
     xs = [math.log(x) for x, _ in pts]; ys = [math.log(y) for _, y in pts]
     mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
-    sxx = sum((x - mx) ** 2 for x in xs)
-    slope = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sxx
-    alpha = -slope
+    slope = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sum((x - mx) ** 2 for x in xs)
     mf = rows[-1]["max_failures"] or 15000
-    fit = {"alpha": alpha, "max_failures": mf, "samples_at_rate_one_over_m": None}
-    if alpha > 0:
-        # log(1/M) = my + slope (log n - mx)
+    fit = {"alpha": -slope, "max_failures": mf, "samples_at_rate_one_over_m": None}
+    if slope < 0:  # log(1/M) = my + slope (log n - mx)
         fit["samples_at_rate_one_over_m"] = math.exp(mx + (math.log(1.0 / mf) - my) / slope)
 result = {"binary": binary, "start": start, "job": job, "threads": int(threads), "start_samples": int(start_samples),
           "start_sampling_seconds": start_status.get("sampling_seconds"), "start_records": start_rec["records"],
-          "start_vertices": start_rec["vertices"], "start_edges": start_rec["edges"], "stages": rows, "fit": fit,
-          "verify": load(os.path.join(tmp, "verify.json"))}
+          "start_summary": start_rec, "start_vertices": start_rec["vertices"], "start_edges": start_rec["edges"],
+          "stages": rows, "fit": fit, "verify": load(os.path.join(tmp, "verify.json"))}
 with open(out, "w") as f:
     json.dump(result, f, indent=1)
 for r in rows:
