@@ -36,10 +36,9 @@ python3 - "$TMP" "$STAGES" "$OUT" "$BOLT" "$START" "$JOB" "$start_samples" "$THR
 import json, math, os, sys
 tmp, stages, out, binary, start, job, start_samples, threads, here = sys.argv[1:]
 sys.path.insert(0, here)
-from stage_rows import load, stage_rows
+from stage_rows import load, load_start, stage_rows
+start_rec, start_status = load_start(tmp)
 stages = [int(s) for s in stages.split()]
-start_rec = load(os.path.join(tmp, "start.records.json"))
-start_status = load(os.path.join(tmp, "start.json"))
 rows = stage_rows(tmp, stages, start_rec)
 # rate ~ c n^-alpha, least squares in logs over the stages' midpoints
 pts = [((r["samples"] - r["added_samples"] / 2), r["additions_per_sample"]) for r in rows if r["additions_per_sample"]]

@@ -41,10 +41,9 @@ python3 - "$TMP" "$STAGES" "$OUT" "$BASE" "$BOLT" "$START" "$JOB" "$start_sample
 import json, os, sys
 tmp, stages, out, base, new, start, job, start_samples, here = sys.argv[1:]
 sys.path.insert(0, here)
-from stage_rows import load, stage_rows
+from stage_rows import load, load_start, stage_rows
+start_rec, start_status = load_start(tmp)
 stages = [int(s) for s in stages.split()]
-start_rec = load(os.path.join(tmp, "start.records.json"))
-start_status = load(os.path.join(tmp, "start.json"))
 result = {"start": start, "job": job, "start_samples": int(start_samples),
           "start_sampling_seconds": start_status.get("sampling_seconds"),
           "start_records": start_rec["records"], "start_summary": start_rec, "start_vertices": start_rec["vertices"],

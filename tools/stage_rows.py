@@ -35,3 +35,8 @@ def stage_rows(folder, stages, start_records, prefix=""):
                      "max_failures": b.get("max_failures"), "consecutive_failures": b.get("consecutive_failures")})
         prev = rec
     return rows
+
+
+def load_start(folder):
+    """The start's tools/interface_records.py summary and `bolt status --json`, as the scripts save them."""
+    return load(os.path.join(folder, "start.records.json")), load(os.path.join(folder, "start.json"))
