@@ -7,7 +7,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
-#include <limits>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -99,21 +98,8 @@ void SpannerBuilder::bareSettled(VertexId v)
 {
     // Records of a checkpoint written before bare sides (or by a version 1 log) may hold points
     // for settled pairs: drop them, as distanceCheck would on the next update.
-    if (!params_.bareSettledInterfaces)
-        return;
-    const std::size_t n = iface_.slots(v).size();
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        const InterfaceStore::Slot &x = iface_.slots(v)[i];
-        if (!(x.pointsA() || x.pointsB()) || !settledPair(v, keyFirst(x.key), keySecond(x.key)))
-            continue;
-        InterfaceStore::Slot &y = iface_.slot(v, x.key);
-        if (y.pointsA())
-            iface_.setSide(y, true, InterfaceStore::kBare);
-        if (y.pointsB())
-            iface_.setSide(y, false, InterfaceStore::kBare);
-        y.d = std::numeric_limits<double>::infinity();
-    }
+    if (params_.bareSettledInterfaces)
+        iface_.bareWhere(v, [&](std::uint64_t key) { return settledPair(v, keyFirst(key), keySecond(key)); });
 }
 
 std::string SpannerBuilder::interfacesMisfit(const InterfaceRecords &t, std::size_t n) const
@@ -877,12 +863,7 @@ void SpannerBuilder::distanceCheck(VertexId rep, const double *q, VertexId r, co
     InterfaceStore::Slot &d = slot(rep, r, rp);
     if (params_.bareSettledInterfaces && settledPair(rep, r, rp))
     {
-        // Only whether r's side is set is ever read (computeX): keep it bare, and drop the points
-        // a record of an older checkpoint may hold.
-        const bool first = r < rp;
-        if ((first ? d.a : d.b) != InterfaceStore::kBare)
-            iface_.setSide(d, first, InterfaceStore::kBare);
-        d.d = std::numeric_limits<double>::infinity();
+        iface_.bareSide(d, r < rp);  // only whether r's side is set is ever read (computeX)
         return;
     }
     auto set = [&](bool first)
@@ -967,8 +948,8 @@ bool SpannerBuilder::checkAddPath(VertexId v, SampleOutcome &out)
         if (!x.pointsA() || !x.pointsB())
             continue;
         const long ia = position(keyFirst(x.key)), ib = position(keySecond(x.key));
-        if (ia < 0 || ib < 0 || settledPair(v, keyFirst(x.key), keySecond(x.key)))
-            continue;  // a settled pair never adds (it may still hold points from an older file)
+        if (ia < 0 || ib < 0)
+            continue;
         pairs.emplace_back(ia, ib);
         pairs.emplace_back(ib, ia);
     }

@@ -1,6 +1,7 @@
 #include "bolt/spanner/interface_store.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 
 #include "internal/pair_key.hpp"
@@ -83,6 +84,12 @@ void InterfaceStore::setSide(Slot &x, bool first, std::uint32_t side)
         ++refs_[side];
     release(held);
     held = side;
+}
+
+void InterfaceStore::bareSide(Slot &x, bool first)
+{
+    setSide(x, first, kBare);
+    x.d = std::numeric_limits<double>::infinity();
 }
 
 void InterfaceStore::release(std::uint32_t side)

@@ -61,15 +61,9 @@ struct Flat
     std::size_t pointRows = 0;  ///< P: records with a side that keeps its points (writer side)
 };
 
-/// A record has a row of interface_points: from format 4 only when a side keeps its points.
-bool hasPointRow(const InterfaceRecord &r)
-{
-    return r.pointsA() || r.pointsB();
-}
-
 constexpr std::size_t kPointChunk = 1 << 16;  // records per chunk of interface_points
 
-/// The interface_points rows of records [first, first + count) that have one (hasPointRow): each
+/// The interface_points rows of records [first, first + count) that keep points: each
 /// one's pointA, sigmaA, pointB, sigmaB (a side not set, or bare, is zeros), into out (resized).
 void pointRows(const InterfaceRecords &t, std::size_t first, std::size_t count, std::vector<double> &out)
 {
@@ -78,7 +72,7 @@ void pointRows(const InterfaceRecords &t, std::size_t first, std::size_t count, 
     for (std::size_t i = 0; i < count; ++i)
     {
         const InterfaceRecord &r = t.records[first + i];
-        if (!hasPointRow(r))
+        if (!r.keepsPoints())
             continue;
         out.resize(out.size() + 4 * d, 0.0);
         double *row = out.data() + out.size() - 4 * d;
@@ -212,7 +206,7 @@ Flat flatten(const CheckpointInfo &info, const SpannerState &s, std::vector<std:
         f.interfaceIds.insert(f.interfaceIds.end(), {r.v, r.r, r.rp});
         f.interfaceFlags.push_back(detail::interfaceFlagsOf(r));
         f.interfaceD.push_back(r.d);
-        f.pointRows += hasPointRow(r) ? 1 : 0;
+        f.pointRows += r.keepsPoints() ? 1 : 0;
     }
     f.bridged = s.bridged;
     for (const auto &[lin, v] : s.latticeIds)
@@ -512,6 +506,7 @@ Result<Checkpoint> readCheckpointFile(const std::string &path)
     // Formats 2 and 3: a row of interface_points per record, flags 0-3. Format 4: bits 2 and 3
     // (a side set without points) need bits 0 and 1, and only a record with a side that keeps
     // its points has a row.
+    auto hasRow = [&](std::uint8_t fl) { return f.formatVersion < 4 || detail::interfaceFlagsKeepPoints(fl); };
     std::size_t rows = 0;
     for (std::size_t i = 0; i < ni; ++i)
     {
@@ -521,7 +516,7 @@ Result<Checkpoint> readCheckpointFile(const std::string &path)
                 "interface_flags",
                 "row " + std::to_string(i) + " holds " + std::to_string(fl) +
                     (f.formatVersion >= 4 ? ", not a set of sides (bit 2 needs bit 0, bit 3 bit 1)" : ", not 0-3"));
-        rows += f.formatVersion < 4 || detail::interfaceFlagsKeepPoints(fl) ? 1 : 0;
+        rows += hasRow(fl) ? 1 : 0;
     }
     if (f.interfacePoints.size() != 4 * d * rows)
         return wrong("interface_points", "holds " + std::to_string(d ? f.interfacePoints.size() / (4 * d) : 0) +
@@ -564,8 +559,7 @@ Result<Checkpoint> readCheckpointFile(const std::string &path)
         if (r.v >= n || r.r >= n || r.rp >= n || r.r >= r.rp)
             return wrong("interface_ids", "row " + std::to_string(i) + " is not (v, r, r') with r < r' < N");
         const std::uint8_t fl = f.interfaceFlags[i];
-        const bool keeps = f.formatVersion < 4 || detail::interfaceFlagsKeepPoints(fl);
-        const double *p = keeps ? f.interfacePoints.data() + 4 * d * row++ : nullptr;
+        const double *p = hasRow(fl) ? f.interfacePoints.data() + 4 * d * row++ : nullptr;
         if ((fl & 1) != 0)
             r.a = (fl & 4) ? kBareInterfaceSide : share.side(r.v, p);
         if ((fl & 2) != 0)

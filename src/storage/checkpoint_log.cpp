@@ -27,10 +27,7 @@ using detail::getRaw;
 using detail::readAll;
 using detail::writeAll;
 constexpr char kMagic[8] = {'B', 'O', 'L', 'T', 'C', 'L', 'O', 'G'};
-// 2: an interface record's flags may mark a side bare (bits 2 and 3, as the checkpoint's
-// interface_flags from format 4), and its points follow only when a side keeps them. Version 1 logs
-// are read, and appended to in their own layout.
-constexpr std::uint32_t kVersion = 2;
+constexpr std::uint32_t kVersion = kCheckpointLogVersion;
 constexpr std::uint32_t kRecordMagic = 0x5245474c;  // "LGER" little-endian
 constexpr std::size_t kIdentityBytes = 32;
 constexpr std::size_t kHeaderBytes = 8 + 4 + 4 + kIdentityBytes + 8 + 8 + 8;  // 72, checksum last
@@ -313,7 +310,7 @@ std::uint64_t checkpointLogRecordBytes(const SpannerDelta &x, std::size_t d)
     // points only when a side keeps them (the current layout).
     std::uint64_t withPoints = 0;
     for (const InterfaceRecord &ir : x.interfaces.records)
-        withPoints += ir.pointsA() || ir.pointsB() ? 1 : 0;
+        withPoints += ir.keepsPoints() ? 1 : 0;
     const std::uint64_t payload = 448 + x.types.size() * (1 + 8 * d) + 9 * x.edges.size() +
                                   4 * x.interfaceVertices.size() + x.interfaces.size() * 21 + withPoints * 32 * d +
                                   9 * x.bridged.size() + 12 * x.latticeIdsAdded.size();

@@ -31,6 +31,7 @@ public:
         bool hasB() const { return b != kNoSide; }
         bool pointsA() const { return hasA() && a != kBare; }
         bool pointsB() const { return hasB() && b != kBare; }
+        bool keepsPoints() const { return pointsA() || pointsB(); }
     };
 
     explicit InterfaceStore(std::size_t dimension = 0) : dim_(dimension) {}
@@ -56,6 +57,21 @@ public:
     std::uint32_t addSide(const double *point, const double *sigma);
     /// Sets slot x's side A (first) or B to `side` (or kBare), releasing the one it held.
     void setSide(Slot &x, bool first, std::uint32_t side);
+    /// Makes slot x's side A (first) or B bare, releasing the one it held; d becomes infinite.
+    void bareSide(Slot &x, bool first);
+    /// Makes every side of v's records that `settled(key)` names bare (bareSide).
+    template <typename Settled>
+    void bareWhere(VertexId v, Settled settled)
+    {
+        for (Slot &x : tables_[v])
+            if (x.keepsPoints() && settled(x.key))
+            {
+                if (x.hasA())
+                    bareSide(x, true);
+                if (x.hasB())
+                    bareSide(x, false);
+            }
+    }
     const double *point(std::uint32_t side) const { return sides_.data() + 2 * dim_ * side; }
     const double *sigma(std::uint32_t side) const { return point(side) + dim_; }
 

@@ -119,6 +119,8 @@ struct InterfaceRecord
     /// The side is set with its points (an index into the sides).
     bool pointsA() const { return hasA() && a != kBareInterfaceSide; }
     bool pointsB() const { return hasB() && b != kBareInterfaceSide; }
+    /// Some side keeps its points: the record's points are stored (checkpoint, log).
+    bool keepsPoints() const { return pointsA() || pointsB(); }
 };
 
 /// Interface records with their sides stored once: records of one vertex that hold the same

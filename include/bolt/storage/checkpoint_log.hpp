@@ -24,15 +24,20 @@ namespace bolt
 /// Where the log of the checkpoint `out` lives.
 std::string checkpointLogPath(const std::string &out);
 
+/// The record layout written. 2: an interface record's flags may mark a side bare (bits 2 and 3,
+/// as the checkpoint's interface_flags from format 4), and its points follow only when a side
+/// keeps them. Version 1 logs are read, and appended to in their own layout.
+constexpr std::uint32_t kCheckpointLogVersion = 2;
+
 struct CheckpointLogHeader
 {
     std::string identity;              ///< the build (CheckpointInfo::buildHash; at most 32 bytes)
     std::uint32_t dimension = 0;       ///< joints
     std::uint64_t snapshotWrites = 0;  ///< CheckpointInfo::writes of the checkpoint the log follows
     double snapshotWrittenAt = 0;      ///< and its CheckpointInfo::writtenAt
-    /// The layout of its records: a new log is written in the current one (2); open() gives the
+    /// The layout of its records: a new log is written in the current one; open() gives the
     /// file's (1 or 2), which records appended to it then keep.
-    std::uint32_t version = 2;
+    std::uint32_t version = kCheckpointLogVersion;
 
     /// Whether the log follows the checkpoint of `build` written as `writes` at `writtenAt` (else
     /// it is stale: it follows another checkpoint of that file).
