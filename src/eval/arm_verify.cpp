@@ -47,6 +47,7 @@ void summarize(ArmVerifyGroup &gr, const std::vector<const ArmQueryRecord *> &re
         gr.meanSimplify += st.simplifySeconds;
         gr.meanInvalidatedEdges += static_cast<double>(st.invalidatedEdges);
         gr.meanRepairDraws += static_cast<double>(st.repairDraws);
+        gr.quickRejected += st.quickRejected;
         if (r->referenceFound)
             ++gr.withReference;
         if (!r->solved)
@@ -207,7 +208,10 @@ ArmVerifyReport verifyQueries(const QueryEngine &engine, const CSpace &space, co
 ArmVerifyReport verifyArmRoadmap(const Roadmap &g, const CSpace &space, const CSpace &recheck, double delta,
                                  double stretch, const ArmVerifyOptions &o)
 {
-    RoadmapPlanner planner(space, g, delta, o.planner);
+    BoltPlannerOptions po = o.planner;
+    if (po.stretch == 0)
+        po.stretch = stretch;  // the quick search keeps the roadmap's promise
+    RoadmapPlanner planner(space, g, delta, po);
     const NearestNeighbors nn = buildNearest(g, space, delta);
     QueryEngine engine;
     engine.clear = [&] { planner.clear(); };
@@ -222,6 +226,7 @@ ArmVerifyReport verifyArmRoadmap(const Roadmap &g, const CSpace &space, const CS
         return false;
     };
     ArmVerifyReport rep = verifyQueries(engine, space, recheck, delta, stretch, o);
+    rep.quickWeight = po.stretch > 0 && po.quickWeight > po.searchWeight ? po.quickWeight : 1.0;
     rep.vertices = g.numVertices();
     rep.edges = g.numEdges();
     const auto sizes = g.componentSizes();

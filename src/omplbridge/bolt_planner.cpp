@@ -45,6 +45,10 @@ Status BoltPlannerOptions::validate() const
         return Status::error("", "repair_connections", "must be positive");
     if (!validSearchWeight(searchWeight))
         return Status::error("", "search_weight", "must be a finite number >= 1");
+    if (!validSearchWeight(quickWeight))
+        return Status::error("", "quick_weight", "must be a finite number >= 1");
+    if (!(stretch >= 0) || !std::isfinite(stretch))
+        return Status::error("", "stretch", "must be a finite number >= 0");
     return Status::ok();
 }
 
@@ -58,6 +62,7 @@ struct BoltPlanner::Impl
 {
     std::unique_ptr<detail::PlannerCore> core;  ///< null until a roadmap is set
     std::uint64_t solves = 0;                   ///< since construction or the last clear()
+    double fileStretch = 0;                     ///< /roadmap@stretch of the loaded file (0: set in memory)
 };
 
 BoltPlanner::BoltPlanner(const ob::SpaceInformationPtr &si, const BoltPlannerOptions &options)
@@ -103,6 +108,24 @@ BoltPlanner::BoltPlanner(const ob::SpaceInformationPtr &si, const BoltPlannerOpt
             options_.searchWeight = v;
         },
         [this] { return options_.searchWeight; });
+    params_.declareParam<double>(
+        "quick_weight",
+        [this](double v)
+        {
+            if (!BoltPlannerOptions::validSearchWeight(v))
+                throw std::invalid_argument("BoltPlanner: quick_weight must be a finite number >= 1");
+            options_.quickWeight = v;
+        },
+        [this] { return options_.quickWeight; });
+    params_.declareParam<double>(
+        "stretch",
+        [this](double v)
+        {
+            if (!(v >= 0) || !std::isfinite(v))
+                throw std::invalid_argument("BoltPlanner: stretch must be a finite number >= 0");
+            options_.stretch = v;
+        },
+        [this] { return options_.stretch; });
     params_.declareParam<bool>(
         "trust_roadmap", [this](bool v) { options_.trustRoadmap = v; }, [this] { return options_.trustRoadmap; });
     params_.declareParam<bool>(
@@ -129,6 +152,7 @@ Status BoltPlanner::setRoadmap(Roadmap roadmap, double delta)
         return Status::error("", "delta", "must be positive");
     impl_->core = std::make_unique<detail::PlannerCore>(si_.get(), std::move(roadmap), delta, options_.landmarks);
     impl_->solves = 0;
+    impl_->fileStretch = 0;
     setup_ = false;
     return Status::ok();
 }
@@ -166,6 +190,8 @@ Status BoltPlanner::loadRoadmap(const std::string &path)
     const Status s = setRoadmap(std::move(rf->roadmap), rf->meta.delta);
     if (!s)
         return Status::error(path, s.field() == "delta" ? "/roadmap@delta" : "/roadmap@dimension", s.message());
+    if (std::isfinite(rf->meta.stretch) && rf->meta.stretch > 0)
+        impl_->fileStretch = rf->meta.stretch;
     return Status::ok();
 }
 
@@ -262,16 +288,26 @@ ob::PlannerStatus BoltPlanner::solve(const ob::PlannerTerminationCondition &ptc)
         core.connect(q, radius, options_.connectionK, stats_);
         Rng rng(options_.seed, solveIndex);
         const std::function<bool()> stop = [&ptc] { return static_cast<bool>(ptc); };
+        // The quick search (BoltPlannerOptions::quickWeight) until its path breaks the promise.
+        const double t = options_.stretch > 0 ? options_.stretch : impl_->fileStretch;
+        bool quick = t > 0 && options_.quickWeight > options_.searchWeight;
+        const double promise = quick ? core.promise(q, t) : 0.0;
         for (;;)
         {
             if (ptc)
                 return finish(ob::PlannerStatus::TIMEOUT, "time limit reached");
-            path = core.search(q, stats_, options_.searchWeight);
+            path = core.search(q, stats_, quick ? options_.quickWeight : options_.searchWeight);
             if (path.found)
             {
-                if (core.validate(path, q, options_.checkAround, stats_))
-                    break;
-                continue;
+                if (!core.validate(path, q, options_.checkAround, stats_))
+                    continue;
+                if (quick && path.length > promise)
+                {
+                    quick = false;  // the checks made stay known to the exact search
+                    stats_.quickRejected = true;
+                    continue;
+                }
+                break;
             }
             if (core.widen(q, options_.connectionK))
                 continue;

@@ -220,6 +220,15 @@ TaskPath PlannerCore::search(PlannerQuery &q, BoltQueryStats &stats, double weig
     return path;
 }
 
+double PlannerCore::promise(const PlannerQuery &q, double t) const
+{
+    double lower = 0;
+    const auto &w = q.waypoints;
+    for (std::size_t j = 0; j + 1 < w.size(); ++j)
+        lower += frozen_->distance(w[j].data(), w[j + 1].data());
+    return t * lower + 4.0 * delta_ * static_cast<double>(w.size() - 1);
+}
+
 bool PlannerCore::validate(const TaskPath &path, PlannerQuery &q, bool checkAround, BoltQueryStats &stats)
 {
     const auto tv = Clock::now();

@@ -593,7 +593,9 @@ int runVerify(const VerifyCommand &c, std::ostream &out, std::ostream &err)
                                       {c.referenceRuns.has_value(), "--reference-runs"},
                                       {c.coverageSamples.has_value(), "--coverage-samples"},
                                       {!c.scene.empty(), "--scene"},
-                                      {c.searchWeight.has_value(), "--search-weight"}})
+                                      {c.searchWeight.has_value(), "--search-weight"},
+                                      {c.quickWeight.has_value(), "--quick-weight"},
+                                      {c.shortcutRounds.has_value(), "--shortcut-rounds"}})
         if (given)
             return bad(err, Status::error(c.job, flag, "works on robot jobs only (space.robot)"));
     auto l = loadWithJob(c.file, c.job);

@@ -105,7 +105,8 @@ int runCompose(const ComposeCommand &c, std::ostream &out, std::ostream &err)
 namespace detail
 {
 Status compositeRefusesFlags(const std::string &file, const std::string &scene,
-                             const std::optional<double> &searchWeight)
+                             const std::optional<double> &searchWeight, const std::optional<double> &quickWeight,
+                             const std::optional<std::size_t> &shortcutRounds)
 {
     if (!scene.empty())
         return Status::error(
@@ -114,6 +115,12 @@ Status compositeRefusesFlags(const std::string &file, const std::string &scene,
     if (searchWeight)
         return Status::error(file, "--search-weight",
                              "works on single roadmaps only (the composite searches its own way)");
+    if (quickWeight)
+        return Status::error(file, "--quick-weight",
+                             "works on single roadmaps only (the composite searches its own way)");
+    if (shortcutRounds)
+        return Status::error(file, "--shortcut-rounds",
+                             "works on single roadmaps only (the composite smooths its own way)");
     return Status::ok();
 }
 
@@ -148,7 +155,7 @@ Result<std::vector<LoadedArm>> compositePartArms(const Job &job, const Composite
 int runCompositeVerify(const VerifyCommand &c, const Job &job, const ArmVerifyOptions &base, std::ostream &out,
                        std::ostream &err)
 {
-    if (const Status st = compositeRefusesFlags(c.file, c.scene, c.searchWeight); !st)
+    if (const Status st = compositeRefusesFlags(c.file, c.scene, c.searchWeight, c.quickWeight, c.shortcutRounds); !st)
         return badInput(err, st);
     auto cf = readCompositeRoadmapFile(c.file);
     if (!cf)

@@ -191,6 +191,8 @@ int runQuery(const QueryCommand &c, std::ostream &out, std::ostream &err)
         return badInput(err, Status::error("", "--time-limit", "must be positive"));
     if (c.searchWeight && !BoltPlannerOptions::validSearchWeight(*c.searchWeight))
         return badInput(err, Status::error("", "--search-weight", "must be a finite number >= 1"));
+    if (c.quickWeight && !BoltPlannerOptions::validSearchWeight(*c.quickWeight))
+        return badInput(err, Status::error("", "--quick-weight", "must be a finite number >= 1"));
 
     auto job = loadJob(c.job);
     if (!job)
@@ -205,7 +207,9 @@ int runQuery(const QueryCommand &c, std::ostream &out, std::ostream &err)
         if (!job->robot)
             return badInput(err,
                             Status::error(c.job, "space.robot", "a composite roadmap is of a robot job (missing)"));
-        if (const Status st = detail::compositeRefusesFlags(c.file, c.scene, c.searchWeight); !st)
+        if (const Status st =
+                detail::compositeRefusesFlags(c.file, c.scene, c.searchWeight, c.quickWeight, c.shortcutRounds);
+            !st)
             return badInput(err, st);
         auto read = readCompositeRoadmapFile(c.file);
         if (!read)
@@ -278,6 +282,10 @@ int runQuery(const QueryCommand &c, std::ostream &out, std::ostream &err)
         options.maxRepairSamples = *c.repairSamples;
     if (c.searchWeight)
         options.searchWeight = *c.searchWeight;
+    if (c.quickWeight)
+        options.quickWeight = *c.quickWeight;
+    if (c.shortcutRounds)
+        options.shortcutRounds = *c.shortcutRounds;
     std::unique_ptr<RoadmapPlanner> planner;
     std::unique_ptr<CompositePlanner> compositePlanner;
     if (composite)
@@ -288,7 +296,11 @@ int runQuery(const QueryCommand &c, std::ostream &out, std::ostream &err)
         compositePlanner = std::make_unique<CompositePlanner>(space, parts);
     }
     else
+    {
+        if (std::isfinite(rf->meta.stretch) && rf->meta.stretch > 0)
+            options.stretch = rf->meta.stretch;  // the quick search keeps the file's promise
         planner = std::make_unique<RoadmapPlanner>(space, rf->roadmap, rf->meta.delta, options);
+    }
     std::size_t solved = 0;
     double totalMs = 0;
     for (std::size_t i = 0; i < queries.size(); ++i)

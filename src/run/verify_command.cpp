@@ -43,7 +43,8 @@ nlohmann::json verifyGroupJson(const ArmVerifyGroup &g)
               {"repair", g.meanRepair * 1e3},
               {"simplify", g.meanSimplify * 1e3}}},
             {"mean_invalidated_edges", g.meanInvalidatedEdges},
-            {"mean_repair_draws", g.meanRepairDraws}};
+            {"mean_repair_draws", g.meanRepairDraws},
+            {"quick_rejected", g.quickRejected}};
 }
 
 }  // namespace
@@ -64,6 +65,7 @@ nlohmann::json verifyReportJson(const ArmVerifyReport &r, const VerifyCommand &c
             {"stretch", r.stretch},
             {"additive", r.additive},
             {"search_weight", r.searchWeight},
+            {"quick_weight", r.quickWeight},
             {"roadmap_trusted", trusted},
             {"reference", "straight motion (unblocked) or best of " + std::to_string(referenceRuns) +
                               " RRTConnect + PathSimplifier runs (blocked)"},
@@ -89,6 +91,9 @@ void printVerifyText(const ArmVerifyReport &r, const std::string &file, std::ost
         << " pairs drawn); stretch bound t " << r.stretch << " x reference + " << r.additive;
     if (r.searchWeight != 1)
         out << ", times the search weight " << r.searchWeight;
+    if (r.quickWeight != 1)
+        out << "; quick search weight " << r.quickWeight << " (searched again: " << r.random.quickRejected
+            << " random, " << r.blocked.quickRejected << " blocked)";
     out << "\n";
     out << "  set      queries  solved   success  of-solvable  recheck-fail  within-bound  raw/ref  smoothed/ref  "
            "bolt p50/p95 ms     rrt p50/p95 ms\n";
@@ -120,6 +125,8 @@ int runArmVerify(const VerifyCommand &c, const Job &job, std::ostream &out, std:
         return badInput(err, Status::error("", "--time-limit", "must be a positive number of seconds"));
     if (c.searchWeight && !BoltPlannerOptions::validSearchWeight(*c.searchWeight))
         return badInput(err, Status::error("", "--search-weight", "must be a finite number >= 1"));
+    if (c.quickWeight && !BoltPlannerOptions::validSearchWeight(*c.quickWeight))
+        return badInput(err, Status::error("", "--quick-weight", "must be a finite number >= 1"));
     ArmVerifyOptions o;
     o.queries = c.queries.value_or(job.verify.queries);
     o.seed = c.seed.value_or(job.verify.seed);
@@ -129,6 +136,10 @@ int runArmVerify(const VerifyCommand &c, const Job &job, std::ostream &out, std:
     o.querySeconds = c.timeLimit;
     o.referenceSeconds = c.timeLimit;
     o.planner.searchWeight = c.searchWeight.value_or(1.0);
+    if (c.quickWeight)
+        o.planner.quickWeight = *c.quickWeight;
+    if (c.shortcutRounds)
+        o.planner.shortcutRounds = *c.shortcutRounds;
     if (isCompositeRoadmapFile(c.file))
         return runCompositeVerify(c, job, o, out, err);
     auto rf = readRoadmapFile(c.file);

@@ -62,6 +62,22 @@ assert (a["pairs_drawn"], a["blocked"]["queries"]) == (w["pairs_drawn"], w["bloc
 for g in (w["random"], w["blocked"]):
     assert g["recheck_failed"] == 0 and g["within_bound"] <= g["solved"], g
 PY
+# The quick search (the default, weight 1.5): every raw path within the unweighted bound, t x
+# reference + 4 Delta (search_weight stays 1); with --quick-weight 1 the exact search alone.
+"$BOLT" verify "$TMP/a.h5" "$JOB" --queries 60 --blocked 12 --reference-runs 2 --coverage-samples 200 --json \
+    --quick-weight 1 --shortcut-rounds 1 >"$TMP/vq.json" 2>"$TMP/err" && ok || bad "verify --quick-weight: $(cat "$TMP/err")"
+python3 - "$TMP/v.json" "$TMP/vq.json" <<'PY' && ok || bad "quick search figures"
+import json, sys
+q, e = (json.load(open(f)) for f in sys.argv[1:])
+assert q["quick_weight"] == 1.5 and q["search_weight"] == 1, q["quick_weight"]
+assert e["quick_weight"] == 1, e["quick_weight"]
+assert (q["pairs_drawn"], q["blocked"]["queries"]) == (e["pairs_drawn"], e["blocked"]["queries"])
+for g in (q["random"], q["blocked"]):
+    # a kept quick path keeps the promise by itself; one searched again is the exact path
+    assert g["within_bound"] >= g["solved_with_reference"] - g["quick_rejected"], g
+for g in (e["random"], e["blocked"]):
+    assert g["quick_rejected"] == 0, g
+PY
 # Text output: one row per set.
 "$BOLT" verify "$TMP/a.h5" "$JOB" --queries 20 --blocked 2 --coverage-samples 50 >"$TMP/v.txt" 2>"$TMP/err" &&
     grep -q '^  random ' "$TMP/v.txt" && grep -q '^  blocked ' "$TMP/v.txt" && grep -q 'coverage estimate' "$TMP/v.txt" &&
@@ -87,6 +103,7 @@ expect_refused "zero queries" "--queries" "$BOLT" verify "$TMP/a.h5" "$JOB" --qu
 expect_refused "zero reference runs" "--reference-runs" "$BOLT" verify "$TMP/a.h5" "$JOB" --reference-runs 0
 expect_refused "bad time limit" "--time-limit" "$BOLT" verify "$TMP/a.h5" "$JOB" --time-limit 0
 expect_refused "search weight below 1" "--search-weight" "$BOLT" verify "$TMP/a.h5" "$JOB" --search-weight 0.5
+expect_refused "quick weight below 1" "--quick-weight" "$BOLT" verify "$TMP/a.h5" "$JOB" --quick-weight 0.5
 expect_refused "missing scene" "--scene" "$BOLT" verify "$TMP/a.h5" "$JOB" --scene "$TMP/none.xml"
 printf '<scene><box name="b"/></scene>\n' >"$TMP/badscene.xml"
 expect_refused "malformed scene" "badscene.xml" "$BOLT" verify "$TMP/a.h5" "$JOB" --scene "$TMP/badscene.xml"

@@ -122,6 +122,10 @@ expect_refused "a scene on a composite" "--scene" \
     "$BOLT" verify "$TMP/both.h5" "$TMP/both.yaml" --queries 2 --scene "$SRC/robots/scenes/ur5_cell.xml"
 expect_refused "a search weight on a composite" "--search-weight" \
     "$BOLT" verify "$TMP/both.h5" "$TMP/both.yaml" --queries 2 --search-weight 1.5
+expect_refused "a quick weight on a composite" "--quick-weight" \
+    "$BOLT" verify "$TMP/both.h5" "$TMP/both.yaml" --queries 2 --quick-weight 1.5
+expect_refused "shortcut rounds on a composite" "--shortcut-rounds" \
+    "$BOLT" verify "$TMP/both.h5" "$TMP/both.yaml" --queries 2 --shortcut-rounds 0
 expect_refused "a composite of other joints" "/composite/joint_names" \
     "$BOLT" verify "$TMP/both.h5" "$SRC/jobs/arm6/arm6-small.yaml" --queries 2
 head -c 5000 "$TMP/both.h5" >"$TMP/cut.h5"

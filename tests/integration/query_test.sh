@@ -44,13 +44,24 @@ assert 90 <= j["length"] <= j["raw_length"] + 1e-9, j
 assert set(j["timings_ms"]) == {"total", "connect", "search", "validate", "repair", "simplify"}, j
 PY
 
-# a weighted search: solved, its raw path within 3 times the shortest (the unweighted one's)
+# a weighted search: solved, its raw path within 3 times the shortest (the exact search's, the
+# quick search off); the default quick search (weight 1.5): within 1.5 times the shortest
 "$BOLT" query "$R" "$J" --from 2,2 --to 47,47 --json --search-weight 3 > "$T/qw.json" && ok || bad "weighted query failed"
-python3 - "$T/q.json" "$T/qw.json" <<'PY' && ok || bad "weighted query JSON"
+"$BOLT" query "$R" "$J" --from 2,2 --to 47,47 --json --quick-weight 1 > "$T/qe.json" && ok || bad "exact query failed"
+python3 - "$T/qe.json" "$T/qw.json" "$T/q.json" <<'PY' && ok || bad "weighted query JSON"
 import json, sys
-a, w = (json.load(open(f)) for f in sys.argv[1:])
-assert w["solved"] and w["path"][0] == [2, 2] and w["path"][-1] == [47, 47], w
+a, w, q = (json.load(open(f)) for f in sys.argv[1:])
+for x in (w, q):
+    assert x["solved"] and x["path"][0] == [2, 2] and x["path"][-1] == [47, 47], x
 assert a["raw_length"] - 1e-9 <= w["raw_length"] <= 3 * a["raw_length"] + 1e-9, (a["raw_length"], w["raw_length"])
+assert a["raw_length"] - 1e-9 <= q["raw_length"] <= 1.5 * a["raw_length"] + 1e-9, (a["raw_length"], q["raw_length"])
+PY
+# --shortcut-rounds 2: random shortcuts too, still a path from start to goal no longer than raw
+"$BOLT" query "$R" "$J" --from 2,2 --to 47,47 --json --shortcut-rounds 2 > "$T/qr.json" && ok || bad "rounds query failed"
+python3 - "$T/qr.json" <<'PY' && ok || bad "rounds query JSON"
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert j["solved"] and j["path"][0] == [2, 2] and j["path"][-1] == [47, 47] and j["length"] <= j["raw_length"] + 1e-9, j
 PY
 
 # via points: the path passes through each, in order
@@ -103,6 +114,7 @@ expect_bad "both forms" "--queries" "$BOLT" query "$R" "$J" --from 2,2 --to 47,4
 expect_bad "--from without --to" "--to" "$BOLT" query "$R" "$J" --from 2,2
 expect_bad "bad time limit" "--time-limit" "$BOLT" query "$R" "$J" --from 2,2 --to 47,47 --time-limit 0
 expect_bad "search weight below 1" "--search-weight" "$BOLT" query "$R" "$J" --from 2,2 --to 47,47 --search-weight 0.9
+expect_bad "quick weight below 1" "--quick-weight" "$BOLT" query "$R" "$J" --from 2,2 --to 47,47 --quick-weight 0.9
 printf '2,2 47,47\n2,2 47\n' > "$T/bad1.txt"
 expect_bad "batch line of the wrong dimension" "line 2: goal" "$BOLT" query "$R" "$J" --queries "$T/bad1.txt"
 printf '2,2\n' > "$T/bad2.txt"

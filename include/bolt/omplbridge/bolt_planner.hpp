@@ -63,7 +63,8 @@ public:
     ~BoltPlanner() override;
 
     /// Reads a roadmap file (bolt::readRoadmapFile); errors name the file and the field (the
-    /// dimension against the state space; a vertex outside the space's bounds).
+    /// dimension against the state space; a vertex outside the space's bounds). Its stretch
+    /// (/roadmap@stretch) is the quick search's promise unless the options set one.
     Status loadRoadmap(const std::string &path);
     /// Same checks as the constructor, as a Status (field "roadmap" / "delta").
     Status setRoadmap(Roadmap roadmap, double delta);

@@ -45,11 +45,13 @@ struct BoltPlannerOptions
     /// between via points on its own so every via point stays on the path. Default true.
     bool simplify = true;
     /// Random partial shortcuts per smoothing: up to this many times the path's state count
-    /// (ShortcutOptions::rounds). 0: greedy vertex shortcuts only. Default 1: on the UR5 in its
-    /// work cell as fast as OMPL's PathSimplifier (0.41 ms at 0, 1.1 at 1, 1.4 at 2 against its
-    /// 1.0 ms p50) with paths 1.2 % shorter (2.4 % at 2; 1 % longer at 0): docs/BENCHMARKS.md
-    /// "One query engine (issue 14)".
-    std::size_t shortcutRounds = 1;
+    /// (ShortcutOptions::rounds). 0 (default): greedy vertex shortcuts only. On the UR5 in its
+    /// work cell 0.41 ms at 0, 1.1 at 1, 1.4 at 2 against OMPL's PathSimplifier's 1.0 ms p50,
+    /// paths 1 % longer than its at 0, 1.2 % shorter at 1 (docs/BENCHMARKS.md "One query engine
+    /// (issue 14)"). The default was 1 until the quick search made smoothing most of a query's
+    /// time: there, with quick search 1.5, blocked pairs took 0.74 ms (p50) at 0 against 1.41 at
+    /// 1, smoothed paths 3.5 % longer (0.767 against 0.741 of the reference; "The quick search").
+    std::size_t shortcutRounds = 0;
     /// A* landmarks (FrozenRoadmap::buildLandmarks): graph distances from this many vertices,
     /// computed when the roadmap is set (one Dijkstra each, plus one per large component; 8 bytes
     /// per vertex each; 8 took 1.1-1.3 s on a 301k-vertex 6-DOF roadmap). They raise the L1
@@ -58,11 +60,27 @@ struct BoltPlannerOptions
     /// search mean 28.2 -> 2.4 ms, tools/bench_astar, docs/BENCHMARKS.md). Not
     /// used while repair samples are kept (until clear()). 0: L1 only. Default 8.
     std::size_t landmarks = 8;
-    /// The A* heuristic's weight (FrozenRoadmap::search): >= 1; each roadmap path the search
-    /// returns is at most this many times the shortest one of the roadmap between the same
-    /// connections, so a roadmap's stretch promise t becomes weight x t. 1 (default): the
+    /// The A* heuristic's weight (FrozenRoadmap::search) of the exact search: >= 1; each roadmap
+    /// path it returns is at most this many times the shortest one of the roadmap between the
+    /// same connections, so a roadmap's stretch promise t becomes weight x t. 1 (default): the
     /// shortest. The trade-off on the UR5 in its work cell: docs/BENCHMARKS.md "Search weight".
     double searchWeight = 1.0;
+    /// The roadmap's stretch promise t (/roadmap@stretch): its shortest paths are within
+    /// t x the optimal path + 4 Delta per step between waypoints. 0 (default): unknown, or take
+    /// it from the file (BoltPlanner::loadRoadmap does; `bolt verify` and `bolt query` pass it).
+    /// Used by the quick search below; a non-finite or negative value does not validate.
+    double stretch = 0;
+    /// The quick search: when `stretch` is known, a first search with this heuristic weight,
+    /// whose validated path is kept when it already keeps the promise by itself: at most
+    /// t x (the L1 distance from waypoint to waypoint, a lower bound on any path) + 4 Delta per
+    /// step, hence within t x the optimal path + 4 Delta per step. A longer one is searched again
+    /// exactly (searchWeight). Weighted A* expands far fewer nodes where the roadmap's paths are
+    /// much longer than their L1 lower bounds (docs/BENCHMARKS.md "The quick search": on the UR5
+    /// cell's blocked pairs the search's mean 1.75 ms became 0.165 ms at 1.5 and 0.071 ms at 2,
+    /// every path kept; 1.5 solved as many and smoothed 0.5 % shorter than 2).
+    /// Raw paths may then be longer than the roadmap's shortest, never beyond the promise.
+    /// 1 (or at most searchWeight): off, the exact search alone. Default 1.5.
+    double quickWeight = 1.5;
     /// The stored roadmap's vertices and edges count as valid without a check: set it when the
     /// environment is the one the roadmap was built in (bolt verify does when the roadmap's
     /// robot_model_hash matches the job's URDF, SRDF and scene). Start, via and goal
@@ -90,6 +108,7 @@ struct BoltQueryStats
     double repairSeconds = 0;          ///< local sampling
     double simplifySeconds = 0;        ///< smoothing (the shortcutter)
     std::size_t searches = 0;          ///< A* rounds
+    bool quickRejected = false;        ///< the quick search's path broke the promise: searched again
     std::size_t expanded = 0;          ///< A* nodes expanded, all rounds
     std::size_t invalidatedEdges = 0;  ///< stored or repair edges found invalid (this solve)
     std::size_t invalidatedVertices = 0;

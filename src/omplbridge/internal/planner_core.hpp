@@ -96,6 +96,10 @@ public:
     void connect(PlannerQuery &q, double radius, std::size_t k, BoltQueryStats &stats);
     /// 2. A* over what is not known invalid, its heuristic weighted by `weight` (>= 1).
     TaskPath search(PlannerQuery &q, BoltQueryStats &stats, double weight = 1.0);
+    /// What a roadmap of stretch t promises for this query, from lower bounds alone: t x the L1
+    /// distance from waypoint to waypoint (no path between two states is shorter) + 4 Delta per
+    /// step. A path at most this long is within t x the optimal path + 4 Delta per step.
+    double promise(const PlannerQuery &q, double t) const;
     /// 3. Lazy validation of a found path: its vertices, then its edges and links in order, until
     /// one is invalid. True when the whole path is valid. `checkAround`: an invalid edge or link
     /// also checks the other unknown ones at its ends.

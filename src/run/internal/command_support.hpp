@@ -47,7 +47,8 @@ int runCompositeVerify(const VerifyCommand &c, const Job &job, const ArmVerifyOp
 /// The flags a composite roadmap refuses: --scene (it is planned in the scene its parts were
 /// built in) and --search-weight (its product search has no weight). An error naming the first.
 Status compositeRefusesFlags(const std::string &file, const std::string &scene,
-                             const std::optional<double> &searchWeight);
+                             const std::optional<double> &searchWeight, const std::optional<double> &quickWeight,
+                             const std::optional<std::size_t> &shortcutRounds);
 /// The composite (read from `file`) was built for the model files whose hash is `hash` (the
 /// job's URDF, SRDF and scene): else an error naming /composite@robot_model_hash.
 Status compositeModelMatches(const CompositeRoadmapFile &cf, const std::string &file, const std::string &hash,

@@ -12,6 +12,8 @@
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/Console.h>
 
+#include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
 
@@ -342,6 +344,78 @@ TEST(BoltPlanner, WeightedSearchStaysWithinItsWeight)
     EXPECT_NE(low.validate().toString().find("search_weight"), std::string::npos);
     auto si = makeSpaceInformation(*r.space);
     EXPECT_THROW(BoltPlanner(si, r.roadmap, r.delta, low), std::invalid_argument);
+}
+
+TEST(BoltPlanner, QuickSearchKeepsThePromiseOrSearchesAgain)
+{
+    // The quick search (quick_weight, with a stretch t): a returned raw path is at most
+    // t x L1(start, goal) + 4 Delta, the promise from lower bounds alone, and at most the quick
+    // weight times the shortest (weighted A*); one that breaks the promise is searched again and
+    // the exact planner's path comes back. No landmarks: with the L1 heuristic alone the weight
+    // has the most to change. t = 3 keeps most quick paths; t = 1e-9 (a promise of 4 Delta) turns
+    // the long ones back.
+    const MapRoadmap &r = paperRoadmap(3);
+    BoltPlannerOptions exact, quick, strict;
+    exact.landmarks = quick.landmarks = strict.landmarks = 0;
+    quick.stretch = 3.0;
+    quick.quickWeight = strict.quickWeight = 3.0;
+    strict.stretch = 1e-9;
+    EXPECT_EQ(exact.stretch, 0.0);  // no stretch given: the exact search alone
+    RoadmapPlanner shortest(*r.space, r.roadmap, r.delta, exact), fast(*r.space, r.roadmap, r.delta, quick),
+        tight(*r.space, r.roadmap, r.delta, strict);
+    Rng rng(37, 0);
+    GridReference grid(*r.space);
+    std::size_t solved = 0, longer = 0, rejected = 0, kept = 0, expandedShortest = 0, expandedFast = 0;
+    for (int k = 0; k < 200; ++k)
+    {
+        std::vector<std::vector<double>> wps{validState(*r.space, rng), validState(*r.space, rng)};
+        if (!std::isfinite(grid.shortestLength(wps[0].data(), wps[1].data())))
+            continue;
+        const PlanResult a = shortest.plan(wps, 5.0), b = fast.plan(wps, 5.0), c = tight.plan(wps, 5.0);
+        ASSERT_TRUE(a.solved) << a.failure;
+        ASSERT_TRUE(b.solved) << b.failure;
+        ASSERT_TRUE(c.solved) << c.failure;
+        if (a.stats.searches == 0)
+            continue;  // the straight motion: no search
+        ++solved;
+        const double l1 = r.roadmap.metric().distance(wps[0].data(), wps[1].data());
+        EXPECT_FALSE(a.stats.quickRejected);
+        EXPECT_TRUE(fineValid(*r.map, b.path));
+        EXPECT_GE(b.stats.rawLength, a.stats.rawLength - 1e-9) << "query " << k;
+        EXPECT_LE(b.stats.rawLength, 3.0 * a.stats.rawLength + 1e-9) << "query " << k;
+        if (b.stats.quickRejected)
+            EXPECT_NEAR(b.stats.rawLength, a.stats.rawLength, 1e-9 * (1 + a.stats.rawLength)) << "query " << k;
+        else
+            EXPECT_LE(b.stats.rawLength, 3.0 * l1 + 4 * r.delta + 1e-9) << "query " << k;
+        longer += b.stats.rawLength > a.stats.rawLength + 1e-9;
+        expandedShortest += a.stats.expanded;
+        expandedFast += b.stats.expanded;
+        if (c.stats.quickRejected)
+        {
+            ++rejected;
+            EXPECT_NEAR(c.stats.rawLength, a.stats.rawLength, 1e-9 * (1 + a.stats.rawLength)) << "query " << k;
+            EXPECT_GE(c.stats.searches, 2u);
+        }
+        else
+        {
+            ++kept;
+            EXPECT_LE(c.stats.rawLength, 4 * r.delta + 1e-6) << "query " << k;
+        }
+    }
+    EXPECT_GE(solved, 20u);
+    EXPECT_GT(longer, 0u);  // the quick search does change paths here
+    EXPECT_LT(expandedFast, expandedShortest);
+    EXPECT_GT(rejected, 0u);
+    EXPECT_GT(kept, 0u);
+    for (double bad : {0.5, std::nan(""), std::numeric_limits<double>::infinity()})
+    {
+        BoltPlannerOptions o;
+        o.quickWeight = bad;
+        EXPECT_NE(o.validate().toString().find("quick_weight"), std::string::npos) << bad;
+        BoltPlannerOptions t;
+        t.stretch = bad == 0.5 ? -1.0 : bad;
+        EXPECT_NE(t.validate().toString().find("stretch"), std::string::npos) << bad;
+    }
 }
 
 TEST(BoltPlanner, BadInputIsAStatusNotAnExit)

@@ -80,6 +80,7 @@ struct ArmVerifyGroup
     /// Mean seconds of the Bolt planner's phases over all queries of the set (BoltQueryStats).
     double meanConnect = 0, meanSearch = 0, meanValidate = 0, meanRepair = 0, meanSimplify = 0;
     double meanInvalidatedEdges = 0, meanRepairDraws = 0;
+    std::size_t quickRejected = 0;  ///< solves whose quick search broke the promise (searched again)
     double successRate() const { return queries ? static_cast<double>(solved) / queries : 0.0; }
     /// Success among the queries the reference solved (those known to be solvable).
     double solvableSuccessRate() const
@@ -98,6 +99,7 @@ struct ArmVerifyReport
     std::size_t vertices = 0, edges = 0, components = 0, largestComponent = 0;
     double delta = 0, stretch = 0, additive = 0;
     double searchWeight = 1;              ///< the planner's A* weight w (o.planner.searchWeight): the bound's factor
+    double quickWeight = 1;               ///< the planner's quick search weight (1: off); keeps the bound
     std::vector<ArmQueryRecord> records;  ///< random set first, then the extra blocked pairs
 };
 

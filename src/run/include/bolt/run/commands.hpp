@@ -57,6 +57,8 @@ struct VerifyCommand
     double timeLimit = 2.0;                      ///< seconds per Bolt query and per reference run
     std::string scene;                           ///< scene replacing space.robot.scene, empty = the job's
     std::optional<double> searchWeight;          ///< the planner's A* weight (BoltPlannerOptions::searchWeight)
+    std::optional<double> quickWeight;           ///< BoltPlannerOptions::quickWeight (1: off)
+    std::optional<std::size_t> shortcutRounds;   ///< BoltPlannerOptions::shortcutRounds
 };
 /// Map jobs: queries against the grid reference (eval/verify.hpp). Robot jobs: the arm
 /// verification of eval/arm_verify.hpp (random and blocked queries, RRTConnect reference and
@@ -91,8 +93,10 @@ struct QueryCommand
     std::string obstacles;         ///< added obstacles file (YAML/JSON), empty = none; map jobs only
     std::string scene;             ///< scene file replacing space.robot.scene, empty = the job's; robot jobs only
     double timeLimit = 5.0;        ///< seconds per query
-    std::optional<std::size_t> repairSamples;  ///< overrides BoltPlannerOptions::maxRepairSamples
-    std::optional<double> searchWeight;        ///< overrides BoltPlannerOptions::searchWeight
+    std::optional<std::size_t> repairSamples;   ///< overrides BoltPlannerOptions::maxRepairSamples
+    std::optional<double> searchWeight;         ///< overrides BoltPlannerOptions::searchWeight
+    std::optional<double> quickWeight;          ///< overrides BoltPlannerOptions::quickWeight (1: off)
+    std::optional<std::size_t> shortcutRounds;  ///< overrides BoltPlannerOptions::shortcutRounds
 };
 int runQuery(const QueryCommand &c, std::ostream &out, std::ostream &err);
 
