@@ -37,6 +37,36 @@ void useHugePages(char **argv)
     if (old)
         ::setenv("GLIBC_TUNABLES", old, 1);
 }
+
+/// The planner flags bolt verify and bolt query share (BoltPlannerOptions::quickWeight and
+/// shortcutRounds): each reaches the command only when given.
+struct PlannerFlags
+{
+    double quickWeight = 1;
+    std::size_t shortcutRounds = 0;
+    CLI::Option *quick = nullptr, *rounds = nullptr;
+
+    void add(CLI::App *app, const std::string &prefix)
+    {
+        quick = app->add_option("--quick-weight", quickWeight,
+                                prefix +
+                                    "the planner's quick search weight, >= 1: its path is kept when within the "
+                                    "roadmap's stretch bound, else the exact search runs (default 1.5; 1: the "
+                                    "exact search alone)");
+        rounds = app->add_option("--shortcut-rounds", shortcutRounds,
+                                 prefix +
+                                     "random shortcut rounds per smoothing (default 0: greedy vertex shortcuts "
+                                     "only)");
+    }
+    template <typename Command>
+    void apply(Command &c) const
+    {
+        if (*quick)
+            c.quickWeight = quickWeight;
+        if (*rounds)
+            c.shortcutRounds = shortcutRounds;
+    }
+};
 }  // namespace
 
 int main(int argc, char **argv)
@@ -132,21 +162,12 @@ int main(int argc, char **argv)
     auto *vwOpt = v->add_option("--search-weight", vweight,
                                 "Robot jobs: the planner's A* heuristic weight, >= 1 (1: shortest roadmap paths; w: "
                                 "within w times, the stretch bound w times too)");
-    double vquick = 1;
-    auto *vqOpt = v->add_option("--quick-weight", vquick,
-                                "Robot jobs: the planner's quick search weight, >= 1 (default 1.5; 1: the exact search "
-                                "alone; a quick path is kept only within the stretch bound)");
-    std::size_t vrounds = 0;
-    auto *vroOpt = v->add_option("--shortcut-rounds", vrounds,
-                                 "Robot jobs: the planner's random shortcut rounds per smoothing (default 0: greedy "
-                                 "vertex shortcuts only)");
+    PlannerFlags vplanner;
+    vplanner.add(v, "Robot jobs: ");
     v->callback(
         [&]
         {
-            if (*vqOpt)
-                verify.quickWeight = vquick;
-            if (*vroOpt)
-                verify.shortcutRounds = vrounds;
+            vplanner.apply(verify);
             if (*nqOpt)
                 verify.queries = nq;
             if (*vsOpt)
@@ -225,21 +246,13 @@ int main(int argc, char **argv)
     auto *weightOpt = q->add_option("--search-weight", searchWeight,
                                     "A* heuristic weight, >= 1: paths within that many times the roadmap's shortest, "
                                     "found faster (default 1: the shortest)");
-    double quickWeight = 1;
-    auto *quickOpt = q->add_option("--quick-weight", quickWeight,
-                                   "Quick search weight, >= 1: its path is kept when within the roadmap's stretch "
-                                   "bound, else the exact search runs (default 1.5; 1: the exact search alone)");
-    std::size_t rounds = 0;
-    auto *roundsOpt = q->add_option("--shortcut-rounds", rounds,
-                                    "Random shortcut rounds per smoothing (default 0: greedy vertex shortcuts only)");
+    PlannerFlags qplanner;
+    qplanner.add(q, "");
     q->add_flag("--json", query.json, "JSON output (one object per line)");
     q->callback(
         [&]
         {
-            if (*quickOpt)
-                query.quickWeight = quickWeight;
-            if (*roundsOpt)
-                query.shortcutRounds = rounds;
+            qplanner.apply(query);
             if (*repairOpt)
                 query.repairSamples = repairSamples;
             if (*weightOpt)

@@ -99,24 +99,18 @@ BoltPlanner::BoltPlanner(const ob::SpaceInformationPtr &si, const BoltPlannerOpt
                 impl_->core->buildLandmarks(v);
         },
         [this] { return static_cast<unsigned>(options_.landmarks); });
-    params_.declareParam<double>(
-        "search_weight",
-        [this](double v)
-        {
-            if (!BoltPlannerOptions::validSearchWeight(v))
-                throw std::invalid_argument("BoltPlanner: search_weight must be a finite number >= 1");
-            options_.searchWeight = v;
-        },
-        [this] { return options_.searchWeight; });
-    params_.declareParam<double>(
-        "quick_weight",
-        [this](double v)
-        {
-            if (!BoltPlannerOptions::validSearchWeight(v))
-                throw std::invalid_argument("BoltPlanner: quick_weight must be a finite number >= 1");
-            options_.quickWeight = v;
-        },
-        [this] { return options_.quickWeight; });
+    // The two A* weights: finite, at least 1.
+    for (const auto &[name, field] : {std::pair{"search_weight", &BoltPlannerOptions::searchWeight},
+                                      std::pair{"quick_weight", &BoltPlannerOptions::quickWeight}})
+        params_.declareParam<double>(
+            name,
+            [this, name = std::string(name), field = field](double v)
+            {
+                if (!BoltPlannerOptions::validSearchWeight(v))
+                    throw std::invalid_argument("BoltPlanner: " + name + " must be a finite number >= 1");
+                options_.*field = v;
+            },
+            [this, field = field] { return options_.*field; });
     params_.declareParam<double>(
         "stretch",
         [this](double v)

@@ -407,6 +407,14 @@ TEST(BoltPlanner, QuickSearchKeepsThePromiseOrSearchesAgain)
     EXPECT_LT(expandedFast, expandedShortest);
     EXPECT_GT(rejected, 0u);
     EXPECT_GT(kept, 0u);
+    // The OMPL parameters of the same names.
+    auto si = makeSpaceInformation(*r.space);
+    BoltPlanner planner(si, r.roadmap, r.delta);
+    for (const char *name : {"quick_weight", "search_weight", "stretch"})
+    {
+        EXPECT_TRUE(planner.params().setParam(name, "2.5")) << name;
+        EXPECT_EQ(std::stod(planner.params()[name].getValue()), 2.5) << name;
+    }
     for (double bad : {0.5, std::nan(""), std::numeric_limits<double>::infinity()})
     {
         BoltPlannerOptions o;
