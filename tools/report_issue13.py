@@ -16,6 +16,8 @@ Files read (each optional; a missing one leaves its table out):
     .compose.json, composite/PART-<T>min.build.json
   query-ab-NAME.json                              tools/bench_verify_ab.sh
   search-weight-NAME.json                         tools/bench_search_weight.sh
+  quick-search-NAME.json                          tools/bench_planner_settings.sh
+  lattice-variants-NAME.json                      tools/bench_lattice_variants.sh
 """
 import glob
 import json
@@ -450,6 +452,44 @@ def report(d):
                              "checkpoint GiB | samples/s (shared machine) | content hash", rows)
                      + "\n\n" + fit_text + "\n\n"
                      + table("samples | " + VERIFY_HEAD, [vrow]))
+    # Planner settings against each other on one roadmap (tools/bench_planner_settings.sh).
+    for name, x in named_results(d, "quick-search-"):
+        rows = []
+        for st in x["settings"]:
+            m = st["median"]
+            rows.append([st["label"], f'`{st["flags"]}`' if st["flags"] else "(none)", f'{m["blocked_p50_ms"]:.3f}',
+                         f'{m["blocked_p95_ms"]:.3f}', f'{m["blocked_search_mean_ms"]:.3f}',
+                         f'{m["blocked_simplify_mean_ms"]:.3f}', f'{m["rrt_blocked_p50_ms"]:.3f}',
+                         f'{m["random_p50_ms"]:.3f}', f'{m["random_solved"]:.0f} / {m["random_queries"]:.0f}',
+                         f'{m["blocked_solved"]:.0f} / {m["blocked_queries"]:.0f}',
+                         f'{m["blocked_mean_raw_ratio"]:.3f} / {m["blocked_worst_raw_ratio"]:.3f}',
+                         f'{m["blocked_mean_smoothed_ratio"]:.4f}', f'{m["random_mean_smoothed_ratio"]:.4f}',
+                         f'{m["blocked_within_bound"]:.0f}/{m["blocked_solved_with_reference"]:.0f}',
+                         f'{m["random_within_bound"]:.0f}/{m["random_solved_with_reference"]:.0f}',
+                         f'{m["quick_rejected"]:.0f}', f'{m["recheck_failed"]:.0f}'])
+        parts.append(f"#### The quick search and the smoothing ({name}; tools/bench_planner_settings.sh, medians over "
+                     f"{x['repeats']} runs of each setting, alternating)\n\n"
+                     + table("setting | flags | Bolt p50 ms (blocked) | p95 ms | search mean ms | smoothing mean ms | "
+                             "RRTConnect p50 ms (blocked) | Bolt p50 ms (random) | solved (random) | solved (blocked) | "
+                             "raw / ref mean / worst (blocked) | smoothed / ref (blocked) | smoothed / ref (random) | "
+                             "within t ref + 4 Delta (blocked) | (random) | searched again | re-check failures", rows))
+    # Where the vertices come from: lattice variants to one sample count (tools/bench_lattice_variants.sh).
+    for name, x in named_results(d, "lattice-variants-"):
+        rows = []
+        for r in x["variants"]:
+            b, v = r["build"], r["verify"]
+            t = b["vertex_types"]
+            rows.append([r["variant"], f'{b["samples"]:,}', f'{b["lattice"]["vertices"]:,}', f'{t["coverage"]:,}',
+                         f'{t["lattice"] + t["coverage"]:,}', f'{t["interface"]:,}', f'{t["connectivity"]:,}',
+                         f'{b["vertices"]:,}', f'{b["edges"]:,}', f'{b["lattice"]["seconds"]:.1f}',
+                         f'{b["sampling_seconds"]:.0f}', pct(v["coverage"]), str(v["components"]),
+                         f'{v["random"]["solved"]} / {v["random"]["queries"]}',
+                         f'{v["blocked"]["solved"]} / {v["blocked"]["queries"]}', b["content_hash"]])
+        parts.append(f"#### Where the vertices come from ({name}; tools/bench_lattice_variants.sh, {x['samples']:,} "
+                     f"samples each, one thread)\n\n"
+                     + table("variant | samples | lattice vertices | coverage vertices | both (guards) | interface "
+                             "vertices | connectivity vertices | vertices | edges | tile phase s | sampling s | "
+                             "coverage | components | solved (random) | solved (blocked) | content hash", rows))
     return "\n\n".join(parts)
 
 
