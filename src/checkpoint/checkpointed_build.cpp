@@ -28,6 +28,16 @@ double predictWriteSeconds(double bytes, double lastBytes, double lastSeconds)
     return bytes / rate;
 }
 
+bool appendLogRecord(double logBytes, double snapshotBytes, double logFraction, double secondsSinceFull,
+                     double fullSeconds, double maxOverhead)
+{
+    if (logBytes < logFraction * snapshotBytes)
+        return true;
+    if (logBytes >= snapshotBytes)
+        return false;
+    return maxOverhead > 0 && secondsSinceFull < fullSeconds / maxOverhead;
+}
+
 double checkpointBytes(std::size_t dimension, std::size_t vertices, std::size_t edges)
 {
     return static_cast<double>(vertices) * static_cast<double>(8 * dimension + 1) + 32.0 * static_cast<double>(edges);
@@ -405,9 +415,8 @@ struct CheckpointedBuild::Impl
         return Status::ok();
     }
 
-    /// Whether the next periodic checkpoint is a log record: a log follows the last full
-    /// checkpoint and is below its fold point, or folding now would spend more than maxOverhead
-    /// of the time since the last full checkpoint.
+    /// Whether the next periodic checkpoint is a log record (appendLogRecord, when a log follows
+    /// the last full checkpoint).
     /// A record can follow: a log (or one to start) and the builder's delta from its last checkpoint.
     bool canAppend() const { return (log || logPending) && builder.recordingDelta(); }
 
@@ -417,10 +426,9 @@ struct CheckpointedBuild::Impl
             return false;
         if (logPending)
             return true;
-        if (static_cast<double>(log->bytes()) < opt.logFraction * snapshotBytes)
-            return true;
-        const double fullSeconds = predictWriteSeconds(currentBytes(), lastFullBytes, lastFullSeconds);
-        return opt.maxOverhead > 0 && monotonicSeconds() - lastFullWrite < fullSeconds / opt.maxOverhead;
+        return appendLogRecord(static_cast<double>(log->bytes()), snapshotBytes, opt.logFraction,
+                               monotonicSeconds() - lastFullWrite,
+                               predictWriteSeconds(currentBytes(), lastFullBytes, lastFullSeconds), opt.maxOverhead);
     }
 
     // Periodic full checkpoints can be written by a forked child from its copy-on-write snapshot

@@ -36,6 +36,18 @@ double predictWriteSeconds(double bytes, double lastBytes, double lastSeconds);
 /// A checkpoint's size for a roadmap (docs/FORMAT.md: 8 d + 1 bytes per vertex, 32 per edge).
 double checkpointBytes(std::size_t dimension, std::size_t vertices, std::size_t edges);
 
+/// Whether the next periodic checkpoint is a record appended to the log (else a full write that
+/// folds it into OUT), given the log's bytes, OUT's bytes at the last full write, the
+/// options' log fraction and max overhead, the seconds since that write and the seconds a full
+/// write is predicted to take. A record while the log is below logFraction x OUT. Past that,
+/// a full write, unless it would spend more than maxOverhead of the time since the last one;
+/// but never past OUT's own size with a fraction of at most 1: the records since the last fold
+/// have then written more bytes than the fold would, so appending on buys nothing, and the log
+/// stays within about one OUT (in a quality phase each record rewrote most vertices' interface
+/// tables, and a log seen at 25 GB beside an 8.5 GB OUT kept growing: docs/BENCHMARKS.md).
+bool appendLogRecord(double logBytes, double snapshotBytes, double logFraction, double secondsSinceFull,
+                     double fullSeconds, double maxOverhead);
+
 /// Where the tile spool of the checkpoint `out` lives (docs/FORMAT.md "Tile spool").
 std::string tileSpoolPath(const std::string &out);
 
@@ -61,7 +73,8 @@ struct CheckpointedBuildOptions
     /// a record appended to OUT.log (what changed since the checkpoint before it) while the log is
     /// smaller than this fraction of OUT; past it, the next periodic checkpoint is a full one
     /// (folding the log into OUT), unless that would spend more than maxOverhead of the time since
-    /// the last full one. Phase-end and final checkpoints are always full. 0: every checkpoint is full.
+    /// the last full one, and at the latest once the log is as big as OUT (appendLogRecord).
+    /// Phase-end and final checkpoints are always full. 0: every checkpoint is full.
     double logFraction = 0.25;
     bool spoolTiles = false;  ///< a tile phase that has not begun goes through OUT.tiles
 };

@@ -72,6 +72,23 @@ TEST(CheckpointedBuild, TheIntervalStretchesToBoundTheOverhead)
                      (3400000 * 49.0 + 18000000 * 32.0) / 100e6 / 0.01);
 }
 
+TEST(CheckpointedBuild, TheLogIsFoldedPastItsFractionOrOnceItOutgrowsTheFile)
+{
+    // OUT 1000 bytes, log fraction 0.25, a full write predicted at 10 s, 1 % overhead: folding
+    // is worth it only 1000 s after the last full write.
+    EXPECT_TRUE(appendLogRecord(100, 1000, 0.25, 5, 10, 0.01));      // below the fraction
+    EXPECT_TRUE(appendLogRecord(300, 1000, 0.25, 5, 10, 0.01));      // past it, folding too costly yet
+    EXPECT_FALSE(appendLogRecord(300, 1000, 0.25, 2000, 10, 0.01));  // past it, and worth folding
+    EXPECT_FALSE(appendLogRecord(300, 1000, 0.25, 5, 10, 0));        // no overhead bound: fold
+    // As big as OUT: fold whatever the overhead (the records already wrote more than a fold).
+    EXPECT_FALSE(appendLogRecord(1000, 1000, 0.25, 5, 10, 0.01));
+    EXPECT_FALSE(appendLogRecord(25000, 8500, 0.25, 5, 1e6, 1e-6));
+    // A fraction above 1 is the caller's choice of a bigger log: honoured up to it.
+    EXPECT_TRUE(appendLogRecord(5000, 1000, 10, 5, 10, 0.01));
+    EXPECT_FALSE(appendLogRecord(10000, 1000, 10, 5, 10, 0.01));
+    EXPECT_FALSE(appendLogRecord(0, 0, 0.25, 0, 0, 0.01));  // OUT's size unknown (0): fold
+}
+
 TEST(CheckpointedBuild, FinishesThenHasNothingToDo)
 {
     auto space = paperSpace(3);
