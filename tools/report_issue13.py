@@ -18,6 +18,7 @@ Files read (each optional; a missing one leaves its table out):
   search-weight-NAME.json                         tools/bench_search_weight.sh
   quick-search-NAME.json                          tools/bench_planner_settings.sh
   lattice-variants-NAME.json                      tools/bench_lattice_variants.sh
+  checkpoint-log-NAME.json                        tools/bench_checkpoint_log.sh
 """
 import glob
 import json
@@ -490,6 +491,26 @@ def report(d):
                      + table("variant | samples | lattice vertices | coverage vertices | both (guards) | interface "
                              "vertices | connectivity vertices | vertices | edges | tile phase s | sampling s | "
                              "coverage | components | solved (random) | solved (blocked) | content hash", rows))
+    # The checkpoint log of two binaries continuing one checkpoint (tools/bench_checkpoint_log.sh).
+    for name, x in named_results(d, "checkpoint-log-"):
+        rows = []
+        for label in ("base", "new"):
+            r = x["runs"][label]
+            recs = [e["bytes"] for e in r["events"] if e["incremental"]]
+            last = r["polled"][-1] if r["polled"] else {"out_bytes": 0, "log_bytes": 0}
+            # the largest log after the first fold (OUT in the current format), against OUT then
+            after = [p for p in r["polled"] if p["out_bytes"] < r["polled"][1]["out_bytes"]] if len(r["polled"]) > 1 else []
+            peak = max(after, key=lambda p: p["log_bytes"]) if after else None
+            rows.append([label, x[label], f'{r["samples"]:,}', str(r["full_writes"]), str(r["records"]),
+                         f'{sum(recs) / len(recs) / 2**20:.0f}' if recs else "-",
+                         f'{r["max_log_bytes"] / 2**20:.0f} / {r["out_bytes_then"] / 2**20:.0f}',
+                         f'{peak["log_bytes"] / 2**20:.0f} / {peak["out_bytes"] / 2**20:.0f}' if peak else "-",
+                         f'{peak["log_bytes"] / peak["out_bytes"]:.2f}' if peak and peak["out_bytes"] else "-",
+                         r["content_hash"]])
+        parts.append(f"#### The checkpoint log, two binaries from one checkpoint ({name}; tools/bench_checkpoint_log.sh, "
+                     f"+{x['samples']:,} samples each, one thread each, at once, --checkpoint-interval {x['interval']:g})\n\n"
+                     + table("run | binary | samples | full writes | log records | MiB per record | largest log / "
+                             "checkpoint MiB (all) | after the first fold | log / checkpoint after it | content hash", rows))
     return "\n\n".join(parts)
 
 
