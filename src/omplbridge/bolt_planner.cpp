@@ -184,8 +184,7 @@ Status BoltPlanner::loadRoadmap(const std::string &path)
     const Status s = setRoadmap(std::move(rf->roadmap), rf->meta.delta);
     if (!s)
         return Status::error(path, s.field() == "delta" ? "/roadmap@delta" : "/roadmap@dimension", s.message());
-    if (std::isfinite(rf->meta.stretch) && rf->meta.stretch > 0)
-        impl_->fileStretch = rf->meta.stretch;
+    impl_->fileStretch = rf->meta.stretch;  // finite, >= 0 (readRoadmapFile); 0: none
     return Status::ok();
 }
 

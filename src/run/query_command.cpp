@@ -297,8 +297,7 @@ int runQuery(const QueryCommand &c, std::ostream &out, std::ostream &err)
     }
     else
     {
-        if (std::isfinite(rf->meta.stretch) && rf->meta.stretch > 0)
-            options.stretch = rf->meta.stretch;  // the quick search keeps the file's promise
+        options.stretch = rf->meta.stretch;  // the quick search keeps the file's promise (0: none)
         planner = std::make_unique<RoadmapPlanner>(space, rf->roadmap, rf->meta.delta, options);
     }
     std::size_t solved = 0;

@@ -433,6 +433,8 @@ Result<RawRoadmap> readRoadmapGroup(hid_t file, const std::string &path, const s
     }
     if (!(m.delta > 0))
         return Status::error(path, root + "/roadmap@delta", "missing or not positive");
+    if (!(m.stretch >= 0) || !std::isfinite(m.stretch))  // 0 (or absent): no promise known
+        return Status::error(path, root + "/roadmap@stretch", "not a finite number >= 0");
     if (!readAttr(r, "content_hash", out.contentHash))
         return Status::error(path, root + "/roadmap@content_hash", "missing attribute");
     if (H5Lexists(file, "metadata", H5P_DEFAULT) > 0)

@@ -104,6 +104,16 @@ expect_refused "zero reference runs" "--reference-runs" "$BOLT" verify "$TMP/a.h
 expect_refused "bad time limit" "--time-limit" "$BOLT" verify "$TMP/a.h5" "$JOB" --time-limit 0
 expect_refused "search weight below 1" "--search-weight" "$BOLT" verify "$TMP/a.h5" "$JOB" --search-weight 0.5
 expect_refused "quick weight below 1" "--quick-weight" "$BOLT" verify "$TMP/a.h5" "$JOB" --quick-weight 0.5
+# A stretch that is no promise (NaN; sealed again, so that the reader's own check sees it): refused
+# by the reader, naming the attribute (the planner's quick search would take it).
+/usr/bin/python3 - "$TMP/a.h5" "$TMP/nanstretch.h5" <<'PY'
+import shutil, sys, h5py
+shutil.copy(sys.argv[1], sys.argv[2])
+with h5py.File(sys.argv[2], "r+") as f:
+    f["/roadmap"].attrs["stretch"] = float("nan")
+PY
+/usr/bin/python3 "$SRC/tools/h5seal.py" "$TMP/nanstretch.h5"
+expect_refused "a NaN stretch" "/roadmap@stretch" "$BOLT" verify "$TMP/nanstretch.h5" "$JOB" --queries 3
 expect_refused "missing scene" "--scene" "$BOLT" verify "$TMP/a.h5" "$JOB" --scene "$TMP/none.xml"
 printf '<scene><box name="b"/></scene>\n' >"$TMP/badscene.xml"
 expect_refused "malformed scene" "badscene.xml" "$BOLT" verify "$TMP/a.h5" "$JOB" --scene "$TMP/badscene.xml"

@@ -1,10 +1,14 @@
 // The optional space bounds of the roadmap file (/roadmap/lower, /roadmap/upper): written when
 // known, read back exactly, absent in older files (readers accept that), refused when broken;
 // the content hash does not cover them. And the continuous-joint flags (/roadmap/continuous):
-// read into the roadmap's metric, covered by the hash, refused when broken.
+// read into the roadmap's metric, covered by the hash, refused when broken. And the stretch
+// attribute: refused unless a finite number >= 0.
 #include <gtest/gtest.h>
 
 #include <hdf5.h>
+
+#include <cmath>
+#include <limits>
 
 #include "../test_support.hpp"
 #include "bolt/storage/file_guard.hpp"
@@ -161,4 +165,32 @@ TEST(RoadmapContinuous, BrokenFlagsAreRefusedNamingTheField)
     auto rf = readRoadmapFile(path);
     ASSERT_FALSE(rf.isOk());
     EXPECT_EQ(rf.status().field(), "/roadmap@content_hash") << rf.status().toString();
+}
+
+TEST(RoadmapMeta, AStretchThatIsNotAFiniteNumberOfAtLeastZeroIsRefused)
+{
+    // The stretch is a promise planners keep (the Bolt planner's quick search): 0 (no promise, or
+    // an older file without it) and positive values are read, anything else is a broken file.
+    bolt::test::TempDir dir;
+    for (double t : {0.0, 3.0})
+    {
+        RoadmapMetadata m = meta();
+        m.stretch = t;
+        const std::string path = dir.file("ok.h5");
+        ASSERT_TRUE(writeRoadmapFile(path, square(), m).isOk());
+        auto rf = readRoadmapFile(path);
+        ASSERT_TRUE(rf.isOk()) << rf.status().toString();
+        EXPECT_EQ(rf->meta.stretch, t);
+    }
+    for (double t : {-1.0, std::nan(""), std::numeric_limits<double>::infinity()})
+    {
+        RoadmapMetadata m = meta();
+        m.stretch = t;
+        const std::string path = dir.file("bad.h5");
+        ASSERT_TRUE(writeRoadmapFile(path, square(), m).isOk());
+        auto rf = readRoadmapFile(path);
+        ASSERT_FALSE(rf.isOk()) << t;
+        EXPECT_EQ(rf.status().field(), "/roadmap@stretch") << t;
+        EXPECT_EQ(rf.status().file(), path) << t;
+    }
 }
