@@ -26,8 +26,10 @@ EOF
 } >"$T/job.yaml"
 JOB="$T/job.yaml"
 
-# The uninterrupted build.
+# The uninterrupted build (its wall time sets when the group SIGTERMs below fall).
+t_ref=$(now)
 "$BOLT" build "$JOB" --out "$T/ref.h5" --progress none >/dev/null 2>"$T/ref.err" || bad "reference build: $(cat "$T/ref.err")"
+ref_s=$(echo "$(now) - $t_ref" | bc)
 REF=$(hash_of "$T/ref.h5")
 [ -n "$REF" ] && ok || bad "no reference hash"
 
@@ -120,9 +122,12 @@ grep -q "stopped by SIGTERM" "$T/storm.err" && ok || bad "SIGTERM storm: no mess
 
 # SIGTERM to the whole process group, as a scheduler sends it, while a background checkpoint
 # writer may be running: the writer stops, the build still writes its checkpoint and exits 75.
-# (Three fresh builds stopped at different moments: a writer is in flight at about a third.)
+# (Three fresh builds stopped at different moments: a writer is in flight at about a third. The
+# moments are fractions of the uninterrupted build's wall time, 2.9 s on an idle machine: fixed
+# 1.7, 2.1 and 2.6 s let the last one come after a build that ran faster than that.)
 f="$T/group.h5"
-for d in 1.7 2.1 2.6; do
+for frac in 0.55 0.65 0.75; do
+    d=$(echo "$frac * $ref_s" | bc)
     setsid "$BOLT" build "$JOB" --out "$f" --fresh --background-checkpoints --progress none >/dev/null 2>"$T/g.err" &
     pid=$!
     sleep $d
