@@ -33,7 +33,7 @@ bolt_module(lattice SOURCES lattice/lattice.cpp lattice/tile.cpp PUBLIC_DEPS bol
 bolt_module(parallel SOURCES parallel/tbb_executor.cpp parallel/thread_executor.cpp PUBLIC_DEPS bolt::util PRIVATE_DEPS TBB::tbb)
 bolt_module(spanner SOURCES spanner/params.cpp spanner/builder.cpp spanner/interface_store.cpp spanner/query.cpp spanner/sizing.cpp spanner/composite.cpp
   spanner/cluster.cpp spanner/delta.cpp PUBLIC_DEPS bolt::graph bolt::space bolt::lattice)
-bolt_module(eval SOURCES eval/reference.cpp eval/prm_reference.cpp eval/verify.cpp eval/arm_verify.cpp
+bolt_module(eval SOURCES eval/reference.cpp eval/prm_reference.cpp eval/verify.cpp eval/arm_verify.cpp eval/separation.cpp
   PUBLIC_DEPS bolt::spanner bolt::omplbridge
   PRIVATE_DEPS Threads::Threads)
 target_include_directories(bolt_eval PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/eval/include>)

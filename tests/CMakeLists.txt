@@ -30,6 +30,7 @@ add_executable(bolt_unit_tests
   unit/storage/test_tile_spool_file.cpp
   unit/storage/test_checkpoint_log.cpp
   unit/eval/test_prm_reference.cpp
+  unit/eval/test_separation.cpp
   unit/omplbridge/test_gnat_index.cpp
   unit/omplbridge/test_planner_data_file.cpp
   unit/omplbridge/test_bolt_planner.cpp
@@ -71,7 +72,8 @@ add_executable(bolt_robot_tests
   unit/robot/test_arm_spanner.cpp
   unit/robot/test_arm_query.cpp
   unit/robot/test_composite_arm.cpp
-  unit/robot/test_continuous_arm.cpp)
+  unit/robot/test_continuous_arm.cpp
+  unit/robot/test_separation_arm.cpp)
 target_link_libraries(bolt_robot_tests PRIVATE bolt::collision bolt::eval bolt::omplbridge bolt::ompl GTest::gtest_main bolt_warnings)
 # Real third-party models used as test data, found next to the project (never copied in).
 target_compile_definitions(bolt_robot_tests PRIVATE

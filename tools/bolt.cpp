@@ -156,8 +156,19 @@ int main(int argc, char **argv)
                                 "Robot jobs: RRTConnect + simplify runs per blocked pair (verify.reference_runs)");
     auto *vcOpt = v->add_option("--coverage-samples", vcov,
                                 "Robot jobs: states of the coverage estimate (verify.coverage_samples)");
+    std::size_t vsepSamples = 0, vsepBins = 0, vsepPair = 0;
+    auto *vssOpt = v->add_option("--separation-samples", vsepSamples,
+                                 "Robot jobs: draws per bin before a bin of a joint's range is called empty, for the "
+                                 "pairs no planner can solve (verify.separation_samples, 1000; 0: none)");
+    auto *vsbOpt = v->add_option("--separation-bins", vsepBins,
+                                 "Robot jobs: bins per joint of that estimate (verify.separation_bins, 256)");
+    auto *vspOpt = v->add_option("--separation-pair-samples", vsepPair,
+                                 "Robot jobs: draws per cell of a pair of joints' grid, the same estimate on every "
+                                 "pair of joints (verify.separation_pair_samples, 200; 0: single joints only)");
     v->add_option("--time-limit", verify.timeLimit, "Robot jobs: seconds per query and per reference run (2)");
     v->add_option("--scene", verify.scene, "Robot jobs: scene file replacing space.robot.scene");
+    v->add_option("--records", verify.records,
+                  "Robot jobs: write every query to this CSV (its states, set, outcome, lengths, separation)");
     double vweight = 1;
     auto *vwOpt = v->add_option("--search-weight", vweight,
                                 "Robot jobs: the planner's A* heuristic weight, >= 1 (1: shortest roadmap paths; w: "
@@ -180,6 +191,12 @@ int main(int argc, char **argv)
                 verify.referenceRuns = vruns;
             if (*vcOpt)
                 verify.coverageSamples = vcov;
+            if (*vssOpt)
+                verify.separationSamples = vsepSamples;
+            if (*vsbOpt)
+                verify.separationBins = vsepBins;
+            if (*vspOpt)
+                verify.separationPairSamples = vsepPair;
             code = bolt::runVerify(verify, std::cout, std::cerr);
         });
 

@@ -1,6 +1,7 @@
 #include "bolt/eval/arm_verify.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -50,9 +51,15 @@ void summarize(ArmVerifyGroup &gr, const std::vector<const ArmQueryRecord *> &re
         gr.quickRejected += st.quickRejected;
         if (r->referenceFound)
             ++gr.withReference;
+        if (r->separated())
+        {
+            ++gr.separated;
+            gr.separatedSolved += r->solved || !r->rrtSeconds.empty();
+        }
         if (!r->solved)
             continue;
         ++gr.solved;
+        gr.solvedUnseparated += !r->separated();
         gr.solvedWithReference += r->referenceFound;
         bolt.push_back(r->boltSeconds);
         if (!r->referenceFound || !(r->reference > 0))
@@ -120,6 +127,8 @@ ArmVerifyReport verifyQueries(const QueryEngine &engine, const CSpace &space, co
             continue;
         ArmQueryRecord r;
         r.stream = i;
+        r.start = a;
+        r.goal = b;
         r.inRandomSet = inRandom;
         r.blocked = isBlocked;
         randomTaken += inRandom;
@@ -127,6 +136,14 @@ ArmVerifyReport verifyQueries(const QueryEngine &engine, const CSpace &space, co
         rep.records.push_back(std::move(r));
         pairs.emplace_back(std::move(a), std::move(b));
     }
+
+    // The pairs no planner can solve, from the checker alone.
+    const auto sep0 = std::chrono::steady_clock::now();
+    rep.pieces = JointPieces::estimate(space, o.separation);
+    rep.separationSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - sep0).count();
+    for (std::size_t k = 0; k < pairs.size(); ++k)
+        rep.records[k].separatingProjection =
+            rep.pieces.separatingProjection(pairs[k].first.data(), pairs[k].second.data());
 
     // The roadmap's planner, one for the whole set.
     for (std::size_t k = 0; k < pairs.size(); ++k)

@@ -184,9 +184,12 @@ int runCompositeVerify(const VerifyCommand &c, const Job &job, const ArmVerifyOp
     silenceOmpl();
     setOmplSeed(base.seed);
     const ArmVerifyReport r = verifyCompositeRoadmap(parts, *arm->space, *recheck, stretch, base);
+    if (!c.records.empty())
+        if (const Status st = writeVerifyRecords(r, arm->jointNames, c.records); !st)
+            return badInput(err, st);
     if (c.json)
     {
-        nlohmann::json j = verifyReportJson(r, c, true, base.referenceRuns);
+        nlohmann::json j = verifyReportJson(r, c, true, base.referenceRuns, arm->jointNames);
         j["composite"] = true;
         j["content_hash"] = cf->contentHash;
         for (std::size_t k = 0; k < cf->parts.size(); ++k)
@@ -203,7 +206,7 @@ int runCompositeVerify(const VerifyCommand &c, const Job &job, const ArmVerifyOp
     }
     else
     {
-        printVerifyText(r, c.file, out);
+        printVerifyText(r, c.file, arm->jointNames, out);
         out << "  composite of " << cf->parts.size()
             << " parts searched as their product; vertices and edges are the parts' sums, components the product's\n";
     }

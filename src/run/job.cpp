@@ -381,12 +381,27 @@ Result<Job> parseJob(const std::string &text, const std::string &path)
         if (top.has("verify"))
         {
             const Reader v = top.sub("verify");
-            v.allow({"queries", "seed", "blocked", "reference_runs", "coverage_samples"});
+            v.allow({"queries", "seed", "blocked", "reference_runs", "coverage_samples", "separation_samples",
+                     "separation_bins", "separation_pair_samples", "separation_pair_bins", "separation_triple_bins",
+                     "separation_triple_samples"});
             job.verify.queries = v.getCount("queries", job.verify.queries);
             job.verify.seed = v.getCount("seed", job.verify.seed);
             job.verify.blocked = v.getCount("blocked", job.verify.blocked);
             job.verify.referenceRuns = v.getCount("reference_runs", job.verify.referenceRuns);
             job.verify.coverageSamples = v.getCount("coverage_samples", job.verify.coverageSamples);
+            job.verify.separationSamples = v.getCount("separation_samples", job.verify.separationSamples);
+            job.verify.separationBins = v.getCount("separation_bins", job.verify.separationBins);
+            job.verify.separationPairSamples = v.getCount("separation_pair_samples", job.verify.separationPairSamples);
+            job.verify.separationPairBins = v.getCount("separation_pair_bins", job.verify.separationPairBins);
+            job.verify.separationTripleBins = v.getCount("separation_triple_bins", job.verify.separationTripleBins);
+            job.verify.separationTripleSamples =
+                v.getCount("separation_triple_samples", job.verify.separationTripleSamples);
+            if (job.verify.separationTripleBins == 1)
+                throw JobError{"verify.separation_triple_bins", "must be 0 (no triples) or at least 2"};
+            if (job.verify.separationBins < 2)
+                throw JobError{"verify.separation_bins", "must be at least 2"};
+            if (job.verify.separationPairBins < 2)
+                throw JobError{"verify.separation_pair_bins", "must be at least 2"};
         }
     }
     catch (const JobError &e)

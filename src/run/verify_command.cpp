@@ -10,6 +10,7 @@
 #include "bolt/run/commands.hpp"
 #include "bolt/run/job.hpp"
 #include "bolt/storage/roadmap_file.hpp"
+#include "bolt/util/atomic_file.hpp"
 #include "internal/command_support.hpp"
 
 namespace bolt
@@ -44,13 +45,68 @@ nlohmann::json verifyGroupJson(const ArmVerifyGroup &g)
               {"simplify", g.meanSimplify * 1e3}}},
             {"mean_invalidated_edges", g.meanInvalidatedEdges},
             {"mean_repair_draws", g.meanRepairDraws},
-            {"quick_rejected", g.quickRejected}};
+            {"quick_rejected", g.quickRejected},
+            {"separated", g.separated},
+            {"separated_solved", g.separatedSolved},
+            {"unseparated_success_rate", g.unseparatedSuccessRate()}};
 }
 
+/// The joint's name when the job names it, else its index.
+std::string jointLabel(const std::vector<std::string> &names, std::size_t j)
+{
+    return j < names.size() ? names[j] : "joint " + std::to_string(j);
+}
+
+std::string projectionLabel(const std::vector<std::string> &names, const Projection &p)
+{
+    std::string s;
+    for (const std::size_t j : p.joints)
+        s += (s.empty() ? "" : " x ") + jointLabel(names, j);
+    return s;
+}
+
+/// The projections that split the free space, with the pairs each separates first (random set,
+/// blocked set).
+nlohmann::json separationJson(const ArmVerifyReport &r, const std::vector<std::string> &jointNames)
+{
+    const SeparationOptions &o = r.pieces.options();
+    nlohmann::json bands = nlohmann::json::array(), split = nlohmann::json::array();
+    for (const EmptyBand &b : r.pieces.bands())
+        bands.push_back({{"joint", jointLabel(jointNames, b.joint)}, {"lo", b.lo}, {"hi", b.hi}});
+    const auto &projections = r.pieces.projections();
+    for (std::size_t p = 0; p < projections.size(); ++p)
+    {
+        if (projections[p].pieces < 2)
+            continue;
+        std::size_t random = 0, blocked = 0;
+        for (const ArmQueryRecord &q : r.records)
+            if (q.separatingProjection == p)
+            {
+                random += q.inRandomSet;
+                blocked += q.blocked;
+            }
+        std::vector<std::string> names;
+        for (const std::size_t j : projections[p].joints)
+            names.push_back(jointLabel(jointNames, j));
+        split.push_back({{"joints", names},
+                         {"pieces", projections[p].pieces},
+                         {"first_to_separate", {{"random", random}, {"blocked", blocked}}}});
+    }
+    return {{"bins", o.bins},
+            {"samples_per_bin", o.samplesPerBin},
+            {"pair_bins", o.pairBins},
+            {"pair_samples", o.pairSamples},
+            {"triple_bins", o.tripleBins},
+            {"triple_samples", o.tripleSamples},
+            {"checks", r.pieces.checks()},
+            {"seconds", r.separationSeconds},
+            {"bands", bands},
+            {"split_projections", split}};
+}
 }  // namespace
 
 nlohmann::json verifyReportJson(const ArmVerifyReport &r, const VerifyCommand &c, bool trusted,
-                                std::size_t referenceRuns)
+                                std::size_t referenceRuns, const std::vector<std::string> &jointNames)
 {
     return {{"file", c.file},
             {"job", c.job},
@@ -69,8 +125,37 @@ nlohmann::json verifyReportJson(const ArmVerifyReport &r, const VerifyCommand &c
             {"roadmap_trusted", trusted},
             {"reference", "straight motion (unblocked) or best of " + std::to_string(referenceRuns) +
                               " RRTConnect + PathSimplifier runs (blocked)"},
+            {"separation", separationJson(r, jointNames)},
             {"random", verifyGroupJson(r.random)},
             {"blocked", verifyGroupJson(r.blocked)}};
+}
+
+Status writeVerifyRecords(const ArmVerifyReport &r, const std::vector<std::string> &jointNames, const std::string &path)
+{
+    AtomicFile f(path);
+    if (const Status st = f.status(); !st)
+        return st;
+    std::ostream &out = f.stream();
+    out << "stream,in_random_set,blocked,solved,recheck_failed,reference_found,reference,raw_length,smoothed_length,"
+           "bolt_ms,rrt_runs_solved,separated_by";
+    for (const char *end : {"start_", "goal_"})
+        for (std::size_t j = 0; j < jointNames.size(); ++j)
+            out << "," << end << jointNames[j];
+    out << "\n" << std::setprecision(17);
+    const auto &projections = r.pieces.projections();
+    for (const ArmQueryRecord &q : r.records)
+    {
+        out << q.stream << "," << q.inRandomSet << "," << q.blocked << "," << q.solved << "," << q.recheckFailed << ","
+            << q.referenceFound << "," << q.reference << "," << q.rawLength << "," << q.smoothedLength << ","
+            << q.boltSeconds * 1e3 << "," << q.rrtSeconds.size() << ",";
+        if (q.separated())
+            out << projectionLabel(jointNames, projections[q.separatingProjection]);
+        for (const std::vector<double> *v : {&q.start, &q.goal})
+            for (const double x : *v)
+                out << "," << x;
+        out << "\n";
+    }
+    return f.commit();
 }
 
 std::unique_ptr<ArmSpace> fineRecheck(const LoadedArm &arm)
@@ -80,7 +165,8 @@ std::unique_ptr<ArmSpace> fineRecheck(const LoadedArm &arm)
     return std::make_unique<ArmSpace>(arm.world, fine);
 }
 
-void printVerifyText(const ArmVerifyReport &r, const std::string &file, std::ostream &out)
+void printVerifyText(const ArmVerifyReport &r, const std::string &file, const std::vector<std::string> &jointNames,
+                     std::ostream &out)
 {
     out << file << ": " << r.vertices << " vertices, " << r.edges << " edges, " << r.components
         << " component(s) (largest " << r.largestComponent << ")\n";
@@ -109,6 +195,35 @@ void printVerifyText(const ArmVerifyReport &r, const std::string &file, std::ost
     };
     row("random", r.random);
     row("blocked", r.blocked);
+    if (!r.pieces.enabled())
+        return;
+    out << "  separated pairs (start and goal in different pieces of the free space's projection onto one or two "
+           "joints; no planner solves them): "
+        << r.random.separated << " random, " << r.blocked.separated << " blocked; success among the others "
+        << std::setprecision(2) << 100.0 * r.random.unseparatedSuccessRate() << " % random, "
+        << 100.0 * r.blocked.unseparatedSuccessRate() << " % blocked\n";
+    if (r.random.separatedSolved + r.blocked.separatedSolved)
+        out << "  of them solved by a planner anyway (an empty cell is not): " << r.random.separatedSolved
+            << " random, " << r.blocked.separatedSolved << " blocked\n";
+    const SeparationOptions &o = r.pieces.options();
+    out << "  bands of one joint with no valid state among " << o.samplesPerBin << " draws per bin of " << o.bins
+        << ":";
+    if (r.pieces.bands().empty())
+        out << " none";
+    out << std::setprecision(3);
+    for (const EmptyBand &b : r.pieces.bands())
+        out << " " << jointLabel(jointNames, b.joint) << " [" << b.lo << ", " << b.hi << "]";
+    out << "\n  projections split (" << o.pairBins << "^2 cells per pair, " << o.pairSamples << " draws per cell";
+    if (o.tripleBins)
+        out << "; " << o.tripleBins << "^3 per triple, " << o.tripleSamples << " draws";
+    out << "):";
+    std::size_t shown = 0;
+    for (const Projection &p : r.pieces.projections())
+        if (p.pieces > 1)
+            out << (shown++ ? ", " : " ") << projectionLabel(jointNames, p) << " (" << p.pieces << " pieces)";
+    if (!shown)
+        out << " none";
+    out << "\n";
 }
 
 int runArmVerify(const VerifyCommand &c, const Job &job, std::ostream &out, std::ostream &err)
@@ -133,6 +248,14 @@ int runArmVerify(const VerifyCommand &c, const Job &job, std::ostream &out, std:
     o.minBlocked = c.blocked.value_or(job.verify.blocked);
     o.referenceRuns = c.referenceRuns.value_or(job.verify.referenceRuns);
     o.coverageSamples = c.coverageSamples.value_or(job.verify.coverageSamples);
+    if (c.separationBins && *c.separationBins < 2)
+        return badInput(err, Status::error("", "--separation-bins", "must be at least 2"));
+    o.separation.samplesPerBin = c.separationSamples.value_or(job.verify.separationSamples);
+    o.separation.bins = c.separationBins.value_or(job.verify.separationBins);
+    o.separation.pairSamples = c.separationPairSamples.value_or(job.verify.separationPairSamples);
+    o.separation.pairBins = job.verify.separationPairBins;
+    o.separation.tripleBins = job.verify.separationTripleBins;
+    o.separation.tripleSamples = job.verify.separationTripleSamples;
     o.querySeconds = c.timeLimit;
     o.referenceSeconds = c.timeLimit;
     o.planner.searchWeight = c.searchWeight.value_or(1.0);
@@ -166,14 +289,17 @@ int runArmVerify(const VerifyCommand &c, const Job &job, std::ostream &out, std:
     silenceOmpl();
     setOmplSeed(o.seed);
     const ArmVerifyReport r = verifyArmRoadmap(rf->roadmap, *arm->space, *recheck, rf->meta.delta, rf->meta.stretch, o);
+    if (!c.records.empty())
+        if (const Status st = writeVerifyRecords(r, arm->jointNames, c.records); !st)
+            return badInput(err, st);
     if (c.json)
     {
-        const nlohmann::json j = verifyReportJson(r, c, trusted, o.referenceRuns);
+        const nlohmann::json j = verifyReportJson(r, c, trusted, o.referenceRuns, arm->jointNames);
         out << j.dump(2) << "\n";
     }
     else
     {
-        printVerifyText(r, c.file, out);
+        printVerifyText(r, c.file, arm->jointNames, out);
         out << (trusted ? "  the roadmap's model hash matches the job's URDF, SRDF and scene: its edges are not "
                           "re-checked\n"
                         : "  the roadmap was built for other model or scene files: its edges are checked lazily\n");

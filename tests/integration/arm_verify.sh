@@ -38,6 +38,12 @@ for g in (r, b):
 assert b["rrt_solved"] >= 1 and b["rrt_p50_ms"] > 0, b
 assert b["with_reference"] == b["rrt_solved"], b
 assert r["with_reference"] >= r["queries"] - b["queries"], r  # unblocked ones: the straight motion
+sep = v["separation"]
+assert (sep["bins"], sep["samples_per_bin"], sep["pair_bins"], sep["pair_samples"]) == (256, 1000, 32, 200), sep
+assert sep["checks"] > 0 and sep["seconds"] >= 0, sep
+for g in (r, b):
+    assert g["separated_solved"] <= g["separated"] <= g["queries"], g
+    assert 0 <= g["unseparated_success_rate"] <= 1, g
 PY
 # The same query set for the same seed; another seed, other queries.
 "$BOLT" verify "$TMP/a.h5" "$JOB" --queries 60 --blocked 12 --reference-runs 2 --coverage-samples 200 --json \
@@ -94,6 +100,47 @@ v = json.load(open(sys.argv[1]))
 assert v["random"]["recheck_failed"] == 0 and v["blocked"]["recheck_failed"] == 0, v
 assert v["roadmap_trusted"] is False, v          # another scene: edges checked lazily
 PY
+# Separated pairs: a floor under the arm leaves no valid state with the upper arm pointing down,
+# and the shoulder lift's limits (+-pi) keep it from turning the other way: its range splits in
+# two, and a pair with one state on each side is one no planner solves (RRTConnect does not).
+cat >"$TMP/floor.xml" <<'XML'
+<scene><box name="floor" size="4 4 0.1"><origin xyz="0 0 -0.06"/></box></scene>
+XML
+"$BOLT" verify "$TMP/a.h5" "$JOB" --queries 40 --blocked 5 --coverage-samples 20 --scene "$TMP/floor.xml" \
+    --reference-runs 1 --time-limit 0.5 --json --records "$TMP/rec.csv" >"$TMP/vf.json" 2>"$TMP/err" && ok ||
+    bad "verify on a floor: $(cat "$TMP/err")"
+python3 - "$TMP/vf.json" "$TMP/rec.csv" <<'PY' && ok || bad "separated pairs on a floor"
+import csv, json, sys
+v = json.load(open(sys.argv[1]))
+rows = list(csv.DictReader(open(sys.argv[2])))
+sep = v["separation"]
+assert [b["joint"] for b in sep["bands"]] == ["shoulder_lift_joint"], sep
+lo, hi = sep["bands"][0]["lo"], sep["bands"][0]["hi"]
+assert 0 < lo < 0.5 and 2.6 < hi < 3.1416, sep      # pointing down (+pi/2) inside, horizontal outside
+split = {" x ".join(p["joints"]) for p in sep["split_projections"]}
+assert "shoulder_lift_joint" in split, split
+b = v["blocked"]
+assert b["separated"] >= 1 and b["separated_solved"] == 0, b
+assert v["random"]["separated_solved"] == 0, v["random"]
+# One row per query: the random set, then the blocked pairs drawn past it.
+assert len(rows) == v["random"]["queries"] + b["queries"] - sum(int(r["blocked"]) for r in rows[:40]), len(rows)
+for r in rows:
+    s, g = float(r["start_shoulder_lift_joint"]), float(r["goal_shoulder_lift_joint"])
+    apart = (s < lo and g > hi) or (s > hi and g < lo)
+    assert (r["separated_by"] == "shoulder_lift_joint") == apart, r
+    if apart:
+        assert r["solved"] == "0" and r["rrt_runs_solved"] == "0" and r["blocked"] == "1", r
+assert sum(r["separated_by"] != "" and r["blocked"] == "1" for r in rows) == b["separated"]
+PY
+# --separation-samples 0: no estimate, nothing separated.
+"$BOLT" verify "$TMP/a.h5" "$JOB" --queries 20 --blocked 2 --coverage-samples 20 --scene "$TMP/floor.xml" \
+    --reference-runs 1 --time-limit 0.2 --separation-samples 0 --json >"$TMP/vf0.json" 2>"$TMP/err" &&
+    python3 -c "
+import json, sys
+v = json.load(open(sys.argv[1]))
+assert v['separation']['bands'] == [] and v['separation']['checks'] == 0, v['separation']
+assert v['random']['separated'] == 0 and v['blocked']['separated'] == 0
+" "$TMP/vf0.json" && ok || bad "--separation-samples 0: $(cat "$TMP/err")"
 
 # Bad input.
 expect_refused "missing roadmap" "nothere.h5" "$BOLT" verify "$TMP/nothere.h5" "$JOB" --queries 5
@@ -104,6 +151,10 @@ expect_refused "zero reference runs" "--reference-runs" "$BOLT" verify "$TMP/a.h
 expect_refused "bad time limit" "--time-limit" "$BOLT" verify "$TMP/a.h5" "$JOB" --time-limit 0
 expect_refused "search weight below 1" "--search-weight" "$BOLT" verify "$TMP/a.h5" "$JOB" --search-weight 0.5
 expect_refused "quick weight below 1" "--quick-weight" "$BOLT" verify "$TMP/a.h5" "$JOB" --quick-weight 0.5
+expect_refused "one separation bin" "--separation-bins" "$BOLT" verify "$TMP/a.h5" "$JOB" --separation-bins 1
+expect_refused "records in no folder" "none/r.csv" "$BOLT" verify "$TMP/a.h5" "$JOB" --queries 3 --blocked 0 \
+    --coverage-samples 1 --records "$TMP/none/r.csv"
+[[ ! -e $TMP/none ]] && ok || bad "verify made a records folder on bad input"
 # A stretch that is no promise (NaN; sealed again, so that the reader's own check sees it): refused
 # by the reader, naming the attribute (the planner's quick search would take it).
 /usr/bin/python3 - "$TMP/a.h5" "$TMP/nanstretch.h5" <<'PY'
@@ -122,6 +173,8 @@ sed -i "s#\.\./\.\./robots#$SRC/robots#g" "$TMP/j.yaml"
 expect_refused "job reference_runs 0" "verify.reference_runs" "$BOLT" verify "$TMP/a.h5" "$TMP/j.yaml"
 sed "s#\.\./\.\./robots#$SRC/robots#g" "$JOB" >"$TMP/k.yaml"; printf 'verify:\n  blocks: 3\n' >>"$TMP/k.yaml"
 expect_refused "unknown verify key" "verify.blocks" "$BOLT" verify "$TMP/a.h5" "$TMP/k.yaml"
+sed "s#\.\./\.\./robots#$SRC/robots#g" "$JOB" >"$TMP/sb.yaml"; printf 'verify:\n  separation_pair_bins: 1\n' >>"$TMP/sb.yaml"
+expect_refused "job separation_pair_bins 1" "verify.separation_pair_bins" "$BOLT" verify "$TMP/a.h5" "$TMP/sb.yaml"
 # A model file the job names that is not there: the job's field, and the path.
 sed "s#\.\./\.\./robots#$SRC/robots#g" "$JOB" >"$TMP/m.yaml"
 sed -e 's#urdf: .*#urdf: /nonexistent/arm.urdf#' "$TMP/m.yaml" >"$TMP/nourdf.yaml"
@@ -139,6 +192,8 @@ expect_refused "other robot" "/roadmap@dimension" "$BOLT" verify "$TMP/a.h5" "$S
 "$BOLT" build "$SRC/jobs/paper/level1-2d.yaml" --out "$TMP/m.h5" --progress none >/dev/null 2>&1
 expect_refused "map roadmap, robot job" "/roadmap@dimension" "$BOLT" verify "$TMP/m.h5" "$JOB"
 expect_refused "robot flag on a map job" "--blocked" "$BOLT" verify "$TMP/m.h5" "$SRC/jobs/paper/level1-2d.yaml" --blocked 3
+expect_refused "records on a map job" "--records" "$BOLT" verify "$TMP/m.h5" "$SRC/jobs/paper/level1-2d.yaml" \
+    --records "$TMP/r.csv"
 
 # bolt render on an arm roadmap: three views of the tool positions over the links at a pose.
 "$BOLT" render "$TMP/a.h5" --job "$JOB" --out "$TMP/arm.png" >/dev/null 2>"$TMP/err" &&

@@ -1,7 +1,11 @@
 #pragma once
 // Small fixtures shared by the unit and robot tests: maps written from ASCII art, temp folders.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -10,9 +14,42 @@
 #include <stdlib.h>
 
 #include "bolt/space/map_space.hpp"
+#include "bolt/util/l1.hpp"
 
 namespace bolt::test
 {
+/// A box space with a validity function; motions checked every `step` (L-infinity, the shorter
+/// way round on circle columns: `wraps` as for CSpace).
+class FnSpace : public CSpace
+{
+public:
+    FnSpace(std::vector<double> lo, std::vector<double> hi, std::function<bool(const double *)> valid,
+            double step = 0.02, std::vector<std::uint8_t> wraps = {})
+        : CSpace(std::move(lo), std::move(hi), std::move(wraps)), valid_(std::move(valid)), step_(step)
+    {
+    }
+    bool isValid(const double *q) const override { return inBounds(q) && valid_(q); }
+    bool checkMotion(const double *a, const double *b) const override
+    {
+        double m = 0;
+        for (std::size_t i = 0; i < dimension(); ++i)
+            m = std::max(m, std::abs(l1Step(a[i], b[i], metric().wraps(i))));
+        const int n = std::max(1, static_cast<int>(std::ceil(m / step_)));
+        std::vector<double> q(dimension());
+        for (int k = 0; k <= n; ++k)
+        {
+            interpolate(a, b, static_cast<double>(k) / n, q.data());
+            if (!isValid(q.data()))
+                return false;
+        }
+        return true;
+    }
+
+private:
+    std::function<bool(const double *)> valid_;
+    double step_;
+};
+
 /// A new, empty temp folder, removed at the end of the test. mkdtemp makes the name unique:
 /// a name built from the pid and a counter was once reused by a later test process that got the
 /// same pid, which then found the files a killed test had left in "its" folder.

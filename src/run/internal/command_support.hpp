@@ -58,10 +58,14 @@ Status compositeModelMatches(const CompositeRoadmapFile &cf, const std::string &
 Result<std::vector<LoadedArm>> compositePartArms(const Job &job, const CompositeRoadmapFile &cf);
 
 /// The arm verification's figures as bolt verify --json prints them (`trusted` is
-/// roadmap_trusted), and as its table.
+/// roadmap_trusted; `jointNames` name the joints of the separating bands), and as its table.
 nlohmann::json verifyReportJson(const ArmVerifyReport &r, const VerifyCommand &c, bool trusted,
-                                std::size_t referenceRuns);
-void printVerifyText(const ArmVerifyReport &r, const std::string &file, std::ostream &out);
+                                std::size_t referenceRuns, const std::vector<std::string> &jointNames);
+void printVerifyText(const ArmVerifyReport &r, const std::string &file, const std::vector<std::string> &jointNames,
+                     std::ostream &out);
+/// bolt verify --records: one CSV row per query (written atomically; an error names the file).
+Status writeVerifyRecords(const ArmVerifyReport &r, const std::vector<std::string> &jointNames,
+                          const std::string &path);
 /// The verification's re-check: the arm's world at a fifth of its motion resolution.
 std::unique_ptr<ArmSpace> fineRecheck(const LoadedArm &arm);
 }  // namespace bolt::detail

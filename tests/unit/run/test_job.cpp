@@ -200,6 +200,25 @@ TEST(Job, LatticeThinAndArmVerifyKeys)
     EXPECT_EQ(j->verify.blocked, 7u);
     EXPECT_EQ(j->verify.referenceRuns, 2u);
     EXPECT_EQ(j->verify.coverageSamples, 9u);
+    EXPECT_EQ(j->verify.separationSamples, 1000u);
+    EXPECT_EQ(j->verify.separationBins, 256u);
+    EXPECT_EQ(j->verify.separationPairSamples, 200u);
+    EXPECT_EQ(j->verify.separationPairBins, 32u);
+    EXPECT_EQ(j->verify.separationTripleBins, 0u);
+    j = parseJob(base + "verify:\n  separation_samples: 5\n  separation_bins: 64\n  separation_pair_samples: 0\n"
+                        "  separation_pair_bins: 8\n  separation_triple_bins: 4\n  separation_triple_samples: 3\n",
+                 "/jobs/x.yaml");
+    ASSERT_TRUE(j.isOk()) << j.status().toString();
+    EXPECT_EQ(j->verify.separationSamples, 5u);
+    EXPECT_EQ(j->verify.separationBins, 64u);
+    EXPECT_EQ(j->verify.separationPairSamples, 0u);
+    EXPECT_EQ(j->verify.separationPairBins, 8u);
+    EXPECT_EQ(j->verify.separationTripleBins, 4u);
+    EXPECT_EQ(j->verify.separationTripleSamples, 3u);
+    EXPECT_EQ(field(base + "verify:\n  separation_bins: 1\n"), "verify.separation_bins");
+    EXPECT_EQ(field(base + "verify:\n  separation_pair_bins: 0\n"), "verify.separation_pair_bins");
+    EXPECT_EQ(field(base + "verify:\n  separation_triple_bins: 1\n"), "verify.separation_triple_bins");
+    EXPECT_EQ(field(base + "verify:\n  separation_samples: -3\n"), "verify.separation_samples");
     j = parseJob(base + "lattice:\n  thin: auto\n", "/jobs/x.yaml");
     ASSERT_TRUE(j.isOk());
     EXPECT_LT(j->params.latticeThin, 0.0);

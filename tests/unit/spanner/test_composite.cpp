@@ -6,44 +6,15 @@
 #include <cmath>
 #include <functional>
 
+#include "../test_support.hpp"
 #include "bolt/spanner/composite.hpp"
 #include "bolt/spanner/query.hpp"
 
 using namespace bolt;
+using bolt::test::FnSpace;
 
 namespace
 {
-/// A box space with a validity function; motions checked every `step` (L-infinity).
-class FnSpace : public CSpace
-{
-public:
-    FnSpace(std::vector<double> lo, std::vector<double> hi, std::function<bool(const double *)> valid,
-            double step = 0.02)
-        : CSpace(std::move(lo), std::move(hi)), valid_(std::move(valid)), step_(step)
-    {
-    }
-    bool isValid(const double *q) const override { return inBounds(q) && valid_(q); }
-    bool checkMotion(const double *a, const double *b) const override
-    {
-        double m = 0;
-        for (std::size_t i = 0; i < dimension(); ++i)
-            m = std::max(m, std::abs(b[i] - a[i]));
-        const int n = std::max(1, static_cast<int>(std::ceil(m / step_)));
-        std::vector<double> q(dimension());
-        for (int k = 0; k <= n; ++k)
-        {
-            interpolate(a, b, static_cast<double>(k) / n, q.data());
-            if (!isValid(q.data()))
-                return false;
-        }
-        return true;
-    }
-
-private:
-    std::function<bool(const double *)> valid_;
-    double step_;
-};
-
 /// An 11 x 11 grid roadmap over [0, 10]^2, 4-connected; `gapAtX`: no edges across x = gapAtX + 0.5.
 Roadmap grid(int gapAtX = -1)
 {

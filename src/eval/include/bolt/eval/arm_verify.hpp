@@ -21,12 +21,17 @@
 //   when the planner's A* is weighted by w (BoltPlannerOptions::searchWeight).
 // - Coverage estimate: the fraction of `coverageSamples` random valid states (their own streams)
 //   that see (a valid straight motion) a roadmap vertex within Delta.
+// - Separated pairs (eval/separation.hpp): pairs whose start and goal lie in different pieces of
+//   the free space's projection onto one joint or a pair of joints, which no planner can solve;
+//   estimated from the checker alone, and counted with the separated pairs some planner solved
+//   anyway (each disproves an empty cell).
 #include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
 
+#include "bolt/eval/separation.hpp"
 #include "bolt/graph/roadmap.hpp"
 #include "bolt/omplbridge/roadmap_planner.hpp"
 #include "bolt/space/cspace.hpp"
@@ -44,6 +49,7 @@ struct ArmVerifyOptions
     double referenceSeconds = 2.0;       ///< time limit of one reference run. Default 2 s.
     double querySeconds = 2.0;           ///< Bolt planner time limit per query. Default 2 s.
     std::size_t coverageSamples = 1000;  ///< states of the coverage estimate. Default 1000.
+    SeparationOptions separation;        ///< the separated pairs' estimate (samplesPerBin 0: none)
     BoltPlannerOptions planner;          ///< the Bolt planner's options (connection radius = Delta)
     /// clear() the planner before each query, so that every query sees the stored roadmap alone
     /// (no repair samples or lazy checks of earlier queries). Default true.
@@ -53,7 +59,8 @@ struct ArmVerifyOptions
 /// One query of the verification.
 struct ArmQueryRecord
 {
-    std::uint64_t stream = 0;    ///< the pair's stream index i
+    std::uint64_t stream = 0;  ///< the pair's stream index i
+    std::vector<double> start, goal;
     bool inRandomSet = false;    ///< one of the first `queries` pairs
     bool blocked = false;        ///< straight start-goal motion invalid
     bool solved = false;         ///< Bolt returned a path that passed the re-check
@@ -62,8 +69,10 @@ struct ArmQueryRecord
     double reference = 0;                      ///< reference length (L1), when found
     double rawLength = 0, smoothedLength = 0;  ///< Bolt's, when solved
     double boltSeconds = 0;
-    BoltQueryStats boltStats;        ///< the Bolt planner's phases and counts
-    std::vector<double> rrtSeconds;  ///< each reference run that solved (blocked pairs only)
+    BoltQueryStats boltStats;                               ///< the Bolt planner's phases and counts
+    std::vector<double> rrtSeconds;                         ///< each reference run that solved (blocked pairs only)
+    std::size_t separatingProjection = JointPieces::kNone;  ///< the projection whose pieces separate the pair
+    bool separated() const { return separatingProjection != JointPieces::kNone; }
 };
 
 /// Figures over one set of queries (the random set, or the blocked set).
@@ -80,8 +89,16 @@ struct ArmVerifyGroup
     /// Mean seconds of the Bolt planner's phases over all queries of the set (BoltQueryStats).
     double meanConnect = 0, meanSearch = 0, meanValidate = 0, meanRepair = 0, meanSimplify = 0;
     double meanInvalidatedEdges = 0, meanRepairDraws = 0;
-    std::size_t quickRejected = 0;  ///< solves whose quick search broke the promise (searched again)
+    std::size_t quickRejected = 0;      ///< solves whose quick search broke the promise (searched again)
+    std::size_t separated = 0;          ///< queries whose pair is separated (no planner can solve them)
+    std::size_t separatedSolved = 0;    ///< of those, solved by Bolt or a reference run (disproofs)
+    std::size_t solvedUnseparated = 0;  ///< solved queries among the unseparated ones
     double successRate() const { return queries ? static_cast<double>(solved) / queries : 0.0; }
+    /// Success among the queries not separated (all those some planner could solve).
+    double unseparatedSuccessRate() const
+    {
+        return queries > separated ? static_cast<double>(solvedUnseparated) / (queries - separated) : 0.0;
+    }
     /// Success among the queries the reference solved (those known to be solvable).
     double solvableSuccessRate() const
     {
@@ -95,6 +112,8 @@ struct ArmVerifyReport
     std::size_t pairsDrawn = 0;    ///< streams used in all
     std::size_t invalidDraws = 0;  ///< streams with no valid state (drawValidState's draws; skipped)
     double coverage = 0;           ///< fraction of coverage samples seeing a vertex within Delta
+    JointPieces pieces;            ///< the joints' pieces behind the separated pairs
+    double separationSeconds = 0;  ///< the estimate's wall time
     std::size_t coverageSamples = 0;
     std::size_t vertices = 0, edges = 0, components = 0, largestComponent = 0;
     double delta = 0, stretch = 0, additive = 0;

@@ -51,14 +51,18 @@ struct VerifyCommand
     std::optional<std::uint64_t> seed;
     bool json = false;
     // Robot jobs only (bolt/eval/arm_verify.hpp):
-    std::optional<std::size_t> blocked;          ///< blocked pairs wanted at least (verify.blocked)
-    std::optional<std::size_t> referenceRuns;    ///< RRTConnect runs per blocked pair (verify.reference_runs)
-    std::optional<std::size_t> coverageSamples;  ///< states of the coverage estimate (verify.coverage_samples)
-    double timeLimit = 2.0;                      ///< seconds per Bolt query and per reference run
-    std::string scene;                           ///< scene replacing space.robot.scene, empty = the job's
-    std::optional<double> searchWeight;          ///< the planner's A* weight (BoltPlannerOptions::searchWeight)
-    std::optional<double> quickWeight;           ///< BoltPlannerOptions::quickWeight (1: off)
-    std::optional<std::size_t> shortcutRounds;   ///< BoltPlannerOptions::shortcutRounds
+    std::optional<std::size_t> blocked;                ///< blocked pairs wanted at least (verify.blocked)
+    std::optional<std::size_t> referenceRuns;          ///< RRTConnect runs per blocked pair (verify.reference_runs)
+    std::optional<std::size_t> coverageSamples;        ///< states of the coverage estimate (verify.coverage_samples)
+    double timeLimit = 2.0;                            ///< seconds per Bolt query and per reference run
+    std::string scene;                                 ///< scene replacing space.robot.scene, empty = the job's
+    std::optional<double> searchWeight;                ///< the planner's A* weight (BoltPlannerOptions::searchWeight)
+    std::optional<double> quickWeight;                 ///< BoltPlannerOptions::quickWeight (1: off)
+    std::optional<std::size_t> shortcutRounds;         ///< BoltPlannerOptions::shortcutRounds
+    std::optional<std::size_t> separationSamples;      ///< draws per bin, separated pairs (verify.separation_samples)
+    std::optional<std::size_t> separationBins;         ///< bins per joint, separated pairs (verify.separation_bins)
+    std::optional<std::size_t> separationPairSamples;  ///< draws per pair cell (verify.separation_pair_samples)
+    std::string records;  ///< robot jobs: a CSV of every query (states, outcome, separation), empty = none
 };
 /// Map jobs: queries against the grid reference (eval/verify.hpp). Robot jobs: the arm
 /// verification of eval/arm_verify.hpp (random and blocked queries, RRTConnect reference and
