@@ -511,6 +511,31 @@ def report(d):
                      f"+{x['samples']:,} samples each, one thread each, at once, --checkpoint-interval {x['interval']:g})\n\n"
                      + table("run | binary | samples | full writes | log records | MiB per record | largest log / "
                              "checkpoint MiB (all) | after the first fold | log / checkpoint after it | content hash", rows))
+    # Separated pairs: the query pairs no planner can solve (bolt verify's separation estimate).
+    rows = []
+    for name, v in named_results(d, "separation-"):
+        sep = v["separation"]
+        bands = ", ".join(f'{b["joint"]} [{b["lo"]:.3f}, {b["hi"]:.3f}]' for b in sep["bands"]) or "none"
+        split = ", ".join(" x ".join(p["joints"]) for p in sep["split_projections"]) or "none"
+        grids = f'{sep["bins"]} x {sep["samples_per_bin"]}; {sep["pair_bins"]}^2 x {sep["pair_samples"]}'
+        if sep.get("triple_bins"):
+            grids += f'; {sep["triple_bins"]}^3 x {sep["triple_samples"]}'
+        cells = [name, f'{v["vertices"]:,}', grids]
+        for g in (v["random"], v["blocked"]):
+            unsolved = g["queries"] - g["solved"]
+            cells += [f'{g["solved"]} / {g["queries"]}', str(g["with_reference"]), str(g["separated"]),
+                      str(g["separated_solved"]), str(unsolved - g["separated"]),
+                      pct(g["unseparated_success_rate"]), pct(1 - g["separated"] / g["queries"])]
+        cells += [bands, split, f'{sep["checks"]:,}', f'{sep["seconds"]:.1f}']
+        rows.append(cells)
+    if rows:
+        parts.append("#### Separated pairs: the query pairs no planner can solve (bolt verify; grids: one joint's bins x "
+                     "draws per bin; pairs of joints, cells x draws per cell; triples)\n\n"
+                     + table("roadmap | vertices | grids | solved (random) | reference solved | separated | of them solved by a "
+                             "planner | unsolved, not separated | success among the unseparated | at most any planner "
+                             "(random) | solved (blocked) | reference solved | separated | of them solved by a planner | "
+                             "unsolved, not separated | success among the unseparated | at most any planner (blocked) | "
+                             "bands of one joint with no valid state | projections split | checks | seconds", rows))
     return "\n\n".join(parts)
 
 
