@@ -28,7 +28,8 @@ bool pathValid(const CSpace &recheck, const std::vector<std::vector<double>> &pa
     return true;
 }
 
-void summarize(ArmVerifyGroup &gr, const std::vector<const ArmQueryRecord *> &recs, double stretch, double additive)
+void summarize(ArmVerifyGroup &gr, const std::vector<const ArmQueryRecord *> &recs, double stretch, double additive,
+               std::size_t largestComponent)
 {
     std::vector<double> bolt, rrt;
     double raw = 0, smoothed = 0;
@@ -57,7 +58,11 @@ void summarize(ArmVerifyGroup &gr, const std::vector<const ArmQueryRecord *> &re
             gr.separatedSolved += r->solved || !r->rrtSeconds.empty();
         }
         if (!r->solved)
+        {
+            gr.unsolvedOffLargest += largestComponent > 0 && !r->separated() &&
+                                     std::min(r->startComponent, r->goalComponent) < largestComponent;
             continue;
+        }
         ++gr.solved;
         gr.solvedUnseparated += !r->separated();
         gr.solvedWithReference += r->referenceFound;
@@ -142,8 +147,15 @@ ArmVerifyReport verifyQueries(const QueryEngine &engine, const CSpace &space, co
     rep.pieces = JointPieces::estimate(space, o.separation);
     rep.separationSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - sep0).count();
     for (std::size_t k = 0; k < pairs.size(); ++k)
-        rep.records[k].separatingProjection =
-            rep.pieces.separatingProjection(pairs[k].first.data(), pairs[k].second.data());
+    {
+        ArmQueryRecord &r = rep.records[k];
+        r.separatingProjection = rep.pieces.separatingProjection(pairs[k].first.data(), pairs[k].second.data());
+        if (engine.seenComponent)
+        {
+            r.startComponent = engine.seenComponent(pairs[k].first.data());
+            r.goalComponent = engine.seenComponent(pairs[k].second.data());
+        }
+    }
 
     // The roadmap's planner, one for the whole set.
     for (std::size_t k = 0; k < pairs.size(); ++k)
@@ -204,8 +216,9 @@ ArmVerifyReport verifyQueries(const QueryEngine &engine, const CSpace &space, co
     }
     // A weighted search returns a roadmap path within w times the roadmap's shortest.
     const double w = rep.searchWeight;
-    summarize(rep.random, inRandom, w * stretch, w * rep.additive);
-    summarize(rep.blocked, inBlocked, w * stretch, w * rep.additive);
+    const std::size_t largest = engine.seenComponent ? engine.largestComponent : 0;
+    summarize(rep.random, inRandom, w * stretch, w * rep.additive, largest);
+    summarize(rep.blocked, inBlocked, w * stretch, w * rep.additive, largest);
 
     // Coverage: random valid states that see the roadmap (a vertex within Delta).
     std::size_t seen = 0;
@@ -241,6 +254,43 @@ ArmVerifyReport verifyArmRoadmap(const Roadmap &g, const CSpace &space, const CS
             if (space.checkMotion(q, g.state(nb.id)))
                 return true;
         return false;
+    };
+    // Each vertex's component size, for the ends' seenComponent.
+    std::vector<std::size_t> componentSize(g.numVertices(), 0);
+    {
+        std::vector<VertexId> members, stack;
+        std::vector<char> seen(g.numVertices(), 0);
+        for (VertexId s = 0; s < g.numVertices(); ++s)
+        {
+            if (seen[s])
+                continue;
+            members.clear();
+            stack = {s};
+            seen[s] = 1;
+            while (!stack.empty())
+            {
+                const VertexId v = stack.back();
+                stack.pop_back();
+                members.push_back(v);
+                for (const VertexId w : g.neighbors(v))
+                    if (!seen[w])
+                    {
+                        seen[w] = 1;
+                        stack.push_back(w);
+                    }
+            }
+            for (const VertexId v : members)
+                componentSize[v] = members.size();
+            engine.largestComponent = std::max(engine.largestComponent, members.size());
+        }
+    }
+    engine.seenComponent = [&](const double *q)
+    {
+        std::size_t best = 0;
+        for (const Neighbor &nb : nn.withinRadius(g, q, delta))
+            if (componentSize[nb.id] > best && space.checkMotion(q, g.state(nb.id)))
+                best = componentSize[nb.id];
+        return best;
     };
     ArmVerifyReport rep = verifyQueries(engine, space, recheck, delta, stretch, o);
     rep.quickWeight = po.stretch > 0 && po.quickWeight > po.searchWeight ? po.quickWeight : 1.0;

@@ -48,6 +48,7 @@ nlohmann::json verifyGroupJson(const ArmVerifyGroup &g)
             {"quick_rejected", g.quickRejected},
             {"separated", g.separated},
             {"separated_solved", g.separatedSolved},
+            {"unsolved_off_largest_component", g.unsolvedOffLargest},
             {"unseparated_success_rate", g.unseparatedSuccessRate()}};
 }
 
@@ -137,7 +138,7 @@ Status writeVerifyRecords(const ArmVerifyReport &r, const std::vector<std::strin
         return st;
     std::ostream &out = f.stream();
     out << "stream,in_random_set,blocked,solved,recheck_failed,reference_found,reference,raw_length,smoothed_length,"
-           "bolt_ms,rrt_runs_solved,separated_by";
+           "bolt_ms,rrt_runs_solved,separated_by,start_component,goal_component";
     for (const char *end : {"start_", "goal_"})
         for (std::size_t j = 0; j < jointNames.size(); ++j)
             out << "," << end << jointNames[j];
@@ -150,6 +151,7 @@ Status writeVerifyRecords(const ArmVerifyReport &r, const std::vector<std::strin
             << q.boltSeconds * 1e3 << "," << q.rrtSeconds.size() << ",";
         if (q.separated())
             out << projectionLabel(jointNames, projections[q.separatingProjection]);
+        out << "," << q.startComponent << "," << q.goalComponent;
         for (const std::vector<double> *v : {&q.start, &q.goal})
             for (const double x : *v)
                 out << "," << x;

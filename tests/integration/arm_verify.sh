@@ -131,6 +131,14 @@ for r in rows:
     if apart:
         assert r["solved"] == "0" and r["rrt_runs_solved"] == "0" and r["blocked"] == "1", r
 assert sum(r["separated_by"] != "" and r["blocked"] == "1" for r in rows) == b["separated"]
+# The largest roadmap component each end sees, and the unsolved pairs with an end off the largest.
+L = v["largest_component"]
+for r in rows:
+    assert 0 <= int(r["start_component"]) <= L and 0 <= int(r["goal_component"]) <= L, r
+for g, inset in ((v["random"], lambda r: r["in_random_set"] == "1"), (b, lambda r: r["blocked"] == "1")):
+    off = sum(inset(r) and r["solved"] == "0" and not r["separated_by"] and
+              min(int(r["start_component"]), int(r["goal_component"])) < L for r in rows)
+    assert g["unsolved_off_largest_component"] == off, (g, off)
 PY
 # --separation-samples 0: no estimate, nothing separated.
 "$BOLT" verify "$TMP/a.h5" "$JOB" --queries 20 --blocked 2 --coverage-samples 20 --scene "$TMP/floor.xml" \

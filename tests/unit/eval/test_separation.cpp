@@ -209,35 +209,50 @@ TEST(Separation, VerificationCountsSeparatedPairsAndThePlannersThatDisproveThem)
         PlanResult r;
         if (!useSlit && (a[0] < 4) != (b[0] < 4))
             return r;
+        if (a[1] < 1 || b[1] < 1)  // the planner's roadmap does not reach y < 1
+            return r;
         r.solved = true;
         r.path = {a, {a[0], 9.995}, {b[0], 9.995}, b};
         r.rawPath = r.path;
         return r;
     };
+    engine.seenComponent = [](const double *q) -> std::size_t { return q[1] < 1 ? 3 : 10; };
+    engine.largestComponent = 10;
     const ArmVerifyReport blind = verifyQueries(engine, s, s, 1.0, 3.0, o);
     // The sides' count, from the states alone.
-    std::size_t across = 0, acrossBlocked = 0;
+    std::size_t across = 0, acrossBlocked = 0, pocket = 0;
     for (const ArmQueryRecord &q : blind.records)
     {
         const bool sides = (q.start[0] < 4) != (q.goal[0] < 4);
         EXPECT_EQ(q.separated(), sides);
+        EXPECT_EQ(q.startComponent, q.start[1] < 1 ? 3u : 10u);
+        EXPECT_EQ(q.goalComponent, q.goal[1] < 1 ? 3u : 10u);
         across += sides && q.inRandomSet;
         acrossBlocked += sides && q.blocked;
+        pocket += !sides && q.inRandomSet && (q.start[1] < 1 || q.goal[1] < 1);
     }
     ASSERT_GT(across, 0u);
+    ASSERT_GT(pocket, 0u);
+    EXPECT_EQ(blind.random.unsolvedOffLargest, pocket);  // separated pairs are not counted again
     EXPECT_EQ(blind.random.separated, across);
     EXPECT_EQ(blind.blocked.separated, acrossBlocked);
     EXPECT_EQ(blind.random.separatedSolved, 0u);
     EXPECT_EQ(blind.random.solvedUnseparated, blind.random.solved);
-    EXPECT_DOUBLE_EQ(blind.random.unseparatedSuccessRate(), 1.0);
+    EXPECT_DOUBLE_EQ(blind.random.unseparatedSuccessRate(),
+                     1.0 - static_cast<double>(pocket) / static_cast<double>(blind.random.queries - across));
     EXPECT_LT(blind.random.successRate(), 1.0);
 
     useSlit = true;
     const ArmVerifyReport seeing = verifyQueries(engine, s, s, 1.0, 3.0, o);
     EXPECT_EQ(seeing.random.separated, across);
-    EXPECT_EQ(seeing.random.separatedSolved, across);  // each disproves the band
-    EXPECT_EQ(seeing.random.solved, seeing.random.queries);
-    EXPECT_EQ(seeing.random.solvedUnseparated, seeing.random.queries - across);
+    std::size_t acrossInPocket = 0;
+    for (const ArmQueryRecord &q : seeing.records)
+        acrossInPocket += q.inRandomSet && q.separated() && (q.start[1] < 1 || q.goal[1] < 1);
+    EXPECT_EQ(seeing.random.separatedSolved, across - acrossInPocket);  // each disproves the band
+    EXPECT_EQ(seeing.random.solved, seeing.random.queries - pocket - acrossInPocket);
+    EXPECT_EQ(seeing.random.solvedUnseparated, seeing.random.queries - across - pocket);
+    engine.seenComponent = nullptr;  // an engine without it counts no pocket
+    EXPECT_EQ(verifyQueries(engine, s, s, 1.0, 3.0, o).random.unsolvedOffLargest, 0u);
 
     o.separation.samplesPerBin = 0;
     const ArmVerifyReport off = verifyQueries(engine, s, s, 1.0, 3.0, o);

@@ -205,8 +205,9 @@ TEST(Job, LatticeThinAndArmVerifyKeys)
     EXPECT_EQ(j->verify.separationPairSamples, 200u);
     EXPECT_EQ(j->verify.separationPairBins, 32u);
     EXPECT_EQ(j->verify.separationTripleBins, 0u);
-    j = parseJob(base + "verify:\n  separation_samples: 5\n  separation_bins: 64\n  separation_pair_samples: 0\n"
-                        "  separation_pair_bins: 8\n  separation_triple_bins: 4\n  separation_triple_samples: 3\n",
+    j = parseJob(base +
+                     "verify:\n  separation_samples: 5\n  separation_bins: 64\n  separation_pair_samples: 0\n"
+                     "  separation_pair_bins: 8\n  separation_triple_bins: 4\n  separation_triple_samples: 3\n",
                  "/jobs/x.yaml");
     ASSERT_TRUE(j.isOk()) << j.status().toString();
     EXPECT_EQ(j->verify.separationSamples, 5u);

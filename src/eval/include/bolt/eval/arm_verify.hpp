@@ -72,6 +72,9 @@ struct ArmQueryRecord
     BoltQueryStats boltStats;                               ///< the Bolt planner's phases and counts
     std::vector<double> rrtSeconds;                         ///< each reference run that solved (blocked pairs only)
     std::size_t separatingProjection = JointPieces::kNone;  ///< the projection whose pieces separate the pair
+    /// The largest roadmap component each end sees (a vertex within Delta, valid motion): its
+    /// vertex count, 0 when it sees none (QueryEngine::seenComponent; 0 when the engine has none).
+    std::size_t startComponent = 0, goalComponent = 0;
     bool separated() const { return separatingProjection != JointPieces::kNone; }
 };
 
@@ -93,6 +96,9 @@ struct ArmVerifyGroup
     std::size_t separated = 0;          ///< queries whose pair is separated (no planner can solve them)
     std::size_t separatedSolved = 0;    ///< of those, solved by Bolt or a reference run (disproofs)
     std::size_t solvedUnseparated = 0;  ///< solved queries among the unseparated ones
+    /// Unsolved, unseparated queries with an end that does not see the roadmap's largest
+    /// component (it sees a smaller one, or none); 0 without QueryEngine::seenComponent.
+    std::size_t unsolvedOffLargest = 0;
     double successRate() const { return queries ? static_cast<double>(solved) / queries : 0.0; }
     /// Success among the queries not separated (all those some planner could solve).
     double unseparatedSuccessRate() const
@@ -132,6 +138,9 @@ struct QueryEngine
     std::function<void()> clear;
     std::function<PlanResult(const std::vector<double> &start, const std::vector<double> &goal, double seconds)> plan;
     std::function<bool(const double *q)> sees;
+    /// Optional: the vertex count of the largest roadmap component q sees, 0 for none.
+    std::function<std::size_t(const double *q)> seenComponent;
+    std::size_t largestComponent = 0;  ///< with seenComponent: the roadmap's largest component
 };
 
 /// The verification of any query engine: the query set, the reference and the figures as
