@@ -536,6 +536,19 @@ def report(d):
                              "(random) | solved (blocked) | reference solved | separated | of them solved by a planner | "
                              "unsolved, not separated | success among the unseparated | at most any planner (blocked) | "
                              "bands of one joint with no valid state | projections split | checks | seconds", rows))
+    # Where the unsolved pairs are (tools/verify_unsolved.py on bolt verify --records).
+    for name, u in named_results(d, "unsolved-"):
+        rows2 = []
+        for set_name, x in u["sets"].items():
+            for g in x["groups"]:
+                ranges = "; ".join(f'{j} [{lo:.2f}, {hi:.2f}]' for j, (lo, hi) in g.get("end_ranges", {}).items())
+                rows2.append([set_name, f'{x["unsolved"]} / {x["queries"]}', g["why"], g["separated_by"] or "-",
+                              g["other_component"] or "-", str(g["pairs"]), str(g["reference_solved"]), ranges or "-"])
+        parts.append(f"#### Where the unsolved pairs are ({name}; tools/verify_unsolved.py on bolt verify --records; "
+                     f"the roadmap: {u['vertices']:,} vertices, {u['components']} components, the largest "
+                     f"{u['largest_component']:,})\n\n"
+                     + table("set | unsolved | why | separated by | the smaller component an end sees (vertices) | pairs | "
+                             "solved by the reference | joint ranges of the ends off the largest component", rows2))
     return "\n\n".join(parts)
 
 

@@ -17,3 +17,9 @@ algorithm:
 lattice:
   thin: auto
 seed: 1
+verify:
+  # A closer look at the wrist (bolt verify's separated pairs): with wrist_2 limited to +-pi the
+  # wrist has two pockets (wrist_1 near 1.5 rad, wrist_2 near +pi or -pi) that a 128^3 grid of
+  # these three joints shows enclosed; the default grids are too coarse for them.
+  separation_sets: [[wrist_1_joint, wrist_2_joint, wrist_3_joint]]
+  separation_set_bins: 128

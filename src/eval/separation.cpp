@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <stdexcept>
 
 #include "bolt/util/rng.hpp"
 
@@ -135,17 +136,30 @@ JointPieces JointPieces::estimate(const CSpace &space, const SeparationOptions &
             for (std::size_t j = i + 1; j < d; ++j)
                 for (std::size_t k = j + 1; k < d; ++k)
                     sets.push_back({i, j, k});
+    const std::size_t automatic = sets.size();
+    if (!o.sets.empty() && (o.setBins < 2 || o.setSamples == 0))
+        throw std::invalid_argument("JointPieces: sets need setBins >= 2 and setSamples > 0");
+    for (std::vector<std::size_t> set : o.sets)
+    {
+        std::sort(set.begin(), set.end());
+        if (set.empty() || set.size() > 3 || std::adjacent_find(set.begin(), set.end()) != set.end() || set.back() >= d)
+            throw std::invalid_argument("JointPieces: a set names 1 to 3 different joints of the space");
+        sets.push_back(std::move(set));
+    }
     for (std::size_t s = 0; s < sets.size(); ++s)
     {
         Projection p;
         p.joints = sets[s];
         const std::size_t k = p.joints.size();
-        const bool single = k == 1;
-        p.bins = single ? o.bins : k == 2 ? o.pairBins : o.tripleBins;
-        const std::size_t samples = single ? o.samplesPerBin : k == 2 ? o.pairSamples : o.tripleSamples;
+        const bool single = k == 1, listed = s >= automatic;
+        p.bins = listed ? o.setBins : single ? o.bins : k == 2 ? o.pairBins : o.tripleBins;
+        const std::size_t samples = listed   ? o.setSamples
+                                    : single ? o.samplesPerBin
+                                    : k == 2 ? o.pairSamples
+                                             : o.tripleSamples;
         const std::vector<char> occupied = occupancy(space, p.joints, p.bins, samples, mixSeed(o.seed, s), jp.checks_);
         p.pieces = labelPieces(space, p, occupied);
-        if (single && p.pieces > 1)
+        if (single && !listed && p.pieces > 1)
         {
             // The empty runs between pieces (either way round on a circle).
             const std::size_t j = p.joints[0], n = p.bins;

@@ -169,6 +169,9 @@ int runCompositeVerify(const VerifyCommand &c, const Job &job, const ArmVerifyOp
                                                joinNames(arm->jointNames) + " of " + c.job));
     if (const Status st = compositeModelMatches(*cf, c.file, arm->modelHash, c.job); !st)
         return badInput(err, st);
+    ArmVerifyOptions options = base;
+    if (const Status st = resolveSeparationSets(job, c.job, arm->jointNames, options.separation); !st)
+        return badInput(err, st);
     auto partArms = compositePartArms(job, *cf);
     if (!partArms)
         return badInput(err, partArms.status());
@@ -183,7 +186,7 @@ int runCompositeVerify(const VerifyCommand &c, const Job &job, const ArmVerifyOp
     const auto recheck = fineRecheck(*arm);
     silenceOmpl();
     setOmplSeed(base.seed);
-    const ArmVerifyReport r = verifyCompositeRoadmap(parts, *arm->space, *recheck, stretch, base);
+    const ArmVerifyReport r = verifyCompositeRoadmap(parts, *arm->space, *recheck, stretch, options);
     if (!c.records.empty())
         if (const Status st = writeVerifyRecords(r, arm->jointNames, c.records); !st)
             return badInput(err, st);

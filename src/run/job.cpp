@@ -383,7 +383,7 @@ Result<Job> parseJob(const std::string &text, const std::string &path)
             const Reader v = top.sub("verify");
             v.allow({"queries", "seed", "blocked", "reference_runs", "coverage_samples", "separation_samples",
                      "separation_bins", "separation_pair_samples", "separation_pair_bins", "separation_triple_bins",
-                     "separation_triple_samples"});
+                     "separation_triple_samples", "separation_sets", "separation_set_bins", "separation_set_samples"});
             job.verify.queries = v.getCount("queries", job.verify.queries);
             job.verify.seed = v.getCount("seed", job.verify.seed);
             job.verify.blocked = v.getCount("blocked", job.verify.blocked);
@@ -396,6 +396,17 @@ Result<Job> parseJob(const std::string &text, const std::string &path)
             job.verify.separationTripleBins = v.getCount("separation_triple_bins", job.verify.separationTripleBins);
             job.verify.separationTripleSamples =
                 v.getCount("separation_triple_samples", job.verify.separationTripleSamples);
+            job.verify.separationSets = v.get<std::vector<std::vector<std::string>>>(
+                "separation_sets", {}, "a list of joint sets, each a list of 1 to 3 joint names");
+            for (const auto &set : job.verify.separationSets)
+                if (set.empty() || set.size() > 3 || std::set<std::string>(set.begin(), set.end()).size() != set.size())
+                    throw JobError{"verify.separation_sets", "each set names 1 to 3 different joints"};
+            job.verify.separationSetBins = v.getCount("separation_set_bins", job.verify.separationSetBins);
+            job.verify.separationSetSamples = v.getCount("separation_set_samples", job.verify.separationSetSamples);
+            if (job.verify.separationSetBins < 2)
+                throw JobError{"verify.separation_set_bins", "must be at least 2"};
+            if (job.verify.separationSetSamples == 0)
+                throw JobError{"verify.separation_set_samples", "must be at least 1"};
             if (job.verify.separationTripleBins == 1)
                 throw JobError{"verify.separation_triple_bins", "must be 0 (no triples) or at least 2"};
             if (job.verify.separationBins < 2)

@@ -1,5 +1,6 @@
 // `bolt verify` on robot jobs (issue 13): the arm verification of eval/arm_verify.hpp on a
 // stored roadmap, in the job's scene or --scene, printed as a table or JSON.
+#include <algorithm>
 #include <iomanip>
 #include <ostream>
 #include <sstream>
@@ -99,6 +100,8 @@ nlohmann::json separationJson(const ArmVerifyReport &r, const std::vector<std::s
             {"pair_samples", o.pairSamples},
             {"triple_bins", o.tripleBins},
             {"triple_samples", o.tripleSamples},
+            {"set_bins", o.setBins},
+            {"set_samples", o.setSamples},
             {"checks", r.pieces.checks()},
             {"seconds", r.separationSeconds},
             {"bands", bands},
@@ -129,6 +132,27 @@ nlohmann::json verifyReportJson(const ArmVerifyReport &r, const VerifyCommand &c
             {"separation", separationJson(r, jointNames)},
             {"random", verifyGroupJson(r.random)},
             {"blocked", verifyGroupJson(r.blocked)}};
+}
+
+Status resolveSeparationSets(const Job &job, const std::string &jobPath, const std::vector<std::string> &jointNames,
+                             SeparationOptions &o)
+{
+    o.sets.clear();
+    o.setBins = job.verify.separationSetBins;
+    o.setSamples = job.verify.separationSetSamples;
+    for (const auto &set : job.verify.separationSets)
+    {
+        std::vector<std::size_t> ids;
+        for (const std::string &name : set)
+        {
+            const auto it = std::find(jointNames.begin(), jointNames.end(), name);
+            if (it == jointNames.end())
+                return Status::error(jobPath, "verify.separation_sets", "'" + name + "' is not a planning joint");
+            ids.push_back(static_cast<std::size_t>(it - jointNames.begin()));
+        }
+        o.sets.push_back(std::move(ids));
+    }
+    return Status::ok();
 }
 
 Status writeVerifyRecords(const ArmVerifyReport &r, const std::vector<std::string> &jointNames, const std::string &path)
@@ -280,6 +304,8 @@ int runArmVerify(const VerifyCommand &c, const Job &job, std::ostream &out, std:
                                           std::to_string(arm->space->dimension()) + " planning joints of " + c.job));
     if (const Status names = jointsMatch(*rf, c.file, *arm, c.job); !names)
         return badInput(err, names);
+    if (const Status st = resolveSeparationSets(job, c.job, arm->jointNames, o.separation); !st)
+        return badInput(err, st);
     if (!(rf->meta.delta > 0))
         return badInput(err, Status::error(c.file, "/roadmap@delta", "must be positive"));
 

@@ -140,6 +140,18 @@ for g, inset in ((v["random"], lambda r: r["in_random_set"] == "1"), (b, lambda 
               min(int(r["start_component"]), int(r["goal_component"])) < L for r in rows)
     assert g["unsolved_off_largest_component"] == off, (g, off)
 PY
+# A listed set of joints gets a grid of its own (here the only pair: automatic pairs off).
+sed "s#\.\./\.\./robots#$SRC/robots#g" "$JOB" >"$TMP/fs.yaml"
+printf 'verify:\n  separation_pair_samples: 0\n  separation_sets: [[elbow_joint, shoulder_lift_joint]]\n  separation_set_bins: 16\n' >>"$TMP/fs.yaml"
+"$BOLT" verify "$TMP/a.h5" "$TMP/fs.yaml" --queries 20 --blocked 2 --coverage-samples 20 --scene "$TMP/floor.xml" \
+    --reference-runs 1 --time-limit 0.2 --json >"$TMP/vfs.json" 2>"$TMP/err" &&
+    python3 -c "
+import json, sys
+s = json.load(open(sys.argv[1]))['separation']
+split = [' x '.join(p['joints']) for p in s['split_projections']]
+assert split == ['shoulder_lift_joint', 'shoulder_lift_joint x elbow_joint'], split
+assert s['set_bins'] == 16 and s['pair_samples'] == 0, s
+" "$TMP/vfs.json" && ok || bad "separation_sets: $(cat "$TMP/err")"
 # --separation-samples 0: no estimate, nothing separated.
 "$BOLT" verify "$TMP/a.h5" "$JOB" --queries 20 --blocked 2 --coverage-samples 20 --scene "$TMP/floor.xml" \
     --reference-runs 1 --time-limit 0.2 --separation-samples 0 --json >"$TMP/vf0.json" 2>"$TMP/err" &&
@@ -183,6 +195,9 @@ sed "s#\.\./\.\./robots#$SRC/robots#g" "$JOB" >"$TMP/k.yaml"; printf 'verify:\n 
 expect_refused "unknown verify key" "verify.blocks" "$BOLT" verify "$TMP/a.h5" "$TMP/k.yaml"
 sed "s#\.\./\.\./robots#$SRC/robots#g" "$JOB" >"$TMP/sb.yaml"; printf 'verify:\n  separation_pair_bins: 1\n' >>"$TMP/sb.yaml"
 expect_refused "job separation_pair_bins 1" "verify.separation_pair_bins" "$BOLT" verify "$TMP/a.h5" "$TMP/sb.yaml"
+sed "s#\.\./\.\./robots#$SRC/robots#g" "$JOB" >"$TMP/ss.yaml"; printf 'verify:\n  separation_sets: [[wrist_1_joint, nojoint]]\n' >>"$TMP/ss.yaml"
+expect_refused "separation set, unknown joint" "verify.separation_sets: 'nojoint' is not a planning joint" \
+    "$BOLT" verify "$TMP/a.h5" "$TMP/ss.yaml"
 # A model file the job names that is not there: the job's field, and the path.
 sed "s#\.\./\.\./robots#$SRC/robots#g" "$JOB" >"$TMP/m.yaml"
 sed -e 's#urdf: .*#urdf: /nonexistent/arm.urdf#' "$TMP/m.yaml" >"$TMP/nourdf.yaml"

@@ -63,6 +63,10 @@ nlohmann::json verifyReportJson(const ArmVerifyReport &r, const VerifyCommand &c
                                 std::size_t referenceRuns, const std::vector<std::string> &jointNames);
 void printVerifyText(const ArmVerifyReport &r, const std::string &file, const std::vector<std::string> &jointNames,
                      std::ostream &out);
+/// verify.separation_sets by joint index in `jointNames` (the planning joints) into `o`; an
+/// unknown joint is an error naming the job and the key.
+Status resolveSeparationSets(const Job &job, const std::string &jobPath, const std::vector<std::string> &jointNames,
+                             SeparationOptions &o);
 /// bolt verify --records: one CSV row per query (written atomically; an error names the file).
 Status writeVerifyRecords(const ArmVerifyReport &r, const std::vector<std::string> &jointNames,
                           const std::string &path);

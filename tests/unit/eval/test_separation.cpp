@@ -259,3 +259,27 @@ TEST(Separation, VerificationCountsSeparatedPairsAndThePlannersThatDisproveThem)
     EXPECT_EQ(off.random.separated, 0u);
     EXPECT_FALSE(off.pieces.enabled());
 }
+
+TEST(Separation, ListedSetsGetAGridOfTheirOwn)
+{
+    // The diagonal wall of the pair test, seen only through a listed set (no automatic pairs).
+    const FnSpace s({0, 0, 0}, {10, 10, 10}, [](const double *q) { return std::abs(q[0] + q[1] - 10) > 1; });
+    SeparationOptions o = opts(100, 200, 0);
+    o.sets = {{1, 0}};  // order does not matter
+    o.setBins = 40;
+    o.setSamples = 100;
+    const JointPieces p = JointPieces::estimate(s, o);
+    ASSERT_EQ(p.projections().size(), 4u);
+    EXPECT_EQ(p.projections()[3].joints, (std::vector<std::size_t>{0, 1}));
+    EXPECT_EQ(p.projections()[3].bins, 40u);
+    const double a[3] = {2, 2, 5}, b[3] = {8, 8, 5};
+    EXPECT_EQ(p.separatingProjection(a, b), 3u);
+    for (const std::vector<std::size_t> &bad : {std::vector<std::size_t>{}, {0, 1, 2, 0}, {1, 1}, {3}, {0, 1, 2, 2}})
+    {
+        o.sets = {bad};
+        EXPECT_THROW(JointPieces::estimate(s, o), std::invalid_argument);
+    }
+    o.sets = {{0}};
+    o.setBins = 1;
+    EXPECT_THROW(JointPieces::estimate(s, o), std::invalid_argument);
+}

@@ -217,6 +217,17 @@ TEST(Job, LatticeThinAndArmVerifyKeys)
     EXPECT_EQ(j->verify.separationTripleBins, 4u);
     EXPECT_EQ(j->verify.separationTripleSamples, 3u);
     EXPECT_EQ(field(base + "verify:\n  separation_bins: 1\n"), "verify.separation_bins");
+    j = parseJob(base + "verify:\n  separation_sets: [[a, b, c], [d]]\n  separation_set_bins: 64\n", "/jobs/x.yaml");
+    ASSERT_TRUE(j.isOk()) << j.status().toString();
+    EXPECT_EQ(j->verify.separationSets, (std::vector<std::vector<std::string>>{{"a", "b", "c"}, {"d"}}));
+    EXPECT_EQ(j->verify.separationSetBins, 64u);
+    EXPECT_EQ(j->verify.separationSetSamples, 200u);
+    EXPECT_EQ(field(base + "verify:\n  separation_sets: [[a, b, c, d]]\n"), "verify.separation_sets");
+    EXPECT_EQ(field(base + "verify:\n  separation_sets: [[a, a]]\n"), "verify.separation_sets");
+    EXPECT_EQ(field(base + "verify:\n  separation_sets: [[]]\n"), "verify.separation_sets");
+    EXPECT_EQ(field(base + "verify:\n  separation_sets: a\n"), "verify.separation_sets");
+    EXPECT_EQ(field(base + "verify:\n  separation_set_bins: 1\n"), "verify.separation_set_bins");
+    EXPECT_EQ(field(base + "verify:\n  separation_set_samples: 0\n"), "verify.separation_set_samples");
     EXPECT_EQ(field(base + "verify:\n  separation_pair_bins: 0\n"), "verify.separation_pair_bins");
     EXPECT_EQ(field(base + "verify:\n  separation_triple_bins: 1\n"), "verify.separation_triple_bins");
     EXPECT_EQ(field(base + "verify:\n  separation_samples: -3\n"), "verify.separation_samples");

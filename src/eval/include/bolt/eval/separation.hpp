@@ -35,6 +35,11 @@ struct SeparationOptions
     std::size_t tripleBins = 0;        ///< bins per joint of a triple's grid (0: no triples). Default 0.
     std::size_t tripleSamples = 200;   ///< draws before a triple's cell is called empty. Default 200.
     std::uint64_t seed = 11;           ///< the draws' stream family. Default 11.
+    /// Sets of joints (1 to 3 each, indices) projected on a grid of their own after the others:
+    /// a closer look where the automatic grids are too coarse. Default none.
+    std::vector<std::vector<std::size_t>> sets;
+    std::size_t setBins = 128;     ///< bins per joint of those grids. Default 128.
+    std::size_t setSamples = 200;  ///< draws before a cell of them is called empty. Default 200.
 };
 
 /// The free space's projection onto one joint or a pair of joints, on a grid.
@@ -60,12 +65,13 @@ public:
     /// No estimate: nothing is separated.
     JointPieces() = default;
     /// The estimate for `space` as described above: every joint, then every pair of joints (when
-    /// pairBins > 0), then every triple (when tripleBins > 0). Sequential; `space` is used from
-    /// this thread.
+    /// pairBins > 0), then every triple (when tripleBins > 0), then `sets`. Sequential; `space` is
+    /// used from this thread. Throws std::invalid_argument for a set that is empty, has more than
+    /// three joints, repeats one or names one past the dimension.
     static JointPieces estimate(const CSpace &space, const SeparationOptions &options);
 
     static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
-    /// The first projection (joints first, then pairs, then triples) whose pieces hold a and b apart; kNone when
+    /// The first projection (joints first, then pairs, triples and `sets`) whose pieces hold a and b apart; kNone when
     /// none does. A state in an empty cell is in no piece: that projection says nothing of it.
     std::size_t separatingProjection(const double *a, const double *b) const;
     bool separated(const double *a, const double *b) const { return separatingProjection(a, b) != kNone; }
@@ -82,7 +88,7 @@ public:
     std::size_t checks() const { return checks_; }  ///< validity checks made by the estimate
 
 private:
-    SeparationOptions options_{0, 0, 0, 0, 0, 0, 0};
+    SeparationOptions options_{0, 0, 0, 0, 0, 0, 0, {}, 0, 0};
     std::size_t checks_ = 0;
     std::vector<double> lower_, upper_;
     std::vector<Projection> projections_;

@@ -53,15 +53,18 @@ struct VerifySpec
     std::size_t queries = 1000;
     std::uint64_t seed = 7;
     // robot jobs (bolt verify, eval/arm_verify.hpp)
-    std::size_t blocked = 200;                  ///< blocked pairs wanted at least
-    std::size_t referenceRuns = 3;              ///< RRTConnect + simplify runs per blocked pair
-    std::size_t coverageSamples = 1000;         ///< states of the coverage estimate
-    std::size_t separationSamples = 1000;       ///< draws per bin of the separated pairs' estimate (0: none)
-    std::size_t separationBins = 256;           ///< bins per joint of that estimate
-    std::size_t separationPairSamples = 200;    ///< draws per cell of a pair of joints (0: no pairs)
-    std::size_t separationPairBins = 32;        ///< bins per joint of a pair's grid
-    std::size_t separationTripleBins = 0;       ///< bins per joint of a triple's grid (0: no triples)
-    std::size_t separationTripleSamples = 200;  ///< draws per cell of a triple of joints
+    std::size_t blocked = 200;                             ///< blocked pairs wanted at least
+    std::size_t referenceRuns = 3;                         ///< RRTConnect + simplify runs per blocked pair
+    std::size_t coverageSamples = 1000;                    ///< states of the coverage estimate
+    std::size_t separationSamples = 1000;                  ///< draws per bin of the separated pairs' estimate (0: none)
+    std::size_t separationBins = 256;                      ///< bins per joint of that estimate
+    std::size_t separationPairSamples = 200;               ///< draws per cell of a pair of joints (0: no pairs)
+    std::size_t separationPairBins = 32;                   ///< bins per joint of a pair's grid
+    std::size_t separationTripleBins = 0;                  ///< bins per joint of a triple's grid (0: no triples)
+    std::size_t separationTripleSamples = 200;             ///< draws per cell of a triple of joints
+    std::vector<std::vector<std::string>> separationSets;  ///< joint sets (1-3 names) looked at closer
+    std::size_t separationSetBins = 128;                   ///< bins per joint of their grids
+    std::size_t separationSetSamples = 200;                ///< draws per cell of them
 };
 
 struct Job
