@@ -520,6 +520,8 @@ def report(d):
         grids = f'{sep["bins"]} x {sep["samples_per_bin"]}; {sep["pair_bins"]}^2 x {sep["pair_samples"]}'
         if sep.get("triple_bins"):
             grids += f'; {sep["triple_bins"]}^3 x {sep["triple_samples"]}'
+        for js in sep.get("sets", []):
+            grids += f'; {" x ".join(js)} {sep["set_bins"]}^{len(js)} x {sep["set_samples"]}'
         cells = [name, f'{v["vertices"]:,}', grids]
         for g in (v["random"], v["blocked"]):
             unsolved = g["queries"] - g["solved"]

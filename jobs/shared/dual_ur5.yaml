@@ -18,3 +18,8 @@ algorithm:
   switches:
     lattice: false
 seed: 1
+verify:
+  # A closer look at each wrist (bolt verify's separated pairs): as on the UR5 cell, wrist_2
+  # limited to +-pi leaves two pockets per wrist that a 128^3 grid of its three joints shows.
+  separation_sets: [[left_wrist_1_joint, left_wrist_2_joint, left_wrist_3_joint], [right_wrist_1_joint, right_wrist_2_joint, right_wrist_3_joint]]
+  separation_set_bins: 128

@@ -94,6 +94,14 @@ nlohmann::json separationJson(const ArmVerifyReport &r, const std::vector<std::s
                          {"pieces", projections[p].pieces},
                          {"first_to_separate", {{"random", random}, {"blocked", blocked}}}});
     }
+    nlohmann::json sets = nlohmann::json::array();
+    for (const auto &set : o.sets)
+    {
+        std::vector<std::string> names;
+        for (const std::size_t j : set)
+            names.push_back(jointLabel(jointNames, j));
+        sets.push_back(names);
+    }
     return {{"bins", o.bins},
             {"samples_per_bin", o.samplesPerBin},
             {"pair_bins", o.pairBins},
@@ -102,6 +110,7 @@ nlohmann::json separationJson(const ArmVerifyReport &r, const std::vector<std::s
             {"triple_samples", o.tripleSamples},
             {"set_bins", o.setBins},
             {"set_samples", o.setSamples},
+            {"sets", sets},
             {"checks", r.pieces.checks()},
             {"seconds", r.separationSeconds},
             {"bands", bands},

@@ -151,6 +151,7 @@ s = json.load(open(sys.argv[1]))['separation']
 split = [' x '.join(p['joints']) for p in s['split_projections']]
 assert split == ['shoulder_lift_joint', 'shoulder_lift_joint x elbow_joint'], split
 assert s['set_bins'] == 16 and s['pair_samples'] == 0, s
+assert s['sets'] == [['elbow_joint', 'shoulder_lift_joint']], s['sets']  # as the job lists them
 " "$TMP/vfs.json" && ok || bad "separation_sets: $(cat "$TMP/err")"
 # --separation-samples 0: no estimate, nothing separated.
 "$BOLT" verify "$TMP/a.h5" "$JOB" --queries 20 --blocked 2 --coverage-samples 20 --scene "$TMP/floor.xml" \
