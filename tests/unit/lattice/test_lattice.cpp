@@ -14,39 +14,24 @@
 #include "bolt/storage/roadmap_file.hpp"
 
 using namespace bolt;
+using bolt::test::FnSpace;
 
 namespace
 {
-/// A box with a ball obstacle (L2 radius r at the centre); motions checked every `step`.
-class BallSpace : public CSpace
+/// A box [0, 10]^d with a ball obstacle (L2 radius r at the centre); motions checked every 0.05.
+FnSpace ballSpace(std::size_t d, double r)
 {
-public:
-    BallSpace(std::size_t d, double r) : CSpace(std::vector<double>(d, 0.0), std::vector<double>(d, 10.0)), r_(r) {}
-    bool isValid(const double *q) const override
-    {
-        if (!inBounds(q))
-            return false;
-        double s = 0;
-        for (std::size_t i = 0; i < dimension(); ++i)
-            s += (q[i] - 5.0) * (q[i] - 5.0);
-        return std::sqrt(s) > r_;
-    }
-    bool checkMotion(const double *a, const double *b) const override
-    {
-        const int n = static_cast<int>(std::ceil(distance(a, b) / 0.05)) + 1;
-        std::vector<double> q(dimension());
-        for (int k = 0; k <= n; ++k)
+    return FnSpace(
+        std::vector<double>(d, 0.0), std::vector<double>(d, 10.0),
+        [d, r](const double *q)
         {
-            interpolate(a, b, static_cast<double>(k) / n, q.data());
-            if (!isValid(q.data()))
-                return false;
-        }
-        return true;
-    }
-
-private:
-    double r_;
-};
+            double s = 0;
+            for (std::size_t i = 0; i < d; ++i)
+                s += (q[i] - 5.0) * (q[i] - 5.0);
+            return std::sqrt(s) > r;
+        },
+        0.05);
+}
 
 using EdgeSet = std::multiset<std::pair<std::uint64_t, std::uint64_t>>;
 
@@ -122,7 +107,7 @@ TEST(Lattice, TilesPartitionThePointsWhateverTheTileSize)
 
 TEST(Lattice, EveryEdgeAcrossTileBoundariesAppearsExactlyOnceAndTileSizeDoesNotMatter)
 {
-    BallSpace space(3, 2.5);
+    FnSpace space = ballSpace(3, 2.5);
     Lattice lat(space.lower(), space.upper(), {0.9, 1.1, 1.3});
     // Reference: every pair of lattice neighbours whose motion is valid, by brute force.
     EdgeSet expected;
@@ -177,7 +162,7 @@ SpannerParams latticeParams()
 
 TEST(Lattice, OneAndTwoThreadsGiveTheSameRoadmapInBothPhases)
 {
-    BallSpace space(3, 2.5);
+    FnSpace space = ballSpace(3, 2.5);
     SpannerParams p = latticeParams();
     SerialExecutor serial;
     TbbExecutor one(1), two(2);
@@ -209,7 +194,7 @@ TEST(Lattice, OneAndTwoThreadsGiveTheSameRoadmapInBothPhases)
 
 TEST(Lattice, TileSizeDoesNotChangeTheLatticeResult)
 {
-    BallSpace space(3, 2.5);
+    FnSpace space = ballSpace(3, 2.5);
     auto latticeOf = [&](std::vector<std::uint64_t> tile)
     {
         SpannerParams p = latticeParams();
@@ -237,7 +222,7 @@ TEST(Lattice, TileSizeDoesNotChangeTheLatticeResult)
 
 TEST(Lattice, TileBudgetEndsTheBuildAsBudgetReached)
 {
-    BallSpace space(3, 2.5);
+    FnSpace space = ballSpace(3, 2.5);
     SpannerParams p = latticeParams();
     p.maxTiles = 3;
     SpannerBuilder b(space, p);
@@ -253,7 +238,7 @@ TEST(Lattice, TileBudgetEndsTheBuildAsBudgetReached)
 TEST(Lattice, ThinningKeepsAPackingThatStillCoversEveryValidPoint)
 {
     const std::size_t d = 5;
-    BallSpace space(d, 2.0);
+    FnSpace space = ballSpace(d, 2.0);
     SpannerParams p;
     p.latticeSpacing = {1.5};  // 7 points per joint: 16807 points
     p.tileSize = {3};

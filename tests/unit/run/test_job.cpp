@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <tuple>
+
 #include "bolt/run/commands.hpp"
 #include "bolt/run/job.hpp"
 
@@ -200,28 +202,30 @@ TEST(Job, LatticeThinAndArmVerifyKeys)
     EXPECT_EQ(j->verify.blocked, 7u);
     EXPECT_EQ(j->verify.referenceRuns, 2u);
     EXPECT_EQ(j->verify.coverageSamples, 9u);
-    EXPECT_EQ(j->verify.separationSamples, 1000u);
-    EXPECT_EQ(j->verify.separationBins, 256u);
-    EXPECT_EQ(j->verify.separationPairSamples, 200u);
-    EXPECT_EQ(j->verify.separationPairBins, 32u);
-    EXPECT_EQ(j->verify.separationTripleBins, 0u);
-    j = parseJob(base +
-                     "verify:\n  separation_samples: 5\n  separation_bins: 64\n  separation_pair_samples: 0\n"
-                     "  separation_pair_bins: 8\n  separation_triple_bins: 4\n  separation_triple_samples: 3\n",
-                 "/jobs/x.yaml");
+    // The separation estimate's counts: defaults, then each key read.
+    const std::vector<std::tuple<std::string, std::size_t VerifySpec::*, std::size_t, std::size_t>> counts = {
+        {"separation_samples", &VerifySpec::separationSamples, 1000, 5},
+        {"separation_bins", &VerifySpec::separationBins, 256, 64},
+        {"separation_pair_samples", &VerifySpec::separationPairSamples, 200, 0},
+        {"separation_pair_bins", &VerifySpec::separationPairBins, 32, 8},
+        {"separation_triple_bins", &VerifySpec::separationTripleBins, 0, 4},
+        {"separation_triple_samples", &VerifySpec::separationTripleSamples, 200, 3},
+        {"separation_set_bins", &VerifySpec::separationSetBins, 128, 64},
+        {"separation_set_samples", &VerifySpec::separationSetSamples, 200, 7}};
+    std::string keys = "verify:\n";
+    for (const auto &[key, member, fallback, value] : counts)
+    {
+        EXPECT_EQ(j->verify.*member, fallback) << key;
+        keys += "  " + key + ": " + std::to_string(value) + "\n";
+    }
+    j = parseJob(base + keys, "/jobs/x.yaml");
     ASSERT_TRUE(j.isOk()) << j.status().toString();
-    EXPECT_EQ(j->verify.separationSamples, 5u);
-    EXPECT_EQ(j->verify.separationBins, 64u);
-    EXPECT_EQ(j->verify.separationPairSamples, 0u);
-    EXPECT_EQ(j->verify.separationPairBins, 8u);
-    EXPECT_EQ(j->verify.separationTripleBins, 4u);
-    EXPECT_EQ(j->verify.separationTripleSamples, 3u);
+    for (const auto &[key, member, fallback, value] : counts)
+        EXPECT_EQ(j->verify.*member, value) << key;
     EXPECT_EQ(field(base + "verify:\n  separation_bins: 1\n"), "verify.separation_bins");
-    j = parseJob(base + "verify:\n  separation_sets: [[a, b, c], [d]]\n  separation_set_bins: 64\n", "/jobs/x.yaml");
+    j = parseJob(base + "verify:\n  separation_sets: [[a, b, c], [d]]\n", "/jobs/x.yaml");
     ASSERT_TRUE(j.isOk()) << j.status().toString();
     EXPECT_EQ(j->verify.separationSets, (std::vector<std::vector<std::string>>{{"a", "b", "c"}, {"d"}}));
-    EXPECT_EQ(j->verify.separationSetBins, 64u);
-    EXPECT_EQ(j->verify.separationSetSamples, 200u);
     EXPECT_EQ(field(base + "verify:\n  separation_sets: [[a, b, c, d]]\n"), "verify.separation_sets");
     EXPECT_EQ(field(base + "verify:\n  separation_sets: [[a, a]]\n"), "verify.separation_sets");
     EXPECT_EQ(field(base + "verify:\n  separation_sets: [[]]\n"), "verify.separation_sets");
