@@ -5,8 +5,9 @@
     tools/verify_unsolved.py V.json R.csv OUT.json
 
 Groups the unsolved pairs of each set (random, blocked) by why they may have no solution: the
-projection that separates them (bolt verify's separation estimate), else the sizes of the
-roadmap components their two ends see (the largest one each end sees; 0: none). For each group
+projection that separates them (bolt verify's separation estimate), a returned path that failed
+the fine re-check, else the sizes of the roadmap components their two ends see (the largest one
+each end sees; 0: none; a composite roadmap reports none). For each group
 of unseparated pairs with an end off the largest component, the joint ranges of those ends: the
 region of the joint space the roadmap never joined to the rest. Writes OUT.json
 (tools/report_issue13.py tables the files docs/bench/issue13/unsolved-*.json).
@@ -23,6 +24,8 @@ def main():
     rows = list(csv.DictReader(open(sys.argv[2])))
     names = [k[len("start_"):] for k in rows[0] if k.startswith("start_") and k != "start_component"] if rows else []
     largest = verify["largest_component"]
+    # A composite's query engine reports no component an end sees (every figure 0).
+    seen = any(int(r["start_component"]) or int(r["goal_component"]) for r in rows)
     out = {"file": verify["file"], "job": verify["job"], "vertices": verify["vertices"],
            "components": verify["components"], "largest_component": largest, "sets": {}}
     for name, inset in (("random", lambda r: r["in_random_set"] == "1"), ("blocked", lambda r: r["blocked"] == "1")):
@@ -33,6 +36,10 @@ def main():
             sizes = sorted((int(r["start_component"]), int(r["goal_component"])), reverse=True)
             if r["separated_by"]:
                 key = ("separated", r["separated_by"], "")
+            elif r["recheck_failed"] == "1":
+                key = ("a path that failed the fine re-check", "", "")
+            elif not seen:
+                key = ("not separated (no component figures: a composite roadmap)", "", "")
             elif sizes[1] < largest:
                 key = ("off the largest component", "", f"{sizes[1]:,}")
             else:
