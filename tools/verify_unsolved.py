@@ -47,6 +47,8 @@ def main():
             g = groups.setdefault(key, {"why": key[0], "separated_by": key[1], "other_component": key[2],
                                         "pairs": 0, "reference_solved": 0, "ends": []})
             g["pairs"] += 1
+            if key[0] == "separated" and seen and sizes[1] < largest:
+                g.setdefault("smaller_components", set()).add(sizes[1])
             g["reference_solved"] += int(r["rrt_runs_solved"]) > 0 or r["reference_found"] == "1"
             if key[0] == "off the largest component":
                 end = "start" if int(r["start_component"]) < int(r["goal_component"]) else "goal"
@@ -54,6 +56,8 @@ def main():
         listed = []
         for g in sorted(groups.values(), key=lambda g: (-g["pairs"], g["why"], g["other_component"])):
             ends = g.pop("ends")
+            if "smaller_components" in g:  # the components the separated pairs' other ends see
+                g["other_component"] = ", ".join(f"{c:,}" for c in sorted(g.pop("smaller_components")))
             if ends:
                 g["end_ranges"] = {n: [min(e[j] for e in ends), max(e[j] for e in ends)] for j, n in enumerate(names)}
             listed.append(g)
