@@ -16,3 +16,8 @@ lattice:
   spacing: 0.8
   tile_size: 2
 seed: 1
+verify:
+  # A closer look at the wrist (bolt verify's separated pairs): wrist_2 limited to +-pi leaves
+  # two pockets that a 128^3 grid of the three wrist joints shows (as in jobs/shared/ur5-cell.yaml).
+  separation_sets: [[wrist_1_joint, wrist_2_joint, wrist_3_joint]]
+  separation_set_bins: 128
