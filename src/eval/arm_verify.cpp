@@ -114,7 +114,6 @@ ArmVerifyReport verifyQueries(const QueryEngine &engine, const CSpace &space, co
 
     // The query set: independent of the roadmap (streams of the seed only).
     const std::size_t maxPairs = o.maxPairs ? o.maxPairs : 100 * (o.queries + o.minBlocked + 1);
-    std::vector<std::pair<std::vector<double>, std::vector<double>>> pairs;
     std::size_t randomTaken = 0, blocked = 0;
     for (std::uint64_t i = 0; i < maxPairs && (randomTaken < o.queries || blocked < o.minBlocked); ++i)
     {
@@ -132,36 +131,33 @@ ArmVerifyReport verifyQueries(const QueryEngine &engine, const CSpace &space, co
             continue;
         ArmQueryRecord r;
         r.stream = i;
-        r.start = a;
-        r.goal = b;
+        r.start = std::move(a);
+        r.goal = std::move(b);
         r.inRandomSet = inRandom;
         r.blocked = isBlocked;
         randomTaken += inRandom;
         blocked += isBlocked;
         rep.records.push_back(std::move(r));
-        pairs.emplace_back(std::move(a), std::move(b));
     }
 
     // The pairs no planner can solve, from the checker alone.
     const auto sep0 = std::chrono::steady_clock::now();
     rep.pieces = JointPieces::estimate(space, o.separation);
     rep.separationSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - sep0).count();
-    for (std::size_t k = 0; k < pairs.size(); ++k)
+    for (ArmQueryRecord &r : rep.records)
     {
-        ArmQueryRecord &r = rep.records[k];
-        r.separatingProjection = rep.pieces.separatingProjection(pairs[k].first.data(), pairs[k].second.data());
+        r.separatingProjection = rep.pieces.separatingProjection(r.start.data(), r.goal.data());
         if (engine.seenComponent)
         {
-            r.startComponent = engine.seenComponent(pairs[k].first.data());
-            r.goalComponent = engine.seenComponent(pairs[k].second.data());
+            r.startComponent = engine.seenComponent(r.start.data());
+            r.goalComponent = engine.seenComponent(r.goal.data());
         }
     }
 
     // The roadmap's planner, one for the whole set.
-    for (std::size_t k = 0; k < pairs.size(); ++k)
+    for (ArmQueryRecord &r : rep.records)
     {
-        ArmQueryRecord &r = rep.records[k];
-        const auto &[a, b] = pairs[k];
+        const std::vector<double> &a = r.start, &b = r.goal;
         if (o.clearBetweenQueries && engine.clear)
             engine.clear();
         const PlanResult res = engine.plan(a, b, o.querySeconds);
@@ -179,10 +175,9 @@ ArmVerifyReport verifyQueries(const QueryEngine &engine, const CSpace &space, co
 
     // The reference, from scratch: the straight motion (the L1 optimum) or the best RRTConnect.
     RrtConnectBaseline rrt(space);
-    for (std::size_t k = 0; k < pairs.size(); ++k)
+    for (ArmQueryRecord &r : rep.records)
     {
-        ArmQueryRecord &r = rep.records[k];
-        const auto &[a, b] = pairs[k];
+        const std::vector<double> &a = r.start, &b = r.goal;
         if (!r.blocked)
         {
             r.referenceFound = true;
@@ -256,34 +251,9 @@ ArmVerifyReport verifyArmRoadmap(const Roadmap &g, const CSpace &space, const CS
         return false;
     };
     // Each vertex's component size, for the ends' seenComponent.
-    std::vector<std::size_t> componentSize(g.numVertices(), 0);
-    {
-        std::vector<VertexId> members, stack;
-        std::vector<char> seen(g.numVertices(), 0);
-        for (VertexId s = 0; s < g.numVertices(); ++s)
-        {
-            if (seen[s])
-                continue;
-            members.clear();
-            stack = {s};
-            seen[s] = 1;
-            while (!stack.empty())
-            {
-                const VertexId v = stack.back();
-                stack.pop_back();
-                members.push_back(v);
-                for (const VertexId w : g.neighbors(v))
-                    if (!seen[w])
-                    {
-                        seen[w] = 1;
-                        stack.push_back(w);
-                    }
-            }
-            for (const VertexId v : members)
-                componentSize[v] = members.size();
-            engine.largestComponent = std::max(engine.largestComponent, members.size());
-        }
-    }
+    const std::vector<std::size_t> componentSize = g.componentSizeOfEach();
+    const auto sizes = g.componentSizes();
+    engine.largestComponent = sizes.empty() ? 0 : sizes.front();
     engine.seenComponent = [&](const double *q)
     {
         std::size_t best = 0;
@@ -296,9 +266,8 @@ ArmVerifyReport verifyArmRoadmap(const Roadmap &g, const CSpace &space, const CS
     rep.quickWeight = po.stretch > 0 && po.quickWeight > po.searchWeight ? po.quickWeight : 1.0;
     rep.vertices = g.numVertices();
     rep.edges = g.numEdges();
-    const auto sizes = g.componentSizes();
     rep.components = sizes.size();
-    rep.largestComponent = sizes.empty() ? 0 : sizes.front();
+    rep.largestComponent = engine.largestComponent;
     return rep;
 }
 

@@ -29,23 +29,25 @@ std::vector<char> occupancy(const CSpace &space, const std::vector<std::size_t> 
     for (std::size_t i = 0; i < k; ++i)
         cells *= bins;
     std::vector<char> occupied(cells, 0);
-    std::vector<double> q(space.dimension());
+    std::vector<double> q(space.dimension()), cellLo(k), cellHi(k);
     for (std::size_t c = 0; c < cells; ++c)
     {
+        // The cell's range in each projected joint (the last bin ends at the upper bound).
+        std::size_t rest = c;
+        for (std::size_t i = k; i-- > 0;)
+        {
+            const std::size_t j = joints[i], b = rest % bins;
+            rest /= bins;
+            const double lo = space.lower()[j], w = (space.upper()[j] - lo) / static_cast<double>(bins);
+            cellLo[i] = lo + w * static_cast<double>(b);
+            cellHi[i] = b + 1 == bins ? space.upper()[j] : lo + w * static_cast<double>(b + 1);
+        }
         Rng rng(seed, c);
         for (std::size_t s = 0; s < samples && !occupied[c]; ++s)
         {
             space.sampleUniform(rng, q.data());
-            std::size_t rest = c;
             for (std::size_t i = k; i-- > 0;)
-            {
-                const std::size_t j = joints[i], b = rest % bins;
-                rest /= bins;
-                const double lo = space.lower()[j], w = (space.upper()[j] - lo) / static_cast<double>(bins);
-                q[j] = b + 1 == bins
-                           ? rng.uniform(lo + w * static_cast<double>(b), space.upper()[j])
-                           : rng.uniform(lo + w * static_cast<double>(b), lo + w * static_cast<double>(b + 1));
-            }
+                q[joints[i]] = rng.uniform(cellLo[i], cellHi[i]);
             ++checks;
             occupied[c] = space.isValid(q.data()) ? 1 : 0;
         }
@@ -62,6 +64,9 @@ std::size_t labelPieces(const CSpace &space, Projection &p, const std::vector<ch
     int next = 0;
     std::deque<std::size_t> queue;
     std::vector<std::size_t> coord(k);
+    std::size_t offsets = 1;  // every offset in {-1, 0, 1}^k (the zero one is skipped below)
+    for (std::size_t i = 0; i < k; ++i)
+        offsets *= 3;
     for (std::size_t start = 0; start < occupied.size(); ++start)
     {
         if (!occupied[start] || p.label[start] >= 0)
@@ -78,10 +83,6 @@ std::size_t labelPieces(const CSpace &space, Projection &p, const std::vector<ch
                 coord[i] = rest % n;
                 rest /= n;
             }
-            // Every offset in {-1, 0, 1}^k but the zero one.
-            std::size_t offsets = 1;
-            for (std::size_t i = 0; i < k; ++i)
-                offsets *= 3;
             for (std::size_t o = 0; o < offsets; ++o)
             {
                 std::size_t code = o, cell = 0;

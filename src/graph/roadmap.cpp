@@ -336,13 +336,28 @@ std::size_t Roadmap::numComponents() const
     return n;
 }
 
-std::vector<std::size_t> Roadmap::componentSizes() const
+std::vector<std::size_t> Roadmap::rootCounts() const
 {
     if (componentsDirty_)
         recomputeComponents();
     std::vector<std::size_t> count(components_.size(), 0);
     for (std::size_t i = 0; i < components_.size(); ++i)
         ++count[components_.find(static_cast<VertexId>(i))];
+    return count;
+}
+
+std::vector<std::size_t> Roadmap::componentSizeOfEach() const
+{
+    const std::vector<std::size_t> count = rootCounts();
+    std::vector<std::size_t> size(count.size());
+    for (std::size_t i = 0; i < count.size(); ++i)
+        size[i] = count[components_.find(static_cast<VertexId>(i))];
+    return size;
+}
+
+std::vector<std::size_t> Roadmap::componentSizes() const
+{
+    const std::vector<std::size_t> count = rootCounts();
     std::vector<std::size_t> sizes;
     for (std::size_t c : count)
         if (c)

@@ -59,11 +59,19 @@ std::string jointLabel(const std::vector<std::string> &names, std::size_t j)
     return j < names.size() ? names[j] : "joint " + std::to_string(j);
 }
 
+std::vector<std::string> jointLabels(const std::vector<std::string> &names, const std::vector<std::size_t> &joints)
+{
+    std::vector<std::string> out;
+    for (const std::size_t j : joints)
+        out.push_back(jointLabel(names, j));
+    return out;
+}
+
 std::string projectionLabel(const std::vector<std::string> &names, const Projection &p)
 {
     std::string s;
-    for (const std::size_t j : p.joints)
-        s += (s.empty() ? "" : " x ") + jointLabel(names, j);
+    for (const std::string &label : jointLabels(names, p.joints))
+        s += (s.empty() ? "" : " x ") + label;
     return s;
 }
 
@@ -87,21 +95,13 @@ nlohmann::json separationJson(const ArmVerifyReport &r, const std::vector<std::s
                 random += q.inRandomSet;
                 blocked += q.blocked;
             }
-        std::vector<std::string> names;
-        for (const std::size_t j : projections[p].joints)
-            names.push_back(jointLabel(jointNames, j));
-        split.push_back({{"joints", names},
+        split.push_back({{"joints", jointLabels(jointNames, projections[p].joints)},
                          {"pieces", projections[p].pieces},
                          {"first_to_separate", {{"random", random}, {"blocked", blocked}}}});
     }
     nlohmann::json sets = nlohmann::json::array();
     for (const auto &set : o.sets)
-    {
-        std::vector<std::string> names;
-        for (const std::size_t j : set)
-            names.push_back(jointLabel(jointNames, j));
-        sets.push_back(names);
-    }
+        sets.push_back(jointLabels(jointNames, set));
     return {{"bins", o.bins},
             {"samples_per_bin", o.samplesPerBin},
             {"pair_bins", o.pairBins},
@@ -232,8 +232,8 @@ void printVerifyText(const ArmVerifyReport &r, const std::string &file, const st
     row("blocked", r.blocked);
     if (!r.pieces.enabled())
         return;
-    out << "  separated pairs (start and goal in different pieces of the free space's projection onto one or two "
-           "joints; no planner solves them): "
+    out << "  separated pairs (start and goal in different pieces of the free space's projection onto one, two or "
+           "three joints; no planner solves them): "
         << r.random.separated << " random, " << r.blocked.separated << " blocked; success among the others "
         << std::setprecision(2) << 100.0 * r.random.unseparatedSuccessRate() << " % random, "
         << 100.0 * r.blocked.unseparatedSuccessRate() << " % blocked\n";
@@ -251,6 +251,9 @@ void printVerifyText(const ArmVerifyReport &r, const std::string &file, const st
     out << "\n  projections split (" << o.pairBins << "^2 cells per pair, " << o.pairSamples << " draws per cell";
     if (o.tripleBins)
         out << "; " << o.tripleBins << "^3 per triple, " << o.tripleSamples << " draws";
+    if (!o.sets.empty())
+        out << "; the job's " << o.sets.size() << " set(s) at " << o.setBins << " bins per joint, " << o.setSamples
+            << " draws";
     out << "):";
     std::size_t shown = 0;
     for (const Projection &p : r.pieces.projections())

@@ -117,6 +117,8 @@ public:
     std::size_t numComponents() const;
     /// The number of vertices of each connected component, largest first.
     std::vector<std::size_t> componentSizes() const;
+    /// For each vertex, the number of vertices of its connected component.
+    std::vector<std::size_t> componentSizeOfEach() const;
     /// Settles the lazily kept components (recomputed after removals, paths compressed) so
     /// that sameComponentReadOnly may then be called from many threads while nobody writes.
     void settleComponents() const;
@@ -134,6 +136,8 @@ public:
 
 private:
     void recomputeComponents() const;
+    /// Per vertex id: the size of the component it is the root of (0 for a non-root).
+    std::vector<std::size_t> rootCounts() const;
 
     struct Impl;
     std::size_t dim_;

@@ -84,6 +84,10 @@ TEST(BoostGraph, ConnectedComponentsAndBfsMatchTheRoadmapsComponents)
         bySize.push_back(k);
     std::sort(bySize.begin(), bySize.end(), std::greater<>());
     EXPECT_EQ(bySize, g.componentSizes());
+    const std::vector<std::size_t> each = g.componentSizeOfEach();
+    ASSERT_EQ(each.size(), n);
+    for (VertexId v = 0; v < n; ++v)
+        EXPECT_EQ(each[v], sizes[comp[v]]) << "vertex " << v;
     for (VertexId a = 0; a < n; a += 7)
         for (VertexId b = 0; b < n; b += 11)
             EXPECT_EQ(comp[a] == comp[b], g.sameComponent(a, b));

@@ -59,12 +59,12 @@ struct ArmVerifyOptions
 /// One query of the verification.
 struct ArmQueryRecord
 {
-    std::uint64_t stream = 0;  ///< the pair's stream index i
-    std::vector<double> start, goal;
-    bool inRandomSet = false;    ///< one of the first `queries` pairs
-    bool blocked = false;        ///< straight start-goal motion invalid
-    bool solved = false;         ///< Bolt returned a path that passed the re-check
-    bool recheckFailed = false;  ///< Bolt returned a path that failed the re-check
+    std::uint64_t stream = 0;         ///< the pair's stream index i
+    std::vector<double> start, goal;  ///< the pair's states
+    bool inRandomSet = false;         ///< one of the first `queries` pairs
+    bool blocked = false;             ///< straight start-goal motion invalid
+    bool solved = false;              ///< Bolt returned a path that passed the re-check
+    bool recheckFailed = false;       ///< Bolt returned a path that failed the re-check
     bool referenceFound = false;
     double reference = 0;                      ///< reference length (L1), when found
     double rawLength = 0, smoothedLength = 0;  ///< Bolt's, when solved
