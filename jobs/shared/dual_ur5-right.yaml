@@ -4,7 +4,7 @@
 # joints; the other arm's links are left out of every check (ignore_passive_links), so the
 # roadmap holds the arm's self collision and its collisions with the fixed bases; the arm-arm
 # pairs are checked by the composite's product search. Same URDF, SRDF and motion resolution as
-# the 12-joint job (bolt compose checks the model hash). Defaults for d >= 4: t = 3, thinned lattice.
+# the 12-joint job (bolt compose checks the model hash). Defaults for d >= 4: t = 3, body-centred lattice.
 name: dual_ur5-right
 space:
   robot:

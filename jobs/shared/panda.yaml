@@ -1,7 +1,7 @@
 # The real Franka Panda (7 joints, convex mesh model; ../shared/robots/panda: not part of a clone;
 # this job needs it), planning group panda_arm, in the same work cell as the UR5
 # (robots/scenes/ur5_cell.xml: table, wall, shelf board). The d >= 4 defaults: t = 3 and the
-# thinned lattice (docs/STRETCH.md).
+# body-centred lattice (docs/STRETCH.md).
 name: panda
 space:
   robot:

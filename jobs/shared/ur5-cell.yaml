@@ -1,8 +1,8 @@
 # The real UR5 (mesh model, ../shared/robots/ur5: not part of a clone; this job needs it) in a
 # work cell (robots/scenes/ur5_cell.xml: a table under it, a wall beside it, a shelf board in
 # front), so that many straight joint-space motions are blocked (issue 13). Joint-limited model
-# (+-pi on every joint). The defaults for d >= 4: t = 3 (docs/STRETCH.md) and the lattice
-# thinned to points with no vertex within Delta (lattice.thin: auto).
+# (+-pi on every joint). The defaults for d >= 4: t = 3 (docs/STRETCH.md) and the body-centred
+# lattice (lattice.pattern: auto; before 2026-12-25 the cubic lattice thinned at Delta).
 name: ur5-cell
 space:
   robot:

@@ -153,4 +153,14 @@ std::vector<std::uint64_t> TileGrid::points(std::uint64_t tile) const
     }
     return out;
 }
+std::uint64_t bodyCentredCount(const std::vector<std::uint64_t> &counts)
+{
+    std::uint64_t even = 1, odd = 1;
+    for (std::uint64_t n : counts)
+    {
+        even *= (n + 1) / 2;
+        odd *= n / 2;
+    }
+    return even + odd;
+}
 }  // namespace bolt

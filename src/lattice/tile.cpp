@@ -15,7 +15,7 @@ std::uint64_t TileResult::numEdges() const
     return n;
 }
 
-TileResult computeTile(const CSpace &space, const TileGrid &grid, std::uint64_t tile, bool withEdges)
+TileResult computeTile(const CSpace &space, const TileGrid &grid, std::uint64_t tile, bool withEdges, bool bodyCentred)
 {
     const Lattice &lat = grid.lattice();
     const std::size_t d = lat.dimension();
@@ -23,14 +23,18 @@ TileResult computeTile(const CSpace &space, const TileGrid &grid, std::uint64_t 
         throw std::invalid_argument("computeTile: at most 32 joints");
     if (space.dimension() != d)
         throw std::invalid_argument("computeTile: lattice and space dimensions differ");
+    if (bodyCentred && withEdges)
+        throw std::invalid_argument("computeTile: the body-centred lattice has no lattice edges");
     TileResult r;
     r.tile = tile;
     std::vector<std::uint64_t> idx(d);
     std::vector<double> q(d), lowerQ(d);
     for (std::uint64_t lin : grid.points(tile))
     {
-        ++r.pointsChecked;
         lat.index(lin, idx.data());
+        if (bodyCentred && !bodyCentredPoint(idx.data(), d))
+            continue;
+        ++r.pointsChecked;
         lat.point(idx.data(), q.data());
         if (!space.isValid(q.data()))
             continue;

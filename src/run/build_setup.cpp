@@ -99,7 +99,11 @@ Status checkOutput(const std::string &path)
 }
 
 /// The identity a checkpoint must match to be resumed: the job's roadmap-deciding keys, the
-/// seed in force (--seed included), and the content of the map or robot model files.
+/// seed in force (--seed included), the content of the map or robot model files, and the
+/// lattice pattern in use. The pattern is the resolved one (Job::identity leaves the key out):
+/// a body-centred build adds it, a cubic one adds nothing, so a checkpoint written before the
+/// pattern existed (cubic, whatever the job said) resumes under `lattice.pattern: cubic` and
+/// is refused where the default is now body-centred.
 std::string buildIdentity(const Built &b)
 {
     Fnv1a h;
@@ -107,6 +111,8 @@ std::string buildIdentity(const Built &b)
     h.updateString(b.job.identity);
     h.updateValue<std::uint64_t>(b.job.params.seed);
     h.updateString(b.arm ? b.arm->modelHash : b.space->map().contentHash);
+    if (b.builder->derived().latticeBodyCentred)
+        h.updateString("lattice.pattern body_centred");
     return h.hex();
 }
 

@@ -185,6 +185,7 @@ void printBuild(const Built &b, const std::string &outPath, const std::string &h
                            {"valid", b.stats.latticeVertices},
                            {"vertices", typeCount(g, VertexType::Lattice)},
                            {"thin", d.latticeThin},
+                           {"pattern", d.latticeBodyCentred ? "body_centred" : "cubic"},
                            {"edges", b.stats.latticeEdges},
                            {"motions", b.stats.latticeMotions},
                            {"tiles_done", b.stats.tilesDone},
@@ -200,6 +201,7 @@ void printBuild(const Built &b, const std::string &outPath, const std::string &h
                          {"stretch", d.stretch},
                          {"interface_stretch", d.interfaceStretch},
                          {"quality_stretch", d.qualityStretch},
+                         {"hidden_coverage", b.stats.hiddenCoverage},
                          {"lattice_step", d.latticeStep},
                          {"seconds", b.stats.latticeSeconds + b.stats.samplingSeconds},
                          {"content_hash", hash}};
@@ -219,7 +221,7 @@ void printBuild(const Built &b, const std::string &outPath, const std::string &h
         << b.job.params.seed << "\n";
     if (b.stats.tilesTotal)
         out << "  lattice: " << b.stats.tilesDone << " of " << b.stats.tilesTotal << " tiles, " << b.stats.latticePoints
-            << " points, " << b.stats.latticeVertices << " valid, "
+            << (d.latticeBodyCentred ? " body-centred" : "") << " points, " << b.stats.latticeVertices << " valid, "
             << (d.latticeThin > 0 ? std::to_string(typeCount(g, VertexType::Lattice)) + " kept (thin " +
                                         std::to_string(d.latticeThin) + " Delta), "
                                   : std::string())

@@ -143,6 +143,7 @@ std::string canonicalIdentity(const YAML::Node &root)
         {
             kv.second.remove("tiles_in_flight");
             kv.second.remove("spool");
+            kv.second.remove("pattern");  // the resolved pattern is in the build identity
         }
     std::string out;
     canonical(copy, out);
@@ -305,8 +306,20 @@ Result<Job> parseJob(const std::string &text, const std::string &path)
         if (top.has("lattice"))
         {
             const Reader la = top.sub("lattice");
-            la.allow({"spacing", "offset", "tile_size", "tiles_in_flight", "spool", "thin"});
+            la.allow({"spacing", "offset", "tile_size", "tiles_in_flight", "spool", "thin", "pattern"});
             p.latticeThin = la.getAutoOr("thin", p.latticeThin, 0.0, "auto or a fraction of Delta in [0, 2]");
+            if (la.has("pattern"))
+            {
+                const auto pattern = la.get<std::string>("pattern", "auto", "auto, cubic or body_centred");
+                if (pattern == "auto")
+                    p.latticePattern = LatticePattern::Auto;
+                else if (pattern == "cubic")
+                    p.latticePattern = LatticePattern::Cubic;
+                else if (pattern == "body_centred")
+                    p.latticePattern = LatticePattern::BodyCentred;
+                else
+                    throw JobError{"lattice.pattern", "must be auto, cubic or body_centred"};
+            }
             // A number (every joint) or a list (one per joint).
             auto numbers = [&](const char *k, const char *what)
             {
@@ -447,6 +460,7 @@ std::string jobKeyOf(const std::string &parameter)
         {"sampleBatch", "parallel.sample_batch"},
         {"switches.latticeEdges", "algorithm.switches.lattice_edges"},
         {"latticeThin", "lattice.thin"},
+        {"latticePattern", "lattice.pattern"},
         {"interfaceStretch", "algorithm.interface_stretch"},
         {"qualityStretch", "algorithm.quality_stretch"}};
     const auto it = keys.find(parameter);

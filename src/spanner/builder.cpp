@@ -338,7 +338,9 @@ Status SpannerBuilder::runLattice(const std::function<bool()> &shouldStop)
     const bool edges = params_.switches.latticeEdges;
     Status spoolError = Status::ok();
     bool stopAsked = false;
-    auto work = [&](std::uint64_t i, std::size_t slot) { slots[slot] = computeTile(space_, grid, first + i, edges); };
+    const bool centred = derived_.latticeBodyCentred;
+    auto work = [&](std::uint64_t i, std::size_t slot)
+    { slots[slot] = computeTile(space_, grid, first + i, edges, centred); };
     auto finish = [&](std::uint64_t, std::size_t slot)
     {
         if (spool_)
@@ -731,6 +733,8 @@ bool SpannerBuilder::checkCoverage(const double *q, const Neighborhood &n)
 {
     if (!n.visible.empty())
         return false;
+    if (!n.graph.empty())
+        ++stats_.hiddenCoverage;
     addVertex(q, VertexType::Coverage);  // no edges: nothing near it can become redundant
     return true;
 }

@@ -863,12 +863,12 @@ SpannerBuilder::ServeResult SpannerBuilder::serve(Peers &peers, const std::funct
                 const std::size_t n = std::min(tiles.size(), threads);
                 std::vector<TileResult> res(n);
                 std::vector<double> secs(n);
-                const bool edges = params_.switches.latticeEdges;
+                const bool edges = params_.switches.latticeEdges, centred = derived_.latticeBodyCentred;
                 ex.parallelFor(n,
                                [&](std::size_t i)
                                {
                                    const double t0 = now();
-                                   res[i] = computeTile(space_, *grid, tiles[i], edges);
+                                   res[i] = computeTile(space_, *grid, tiles[i], edges, centred);
                                    secs[i] = now() - t0;
                                });
                 for (std::size_t i = 0; i < n; ++i)

@@ -10,6 +10,20 @@ const char *algorithmName(Algorithm a)
     return a == Algorithm::Bolt ? "bolt" : "spars2";
 }
 
+const char *latticePatternName(LatticePattern p)
+{
+    switch (p)
+    {
+        case LatticePattern::Auto:
+            return "auto";
+        case LatticePattern::Cubic:
+            return "cubic";
+        case LatticePattern::BodyCentred:
+            return "body_centred";
+    }
+    return "?";
+}
+
 BoltSwitches BoltSwitches::allOff()
 {
     BoltSwitches s;
@@ -66,6 +80,8 @@ Status SpannerParams::validate(const std::string &file) const
          {std::pair{interfaceStretch, "interfaceStretch"}, std::pair{qualityStretch, "qualityStretch"}})
         if (!std::isfinite(value) || (value >= 0.0 && value < 1.0))
             return bad(name, "must be auto or a number of at least 1");
+    if (latticePattern == LatticePattern::BodyCentred && switches.latticeEdges)
+        return bad("latticePattern", "body_centred needs lattice edges off (its points have no axis neighbours)");
     if (latticeThin > 0.0 && switches.latticeEdges)
         return bad("latticeThin", "needs lattice edges off (thinned points have no lattice neighbours)");
     return Status::ok();
@@ -112,7 +128,15 @@ double latticeThin(const SpannerParams &p, int d)
 {
     if (p.latticeThin >= 0.0)
         return p.latticeThin;
-    return d >= kHighDimension && !p.switches.latticeEdges ? 1.0 : 0.0;
+    // The body-centred lattice is a covering already; thinning it at Delta would open holes.
+    return d >= kHighDimension && !p.switches.latticeEdges && !latticeBodyCentred(p, d) ? 1.0 : 0.0;
+}
+
+bool latticeBodyCentred(const SpannerParams &p, int d)
+{
+    if (p.latticePattern != LatticePattern::Auto)
+        return p.latticePattern == LatticePattern::BodyCentred;
+    return d >= kHighDimension && !p.switches.latticeEdges;
 }
 
 namespace
@@ -155,6 +179,7 @@ DerivedParams deriveParams(const SpannerParams &p, int d, double maximumExtent)
     else
         r.stretch = p.stretch;
     r.latticeThin = p.switches.lattice ? latticeThin(p, d) : 0.0;
+    r.latticeBodyCentred = p.switches.lattice && latticeBodyCentred(p, d);
     r.interfaceStretch = interfaceStretch(p, d, r.stretch);
     r.qualityStretch = qualityStretch(p, d, r.stretch);
     return r;

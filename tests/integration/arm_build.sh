@@ -84,6 +84,10 @@ w thinedges; sed -i 's/^lattice:/lattice:\n  thin: 1.0/' "$TMP/thinedges.yaml"  
 expect_error "thinning with lattice edges" "lattice.thin" "$BOLT" build "$TMP/thinedges.yaml" --out "$TMP/bad.h5"
 w badthin; sed -i 's/^lattice:/lattice:\n  thin: lots/' "$TMP/badthin.yaml"
 expect_error "thin not a number" "lattice.thin" "$BOLT" build "$TMP/badthin.yaml" --out "$TMP/bad.h5"
+w badpattern; sed -i 's/^lattice:/lattice:\n  pattern: hexagonal/' "$TMP/badpattern.yaml"
+expect_error "unknown lattice pattern" "lattice.pattern" "$BOLT" build "$TMP/badpattern.yaml" --out "$TMP/bad.h5"
+w centrededges; sed -i 's/^lattice:/lattice:\n  pattern: body_centred/' "$TMP/centrededges.yaml"  # lattice_edges on
+expect_error "body-centred lattice with lattice edges" "lattice.pattern" "$BOLT" build "$TMP/centrededges.yaml" --out "$TMP/bad.h5"
 w badquality; sed -i 's/^algorithm:/algorithm:\n  quality_stretch: 0.5/' "$TMP/badquality.yaml"
 expect_error "quality stretch below 1" "algorithm.quality_stretch" "$BOLT" build "$TMP/badquality.yaml" --out "$TMP/bad.h5"
 # A job's quality stretch is the one in use.
@@ -92,5 +96,32 @@ sed -i 's/max_samples: 20000/max_tiles: 1/' "$TMP/quality2.yaml"
 "$BOLT" build "$TMP/quality2.yaml" --out "$TMP/q2.h5" --json >"$TMP/q2.json" 2>"$TMP/err" &&
     python3 -c "import json,sys; assert json.load(open(sys.argv[1]))['quality_stretch'] == 2.0" "$TMP/q2.json" && ok ||
     bad "quality_stretch: 2 not in use: $(cat "$TMP/err")"
+
+# The lattice pattern: without lattice edges a 6-joint job's default is the body-centred lattice;
+# a checkpoint of the cubic one resumes only under `lattice.pattern: cubic` (the pattern in use is
+# part of the build identity), so a build is never continued with the other pattern.
+w cubic; sed -i -e '/lattice_edges/d' -e '/switches:/d' -e 's/^lattice:/lattice:\n  pattern: cubic/' \
+    -e 's/max_samples: 20000/max_tiles: 300/' "$TMP/cubic.yaml"
+grep -v '^  pattern:' "$TMP/cubic.yaml" >"$TMP/auto.yaml"
+"$BOLT" build "$TMP/cubic.yaml" --out "$TMP/pat.h5" --progress none --json >"$TMP/pat.json" 2>"$TMP/err" &&
+    python3 -c "import json,sys; l=json.load(open(sys.argv[1]))['lattice']; assert l['pattern']=='cubic' and l['tiles_done']==300, l" \
+    "$TMP/pat.json" && ok || bad "cubic tile budget: $(cat "$TMP/err")"
+"$BOLT" build "$TMP/auto.yaml" --out "$TMP/pat.h5" --progress none >"$TMP/out" 2>"$TMP/err"
+rc=$?
+[[ $rc -ne 0 ]] && grep -q "another build" "$TMP/err" && [[ $(wc -l <"$TMP/err") -eq 1 ]] && ok ||
+    bad "a cubic checkpoint resumed with the body-centred default: rc $rc, $(cat "$TMP/err")"
+sed -i 's/max_tiles: 300/max_samples: 2000/' "$TMP/cubic.yaml"
+"$BOLT" build "$TMP/cubic.yaml" --out "$TMP/pat.h5" --progress none --json >"$TMP/pat2.json" 2>"$TMP/err" &&
+    python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert d['lattice']['tiles_done']==729 and d['samples']==2000, d" \
+    "$TMP/pat2.json" && ok || bad "cubic checkpoint resumed as cubic: $(cat "$TMP/err")"
+grep -v '^  pattern:' "$TMP/cubic.yaml" >"$TMP/auto.yaml"
+"$BOLT" build "$TMP/auto.yaml" --out "$TMP/centred.h5" --progress none --json >"$TMP/c.json" 2>"$TMP/err" &&
+    python3 - "$TMP/c.json" "$TMP/pat2.json" <<'PY' && ok || bad "body-centred default: $(cat "$TMP/err")"
+import json, sys
+c, k = (json.load(open(f)) for f in sys.argv[1:])
+lc, lk = c["lattice"], k["lattice"]
+assert lc["pattern"] == "body_centred" and lc["thin"] == 0.0 and lc["vertices"] == lc["valid"], lc
+assert lk["thin"] == 1.0 and lk["points"] == 5 ** 6 and lc["points"] == 3 ** 6 + 2 ** 6, (lk, lc)
+PY
 
 finish arm_build

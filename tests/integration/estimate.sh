@@ -9,21 +9,32 @@ SRC=$2
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
 
-# A 6-joint job with the thinned lattice: predicted against the real tile phase (within 2x).
+# A 6-joint job without lattice edges, predicted against the real tile phase (within 2x): its
+# default lattice (body-centred, every valid point kept), and the cubic one thinned at Delta.
 sed -e "s#\.\./\.\./robots#$SRC/robots#g" -e '/lattice_edges/d' -e '/switches:/d' -e 's/spacing: 1.5 .*/spacing: 0.9/' \
-    -e 's/max_samples: .*/max_samples: 1/' "$SRC/jobs/arm6/arm6-small.yaml" >"$TMP/thin.yaml"
-"$BOLT" estimate "$TMP/thin.yaml" --json >"$TMP/e.json" 2>"$TMP/err" && ok || bad "estimate: $(cat "$TMP/err")"
-"$BOLT" build "$TMP/thin.yaml" --out "$TMP/t.h5" --progress none --json >"$TMP/b.json" 2>"$TMP/err" && ok ||
-    bad "build: $(cat "$TMP/err")"
-python3 - "$TMP/e.json" "$TMP/b.json" <<'PY' && ok || bad "estimate against the build"
+    -e 's/max_samples: .*/max_samples: 1/' "$SRC/jobs/arm6/arm6-small.yaml" >"$TMP/centred.yaml"
+sed -e 's/^lattice:/lattice:\n  pattern: cubic/' "$TMP/centred.yaml" >"$TMP/thin.yaml"
+grep -q '^  pattern: cubic' "$TMP/thin.yaml" || bad "thin.yaml: no lattice section"
+for v in centred thin; do
+    "$BOLT" estimate "$TMP/$v.yaml" --json >"$TMP/e-$v.json" 2>"$TMP/err" && ok || bad "estimate $v: $(cat "$TMP/err")"
+    "$BOLT" build "$TMP/$v.yaml" --out "$TMP/$v.h5" --progress none --json >"$TMP/b-$v.json" 2>"$TMP/err" && ok ||
+        bad "build $v: $(cat "$TMP/err")"
+done
+python3 - "$TMP/e-thin.json" "$TMP/b-thin.json" "$TMP/e-centred.json" "$TMP/b-centred.json" <<'PY' && ok || bad "estimate against the build"
 import json, math, sys
-e, b = (json.load(open(f)) for f in sys.argv[1:])
-l = b["lattice"]
+e, b, ec, bc = (json.load(open(f)) for f in sys.argv[1:])
+l, lc = b["lattice"], bc["lattice"]
 assert e["dimension"] == 6 and e["stretch"] == 3.0 and e["lattice_thin"] == 1.0, e
-assert e["lattice_points"] == l["points"], (e["lattice_points"], l["points"])   # exact
-for key, real in (("lattice_valid", l["valid"]), ("lattice_kept", l["vertices"])):
-    assert 0.5 <= e[key] / real <= 2.0, (key, e[key], real)
+assert e["lattice_pattern"] == l["pattern"] == "cubic", (e, l)
+assert ec["lattice_thin"] == 0.0 and ec["lattice_pattern"] == lc["pattern"] == "body_centred", (ec, lc)
+for est, lat in ((e, l), (ec, lc)):
+    assert est["lattice_points"] == lat["points"], (est["lattice_points"], lat["points"])   # exact
+    for key, real in (("lattice_valid", lat["valid"]), ("lattice_kept", lat["vertices"])):
+        assert 0.5 <= est[key] / real <= 2.0, (key, est[key], real)
 assert l["vertices"] < l["valid"], l
+assert lc["vertices"] == lc["valid"], lc  # not thinned
+# 2^(d-1) = 32 times fewer points, give or take the odd counts along each joint
+assert 20 * lc["points"] < l["points"] < 40 * lc["points"], (l["points"], lc["points"])
 # Delta balls: free volume over (2 Delta)^d / d!
 d, delta = e["dimension"], e["delta"]
 assert abs(e["delta_balls"] - e["volume"] * e["valid_fraction"] / ((2 * delta) ** d / math.factorial(d))) < 1e-6 * e["delta_balls"]

@@ -59,6 +59,22 @@ private:
     std::uint64_t size_ = 1;
 };
 
+/// The body-centred lattice's points among a lattice's (SpannerParams::latticePattern): those
+/// whose indices along the d joints are all even or all odd. Along each joint they are 2 x
+/// spacing apart, and the odd ones sit at the centres of the even ones' cells: any point of the
+/// lattice's box is within L1 sum(spacing) / 2 of one, as of the full lattice, with 2^(d-1)
+/// times fewer points (docs/STRETCH.md; not across the seam of a continuous joint with an odd
+/// count, where both neighbours have the same parity).
+inline bool bodyCentredPoint(const std::uint64_t *index, std::size_t d)
+{
+    for (std::size_t i = 1; i < d; ++i)
+        if ((index[i] ^ index[0]) & 1u)
+            return false;
+    return true;
+}
+/// How many of a lattice's points are body-centred ones: prod ceil(n_i / 2) + prod floor(n_i / 2).
+std::uint64_t bodyCentredCount(const std::vector<std::uint64_t> &counts);
+
 class TileGrid
 {
 public:

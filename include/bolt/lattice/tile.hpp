@@ -40,6 +40,9 @@ struct TileResult
 };
 
 /// Checks tile t. `withEdges` false skips the motion checks (lowerEdges all zero).
+/// `bodyCentred`: only the tile's body-centred points (bodyCentredPoint) are examined; needs
+/// `withEdges` false (they have no axis neighbours).
 /// Thread safety: as safe as the space's const members (CSpace: safe from many threads).
-TileResult computeTile(const CSpace &space, const TileGrid &grid, std::uint64_t tile, bool withEdges);
+TileResult computeTile(const CSpace &space, const TileGrid &grid, std::uint64_t tile, bool withEdges,
+                       bool bodyCentred = false);
 }  // namespace bolt

@@ -18,6 +18,20 @@ enum class Algorithm
 };
 const char *algorithmName(Algorithm a);
 
+/// Which points of the lattice (job key lattice.pattern). Cubic: every point of the d-cubic
+/// honeycomb of spacing beta (the paper). BodyCentred: the points whose indices along the joints
+/// are all even or all odd (the body-centred cubic lattice of spacing 2 beta): its L1 covering
+/// radius is d beta / 2, the cubic honeycomb's, with 2^(d-1) times fewer points
+/// (docs/STRETCH.md, "The body-centred lattice"). Auto: body-centred for d >= kHighDimension
+/// without lattice_edges, else cubic (see latticeBodyCentred()).
+enum class LatticePattern
+{
+    Auto,
+    Cubic,
+    BodyCentred
+};
+const char *latticePatternName(LatticePattern p);
+
 struct BoltSwitches
 {
     bool lattice = true;             ///< lattice pre-sampling with beta = 2 Delta / d - Psi
@@ -73,8 +87,11 @@ struct SpannerParams
     /// roadmap only when no vertex already in it lies within thin x Delta (L1), decided in tile
     /// order while merging, so the roadmap is the same for every thread count. 0: every valid
     /// point (the paper). Negative (default, `auto`): 1 for d >= kHighDimension without
-    /// lattice_edges, else 0 (see latticeThin()). Needs lattice_edges off when positive.
+    /// lattice_edges on the cubic pattern, else 0 (see latticeThin()). Needs lattice_edges off
+    /// when positive.
     double latticeThin = -1.0;
+    /// Lattice pattern (job key lattice.pattern); BodyCentred needs lattice_edges off.
+    LatticePattern latticePattern = LatticePattern::Auto;
     /// Interface stretch s (job key algorithm.interface_stretch): with the L1 relaxation on, the
     /// interface criterion adds no edge (and no interface vertex) between the two nearest
     /// visible vertices when the graph already joins them by a path at most s times the
@@ -119,6 +136,10 @@ constexpr int kHighDimension = 4;
 /// The thinning fraction in use: p.latticeThin, or its `auto` value for dimension d.
 double latticeThin(const SpannerParams &p, int d);
 
+/// Whether the lattice in use for dimension d is the body-centred one (p.latticePattern or its
+/// `auto` value).
+bool latticeBodyCentred(const SpannerParams &p, int d);
+
 /// The interface stretch in use for dimension d and stretch t: p.interfaceStretch, or its `auto`
 /// value; 0 when the L1 relaxation is off (every interface edge is added, as in SPARS2).
 double interfaceStretch(const SpannerParams &p, int d, double t);
@@ -131,14 +152,15 @@ double qualityStretch(const SpannerParams &p, int d, double t);
 /// Derived quantities of the paper's formulas for a space of dimension d and extent.
 struct DerivedParams
 {
-    double delta = 0;             ///< Delta, the visibility (sparse) radius
-    double denseDelta = 0;        ///< delta used for the interface samples (clamped, see stretch)
-    double penetration = 0;       ///< Psi
-    double latticeStep = 0;       ///< beta = 2 Delta / d - Psi
-    double stretch = 0;           ///< t in use
-    double latticeThin = 0;       ///< thinning radius in use, as a fraction of Delta (0: none)
-    double interfaceStretch = 0;  ///< interface stretch in use (0: the relaxation is off)
-    double qualityStretch = 1;    ///< quality stretch in use
+    double delta = 0;                 ///< Delta, the visibility (sparse) radius
+    double denseDelta = 0;            ///< delta used for the interface samples (clamped, see stretch)
+    double penetration = 0;           ///< Psi
+    double latticeStep = 0;           ///< beta = 2 Delta / d - Psi
+    double stretch = 0;               ///< t in use
+    double latticeThin = 0;           ///< thinning radius in use, as a fraction of Delta (0: none)
+    bool latticeBodyCentred = false;  ///< the body-centred lattice (else the cubic one)
+    double interfaceStretch = 0;      ///< interface stretch in use (0: the relaxation is off)
+    double qualityStretch = 1;        ///< quality stretch in use
     bool denseDeltaClamped = false;
     bool stretchFromDimension = false;  ///< t came from the high-dimension rule (d >= kHighDimension)
 };

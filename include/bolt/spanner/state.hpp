@@ -55,6 +55,9 @@ struct BuildStats
     /// pre-check (run against the roadmap before the batch) had not: this process only, not
     /// checkpointed.
     std::uint64_t commitChecks = 0;
+    /// Coverage guards whose sample had a vertex within Delta that it does not see (the guard
+    /// is there for visibility, not distance): this process only, not checkpointed.
+    std::uint64_t hiddenCoverage = 0;
     std::array<std::uint64_t, static_cast<std::size_t>(SampleOutcome::Count)> outcomes{};
     double latticeSeconds = 0, samplingSeconds = 0;
 };

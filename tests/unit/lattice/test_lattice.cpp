@@ -12,6 +12,7 @@
 #include "bolt/space/cspace.hpp"
 #include "bolt/spanner/builder.hpp"
 #include "bolt/storage/roadmap_file.hpp"
+#include "bolt/util/rng.hpp"
 
 using namespace bolt;
 using bolt::test::FnSpace;
@@ -242,7 +243,9 @@ TEST(Lattice, ThinningKeepsAPackingThatStillCoversEveryValidPoint)
     SpannerParams p;
     p.latticeSpacing = {1.5};  // 7 points per joint: 16807 points
     p.tileSize = {3};
-    ASSERT_LT(p.latticeThin, 0.0);  // auto
+    ASSERT_LT(p.latticeThin, 0.0);             // auto
+    EXPECT_DOUBLE_EQ(latticeThin(p, 5), 0.0);  // the auto pattern at d = 5: body-centred, not thinned
+    p.latticePattern = LatticePattern::Cubic;
     EXPECT_DOUBLE_EQ(latticeThin(p, 5), 1.0);
     EXPECT_DOUBLE_EQ(latticeThin(p, 3), 0.0);
     SpannerParams edges = p;
@@ -287,6 +290,102 @@ TEST(Lattice, ThinningKeepsAPackingThatStillCoversEveryValidPoint)
     }
     // the thread count does not change the kept set
     EXPECT_EQ(roadmapContentHash(build(p, 2)->roadmap()), roadmapContentHash(gt));
+}
+
+TEST(Lattice, BodyCentredPointsAreTheAllEvenAndAllOddIndices)
+{
+    EXPECT_EQ(bodyCentredCount({11, 11, 11, 11}), 6u * 6 * 6 * 6 + 5u * 5 * 5 * 5);
+    EXPECT_EQ(bodyCentredCount({13, 13, 13, 13, 13, 13}), 117649u + 46656u);  // the UR5 cell's lattice
+    EXPECT_EQ(bodyCentredCount({4, 1}), 2u);                                  // no odd index along the second joint
+    const std::uint64_t even[3] = {0, 2, 4}, odd[3] = {1, 3, 5}, mixed[3] = {0, 1, 2};
+    EXPECT_TRUE(bodyCentredPoint(even, 3));
+    EXPECT_TRUE(bodyCentredPoint(odd, 3));
+    EXPECT_FALSE(bodyCentredPoint(mixed, 3));
+    // one tile's points, checked or not, on an open box
+    FnSpace open(std::vector<double>(3, 0.0), std::vector<double>(3, 4.0), [](const double *) { return true; });
+    const Lattice lat(open.lower(), open.upper(), std::vector<double>(3, 1.0));
+    const TileGrid grid(lat, {3});
+    std::uint64_t all = 0;
+    for (std::uint64_t t = 0; t < grid.numTiles(); ++t)
+    {
+        const TileResult r = computeTile(open, grid, t, false, true);
+        EXPECT_EQ(r.pointsChecked, r.points.size());
+        std::vector<std::uint64_t> idx(3);
+        for (std::uint64_t lin : r.points)
+        {
+            lat.index(lin, idx.data());
+            EXPECT_TRUE(bodyCentredPoint(idx.data(), 3)) << lin;
+        }
+        all += r.points.size();
+    }
+    EXPECT_EQ(all, bodyCentredCount(lat.counts()));
+    EXPECT_THROW(computeTile(open, grid, 0, true, true), std::invalid_argument);
+}
+
+TEST(Lattice, BodyCentredLatticeCoversTheBoxAsTheFullOneDoesWithFewerPoints)
+{
+    // Any point between the lattice's first and last points is within L1 d x spacing / 2 of a
+    // body-centred point: the full lattice's covering radius (its cells' centres), with 2^(d-1)
+    // times fewer points. Checked on 3000 random points of [0, 10]^4 against every kept point.
+    const std::size_t d = 4;
+    FnSpace open(std::vector<double>(d, 0.0), std::vector<double>(d, 10.0), [](const double *) { return true; });
+    SpannerParams p;
+    p.latticeSpacing = {1.0};
+    p.tileSize = {4};
+    ASSERT_TRUE(latticeBodyCentred(p, static_cast<int>(d)));  // the auto pattern from kHighDimension
+    EXPECT_FALSE(latticeBodyCentred(p, 3));
+    SpannerParams edges = p;
+    edges.switches.latticeEdges = true;
+    EXPECT_FALSE(latticeBodyCentred(edges, 6));  // auto keeps the cubic lattice with edges
+    auto build = [&](const SpannerParams &q, int threads)
+    {
+        auto b = std::make_unique<SpannerBuilder>(open, q);
+        TbbExecutor ex(threads);
+        b->setExecutor(&ex);
+        EXPECT_TRUE(b->runLattice().isOk());
+        return b;
+    };
+    const auto centred = build(p, 1);
+    ASSERT_TRUE(centred->derived().latticeBodyCentred);
+    EXPECT_DOUBLE_EQ(centred->derived().latticeThin, 0.0);
+    const Lattice lat = centred->lattice();
+    const Roadmap &g = centred->roadmap();
+    EXPECT_EQ(g.numVertices(), bodyCentredCount(lat.counts()));
+    EXPECT_EQ(centred->stats().latticePoints, g.numVertices());
+    SpannerParams cubic = p;
+    cubic.latticePattern = LatticePattern::Cubic;
+    cubic.latticeThin = 0.0;
+    const auto full = build(cubic, 1);
+    EXPECT_EQ(full->roadmap().numVertices(), lat.size());
+    EXPECT_GT(full->roadmap().numVertices(), 7 * g.numVertices());  // 14641 against 1921
+    double radius = 0;
+    for (std::size_t i = 0; i < d; ++i)
+        radius += lat.spacing()[i] / 2;
+    Rng rng(7, 0);
+    std::vector<double> q(d);
+    double worst = 0;
+    for (int k = 0; k < 3000; ++k)
+    {
+        for (std::size_t i = 0; i < d; ++i)
+            q[i] = lat.origin()[i] + rng.uniform01() * static_cast<double>(lat.counts()[i] - 1) * lat.spacing()[i];
+        double best = 1e300;
+        for (VertexId v = 0; v < g.numVertices(); ++v)
+            best = std::min(best, g.distance(g.state(v), q.data()));
+        ASSERT_LE(best, radius + 1e-12) << k;
+        worst = std::max(worst, best);
+    }
+    EXPECT_GT(worst, 0.8 * radius);  // and not a much smaller radius: the bound is nearly reached
+    EXPECT_EQ(roadmapContentHash(build(p, 2)->roadmap()), roadmapContentHash(g));
+}
+
+TEST(Lattice, BodyCentredNeedsLatticeEdgesOff)
+{
+    SpannerParams p;
+    p.latticePattern = LatticePattern::BodyCentred;
+    p.switches.latticeEdges = true;
+    EXPECT_EQ(p.validate("j.yaml").field(), "latticePattern");
+    p.switches.latticeEdges = false;
+    EXPECT_TRUE(p.validate("j.yaml").isOk());
 }
 
 TEST(Lattice, ThinningNeedsLatticeEdgesOff)

@@ -168,6 +168,8 @@ TEST(Job, IdentityHoldsWhatDecidesTheRoadmapOnly)
         id);
     // lattice.spool: how the tile phase keeps its results, not what they are
     EXPECT_EQ(identity(a + "  spool: true\n"), id);
+    // lattice.pattern: the build identity holds the resolved one (bolt/run/build_setup)
+    EXPECT_EQ(identity(a + "  pattern: cubic\n"), id);
     auto spooled = parseJob(a + "  spool: true\n", "/jobs/x.yaml");
     ASSERT_TRUE(spooled.isOk());
     EXPECT_TRUE(spooled->run.spoolTiles);
@@ -192,6 +194,18 @@ TEST(Job, LatticeThinAndArmVerifyKeys)
     auto j = parseJob(base, "/jobs/x.yaml");
     ASSERT_TRUE(j.isOk());
     EXPECT_LT(j->params.latticeThin, 0.0);  // auto
+    EXPECT_EQ(j->params.latticePattern, LatticePattern::Auto);
+    for (const auto &[text, pattern] :
+         {std::pair{"auto", LatticePattern::Auto}, std::pair{"cubic", LatticePattern::Cubic},
+          std::pair{"body_centred", LatticePattern::BodyCentred}})
+    {
+        auto k = parseJob(base + "lattice:\n  pattern: " + text + "\n", "/jobs/x.yaml");
+        ASSERT_TRUE(k.isOk()) << k.status().toString();
+        EXPECT_EQ(k->params.latticePattern, pattern) << text;
+    }
+    EXPECT_EQ(field(base + "lattice:\n  pattern: hexagonal\n"), "lattice.pattern");
+    EXPECT_EQ(field(base + "lattice:\n  pattern: body_centred\nalgorithm:\n  switches:\n    lattice_edges: true\n"),
+              "lattice.pattern");
     EXPECT_EQ(j->verify.blocked, 200u);
     EXPECT_EQ(j->verify.referenceRuns, 3u);
     EXPECT_EQ(j->verify.coverageSamples, 1000u);
@@ -275,7 +289,7 @@ TEST(Job, EveryParameterTheSpannerChecksHasAJobKey)
 {
     // Each failure SpannerParams::validate / checkDimension can report names a member; the job
     // layer must turn every one into a job key (a dotted path), or users would see C++ names.
-    std::vector<SpannerParams> bad(18);
+    std::vector<SpannerParams> bad(19);
     bad[0].deltaFraction = 0;
     bad[1].denseDeltaFraction = 1;
     bad[2].penetrationFraction = 0.5;
@@ -295,6 +309,8 @@ TEST(Job, EveryParameterTheSpannerChecksHasAJobKey)
     bad[15].maxTotalSeconds = -1;
     bad[16].interfaceStretch = 0.5;
     bad[17].qualityStretch = 0.5;
+    bad[18].latticePattern = LatticePattern::BodyCentred;
+    bad[18].switches.latticeEdges = true;
     for (std::size_t i = 0; i < bad.size(); ++i)
     {
         const Status st = i == 14 ? bad[i].checkDimension(2, "j.yaml") : bad[i].validate("j.yaml");

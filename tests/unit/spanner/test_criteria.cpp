@@ -58,6 +58,19 @@ TEST(Criteria, CoverageAddsASampleNobodySees)
     EXPECT_NE(f.sample(12, 12), SampleOutcome::CoverageVertex);
     // beyond Delta (L1 distance 8 > 6.93): coverage again
     EXPECT_EQ(f.sample(14, 14), SampleOutcome::CoverageVertex);
+    EXPECT_EQ(f.b->stats().hiddenCoverage, 0u);
+}
+
+TEST(Criteria, CoverageCountsTheGuardsThatAVertexWithinDeltaDoesNotSee)
+{
+    auto art = openArt();
+    art[10][13] = '#';  // between (10, 10) and (16, 10): 6 apart, within Delta, not visible
+    Fixture f(art, mode(Algorithm::Spars2));
+    f.add(10, 10);
+    EXPECT_EQ(f.sample(16, 10), SampleOutcome::CoverageVertex);
+    EXPECT_EQ(f.b->stats().hiddenCoverage, 1u);
+    EXPECT_EQ(f.sample(30, 30), SampleOutcome::CoverageVertex);  // nothing within Delta
+    EXPECT_EQ(f.b->stats().hiddenCoverage, 1u);
 }
 
 TEST(Criteria, ConnectivityAddsAVertexJoiningTwoComponents)
