@@ -19,6 +19,7 @@ Files read (each optional; a missing one leaves its table out):
   quick-search-NAME.json                          tools/bench_planner_settings.sh
   lattice-variants-NAME.json                      tools/bench_lattice_variants.sh
   checkpoint-log-NAME.json                        tools/bench_checkpoint_log.sh
+  spread-guards-NAME.json                         the coverage-spread experiment (twelfth session)
 """
 import glob
 import json
@@ -491,6 +492,18 @@ def report(d):
                      + table("variant | samples | lattice vertices | coverage vertices | both (guards) | interface "
                              "vertices | connectivity vertices | vertices | edges | tile phase s | sampling s | "
                              "coverage | components | solved (random) | solved (blocked) | content hash", rows))
+    # The coverage-spread experiment: guards moved away from their sample (not kept).
+    for name, x in named_results(d, "spread-guards-"):
+        rows = []
+        for r in x["runs"]:
+            b = r["build"]
+            t = b["vertex_types"]
+            rows.append([r["run"], r["lattice"], f'{r["coverage_spread"]:g}', r["rule"], f'{b["samples"]:,}',
+                         f'{t["lattice"]:,}', f'{t["coverage"]:,}', f'{b.get("spread_guards", 0):,}',
+                         f'{t["lattice"] + t["coverage"]:,}', f'{b["vertices"]:,}', f'{b["edges"]:,}', b["content_hash"]])
+        parts.append(f"#### Spread guards, an experiment not kept ({name}; {x['job']}, one thread each, two at once)\n\n"
+                     + table("run | lattice | coverage spread (x Delta) | where the guard goes | samples | lattice "
+                             "vertices | coverage vertices | of them moved | guards | vertices | edges | content hash", rows))
     # The checkpoint log of two binaries continuing one checkpoint (tools/bench_checkpoint_log.sh).
     for name, x in named_results(d, "checkpoint-log-"):
         rows = []
