@@ -153,6 +153,7 @@ std::vector<std::uint64_t> TileGrid::points(std::uint64_t tile) const
     }
     return out;
 }
+
 std::uint64_t bodyCentredCount(const std::vector<std::uint64_t> &counts)
 {
     std::uint64_t even = 1, odd = 1;

@@ -10,20 +10,6 @@ const char *algorithmName(Algorithm a)
     return a == Algorithm::Bolt ? "bolt" : "spars2";
 }
 
-const char *latticePatternName(LatticePattern p)
-{
-    switch (p)
-    {
-        case LatticePattern::Auto:
-            return "auto";
-        case LatticePattern::Cubic:
-            return "cubic";
-        case LatticePattern::BodyCentred:
-            return "body_centred";
-    }
-    return "?";
-}
-
 BoltSwitches BoltSwitches::allOff()
 {
     BoltSwitches s;

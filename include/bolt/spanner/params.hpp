@@ -30,7 +30,6 @@ enum class LatticePattern
     Cubic,
     BodyCentred
 };
-const char *latticePatternName(LatticePattern p);
 
 struct BoltSwitches
 {
