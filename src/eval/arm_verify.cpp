@@ -252,8 +252,7 @@ ArmVerifyReport verifyArmRoadmap(const Roadmap &g, const CSpace &space, const CS
     };
     // Each vertex's component size, for the ends' seenComponent.
     const std::vector<std::size_t> componentSize = g.componentSizeOfEach();
-    const auto sizes = g.componentSizes();
-    engine.largestComponent = sizes.empty() ? 0 : sizes.front();
+    engine.largestComponent = componentSize.empty() ? 0 : *std::max_element(componentSize.begin(), componentSize.end());
     engine.seenComponent = [&](const double *q)
     {
         std::size_t best = 0;
@@ -266,7 +265,7 @@ ArmVerifyReport verifyArmRoadmap(const Roadmap &g, const CSpace &space, const CS
     rep.quickWeight = po.stretch > 0 && po.quickWeight > po.searchWeight ? po.quickWeight : 1.0;
     rep.vertices = g.numVertices();
     rep.edges = g.numEdges();
-    rep.components = sizes.size();
+    rep.components = g.numComponents();
     rep.largestComponent = engine.largestComponent;
     return rep;
 }

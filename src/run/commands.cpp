@@ -185,7 +185,7 @@ void printBuild(const Built &b, const std::string &outPath, const std::string &h
                            {"valid", b.stats.latticeVertices},
                            {"vertices", typeCount(g, VertexType::Lattice)},
                            {"thin", d.latticeThin},
-                           {"pattern", d.latticeBodyCentred ? "body_centred" : "cubic"},
+                           {"pattern", latticePatternName(d.latticeBodyCentred)},
                            {"edges", b.stats.latticeEdges},
                            {"motions", b.stats.latticeMotions},
                            {"tiles_done", b.stats.tilesDone},

@@ -154,7 +154,7 @@ int runEstimate(const EstimateCommand &c, std::ostream &out, std::ostream &err)
                          {"lattice_step", dp.latticeStep},
                          {"stretch", dp.stretch},
                          {"lattice_thin", dp.latticeThin},
-                         {"lattice_pattern", dp.latticeBodyCentred ? "body_centred" : "cubic"},
+                         {"lattice_pattern", latticePatternName(dp.latticeBodyCentred)},
                          {"volume", volume},
                          {"samples", c.samples},
                          {"valid_fraction", validFraction},
@@ -178,8 +178,8 @@ int runEstimate(const EstimateCommand &c, std::ostream &out, std::ostream &err)
     }
     out << std::setprecision(4);
     out << c.job << ": " << d << " joints, Delta " << dp.delta << ", beta " << dp.latticeStep << ", t " << dp.stretch
-        << ", lattice.thin " << dp.latticeThin << ", lattice.pattern "
-        << (dp.latticeBodyCentred ? "body_centred" : "cubic") << ", " << threads << " thread(s)\n";
+        << ", lattice.thin " << dp.latticeThin << ", lattice.pattern " << (latticePatternName(dp.latticeBodyCentred))
+        << ", " << threads << " thread(s)\n";
     auto row = [&](const std::string &what, const std::string &value)
     { out << "  " << std::left << std::setw(52) << what << std::right << value << "\n"; };
     auto num = [](double v)

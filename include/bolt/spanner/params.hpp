@@ -138,6 +138,11 @@ double latticeThin(const SpannerParams &p, int d);
 /// Whether the lattice in use for dimension d is the body-centred one (p.latticePattern or its
 /// `auto` value).
 bool latticeBodyCentred(const SpannerParams &p, int d);
+/// The job-file name of the pattern in use (DerivedParams::latticeBodyCentred).
+inline const char *latticePatternName(bool bodyCentred)
+{
+    return bodyCentred ? "body_centred" : "cubic";
+}
 
 /// The interface stretch in use for dimension d and stretch t: p.interfaceStretch, or its `auto`
 /// value; 0 when the L1 relaxation is off (every interface edge is added, as in SPARS2).
